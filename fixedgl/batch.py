@@ -1,0 +1,221 @@
+"""Immediate-mode recording and primitive assembly.
+
+glVertex appends a position tuple and the id of the current attribute tuple to
+two lists; nothing else happens per vertex. At flush the lists are packed with
+numpy once, and each run of glBegin/glEnd is assembled into indices, vectorized
+over all runs of one mode. Display lists and GLUT shapes reuse the same path.
+
+Every element is emitted with its provoking vertex last, so GL's default
+last-vertex convention gives flat shading as GL 1.x specifies it (GL_POLYGON
+takes its first vertex).
+"""
+import numpy as np
+
+POINTS, LINES, LINE_LOOP, LINE_STRIP = 0, 1, 2, 3
+TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN, QUADS, QUAD_STRIP, POLYGON = 4, 5, 6, 7, 8, 9
+
+# Drawing class of each mode: 0 points, 1 lines, 2 polygons.
+CLASS = {POINTS: 0, LINES: 1, LINE_LOOP: 1, LINE_STRIP: 1,
+         TRIANGLES: 2, TRIANGLE_STRIP: 2, TRIANGLE_FAN: 2, QUADS: 2, QUAD_STRIP: 2, POLYGON: 2}
+# Independent modes: (vertices per element, minimum). Runs of one of these merge.
+_INDEPENDENT = {POINTS: 1, LINES: 2, TRIANGLES: 3, QUADS: 4}
+_MINIMUM = {POINTS: 1, LINES: 2, LINE_LOOP: 2, LINE_STRIP: 2, TRIANGLES: 3, TRIANGLE_STRIP: 3,
+            TRIANGLE_FAN: 3, QUADS: 4, QUAD_STRIP: 4, POLYGON: 3}
+ATTR_WIDTH = 11     # r g b a, nx ny nz, s t r q
+
+
+class Recorder:
+    """The vertices of the glBegin/glEnd blocks not yet drawn."""
+
+    def __init__(self, attrs):
+        self.V = []            # (x, y, z, w) per vertex
+        self.A = []            # index into self.attrs per vertex
+        self.attrs = [attrs]   # attribute tuples; the state appends on glColor etc.
+        self.runs = []         # [mode, start, count]
+        self.n = 0             # vertices in closed runs
+        self.mode = None       # mode of the open glBegin, else None
+        self.start = 0
+
+    def __bool__(self):
+        return bool(self.runs)
+
+    def begin(self, mode):
+        if len(self.V) > self.n:          # vertices given outside glBegin/glEnd
+            del self.V[self.n:], self.A[self.n:]
+        self.mode = mode
+        self.start = self.n
+
+    def end(self):
+        mode, start = self.mode, self.start
+        self.mode = None
+        count = len(self.V) - start
+        per = _INDEPENDENT.get(mode)
+        if per:
+            count -= count % per
+        if count < _MINIMUM[mode]:
+            count = 0
+        if count < len(self.V) - start:
+            del self.V[start + count:], self.A[start + count:]
+        if count:
+            last = self.runs[-1] if self.runs else None
+            if per and last and last[0] == mode and last[1] + last[2] == start:
+                last[2] += count
+            else:
+                self.runs.append([mode, start, count])
+        self.n = start + count
+
+    def take(self):
+        """Pack and clear: (positions (n,4), attributes (n,11), runs)."""
+        n = self.n
+        pos = np.array(self.V[:n], dtype=np.float32).reshape(n, 4)
+        attrs = np.array(self.attrs, dtype=np.float32)[np.array(self.A[:n], dtype=np.intp)]
+        runs = self.runs
+        current = self.attrs[self.A[-1]] if self.A else self.attrs[-1]
+        self.V.clear()
+        self.A.clear()
+        self.attrs[:] = [current]
+        self.runs = []
+        self.n = self.start = 0
+        return pos, attrs.reshape(n, ATTR_WIDTH), runs
+
+
+# ---- assembly ------------------------------------------------------------
+
+def _spans(starts, counts):
+    """For runs (start, count): the run index and the local index of each element."""
+    total = int(counts.sum())
+    run = np.repeat(np.arange(len(counts)), counts)
+    local = np.arange(total) - np.repeat(np.cumsum(counts) - counts, counts)
+    return run, local
+
+
+def _elements(mode, starts, counts, flat=False):
+    """Index arrays for runs of one mode.
+
+    Returns (kind, idx, poly): kind 0 points (k,), 1 lines (k,2), 2 triangles
+    (k,3); poly gives the polygon each triangle belongs to, local to this call.
+    """
+    s = np.asarray(starts, dtype=np.int64)
+    c = np.asarray(counts, dtype=np.int64)
+    if mode == POINTS:
+        run, j = _spans(s, c)
+        return 0, s[run] + j, None
+    if mode == LINES:
+        run, j = _spans(s, c // 2)
+        b = s[run] + 2 * j
+        return 1, np.stack([b, b + 1], 1), None
+    if mode in (LINE_STRIP, LINE_LOOP):
+        run, j = _spans(s, c - 1)
+        b = s[run] + j
+        seg = np.stack([b, b + 1], 1)
+        if mode == LINE_LOOP:   # closing segment: its provoking vertex is the first
+            close = np.stack([s + c - 1, s], 1)
+            ends = np.cumsum(c - 1)
+            seg = np.insert(seg, ends, close, axis=0)
+        return 1, seg, None
+    if mode == TRIANGLES:
+        run, j = _spans(s, c // 3)
+        b = s[run] + 3 * j
+        t = np.stack([b, b + 1, b + 2], 1)
+        return 2, t, np.arange(len(t))
+    if mode == TRIANGLE_STRIP:
+        run, j = _spans(s, c - 2)
+        b = s[run] + j
+        odd = (j & 1).astype(bool)
+        t = np.stack([np.where(odd, b + 1, b), np.where(odd, b, b + 1), b + 2], 1)
+        return 2, t, np.arange(len(t))
+    if mode == TRIANGLE_FAN:
+        run, j = _spans(s, c - 2)
+        b = s[run] + j
+        t = np.stack([s[run], b + 1, b + 2], 1)
+        return 2, t, np.arange(len(t))
+    if mode in (QUADS, QUAD_STRIP):
+        if mode == QUADS:
+            run, j = _spans(s, c // 4)
+            b = s[run] + 4 * j
+            v0, v1, v2, v3 = b, b + 1, b + 2, b + 3
+        else:
+            run, j = _spans(s, c // 2 - 1)
+            b = s[run] + 2 * j
+            v0, v1, v2, v3 = b, b + 1, b + 3, b + 2
+        q = np.arange(len(b))
+        # Outline v0 v1 v2 v3. GL's provoking vertex is the quad's last one:
+        # v3 for quads, v2 (= 2j+3) for strips; each triangle ends with it.
+        # Mesa splits smooth quads along v0-v2 and flat ones along v1-v3.
+        if mode == QUADS and flat:
+            t = np.stack([np.stack([v0, v1, v3], 1), np.stack([v1, v2, v3], 1)], 1)
+        elif mode == QUADS:
+            t = np.stack([np.stack([v0, v1, v2], 1), np.stack([v0, v2, v3], 1)], 1)
+        else:
+            t = np.stack([np.stack([v0, v1, v2], 1), np.stack([v3, v0, v2], 1)], 1)
+        return 2, t.reshape(-1, 3), np.repeat(q, 2)
+    if mode == POLYGON:
+        run, j = _spans(s, c - 2)
+        b = s[run] + j
+        t = np.stack([b + 1, b + 2, s[run]], 1)
+        return 2, t, run
+    raise ValueError(mode)
+
+
+def _outlines(mode, starts, counts):
+    """Polygon outlines as edges (e,2) and their polygon ids, matching _elements."""
+    s = np.asarray(starts, dtype=np.int64)
+    c = np.asarray(counts, dtype=np.int64)
+    if mode in (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN):
+        t = _elements(mode, s, c)[1]
+        e = np.stack([t, np.roll(t, -1, axis=1)], 2).reshape(-1, 2)
+        return e, np.repeat(np.arange(len(t)), 3)
+    if mode in (QUADS, QUAD_STRIP):
+        if mode == QUADS:
+            run, j = _spans(s, c // 4)
+            b = s[run] + 4 * j
+            o = np.stack([b, b + 1, b + 2, b + 3], 1)
+        else:
+            run, j = _spans(s, c // 2 - 1)
+            b = s[run] + 2 * j
+            o = np.stack([b, b + 1, b + 3, b + 2], 1)
+        e = np.stack([o, np.roll(o, -1, axis=1)], 2).reshape(-1, 2)
+        return e, np.repeat(np.arange(len(o)), 4)
+    # POLYGON
+    run, j = _spans(s, c)
+    a = s[run] + j
+    nxt = np.where(j + 1 == c[run], s[run], a + 1)
+    return np.stack([a, nxt], 1), run
+
+
+def assemble(runs):
+    """Group runs into draws in order: a list of (class, [(mode, starts, counts)])."""
+    segments = []
+    for mode, start, count in runs:
+        cls = CLASS[mode]
+        if not segments or segments[-1][0] != cls:
+            segments.append((cls, []))
+        groups = segments[-1][1]
+        if groups and groups[-1][0] == mode:
+            groups[-1][1].append(start)
+            groups[-1][2].append(count)
+        else:
+            groups.append((mode, [start], [count]))
+    return segments
+
+
+def indices(groups, flat=False):
+    """The element indices of one segment's groups, concatenated in order."""
+    parts = [_elements(mode, st, ct, flat)[1] for mode, st, ct in groups]
+    return parts[0] if len(parts) == 1 else np.concatenate(parts)
+
+
+def polygons(groups, flat=False):
+    """Triangles, outline edges and polygon ids of a polygon segment (for polygon modes)."""
+    tris, tpoly, edges, epoly = [], [], [], []
+    base = 0
+    for mode, st, ct in groups:
+        _, t, tp = _elements(mode, st, ct, flat)
+        e, ep = _outlines(mode, st, ct)
+        tris.append(t)
+        tpoly.append(tp + base)
+        edges.append(e)
+        epoly.append(ep + base)
+        base += int(max(tp.max(initial=-1), ep.max(initial=-1))) + 1
+    return (np.concatenate(tris), np.concatenate(tpoly), np.concatenate(edges),
+            np.concatenate(epoly), base)

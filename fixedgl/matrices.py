@@ -1,0 +1,227 @@
+"""Matrix stacks and matrix builders, computed as Mesa's m_matrix.c and libGLU do.
+
+A matrix is a float32 numpy array M[row, col]. Mesa works in float32, term by
+term from left to right; every builder here does the same operations in the same
+order, so glGetFloatv returns Mesa's bits and positions rasterize identically.
+"""
+import math
+
+import numpy as np
+
+f32 = np.float32
+IDENTITY = np.identity(4, dtype=f32)
+IDENTITY.flags.writeable = False
+
+
+def mul(a, b):
+    """a @ b summed left to right in float32, as Mesa's matmul4."""
+    return (a[:, 0:1] * b[0:1, :] + a[:, 1:2] * b[1:2, :]) + a[:, 2:3] * b[2:3, :] + a[:, 3:4] * b[3:4, :]
+
+
+def from_column_major(values):
+    """The 16 values of glLoadMatrix/glMultMatrix (column major) as M[row, col]."""
+    m = np.asarray(values, dtype=np.float64).reshape(-1)
+    if m.size != 16:
+        raise ValueError("a matrix has 16 values")
+    return m.astype(f32).reshape(4, 4).T.copy()
+
+
+def translated(m, x, y, z):
+    x, y, z = f32(x), f32(y), f32(z)
+    r = m.copy()
+    r[:, 3] = m[:, 0] * x + m[:, 1] * y + m[:, 2] * z + m[:, 3]
+    return r
+
+
+def scaled(m, x, y, z):
+    r = m.copy()
+    r[:, 0] *= f32(x)
+    r[:, 1] *= f32(y)
+    r[:, 2] *= f32(z)
+    return r
+
+
+def _sinf_cosf(angle):
+    a = float(f32(float(f32(angle)) * math.pi / 180.0))
+    return f32(math.sin(a)), f32(math.cos(a))
+
+
+def rotation(angle, x, y, z):
+    """Mesa's rotation matrix, or None where Mesa leaves the matrix unchanged."""
+    angle, x, y, z = f32(angle), f32(x), f32(y), f32(z)
+    if angle == 0:
+        return None
+    s, c = _sinf_cosf(angle)
+    r = np.identity(4, dtype=f32)
+    if x == 0 and y == 0 and z != 0:
+        r[0, 0] = r[1, 1] = c
+        r[0, 1], r[1, 0] = (s, -s) if z < 0 else (-s, s)
+    elif x == 0 and z == 0 and y != 0:
+        r[0, 0] = r[2, 2] = c
+        r[0, 2], r[2, 0] = (-s, s) if y < 0 else (s, -s)
+    elif y == 0 and z == 0 and x != 0:
+        r[1, 1] = r[2, 2] = c
+        r[1, 2], r[2, 1] = (s, -s) if x < 0 else (-s, s)
+    else:
+        mag = f32(math.sqrt(f32(f32(x * x) + f32(y * y)) + f32(z * z)))
+        if not mag > f32(1.0e-4):
+            return None
+        x, y, z = x / mag, y / mag, z / mag
+        one_c = f32(1) - c
+        xs, ys, zs = x * s, y * s, z * s
+        r[0, 0] = one_c * (x * x) + c
+        r[0, 1] = one_c * (x * y) - zs
+        r[0, 2] = one_c * (z * x) + ys
+        r[1, 0] = one_c * (x * y) + zs
+        r[1, 1] = one_c * (y * y) + c
+        r[1, 2] = one_c * (y * z) - xs
+        r[2, 0] = one_c * (z * x) - ys
+        r[2, 1] = one_c * (y * z) + xs
+        r[2, 2] = one_c * (z * z) + c
+    return r
+
+
+def frustum(l, r, b, t, n, f):
+    l, r, b, t, n, f = (f32(v) for v in (l, r, b, t, n, f))
+    m = np.zeros((4, 4), dtype=f32)
+    m[0, 0] = (f32(2) * n) / (r - l)
+    m[1, 1] = (f32(2) * n) / (t - b)
+    m[0, 2] = (r + l) / (r - l)
+    m[1, 2] = (t + b) / (t - b)
+    m[2, 2] = -(f + n) / (f - n)
+    m[2, 3] = -(f32(2) * f * n) / (f - n)
+    m[3, 2] = -1
+    return m
+
+
+def ortho(l, r, b, t, n, f):
+    l, r, b, t, n, f = (f32(v) for v in (l, r, b, t, n, f))
+    m = np.identity(4, dtype=f32)
+    m[0, 0] = f32(2) / (r - l)
+    m[0, 3] = -(r + l) / (r - l)
+    m[1, 1] = f32(2) / (t - b)
+    m[1, 3] = -(t + b) / (t - b)
+    m[2, 2] = f32(-2) / (f - n)
+    m[2, 3] = -(f + n) / (f - n)
+    return m
+
+
+def inverse(m):
+    """Mesa's inverse: the identity where the matrix is singular. Never raises."""
+    a = m.astype(np.float64)
+    with np.errstate(all="ignore"):
+        if not np.isfinite(a).all():
+            return np.identity(4)
+        affine = a[3, 0] == 0 and a[3, 1] == 0 and a[3, 2] == 0 and a[3, 3] == 1
+        det = np.linalg.det(a[:3, :3]) if affine else np.linalg.det(a)
+        if not abs(det) >= 1e-25:
+            return np.identity(4)
+        try:
+            inv = np.linalg.inv(a)
+        except np.linalg.LinAlgError:
+            return np.identity(4)
+    return inv if np.isfinite(inv).all() else np.identity(4)
+
+
+class MatrixStack:
+    """One of GL's matrix stacks; the top is replaced, never changed in place."""
+
+    __slots__ = ("depth", "items")
+
+    def __init__(self, depth):
+        self.depth = depth
+        self.items = [IDENTITY]
+
+    @property
+    def top(self):
+        return self.items[-1]
+
+    @top.setter
+    def top(self, m):
+        self.items[-1] = m
+
+    def push(self):
+        if len(self.items) >= self.depth:
+            return False
+        self.items.append(self.items[-1])
+        return True
+
+    def pop(self):
+        if len(self.items) <= 1:
+            return False
+        self.items.pop()
+        return True
+
+
+# ---- GLU (libGLU project.c): computed in double (perspective) or float (lookAt)
+
+def glu_perspective(fovy, aspect, znear, zfar):
+    """The matrix gluPerspective multiplies by, or None where libGLU returns early."""
+    radians = fovy / 2 * math.pi / 180
+    dz = zfar - znear
+    sine = math.sin(radians)
+    if dz == 0 or sine == 0 or aspect == 0:
+        return None
+    cot = math.cos(radians) / sine
+    m = np.identity(4)
+    m[0, 0] = cot / aspect
+    m[1, 1] = cot
+    m[2, 2] = -(zfar + znear) / dz
+    m[3, 2] = -1
+    m[2, 3] = -2 * znear * zfar / dz
+    m[3, 3] = 0
+    return m.astype(f32)
+
+
+def _normalized(v):
+    r = f32(math.sqrt(float(f32(f32(v[0] * v[0]) + f32(v[1] * v[1])) + f32(v[2] * v[2]))))
+    return v if r == 0 else (v / r).astype(f32)
+
+
+def _cross(a, b):
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]], dtype=f32)
+
+
+def glu_look_at(eye, center, up):
+    """The rotation gluLookAt multiplies by (before its glTranslated(-eye))."""
+    forward = _normalized(np.array(center, dtype=f32) - np.array(eye, dtype=f32))
+    side = _normalized(_cross(forward, np.array(up, dtype=f32)))
+    upv = _cross(side, forward)
+    m = np.identity(4, dtype=f32)
+    m[0, :3] = side
+    m[1, :3] = upv
+    m[2, :3] = -forward
+    return m
+
+
+def _glu_invert(m):
+    """libGLU's __gluInvertMatrixd: None when singular."""
+    try:
+        det = np.linalg.det(m)
+        if det == 0 or not np.isfinite(det):
+            return None
+        return np.linalg.inv(m)
+    except np.linalg.LinAlgError:
+        return None
+
+
+def glu_project(obj, model, proj, viewport):
+    """gluProject with matrices given as M[row, col]; None on failure."""
+    v = np.array([obj[0], obj[1], obj[2], 1.0])
+    v = proj.astype(np.float64) @ (model.astype(np.float64) @ v)
+    if v[3] == 0.0:
+        return None
+    v = v[:3] / v[3] * 0.5 + 0.5
+    return (v[0] * viewport[2] + viewport[0], v[1] * viewport[3] + viewport[1], v[2])
+
+
+def glu_unproject(win, model, proj, viewport):
+    inv = _glu_invert(proj.astype(np.float64) @ model.astype(np.float64))
+    if inv is None:
+        return None
+    v = np.array([(win[0] - viewport[0]) / viewport[2], (win[1] - viewport[1]) / viewport[3], win[2], 1.0])
+    v = inv @ (v * 2 - 1)
+    if v[3] == 0.0:
+        return None
+    return tuple(float(c) for c in v[:3] / v[3])

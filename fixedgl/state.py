@@ -1,0 +1,394 @@
+"""The GL state machine: current attributes, enables, matrices, raster state, errors.
+
+Every entry point validates first and changes nothing when it sets an error, as
+Mesa does. A method returns the GL error code it set, or None. A change that
+affects drawing flushes the recorded batch first, so each call behaves as if
+it ran in order.
+"""
+import math
+
+import numpy as np
+
+from . import matrices as mx
+from .batch import Recorder
+from .enums import GL
+from .lighting import Lighting
+
+E_ENUM, E_VALUE, E_OP = GL["GL_INVALID_ENUM"], GL["GL_INVALID_VALUE"], GL["GL_INVALID_OPERATION"]
+E_OVER, E_UNDER = GL["GL_STACK_OVERFLOW"], GL["GL_STACK_UNDERFLOW"]
+
+MODELVIEW, PROJECTION, TEXTURE = GL["GL_MODELVIEW"], GL["GL_PROJECTION"], GL["GL_TEXTURE"]
+STACK_DEPTH = {MODELVIEW: 32, PROJECTION: 32, TEXTURE: 10}
+
+# Capabilities glEnable accepts, with their defaults.
+CAPS = {GL[n]: d for n, d in [
+    ("GL_DEPTH_TEST", False), ("GL_CULL_FACE", False), ("GL_LIGHTING", False),
+    ("GL_COLOR_MATERIAL", False), ("GL_NORMALIZE", False), ("GL_RESCALE_NORMAL", False),
+    ("GL_SCISSOR_TEST", False), ("GL_BLEND", False), ("GL_TEXTURE_2D", False),
+    ("GL_TEXTURE_1D", False), ("GL_FOG", False), ("GL_ALPHA_TEST", False),
+    ("GL_STENCIL_TEST", False), ("GL_DITHER", True), ("GL_POINT_SMOOTH", False),
+    ("GL_LINE_SMOOTH", False), ("GL_POLYGON_SMOOTH", False), ("GL_LINE_STIPPLE", False),
+    ("GL_POLYGON_STIPPLE", False), ("GL_POLYGON_OFFSET_FILL", False),
+    ("GL_POLYGON_OFFSET_LINE", False), ("GL_POLYGON_OFFSET_POINT", False),
+]}
+for _i in range(8):
+    CAPS[GL["GL_LIGHT0"] + _i] = False
+
+DEPTH_FUNCS = {GL[n] for n in ("GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "GL_GREATER",
+                               "GL_NOTEQUAL", "GL_GEQUAL", "GL_ALWAYS")}
+FACES = {GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"]}
+POLY_MODES = {GL["GL_POINT"], GL["GL_LINE"], GL["GL_FILL"]}
+CLEAR_BITS = GL["GL_COLOR_BUFFER_BIT"] | GL["GL_DEPTH_BUFFER_BIT"] | GL["GL_STENCIL_BUFFER_BIT"] | GL["GL_ACCUM_BUFFER_BIT"]
+
+
+def clamp01(v):
+    return min(max(float(v), 0.0), 1.0)
+
+
+class State:
+    """One context's GL state. The renderer draws what the recorder holds."""
+
+    def __init__(self, width=0, height=0):
+        self.renderer = None            # set by the context; draws batches
+        self.error = 0
+        self.color = (1.0, 1.0, 1.0, 1.0)
+        self.normal = (0.0, 0.0, 1.0)
+        self.tex = (0.0, 0.0, 0.0, 1.0)
+        self.rec = Recorder(self.color + self.normal + self.tex)
+        self.cid = 0                    # index of the current attributes in rec.attrs
+        self.caps = dict(CAPS)
+        self.stacks = {m: mx.MatrixStack(d) for m, d in STACK_DEPTH.items()}
+        self.matrix_mode = MODELVIEW
+        self.stack = self.stacks[MODELVIEW]
+        self.light = Lighting(self)
+        self.shade_model = GL["GL_SMOOTH"]
+        self.point_size = 1.0
+        self.line_width = 1.0
+        self.polygon_mode = [GL["GL_FILL"], GL["GL_FILL"]]     # front, back
+        self.cull_face = GL["GL_BACK"]
+        self.front_face = GL["GL_CCW"]
+        self.depth_func = GL["GL_LESS"]
+        self.depth_mask = True
+        self.color_mask = (True, True, True, True)
+        self.clear_color = (0.0, 0.0, 0.0, 0.0)
+        self.clear_depth = 1.0
+        self.clear_stencil = 0
+        self.viewport = (0, 0, width, height)
+        self.scissor = (0, 0, width, height)
+        self.version = 0                # bumped by each change that affects drawing
+
+    # ---- errors ---------------------------------------------------------
+
+    def fail(self, code):
+        if not self.error:
+            self.error = code
+        return code
+
+    def get_error(self):
+        if self.rec.mode is not None:
+            self.fail(E_OP)
+            return 0
+        e, self.error = self.error, 0
+        return e
+
+    def outside(self):
+        """True when called between glBegin and glEnd (and sets the error)."""
+        if self.rec.mode is not None:
+            self.fail(E_OP)
+            return True
+        return False
+
+    def changing(self):
+        """Call before a change that affects drawing; False inside glBegin/glEnd."""
+        if self.rec.mode is not None:
+            self.fail(E_OP)
+            return False
+        if self.rec:
+            self.flush()
+        self.version += 1
+        return True
+
+    def flush(self):
+        if self.rec and self.renderer is not None:
+            self.renderer.draw_batch(self)
+        elif self.rec:
+            self.rec.take()
+
+    # ---- current attributes -----------------------------------------------
+
+    def _attrs_changed(self):
+        rec = self.rec
+        rec.attrs.append(self.color + self.normal + self.tex)
+        self.cid = len(rec.attrs) - 1
+
+    def set_color(self, r, g, b, a):
+        self.color = (float(r), float(g), float(b), float(a))
+        self._attrs_changed()
+        if self.caps[GL["GL_COLOR_MATERIAL"]] and self.caps[GL["GL_LIGHTING"]]:
+            self.light.color_material_changed()
+
+    def set_normal(self, x, y, z):
+        self.normal = (float(x), float(y), float(z))
+        self._attrs_changed()
+
+    def set_texcoord(self, s, t, r, q):
+        self.tex = (float(s), float(t), float(r), float(q))
+        self._attrs_changed()
+
+    def begin(self, mode):
+        if self.rec.mode is not None:
+            return self.fail(E_OP)
+        if not 0 <= mode <= 9:
+            return self.fail(E_ENUM)
+        self.rec.begin(mode)
+        if self.rec.attrs[-1] != self.color + self.normal + self.tex or self.cid != len(self.rec.attrs) - 1:
+            self._attrs_changed()
+
+    def end(self):
+        if self.rec.mode is None:
+            return self.fail(E_OP)
+        self.rec.end()
+
+    # ---- enables ---------------------------------------------------------
+
+    def enable(self, cap, on):
+        if cap not in self.caps:
+            return self.fail(E_ENUM)
+        if self.rec.mode is not None:
+            return self.fail(E_OP)
+        if self.caps[cap] != on:
+            self.changing()
+            self.caps[cap] = on
+
+    def is_enabled(self, cap):
+        if cap not in self.caps:
+            self.fail(E_ENUM)
+            return False
+        if self.outside():
+            return False
+        return self.caps[cap]
+
+    # ---- matrices --------------------------------------------------------
+
+    def set_matrix_mode(self, mode):
+        if mode not in self.stacks:
+            return self.fail(E_ENUM)
+        if self.outside():
+            return E_OP
+        self.matrix_mode = mode
+        self.stack = self.stacks[mode]
+
+    def _set_top(self, m):
+        if not self.changing():
+            return E_OP
+        self.stack.top = m
+
+    def load_identity(self):
+        return self._set_top(mx.IDENTITY)
+
+    def load_matrix(self, m):
+        return self._set_top(m)
+
+    def mult_matrix(self, m):
+        if self.outside():
+            return E_OP
+        return self._set_top(mx.mul(self.stack.top, m))
+
+    def translate(self, x, y, z):
+        if self.outside():
+            return E_OP
+        return self._set_top(mx.translated(self.stack.top, x, y, z))
+
+    def scale(self, x, y, z):
+        if self.outside():
+            return E_OP
+        return self._set_top(mx.scaled(self.stack.top, x, y, z))
+
+    def rotate(self, angle, x, y, z):
+        if self.outside():
+            return E_OP
+        r = mx.rotation(angle, x, y, z)
+        if r is not None:
+            return self._set_top(mx.mul(self.stack.top, r))
+
+    def frustum(self, l, r, b, t, n, f):
+        if self.outside():
+            return E_OP
+        if n <= 0 or f <= 0 or n == f or l == r or t == b:
+            return self.fail(E_VALUE)
+        return self.mult_matrix(mx.frustum(l, r, b, t, n, f))
+
+    def ortho(self, l, r, b, t, n, f):
+        if self.outside():
+            return E_OP
+        if l == r or b == t or n == f:
+            return self.fail(E_VALUE)
+        return self.mult_matrix(mx.ortho(l, r, b, t, n, f))
+
+    def push_matrix(self):
+        if self.outside():
+            return E_OP
+        if not self.stack.push():
+            return self.fail(E_OVER)
+
+    def pop_matrix(self):
+        if self.outside():
+            return E_OP
+        if len(self.stack.items) <= 1:
+            return self.fail(E_UNDER)
+        if self.stack.top is not self.stack.items[-2]:
+            self.changing()
+        self.stack.pop()
+
+    @property
+    def modelview(self):
+        return self.stacks[MODELVIEW].top
+
+    @property
+    def projection(self):
+        return self.stacks[PROJECTION].top
+
+    # ---- raster state ------------------------------------------------------
+
+    def _set(self, attr, value):
+        if getattr(self, attr) != value:
+            if not self.changing():
+                return E_OP
+            setattr(self, attr, value)
+        elif self.outside():
+            return E_OP
+
+    def set_shade_model(self, mode):
+        if mode not in (GL["GL_FLAT"], GL["GL_SMOOTH"]):
+            return self.fail(E_ENUM)
+        return self._set("shade_model", mode)
+
+    def set_point_size(self, size):
+        if not size > 0:
+            return self.fail(E_VALUE)
+        return self._set("point_size", float(size))
+
+    def set_line_width(self, width):
+        if not width > 0:
+            return self.fail(E_VALUE)
+        return self._set("line_width", float(width))
+
+    def set_polygon_mode(self, face, mode):
+        if face not in FACES or mode not in POLY_MODES:
+            return self.fail(E_ENUM)
+        pm = list(self.polygon_mode)
+        if face != GL["GL_BACK"]:
+            pm[0] = mode
+        if face != GL["GL_FRONT"]:
+            pm[1] = mode
+        return self._set("polygon_mode", pm)
+
+    def set_cull_face(self, face):
+        if face not in FACES:
+            return self.fail(E_ENUM)
+        return self._set("cull_face", face)
+
+    def set_front_face(self, mode):
+        if mode not in (GL["GL_CW"], GL["GL_CCW"]):
+            return self.fail(E_ENUM)
+        return self._set("front_face", mode)
+
+    def set_depth_func(self, func):
+        if func not in DEPTH_FUNCS:
+            return self.fail(E_ENUM)
+        return self._set("depth_func", func)
+
+    def set_depth_mask(self, flag):
+        return self._set("depth_mask", bool(flag))
+
+    def set_color_mask(self, r, g, b, a):
+        return self._set("color_mask", (bool(r), bool(g), bool(b), bool(a)))
+
+    def set_clear_color(self, r, g, b, a):
+        return self._set("clear_color", tuple(clamp01(v) for v in (r, g, b, a)))
+
+    def set_clear_depth(self, d):
+        return self._set("clear_depth", clamp01(d))
+
+    def set_clear_stencil(self, s):
+        return self._set("clear_stencil", int(s))
+
+    def set_viewport(self, x, y, w, h):
+        if w < 0 or h < 0:
+            return self.fail(E_VALUE)
+        return self._set("viewport", (int(x), int(y), int(w), int(h)))
+
+    def set_scissor(self, x, y, w, h):
+        if w < 0 or h < 0:
+            return self.fail(E_VALUE)
+        return self._set("scissor", (int(x), int(y), int(w), int(h)))
+
+    # ---- framebuffer --------------------------------------------------------
+
+    def clear(self, mask):
+        if mask & ~CLEAR_BITS:
+            return self.fail(E_VALUE)
+        if not self.changing():
+            return E_OP
+        if self.renderer is not None:
+            self.renderer.clear(self, mask)
+
+    def finish(self):
+        if self.outside():
+            return E_OP
+        self.flush()
+
+    # ---- queries --------------------------------------------------------------
+
+    def get(self, pname):
+        """The value of a state variable as a flat tuple of floats, or None for a bad pname."""
+        if self.outside():
+            return ()
+        g = _GETTERS.get(pname)
+        if g is None:
+            v = self.light.get(pname)
+            if v is None:
+                self.fail(E_ENUM)
+            return v
+        return tuple(float(v) for v in g(self))
+
+
+def _matrix_get(mode):
+    return lambda s: s.stacks[mode].top.T.reshape(16)
+
+
+def _bool(cap):
+    return lambda s: (s.caps[cap],)
+
+
+_GETTERS = {
+    GL["GL_MODELVIEW_MATRIX"]: _matrix_get(MODELVIEW),
+    GL["GL_PROJECTION_MATRIX"]: _matrix_get(PROJECTION),
+    GL["GL_TEXTURE_MATRIX"]: _matrix_get(TEXTURE),
+    GL["GL_MODELVIEW_STACK_DEPTH"]: lambda s: (len(s.stacks[MODELVIEW].items),),
+    GL["GL_PROJECTION_STACK_DEPTH"]: lambda s: (len(s.stacks[PROJECTION].items),),
+    GL["GL_TEXTURE_STACK_DEPTH"]: lambda s: (len(s.stacks[TEXTURE].items),),
+    GL["GL_MAX_MODELVIEW_STACK_DEPTH"]: lambda s: (STACK_DEPTH[MODELVIEW],),
+    GL["GL_MAX_PROJECTION_STACK_DEPTH"]: lambda s: (STACK_DEPTH[PROJECTION],),
+    GL["GL_MAX_TEXTURE_STACK_DEPTH"]: lambda s: (STACK_DEPTH[TEXTURE],),
+    GL["GL_MATRIX_MODE"]: lambda s: (s.matrix_mode,),
+    GL["GL_CURRENT_COLOR"]: lambda s: s.color,
+    GL["GL_CURRENT_NORMAL"]: lambda s: s.normal,
+    GL["GL_CURRENT_TEXTURE_COORDS"]: lambda s: s.tex,
+    GL["GL_SHADE_MODEL"]: lambda s: (s.shade_model,),
+    GL["GL_POINT_SIZE"]: lambda s: (s.point_size,),
+    GL["GL_LINE_WIDTH"]: lambda s: (s.line_width,),
+    GL["GL_POLYGON_MODE"]: lambda s: tuple(s.polygon_mode),
+    GL["GL_CULL_FACE_MODE"]: lambda s: (s.cull_face,),
+    GL["GL_FRONT_FACE"]: lambda s: (s.front_face,),
+    GL["GL_DEPTH_FUNC"]: lambda s: (s.depth_func,),
+    GL["GL_DEPTH_WRITEMASK"]: lambda s: (s.depth_mask,),
+    GL["GL_COLOR_WRITEMASK"]: lambda s: s.color_mask,
+    GL["GL_COLOR_CLEAR_VALUE"]: lambda s: s.clear_color,
+    GL["GL_DEPTH_CLEAR_VALUE"]: lambda s: (s.clear_depth,),
+    GL["GL_VIEWPORT"]: lambda s: s.viewport,
+    GL["GL_SCISSOR_BOX"]: lambda s: s.scissor,
+    GL["GL_MAX_LIGHTS"]: lambda s: (8,),
+    GL["GL_DEPTH_RANGE"]: lambda s: (0.0, 1.0),
+}
+_GETTERS.update({cap: _bool(cap) for cap in CAPS})

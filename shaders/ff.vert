@@ -1,0 +1,48 @@
+// Fixed-function vertex stage. The generator prepends #version and #defines
+// from the state key, and puts the lighting code at //@LIGHTING.
+layout(location = 0) in vec4 a_pos;
+layout(location = 1) in vec4 a_color;
+layout(location = 2) in vec3 a_normal;
+layout(location = 3) in vec4 a_tex;
+
+uniform mat4 u_mvp;
+uniform vec4 u_color;       // the current colour, for meshes that carry none
+#ifdef LEGACY_POINTS
+uniform vec4 u_viewport;
+uniform float u_point_size; // rounded, at least 1
+#endif
+
+SHADE out vec4 v_front;
+#ifdef TWO_SIDE
+SHADE out vec4 v_back;
+#endif
+#ifdef SEPARATE_SPECULAR
+SHADE out vec4 v_front2;
+#ifdef TWO_SIDE
+SHADE out vec4 v_back2;
+#endif
+#endif
+
+//@DECLARATIONS
+
+void main() {
+    // As Mesa's fixed-function program: columns of P*MV, summed from x to w.
+    gl_Position = u_mvp[0] * a_pos.x + u_mvp[1] * a_pos.y + u_mvp[2] * a_pos.z + u_mvp[3] * a_pos.w;
+#ifdef LEGACY_POINTS
+    // GL 1.x points: an odd-sized square centred on the pixel holding the
+    // vertex, an even-sized one on the nearest pixel corner.
+    vec2 win = u_viewport.xy + (gl_Position.xy / gl_Position.w + 1.0) * 0.5 * u_viewport.zw;
+    vec2 c = mod(u_point_size, 2.0) == 1.0 ? floor(win) + 0.5 : floor(win + 0.5);
+    gl_Position.xy = ((c - u_viewport.xy) / u_viewport.zw * 2.0 - 1.0) * gl_Position.w;
+#endif
+#ifdef UNIFORM_COLOR
+    vec4 color = u_color;
+#else
+    vec4 color = a_color;
+#endif
+#ifdef LIGHTING
+//@LIGHTING
+#else
+    v_front = clamp(color, 0.0, 1.0);
+#endif
+}
