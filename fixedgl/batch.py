@@ -48,20 +48,9 @@ class Recorder:
     def end(self):
         mode, start = self.mode, self.start
         self.mode = None
-        count = len(self.V) - start
-        per = _INDEPENDENT.get(mode)
-        if per:
-            count -= count % per
-        if count < _MINIMUM[mode]:
-            count = 0
+        count = add_run(self.runs, mode, start, len(self.V) - start)
         if count < len(self.V) - start:
             del self.V[start + count:], self.A[start + count:]
-        if count:
-            last = self.runs[-1] if self.runs else None
-            if per and last and last[0] == mode and last[1] + last[2] == start:
-                last[2] += count
-            else:
-                self.runs.append([mode, start, count])
         self.n = start + count
 
     def take(self):
@@ -77,6 +66,51 @@ class Recorder:
         self.runs = []
         self.n = self.start = 0
         return pos, attrs.reshape(n, ATTR_WIDTH), runs
+
+
+def add_run(runs, mode, start, count):
+    """Append a glBegin/glEnd run, dropping incomplete elements; returns the count kept."""
+    per = _INDEPENDENT.get(mode)
+    if per:
+        count -= count % per
+    if count < _MINIMUM[mode]:
+        return 0
+    last = runs[-1] if runs else None
+    if per and last and last[0] == mode and last[1] + last[2] == start:
+        last[2] += count
+    else:
+        runs.append([mode, start, count])
+    return count
+
+
+def pack_primitives(prims, normal, tex):
+    """(positions, attributes, runs) for primitives given as arrays.
+
+    prims: (mode, positions (n,3), normals (n,3) or None, texcoords (n,2) or None).
+    Missing normals and texcoords take the given current values; colour is left
+    to a uniform (shapes use the current colour).
+    """
+    pos, attrs, runs, n = [], [], [], 0
+    for mode, p, nrm, tc in prims:
+        k = add_run(runs, mode, n, len(p))
+        if not k:
+            continue
+        a = np.empty((k, ATTR_WIDTH), np.float32)
+        a[:, 0:4] = 1.0
+        a[:, 4:7] = normal if nrm is None else nrm[:k]
+        if tc is None:
+            a[:, 7:11] = tex
+        else:
+            a[:, 7:9] = tc[:k]
+            a[:, 9:11] = (0.0, 1.0)
+        q = np.ones((k, 4), np.float32)
+        q[:, :3] = p[:k]
+        pos.append(q)
+        attrs.append(a)
+        n += k
+    if not pos:
+        return np.zeros((0, 4), np.float32), np.zeros((0, ATTR_WIDTH), np.float32), []
+    return np.concatenate(pos), np.concatenate(attrs), runs
 
 
 # ---- assembly ------------------------------------------------------------

@@ -116,6 +116,7 @@ class Renderer:
         self.programs = Programs(ctx)
         self.applied = None
         self.draws = 0            # draw calls issued (tests and benchmarks read it)
+        self.meshes = {}          # cached Geometry of shapes, by the caller's key
 
     # -- state ---------------------------------------------------------------
 
@@ -158,6 +159,14 @@ class Renderer:
             self.draw(state, geo)
         finally:
             geo.release()
+
+    def draw_mesh(self, state, key, build):
+        """Draw a cached mesh; build() gives its primitives the first time."""
+        geo = self.meshes.get(key)
+        if geo is None:
+            pos, attrs, runs = B.pack_primitives(build(), state.normal, state.tex)
+            geo = self.meshes[key] = Geometry(self, pos, attrs, runs)
+        self.draw(state, geo, uniform_color=True)
 
     def draw(self, state, geo, uniform_color=False):
         if geo.vbo is None:

@@ -333,6 +333,14 @@ class State:
         if self.renderer is not None:
             self.renderer.clear(self, mask)
 
+    def draw_mesh(self, key, build):
+        """Draw a cached mesh (GLUT shapes, GLU quadrics) with the current state."""
+        if self.outside():
+            return E_OP
+        self.flush()
+        if self.renderer is not None:
+            self.renderer.draw_mesh(self, key, build)
+
     def finish(self):
         if self.outside():
             return E_OP
