@@ -45,4 +45,59 @@ def gluUnProject(winX, winY, winZ, model=None, proj=None, view=None):
     return _mx.glu_unproject((winX, winY, winZ), *_matrices(model, proj, view))
 
 
+# ---- shapes: GLU quadrics, built as libGLU builds them and cached in GPU buffers
+
+from . import shapes as _shapes  # noqa: E402
+
+
+def gluNewQuadric():
+    return _shapes.Quadric()
+
+
+def gluDeleteQuadric(quad):
+    pass
+
+
+def gluQuadricDrawStyle(quad, draw):
+    if draw in (GLU_POINT, GLU_LINE, GLU_FILL, GLU_SILHOUETTE):
+        quad.draw_style = draw
+
+
+def gluQuadricNormals(quad, normal):
+    if normal in (GLU_NONE, GLU_FLAT, GLU_SMOOTH):
+        quad.normals = normal
+
+
+def gluQuadricOrientation(quad, orientation):
+    if orientation in (GLU_OUTSIDE, GLU_INSIDE):
+        quad.orientation = orientation
+
+
+def gluQuadricTexture(quad, texture):
+    quad.texture = bool(texture)
+
+
+def _quadric(name, build):
+    def f(quad, *params):
+        s = _gl._s
+        # Without normals or texcoords the mesh takes the current ones.
+        key = (name, quad.draw_style, quad.normals, quad.orientation, quad.texture,
+               tuple(float(p) for p in params), s.normal if quad.normals == GLU_NONE else None, s.tex)
+
+        def make():
+            try:
+                return build(quad, *params)
+            except ValueError:      # libGLU reports GLU_INVALID_VALUE and draws nothing
+                return []
+        _gl._check(s.draw_mesh(key, make), f)
+    f.__name__ = f.__qualname__ = name
+    return f
+
+
+gluSphere = _quadric("gluSphere", _shapes.glu_sphere)
+gluCylinder = _quadric("gluCylinder", _shapes.glu_cylinder)
+gluDisk = _quadric("gluDisk", _shapes.glu_disk)
+gluPartialDisk = _quadric("gluPartialDisk", _shapes.glu_partial_disk)
+
+
 __all__ = [n for n in globals() if n.startswith(("glu", "GLU_"))]

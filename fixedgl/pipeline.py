@@ -3,6 +3,7 @@
 As Mesa's ffvertex_prog.c: a small key decides which shader code exists;
 everything else is uniform data; a dict lookup finds the compiled program.
 """
+from collections import OrderedDict
 from importlib import resources
 from pathlib import Path
 from typing import NamedTuple
@@ -70,6 +71,7 @@ class Programs:
         return prog
 
 
+MESH_CACHE = 512               # shapes kept in GPU buffers
 _ATTRS = (("a_pos", 16), ("a_color", 16), ("a_normal", 12), ("a_tex", 16))
 STRIDE = 4 + B.ATTR_WIDTH   # floats per vertex: position, then the attributes
 
@@ -116,7 +118,7 @@ class Renderer:
         self.programs = Programs(ctx)
         self.applied = None
         self.draws = 0            # draw calls issued (tests and benchmarks read it)
-        self.meshes = {}          # cached Geometry of shapes, by the caller's key
+        self.meshes = OrderedDict()   # cached Geometry of shapes, by the caller's key, LRU
 
     # -- state ---------------------------------------------------------------
 
@@ -166,6 +168,10 @@ class Renderer:
         if geo is None:
             pos, attrs, runs = B.pack_primitives(build(), state.normal, state.tex)
             geo = self.meshes[key] = Geometry(self, pos, attrs, runs)
+            if len(self.meshes) > MESH_CACHE:
+                self.meshes.popitem(last=False)[1].release()
+        else:
+            self.meshes.move_to_end(key)
         self.draw(state, geo, uniform_color=True)
 
     def draw(self, state, geo, uniform_color=False):

@@ -14,8 +14,8 @@ match the C values bit for bit on the same libm.  Nothing is cached here.
 
 Known, deliberate deviations (the C behaviour is undefined or stateful):
 - freeglut's teapot keeps the normals computed at the first size it was drawn
-  with; here normals are computed at the requested size (differences are float
-  rounding only).
+  with; here they are computed at ``normals_size`` (default: the requested size;
+  the differences are float rounding only).
 - libGLU reads uninitialised normal caches for GLU_FLAT with GLU_POINT /
   GLU_SILHOUETTE, and for the south-pole normal of a smooth gluSphere when
   stacks > slices; those use the GLU_SMOOTH values (resp. 0) here.
@@ -501,25 +501,33 @@ def _teapot_mesh(size, n):
         nrm = nrm / ln[..., None]
     nrm[3, 0] = (0, 1, 0)   # lid top: first row degenerate, forced up
     nrm[5, 0] = (0, -1, 0)  # bottom centre: forced down
-    copies = lambda a, p: (
-        # patches 0-5: rotated to the other three quadrants; 6-9: mirrored, rows
-        # reversed to keep the winding
-        [a, _rot(a, 2, 1, 0, 1, 1, -1), _rot(a, 0, 1, 2, -1, 1, -1), _rot(a, 2, 1, 0, -1, 1, 1)]
-        if p < 6 else [a, _rot(a, 0, 1, 2, 1, 1, -1)[::-1]])
-    out_v = [c for p in range(len(cp)) for c in copies(verts[p], p)]
-    out_n = [c for p in range(len(cp)) for c in copies(nrm[p], p)]
-    return (np.concatenate(out_v).reshape(-1, 3), np.concatenate(out_n).reshape(-1, 3))
+    out_v = [c for p in range(len(cp)) for c in _teapot_copies(verts[p], p)]
+    out_n = [c for p in range(len(cp)) for c in _teapot_copies(nrm[p], p)]
+    return np.concatenate(out_v).reshape(-1, 3), np.concatenate(out_n).reshape(-1, 3)
 
 
-def _rot(a, i, j, k, si, sj, sk):
-    """(a[..., i] * si, a[..., j] * sj, a[..., k] * sk)"""
-    return np.stack([a[..., i] * F(si), a[..., j] * F(sj), a[..., k] * F(sk)], -1)
+def _teapot_copies(a, p):
+    x, y, z = a[..., 0], a[..., 1], a[..., 2]
+    if p < 6:  # rim, body, lid, bottom: rotated to the other three quadrants
+        return [a, np.stack([z, y, -x], -1), np.stack([-x, y, -z], -1), np.stack([-z, y, x], -1)]
+    return [a, np.stack([x, y, -z], -1)[::-1]]  # handle, spout: mirrored, rows reversed
 
 
-def solid_teapot(size):
-    """glutSolidTeapot: one GL_TRIANGLES list, clockwise seen from outside."""
-    n = _TEAPOT_SOLID_N
+def _teapot_vn(size, n, normals_size):
     v, nrm = _teapot_mesh(size, n)
+    if normals_size is not None and F(normals_size) != F(size):
+        nrm = _teapot_mesh(normals_size, n)[1]
+    return v, nrm
+
+
+def solid_teapot(size, normals_size=None):
+    """glutSolidTeapot: one GL_TRIANGLES list, clockwise seen from outside.
+
+    freeglut computes the normals once, at the size of the first solid teapot the
+    program draws; pass that size as ``normals_size`` to reproduce it exactly
+    (default: ``size``)."""
+    n = _TEAPOT_SOLID_N
+    v, nrm = _teapot_vn(size, n, normals_size)
     npatch = len(v) // (n * n)
     r, c = np.meshgrid(np.arange(n - 1), np.arange(n - 1), indexing="ij")
     row1 = (r * n + c).ravel()
@@ -531,10 +539,11 @@ def solid_teapot(size):
     return [_prim(GL_TRIANGLES, v[idx], nrm[idx], tex[idx])]
 
 
-def wire_teapot(size):
-    """glutWireTeapot: GL_LINE_STRIPs along u for every patch, then along v."""
+def wire_teapot(size, normals_size=None):
+    """glutWireTeapot: GL_LINE_STRIPs along u for every patch, then along v
+    (``normals_size`` as for solid_teapot, for the first wire teapot drawn)."""
     n = _TEAPOT_WIRE_N
-    v, nrm = _teapot_mesh(size, n)
+    v, nrm = _teapot_vn(size, n, normals_size)
     grid = np.arange(len(v)).reshape(-1, n, n)  # [patch, u, v]
     rows = np.concatenate([grid.transpose(0, 2, 1).reshape(-1, n), grid.reshape(-1, n)])
     return _elements(GL_LINE_STRIP, v, nrm, rows)
@@ -558,7 +567,6 @@ class Quadric:
 
 
 _CACHE_SIZE = 240
-_NAN3 = (np.nan, np.nan, np.nan)
 
 
 def _glu_mode(q):
@@ -797,9 +805,9 @@ def glu_sphere(q, radius, slices, stacks):
                 st2, zhi = s1b[jr], c1b[jr]
                 apex = (0, 0, F(radius) if north else -F(radius))
                 # north fan runs i = slices..0 outside, the south fan i = 0..slices
-                order = i_all = np.arange(slices + 1)
+                order = np.arange(slices + 1)
                 if north == outside:
-                    order = i_all[::-1]
+                    order = order[::-1]
                 pos = np.vstack([[apex], _xyz(st2 * s1a[order], st2 * c1a[order], zhi)])
                 nrm = None
                 if has_n and flat:
