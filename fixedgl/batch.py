@@ -56,7 +56,10 @@ class Recorder:
     def take(self):
         """Pack and clear: (positions (n,4), attributes (n,11), runs)."""
         n = self.n
-        pos = np.array(self.V[:n], dtype=np.float32).reshape(n, 4)
+        try:
+            pos = np.array(self.V[:n], dtype=np.float32).reshape(n, 4)
+        except (TypeError, ValueError):
+            pos = _salvage(self.V[:n])
         attrs = np.array(self.attrs, dtype=np.float32)[np.array(self.A[:n], dtype=np.intp)]
         runs = self.runs
         current = self.attrs[self.A[-1]] if self.A else self.attrs[-1]
@@ -66,6 +69,17 @@ class Recorder:
         self.runs = []
         self.n = self.start = 0
         return pos, attrs.reshape(n, ATTR_WIDTH), runs
+
+
+def _salvage(vertices):
+    """Positions from vertices some of which are not numbers: those become NaN (not drawn)."""
+    out = np.full((len(vertices), 4), np.nan, np.float32)
+    for i, v in enumerate(vertices):
+        try:
+            out[i] = [float(c) for c in v]
+        except (TypeError, ValueError):
+            pass
+    return out
 
 
 def add_run(runs, mode, start, count):

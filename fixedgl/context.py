@@ -44,10 +44,15 @@ class Context:
         self.double = double
         self.width = self.height = 0
         self.fbo = None
-        self.state = State(width, height)
+        self.state = self._new_state(width, height)
         self.state.renderer = Renderer(mgl, self.gl)
         self.resize(width, height)
         self.make_current()
+
+    def _new_state(self, width, height):
+        state = State(width, height)
+        state.bits = {"depth": 24, "stencil": 8 if self.stencil else 0, "double": self.double}
+        return state
 
     def make_current(self):
         global _current
@@ -57,7 +62,7 @@ class Context:
 
     def reset(self, width=None, height=None):
         """Start over with default GL state (and a new size), keeping the GL context."""
-        state = State(*self.state.viewport[2:])
+        state = self._new_state(*self.state.viewport[2:])
         state.renderer = self.state.renderer
         state.renderer.applied = None
         self.state = state

@@ -38,6 +38,7 @@ DEPTH_FUNCS = {GL[n] for n in ("GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "
                                "GL_NOTEQUAL", "GL_GEQUAL", "GL_ALWAYS")}
 FACES = {GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"]}
 POLY_MODES = {GL["GL_POINT"], GL["GL_LINE"], GL["GL_FILL"]}
+BATCH_LIMIT = 1 << 20      # vertices; a larger batch is drawn at the next glEnd
 CLEAR_BITS = GL["GL_COLOR_BUFFER_BIT"] | GL["GL_DEPTH_BUFFER_BIT"] | GL["GL_STENCIL_BUFFER_BIT"] | GL["GL_ACCUM_BUFFER_BIT"]
 
 
@@ -76,6 +77,7 @@ class State:
         self.viewport = (0, 0, width, height)
         self.scissor = (0, 0, width, height)
         self.version = 0                # bumped by each change that affects drawing
+        self.bits = {"depth": 24, "stencil": 0, "double": False}   # the framebuffer's, set by the context
 
     # ---- errors ---------------------------------------------------------
 
@@ -148,6 +150,8 @@ class State:
         if self.rec.mode is None:
             return self.fail(E_OP)
         self.rec.end()
+        if self.rec.n >= BATCH_LIMIT:
+            self.flush()
 
     # ---- enables ---------------------------------------------------------
 
@@ -397,6 +401,13 @@ _GETTERS = {
     GL["GL_VIEWPORT"]: lambda s: s.viewport,
     GL["GL_SCISSOR_BOX"]: lambda s: s.scissor,
     GL["GL_MAX_LIGHTS"]: lambda s: (8,),
+    GL["GL_RED_BITS"]: lambda s: (8,),
+    GL["GL_GREEN_BITS"]: lambda s: (8,),
+    GL["GL_BLUE_BITS"]: lambda s: (8,),
+    GL["GL_ALPHA_BITS"]: lambda s: (8,),
+    GL["GL_DEPTH_BITS"]: lambda s: (s.bits["depth"],),
+    GL["GL_STENCIL_BITS"]: lambda s: (s.bits["stencil"],),
+    GL["GL_DOUBLEBUFFER"]: lambda s: (s.bits["double"],),
     GL["GL_DEPTH_RANGE"]: lambda s: (0.0, 1.0),
 }
 _GETTERS.update({cap: _bool(cap) for cap in CAPS})

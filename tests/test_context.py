@@ -1,0 +1,107 @@
+"""Headless contexts, environment faults, and bad data that must never crash or poison a frame."""
+import math
+
+import numpy as np
+import pytest
+
+import fixedgl
+from fixedgl import context
+from fixedgl.GL import *
+
+
+@pytest.fixture
+def ctx():
+    c = context.create_headless(64, 48)
+    yield c
+    c.release()
+
+
+def frame(w=64, h=48):
+    return np.frombuffer(glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE), np.uint8).reshape(h, w, 4)
+
+
+def triangle(*vertex):
+    glBegin(GL_TRIANGLES)
+    glColor3f(0, 1, 0)
+    glVertex2f(-0.8, -0.8)
+    glVertex2f(0.8, -0.8)
+    glVertex2f(*vertex)
+    glEnd()
+
+
+def test_headless_framebuffer(ctx):
+    assert (ctx.width, ctx.height) == (64, 48)
+    assert glGetIntegerv(GL_VIEWPORT).tolist() == [0, 0, 64, 48]
+    assert glGetIntegerv(GL_DEPTH_BITS) == 24
+    assert glGetIntegerv(GL_STENCIL_BITS) == 0
+    glClearColor(1, 0, 0, 1)
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+    assert (frame()[..., :3] == [255, 0, 0]).all()
+    assert ctx.image().shape == (48, 64, 4)
+
+
+def test_stencil_when_asked():
+    c = context.create_headless(16, 16, stencil=True)
+    try:
+        assert glGetIntegerv(GL_STENCIL_BITS) == 8
+        glClear(GL_STENCIL_BUFFER_BIT)
+        assert glGetError() == GL_NO_ERROR
+    finally:
+        c.release()
+
+
+def test_no_egl_names_the_fix(monkeypatch):
+    import moderngl
+
+    def broken(**kwargs):
+        raise Exception("libEGL.so: cannot open shared object file")
+    monkeypatch.setattr(moderngl, "create_standalone_context", broken)
+    with pytest.raises(fixedgl.Error) as e:
+        context.create_headless()
+    assert "apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri" in str(e.value)
+    assert "Traceback" not in str(e.value)
+
+
+def test_nan_vertex_never_poisons_the_frame(ctx):
+    glClear(GL_COLOR_BUFFER_BIT)
+    triangle(math.nan, 0.8)
+    triangle(0.0, 0.8)
+    img = frame()
+    assert img[24, 32, 1] == 255           # the good triangle is drawn
+    glClear(GL_COLOR_BUFFER_BIT)
+    assert frame().max() == 0              # and the next frame is clean
+
+
+def test_non_numeric_vertex_dropped_not_raised_later(ctx):
+    glClear(GL_COLOR_BUFFER_BIT)
+    triangle("not a number", 0.8)
+    triangle(0.0, 0.8)
+    assert frame()[24, 32, 1] == 255
+
+
+def test_singular_and_nan_matrices(ctx):
+    glLoadMatrixf([0.0] * 16)
+    triangle(0.0, 0.8)
+    glLoadIdentity()
+    glTranslatef(math.nan, 0, 0)
+    triangle(0.0, 0.8)
+    assert frame().max() == 0
+    glLoadIdentity()
+    triangle(0.0, 0.8)
+    assert frame()[24, 32, 1] == 255
+
+
+def test_huge_batch_is_drawn_in_parts(ctx):
+    glClear(GL_COLOR_BUFFER_BIT)
+    draws = ctx.state.renderer.draws
+    glBegin(GL_POINTS)
+    glColor3f(1, 1, 1)
+    for _ in range((1 << 20) + 10):
+        glVertex2f(0.0, 0.0)
+    glEnd()
+    assert ctx.state.renderer.draws == draws + 1    # drawn at glEnd, not held
+    glBegin(GL_POINTS)
+    glVertex2f(0.5, 0.5)
+    glEnd()
+    img = frame()
+    assert img[24, 32, 0] == 255 and img[36, 48, 0] == 255
