@@ -15,69 +15,70 @@ from .state import State as _State
 globals().update(_ENUMS)
 
 _s = None          # the current State
-_va = _aa = None   # its recorder's vertex and attribute-id appends
+_va = None         # its recorder's vertex append
+_unchecked = False  # between glBegin and glEnd as PyOpenGL counts them: no error checks
 
 
 def _bind(state):
-    global _s, _va, _aa
+    global _s, _va, _unchecked
     _s = state
     _va = state.rec.V.append
-    _aa = state.rec.A.append
+    _unchecked = False
 
 
 _bind(_State())
 
 
 def _check(e, fn):
-    if e and _pkg.ERROR_CHECKING and _s.rec.mode is None:
-        _s.error = 0      # the check consumes the error, as PyOpenGL's glGetError does
+    if e and _pkg.ERROR_CHECKING and not _unchecked:
+        # PyOpenGL raises what glGetError returns (the first recorded code) and so consumes it
+        e, _s.error = _s.error or e, 0
         raise GLError(e, fn)
+
+
+def _inside():
+    """True between glBegin and glEnd, where Mesa answers every non-vertex call with
+    GL_INVALID_OPERATION before looking at its arguments."""
+    return _s.rec.mode is not None and bool(_s.fail(GL_INVALID_OPERATION))
 
 
 # ---- glBegin / glEnd and vertex attributes ------------------------------------
 
 def glBegin(mode):
-    e = _s.begin(mode)
-    if e and _pkg.ERROR_CHECKING:
-        _s.error = 0
-        raise GLError(e, glBegin)
+    """As PyOpenGL's: checking stops here even when glBegin fails, until glEnd."""
+    global _unchecked
+    _unchecked = True
+    _s.begin(mode)
 
 
 def glEnd():
-    e = _s.end() or _s.error
-    if e and _pkg.ERROR_CHECKING:
-        _s.error = 0
-        raise GLError(e, glEnd)
+    global _unchecked
+    _unchecked = False
+    _check(_s.end() or _s.error, glEnd)
 
 
 def glVertex3f(x, y, z):
     _va((x, y, z, 1.0))
-    _aa(_s.cid)
 
 
 def glVertex2f(x, y):
     _va((x, y, 0.0, 1.0))
-    _aa(_s.cid)
 
 
 def glVertex4f(x, y, z, w):
     _va((x, y, z, w))
-    _aa(_s.cid)
 
 
 def glVertex2fv(v):
     _va((v[0], v[1], 0.0, 1.0))
-    _aa(_s.cid)
 
 
 def glVertex3fv(v):
     _va((v[0], v[1], v[2], 1.0))
-    _aa(_s.cid)
 
 
 def glVertex4fv(v):
     _va((v[0], v[1], v[2], v[3]))
-    _aa(_s.cid)
 
 
 def glNormal3f(x, y, z):
@@ -128,11 +129,9 @@ def _vertex(n):
 
     def f(*c):
         _va(tuple(c) + fill)
-        _aa(_s.cid)
 
     def fv(v):
         _va(tuple(v[i] for i in range(n)) + fill)
-        _aa(_s.cid)
     return f, fv
 
 
@@ -172,7 +171,7 @@ for _n in (1, 2, 3, 4):
 def _call(name, method, *pre):
     """A thin entry point: call the State method, raise on the error it sets."""
     def f(*args):
-        e = getattr(_s, method)(*pre, *args)
+        e = GL_INVALID_OPERATION if _inside() else getattr(_s, method)(*pre, *args)
         if e:
             _check(e, f)
     _define(name, f)
@@ -197,13 +196,13 @@ for _name, _method, _pre in [
 
 
 def glDisable(cap):
-    e = _s.enable(cap, False)
+    e = GL_INVALID_OPERATION if _inside() else _s.enable(cap, False)
     if e:
         _check(e, glDisable)
 
 
 def glEnable(cap):
-    e = _s.enable(cap, True)
+    e = GL_INVALID_OPERATION if _inside() else _s.enable(cap, True)
     if e:
         _check(e, glEnable)
 
@@ -222,36 +221,41 @@ def glFlush():
 
 
 def glIsEnabled(cap):
+    if _inside():
+        return 0
     v = _s.is_enabled(cap)
     _check(_s.error, glIsEnabled)
     return int(v)
 
 
-def _matrix_arg(m, fn):
+def _matrix_arg(m):
+    """16 values, column major; anything else raises ValueError before GL sees it, as PyOpenGL."""
     try:
         return _mx.from_column_major(m)
     except (ValueError, TypeError):
-        _s.fail(GL_INVALID_VALUE)
-        _check(GL_INVALID_VALUE, fn)
+        raise ValueError(f"Expected 16 matrix values, got {m!r}") from None
 
 
 def glLoadMatrixf(m):
-    m = _matrix_arg(m, glLoadMatrixf)
-    if m is not None:
-        _check(_s.load_matrix(m), glLoadMatrixf)
+    m = _matrix_arg(m)
+    _check(GL_INVALID_OPERATION if _inside() else _s.load_matrix(m), glLoadMatrixf)
 
 
 def glMultMatrixf(m):
-    m = _matrix_arg(m, glMultMatrixf)
-    if m is not None:
-        _check(_s.mult_matrix(m), glMultMatrixf)
+    m = _matrix_arg(m)
+    _check(GL_INVALID_OPERATION if _inside() else _s.mult_matrix(m), glMultMatrixf)
 
 
 glLoadMatrixd, glMultMatrixd = glLoadMatrixf, glMultMatrixf
 
+_HINTS = (GL_PERSPECTIVE_CORRECTION_HINT, GL_POINT_SMOOTH_HINT, GL_LINE_SMOOTH_HINT,
+          GL_POLYGON_SMOOTH_HINT, GL_FOG_HINT)
+
 
 def glHint(target, mode):
-    if mode not in (GL_DONT_CARE, GL_FASTEST, GL_NICEST):
+    if _inside():
+        return
+    if target not in _HINTS or mode not in (GL_DONT_CARE, GL_FASTEST, GL_NICEST):
         _check(_s.fail(GL_INVALID_ENUM), glHint)
 
 
@@ -262,18 +266,40 @@ def glGetError():
 # ---- queries ------------------------------------------------------------------------
 
 _MATRICES = (GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_TEXTURE_MATRIX)
+# Values Mesa's glGetIntegerv maps from [-1, 1] to the integer range (its FLOAT_TO_INT);
+# other float state is rounded (IROUND). Lighting may add its colours here.
+INT_NORMALIZED = set(_MATRICES) | {GL_CURRENT_COLOR, GL_CURRENT_NORMAL, GL_COLOR_CLEAR_VALUE,
+                                   GL_DEPTH_CLEAR_VALUE, GL_DEPTH_RANGE, GL_LIGHT_MODEL_AMBIENT}
+_INT_MIN = -2147483648.0
+
+
+def _as_int(a, pname):
+    """Float state as Mesa's glGetIntegerv returns it (x86 conversions: overflow and NaN
+    give INT_MIN for FLOAT_TO_INT; lroundf wraps to 32 bits, or 0 past 64)."""
+    with np.errstate(invalid="ignore", over="ignore"):
+        if pname not in (GL_DEPTH_CLEAR_VALUE, GL_DEPTH_RANGE):   # Mesa holds these in double
+            a = a.astype(np.float32).astype(np.float64)
+        if pname in INT_NORMALIZED:
+            v = np.trunc(a * 2147483647.0)
+            return np.where((v >= _INT_MIN) & (v <= 2147483647.0), v, _INT_MIN).astype(np.int32)
+        r = np.sign(a) * np.floor(np.abs(a) + 0.5)
+        r = np.where(np.abs(r) < 2.0 ** 63, r, 0.0)
+        return (r.astype(np.int64) & 0xFFFFFFFF).astype(np.uint32).view(np.int32)
 
 
 def _getter(name, dtype):
     def f(pname):
         v = _s.get(pname)
-        if not v:
+        if v is None:
             _check(_s.error, f)
             return None
         a = np.array(v, dtype=np.float64)
         if dtype == np.int32:
-            a = np.round(a)
-        a = a.astype(dtype)
+            a = _as_int(a, pname)
+        elif dtype == np.uint8:
+            a = (a != 0).astype(np.uint8)
+        else:
+            a = a.astype(dtype)
         if pname in _MATRICES:
             return a.reshape(4, 4)
         return a[0] if a.size == 1 else a

@@ -1,7 +1,8 @@
 """Immediate-mode recording and primitive assembly.
 
-glVertex appends a position tuple and the id of the current attribute tuple to
-two lists; nothing else happens per vertex. At flush the lists are packed with
+glVertex appends a position tuple to a list; nothing else happens per vertex.
+Attribute calls (glColor, glNormal, ...) record the new attribute tuple and the
+vertex it starts at. At flush the lists are packed with
 numpy once, and each run of glBegin/glEnd is assembled into indices, vectorized
 over all runs of one mode. Display lists and GLUT shapes reuse the same path.
 
@@ -9,6 +10,8 @@ Every element is emitted with its provoking vertex last, so GL's default
 last-vertex convention gives flat shading as GL 1.x specifies it (GL_POLYGON
 takes its first vertex).
 """
+from itertools import chain
+
 import numpy as np
 
 POINTS, LINES, LINE_LOOP, LINE_STRIP = 0, 1, 2, 3
@@ -29,8 +32,8 @@ class Recorder:
 
     def __init__(self, attrs):
         self.V = []            # (x, y, z, w) per vertex
-        self.A = []            # index into self.attrs per vertex
-        self.attrs = [attrs]   # attribute tuples; the state appends on glColor etc.
+        self.attrs = [attrs]   # attribute tuples, in the order they were set
+        self.marks = [0]       # marks[i]: the first vertex that attrs[i] applies to
         self.runs = []         # [mode, start, count]
         self.n = 0             # vertices in closed runs
         self.mode = None       # mode of the open glBegin, else None
@@ -39,9 +42,25 @@ class Recorder:
     def __bool__(self):
         return bool(self.runs)
 
+    def set_attrs(self, attrs):
+        """New current attributes, for the vertices from now on."""
+        if self.marks[-1] == len(self.V):
+            self.attrs[-1] = attrs
+        else:
+            self.attrs.append(attrs)
+            self.marks.append(len(self.V))
+
+    def _truncate(self, k):
+        del self.V[k:]
+        marks = self.marks
+        for j in range(len(marks) - 1, -1, -1):
+            if marks[j] <= k:
+                break
+            marks[j] = k
+
     def begin(self, mode):
         if len(self.V) > self.n:          # vertices given outside glBegin/glEnd
-            del self.V[self.n:], self.A[self.n:]
+            self._truncate(self.n)
         self.mode = mode
         self.start = self.n
 
@@ -50,25 +69,25 @@ class Recorder:
         self.mode = None
         count = add_run(self.runs, mode, start, len(self.V) - start)
         if count < len(self.V) - start:
-            del self.V[start + count:], self.A[start + count:]
+            self._truncate(start + count)
         self.n = start + count
 
     def take(self):
         """Pack and clear: (positions (n,4), attributes (n,11), runs)."""
         n = self.n
         try:
-            pos = np.array(self.V[:n], dtype=np.float32).reshape(n, 4)
+            pos = np.fromiter(chain.from_iterable(self.V[:n]), np.float32, 4 * n).reshape(n, 4)
         except (TypeError, ValueError):
             pos = _salvage(self.V[:n])
-        attrs = np.array(self.attrs, dtype=np.float32)[np.array(self.A[:n], dtype=np.intp)]
+        ids = np.searchsorted(np.array(self.marks), np.arange(n), side="right") - 1
+        attrs = np.array(self.attrs, dtype=np.float32).reshape(-1, ATTR_WIDTH)[ids]
         runs = self.runs
-        current = self.attrs[self.A[-1]] if self.A else self.attrs[-1]
         self.V.clear()
-        self.A.clear()
-        self.attrs[:] = [current]
+        self.attrs[:] = self.attrs[-1:]
+        self.marks[:] = [0]
         self.runs = []
         self.n = self.start = 0
-        return pos, attrs.reshape(n, ATTR_WIDTH), runs
+        return pos, attrs, runs
 
 
 def _salvage(vertices):

@@ -56,7 +56,6 @@ class State:
         self.normal = (0.0, 0.0, 1.0)
         self.tex = (0.0, 0.0, 0.0, 1.0)
         self.rec = Recorder(self.color + self.normal + self.tex)
-        self.cid = 0                    # index of the current attributes in rec.attrs
         self.caps = dict(CAPS)
         self.stacks = {m: mx.MatrixStack(d) for m, d in STACK_DEPTH.items()}
         self.matrix_mode = MODELVIEW
@@ -119,9 +118,7 @@ class State:
     # ---- current attributes -----------------------------------------------
 
     def _attrs_changed(self):
-        rec = self.rec
-        rec.attrs.append(self.color + self.normal + self.tex)
-        self.cid = len(rec.attrs) - 1
+        self.rec.set_attrs(self.color + self.normal + self.tex)
 
     def set_color(self, r, g, b, a):
         self.color = (float(r), float(g), float(b), float(a))
@@ -143,8 +140,6 @@ class State:
         if not 0 <= mode <= 9:
             return self.fail(E_ENUM)
         self.rec.begin(mode)
-        if self.rec.attrs[-1] != self.color + self.normal + self.tex or self.cid != len(self.rec.attrs) - 1:
-            self._attrs_changed()
 
     def end(self):
         if self.rec.mode is None:
@@ -353,16 +348,16 @@ class State:
     # ---- queries --------------------------------------------------------------
 
     def get(self, pname):
-        """The value of a state variable as a flat tuple of floats, or None for a bad pname."""
-        if self.outside():
-            return ()
+        """The value of a state variable as a flat tuple of floats, or None for a bad pname.
+
+        Between glBegin and glEnd: zeros of the value's size (Mesa writes nothing)."""
         g = _GETTERS.get(pname)
-        if g is None:
-            v = self.light.get(pname)
-            if v is None:
-                self.fail(E_ENUM)
-            return v
-        return tuple(float(v) for v in g(self))
+        v = tuple(float(v) for v in g(self)) if g is not None else self.light.get(pname)
+        if self.outside():
+            return (0.0,) * len(v or (0,))
+        if v is None:
+            self.fail(E_ENUM)
+        return v
 
 
 def _matrix_get(mode):
