@@ -4,15 +4,174 @@ from .enums import GLUT as _ENUMS
 globals().update(_ENUMS)
 
 
+
+# ---- the loop: windows, callbacks, timers (fixedgl/glut.py holds the rules)
+
+from . import glut as _glut  # noqa: E402
+
+_loop = _glut.loop
+
+
+def glutInit(*args):
+    """glutInit(sys.argv) or glutInit(): returns argv (bytes) without freeglut's options."""
+    return _loop.init(args)
+
+
+def glutInitDisplayMode(mode):
+    _loop.display_mode = int(mode)
+
+
+def glutInitWindowSize(width, height):
+    _loop.init_size = (int(width), int(height))
+
+
+def glutInitWindowPosition(x, y):
+    _loop.init_pos = (int(x), int(y))
+
+
+def glutCreateWindow(title):
+    return _loop.create_window(title)
+
+
+def glutDestroyWindow(window):
+    _loop.destroy(_loop.window(int(window)))
+
+
+def glutGetWindow():
+    return _loop.current.id if _loop.current is not None else 0
+
+
+def glutSetWindow(window):
+    win = _loop.windows.get(int(window))
+    if win is None or win.closing:
+        _glut.notice(f"glutSetWindow(): window ID {window} not found")
+    else:
+        _loop.set_current(win)
+
+
+def glutSetWindowTitle(title):
+    _loop.set_title(title)
+
+
+glutSetIconTitle = glutSetWindowTitle
+
+
+def glutFullScreen():
+    _loop.full_screen(True)
+
+
+def glutLeaveFullScreen():
+    _loop.full_screen(False)
+
+
+def glutFullScreenToggle():
+    _loop.full_screen(None)
+
+
+def glutReshapeWindow(width, height):
+    _loop.reshape_window(width, height)
+
+
+def glutPositionWindow(x, y):
+    _loop.position_window(x, y)
+
+
+def _callback(name, slot):
+    def f(func):
+        _loop.set_callback(slot, func)
+    f.__name__ = f.__qualname__ = name
+    return f
+
+
+for _name, _slot in [
+    ("glutDisplayFunc", "display"), ("glutReshapeFunc", "reshape"),
+    ("glutKeyboardFunc", "keyboard"), ("glutKeyboardUpFunc", "keyboard_up"),
+    ("glutSpecialFunc", "special"), ("glutSpecialUpFunc", "special_up"),
+    ("glutMouseFunc", "mouse"), ("glutMotionFunc", "motion"),
+    ("glutPassiveMotionFunc", "passive"), ("glutMouseWheelFunc", "wheel"),
+    ("glutVisibilityFunc", "visibility"), ("glutEntryFunc", "entry"),
+    ("glutCloseFunc", "close"), ("glutWMCloseFunc", "close"),
+]:
+    globals()[_name] = _callback(_name, _slot)
+
+
+def glutTimerFunc(msecs, func, value):
+    _loop.add_timer(msecs, func, value)
+
+
+def glutIdleFunc(func):
+    _loop.idle = func
+
+
+def glutPostRedisplay():
+    _loop.post_redisplay()
+
+
+def glutPostWindowRedisplay(window):
+    _loop.post_redisplay(int(window))
+
+
+def glutSwapBuffers():
+    _loop.swap_buffers()
+
+
+def glutMainLoop():
+    _loop.main_loop()
+
+
+def glutMainLoopEvent():
+    _loop.main_loop_event()
+
+
+def glutLeaveMainLoop():
+    _loop.leave()
+
+
+def glutGet(what):
+    return _loop.get(what)
+
+
+def glutDeviceGet(what):
+    return _loop.device_get(what)
+
+
+def glutGetModifiers():
+    return _loop.get_modifiers()
+
+
+def glutSetOption(what, value):
+    _loop.set_option(what, value)
+
+
+def glutIgnoreKeyRepeat(ignore):
+    _loop.window().ignore_repeat = bool(ignore)
+
+
+def glutSetKeyRepeat(mode):
+    _loop.key_repeat = int(mode)
+
+
+def glutSetCursor(cursor):
+    _loop.set_cursor(cursor)
+
+
+def glutWarpPointer(x, y):
+    _loop.warp_pointer(x, y)
+
 # ---- shapes: freeglut's solids, built as freeglut builds them and cached in GPU buffers
 
 from . import GL as _gl  # noqa: E402
 from . import shapes as _shapes  # noqa: E402
 
 
+def _param(p):
+    # numbers, or a sequence of them (glutSolidSierpinskiSponge's offset)
+    return float(p) if not hasattr(p, "__len__") else tuple(float(x) for x in p)
+
+
 def _shape(name, build):
     def f(*params):
-        key = (name,) + tuple(float(p) for p in params)
+        key = (name,) + tuple(_param(p) for p in params)
         _gl._check(_gl._s.draw_mesh(key, lambda: build(*params)), f)
     f.__name__ = f.__qualname__ = name
     return f

@@ -56,9 +56,18 @@ class Context:
 
     def make_current(self):
         global _current
+        if _current is not self:
+            self._activate()
         _current = self
         from . import GL
         GL._bind(self.state)
+
+    def _activate(self):
+        """Bind this context's GL context and framebuffer (another one was current)."""
+        self.mgl.__enter__()
+        if self.fbo is not None:
+            self.fbo.use()
+            self.state.renderer.applied = None
 
     def reset(self, width=None, height=None):
         """Start over with default GL state (and a new size), keeping the GL context."""
