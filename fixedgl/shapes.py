@@ -20,8 +20,8 @@ Known, deliberate deviations (the C behaviour is undefined or stateful):
   GLU_SILHOUETTE, and for the south-pole normal of a smooth gluSphere when
   stacks > slices; those use the GLU_SMOOTH values (resp. 0) here.
 - A GLU vertex submitted before any normal in the call (gluSphere with GLU_FLAT:
-  the north apex) really inherits the caller's current normal; it gets the first
-  normal the call sets instead (the flat-shading provoking normal).
+  the north apex) inherits the caller's current normal: pass it as ``normal``
+  (without it, the vertex gets the first normal the call sets).
 """
 
 import functools
@@ -574,14 +574,15 @@ def _glu_mode(q):
     return has_n, q.normals == GLU_FLAT, q.orientation == GLU_OUTSIDE, bool(q.texture)
 
 
-def _resolve_normals(prims):
+def _resolve_normals(prims, current=None):
     """NaN rows mean "no glNormal before this vertex": give them the current normal
-    (the last one set; before the first one, the first one set)."""
+    (the last one set; before the first one, the caller's ``current``, or when not
+    given the first one set)."""
     valid = [p[2][~np.isnan(p[2][:, 0])] for p in prims if p[2] is not None]
     valid = [a for a in valid if len(a)]
     if not valid:
         return prims
-    cur = valid[0][0]
+    cur = valid[0][0] if current is None else np.asarray(current, F)
     out = []
     for mode, pos, nrm, tex in prims:
         if nrm is not None and len(nrm):
@@ -768,7 +769,8 @@ def glu_partial_disk(q, inner, outer, slices, loops, start, sweep):
     return prims
 
 
-def glu_sphere(q, radius, slices, stacks):
+def glu_sphere(q, radius, slices, stacks, normal=None):
+    """``normal``: the caller's current normal, which GLU_FLAT's first vertex keeps."""
     radius = float(radius)
     slices, stacks = min(int(slices), _CACHE_SIZE - 1), min(int(stacks), _CACHE_SIZE - 1)
     if slices < 2 or stacks < 1 or radius < 0.0:
@@ -861,4 +863,4 @@ def glu_sphere(q, radius, slices, stacks):
             pos = _xyz(s1a[ii] * s1b, c1a[ii] * s1b, c1b)
             nrm = _xyz(s1a[ii] * sb, c1a[ii] * sb, cb) if has_n else None
             prims.append(_prim(GL_LINE_STRIP, pos, nrm, tex_rows(ii, j)))
-    return _resolve_normals(prims) if has_n and flat else prims
+    return _resolve_normals(prims, normal) if has_n and flat else prims
