@@ -15,14 +15,17 @@ from .state import State as _State
 globals().update(_ENUMS)
 
 _s = None          # the current State
-_va = None         # its recorder's vertex append
+_va = _ca = _na = _vn = None   # its recorder's vertex, colour and normal appends, vertex count
+_C = _N = None                 # its recorder's colour and normal lists
 _unchecked = False  # between glBegin and glEnd as PyOpenGL counts them: no error checks
 
 
 def _bind(state):
-    global _s, _va, _unchecked
+    global _s, _va, _ca, _na, _vn, _C, _N, _unchecked
     _s = state
-    _va = state.rec.V.append
+    rec = state.rec
+    _va, _ca, _na, _vn = rec.V.append, rec.C.append, rec.N.append, rec.V.__len__
+    _C, _N = rec.C, rec.N
     _unchecked = False
 
 
@@ -81,28 +84,37 @@ def glVertex4fv(v):
     _va((v[0], v[1], v[2], v[3]))
 
 
+# glNormal and glColor in float or double: one append of (first vertex, values), like
+# glVertex; nothing when the value is the current one (a floor's normal, an object's colour).
+
 def glNormal3f(x, y, z):
-    _s.set_normal(x, y, z)
+    n = _N[-1]
+    if n[1] != x or n[2] != y or n[3] != z:
+        _na((_vn(), x, y, z))
 
 
 def glNormal3fv(v):
-    _s.set_normal(v[0], v[1], v[2])
+    glNormal3f(v[0], v[1], v[2])
 
 
 def glColor3f(r, g, b):
-    _s.set_color(r, g, b, 1.0)
+    c = _C[-1]
+    if c[1] != r or c[2] != g or c[3] != b or c[4] != 1.0:
+        _ca((_vn(), r, g, b, 1.0))
 
 
 def glColor4f(r, g, b, a):
-    _s.set_color(r, g, b, a)
+    c = _C[-1]
+    if c[1] != r or c[2] != g or c[3] != b or c[4] != a:
+        _ca((_vn(), r, g, b, a))
 
 
 def glColor3fv(v):
-    _s.set_color(v[0], v[1], v[2], 1.0)
+    glColor3f(v[0], v[1], v[2])
 
 
 def glColor4fv(v):
-    _s.set_color(v[0], v[1], v[2], v[3])
+    glColor4f(v[0], v[1], v[2], v[3])
 
 
 def glTexCoord2f(s, t):
@@ -164,6 +176,10 @@ for _n in (1, 2, 3, 4):
         _f, _fv = _attr("set_texcoord", _n, (0.0, 0.0, 0.0, 1.0))
         _define(f"glTexCoord{_n}{_t}", _f)
         _define(f"glTexCoord{_n}{_t}v", _fv)
+# The double forms take the float forms' fast path (values are packed as float32 anyway).
+for _name in ("glVertex2", "glVertex3", "glVertex4", "glNormal3", "glColor3", "glColor4"):
+    for _v in ("", "v"):
+        globals()[f"{_name}d{_v}"] = globals()[f"{_name}f{_v}"]
 
 
 # ---- state calls ------------------------------------------------------------------
@@ -171,9 +187,10 @@ for _n in (1, 2, 3, 4):
 def _call(name, method, *pre):
     """A thin entry point: call the State method, raise on the error it sets."""
     def f(*args):
-        e = GL_INVALID_OPERATION if _inside() else getattr(_s, method)(*pre, *args)
-        if e:
-            _check(e, f)
+        if not _inside():
+            getattr(_s, method)(*pre, *args)
+        if _s.error:        # PyOpenGL checks glGetError after each call
+            _check(_s.error, f)
     _define(name, f)
 
 
@@ -196,24 +213,23 @@ for _name, _method, _pre in [
 
 
 def glDisable(cap):
-    e = GL_INVALID_OPERATION if _inside() else _s.enable(cap, False)
-    if e:
-        _check(e, glDisable)
+    if not _inside():
+        _s.enable(cap, False)
+    _check(_s.error, glDisable)
 
 
 def glEnable(cap):
-    e = GL_INVALID_OPERATION if _inside() else _s.enable(cap, True)
-    if e:
-        _check(e, glEnable)
+    if not _inside():
+        _s.enable(cap, True)
+    _check(_s.error, glEnable)
 
 
 glClearDepthf = glClearDepth
 
 
 def glFlush():
-    e = _s.finish()
-    if e:
-        _check(e, glFlush)
+    _s.finish()
+    _check(_s.error, glFlush)
     from . import context
     ctx = context.current()
     if ctx is not None and not ctx.double:
@@ -238,12 +254,14 @@ def _matrix_arg(m):
 
 def glLoadMatrixf(m):
     m = _matrix_arg(m)
-    _check(GL_INVALID_OPERATION if _inside() else _s.load_matrix(m), glLoadMatrixf)
+    _inside() or _s.load_matrix(m)
+    _check(_s.error, glLoadMatrixf)
 
 
 def glMultMatrixf(m):
     m = _matrix_arg(m)
-    _check(GL_INVALID_OPERATION if _inside() else _s.mult_matrix(m), glMultMatrixf)
+    _inside() or _s.mult_matrix(m)
+    _check(_s.error, glMultMatrixf)
 
 
 glLoadMatrixd, glMultMatrixd = glLoadMatrixf, glMultMatrixf
@@ -256,7 +274,8 @@ def glHint(target, mode):
     if _inside():
         return
     if target not in _HINTS or mode not in (GL_DONT_CARE, GL_FASTEST, GL_NICEST):
-        _check(_s.fail(GL_INVALID_ENUM), glHint)
+        _s.fail(GL_INVALID_ENUM)
+    _check(_s.error, glHint)
 
 
 def glGetError():
@@ -271,6 +290,7 @@ _MATRICES = (GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_TEXTURE_MATRIX)
 INT_NORMALIZED = set(_MATRICES) | {GL_CURRENT_COLOR, GL_CURRENT_NORMAL, GL_COLOR_CLEAR_VALUE,
                                    GL_DEPTH_CLEAR_VALUE, GL_DEPTH_RANGE, GL_LIGHT_MODEL_AMBIENT}
 _INT_MIN = -2147483648.0
+_GLBOOLEAN = {GL_DEPTH_WRITEMASK}      # held as the GLboolean given: glGetBooleanv returns it as is
 
 
 def _as_int(a, pname):
@@ -290,14 +310,14 @@ def _as_int(a, pname):
 def _getter(name, dtype):
     def f(pname):
         v = _s.get(pname)
+        _check(_s.error, f)
         if v is None:
-            _check(_s.error, f)
             return None
         a = np.array(v, dtype=np.float64)
         if dtype == np.int32:
             a = _as_int(a, pname)
         elif dtype == np.uint8:
-            a = (a != 0).astype(np.uint8)
+            a = a.astype(np.uint8) if pname in _GLBOOLEAN else (a != 0).astype(np.uint8)
         else:
             a = a.astype(dtype)
         if pname in _MATRICES:
@@ -314,45 +334,134 @@ glGetFloat, glGetDouble, glGetInteger, glGetBoolean = glGetFloatv, glGetDoublev,
 
 
 def glGetString(name):
+    if _inside():
+        return None
     from . import context
     ctx = context.current()
     info = ctx.mgl.info if ctx is not None else {}
     v = {GL_VENDOR: "fixedgl", GL_RENDERER: f"fixedgl on {info.get('GL_RENDERER', 'no context')}",
          GL_VERSION: "2.1 fixedgl", GL_EXTENSIONS: ""}.get(name)
     if v is None:
-        _check(_s.fail(GL_INVALID_ENUM), glGetString)
-        return None
-    return v.encode()
+        _s.fail(GL_INVALID_ENUM)
+    _check(_s.error, glGetString)
+    return None if v is None else v.encode()
 
 
-_FORMATS = {GL_RGB: (0, 3), GL_RGBA: (0, 4), GL_RED: (0, 1), GL_GREEN: (1, 1), GL_BLUE: (2, 1),
-            GL_ALPHA: (3, 1), GL_BGR: (None, 3), GL_BGRA: (None, 4), GL_LUMINANCE: (0, 1)}
+# Channels of each format; "L" is luminance, R + G + B clamped, as Mesa packs it.
+_FORMATS = {GL_RGB: (0, 1, 2), GL_RGBA: (0, 1, 2, 3), GL_RED: (0,), GL_GREEN: (1,), GL_BLUE: (2,),
+            GL_ALPHA: (3,), GL_BGR: (2, 1, 0), GL_BGRA: (2, 1, 0, 3), GL_LUMINANCE: ("L",),
+            GL_LUMINANCE_ALPHA: ("L", 3)}
 
 
 def glReadPixels(x, y, width, height, format, type, array=None):
-    """As PyOpenGL: bytes for GL_UNSIGNED_BYTE, a float array (w, h, n) for GL_FLOAT."""
-    if _s.outside():
-        return _check(GL_INVALID_OPERATION, glReadPixels)
-    if format not in _FORMATS or type not in (GL_UNSIGNED_BYTE, GL_FLOAT):
-        return _check(_s.fail(GL_INVALID_ENUM), glReadPixels)
+    """As PyOpenGL: bytes for GL_UNSIGNED_BYTE; for GL_FLOAT a float32 array of the
+    rows' memory shaped (width, height, n), without the last axis when n is 1."""
     if width < 0 or height < 0:
-        return _check(_s.fail(GL_INVALID_VALUE), glReadPixels)
-    from . import context
-    ctx = context.ensure()
-    _s.flush()
+        raise ValueError("negative dimensions are not allowed")
+    if format not in _FORMATS:
+        raise ValueError(f"Unrecognised image format: {format}")
+    chans = _FORMATS[format]
     px = np.zeros((height, width, 4), np.uint8)
-    x0, y0 = max(x, 0), max(y, 0)
-    x1, y1 = min(x + width, ctx.width), min(y + height, ctx.height)
-    if x1 > x0 and y1 > y0:
-        px[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.read(x0, y0, x1 - x0, y1 - y0)
-    first, n = _FORMATS[format]
-    if first is None:
-        px = px[..., [2, 1, 0, 3]]
-        first = 0
-    px = px[..., first:first + n]
-    if type == GL_UNSIGNED_BYTE:
-        return np.ascontiguousarray(px).tobytes()
-    return (px.astype(np.float32) / 255.0).transpose(1, 0, 2).squeeze()
+    if _inside():
+        pass            # PyOpenGL hands back its zeroed buffer
+    elif type not in (GL_UNSIGNED_BYTE, GL_FLOAT):
+        _s.fail(GL_INVALID_ENUM)
+    else:
+        from . import context
+        ctx = context.ensure()
+        _s.flush()
+        x0, y0 = max(x, 0), max(y, 0)
+        x1, y1 = min(x + width, ctx.width), min(y + height, ctx.height)
+        if x1 > x0 and y1 > y0:
+            px[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.read(x0, y0, x1 - x0, y1 - y0)
+    _check(_s.error, glReadPixels)
+    f = px.astype(np.float32) * np.float32(1 / 255)    # Mesa's UBYTE_TO_FLOAT: times the reciprocal
+    lum = np.minimum(f[..., 0] + f[..., 1] + f[..., 2], np.float32(1))
+    if type == GL_FLOAT:
+        out = np.stack([lum if c == "L" else f[..., c] for c in chans], -1)
+        return out.reshape(width, height, len(chans)) if len(chans) > 1 else out.reshape(width, height)
+    lum8 = np.rint(lum * 255).astype(np.uint8)
+    return np.stack([lum8 if c == "L" else px[..., c] for c in chans], -1).tobytes()
 
+
+__all__ = [n for n in globals() if n.startswith(("gl", "GL_")) or n == "GLError"]
+
+
+# ---- lighting
+
+# Parameters that are colours: integer forms map to [-1, 1] (Mesa's INT_TO_FLOAT and FLOAT_TO_INT).
+_LIGHT_COLOR_PNAMES = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_AMBIENT_AND_DIFFUSE,
+                       GL_LIGHT_MODEL_AMBIENT}
+
+
+def _params(values):
+    return [values] if np.isscalar(values) else list(values)
+
+
+def _from_ints(pname, values):
+    """Integer parameters as Mesa takes them: colours (2i + 1) / (2^32 - 2), others as is."""
+    v = [int(x) for x in _params(values)]
+    if pname not in _LIGHT_COLOR_PNAMES:
+        return [float(x) for x in v]
+    f = np.float32
+    return [float(f(float(f(2.0) * f(x) + f(1.0)) * (1.0 / 4294967294.0))) for x in v]
+
+
+def _to_ints(v, pname, rounded=()):
+    """glGet*iv of lighting state: colours as FLOAT_TO_INT, `rounded` pnames with lroundf,
+    the rest truncated ((GLint) casts; out of range gives INT_MIN, as on x86)."""
+    a = np.array(v, dtype=np.float64)
+    with np.errstate(invalid="ignore"):
+        if pname in _LIGHT_COLOR_PNAMES:
+            a = a * 2147483647.0
+        if pname in rounded:
+            a = np.sign(a) * np.floor(np.abs(a) + 0.5)
+        a = np.trunc(a)
+        return np.where((a >= -2147483648.0) & (a <= 2147483647.0), a, -2147483648.0).astype(np.int32)
+
+
+def _lighting_call(name, method, convert=None, scalar=False):
+    """glLight*, glLightModel*, glMaterial*: thin over the Lighting method."""
+    def f(*args):
+        *head, values = args
+        if scalar:
+            values = (values, 0, 0, 0)
+        if convert is not None:
+            values = convert(head[-1], values)
+        e = getattr(_s.light, method)(*head, values)
+        if e:
+            _check(e, f)
+    _define(name, f)
+
+
+for _suffix, _conv, _scalar in (("f", None, True), ("fv", None, False), ("i", _from_ints, True),
+                                ("iv", _from_ints, False)):
+    _lighting_call("glLight" + _suffix, "set_light", _conv, _scalar)
+    _lighting_call("glLightModel" + _suffix, "set_light_model", _conv, _scalar)
+    _lighting_call("glMaterial" + _suffix, "set_material", _conv, _scalar)
+
+
+def glColorMaterial(face, mode):
+    e = _s.light.set_color_material(face, mode)
+    if e:
+        _check(e, glColorMaterial)
+
+
+def _lighting_getter(name, method, ints, rounded=()):
+    """glGetLight*v, glGetMaterial*v: a scalar for one value, else an array, as PyOpenGL."""
+    def f(what, pname):
+        v = getattr(_s.light, method)(what, pname)
+        _check(_s.error, f)
+        if v is None:
+            return None
+        a = _to_ints(v, pname, rounded) if ints else np.array(v, dtype=np.float32)
+        return a[0] if a.size == 1 else a
+    _define(name, f)
+
+
+_lighting_getter("glGetLightfv", "get_light", False)
+_lighting_getter("glGetLightiv", "get_light", True)
+_lighting_getter("glGetMaterialfv", "get_material", False)
+_lighting_getter("glGetMaterialiv", "get_material", True, (GL_SHININESS, GL_COLOR_INDEXES))
 
 __all__ = [n for n in globals() if n.startswith(("gl", "GL_")) or n == "GLError"]

@@ -1,8 +1,9 @@
 """Immediate-mode recording and primitive assembly.
 
 glVertex appends a position tuple to a list; nothing else happens per vertex.
-Attribute calls (glColor, glNormal, ...) record the new attribute tuple and the
-vertex it starts at. At flush the lists are packed with
+glColor and glNormal append (first vertex, values) to a list of their own; other
+attribute calls record a whole attribute tuple and the vertex it starts at. At
+flush the lists are packed with
 numpy once, and each run of glBegin/glEnd is assembled into indices, vectorized
 over all runs of one mode. Display lists and GLUT shapes reuse the same path.
 
@@ -32,7 +33,10 @@ class Recorder:
 
     def __init__(self, attrs):
         self.V = []            # (x, y, z, w) per vertex
-        self.attrs = [attrs]   # attribute tuples, in the order they were set
+        self.C = [(0,) + tuple(attrs[0:4])]   # (first vertex, r, g, b, a) per glColor
+        self.N = [(0,) + tuple(attrs[4:7])]   # (first vertex, x, y, z) per glNormal
+        self.attrs = [attrs]   # attribute tuples, in the order they were set (their
+        #                        colour and normal are placeholders: C and N hold those)
         self.marks = [0]       # marks[i]: the first vertex that attrs[i] applies to
         self.runs = []         # [mode, start, count]
         self.n = 0             # vertices in closed runs
@@ -57,6 +61,11 @@ class Recorder:
             if marks[j] <= k:
                 break
             marks[j] = k
+        for stream in (self.C, self.N):
+            for j in range(len(stream) - 1, 0, -1):
+                if stream[j][0] <= k:
+                    break
+                stream[j] = (k,) + stream[j][1:]
 
     def begin(self, mode):
         if len(self.V) > self.n:          # vertices given outside glBegin/glEnd
@@ -72,6 +81,33 @@ class Recorder:
             self._truncate(start + count)
         self.n = start + count
 
+    def recorded(self):
+        """What the closed runs hold, as lists to compare with `==` (Renderer.draw_batch
+        keeps the last batch's to reuse its GPU buffers when a frame repeats it)."""
+        n = self.n
+        V = self.V if len(self.V) == n else self.V[:n]
+        return (self.runs, V, self.C, self.N, self.attrs, self.marks)
+
+    def snapshot(self):
+        """recorded(), copied (shallow: the tuples are shared, never changed)."""
+        return tuple(r[:] for r in self.recorded()[1:]) + ([r[:] for r in self.runs],)
+
+    def same_as(self, snap):
+        """Whether the closed runs hold exactly what `snap` (a snapshot) held."""
+        runs, V, C, N, attrs, marks = self.recorded()
+        return (runs == snap[5] and marks == snap[4] and len(V) == len(snap[0])
+                and C == snap[1] and N == snap[2] and attrs == snap[3] and V == snap[0])
+
+    def discard(self):
+        """Clear as take() does, without packing."""
+        self.V.clear()
+        self.attrs[:] = self.attrs[-1:]
+        self.marks[:] = [0]
+        self.C[:] = [(0,) + self.C[-1][1:]]
+        self.N[:] = [(0,) + self.N[-1][1:]]
+        self.runs = []
+        self.n = self.start = 0
+
     def take(self):
         """Pack and clear: (positions (n,4), attributes (n,11), runs)."""
         n = self.n
@@ -81,13 +117,30 @@ class Recorder:
             pos = _salvage(self.V[:n])
         ids = np.searchsorted(np.array(self.marks), np.arange(n), side="right") - 1
         attrs = np.array(self.attrs, dtype=np.float32).reshape(-1, ATTR_WIDTH)[ids]
+        attrs[:, 0:4] = _stream(self.C, n, 4)
+        attrs[:, 4:7] = _stream(self.N, n, 3)
         runs = self.runs
-        self.V.clear()
-        self.attrs[:] = self.attrs[-1:]
-        self.marks[:] = [0]
-        self.runs = []
-        self.n = self.start = 0
+        self.discard()
         return pos, attrs, runs
+
+
+def _stream(entries, n, width):
+    """Per vertex, the values of the last (first vertex, values...) entry at or before it."""
+    k = len(entries)
+    try:
+        a = np.fromiter(chain.from_iterable(entries), np.float64, k * (width + 1)).reshape(k, width + 1)
+    except (TypeError, ValueError):     # a value that is no number counts as 0
+        a = np.array([[e[0]] + [_number(c) for c in e[1:]] for e in entries], np.float64)
+    if k == 1:
+        return a[0, 1:]
+    return a[np.searchsorted(a[:, 0], np.arange(n), side="right") - 1, 1:]
+
+
+def _number(c):
+    try:
+        return float(c)
+    except (TypeError, ValueError):
+        return 0.0
 
 
 def _salvage(vertices):
@@ -208,11 +261,12 @@ def _elements(mode, starts, counts, flat=False):
         q = np.arange(len(b))
         # Outline v0 v1 v2 v3. GL's provoking vertex is the quad's last one:
         # v3 for quads, v2 (= 2j+3) for strips; each triangle ends with it.
-        # Mesa splits smooth quads along v0-v2 and flat ones along v1-v3.
-        if mode == QUADS and flat:
-            t = np.stack([np.stack([v0, v1, v3], 1), np.stack([v1, v2, v3], 1)], 1)
-        elif mode == QUADS:
-            t = np.stack([np.stack([v0, v1, v2], 1), np.stack([v0, v2, v3], 1)], 1)
+        # Mesa splits smooth quads along v0-v2 and flat ones along v1-v3; `flat` may
+        # also be one flag per quad (the pipeline's clipped_quads).
+        if mode == QUADS:
+            v13 = np.stack([np.stack([v0, v1, v3], 1), np.stack([v1, v2, v3], 1)], 1)
+            v02 = np.stack([np.stack([v0, v1, v2], 1), np.stack([v0, v2, v3], 1)], 1)
+            t = np.where(np.asarray(flat)[:, None, None], v13, v02) if np.ndim(flat) else (v13 if flat else v02)
         else:
             t = np.stack([np.stack([v0, v1, v2], 1), np.stack([v3, v0, v2], 1)], 1)
         return 2, t.reshape(-1, 3), np.repeat(q, 2)
@@ -222,32 +276,6 @@ def _elements(mode, starts, counts, flat=False):
         t = np.stack([b + 1, b + 2, s[run]], 1)
         return 2, t, run
     raise ValueError(mode)
-
-
-def _outlines(mode, starts, counts):
-    """Polygon outlines as edges (e,2) and their polygon ids, matching _elements."""
-    s = np.asarray(starts, dtype=np.int64)
-    c = np.asarray(counts, dtype=np.int64)
-    if mode in (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN):
-        t = _elements(mode, s, c)[1]
-        e = np.stack([t, np.roll(t, -1, axis=1)], 2).reshape(-1, 2)
-        return e, np.repeat(np.arange(len(t)), 3)
-    if mode in (QUADS, QUAD_STRIP):
-        if mode == QUADS:
-            run, j = _spans(s, c // 4)
-            b = s[run] + 4 * j
-            o = np.stack([b, b + 1, b + 2, b + 3], 1)
-        else:
-            run, j = _spans(s, c // 2 - 1)
-            b = s[run] + 2 * j
-            o = np.stack([b, b + 1, b + 3, b + 2], 1)
-        e = np.stack([o, np.roll(o, -1, axis=1)], 2).reshape(-1, 2)
-        return e, np.repeat(np.arange(len(o)), 4)
-    # POLYGON
-    run, j = _spans(s, c)
-    a = s[run] + j
-    nxt = np.where(j + 1 == c[run], s[run], a + 1)
-    return np.stack([a, nxt], 1), run
 
 
 def assemble(runs):
@@ -267,22 +295,44 @@ def assemble(runs):
 
 
 def indices(groups, flat=False):
-    """The element indices of one segment's groups, concatenated in order."""
-    parts = [_elements(mode, st, ct, flat)[1] for mode, st, ct in groups]
+    """The element indices of one segment's groups, concatenated in order
+    (flat: for all groups, or a list with each group's, see _elements)."""
+    flats = flat if isinstance(flat, list) else [flat] * len(groups)
+    parts = [_elements(mode, st, ct, f)[1] for (mode, st, ct), f in zip(groups, flats)]
     return parts[0] if len(parts) == 1 else np.concatenate(parts)
 
 
-def polygons(groups, flat=False):
-    """Triangles, outline edges and polygon ids of a polygon segment (for polygon modes)."""
-    tris, tpoly, edges, epoly = [], [], [], []
-    base = 0
+def unfilled(groups):
+    """A polygon segment's triangles as Mesa's draw pipeline gives them to polygon
+    modes and culling (draw_decompose_tmp.h, last vertex provoking), with their edge
+    flags: (k,3) vertex indices and (k,3) booleans for the edges v0v1, v1v2, v2v0
+    that lie on the primitive's outline."""
+    tris, flags = [], []
     for mode, st, ct in groups:
-        _, t, tp = _elements(mode, st, ct, flat)
-        e, ep = _outlines(mode, st, ct)
+        s = np.asarray(st, dtype=np.int64)
+        c = np.asarray(ct, dtype=np.int64)
+        if mode in (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN):
+            t = _elements(mode, s, c)[1]
+            f = np.ones(t.shape, bool)
+        elif mode in (QUADS, QUAD_STRIP):
+            if mode == QUADS:   # (0,1,3) (1,2,3)
+                run, j = _spans(s, c // 4)
+                b = s[run] + 4 * j
+                t = np.stack([np.stack([b, b + 1, b + 3], 1), np.stack([b + 1, b + 2, b + 3], 1)], 1)
+            else:               # (2,0,3) (0,1,3) of each quad 0,1,2,3 of the strip
+                run, j = _spans(s, c // 2 - 1)
+                b = s[run] + 2 * j
+                t = np.stack([np.stack([b + 2, b, b + 3], 1), np.stack([b, b + 1, b + 3], 1)], 1)
+            t = t.reshape(-1, 3)
+            f = np.tile(np.array([[1, 0, 1], [1, 1, 0]], bool), (len(b), 1))
+        else:                   # POLYGON: fan (i+1, i+2, 0)
+            run, j = _spans(s, c - 2)
+            b = s[run] + j
+            t = np.stack([b + 1, b + 2, s[run]], 1)
+            f = np.zeros(t.shape, bool)
+            f[:, 0] = True
+            f[j == 0, 2] = True
+            f[j == c[run] - 3, 1] = True
         tris.append(t)
-        tpoly.append(tp + base)
-        edges.append(e)
-        epoly.append(ep + base)
-        base += int(max(tp.max(initial=-1), ep.max(initial=-1))) + 1
-    return (np.concatenate(tris), np.concatenate(tpoly), np.concatenate(edges),
-            np.concatenate(epoly), base)
+        flags.append(f)
+    return np.concatenate(tris), np.concatenate(flags)

@@ -1,24 +1,523 @@
-"""Lighting state: lights, materials, light model, colour material (placeholder: lighting off)."""
+"""Lighting state: lights, light model, materials, colour material; the lighting
+part of the shader key and its uniforms.
+
+As Mesa's light.c and ffvertex_prog.c: positions and spot directions are taken to
+eye space by the modelview current at the glLight call and kept there; the values
+Mesa derives on the CPU in float32 (positional lights divided by w, normalized
+directions and half vectors, spot cosines, light x material products, scene
+colours) are derived here the same way and passed as uniforms; the shader
+(shaders/lighting.glsl) evaluates only the terms the key names.
+"""
+import math
+import weakref
+
+import numpy as np
+
+from . import matrices as mx
+from .enums import GL
+
+ALL_LIGHTS = False      # benchmarks: evaluate all 8 lights always (disabled ones contribute 0)
+
+f32 = np.float32
+E_ENUM, E_VALUE, E_OP = GL["GL_INVALID_ENUM"], GL["GL_INVALID_VALUE"], GL["GL_INVALID_OPERATION"]
+LIGHT0, NLIGHTS = GL["GL_LIGHT0"], 8
+MAX_EXPONENT = MAX_SHININESS = 128.0
+
+# Material terms, as rows of Lighting.mat[face]; per-vertex material streams use the same order.
+AMB, DIF, SPE, EMI, SHI = range(5)
+_TERM_NAMES = ("AMB", "DIF", "SPE", "EMI")
+_MAT_TERMS = {GL["GL_AMBIENT"]: (AMB,), GL["GL_DIFFUSE"]: (DIF,), GL["GL_SPECULAR"]: (SPE,),
+              GL["GL_EMISSION"]: (EMI,), GL["GL_SHININESS"]: (SHI,),
+              GL["GL_AMBIENT_AND_DIFFUSE"]: (AMB, DIF)}
+_FACES = {GL["GL_FRONT"]: (0,), GL["GL_BACK"]: (1,), GL["GL_FRONT_AND_BACK"]: (0, 1)}
+_LIGHT_COLORS = {GL["GL_AMBIENT"]: 0, GL["GL_DIFFUSE"]: 1, GL["GL_SPECULAR"]: 2}
+_ATTEN = {GL["GL_CONSTANT_ATTENUATION"]: 0, GL["GL_LINEAR_ATTENUATION"]: 1,
+          GL["GL_QUADRATIC_ATTENUATION"]: 2}
+GL_POSITION, GL_SPOT_DIRECTION = GL["GL_POSITION"], GL["GL_SPOT_DIRECTION"]
+GL_SPOT_EXPONENT, GL_SPOT_CUTOFF = GL["GL_SPOT_EXPONENT"], GL["GL_SPOT_CUTOFF"]
+GL_COLOR_INDEXES = GL["GL_COLOR_INDEXES"]
+SINGLE, SEPARATE = GL["GL_SINGLE_COLOR"], GL["GL_SEPARATE_SPECULAR_COLOR"]
+CAP_LIGHTING, CAP_CM = GL["GL_LIGHTING"], GL["GL_COLOR_MATERIAL"]
+CAP_NORMALIZE, CAP_RESCALE = GL["GL_NORMALIZE"], GL["GL_RESCALE_NORMAL"]
+
+# Uniform layout (see shaders/lighting.glsl).
+PER_LIGHT = 13
+LM_SCENE, LM_AMBIENT, LM_MAT, LM_SHININESS, LM_SIZE = 0, 2, 3, 11, 12
+VERTEX_MATERIAL_WIDTH = 36      # floats per vertex: amb, dif, spe, emi front, then back, then shininess f, b
+
+
+def normalized3(v):
+    """Mesa's NORMALIZE_3FV in float32 (unchanged when the length is 0)."""
+    v = np.array(v, dtype=f32)
+    n = v[0] * v[0] + v[1] * v[1] + v[2] * v[2]
+    if n:
+        v[:3] = v[:3] * (f32(1) / np.sqrt(n))
+    return v
+
+
+def cos_cutoff(cutoff):
+    """Mesa's _CosCutoff: cosf of the angle, never below 0. (A NaN cutoff lights
+    nothing there; 2 does the same without a NaN uniform.)"""
+    c = f32(math.cos(float(f32(float(cutoff) * math.pi / 180.0))))
+    return f32(2) if c != c else max(c, f32(0))
 
 
 class Lighting:
     def __init__(self, state):
         self.state = state
+        z = np.zeros((NLIGHTS, 4), f32)
+        z[:, 3] = 1
+        self.color = np.stack([z, z, z], 1)               # [light, ambient/diffuse/specular]
+        self.color[0, 1:] = 1
+        self.position = np.tile(f32([0, 0, 1, 0]), (NLIGHTS, 1))      # eye space, as given
+        self.spot_dir = np.tile(f32([0, 0, -1]), (NLIGHTS, 1))        # eye space
+        self.exponent = [0.0] * NLIGHTS
+        self.cutoff = [180.0] * NLIGHTS
+        self.cos = [f32(0)] * NLIGHTS
+        self.atten = np.tile(f32([1, 0, 0]), (NLIGHTS, 1))
+        self.model_ambient = f32([0.2, 0.2, 0.2, 1])
+        self.local_viewer = self.two_side = False
+        self.color_control = SINGLE
+        m = f32([[0.2, 0.2, 0.2, 1], [0.8, 0.8, 0.8, 1], [0, 0, 0, 1], [0, 0, 0, 1], [0, 0, 0, 0]])
+        self.mat = np.stack([m, m])                        # [face, term]
+        self.indexes = [[0.0, 1.0, 1.0], [0.0, 1.0, 1.0]]
+        self.cm_face, self.cm_mode = GL["GL_FRONT_AND_BACK"], GL["GL_AMBIENT_AND_DIFFUSE"]
+        self.cm_terms = _cm_terms(self.cm_face, self.cm_mode)
+        self.serial = 0         # bumped by each change of what the uniforms hold
+        self._cache = None      # (serial, enabled lights, packed uniform bytes)
+        self._key = None        # (what the key depends on, the key)
+        self._mv = None         # (modelview, normal matrix rows, rescale) for the last modelview
+        self._vm = []           # glMaterial between glBegin/glEnd: [(attribute id, material)]
+        self._vm_mask = 0       # which terms (bit 5 * face + term) were set there
 
-    def key(self):
-        """The part of the shader key that lighting decides (None: lighting off)."""
-        return None
+    # ---- entry points -------------------------------------------------------
 
-    def uniforms(self, prog):
-        pass
+    def set_light(self, light, pname, values):
+        """glLightfv (values: at least one float, four for colours and positions)."""
+        s = self.state
+        if s.outside():
+            return E_OP
+        i = light - LIGHT0
+        if not 0 <= i < NLIGHTS:
+            return s.fail(E_ENUM)
+        v = _floats(values, 4)
+        if pname in _LIGHT_COLORS:
+            k = _LIGHT_COLORS[pname]
+            return self._change(self.color[i, k], v)
+        if pname == GL_POSITION:
+            m = s.modelview      # TRANSFORM_POINT, summed left to right in float32
+            with np.errstate(all="ignore"):
+                p = m[:, 0] * v[0] + m[:, 1] * v[1] + m[:, 2] * v[2] + m[:, 3] * v[3]
+            return self._change(self.position[i], p)
+        if pname == GL_SPOT_DIRECTION:
+            m = s.modelview      # TRANSFORM_DIRECTION: the upper 3x3
+            with np.errstate(all="ignore"):
+                d = m[:3, 0] * v[0] + m[:3, 1] * v[1] + m[:3, 2] * v[2]
+            return self._change(self.spot_dir[i], d)
+        p = v[0]
+        if pname == GL_SPOT_EXPONENT:
+            if p < 0 or p > MAX_EXPONENT:       # NaN passes, as in Mesa
+                return s.fail(E_VALUE)
+            return self._set_scalar(self.exponent, i, p)
+        if pname == GL_SPOT_CUTOFF:
+            if (p < 0 or p > 90) and p != 180:
+                return s.fail(E_VALUE)
+            e = self._set_scalar(self.cutoff, i, p)
+            self.cos[i] = cos_cutoff(self.cutoff[i])
+            return e
+        if pname in _ATTEN:
+            if p < 0:
+                return s.fail(E_VALUE)
+            return self._change(self.atten[i, _ATTEN[pname]:_ATTEN[pname] + 1], v[:1])
+        return s.fail(E_ENUM)
+
+    def set_light_model(self, pname, values):
+        s = self.state
+        if s.outside():
+            return E_OP
+        v = _floats(values, 4)
+        if pname == GL["GL_LIGHT_MODEL_AMBIENT"]:
+            return self._change(self.model_ambient, v)
+        if pname == GL["GL_LIGHT_MODEL_LOCAL_VIEWER"]:
+            return self._set_attr("local_viewer", bool(v[0] != 0))
+        if pname == GL["GL_LIGHT_MODEL_TWO_SIDE"]:
+            return self._set_attr("two_side", bool(v[0] != 0))
+        if pname == GL["GL_LIGHT_MODEL_COLOR_CONTROL"]:
+            if v[0] == SINGLE or v[0] == SEPARATE:
+                return self._set_attr("color_control", int(v[0]))
+            return s.fail(E_ENUM)
+        return s.fail(E_ENUM)
+
+    def set_material(self, face, pname, values):
+        """glMaterialfv; between glBegin and glEnd it applies from the next vertex on."""
+        s = self.state
+        faces = _FACES.get(face)
+        if faces is None:
+            return s.fail(E_ENUM)
+        if pname not in _MAT_TERMS and pname != GL_COLOR_INDEXES:
+            return s.fail(E_ENUM)
+        v = _floats(values, 4)
+        if pname == GL["GL_SHININESS"] and (v[0] < 0 or v[0] > MAX_SHININESS):
+            return s.fail(E_VALUE)
+        if pname == GL_COLOR_INDEXES:
+            for f in faces:
+                self.indexes[f] = [float(x) for x in v[:3]]
+            return None
+        # Terms that colour material tracks ignore glMaterial, as Mesa's.
+        tracked = self.cm_terms if s.caps[CAP_CM] else ()
+        terms = [(f, t) for f in faces for t in _MAT_TERMS[pname] if (f, t) not in tracked]
+        value = f32([v[0], 0, 0, 0]) if pname == GL["GL_SHININESS"] else v
+        if not any((self.mat[f, t] != value).any() for f, t in terms):
+            return None
+        inside = s.rec.mode is not None
+        if inside:
+            if not self._vm:
+                self._vm.append((0, self.materials()))
+        elif not s.changing():
+            return E_OP
+        for f, t in terms:
+            self.mat[f, t] = value
+            self._vm_mask |= (1 << (5 * f + t)) if inside else 0
+        self.serial += 1
+        if inside:
+            s._attrs_changed()      # an attribute entry for the vertices from here on
+            self._vm.append((len(s.rec.attrs) - 1, self.materials()))
+
+    def set_color_material(self, face, mode):
+        s = self.state
+        if s.outside():
+            return E_OP
+        if mode not in _MAT_TERMS and mode != GL_COLOR_INDEXES:
+            return s.fail(E_ENUM)
+        if face not in _FACES or mode in (GL["GL_SHININESS"], GL_COLOR_INDEXES):
+            return s.fail(E_ENUM)
+        if (face, mode) == (self.cm_face, self.cm_mode):
+            return None
+        s.changing()
+        self.color_material_changed()
+        self.cm_face, self.cm_mode = face, mode
+        self.cm_terms = _cm_terms(face, mode)
+        self.serial += 1
 
     def color_material_changed(self):
-        pass
+        """Keep the current colour in the terms colour material tracks (called before
+        GL_COLOR_MATERIAL or its mode changes: the material keeps the last colour)."""
+        if self.state.caps[CAP_CM]:
+            for f, t in self.cm_terms:
+                self.mat[f, t] = self.state.color
+            self.serial += 1
+
+    # ---- queries ------------------------------------------------------------
+
+    def get_light(self, light, pname):
+        """glGetLightfv: a tuple of floats, or None (the error is set)."""
+        s = self.state
+        i = light - LIGHT0
+        if s.outside():
+            return None
+        if not 0 <= i < NLIGHTS:
+            s.fail(E_ENUM)
+            return None
+        if pname in _LIGHT_COLORS:
+            return tuple(self.color[i, _LIGHT_COLORS[pname]])
+        v = {GL_POSITION: lambda: self.position[i], GL_SPOT_DIRECTION: lambda: self.spot_dir[i],
+             GL_SPOT_EXPONENT: lambda: (self.exponent[i],), GL_SPOT_CUTOFF: lambda: (self.cutoff[i],)}.get(pname)
+        if v is not None:
+            return tuple(v())
+        if pname in _ATTEN:
+            return (self.atten[i, _ATTEN[pname]],)
+        s.fail(E_ENUM)
+        return None
+
+    def get_material(self, face, pname):
+        """glGetMaterialfv: a tuple of floats, or None (the error is set)."""
+        s = self.state
+        if s.outside():
+            return None
+        f = {GL["GL_FRONT"]: 0, GL["GL_BACK"]: 1}.get(face)
+        if f is None:
+            s.fail(E_ENUM)
+            return None
+        if pname == GL_COLOR_INDEXES:
+            return tuple(self.indexes[f])
+        if pname not in _MAT_TERMS or pname == GL["GL_AMBIENT_AND_DIFFUSE"]:
+            s.fail(E_ENUM)
+            return None
+        t = _MAT_TERMS[pname][0]
+        m = self.materials()[f, t]
+        return (m[0],) if t == SHI else tuple(m)
 
     def get(self, pname):
-        return None
+        """glGet of the light model and colour material state; None for other pnames."""
+        g = {
+            GL["GL_LIGHT_MODEL_AMBIENT"]: lambda: tuple(self.model_ambient),
+            GL["GL_LIGHT_MODEL_LOCAL_VIEWER"]: lambda: (self.local_viewer,),
+            GL["GL_LIGHT_MODEL_TWO_SIDE"]: lambda: (self.two_side,),
+            GL["GL_LIGHT_MODEL_COLOR_CONTROL"]: lambda: (self.color_control,),
+            GL["GL_COLOR_MATERIAL_FACE"]: lambda: (self.cm_face,),
+            GL["GL_COLOR_MATERIAL_PARAMETER"]: lambda: (self.cm_mode,),
+        }.get(pname)
+        return None if g is None else tuple(float(x) for x in g())
+
+    def materials(self):
+        """The material as GL reports it: tracked terms follow the current colour."""
+        if not self.state.caps[CAP_CM]:
+            return self.mat.copy()
+        m = self.mat.copy()
+        for f, t in self.cm_terms:
+            m[f, t] = self.state.color
+        return m
+
+    # ---- the shader key and uniforms -------------------------------------------
+
+    def key(self, vertex_material=0):
+        """The lighting part of the program key, or None when GL_LIGHTING is off.
+
+        (lights, local viewer, two side, separate specular, colour-material terms,
+        normalize, rescale, shininess 0, per-vertex material terms); a light is
+        (index, positional, spot, attenuated)."""
+        caps = self.state.caps
+        if not caps[CAP_LIGHTING]:
+            return None
+        sig = (self.serial, vertex_material, ALL_LIGHTS, caps[CAP_CM], caps[CAP_NORMALIZE], caps[CAP_RESCALE],
+               *[caps[LIGHT0 + i] for i in range(NLIGHTS)])
+        if self._key is not None and self._key[0] == sig:
+            return self._key[1]
+        lights = []
+        for i in range(NLIGHTS):
+            if caps[LIGHT0 + i]:
+                positional = bool(self.position[i, 3] != 0)
+                attenuated = positional and bool((self.atten[i] != f32([1, 0, 0])).any())
+                lights.append((i, positional, self.cutoff[i] != 180.0, attenuated))
+            elif ALL_LIGHTS:
+                lights.append((i, False, False, False))
+        cm = self.cm_terms if caps[CAP_CM] else ()
+        vm = vertex_material
+        # Mesa's check_active_shininess: shininess 0 on every face that is lit
+        front = not vm & (1 << SHI) and self.mat[0, SHI, 0] == 0
+        back = not vm & (1 << (5 + SHI)) and self.mat[1, SHI, 0] == 0
+        shin_zero = front and (back or not self.two_side)
+        key = (tuple(lights), self.local_viewer, self.two_side, self.color_control == SEPARATE,
+               cm, caps[CAP_NORMALIZE], caps[CAP_RESCALE] and not caps[CAP_NORMALIZE],
+               bool(shin_zero), vm)
+        self._key = (sig, key)
+        return key
+
+    def uniforms(self, prog):
+        """Set the lighting uniforms the program uses."""
+        h = _handles(prog)
+        if h is None:
+            return
+        s = self.state
+        enabled = tuple(s.caps[LIGHT0 + i] for i in range(NLIGHTS))
+        c = self._cache
+        if c is None or c[0] != self.serial or c[1] != enabled:
+            lm, lt = self._pack(enabled)
+            c = self._cache = (self.serial, enabled, lm, lt)
+        mv = s.modelview
+        if self._mv is None or self._mv[0] is not mv:
+            self._mv = (mv,) + _normal_matrix(mv)
+        u_lm, u_lt, u_nm, u_nscale, u_mv = h
+        if u_lm is not None:
+            u_lm.write(c[2][:u_lm.array_length * 16])
+        if u_lt is not None:
+            u_lt.write(c[3][:u_lt.array_length * 16])
+        if u_nm is not None:
+            u_nm.write(self._mv[1])
+        if u_nscale is not None:
+            u_nscale.value = self._mv[2]
+        if u_mv is not None:
+            u_mv.write(mv.T.tobytes())
+
+    def _pack(self, enabled):
+        """The uniform arrays u_lm and u_lt as bytes, derived as Mesa derives them."""
+        mat = self.mat
+        lm = np.zeros((LM_SIZE, 4), f32)
+        # scene colour: model ambient * material ambient + emission, alpha of the diffuse
+        lm[LM_SCENE:LM_SCENE + 2, :3] = self.model_ambient[:3] * mat[:, AMB, :3] + mat[:, EMI, :3]
+        lm[LM_SCENE:LM_SCENE + 2, 3] = mat[:, DIF, 3]
+        lm[LM_AMBIENT] = self.model_ambient
+        lm[LM_MAT:LM_MAT + 4] = mat[0, :4]
+        lm[LM_MAT + 4:LM_MAT + 8] = mat[1, :4]
+        lm[LM_SHININESS, :2] = mat[:, SHI, 0]
+        lt = np.zeros((NLIGHTS, PER_LIGHT, 4), f32)
+        for i in range(NLIGHTS):
+            if not enabled[i]:
+                continue        # all zero: a disabled light adds nothing (ALL_LIGHTS)
+            p = self.position[i].copy()
+            if p[3] != 0:       # positional: divided by w (times its reciprocal, as Mesa)
+                p[:3] = p[:3] * (f32(1) / p[3])
+                lt[i, 0] = p
+            else:
+                lt[i, 0] = normalized3(p)
+                h = lt[i, 0, :3].copy()         # the infinite half vector
+                h[2] = h[2] + f32(1)
+                lt[i, 3, :3] = normalized3(h)
+                lt[i, 3, 3] = 1
+            d = normalized3(normalized3(self.spot_dir[i]))
+            lt[i, 1] = (d[0], d[1], d[2], self.cos[i])
+            lt[i, 2] = (*self.atten[i], self.exponent[i])
+            # light x material products (alpha: the material's), then the light colours
+            prod = self.color[i][None, :, :] * mat[:, :3, :]
+            prod[..., 3] = mat[:, :3, 3]
+            lt[i, 4:10] = prod.reshape(6, 4)
+            lt[i, 10:13] = self.color[i]
+        return _finite(lm).tobytes(), _finite(lt).tobytes()
+
+    # ---- glMaterial between glBegin and glEnd ---------------------------------------
+
+    def take_vertex_materials(self, rec):
+        """Per-vertex materials of the batch about to be drawn: (array (n, 36), term
+        mask), or None when glMaterial was not called between its glBegin/glEnd.
+        Forgets them (the recorder's attribute ids start over)."""
+        if not self._vm:
+            return None
+        entries = np.array([r[0] for r in self._vm])
+        mats = np.stack([_vertex_material(r[1]) for r in self._vm])
+        # each vertex's attribute entry (as Recorder.take finds it), then its material
+        a = np.searchsorted(np.array(rec.marks), np.arange(rec.n), side="right") - 1
+        per_vertex = mats[np.searchsorted(entries, a, side="right") - 1]
+        mask = self._vm_mask
+        self._vm, self._vm_mask = [], 0
+        return per_vertex, mask
+
+    # ---- helpers ---------------------------------------------------------------
+
+    def _change(self, target, value):
+        """Store a vector (a view into the state) after flushing; nothing when equal."""
+        value = np.asarray(value, f32)[:len(target)]
+        if (target == value).all():
+            return None
+        if not self.state.changing():
+            return E_OP
+        target[:] = value
+        self.serial += 1
+
+    def _set_scalar(self, array, i, value):
+        value = float(f32(value))
+        if array[i] == value:
+            return None
+        if not self.state.changing():
+            return E_OP
+        array[i] = value
+        self.serial += 1
+
+    def _set_attr(self, name, value):
+        if getattr(self, name) == value:
+            return None
+        if not self.state.changing():
+            return E_OP
+        setattr(self, name, value)
+        self.serial += 1
+
+
+def _floats(values, n):
+    """A scalar or sequence as float32, padded to n with (0, 0, 0, 1)."""
+    if np.isscalar(values):
+        values = (values,)
+    v = [f32(x) for x in list(values)[:n]]
+    return np.array(v + [f32(c) for c in (0, 0, 0, 1)[len(v):n]], dtype=f32)
+
+
+def _cm_terms(face, mode):
+    return tuple((f, t) for f in _FACES[face] for t in _MAT_TERMS[mode])
+
+
+def _vertex_material(m):
+    """A material [face, term] as the 36 floats of the per-vertex stream."""
+    return np.concatenate([m[0, :4].ravel(), m[1, :4].ravel(), [m[0, SHI, 0], m[1, SHI, 0], 0, 0]]).astype(f32)
+
+
+def _finite(a):
+    """Uniform data without NaN or infinity (bad input never reaches the shader as NaN)."""
+    if np.isfinite(a).all():
+        return a
+    big = np.finfo(f32).max
+    return np.nan_to_num(a, nan=0.0, posinf=big, neginf=-big)
+
+
+def _normal_matrix(mv):
+    """(rows of the normal matrix as bytes, rescale factor): the upper 3x3 of the
+    inverse transpose of the full modelview; the identity where it is singular."""
+    inv = mx.inverse(mv).astype(f32)
+    rows = _finite(np.ascontiguousarray(inv[:3, :3].T))
+    f = inv[2, 0] * inv[2, 0] + inv[2, 1] * inv[2, 1] + inv[2, 2] * inv[2, 2]
+    scale = 1.0 if not f >= 1e-12 else float(f32(1) / np.sqrt(f))
+    return rows.tobytes(), scale if math.isfinite(scale) else 1.0
+
+
+_HANDLE_CACHE = weakref.WeakKeyDictionary()
+
+
+def _handles(prog):
+    """The program's lighting uniforms (lm, lt, nm, nscale, mv), or None without lighting."""
+    h = _HANDLE_CACHE.get(prog)
+    if h is None:
+        h = tuple(prog.get(n, None) for n in ("u_lm", "u_lt", "u_nm", "u_nscale", "u_mv"))
+        h = _HANDLE_CACHE[prog] = h if any(u is not None for u in h) else ()
+    return h or None
+
+
+# ---- code generation -------------------------------------------------------------
+
+_SECTIONS = None
+
+
+def _sections():
+    global _SECTIONS
+    if _SECTIONS is None:
+        from .pipeline import shader_source
+        parts, name = {}, None
+        for line in shader_source("lighting.glsl").splitlines(keepends=True):
+            if line.startswith("//--- "):
+                name = line[6:].strip()
+                parts[name] = ""
+            elif name is not None:
+                parts[name] += line
+        _SECTIONS = parts
+    return _SECTIONS
 
 
 def glsl(key):
     """(declarations, vertex-stage body, #defines) for a lighting key."""
-    return "", "", []
+    if key is None:
+        return "", "", []
+    lights, local_viewer, two_side, separate, cm, normalize, rescale, shin_zero, vm = key
+    sec = _sections()
+    extra = ["#define LIGHTING"]
+    if two_side:
+        extra.append("#define TWO_SIDE")
+    if separate:
+        extra.append("#define SEPARATE_SPECULAR")
+    d = []
+    for flag, name in ((local_viewer, "LOCAL_VIEWER"), (normalize, "NORMALIZE"), (rescale, "RESCALE"),
+                       (shin_zero, "SHININESS_ZERO"), (vm, "VERTEX_MATERIAL"),
+                       (local_viewer or any(l[1] for l in lights), "EYE_POSITION")):
+        if flag:
+            d.append(f"#define {name}")
+    # Where each material term comes from: the vertex colour (colour material),
+    # the per-vertex material stream, or uniforms (with products from the CPU).
+    for f, side in enumerate("FB"):
+        varying = False
+        for t, term in enumerate(_TERM_NAMES):
+            if (f, t) in cm:
+                src = "color"
+            elif vm:
+                src = f"a_m{4 * f + t}"
+            else:
+                src = f"u_lm[{LM_MAT + 4 * f + t}]"
+            per_vertex = src != f"u_lm[{LM_MAT + 4 * f + t}]"
+            varying |= per_vertex and t != SPE
+            d.append(f"#define M_{term}_{side} {src}")
+            prod = f"(L({10 + t}).xyz * {src}.xyz)" if per_vertex else f"L({4 + 3 * f + t}).xyz"
+            if t != EMI:
+                d.append(f"#define P_{term}_{side} {prod}")
+        d.append(f"#define M_SHI_{side} " + (f"a_m8.{'xy'[f]}" if vm else f"u_lm[{LM_SHININESS}].{'xy'[f]}"))
+        d.append(f"#define SCENE_VAR_{side} {int(varying)}")
+    body = [sec["begin"]]
+    for i, positional, spot, attenuated in lights:
+        body.append(f"#undef LI\n#undef LP\n#undef LS\n#undef LA\n#define LI {i}\n#define LP {int(positional)}\n"
+                    f"#define LS {int(spot)}\n#define LA {int(attenuated)}\n")
+        body.append(sec["light"])
+    body.append(sec["end"])
+    return "\n".join(d) + "\n" + sec["declarations"], "".join(body), extra

@@ -4,6 +4,7 @@ As Mesa's ffvertex_prog.c: a small key decides which shader code exists;
 everything else is uniform data; a dict lookup finds the compiled program.
 """
 from collections import OrderedDict
+import math
 from importlib import resources
 from pathlib import Path
 from typing import NamedTuple
@@ -33,8 +34,8 @@ class Key(NamedTuple):
     lighting: tuple = None      # Lighting.key(): None when lighting is off
 
 
-def key_for(state, uniform_color=False, points=False):
-    return Key(state.shade_model == GL["GL_FLAT"], uniform_color, points, state.light.key())
+def key_for(state, uniform_color=False, points=False, vertex_material=0):
+    return Key(state.shade_model == GL["GL_FLAT"], uniform_color, points, state.light.key(vertex_material))
 
 
 def generate(key):
@@ -51,6 +52,58 @@ def generate(key):
     vert = head + shader_source("ff.vert").replace("//@DECLARATIONS", decl).replace("//@LIGHTING", body)
     frag = head + shader_source("ff.frag")
     return vert, frag
+
+
+def outside_clip_volume(pos, mvp):
+    """Per vertex: clip coordinates with |x|, |y| or |z| > w, each summed from x to w in
+    float32 as ff.vert sums them (one row at a time: numpy is quickest so)."""
+    x, y, z, w = pos[:, 0], pos[:, 1], pos[:, 2], pos[:, 3]
+    with np.errstate(all="ignore"):
+        cw = x * mvp[3, 0] + y * mvp[3, 1] + z * mvp[3, 2] + w * mvp[3, 3]
+        out = np.zeros(len(pos), bool)
+        for r in range(3):
+            out |= np.abs(x * mvp[r, 0] + y * mvp[r, 1] + z * mvp[r, 2] + w * mvp[r, 3]) > cw
+    return out
+
+
+REUSE_MIN = 256         # vertices: smaller batches are packed again, not compared
+CLIP_SEGMENT = 4096     # vertices: Mesa's draw module cuts a primitive into pieces of this size
+
+
+def clipped_quads(outside, groups):
+    """Per group of a segment, per quad: whether it goes through Mesa's draw pipeline,
+    which decomposes smooth GL_QUADS along v1-v3 as flat ones (else v0-v2). That is
+    when a vertex of its piece of the primitive needs clipping: a primitive is cut
+    into pieces of CLIP_SEGMENT vertices, and consecutive GL_QUADS blocks are one
+    primitive there as they are one run here."""
+    if not outside.any():
+        return False
+    prefix = np.concatenate([[0], np.cumsum(outside)])
+    flags = []
+    for mode, starts, counts in groups:
+        if mode != B.QUADS:
+            flags.append(False)
+            continue
+        st, ct = np.asarray(starts, np.int64), np.asarray(counts, np.int64)
+        run, j = B._spans(st, ct // 4)
+        lo = st[run] + (4 * j // CLIP_SEGMENT) * CLIP_SEGMENT
+        hi = np.minimum(lo + CLIP_SEGMENT, st[run] + ct[run])
+        flags.append(prefix[hi] - prefix[lo] > 0)
+    return flags
+
+
+def split_key(flat):
+    """A hashable key for a quad split (bool, or clipped_runs' list)."""
+    if isinstance(flat, list):
+        return tuple(f if isinstance(f, bool) else np.packbits(f).tobytes() + bytes([len(f) % 8]) for f in flat)
+    return bool(flat)
+
+
+def raster_size(v, rounded=True):
+    """A point size or line width as llvmpipe rasterizes it: within [1, 255], NaN as 1;
+    GL 1.x aliased points take whole pixels, halves rounded down (1.5 draws 1, 1.75 2)."""
+    v = min(float(v), 255.0) if v >= 1.0 else 1.0
+    return float(max(1, math.ceil(v - 0.5))) if rounded else v
 
 
 class Programs:
@@ -73,6 +126,18 @@ class Programs:
 
 MESH_CACHE = 512               # shapes kept in GPU buffers
 _ATTRS = (("a_pos", 16), ("a_color", 16), ("a_normal", 12), ("a_tex", 16))
+
+
+def _material_content(buf, prog):
+    """VAO content for a per-vertex material buffer (a_m0..a_m8, those the program uses)."""
+    fmt, names = [], []
+    for k in range(9):
+        if f"a_m{k}" in prog:
+            fmt.append("4f")
+            names.append(f"a_m{k}")
+        else:
+            fmt.append("16x")
+    return (buf, " ".join(fmt), *names)
 STRIDE = 4 + B.ATTR_WIDTH   # floats per vertex: position, then the attributes
 
 
@@ -83,18 +148,23 @@ def pack(pos, attrs):
 class Geometry:
     """Vertices in a GPU buffer plus their draws: a flushed batch, a shape, a display list."""
 
-    def __init__(self, renderer, pos, attrs, runs):
+    def __init__(self, renderer, pos, attrs, runs, materials=None):
         self.pos = pos
         self.attrs = attrs
         self.segments = B.assemble(runs)
         self.vbo = renderer.ctx.buffer(pack(pos, attrs).tobytes()) if len(pos) else None
+        # glMaterial between glBegin/glEnd: per-vertex materials (Lighting.take_vertex_materials)
+        self.vm, self.mvbo = 0, None
+        if materials is not None and self.vbo is not None:
+            self.mvbo = renderer.ctx.buffer(np.ascontiguousarray(materials[0], np.float32).tobytes())
+            self.vm = materials[1]
         self.ibos = {}
         self.vaos = {}
         self._indices = {}
 
     def indices(self, i, flat):
-        """Element indices of segment i (cached per shade model: quads split differently)."""
-        k = (i, flat and self._has_quads(i))
+        """Element indices of segment i (cached per quad split: flat, or B.indices' list)."""
+        k = (i, split_key(flat) if self._has_quads(i) else False)
         idx = self._indices.get(k)
         if idx is None:
             idx = self._indices[k] = B.indices(self.segments[i][1], flat)
@@ -104,9 +174,35 @@ class Geometry:
         return any(g[0] == B.QUADS for g in self.segments[i][1])
 
     def release(self):
-        for o in list(self.vaos.values()) + list(self.ibos.values()) + [self.vbo]:
+        for o in list(self.vaos.values()) + list(self.ibos.values()) + [self.vbo, self.mvbo]:
             if o is not None:
                 o.release()
+
+
+def _polygon_modes(state):
+    """(front, back) polygon modes as Mesa rasterizes them: a culled face takes the
+    other's mode (st_atom_rasterizer.c), so culling one face of GL_LINE/GL_FILL fills."""
+    front, back = state.polygon_mode
+    if state.caps[GL["GL_CULL_FACE"]]:
+        if state.cull_face == GL["GL_FRONT"]:
+            front = back
+        elif state.cull_face == GL["GL_BACK"]:
+            back = front
+    return front, back
+
+
+def _window_xy(pos, mvp, viewport):
+    """Window x, y of positions in float32 as Mesa's draw module computes them, y down."""
+    m = np.asarray(mvp, np.float32)
+    p = np.asarray(pos, np.float32)
+    with np.errstate(all="ignore"):
+        clip = m[:, 0] * p[:, 0:1] + m[:, 1] * p[:, 1:2] + m[:, 2] * p[:, 2:3] + m[:, 3] * p[:, 3:4]
+        inv = np.float32(1) / clip[:, 3]
+        vx, vy, vw, vh = (np.float32(v) for v in viewport)
+        half_w, half_h = vw / np.float32(2), vh / np.float32(2)
+        x = clip[:, 0] * inv * half_w + (vx + half_w)
+        y = clip[:, 1] * inv * -half_h + (vy + half_h)
+    return x, y
 
 
 class Renderer:
@@ -119,6 +215,7 @@ class Renderer:
         self.applied = None
         self.draws = 0            # draw calls issued (tests and benchmarks read it)
         self.meshes = OrderedDict()   # cached Geometry of shapes, by the caller's key, LRU
+        self.last_batch = None        # (Recorder.snapshot(), Geometry) of the last big batch
 
     # -- state ---------------------------------------------------------------
 
@@ -137,8 +234,8 @@ class Renderer:
         self._cap(GL["GL_CULL_FACE"], c[GL["GL_CULL_FACE"]])
         gl.CullFace(state.cull_face)
         gl.FrontFace(state.front_face)
-        gl.LineWidth(state.line_width)
-        gl.PointSize(max(1.0, float(round(state.point_size))))
+        gl.LineWidth(raster_size(state.line_width, False))
+        gl.PointSize(raster_size(state.point_size))
         self.applied = state.version
 
     def _cap(self, cap, on):
@@ -155,12 +252,27 @@ class Renderer:
     # -- drawing -------------------------------------------------------------
 
     def draw_batch(self, state):
-        pos, attrs, runs = state.rec.take()
-        geo = Geometry(self, pos, attrs, runs)
+        """Draw the recorded batch. A frame that records what the last batch held (the
+        same floor every frame) draws the GPU buffers kept from then."""
+        rec = state.rec
+        materials = state.light.take_vertex_materials(rec)
+        last = self.last_batch
+        if materials is None and last is not None and rec.same_as(last[0]):
+            rec.discard()
+            geo = last[1]
+        else:
+            snap = rec.snapshot() if materials is None and rec.n >= REUSE_MIN else None
+            pos, attrs, runs = rec.take()
+            geo = Geometry(self, pos, attrs, runs, materials)
+            if snap is not None:
+                if last is not None:
+                    last[1].release()
+                self.last_batch = (snap, geo)
         try:
             self.draw(state, geo)
         finally:
-            geo.release()
+            if self.last_batch is None or geo is not self.last_batch[1]:
+                geo.release()
 
     def draw_mesh(self, state, key, build):
         """Draw a cached mesh; build() gives its primitives the first time."""
@@ -179,26 +291,32 @@ class Renderer:
             return
         self.apply(state)
         mvp = mx.mul(state.projection, state.modelview)
-        pm = state.polygon_mode
+        pm = _polygon_modes(state)
         fill = pm[0] == pm[1] == GL["GL_FILL"]
         flat = state.shade_model == GL["GL_FLAT"]
+        clipped = None
         for i, (cls, groups) in enumerate(geo.segments):
             if cls == 2 and not fill:
-                self._draw_polygon_modes(state, geo, groups, mvp, uniform_color)
+                self._draw_polygon_modes(state, geo, groups, mvp, uniform_color, pm)
             else:
-                prog, key = self.program(state, mvp, uniform_color, cls == 0)
-                self._elements(geo, prog, key, ("s", i, flat), geo.indices(i, flat), cls)
+                v13 = flat
+                if not flat and geo._has_quads(i):
+                    if clipped is None:
+                        clipped = outside_clip_volume(geo.pos, mvp)
+                    v13 = clipped_quads(clipped, groups)
+                prog, key = self.program(state, mvp, uniform_color, cls == 0, geo.vm)
+                self._elements(geo, prog, key, ("s", i, split_key(v13)), geo.indices(i, v13), cls)
 
-    def program(self, state, mvp, uniform_color, points):
+    def program(self, state, mvp, uniform_color, points, vertex_material=0):
         """The program for the state, with its uniforms set."""
-        key = key_for(state, uniform_color, points)
+        key = key_for(state, uniform_color, points, vertex_material)
         prog = self.programs.get(key)
         prog["u_mvp"].write(mvp.T.tobytes())
-        if uniform_color:
+        if uniform_color and "u_color" in prog:     # unused (optimized out) when lighting ignores it
             prog["u_color"].value = tuple(state.color)
         if points:
             prog["u_viewport"].value = tuple(float(v) for v in state.viewport)
-            prog["u_point_size"].value = max(1.0, float(round(state.point_size)))
+            prog["u_point_size"].value = raster_size(state.point_size)
         state.light.uniforms(prog)
         return prog, key
 
@@ -222,8 +340,10 @@ class Renderer:
                     names.append(name)
                 else:
                     fmt.append(f"{size}x")
-            vao = self.ctx.vertex_array(
-                prog, [(geo.vbo, " ".join(fmt), *names)], index_buffer=ibo, index_element_size=4)
+            content = [(geo.vbo, " ".join(fmt), *names)]
+            if geo.mvbo is not None and any(f"a_m{k}" in prog for k in range(9)):
+                content.append(_material_content(geo.mvbo, prog))
+            vao = self.ctx.vertex_array(prog, content, index_buffer=ibo, index_element_size=4)
             if slot is not None:
                 geo.vaos[(key, slot)] = vao
         if "u_back" in prog:
@@ -234,33 +354,69 @@ class Renderer:
             vao.release()
             ibo.release()
 
-    def _draw_polygon_modes(self, state, geo, groups, mvp, uniform_color):
-        """GL_LINE / GL_POINT polygon modes: facing and culling per polygon on the CPU."""
-        tris, tpoly, edges, epoly, npoly = B.polygons(groups, state.shade_model == GL["GL_FLAT"])
-        clip = geo.pos.astype(np.float64) @ mvp.T.astype(np.float64)
+    def _draw_polygon_modes(self, state, geo, groups, mvp, uniform_color, pm):
+        """GL_LINE / GL_POINT polygon modes on the CPU, as Mesa's draw pipeline does them:
+        its triangles and edge flags (batch.unfilled), facing from each triangle's
+        window-space determinant; a zero-area triangle is back-facing for culling
+        and clockwise for the polygon mode (draw_pipe_cull.c, draw_pipe_unfilled.c)."""
+        tris, flags = B.unfilled(groups)
+        x, y = _window_xy(geo.pos, mvp, state.viewport)
+        a, b, c = tris[:, 0], tris[:, 1], tris[:, 2]
         with np.errstate(all="ignore"):
-            w = np.where(clip[:, 3] == 0, 1e-30, clip[:, 3])
-            x = clip[:, 0] / w * state.viewport[2]
-            y = clip[:, 1] / w * state.viewport[3]
-        a, b = edges[:, 0], edges[:, 1]
-        area = np.bincount(epoly, weights=x[a] * y[b] - x[b] * y[a], minlength=npoly)
-        ccw = area > 0
-        front = ccw if state.front_face == GL["GL_CCW"] else ~ccw
-        culled = np.zeros(npoly, bool)
-        if state.caps[GL["GL_CULL_FACE"]]:
-            cf = state.cull_face
-            if cf in (GL["GL_FRONT"], GL["GL_FRONT_AND_BACK"]):
-                culled |= front
-            if cf in (GL["GL_BACK"], GL["GL_FRONT_AND_BACK"]):
-                culled |= ~front
+            det = (x[a] - x[c]) * (y[b] - y[c]) - (y[a] - y[c]) * (x[b] - x[c])
+        zero = det == 0
+        ccw = det < 0                   # y runs down the window, as on Mesa's winsys buffers
+        front = (ccw if state.front_face == GL["GL_CCW"] else ~ccw) & ~zero
+        back = ~front & ~zero
+        culled = np.zeros(len(tris), bool)
+        cull = state.cull_face if state.caps[GL["GL_CULL_FACE"]] else None
+        if cull in (GL["GL_FRONT"], GL["GL_FRONT_AND_BACK"]):
+            culled |= front
+        if cull in (GL["GL_BACK"], GL["GL_FRONT_AND_BACK"]):
+            culled |= ~front
+        zero_face = 1 if state.front_face == GL["GL_CCW"] else 0   # zero area: the clockwise face's mode
+        faces = np.where(front, 0, np.where(back, 1, zero_face))
+        keep = ~culled
+        if not keep.any():
+            return
+        tris, flags, faces, back = tris[keep], flags[keep], faces[keep], back[keep]
         self._cap(GL["GL_CULL_FACE"], False)
-        for face, sel in ((0, front & ~culled), (1, ~front & ~culled)):
-            mode = state.polygon_mode[face]
-            prog, key = self.program(state, mvp, uniform_color, mode == GL["GL_POINT"])
+        progs = []
+        for face in (0, 1):
+            mode = pm[face]
+            progs.append((mode,) + self.program(state, mvp, uniform_color, mode == GL["GL_POINT"], geo.vm))
+        # Mesa draws triangle by triangle: keep that order, one draw per run of triangles
+        # sharing a mode (and colour side, where two-sided lighting makes it matter;
+        # zero-area triangles take the front colours).
+        sided = any("u_back" in p for _, p, _ in progs)
+        run_key = np.array(pm)[faces] * 2 + (back if sided else 0)
+        cuts = np.flatnonzero(np.diff(run_key)) + 1
+        flat = state.shade_model == GL["GL_FLAT"]
+        for lo, hi in zip(np.r_[0, cuts], np.r_[cuts, len(tris)]):
+            mode, prog, key = progs[faces[lo]]
+            t, f, side = tris[lo:hi], flags[lo:hi], bool(back[lo])
             if mode == GL["GL_FILL"]:
-                self._elements(geo, prog, key, None, tris[sel[tpoly]], 2)
-            elif mode == GL["GL_LINE"]:
-                self._elements(geo, prog, key, None, edges[sel[epoly]], 1, back=face == 1)
+                self._elements(geo, prog, key, None, t, 2)
+                continue
+            if mode == GL["GL_LINE"]:       # edges in draw_pipe_unfilled's order: v2v0, v0v1, v1v2
+                order = [2, 0, 1]
+                idx = np.stack([t[:, [2, 0]], t[:, [0, 1]], t[:, [1, 2]]], 1)[f[:, order]]
             else:
-                self._elements(geo, prog, key, None, edges[sel[epoly], 0], 0, back=face == 1)
+                order = [0, 1, 2]
+                idx = t[f]
+            if not flat:
+                self._elements(geo, prog, key, None, idx, 1 if mode == GL["GL_LINE"] else 0, back=side)
+                continue
+            # GL_FLAT: each edge and point takes its triangle's provoking (last) vertex's
+            # attributes (Mesa's flatshade stage), so draw copies of the vertices carrying them.
+            prov = np.repeat(t[:, 2:3], 3, 1)[f[:, order]]
+            if mode == GL["GL_LINE"]:
+                prov = np.repeat(prov, 2)
+            v = idx.reshape(-1)
+            copy = Geometry(self, geo.pos[v], geo.attrs[prov], [])
+            try:
+                seq = np.arange(len(v)).reshape(idx.shape)
+                self._elements(copy, prog, key, None, seq, 1 if mode == GL["GL_LINE"] else 0, back=side)
+            finally:
+                copy.release()
         self._cap(GL["GL_CULL_FACE"], state.caps[GL["GL_CULL_FACE"]])

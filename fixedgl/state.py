@@ -19,6 +19,7 @@ E_OVER, E_UNDER = GL["GL_STACK_OVERFLOW"], GL["GL_STACK_UNDERFLOW"]
 
 MODELVIEW, PROJECTION, TEXTURE = GL["GL_MODELVIEW"], GL["GL_PROJECTION"], GL["GL_TEXTURE"]
 STACK_DEPTH = {MODELVIEW: 32, PROJECTION: 32, TEXTURE: 10}
+MAX_VIEWPORT = 16384    # GL_MAX_VIEWPORT_DIMS; x and y are kept within [-2 * it, 2 * it)
 
 # Capabilities glEnable accepts, with their defaults.
 CAPS = {GL[n]: d for n, d in [
@@ -42,8 +43,21 @@ BATCH_LIMIT = 1 << 20      # vertices; a larger batch is drawn at the next glEnd
 CLEAR_BITS = GL["GL_COLOR_BUFFER_BIT"] | GL["GL_DEPTH_BUFFER_BIT"] | GL["GL_STENCIL_BUFFER_BIT"] | GL["GL_ACCUM_BUFFER_BIT"]
 
 
+_NO_COLOR_NORMAL = (0.0,) * 7    # an attribute tuple's colour and normal: the recorder's C and N hold them
+
+
+def _floats(values):
+    """Floats of what a fast glColor / glNormal stored (anything else counts as 0)."""
+    try:
+        return tuple(float(v) for v in values)
+    except (TypeError, ValueError):
+        return tuple(v if isinstance(v, float) else 0.0 for v in values)
+
+
 def clamp01(v):
-    return min(max(float(v), 0.0), 1.0)
+    """Clamp to [0, 1]; NaN gives 0, as Mesa's SATURATE."""
+    v = float(v)
+    return min(v, 1.0) if v > 0.0 else 0.0
 
 
 class State:
@@ -52,10 +66,8 @@ class State:
     def __init__(self, width=0, height=0):
         self.renderer = None            # set by the context; draws batches
         self.error = 0
-        self.color = (1.0, 1.0, 1.0, 1.0)
-        self.normal = (0.0, 0.0, 1.0)
         self.tex = (0.0, 0.0, 0.0, 1.0)
-        self.rec = Recorder(self.color + self.normal + self.tex)
+        self.rec = Recorder((1.0, 1.0, 1.0, 1.0) + (0.0, 0.0, 1.0) + self.tex)
         self.caps = dict(CAPS)
         self.stacks = {m: mx.MatrixStack(d) for m, d in STACK_DEPTH.items()}
         self.matrix_mode = MODELVIEW
@@ -113,22 +125,28 @@ class State:
         if self.rec and self.renderer is not None:
             self.renderer.draw_batch(self)
         elif self.rec:
+            self.light.take_vertex_materials(self.rec)
             self.rec.take()
 
     # ---- current attributes -----------------------------------------------
 
+    @property
+    def color(self):
+        """The current colour: the last glColor's (GL.py's glColor3f appends it itself)."""
+        return _floats(self.rec.C[-1][1:])
+
+    @property
+    def normal(self):
+        return _floats(self.rec.N[-1][1:])
+
     def _attrs_changed(self):
-        self.rec.set_attrs(self.color + self.normal + self.tex)
+        self.rec.set_attrs(_NO_COLOR_NORMAL + self.tex)
 
     def set_color(self, r, g, b, a):
-        self.color = (float(r), float(g), float(b), float(a))
-        self._attrs_changed()
-        if self.caps[GL["GL_COLOR_MATERIAL"]] and self.caps[GL["GL_LIGHTING"]]:
-            self.light.color_material_changed()
+        self.rec.C.append((len(self.rec.V), float(r), float(g), float(b), float(a)))
 
     def set_normal(self, x, y, z):
-        self.normal = (float(x), float(y), float(z))
-        self._attrs_changed()
+        self.rec.N.append((len(self.rec.V), float(x), float(y), float(z)))
 
     def set_texcoord(self, s, t, r, q):
         self.tex = (float(s), float(t), float(r), float(q))
@@ -157,6 +175,8 @@ class State:
             return self.fail(E_OP)
         if self.caps[cap] != on:
             self.changing()
+            if cap == GL["GL_COLOR_MATERIAL"]:
+                self.light.color_material_changed()
             self.caps[cap] = on
 
     def is_enabled(self, cap):
@@ -213,6 +233,7 @@ class State:
     def frustum(self, l, r, b, t, n, f):
         if self.outside():
             return E_OP
+        l, r, b, t, n, f = (np.float32(v) for v in (l, r, b, t, n, f))   # Mesa checks floats
         if n <= 0 or f <= 0 or n == f or l == r or t == b:
             return self.fail(E_VALUE)
         return self.mult_matrix(mx.frustum(l, r, b, t, n, f))
@@ -220,6 +241,7 @@ class State:
     def ortho(self, l, r, b, t, n, f):
         if self.outside():
             return E_OP
+        l, r, b, t, n, f = (np.float32(v) for v in (l, r, b, t, n, f))
         if l == r or b == t or n == f:
             return self.fail(E_VALUE)
         return self.mult_matrix(mx.ortho(l, r, b, t, n, f))
@@ -263,12 +285,12 @@ class State:
         return self._set("shade_model", mode)
 
     def set_point_size(self, size):
-        if not size > 0:
+        if size <= 0:       # NaN passes, as in Mesa
             return self.fail(E_VALUE)
         return self._set("point_size", float(size))
 
     def set_line_width(self, width):
-        if not width > 0:
+        if width <= 0:
             return self.fail(E_VALUE)
         return self._set("line_width", float(width))
 
@@ -298,7 +320,7 @@ class State:
         return self._set("depth_func", func)
 
     def set_depth_mask(self, flag):
-        return self._set("depth_mask", bool(flag))
+        return self._set("depth_mask", int(flag) & 0xFF)    # a GLboolean, kept as given
 
     def set_color_mask(self, r, g, b, a):
         return self._set("color_mask", (bool(r), bool(g), bool(b), bool(a)))
@@ -315,7 +337,9 @@ class State:
     def set_viewport(self, x, y, w, h):
         if w < 0 or h < 0:
             return self.fail(E_VALUE)
-        return self._set("viewport", (int(x), int(y), int(w), int(h)))
+        # Mesa clamps to GL_MAX_VIEWPORT_DIMS and llvmpipe's viewport bounds
+        x, y = (min(max(int(v), -2 * MAX_VIEWPORT), 2 * MAX_VIEWPORT - 1) for v in (x, y))
+        return self._set("viewport", (x, y, min(int(w), MAX_VIEWPORT), min(int(h), MAX_VIEWPORT)))
 
     def set_scissor(self, x, y, w, h):
         if w < 0 or h < 0:

@@ -1,5 +1,5 @@
 // Fixed-function vertex stage. The generator prepends #version and #defines
-// from the state key, and puts the lighting code at //@LIGHTING.
+// from the state key, and puts the lighting code at the LIGHTING marker in main().
 layout(location = 0) in vec4 a_pos;
 layout(location = 1) in vec4 a_color;
 layout(location = 2) in vec3 a_normal;
@@ -30,8 +30,12 @@ void main() {
     gl_Position = u_mvp[0] * a_pos.x + u_mvp[1] * a_pos.y + u_mvp[2] * a_pos.z + u_mvp[3] * a_pos.w;
 #ifdef LEGACY_POINTS
     // GL 1.x points: an odd-sized square centred on the pixel holding the
-    // vertex, an even-sized one on the nearest pixel corner.
-    vec2 win = u_viewport.xy + (gl_Position.xy / gl_Position.w + 1.0) * 0.5 * u_viewport.zw;
+    // vertex, an even-sized one on the nearest pixel corner. The window position
+    // is computed as Mesa's viewport transform does, then snapped to llvmpipe's
+    // 1/256 subpixel grid (round to nearest even, as lrintf) before choosing.
+    vec2 half_vp = 0.5 * u_viewport.zw;
+    vec2 win = gl_Position.xy * (1.0 / gl_Position.w) * half_vp + (u_viewport.xy + half_vp);
+    win = roundEven(win * 256.0) / 256.0;
     vec2 c = mod(u_point_size, 2.0) == 1.0 ? floor(win) + 0.5 : floor(win + 0.5);
     gl_Position.xy = ((c - u_viewport.xy) / u_viewport.zw * 2.0 - 1.0) * gl_Position.w;
 #endif
