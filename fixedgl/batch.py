@@ -86,7 +86,7 @@ class Recorder:
         keeps the last batch's to reuse its GPU buffers when a frame repeats it)."""
         n = self.n
         V = self.V if len(self.V) == n else self.V[:n]
-        return (self.runs, V, self.C, self.N, self.attrs, self.marks)
+        return (self.runs, V, _used(self.C), _used(self.N), self.attrs, self.marks)
 
     def snapshot(self):
         """recorded(), copied (shallow: the tuples are shared, never changed)."""
@@ -124,19 +124,25 @@ class Recorder:
         return pos, attrs, runs
 
 
+def _used(stream):
+    """A colour or normal stream without its first entry (the value current before the
+    batch) when another replaces it before the first vertex."""
+    return stream[1:] if len(stream) > 1 and stream[1][0] == 0 else stream
+
+
 def _stream(entries, n, width):
     """Per vertex, the values of the last (first vertex, values...) entry at or before it."""
     k = len(entries)
     try:
         a = np.fromiter(chain.from_iterable(entries), np.float64, k * (width + 1)).reshape(k, width + 1)
     except (TypeError, ValueError):     # a value that is no number counts as 0
-        a = np.array([[e[0]] + [_number(c) for c in e[1:]] for e in entries], np.float64)
+        a = np.array([[e[0]] + [as_number(c) for c in e[1:]] for e in entries], np.float64)
     if k == 1:
         return a[0, 1:]
     return a[np.searchsorted(a[:, 0], np.arange(n), side="right") - 1, 1:]
 
 
-def _number(c):
+def as_number(c):
     try:
         return float(c)
     except (TypeError, ValueError):

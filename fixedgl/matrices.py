@@ -13,9 +13,20 @@ IDENTITY = np.identity(4, dtype=f32)
 IDENTITY.flags.writeable = False
 
 
+_BOTTOM = np.array([0, 0, 0, 1], dtype=f32)
+
+
 def mul(a, b):
-    """a @ b summed left to right in float32, as Mesa's matmul4."""
-    return (a[:, 0:1] * b[0:1, :] + a[:, 1:2] * b[1:2, :]) + a[:, 2:3] * b[2:3, :] + a[:, 3:4] * b[3:4, :]
+    """a @ b summed left to right in float32, as Mesa's matmul4; for two affine matrices
+    (bottom row 0 0 0 1) as its matmul34, which skips the bottom row's terms (this only
+    shows where a value is NaN or infinite)."""
+    with np.errstate(all="ignore"):
+        p = (a[:, 0:1] * b[0:1, :] + a[:, 1:2] * b[1:2, :]) + a[:, 2:3] * b[2:3, :]
+        if (a[3] == _BOTTOM).all() and (b[3] == _BOTTOM).all():
+            p[:3, 3] += a[:3, 3]
+            p[3] = _BOTTOM
+            return p
+        return p + a[:, 3:4] * b[3:4, :]
 
 
 def from_column_major(values):
@@ -29,26 +40,51 @@ def from_column_major(values):
 def translated(m, x, y, z):
     x, y, z = f32(x), f32(y), f32(z)
     r = m.copy()
-    r[:, 3] = m[:, 0] * x + m[:, 1] * y + m[:, 2] * z + m[:, 3]
+    with np.errstate(all="ignore"):
+        r[:, 3] = m[:, 0] * x + m[:, 1] * y + m[:, 2] * z + m[:, 3]
     return r
 
 
 def scaled(m, x, y, z):
     r = m.copy()
-    r[:, 0] *= f32(x)
-    r[:, 1] *= f32(y)
-    r[:, 2] *= f32(z)
+    with np.errstate(all="ignore"):
+        r[:, 0] *= f32(x)
+        r[:, 1] *= f32(y)
+        r[:, 2] *= f32(z)
     return r
+
+
+def _libm():
+    """The C library's sinf and cosf: Mesa calls them, and they are not always the
+    correctly rounded result that float32(math.sin(x)) gives (1 ulp off at 13 degrees)."""
+    try:
+        import ctypes
+        import ctypes.util
+        m = ctypes.CDLL(ctypes.util.find_library("m") or "libm.so.6")
+        for fn in (m.sinf, m.cosf):
+            fn.restype, fn.argtypes = ctypes.c_float, [ctypes.c_float]
+        return m.sinf, m.cosf
+    except (OSError, AttributeError):   # no C library to call: correctly rounded instead
+        return math.sin, math.cos
+
+
+_SINF, _COSF = _libm()
 
 
 def _sinf_cosf(angle):
     a = float(f32(float(f32(angle)) * math.pi / 180.0))
-    return f32(math.sin(a)), f32(math.cos(a))
+    if not math.isfinite(a):
+        return f32("nan"), f32("nan")
+    return f32(_SINF(a)), f32(_COSF(a))
 
 
 def rotation(angle, x, y, z):
     """Mesa's rotation matrix, or None where Mesa leaves the matrix unchanged."""
-    angle, x, y, z = f32(angle), f32(x), f32(y), f32(z)
+    with np.errstate(all="ignore"):
+        return _rotation(*(f32(v) for v in (angle, x, y, z)))
+
+
+def _rotation(angle, x, y, z):
     if angle == 0:
         return None
     s, c = _sinf_cosf(angle)
@@ -64,7 +100,7 @@ def rotation(angle, x, y, z):
         r[1, 2], r[2, 1] = (s, -s) if x < 0 else (-s, s)
     else:
         mag = f32(math.sqrt(f32(f32(x * x) + f32(y * y)) + f32(z * z)))
-        if not mag > f32(1.0e-4):
+        if mag <= f32(1.0e-4):      # NaN goes on, as in Mesa
             return None
         x, y, z = x / mag, y / mag, z / mag
         one_c = f32(1) - c
@@ -220,8 +256,10 @@ def glu_unproject(win, model, proj, viewport):
     inv = _glu_invert(proj.astype(np.float64) @ model.astype(np.float64))
     if inv is None:
         return None
-    v = np.array([(win[0] - viewport[0]) / viewport[2], (win[1] - viewport[1]) / viewport[3], win[2], 1.0])
-    v = inv @ (v * 2 - 1)
-    if v[3] == 0.0:
-        return None
-    return tuple(float(c) for c in v[:3] / v[3])
+    vp = np.asarray(viewport, dtype=np.float64)
+    with np.errstate(all="ignore"):     # a zero-size viewport gives NaN, as in libGLU
+        v = np.array([(win[0] - vp[0]) / vp[2], (win[1] - vp[1]) / vp[3], win[2], 1.0])
+        v = inv @ (v * 2 - 1)
+        if v[3] == 0.0:
+            return None
+        return tuple(float(c) for c in v[:3] / v[3])

@@ -138,24 +138,21 @@ def _material_content(buf, prog):
         else:
             fmt.append("16x")
     return (buf, " ".join(fmt), *names)
-STRIDE = 4 + B.ATTR_WIDTH   # floats per vertex: position, then the attributes
-
-
-def pack(pos, attrs):
-    return np.ascontiguousarray(np.hstack([pos, attrs]), dtype=np.float32)
+_COLUMNS = {"a_color": slice(0, 4), "a_normal": slice(4, 7), "a_tex": slice(7, 11)}   # of B's attributes
 
 
 class Geometry:
     """Vertices in a GPU buffer plus their draws: a flushed batch, a shape, a display list."""
 
     def __init__(self, renderer, pos, attrs, runs, materials=None):
+        self.ctx = renderer.ctx
         self.pos = pos
         self.attrs = attrs
         self.segments = B.assemble(runs)
-        self.vbo = renderer.ctx.buffer(pack(pos, attrs).tobytes()) if len(pos) else None
+        self.vbos = {}      # vertex buffers by the attributes they hold (Geometry.buffer)
         # glMaterial between glBegin/glEnd: per-vertex materials (Lighting.take_vertex_materials)
         self.vm, self.mvbo = 0, None
-        if materials is not None and self.vbo is not None:
+        if materials is not None and len(pos):
             self.mvbo = renderer.ctx.buffer(np.ascontiguousarray(materials[0], np.float32).tobytes())
             self.vm = materials[1]
         self.ibos = {}
@@ -173,8 +170,19 @@ class Geometry:
     def _has_quads(self, i):
         return any(g[0] == B.QUADS for g in self.segments[i][1])
 
+    def buffer(self, names):
+        """A vertex buffer of just the attributes `names` (in _ATTRS' order), packed the
+        first time a program asks: llvmpipe's vertex fetch costs by the byte, and a
+        floor's 32-byte vertices draw in half the time of all attributes' 60."""
+        buf = self.vbos.get(names)
+        if buf is None:
+            cols = [self.pos if n == "a_pos" else self.attrs[:, _COLUMNS[n]] for n in names]
+            data = np.ascontiguousarray(np.hstack(cols), np.float32)
+            buf = self.vbos[names] = self.ctx.buffer(data.tobytes())
+        return buf
+
     def release(self):
-        for o in list(self.vaos.values()) + list(self.ibos.values()) + [self.vbo, self.mvbo]:
+        for o in list(self.vaos.values()) + list(self.ibos.values()) + list(self.vbos.values()) + [self.mvbo]:
             if o is not None:
                 o.release()
 
@@ -287,7 +295,7 @@ class Renderer:
         self.draw(state, geo, uniform_color=True)
 
     def draw(self, state, geo, uniform_color=False):
-        if geo.vbo is None:
+        if not len(geo.pos):
             return
         self.apply(state)
         mvp = mx.mul(state.projection, state.modelview)
@@ -333,14 +341,9 @@ class Renderer:
                 geo.ibos[slot] = ibo
         vao = geo.vaos.get((key, slot))
         if vao is None:
-            fmt, names = [], []
-            for name, size in _ATTRS:
-                if name in prog:
-                    fmt.append(f"{size // 4}f")
-                    names.append(name)
-                else:
-                    fmt.append(f"{size}x")
-            content = [(geo.vbo, " ".join(fmt), *names)]
+            names = tuple(name for name, _ in _ATTRS if name in prog)
+            fmt = " ".join(f"{size // 4}f" for name, size in _ATTRS if name in names)
+            content = [(geo.buffer(names), fmt, *names)]
             if geo.mvbo is not None and any(f"a_m{k}" in prog for k in range(9)):
                 content.append(_material_content(geo.mvbo, prog))
             vao = self.ctx.vertex_array(prog, content, index_buffer=ibo, index_element_size=4)

@@ -10,7 +10,7 @@ import math
 import numpy as np
 
 from . import matrices as mx
-from .batch import Recorder
+from .batch import Recorder, as_number
 from .enums import GL
 from .lighting import Lighting
 
@@ -51,7 +51,7 @@ def _floats(values):
     try:
         return tuple(float(v) for v in values)
     except (TypeError, ValueError):
-        return tuple(v if isinstance(v, float) else 0.0 for v in values)
+        return tuple(as_number(v) for v in values)
 
 
 def clamp01(v):

@@ -208,8 +208,8 @@ def assert_logs_match(ours, ref, atol=1e-6):
         if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
             assert a is not None and b is not None, (name, a, b)
             assert np.shape(a) == np.shape(b), (name, a, b)
-            scale = max(1.0, float(np.abs(b).max(initial=0)))
-            assert np.allclose(a, b, rtol=2e-7 * 4, atol=atol * scale), (name, a, b)
+            scale = max(1.0, float(np.abs(b[np.isfinite(b)]).max(initial=0)))
+            assert np.allclose(a, b, rtol=2e-7 * 4, atol=atol * scale, equal_nan=True), (name, a, b)
         else:
             assert a == b, (name, a, b)
 

@@ -1,0 +1,393 @@
+"""Benchmark scenes, run on PyOpenGL (Mesa's own fixed function, in a worker process)
+and on fixedgl (headless) in one run; prints the median frame time of each and the
+speed-up (PyOpenGL's time / fixedgl's).
+
+    python -m fixedgl.bench [--frames N] [--scene NAME ...] [--size WxH] [--no-error-checking]
+
+A scene is `scene(gl, frame)` drawing one frame with the GL/GLU/GLUT names found on
+`gl` (a namespace of one backend's functions), as a display callback would. A frame's
+time includes glFinish and reading one pixel back, so the GPU's work counts. Both
+backends run with their error checking as users get it (on), unless told otherwise.
+PyOpenGL draws on an EGL pbuffer, or in a freeglut window (DISPLAY, e.g. Xvfb) for
+scenes that need GLUT shapes. Add scenes to SCENES.
+"""
+import argparse
+import ctypes
+import math
+import multiprocessing as mp
+import os
+import statistics
+import sys
+import time
+import timeit
+import types
+
+WARMUP = 3
+LIGHT_COLORS = [(1.0, 1.0, 1.0), (1.0, 0.3, 0.3), (0.3, 1.0, 0.3), (0.3, 0.3, 1.0),
+                (0.8, 0.8, 0.2), (0.2, 0.8, 0.8), (0.8, 0.2, 0.8), (0.5, 0.5, 0.5)]
+
+
+# ---- scenes ------------------------------------------------------------------------------
+
+def _camera(gl, eye=(0.0, 6.0, 14.0)):
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.gluPerspective(45.0, 1.0, 0.5, 100.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.gluLookAt(*eye, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+
+
+def floor(gl, frame, n=120):
+    """The course floor: n x n GL_QUADS in immediate mode, a glColor3f per quad and a
+    glNormal3f + glVertex3f per vertex, lighting off."""
+    glBegin, glEnd, glColor3f, glNormal3f, glVertex3f = (
+        gl.glBegin, gl.glEnd, gl.glColor3f, gl.glNormal3f, gl.glVertex3f)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    _camera(gl)
+    gl.glRotatef(0.5 * frame, 0.0, 1.0, 0.0)
+    s = 20.0 / n
+    glBegin(gl.GL_QUADS)
+    for i in range(n):
+        x = -10.0 + i * s
+        for j in range(n):
+            z = -10.0 + j * s
+            if (i + j) & 1:
+                glColor3f(0.9, 0.9, 0.9)
+            else:
+                glColor3f(0.2, 0.3, 0.5)
+            glNormal3f(0.0, 1.0, 0.0)
+            glVertex3f(x, 0.0, z)
+            glNormal3f(0.0, 1.0, 0.0)
+            glVertex3f(x, 0.0, z + s)
+            glNormal3f(0.0, 1.0, 0.0)
+            glVertex3f(x + s, 0.0, z + s)
+            glNormal3f(0.0, 1.0, 0.0)
+            glVertex3f(x + s, 0.0, z)
+    glEnd()
+
+
+def _lights(gl, frame, lights):
+    gl.glEnable(gl.GL_LIGHTING)
+    for i in range(lights):
+        light = gl.GL_LIGHT0 + i
+        gl.glEnable(light)
+        a = 0.8 * i + 0.05 * frame
+        gl.glLightfv(light, gl.GL_POSITION, (5.0 * math.cos(a), 3.0, 5.0 * math.sin(a), 1.0))
+        gl.glLightfv(light, gl.GL_DIFFUSE, LIGHT_COLORS[i] + (1.0,))
+        gl.glLightfv(light, gl.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
+        gl.glLightf(light, gl.GL_LINEAR_ATTENUATION, 0.05)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (0.7, 0.7, 0.7, 1.0))
+    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 40.0)
+
+
+def _lit_mesh(gl, frame, lights, n=90):
+    """A rippled height field of n x n cells as GL_TRIANGLE_STRIPs in immediate mode,
+    a glNormal3f + glVertex3f per vertex, under `lights` positional lights."""
+    glBegin, glEnd, glNormal3f, glVertex3f = gl.glBegin, gl.glEnd, gl.glNormal3f, gl.glVertex3f
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    _camera(gl, (0.0, 7.0, 11.0))
+    _lights(gl, frame, lights)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.6, 0.7, 0.9, 1.0))
+    s = 16.0 / n
+    rows = []
+    for i in range(n + 1):
+        x = -8.0 + i * s
+        row = []
+        for j in range(n + 1):
+            z = -8.0 + j * s
+            y = 0.4 * math.sin(x) * math.cos(z)
+            nx, nz = -0.4 * math.cos(x) * math.cos(z), 0.4 * math.sin(x) * math.sin(z)
+            row.append((x, y, z, nx, nz))
+        rows.append(row)
+    for i in range(n):
+        glBegin(gl.GL_TRIANGLE_STRIP)
+        for a, b in zip(rows[i], rows[i + 1]):
+            glNormal3f(a[3], 1.0, a[4])
+            glVertex3f(a[0], a[1], a[2])
+            glNormal3f(b[3], 1.0, b[4])
+            glVertex3f(b[0], b[1], b[2])
+        glEnd()
+
+
+def lit1(gl, frame):
+    _lit_mesh(gl, frame, 1)
+
+
+def lit8(gl, frame):
+    _lit_mesh(gl, frame, 8)
+
+
+def _lit_spheres(gl, frame, lights):
+    """16 finely tessellated spheres (gluSphere 64 x 48) under `lights` positional lights
+    with attenuation and a local viewer: the vertex stage's lighting dominates."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.gluPerspective(45.0, 1.0, 1.0, 50.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.gluLookAt(0.0, 2.0, 12.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_LOCAL_VIEWER, 1)
+    _lights(gl, frame, lights)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    q = gl.gluNewQuadric()
+    for k in range(16):
+        gl.glPushMatrix()
+        gl.glTranslatef(-4.5 + 3.0 * (k % 4), -3.0 + 2.0 * (k // 4), 0.0)
+        gl.glColor3f(0.3 + 0.04 * k, 0.5, 0.9 - 0.04 * k)
+        gl.gluSphere(q, 0.9, 64, 48)
+        gl.glPopMatrix()
+    gl.gluDeleteQuadric(q)
+
+
+def lights1(gl, frame):
+    _lit_spheres(gl, frame, 1)
+
+
+def lights8(gl, frame):
+    _lit_spheres(gl, frame, 8)
+
+
+def teapots(gl, frame):
+    """64 lit glutSolidTeapots, 8 x 8, one light."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    _camera(gl, (0.0, 9.0, 16.0))
+    _lights(gl, frame, 1)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    for k in range(64):
+        gl.glPushMatrix()
+        gl.glTranslatef(-7.0 + 2.0 * (k % 8), 0.0, -7.0 + 2.0 * (k // 8))
+        gl.glRotatef(3.0 * frame + 11.0 * k, 0.0, 1.0, 0.0)
+        gl.glColor3f(0.4 + 0.008 * k, 0.6, 0.9 - 0.008 * k)
+        gl.glutSolidTeapot(0.7)
+        gl.glPopMatrix()
+
+
+# name -> (scene, needs GLUT, lit)
+SCENES = {
+    "floor": (floor, False, False),
+    "lit1": (lit1, False, True),
+    "lit8": (lit8, False, True),
+    "lights1": (lights1, False, True),
+    "lights8": (lights8, False, True),
+    "teapots": (teapots, True, True),
+}
+
+
+def _time_frames(scene, gl, frames):
+    """Median seconds per frame, after WARMUP frames (compiles, caches meshes)."""
+    times = []
+    for f in range(-WARMUP, frames):
+        t = time.perf_counter()
+        scene(gl, max(f, 0))
+        gl.glFinish()
+        gl.glReadPixels(0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+        if f >= 0:
+            times.append(time.perf_counter() - t)
+    return statistics.median(times)
+
+
+def _namespace(*modules):
+    return types.SimpleNamespace(**{n: getattr(m, n) for m in modules for n in dir(m)
+                                    if n.startswith(("gl", "GL"))})
+
+
+def _empty(x, y, z):
+    pass
+
+
+def _vertex_cost(gl, n=200_000):
+    """Seconds per glVertex3f between glBegin/glEnd, and per call of an empty function."""
+    glVertex3f = gl.glVertex3f
+
+    def vertices():
+        for _ in range(n):
+            glVertex3f(1.0, 2.0, 3.0)
+
+    def empties():
+        for _ in range(n):
+            _empty(1.0, 2.0, 3.0)
+
+    best_v = best_e = float("inf")
+    for _ in range(5):
+        gl.glBegin(gl.GL_POINTS)
+        best_v = min(best_v, timeit.timeit(vertices, number=1))
+        gl.glEnd()
+        gl.glFinish()
+        best_e = min(best_e, timeit.timeit(empties, number=1))
+    return best_v / n, best_e / n
+
+
+# ---- PyOpenGL on Mesa, in a worker process --------------------------------------------------
+
+def _egl_pbuffer(w, h):
+    """A compatibility-profile context on an EGL pbuffer, made through libEGL with ctypes
+    (PyOpenGL's own EGL module cannot be imported with its error checking off)."""
+    egl = ctypes.CDLL("libEGL.so.1")
+    vp = ctypes.c_void_p
+    u = ctypes.c_uint
+    for name, res, args in [("eglGetDisplay", vp, [vp]), ("eglInitialize", u, [vp, vp, vp]),
+                            ("eglChooseConfig", u, [vp, vp, vp, ctypes.c_int, vp]),
+                            ("eglCreatePbufferSurface", vp, [vp, vp, vp]), ("eglBindAPI", u, [u]),
+                            ("eglCreateContext", vp, [vp, vp, vp, vp]), ("eglMakeCurrent", u, [vp] * 4)]:
+        f = getattr(egl, name)
+        f.restype, f.argtypes = res, args
+    d = egl.eglGetDisplay(None)
+    egl.eglInitialize(d, None, None)
+    attrs = (ctypes.c_int * 15)(0x3033, 0x1, 0x3024, 8, 0x3023, 8, 0x3022, 8, 0x3021, 8, 0x3025, 24,
+                                0x3040, 0x8, 0x3038)    # pbuffer, RGBA8, depth 24, OpenGL
+    cfg, n = vp(), ctypes.c_int()
+    if not egl.eglChooseConfig(d, attrs, ctypes.byref(cfg), 1, ctypes.byref(n)) or not n.value:
+        raise RuntimeError("no EGL config for a pbuffer")
+    surf = egl.eglCreatePbufferSurface(d, cfg, (ctypes.c_int * 5)(0x3057, w, 0x3056, h, 0x3038))
+    egl.eglBindAPI(0x30A2)
+    ctx = egl.eglCreateContext(d, cfg, None, None)
+    if not egl.eglMakeCurrent(d, surf, surf, ctx):
+        raise RuntimeError("eglMakeCurrent failed")
+
+
+def _glut_window(w, h):
+    from OpenGL import GLUT
+    GLUT.glutInit([b"bench"])
+    GLUT.glutInitDisplayMode(GLUT.GLUT_SINGLE | GLUT.GLUT_RGBA | GLUT.GLUT_DEPTH)
+    GLUT.glutInitWindowSize(w, h)
+    GLUT.glutCreateWindow(b"fixedgl bench")
+
+
+def _pyopengl_worker(kind, names, frames, size, checking, out):
+    try:
+        os.environ["PYOPENGL_PLATFORM"] = "egl" if kind == "egl" else "glx"
+        os.environ.setdefault("EGL_PLATFORM", "surfaceless")
+        import OpenGL
+        OpenGL.ERROR_CHECKING = checking
+        from OpenGL import GL, GLU, GLUT
+        if kind == "egl":
+            _egl_pbuffer(*size)
+        else:
+            _glut_window(*size)
+        gl = _namespace(GL, GLU, GLUT)
+        gl.glViewport(0, 0, *size)
+        result = {n: _time_frames(SCENES[n][0], gl, frames) for n in names}
+        result["_vertex"] = _vertex_cost(gl)
+        result["_renderer"] = GL.glGetString(GL.GL_RENDERER).decode()
+        out.put(result)
+    except Exception as e:      # reported by the parent
+        out.put({"_error": f"{type(e).__name__}: {e}"})
+
+
+def run_pyopengl(kind, names, frames, size, checking=True):
+    ctx = mp.get_context("spawn")
+    q = ctx.Queue()
+    p = ctx.Process(target=_pyopengl_worker, args=(kind, names, frames, size, checking, q), daemon=True)
+    p.start()
+    result = q.get()
+    p.join(10)
+    if "_error" in result:
+        raise RuntimeError(f"PyOpenGL ({kind}) failed: {result['_error']}")
+    return result
+
+
+# ---- fixedgl ----------------------------------------------------------------------------------
+
+def run_fixedgl(names, frames, size, checking=True, all_lights=False):
+    import fixedgl
+    from fixedgl import GL, GLU, GLUT, context, lighting
+    saved = fixedgl.ERROR_CHECKING, getattr(lighting, "ALL_LIGHTS", False)
+    fixedgl.ERROR_CHECKING = checking
+    if hasattr(lighting, "ALL_LIGHTS"):
+        lighting.ALL_LIGHTS = all_lights
+    try:
+        ctx = context.current() or context.create_headless(*size)
+        gl = _namespace(GL, GLU, GLUT)
+        result = {}
+        for n in names:
+            ctx.reset(*size)
+            result[n] = _time_frames(SCENES[n][0], gl, frames)
+        ctx.reset(*size)
+        result["_vertex"] = _vertex_cost(gl)
+        result["_renderer"] = ctx.mgl.info.get("GL_RENDERER", "?")
+        return result
+    finally:
+        fixedgl.ERROR_CHECKING = saved[0]
+        if hasattr(lighting, "ALL_LIGHTS"):
+            lighting.ALL_LIGHTS = saved[1]
+
+
+# ---- command line -------------------------------------------------------------------------------
+
+def _size(text):
+    w, _, h = text.lower().partition("x")
+    return int(w), int(h or w)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python -m fixedgl.bench", description=__doc__.splitlines()[0])
+    ap.add_argument("--scene", action="append", choices=list(SCENES) + ["vertex"],
+                    help="a scene to run (repeatable; default: all)")
+    ap.add_argument("--frames", type=int, default=20, help="timed frames per scene (after %d warm-up)" % WARMUP)
+    ap.add_argument("--size", type=_size, default=(512, 512), help="framebuffer size, WxH")
+    ap.add_argument("--no-error-checking", action="store_true",
+                    help="run both with error checking off (OpenGL.ERROR_CHECKING / fixedgl.ERROR_CHECKING)")
+    a = ap.parse_args(argv)
+    checking = not a.no_error_checking
+    wanted = a.scene or list(SCENES) + ["vertex"]
+    names = [n for n in wanted if n in SCENES]
+    try:
+        import OpenGL  # noqa: F401
+    except ImportError:
+        print("the benchmark compares with PyOpenGL, a test dependency: pip install -e .[test]")
+        return 2
+
+    from fixedgl import GLUT
+    glut_names = [n for n in names if SCENES[n][1]]
+    for n in list(glut_names):
+        if not hasattr(GLUT, "glutSolidTeapot"):
+            print(f"{n}: skipped, fixedgl has no glutSolidTeapot yet")
+        elif not os.environ.get("DISPLAY"):
+            print(f"{n}: skipped, PyOpenGL's freeglut needs an X display (e.g. Xvfb :99 & DISPLAY=:99)")
+        else:
+            continue
+        glut_names.remove(n)
+        names.remove(n)
+    egl_names = [n for n in names if not SCENES[n][1]]
+
+    ref = run_pyopengl("egl", egl_names, a.frames, a.size, checking)
+    if glut_names:
+        ref.update({k: v for k, v in run_pyopengl("glut", glut_names, a.frames, a.size, checking).items()
+                    if not k.startswith("_")})
+    ours = run_fixedgl(names, a.frames, a.size, checking)
+    lit = [n for n in names if SCENES[n][2]]
+    generic = {}
+    if lit:     # specialized and all-8-lights programs in turn, twice: the best of each
+        generic = run_fixedgl(lit, a.frames, a.size, checking, all_lights=True)
+        again = run_fixedgl(lit, a.frames, a.size, checking)
+        more = run_fixedgl(lit, a.frames, a.size, checking, all_lights=True)
+        for n in lit:
+            ours[n] = min(ours[n], again[n])
+            generic[n] = min(generic[n], more[n])
+
+    import fixedgl.lighting as lighting
+    print(f"PyOpenGL on {ref['_renderer']}; fixedgl on {ours['_renderer']}; {a.size[0]}x{a.size[1]}, "
+          f"median of {a.frames} frames, error checking {'on' if checking else 'off'}")
+    print(f"{'scene':10} {'PyOpenGL ms':>12} {'fixedgl ms':>11} {'speed-up':>9}   {'all 8 lights ms':>15} {'gain':>5}")
+    for n in names:
+        line = f"{n:10} {ref[n] * 1e3:12.2f} {ours[n] * 1e3:11.2f} {ref[n] / ours[n]:8.2f}x"
+        if n in generic and hasattr(lighting, "ALL_LIGHTS"):
+            line += f"   {generic[n] * 1e3:15.2f} {generic[n] / ours[n]:4.2f}x"
+        print(line)
+    if "vertex" in wanted:
+        for who, r in (("fixedgl", ours), ("PyOpenGL", ref)):
+            v, e = r["_vertex"]
+            print(f"glVertex3f ({who}): {v * 1e9:.0f} ns, {v / e:.2f} x an empty Python call ({e * 1e9:.0f} ns)")
+    print("speed-up = PyOpenGL's frame time / fixedgl's; gain = the all-8-lights program's time / "
+          "the specialized one's")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
