@@ -39,7 +39,8 @@ class Context:
     def __init__(self, mgl, width, height, stencil=False, double=False):
         from .pipeline import Renderer
         self.mgl = mgl
-        self.gl = RawGL(mgl.mglo._context.load)
+        clip_control = mgl.version_code >= 450 or "GL_ARB_clip_control" in mgl.extensions
+        self.gl = RawGL(mgl.mglo._context.load, ["glClipControl"] if clip_control else [])
         self.stencil = stencil
         self.double = double
         self.width = self.height = 0
@@ -96,6 +97,7 @@ class Context:
             self._attach_depth_stencil(width, height)
         self.fbo.use()
         self.width, self.height = width, height
+        self.state.renderer.height = height
         self.state.renderer.applied = None
 
     def _attach_depth_stencil(self, width, height):
@@ -113,11 +115,18 @@ class Context:
         attach(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, rb.value)
         self._stencil_rb = rb.value
 
+    @property
+    def top_first(self):
+        """Whether the framebuffer stores its top row first (see Renderer.top_first)."""
+        return self.state.renderer.top_first
+
     def read(self, x, y, w, h, components=4, dtype="f1"):
-        """Pixels bottom-up as numpy (h, w, components), after drawing what is pending."""
+        """Pixels of the window rectangle, bottom row first as glReadPixels gives them."""
         self.state.flush()
-        data = self.fbo.read(viewport=(x, y, w, h), components=components, dtype=dtype, alignment=1)
-        return np.frombuffer(data, dtype=np.uint8 if dtype == "f1" else np.float32).reshape(h, w, components)
+        rect = self.state.renderer.flipped((x, y, w, h))
+        data = self.fbo.read(viewport=rect, components=components, dtype=dtype, alignment=1)
+        px = np.frombuffer(data, dtype=np.uint8 if dtype == "f1" else np.float32).reshape(h, w, components)
+        return px[::-1] if self.top_first else px
 
     def image(self):
         """The whole frame as RGBA uint8, top row first (for PNG output)."""

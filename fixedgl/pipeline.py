@@ -124,6 +124,7 @@ class Programs:
         return prog
 
 
+GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE = 0x8CA2, 0x935E
 MESH_CACHE = 512               # shapes kept in GPU buffers
 _ATTRS = (("a_pos", 16), ("a_color", 16), ("a_normal", 12), ("a_tex", 16))
 
@@ -221,6 +222,11 @@ class Renderer:
         self.gl = gl
         self.programs = Programs(ctx)
         self.applied = None
+        self.height = 0           # the framebuffer's, set by the context
+        # Where the GL has clip control, the framebuffer is stored top row first
+        # (glClipControl(GL_UPPER_LEFT)), as Mesa stores a window: the rasterizer
+        # then breaks ties on edges exactly as it does for a window.
+        self.top_first = gl.ClipControl is not None
         self.draws = 0            # draw calls issued (tests and benchmarks read it)
         self.meshes = OrderedDict()   # cached Geometry of shapes, by the caller's key, LRU
         self.last_batch = None        # (Recorder.snapshot(), Geometry) of the last big batch
@@ -232,8 +238,10 @@ class Renderer:
         if self.applied == state.version:
             return
         gl, c = self.gl, state.caps
-        gl.Viewport(*state.viewport)
-        gl.Scissor(*state.scissor)
+        if self.top_first:
+            gl.ClipControl(GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE)
+        gl.Viewport(*self.flipped(state.viewport))
+        gl.Scissor(*self.flipped(state.scissor))
         self._cap(GL["GL_SCISSOR_TEST"], c[GL["GL_SCISSOR_TEST"]])
         self._cap(GL["GL_DEPTH_TEST"], c[GL["GL_DEPTH_TEST"]])
         gl.DepthFunc(state.depth_func)
@@ -245,6 +253,11 @@ class Renderer:
         gl.LineWidth(raster_size(state.line_width, False))
         gl.PointSize(raster_size(state.point_size))
         self.applied = state.version
+
+    def flipped(self, rect):
+        """A window rectangle (x, y from the bottom, w, h) as stored in the framebuffer."""
+        x, y, w, h = rect
+        return (x, self.height - y - h, w, h) if self.top_first else rect
 
     def _cap(self, cap, on):
         (self.gl.Enable if on else self.gl.Disable)(cap)

@@ -12,13 +12,17 @@ _SIGNATURES = {
     "glReadPixels": "iiiieep", "glPixelStorei": "ei", "glBindFramebuffer": "ei",
     "glFlush": "", "glFinish": "", "glProvokingVertex": "e",
 }
+_OPTIONAL = {"glClipControl": "ee"}     # GL 4.5 / ARB_clip_control; absent on macOS
 
 
 class RawGL:
-    def __init__(self, load):
-        for name, sig in _SIGNATURES.items():
-            addr = load(name)
+    def __init__(self, load, optional=()):
+        """optional: the names of _OPTIONAL the context supports (others stay None)."""
+        for name, sig in list(_SIGNATURES.items()) + list(_OPTIONAL.items()):
+            addr = load(name) if name in _SIGNATURES or name in optional else None
             if not addr:
-                raise RuntimeError(f"GL entry point {name} is missing")
-            fn = ctypes.CFUNCTYPE(None, *(_T[c] for c in sig))(addr)
-            setattr(self, name[2:], fn)
+                if name in _SIGNATURES:
+                    raise RuntimeError(f"GL entry point {name} is missing")
+                setattr(self, name[2:], None)
+                continue
+            setattr(self, name[2:], ctypes.CFUNCTYPE(None, *(_T[c] for c in sig))(addr))

@@ -156,7 +156,8 @@ class WindowContext(Context):
         gl.Disable(GL_SCISSOR_TEST)                    # the scissor test clips blits
         gl.BindFramebuffer(GL_READ_FRAMEBUFFER, self.fbo.glo)
         gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0)
-        self._blit(0, 0, self.width, self.height, 0, 0, fw, fh, GL_COLOR_BUFFER_BIT, GL_NEAREST)
+        top, bottom = (fh, 0) if self.top_first else (0, fh)
+        self._blit(0, 0, self.width, self.height, 0, top, fw, bottom, GL_COLOR_BUFFER_BIT, GL_NEAREST)
         self.fbo.use()
         self.state.renderer.applied = None             # raster state is set again on the next draw
 

@@ -201,12 +201,8 @@ def exact_diagonal_scene(gl):
     _primitive(gl, "GL_LINES", [(-0.9, 0.9, 0), (-0.9, -0.9, 0)], None)
 
 
-@pytest.mark.xfail(reason="a line at exactly 45 degrees on screen: which axis is major is a "
-                          "tie that the last bit of the transformed positions decides; our "
-                          "shader's transform and Mesa's fixed-function program differ by an "
-                          "ulp here (the matrices are identical), so the colour ramp is laid "
-                          "half a pixel apart: 35 pixels 2 levels off", strict=True)
 def test_exact_diagonal_line(reference):
+    """Which axis is major is a tie decided by the last bit of the transformed positions."""
     compare(reference, exact_diagonal_scene)
 
 

@@ -14,14 +14,6 @@ from tests.harness import compare
 HAS_LIGHTING = hasattr(fixedgl.GL, "glLightfv")
 needs_lighting = pytest.mark.skipif(not HAS_LIGHTING, reason="fixedgl.GL has no glLightfv yet (lighting not landed)")
 
-# Coincident lines (the wire teapot's patch seams; a polygon edge shared by two
-# triangles, drawn once for each in opposite directions) tie in depth: Mesa
-# rasterizes its window (y down) and keeps the first line drawn; fixedgl's y-up
-# framebuffer interpolates a reversed line's depth with other rounding, so the
-# second sometimes wins. Visible only where the two lines' colours differ (lit, or
-# flat-shaded edges). Rendering fixedgl's frame y-flipped makes these cases match.
-LINE_DEPTH_TIES = pytest.mark.xfail(reason="coincident lines tie in depth: fixedgl rasterizes y-up, Mesa's "
-                                    "window y-down, so the tie goes the other way at a few pixels")
 # libGLU 9.0.2 never fills the normal caches it reads for GLU_FLAT with GLU_POINT or
 # GLU_SILHOUETTE (gluSphere, gluCylinder): the reference lights stack garbage.
 GLU_UNINITIALISED = "libGLU reads uninitialised normal caches for GLU_FLAT with GLU_POINT/GLU_SILHOUETTE"
@@ -383,9 +375,9 @@ LIT_SHAPES = [s for s in GLUT_SHAPES if s[0] != "Cube" or s[1] == (1.3,)]
 @needs_lighting
 @pytest.mark.parametrize("solid", [True, False], ids=["solid", "wire"])
 @pytest.mark.parametrize("name,args", LIT_SHAPES, ids=[f"{n}-{_id(a)}" for n, a in LIT_SHAPES])
-def test_lit_glut_shape(glut_reference, request, name, args, solid):
-    if name == "Teapot" and not solid:
-        request.applymarker(LINE_DEPTH_TIES)
+def test_lit_glut_shape(glut_reference, name, args, solid):
+    """The wire teapot's patch seams are coincident lines: their depth ties break as
+    on Mesa's window only because the framebuffer is stored top row first."""
     _compare_lit_glut(glut_reference, name, args, solid)
 
 
@@ -405,11 +397,9 @@ def test_lit_flat_shading(glut_reference, name, args):
 @pytest.mark.parametrize("name,args", [("Sphere", (1.1, 12, 8)), ("Torus", (0.3, 0.8, 10, 14)), ("Teapot", (1.0,))],
                          ids=lambda v: _id(v))
 @pytest.mark.parametrize("shade", ["GL_SMOOTH", "GL_FLAT"])
-def test_lit_polygon_mode_line(glut_reference, request, name, args, shade):
+def test_lit_polygon_mode_line(glut_reference, name, args, shade):
     """Flat: every edge of a triangle takes its provoking vertex's colour, so a shared
-    edge is drawn twice (in opposite directions) in two colours."""
-    if name == "Teapot" or (name, shade) == ("Sphere", "GL_FLAT"):
-        request.applymarker(LINE_DEPTH_TIES)
+    edge is drawn twice (in opposite directions) in two colours, tying in depth."""
     _compare_lit_glut(glut_reference, name, args, polygon_mode=POLYGON_MODES["line"], shade=shade)
 
 
