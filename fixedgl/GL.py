@@ -15,7 +15,7 @@ from .state import State as _State
 globals().update(_ENUMS)
 
 _s = None          # the current State
-_va = _ca = _na = _vn = None   # its recorder's vertex, colour and normal appends, vertex count
+_va = _ca = _na = _vn = None   # its recorder's vertex extend, colour and normal appends, vertex count
 _C = _N = None                 # its recorder's colour and normal lists
 _unchecked = False  # between glBegin and glEnd as PyOpenGL counts them: no error checks
 
@@ -24,7 +24,7 @@ def _bind(state):
     global _s, _va, _ca, _na, _vn, _C, _N, _unchecked
     _s = state
     rec = state.rec
-    _va, _ca, _na, _vn = rec.V.append, rec.C.append, rec.N.append, rec.V.__len__
+    _va, _ca, _na, _vn = rec.V.extend, rec.C.append, rec.N.append, rec.count
     _C, _N = rec.C, rec.N
     _unchecked = False
 

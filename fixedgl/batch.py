@@ -1,6 +1,6 @@
 """Immediate-mode recording and primitive assembly.
 
-glVertex appends a position tuple to a list; nothing else happens per vertex.
+glVertex extends a flat list with x, y, z, w; nothing else happens per vertex.
 glColor and glNormal append (first vertex, values) to a list of their own; other
 attribute calls record a whole attribute tuple and the vertex it starts at. At
 flush the lists are packed with
@@ -32,7 +32,7 @@ class Recorder:
     """The vertices of the glBegin/glEnd blocks not yet drawn."""
 
     def __init__(self, attrs):
-        self.V = []            # (x, y, z, w) per vertex
+        self.V = []            # x, y, z, w of each vertex, flat (no tuple per vertex to free)
         self.C = [(0,) + tuple(attrs[0:4])]   # (first vertex, r, g, b, a) per glColor
         self.N = [(0,) + tuple(attrs[4:7])]   # (first vertex, x, y, z) per glNormal
         self.attrs = [attrs]   # attribute tuples, in the order they were set (their
@@ -46,16 +46,20 @@ class Recorder:
     def __bool__(self):
         return bool(self.runs)
 
+    def count(self):
+        """Vertices recorded, in closed runs or not."""
+        return len(self.V) >> 2
+
     def set_attrs(self, attrs):
         """New current attributes, for the vertices from now on."""
-        if self.marks[-1] == len(self.V):
+        if self.marks[-1] == self.count():
             self.attrs[-1] = attrs
         else:
             self.attrs.append(attrs)
-            self.marks.append(len(self.V))
+            self.marks.append(self.count())
 
     def _truncate(self, k):
-        del self.V[k:]
+        del self.V[4 * k:]
         marks = self.marks
         for j in range(len(marks) - 1, -1, -1):
             if marks[j] <= k:
@@ -68,7 +72,7 @@ class Recorder:
                 stream[j] = (k,) + stream[j][1:]
 
     def begin(self, mode):
-        if len(self.V) > self.n:          # vertices given outside glBegin/glEnd
+        if self.count() > self.n:         # vertices given outside glBegin/glEnd
             self._truncate(self.n)
         self.mode = mode
         self.start = self.n
@@ -76,8 +80,8 @@ class Recorder:
     def end(self):
         mode, start = self.mode, self.start
         self.mode = None
-        count = add_run(self.runs, mode, start, len(self.V) - start)
-        if count < len(self.V) - start:
+        count = add_run(self.runs, mode, start, self.count() - start)
+        if count < self.count() - start:
             self._truncate(start + count)
         self.n = start + count
 
@@ -85,7 +89,7 @@ class Recorder:
         """What the closed runs hold, as lists to compare with `==` (Renderer.draw_batch
         keeps the last batch's to reuse its GPU buffers when a frame repeats it)."""
         n = self.n
-        V = self.V if len(self.V) == n else self.V[:n]
+        V = self.V if len(self.V) == 4 * n else self.V[:4 * n]
         return (self.runs, V, _used(self.C), _used(self.N), self.attrs, self.marks)
 
     def snapshot(self):
@@ -112,9 +116,9 @@ class Recorder:
         """Pack and clear: (positions (n,4), attributes (n,11), runs)."""
         n = self.n
         try:
-            pos = np.fromiter(chain.from_iterable(self.V[:n]), np.float32, 4 * n).reshape(n, 4)
+            pos = np.array(self.V[:4 * n], np.float32).reshape(n, 4)
         except (TypeError, ValueError):
-            pos = _salvage(self.V[:n])
+            pos = _salvage(self.V[:4 * n]).reshape(n, 4)
         ids = np.searchsorted(np.array(self.marks), np.arange(n), side="right") - 1
         attrs = np.array(self.attrs, dtype=np.float32).reshape(-1, ATTR_WIDTH)[ids]
         attrs[:, 0:4] = _stream(self.C, n, 4)
@@ -142,22 +146,16 @@ def _stream(entries, n, width):
     return a[np.searchsorted(a[:, 0], np.arange(n), side="right") - 1, 1:]
 
 
-def as_number(c):
+def as_number(c, bad=0.0):
     try:
         return float(c)
     except (TypeError, ValueError):
-        return 0.0
+        return bad
 
 
-def _salvage(vertices):
-    """Positions from vertices some of which are not numbers: those become NaN (not drawn)."""
-    out = np.full((len(vertices), 4), np.nan, np.float32)
-    for i, v in enumerate(vertices):
-        try:
-            out[i] = [float(c) for c in v]
-        except (TypeError, ValueError):
-            pass
-    return out
+def _salvage(values):
+    """Coordinates some of which are not numbers: those become NaN (not drawn)."""
+    return np.array([as_number(c, np.nan) for c in values], np.float32)
 
 
 def add_run(runs, mode, start, count):

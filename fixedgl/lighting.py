@@ -439,8 +439,8 @@ def _finite(a):
 def _normal_matrix(mv):
     """(rows of the normal matrix as bytes, rescale factor): the upper 3x3 of the
     inverse transpose of the full modelview; the identity where it is singular."""
-    inv = mx.inverse(mv).astype(f32)
-    rows = _finite(np.ascontiguousarray(inv[:3, :3].T))
+    inv = mx.inverse3(mv)
+    rows = _finite(np.ascontiguousarray(inv.T))
     f = inv[2, 0] * inv[2, 0] + inv[2, 1] * inv[2, 1] + inv[2, 2] * inv[2, 2]
     scale = 1.0 if not f >= 1e-12 else float(f32(1) / np.sqrt(f))
     return rows.tobytes(), scale if math.isfinite(scale) else 1.0

@@ -159,6 +159,22 @@ def inverse(m):
     return inv if np.isfinite(inv).all() else np.identity(4)
 
 
+def inverse3(m):
+    """The upper 3x3 of Mesa's inverse (the normal matrix's transpose), float32 (3,3)."""
+    (a, b, c, _), (d, e, f, _), (g, h, i, _), last = m.tolist()
+    if last != [0.0, 0.0, 0.0, 1.0]:
+        return inverse(m)[:3, :3].astype(f32)
+    A, B, C = e * i - f * h, f * g - d * i, d * h - e * g
+    det = a * A + b * B + c * C
+    if not abs(det) >= 1e-25 or not math.isfinite(det):
+        return np.identity(3, dtype=f32)
+    r = 1.0 / det
+    inv = np.array([[A * r, (c * h - b * i) * r, (b * f - c * e) * r],
+                    [B * r, (a * i - c * g) * r, (c * d - a * f) * r],
+                    [C * r, (b * g - a * h) * r, (a * e - b * d) * r]])
+    return inv.astype(f32) if np.isfinite(inv).all() else np.identity(3, dtype=f32)
+
+
 class MatrixStack:
     """One of GL's matrix stacks; the top is replaced, never changed in place."""
 

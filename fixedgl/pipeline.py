@@ -145,11 +145,24 @@ _COLUMNS = {"a_color": slice(0, 4), "a_normal": slice(4, 7), "a_tex": slice(7, 1
 class Geometry:
     """Vertices in a GPU buffer plus their draws: a flushed batch, a shape, a display list."""
 
-    def __init__(self, renderer, pos, attrs, runs, materials=None):
+    def __init__(self, renderer, pos, attrs, runs, materials=None, shared=False):
         self.ctx = renderer.ctx
         self.pos = pos
         self.attrs = attrs
         self.segments = B.assemble(runs)
+        # shared: store each distinct vertex once (a shape's strips and triangles repeat
+        # them), so the vertex stage runs once per vertex as for freeglut's glDrawElements.
+        self.remap = None
+        self.gpu = (pos, attrs)
+        if shared and len(pos) and materials is None:
+            _, first, inverse = np.unique(np.hstack([pos, attrs]), axis=0,
+                                          return_index=True, return_inverse=True)
+            if len(first) < len(pos):
+                order = np.argsort(first)           # keep the order of first use
+                rank = np.empty_like(order)
+                rank[order] = np.arange(len(order))
+                self.remap = rank[inverse.reshape(-1)]
+                self.gpu = (pos[first[order]], attrs[first[order]])
         self.vbos = {}      # vertex buffers by the attributes they hold (Geometry.buffer)
         # glMaterial between glBegin/glEnd: per-vertex materials (Lighting.take_vertex_materials)
         self.vm, self.mvbo = 0, None
@@ -177,7 +190,8 @@ class Geometry:
         floor's 32-byte vertices draw in half the time of all attributes' 60."""
         buf = self.vbos.get(names)
         if buf is None:
-            cols = [self.pos if n == "a_pos" else self.attrs[:, _COLUMNS[n]] for n in names]
+            pos, attrs = self.gpu
+            cols = [pos if n == "a_pos" else attrs[:, _COLUMNS[n]] for n in names]
             data = np.ascontiguousarray(np.hstack(cols), np.float32)
             buf = self.vbos[names] = self.ctx.buffer(data.tobytes())
         return buf
@@ -300,7 +314,7 @@ class Renderer:
         geo = self.meshes.get(key)
         if geo is None:
             pos, attrs, runs = B.pack_primitives(build(), state.normal, state.tex)
-            geo = self.meshes[key] = Geometry(self, pos, attrs, runs)
+            geo = self.meshes[key] = Geometry(self, pos, attrs, runs, shared=True)
             if len(self.meshes) > MESH_CACHE:
                 self.meshes.popitem(last=False)[1].release()
         else:
@@ -349,6 +363,8 @@ class Renderer:
             return
         ibo = geo.ibos.get(slot)
         if ibo is None:
+            if geo.remap is not None:
+                idx = geo.remap[idx]
             ibo = self.ctx.buffer(np.ascontiguousarray(idx, dtype=np.uint32).tobytes())
             if slot is not None:
                 geo.ibos[slot] = ibo

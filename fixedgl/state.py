@@ -87,7 +87,7 @@ class State:
         self.clear_stencil = 0
         self.viewport = (0, 0, width, height)
         self.scissor = (0, 0, width, height)
-        self.version = 0                # bumped by each change that affects drawing
+        self.version = 0                # bumped by each change to the raster state
         self.bits = {"depth": 24, "stencil": 0, "double": False}   # the framebuffer's, set by the context
 
     # ---- errors ---------------------------------------------------------
@@ -111,14 +111,16 @@ class State:
             return True
         return False
 
-    def changing(self):
-        """Call before a change that affects drawing; False inside glBegin/glEnd."""
+    def changing(self, raster=False):
+        """Call before a change that affects drawing; False inside glBegin/glEnd.
+        raster: the change is to state the renderer sets on the GL (Renderer.apply)."""
         if self.rec.mode is not None:
             self.fail(E_OP)
             return False
         if self.rec:
             self.flush()
-        self.version += 1
+        if raster:
+            self.version += 1
         return True
 
     def flush(self):
@@ -143,10 +145,10 @@ class State:
         self.rec.set_attrs(_NO_COLOR_NORMAL + self.tex)
 
     def set_color(self, r, g, b, a):
-        self.rec.C.append((len(self.rec.V), float(r), float(g), float(b), float(a)))
+        self.rec.C.append((self.rec.count(), float(r), float(g), float(b), float(a)))
 
     def set_normal(self, x, y, z):
-        self.rec.N.append((len(self.rec.V), float(x), float(y), float(z)))
+        self.rec.N.append((self.rec.count(), float(x), float(y), float(z)))
 
     def set_texcoord(self, s, t, r, q):
         self.tex = (float(s), float(t), float(r), float(q))
@@ -174,7 +176,7 @@ class State:
         if self.rec.mode is not None:
             return self.fail(E_OP)
         if self.caps[cap] != on:
-            self.changing()
+            self.changing(raster=True)
             if cap == GL["GL_COLOR_MATERIAL"]:
                 self.light.color_material_changed()
             self.caps[cap] = on
@@ -273,7 +275,7 @@ class State:
 
     def _set(self, attr, value):
         if getattr(self, attr) != value:
-            if not self.changing():
+            if not self.changing(raster=True):
                 return E_OP
             setattr(self, attr, value)
         elif self.outside():
