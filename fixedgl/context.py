@@ -137,10 +137,14 @@ class Context:
         self.state.flush()
 
     def release(self):
+        """Free the GL context. GL calls then go to a state with no context (nothing is
+        drawn) until another context is made current."""
         global _current
         self.mgl.release()
         if _current is self:
             _current = None
+            from . import GL
+            GL._bind(State())
 
 
 def create_headless(width=300, height=300, stencil=False, double=False):

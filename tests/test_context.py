@@ -105,3 +105,17 @@ def test_huge_batch_is_drawn_in_parts(ctx):
     glEnd()
     img = frame()
     assert img[24, 32, 0] == 255 and img[36, 48, 0] == 255
+
+
+def test_released_context_is_not_drawn_into():
+    a = context.create_headless(32, 32)
+    b = context.create_headless(16, 16)
+    b.release()
+    glClear(GL_COLOR_BUFFER_BIT)        # no current context: nothing happens, nothing crashes
+    triangle(0.0, 0.8)
+    glFinish()
+    a.make_current()
+    glClearColor(1, 0, 0, 1)
+    glClear(GL_COLOR_BUFFER_BIT)
+    assert glReadPixels(0, 0, 1, 1, GL_RGB, GL_UNSIGNED_BYTE) == b"\xff\x00\x00"
+    a.release()
