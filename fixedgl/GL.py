@@ -184,32 +184,32 @@ for _name in ("glVertex2", "glVertex3", "glVertex4", "glNormal3", "glColor3", "g
 
 # ---- state calls ------------------------------------------------------------------
 
-def _call(name, method, *pre):
+def _call(name, method):
     """A thin entry point: call the State method, raise on the error it sets."""
     def f(*args):
         if not _inside():
-            getattr(_s, method)(*pre, *args)
+            getattr(_s, method)(*args)
         if _s.error:        # PyOpenGL checks glGetError after each call
             _check(_s.error, f)
     _define(name, f)
 
 
-for _name, _method, _pre in [
-    ("glMatrixMode", "set_matrix_mode", ()),
-    ("glLoadIdentity", "load_identity", ()), ("glPushMatrix", "push_matrix", ()),
-    ("glPopMatrix", "pop_matrix", ()), ("glTranslatef", "translate", ()),
-    ("glTranslated", "translate", ()), ("glScalef", "scale", ()), ("glScaled", "scale", ()),
-    ("glRotatef", "rotate", ()), ("glRotated", "rotate", ()), ("glFrustum", "frustum", ()),
-    ("glOrtho", "ortho", ()), ("glShadeModel", "set_shade_model", ()),
-    ("glPointSize", "set_point_size", ()), ("glLineWidth", "set_line_width", ()),
-    ("glPolygonMode", "set_polygon_mode", ()), ("glCullFace", "set_cull_face", ()),
-    ("glFrontFace", "set_front_face", ()), ("glDepthFunc", "set_depth_func", ()),
-    ("glDepthMask", "set_depth_mask", ()), ("glColorMask", "set_color_mask", ()),
-    ("glClearColor", "set_clear_color", ()), ("glClearDepth", "set_clear_depth", ()),
-    ("glClearStencil", "set_clear_stencil", ()), ("glViewport", "set_viewport", ()),
-    ("glScissor", "set_scissor", ()), ("glClear", "clear", ()), ("glFinish", "finish", ()),
+for _name, _method in [
+    ("glMatrixMode", "set_matrix_mode"),
+    ("glLoadIdentity", "load_identity"), ("glPushMatrix", "push_matrix"),
+    ("glPopMatrix", "pop_matrix"), ("glTranslatef", "translate"),
+    ("glTranslated", "translate"), ("glScalef", "scale"), ("glScaled", "scale"),
+    ("glRotatef", "rotate"), ("glRotated", "rotate"), ("glFrustum", "frustum"),
+    ("glOrtho", "ortho"), ("glShadeModel", "set_shade_model"),
+    ("glPointSize", "set_point_size"), ("glLineWidth", "set_line_width"),
+    ("glPolygonMode", "set_polygon_mode"), ("glCullFace", "set_cull_face"),
+    ("glFrontFace", "set_front_face"), ("glDepthFunc", "set_depth_func"),
+    ("glDepthMask", "set_depth_mask"), ("glColorMask", "set_color_mask"),
+    ("glClearColor", "set_clear_color"), ("glClearDepth", "set_clear_depth"),
+    ("glClearStencil", "set_clear_stencil"), ("glViewport", "set_viewport"),
+    ("glScissor", "set_scissor"), ("glClear", "clear"), ("glFinish", "finish"),
 ]:
-    _call(_name, _method, *_pre)
+    _call(_name, _method)
 
 
 def glDisable(cap):
@@ -286,7 +286,7 @@ def glGetError():
 
 _MATRICES = (GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_TEXTURE_MATRIX)
 # Values Mesa's glGetIntegerv maps from [-1, 1] to the integer range (its FLOAT_TO_INT);
-# other float state is rounded (IROUND). Lighting may add its colours here.
+# other float state is rounded (IROUND).
 INT_NORMALIZED = set(_MATRICES) | {GL_CURRENT_COLOR, GL_CURRENT_NORMAL, GL_COLOR_CLEAR_VALUE,
                                    GL_DEPTH_CLEAR_VALUE, GL_DEPTH_RANGE, GL_LIGHT_MODEL_AMBIENT}
 _INT_MIN = -2147483648.0
@@ -300,11 +300,15 @@ def _as_int(a, pname):
         if pname not in (GL_DEPTH_CLEAR_VALUE, GL_DEPTH_RANGE):   # Mesa holds these in double
             a = a.astype(np.float32).astype(np.float64)
         if pname in INT_NORMALIZED:
-            v = np.trunc(a * 2147483647.0)
-            return np.where((v >= _INT_MIN) & (v <= 2147483647.0), v, _INT_MIN).astype(np.int32)
+            return _clamp_int32(np.trunc(a * 2147483647.0))
         r = np.sign(a) * np.floor(np.abs(a) + 0.5)
         r = np.where(np.abs(r) < 2.0 ** 63, r, 0.0)
         return (r.astype(np.int64) & 0xFFFFFFFF).astype(np.uint32).view(np.int32)
+
+
+def _clamp_int32(a):
+    """Whole numbers as GLint, as an x86 float-to-int cast gives them: INT_MIN out of range."""
+    return np.where((a >= _INT_MIN) & (a <= 2147483647.0), a, _INT_MIN).astype(np.int32)
 
 
 def _getter(name, dtype):
@@ -384,9 +388,6 @@ def glReadPixels(x, y, width, height, format, type, array=None):
     return np.stack([lum8 if c == "L" else px[..., c] for c in chans], -1).tobytes()
 
 
-__all__ = [n for n in globals() if n.startswith(("gl", "GL_")) or n == "GLError"]
-
-
 # ---- lighting
 
 # Parameters that are colours: integer forms map to [-1, 1] (Mesa's INT_TO_FLOAT and FLOAT_TO_INT).
@@ -416,8 +417,7 @@ def _to_ints(v, pname, rounded=()):
             a = a * 2147483647.0
         if pname in rounded:
             a = np.sign(a) * np.floor(np.abs(a) + 0.5)
-        a = np.trunc(a)
-        return np.where((a >= -2147483648.0) & (a <= 2147483647.0), a, -2147483648.0).astype(np.int32)
+        return _clamp_int32(np.trunc(a))
 
 
 def _lighting_call(name, method, convert=None, scalar=False):

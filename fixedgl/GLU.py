@@ -57,6 +57,7 @@ def gluUnProject(winX, winY, winZ, model=None, proj=None, view=None):
 
 # ---- shapes: GLU quadrics, built as libGLU builds them and cached in GPU buffers
 
+from . import pipeline as _pipeline
 from . import shapes as _shapes  # noqa: E402
 
 
@@ -122,7 +123,7 @@ def _quadric(name, build, flat_inherits=False):
             # libGLU draws in immediate mode: its last normal and texcoord stay current.
             last = _left_current.get(key)
             if last is None:
-                if len(_left_current) >= 512:
+                if len(_left_current) >= _pipeline.MESH_CACHE:
                     _left_current.pop(next(iter(_left_current)))
                 last = _left_current[key] = _last_attributes(make())
             if last[0] is not None:

@@ -5,7 +5,7 @@ glColor and glNormal append (first vertex, values) to a list of their own; other
 attribute calls record a whole attribute tuple and the vertex it starts at. At
 flush the lists are packed with
 numpy once, and each run of glBegin/glEnd is assembled into indices, vectorized
-over all runs of one mode. Display lists and GLUT shapes reuse the same path.
+over all runs of one mode. GLUT shapes reuse the same path (pack_primitives).
 
 Every element is emitted with its provoking vertex last, so GL's default
 last-vertex convention gives flat shading as GL 1.x specifies it (GL_POLYGON
@@ -87,20 +87,21 @@ class Recorder:
 
     def recorded(self):
         """What the closed runs hold, as lists to compare with `==` (Renderer.draw_batch
-        keeps the last batch's to reuse its GPU buffers when a frame repeats it)."""
-        n = self.n
-        V = self.V if len(self.V) == 4 * n else self.V[:4 * n]
-        return (self.runs, V, _used(self.C), _used(self.N), self.attrs, self.marks)
+        keeps the last batch's to reuse its GPU buffers when a frame repeats it).
+        The vertices come last: they are the costliest to compare."""
+        n = 4 * self.n
+        V = self.V if len(self.V) == n else self.V[:n]
+        return (self.runs, self.marks, _used(self.C), _used(self.N), self.attrs, V)
 
     def snapshot(self):
-        """recorded(), copied (shallow: the tuples are shared, never changed)."""
-        return tuple(r[:] for r in self.recorded()[1:]) + ([r[:] for r in self.runs],)
+        """recorded(), copied (the tuples inside are shared: they never change)."""
+        runs, *rest = self.recorded()
+        return ([r[:] for r in runs], *(r[:] for r in rest))
 
     def same_as(self, snap):
         """Whether the closed runs hold exactly what `snap` (a snapshot) held."""
-        runs, V, C, N, attrs, marks = self.recorded()
-        return (runs == snap[5] and marks == snap[4] and len(V) == len(snap[0])
-                and C == snap[1] and N == snap[2] and attrs == snap[3] and V == snap[0])
+        now = self.recorded()
+        return len(now[5]) == len(snap[5]) and now == snap
 
     def discard(self):
         """Clear as take() does, without packing."""
@@ -205,8 +206,8 @@ def pack_primitives(prims, normal, tex):
 
 # ---- assembly ------------------------------------------------------------
 
-def _spans(starts, counts):
-    """For runs (start, count): the run index and the local index of each element."""
+def _spans(counts):
+    """For runs of `counts` elements: the run index and the local index of each element."""
     total = int(counts.sum())
     run = np.repeat(np.arange(len(counts)), counts)
     local = np.arange(total) - np.repeat(np.cumsum(counts) - counts, counts)
@@ -214,55 +215,48 @@ def _spans(starts, counts):
 
 
 def _elements(mode, starts, counts, flat=False):
-    """Index arrays for runs of one mode.
-
-    Returns (kind, idx, poly): kind 0 points (k,), 1 lines (k,2), 2 triangles
-    (k,3); poly gives the polygon each triangle belongs to, local to this call.
-    """
+    """Index arrays for runs of one mode: points (k,), lines (k,2) or triangles (k,3)."""
     s = np.asarray(starts, dtype=np.int64)
     c = np.asarray(counts, dtype=np.int64)
     if mode == POINTS:
-        run, j = _spans(s, c)
-        return 0, s[run] + j, None
+        run, j = _spans(c)
+        return s[run] + j
     if mode == LINES:
-        run, j = _spans(s, c // 2)
+        run, j = _spans(c // 2)
         b = s[run] + 2 * j
-        return 1, np.stack([b, b + 1], 1), None
+        return np.stack([b, b + 1], 1)
     if mode in (LINE_STRIP, LINE_LOOP):
-        run, j = _spans(s, c - 1)
+        run, j = _spans(c - 1)
         b = s[run] + j
         seg = np.stack([b, b + 1], 1)
         if mode == LINE_LOOP:   # closing segment: its provoking vertex is the first
             close = np.stack([s + c - 1, s], 1)
-            ends = np.cumsum(c - 1)
-            seg = np.insert(seg, ends, close, axis=0)
-        return 1, seg, None
+            seg = np.insert(seg, np.cumsum(c - 1), close, axis=0)
+        return seg
     if mode == TRIANGLES:
-        run, j = _spans(s, c // 3)
+        run, j = _spans(c // 3)
         b = s[run] + 3 * j
-        t = np.stack([b, b + 1, b + 2], 1)
-        return 2, t, np.arange(len(t))
+        return np.stack([b, b + 1, b + 2], 1)
     if mode == TRIANGLE_STRIP:
-        run, j = _spans(s, c - 2)
+        run, j = _spans(c - 2)
         b = s[run] + j
         odd = (j & 1).astype(bool)
-        t = np.stack([np.where(odd, b + 1, b), np.where(odd, b, b + 1), b + 2], 1)
-        return 2, t, np.arange(len(t))
-    if mode == TRIANGLE_FAN:
-        run, j = _spans(s, c - 2)
+        return np.stack([np.where(odd, b + 1, b), np.where(odd, b, b + 1), b + 2], 1)
+    if mode in (TRIANGLE_FAN, POLYGON):
+        run, j = _spans(c - 2)
         b = s[run] + j
-        t = np.stack([s[run], b + 1, b + 2], 1)
-        return 2, t, np.arange(len(t))
+        if mode == TRIANGLE_FAN:
+            return np.stack([s[run], b + 1, b + 2], 1)
+        return np.stack([b + 1, b + 2, s[run]], 1)      # provoking: the polygon's first
     if mode in (QUADS, QUAD_STRIP):
         if mode == QUADS:
-            run, j = _spans(s, c // 4)
+            run, j = _spans(c // 4)
             b = s[run] + 4 * j
             v0, v1, v2, v3 = b, b + 1, b + 2, b + 3
         else:
-            run, j = _spans(s, c // 2 - 1)
+            run, j = _spans(c // 2 - 1)
             b = s[run] + 2 * j
             v0, v1, v2, v3 = b, b + 1, b + 3, b + 2
-        q = np.arange(len(b))
         # Outline v0 v1 v2 v3. GL's provoking vertex is the quad's last one:
         # v3 for quads, v2 (= 2j+3) for strips; each triangle ends with it.
         # Mesa splits smooth quads along v0-v2 and flat ones along v1-v3; `flat` may
@@ -273,12 +267,7 @@ def _elements(mode, starts, counts, flat=False):
             t = np.where(np.asarray(flat)[:, None, None], v13, v02) if np.ndim(flat) else (v13 if flat else v02)
         else:
             t = np.stack([np.stack([v0, v1, v2], 1), np.stack([v3, v0, v2], 1)], 1)
-        return 2, t.reshape(-1, 3), np.repeat(q, 2)
-    if mode == POLYGON:
-        run, j = _spans(s, c - 2)
-        b = s[run] + j
-        t = np.stack([b + 1, b + 2, s[run]], 1)
-        return 2, t, run
+        return t.reshape(-1, 3)
     raise ValueError(mode)
 
 
@@ -302,7 +291,7 @@ def indices(groups, flat=False):
     """The element indices of one segment's groups, concatenated in order
     (flat: for all groups, or a list with each group's, see _elements)."""
     flats = flat if isinstance(flat, list) else [flat] * len(groups)
-    parts = [_elements(mode, st, ct, f)[1] for (mode, st, ct), f in zip(groups, flats)]
+    parts = [_elements(mode, st, ct, f) for (mode, st, ct), f in zip(groups, flats)]
     return parts[0] if len(parts) == 1 else np.concatenate(parts)
 
 
@@ -316,23 +305,19 @@ def unfilled(groups):
         s = np.asarray(st, dtype=np.int64)
         c = np.asarray(ct, dtype=np.int64)
         if mode in (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN):
-            t = _elements(mode, s, c)[1]
+            t = _elements(mode, s, c)
             f = np.ones(t.shape, bool)
-        elif mode in (QUADS, QUAD_STRIP):
-            if mode == QUADS:   # (0,1,3) (1,2,3)
-                run, j = _spans(s, c // 4)
-                b = s[run] + 4 * j
-                t = np.stack([np.stack([b, b + 1, b + 3], 1), np.stack([b + 1, b + 2, b + 3], 1)], 1)
-            else:               # (2,0,3) (0,1,3) of each quad 0,1,2,3 of the strip
-                run, j = _spans(s, c // 2 - 1)
-                b = s[run] + 2 * j
-                t = np.stack([np.stack([b + 2, b, b + 3], 1), np.stack([b, b + 1, b + 3], 1)], 1)
-            t = t.reshape(-1, 3)
+        elif mode == QUADS:     # (0,1,3) (1,2,3), as flat quads are split
+            t = _elements(mode, s, c, True)
+            f = np.tile(np.array([[1, 0, 1], [1, 1, 0]], bool), (len(t) // 2, 1))
+        elif mode == QUAD_STRIP:  # (2,0,3) (0,1,3) of each quad 0,1,2,3 of the strip
+            run, j = _spans(c // 2 - 1)
+            b = s[run] + 2 * j
+            t = np.stack([np.stack([b + 2, b, b + 3], 1), np.stack([b, b + 1, b + 3], 1)], 1).reshape(-1, 3)
             f = np.tile(np.array([[1, 0, 1], [1, 1, 0]], bool), (len(b), 1))
         else:                   # POLYGON: fan (i+1, i+2, 0)
-            run, j = _spans(s, c - 2)
-            b = s[run] + j
-            t = np.stack([b + 1, b + 2, s[run]], 1)
+            t = _elements(mode, s, c)
+            run, j = _spans(c - 2)
             f = np.zeros(t.shape, bool)
             f[:, 0] = True
             f[j == 0, 2] = True

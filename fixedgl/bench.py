@@ -297,10 +297,9 @@ def run_pyopengl(kind, names, frames, size, checking=True):
 def run_fixedgl(names, frames, size, checking=True, all_lights=False):
     import fixedgl
     from fixedgl import GL, GLU, GLUT, context, lighting
-    saved = fixedgl.ERROR_CHECKING, getattr(lighting, "ALL_LIGHTS", False)
+    saved = fixedgl.ERROR_CHECKING, lighting.ALL_LIGHTS
     fixedgl.ERROR_CHECKING = checking
-    if hasattr(lighting, "ALL_LIGHTS"):
-        lighting.ALL_LIGHTS = all_lights
+    lighting.ALL_LIGHTS = all_lights
     try:
         ctx = context.current() or context.create_headless(*size)
         gl = _namespace(GL, GLU, GLUT)
@@ -313,9 +312,7 @@ def run_fixedgl(names, frames, size, checking=True, all_lights=False):
         result["_renderer"] = ctx.mgl.info.get("GL_RENDERER", "?")
         return result
     finally:
-        fixedgl.ERROR_CHECKING = saved[0]
-        if hasattr(lighting, "ALL_LIGHTS"):
-            lighting.ALL_LIGHTS = saved[1]
+        fixedgl.ERROR_CHECKING, lighting.ALL_LIGHTS = saved
 
 
 # ---- command line -------------------------------------------------------------------------------
@@ -343,17 +340,12 @@ def main(argv=None):
         print("the benchmark compares with PyOpenGL, a test dependency: pip install -e .[test]")
         return 2
 
-    from fixedgl import GLUT
     glut_names = [n for n in names if SCENES[n][1]]
-    for n in list(glut_names):
-        if not hasattr(GLUT, "glutSolidTeapot"):
-            print(f"{n}: skipped, fixedgl has no glutSolidTeapot yet")
-        elif not os.environ.get("DISPLAY"):
+    if glut_names and not os.environ.get("DISPLAY"):
+        for n in glut_names:
             print(f"{n}: skipped, PyOpenGL's freeglut needs an X display (e.g. Xvfb :99 & DISPLAY=:99)")
-        else:
-            continue
-        glut_names.remove(n)
-        names.remove(n)
+            names.remove(n)
+        glut_names = []
     egl_names = [n for n in names if not SCENES[n][1]]
 
     ref = run_pyopengl("egl", egl_names, a.frames, a.size, checking)
@@ -371,13 +363,12 @@ def main(argv=None):
             ours[n] = min(ours[n], again[n])
             generic[n] = min(generic[n], more[n])
 
-    import fixedgl.lighting as lighting
     print(f"PyOpenGL on {ref['_renderer']}; fixedgl on {ours['_renderer']}; {a.size[0]}x{a.size[1]}, "
           f"median of {a.frames} frames, error checking {'on' if checking else 'off'}")
     print(f"{'scene':10} {'PyOpenGL ms':>12} {'fixedgl ms':>11} {'speed-up':>9}   {'all 8 lights ms':>15} {'gain':>5}")
     for n in names:
         line = f"{n:10} {ref[n] * 1e3:12.2f} {ours[n] * 1e3:11.2f} {ref[n] / ours[n]:8.2f}x"
-        if n in generic and hasattr(lighting, "ALL_LIGHTS"):
+        if n in generic:
             line += f"   {generic[n] * 1e3:15.2f} {generic[n] / ours[n]:4.2f}x"
         print(line)
     if "vertex" in wanted:

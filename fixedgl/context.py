@@ -17,8 +17,7 @@ from .state import State
 _current = None
 
 GL_RENDERBUFFER, GL_FRAMEBUFFER = 0x8D41, 0x8D40
-GL_RGBA8, GL_DEPTH_COMPONENT24, GL_DEPTH24_STENCIL8 = 0x8058, 0x81A6, 0x88F0
-GL_COLOR_ATTACHMENT0, GL_DEPTH_ATTACHMENT, GL_DEPTH_STENCIL_ATTACHMENT = 0x8CE0, 0x8D00, 0x821A
+GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL_ATTACHMENT = 0x88F0, 0x821A
 
 INSTALL_HINT = ("install Mesa's EGL and software drivers: "
                 "apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri "
@@ -27,10 +26,6 @@ INSTALL_HINT = ("install Mesa's EGL and software drivers: "
 
 def current():
     return _current
-
-
-def current_state():
-    return _current.state if _current is not None else None
 
 
 class Context:
@@ -67,18 +62,20 @@ class Context:
         """Bind this context's GL context and framebuffer (another one was current)."""
         self.mgl.__enter__()
         if self.fbo is not None:
-            self.fbo.use()
-            self.state.renderer.applied = None
+            self.rebind()
 
-    def reset(self, width=None, height=None):
-        """Start over with default GL state (and a new size), keeping the GL context."""
-        state = self._new_state(*self.state.viewport[2:])
+    def rebind(self):
+        """Draw into this context's framebuffer again (after a blit or a context switch)."""
+        self.fbo.use()
+        self.state.renderer.applied = None     # the raster state is set again on the next draw
+
+    def reset(self, width, height):
+        """Start over with default GL state at a new size, keeping the GL context."""
+        self.resize(width, height)
+        state = self._new_state(self.width, self.height)
         state.renderer = self.state.renderer
         state.renderer.applied = None
         self.state = state
-        if width is not None:
-            self.resize(width, height)
-            state.viewport = state.scissor = (0, 0, self.width, self.height)
         self.make_current()
 
     def resize(self, width, height):
@@ -86,46 +83,40 @@ class Context:
         width, height = max(int(width), 1), max(int(height), 1)
         if (width, height) == (self.width, self.height):
             return
-        if self.fbo is not None:
-            for o in (self.fbo, self._color, self._depth):
-                o.release()
+        self._release_buffers()
         m = self.mgl
         self._color = m.renderbuffer((width, height), 4)
-        self._depth = m.depth_renderbuffer((width, height))
+        self._depth = None if self.stencil else m.depth_renderbuffer((width, height))
         self.fbo = m.framebuffer(self._color, self._depth)
-        if self.stencil:
-            self._attach_depth_stencil(width, height)
-        self.fbo.use()
+        if self.stencil:        # moderngl has no depth-stencil renderbuffer: make one
+            self._stencil_rb = self._renderbuffer_calls().make(width, height, self.fbo)
         self.width, self.height = width, height
         self.state.renderer.height = height
-        self.state.renderer.applied = None
+        self.rebind()
 
-    def _attach_depth_stencil(self, width, height):
-        load = self.mgl.mglo._context.load
-        fn = lambda name, *args: ctypes.CFUNCTYPE(None, *args)(load(name))
-        gen = fn("glGenRenderbuffers", ctypes.c_int, ctypes.POINTER(ctypes.c_uint))
-        bind = fn("glBindRenderbuffer", ctypes.c_uint, ctypes.c_uint)
-        storage = fn("glRenderbufferStorage", ctypes.c_uint, ctypes.c_uint, ctypes.c_int, ctypes.c_int)
-        attach = fn("glFramebufferRenderbuffer", ctypes.c_uint, ctypes.c_uint, ctypes.c_uint, ctypes.c_uint)
-        rb = ctypes.c_uint()
-        gen(1, ctypes.byref(rb))
-        bind(GL_RENDERBUFFER, rb.value)
-        storage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height)
-        self.fbo.use()
-        attach(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, rb.value)
-        self._stencil_rb = rb.value
+    def _release_buffers(self):
+        if self.fbo is None:
+            return
+        for o in (self.fbo, self._color, self._depth):
+            if o is not None:
+                o.release()
+        if self.stencil:
+            self._renderbuffer_calls().delete(self._stencil_rb)
+
+    def _renderbuffer_calls(self):
+        return _Renderbuffers(self.mgl.mglo._context.load)
 
     @property
     def top_first(self):
         """Whether the framebuffer stores its top row first (see Renderer.top_first)."""
         return self.state.renderer.top_first
 
-    def read(self, x, y, w, h, components=4, dtype="f1"):
-        """Pixels of the window rectangle, bottom row first as glReadPixels gives them."""
+    def read(self, x, y, w, h):
+        """RGBA pixels of the window rectangle, bottom row first as glReadPixels gives them."""
         self.state.flush()
         rect = self.state.renderer.flipped((x, y, w, h))
-        data = self.fbo.read(viewport=rect, components=components, dtype=dtype, alignment=1)
-        px = np.frombuffer(data, dtype=np.uint8 if dtype == "f1" else np.float32).reshape(h, w, components)
+        data = self.fbo.read(viewport=rect, components=4, alignment=1)
+        px = np.frombuffer(data, dtype=np.uint8).reshape(h, w, 4)
         return px[::-1] if self.top_first else px
 
     def image(self):
@@ -145,6 +136,32 @@ class Context:
             _current = None
             from . import GL
             GL._bind(State())
+
+
+class _Renderbuffers:
+    """The GL calls that make and delete a depth-stencil renderbuffer."""
+
+    def __init__(self, load):
+        fn = lambda name, *args: ctypes.CFUNCTYPE(None, *args)(load(name))
+        u, i = ctypes.c_uint, ctypes.c_int
+        self.gen = fn("glGenRenderbuffers", i, ctypes.POINTER(u))
+        self.free = fn("glDeleteRenderbuffers", i, ctypes.POINTER(u))
+        self.bind = fn("glBindRenderbuffer", u, u)
+        self.storage = fn("glRenderbufferStorage", u, u, i, i)
+        self.attach = fn("glFramebufferRenderbuffer", u, u, u, u)
+
+    def make(self, width, height, fbo):
+        """A DEPTH24_STENCIL8 renderbuffer attached to fbo; its name."""
+        rb = ctypes.c_uint()
+        self.gen(1, ctypes.byref(rb))
+        self.bind(GL_RENDERBUFFER, rb.value)
+        self.storage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height)
+        fbo.use()
+        self.attach(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, rb.value)
+        return rb.value
+
+    def delete(self, name):
+        self.free(1, ctypes.byref(ctypes.c_uint(name)))
 
 
 def create_headless(width=300, height=300, stencil=False, double=False):

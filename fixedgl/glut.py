@@ -107,6 +107,43 @@ _spares = []               # offscreen contexts of destroyed headless windows, f
 _warned = set()            # glutGet enums already warned about
 
 
+# glutGet: what each enum reads (of the loop, and of the current window).
+_GET = {
+    K.ELAPSED_TIME: lambda lp: int(lp.clock.now()),
+    K.INIT_STATE: lambda lp: int(lp.initialized),
+    K.INIT_WINDOW_X: lambda lp: lp.init_pos[0], K.INIT_WINDOW_Y: lambda lp: lp.init_pos[1],
+    K.INIT_WINDOW_WIDTH: lambda lp: lp.init_size[0], K.INIT_WINDOW_HEIGHT: lambda lp: lp.init_size[1],
+    K.INIT_DISPLAY_MODE: lambda lp: lp.display_mode,
+    K.DISPLAY_MODE_POSSIBLE: lambda lp: int(not lp.display_mode & (K.INDEX | K.STEREO | K.LUMINANCE)),
+    K.SCREEN_WIDTH: lambda lp: lp.screen()[0][0], K.SCREEN_HEIGHT: lambda lp: lp.screen()[0][1],
+    K.SCREEN_WIDTH_MM: lambda lp: lp.screen()[1][0], K.SCREEN_HEIGHT_MM: lambda lp: lp.screen()[1][1],
+    K.ACTION_ON_WINDOW_CLOSE: lambda lp: lp.action_on_close,
+    K.VERSION: lambda lp: 30400,          # freeglut 3.4.0
+    K.RENDERING_CONTEXT: lambda lp: K.CREATE_NEW_CONTEXT,
+    K.DIRECT_RENDERING: lambda lp: K.TRY_DIRECT_CONTEXT,
+    K.MENU_NUM_ITEMS: lambda lp: 0,
+    K.SKIP_STALE_MOTION_EVENTS: lambda lp: 0, K.GEOMETRY_VISUALIZE_NORMALS: lambda lp: 0,
+    K.INIT_MAJOR_VERSION: lambda lp: 1, K.INIT_MINOR_VERSION: lambda lp: 0,
+    K.INIT_FLAGS: lambda lp: 0, K.INIT_PROFILE: lambda lp: 0,
+}
+_GET_WINDOW = {
+    K.WINDOW_X: lambda lp, w: lp._position(w)[0], K.WINDOW_Y: lambda lp, w: lp._position(w)[1],
+    K.WINDOW_WIDTH: lambda lp, w: w.ctx.width, K.WINDOW_HEIGHT: lambda lp, w: w.ctx.height,
+    K.WINDOW_BUFFER_SIZE: lambda lp, w: 32, K.WINDOW_DEPTH_SIZE: lambda lp, w: 24,
+    K.WINDOW_STENCIL_SIZE: lambda lp, w: 8 if w.ctx.stencil else 0,
+    K.WINDOW_RED_SIZE: lambda lp, w: 8, K.WINDOW_GREEN_SIZE: lambda lp, w: 8,
+    K.WINDOW_BLUE_SIZE: lambda lp, w: 8, K.WINDOW_ALPHA_SIZE: lambda lp, w: 8,
+    K.WINDOW_DOUBLEBUFFER: lambda lp, w: int(w.ctx.double), K.WINDOW_RGBA: lambda lp, w: 1,
+    K.WINDOW_CURSOR: lambda lp, w: w.cursor, K.FULL_SCREEN: lambda lp, w: int(w.fullscreen),
+    K.WINDOW_BORDER_WIDTH: lambda lp, w: lp._border(w)[0],
+    K.WINDOW_BORDER_HEIGHT: lambda lp, w: lp._border(w)[1],
+}
+_GET_ZERO = {K.WINDOW_ACCUM_RED_SIZE, K.WINDOW_ACCUM_GREEN_SIZE, K.WINDOW_ACCUM_BLUE_SIZE,
+             K.WINDOW_ACCUM_ALPHA_SIZE, K.WINDOW_PARENT, K.WINDOW_NUM_CHILDREN,
+             K.WINDOW_COLORMAP_SIZE, K.WINDOW_NUM_SAMPLES, K.WINDOW_STEREO,
+             K.WINDOW_FORMAT_ID, K.WINDOW_SRGB}
+
+
 def notice(text):
     print(f"fixedgl: {text}", file=sys.stderr, flush=True)
 
@@ -535,8 +572,8 @@ class Loop:
             if ctx.stencil == stencil:
                 del _spares[i]
                 ctx.make_current()              # its GL context, before it makes new buffers
+                ctx.double = double             # before reset: the new state reads it
                 ctx.reset(w, h)
-                ctx.double = double
                 return ctx
         return context.create_headless(w, h, stencil=stencil, double=double)
 
@@ -860,47 +897,13 @@ class Loop:
     def get(self, what):
         """glutGet."""
         self.ensure_init()
+        f = _GET.get(what)
+        if f is not None:
+            return f(self)
         win = self.current
-        ctx = win.ctx if win is not None else None
-        screen, mm = self.screen()
-        values = {
-            K.ELAPSED_TIME: lambda: int(self.clock.now()),
-            K.INIT_STATE: lambda: int(self.initialized),
-            K.INIT_WINDOW_X: lambda: self.init_pos[0], K.INIT_WINDOW_Y: lambda: self.init_pos[1],
-            K.INIT_WINDOW_WIDTH: lambda: self.init_size[0], K.INIT_WINDOW_HEIGHT: lambda: self.init_size[1],
-            K.INIT_DISPLAY_MODE: lambda: self.display_mode,
-            K.DISPLAY_MODE_POSSIBLE: lambda: int(not self.display_mode & (K.INDEX | K.STEREO | K.LUMINANCE)),
-            K.SCREEN_WIDTH: lambda: screen[0], K.SCREEN_HEIGHT: lambda: screen[1],
-            K.SCREEN_WIDTH_MM: lambda: mm[0], K.SCREEN_HEIGHT_MM: lambda: mm[1],
-            K.ACTION_ON_WINDOW_CLOSE: lambda: self.action_on_close,
-            K.VERSION: lambda: 30400,          # freeglut 3.4.0
-            K.RENDERING_CONTEXT: lambda: K.CREATE_NEW_CONTEXT,
-            K.DIRECT_RENDERING: lambda: K.TRY_DIRECT_CONTEXT,
-            K.MENU_NUM_ITEMS: lambda: 0,
-            K.SKIP_STALE_MOTION_EVENTS: lambda: 0, K.GEOMETRY_VISUALIZE_NORMALS: lambda: 0,
-            K.INIT_MAJOR_VERSION: lambda: 1, K.INIT_MINOR_VERSION: lambda: 0,
-            K.INIT_FLAGS: lambda: 0, K.INIT_PROFILE: lambda: 0,
-        }
-        per_window = {
-            K.WINDOW_X: lambda: self._position(win)[0], K.WINDOW_Y: lambda: self._position(win)[1],
-            K.WINDOW_WIDTH: lambda: ctx.width, K.WINDOW_HEIGHT: lambda: ctx.height,
-            K.WINDOW_BUFFER_SIZE: lambda: 32, K.WINDOW_DEPTH_SIZE: lambda: 24,
-            K.WINDOW_STENCIL_SIZE: lambda: 8 if ctx.stencil else 0,
-            K.WINDOW_RED_SIZE: lambda: 8, K.WINDOW_GREEN_SIZE: lambda: 8,
-            K.WINDOW_BLUE_SIZE: lambda: 8, K.WINDOW_ALPHA_SIZE: lambda: 8,
-            K.WINDOW_DOUBLEBUFFER: lambda: int(ctx.double), K.WINDOW_RGBA: lambda: 1,
-            K.WINDOW_CURSOR: lambda: win.cursor, K.FULL_SCREEN: lambda: int(win.fullscreen),
-            K.WINDOW_BORDER_WIDTH: lambda: self._border(win)[0],
-            K.WINDOW_BORDER_HEIGHT: lambda: self._border(win)[1],
-        }
-        zero = (K.WINDOW_ACCUM_RED_SIZE, K.WINDOW_ACCUM_GREEN_SIZE, K.WINDOW_ACCUM_BLUE_SIZE,
-                K.WINDOW_ACCUM_ALPHA_SIZE, K.WINDOW_PARENT, K.WINDOW_NUM_CHILDREN,
-                K.WINDOW_COLORMAP_SIZE, K.WINDOW_NUM_SAMPLES, K.WINDOW_STEREO,
-                K.WINDOW_FORMAT_ID, K.WINDOW_SRGB)
-        if what in values:
-            return values[what]()
-        if what in per_window or what in zero:
-            return per_window[what]() if win is not None and what in per_window else 0
+        f = _GET_WINDOW.get(what)
+        if f is not None or what in _GET_ZERO:
+            return f(self, win) if win is not None and f is not None else 0
         if what not in _warned:
             _warned.add(what)
             notice(f"glutGet(): missing enum handle {what}")

@@ -43,7 +43,6 @@ CAP_NORMALIZE, CAP_RESCALE = GL["GL_NORMALIZE"], GL["GL_RESCALE_NORMAL"]
 # Uniform layout (see shaders/lighting.glsl).
 PER_LIGHT = 13
 LM_SCENE, LM_AMBIENT, LM_MAT, LM_SHININESS, LM_SIZE = 0, 2, 3, 11, 12
-VERTEX_MATERIAL_WIDTH = 36      # floats per vertex: amb, dif, spe, emi front, then back, then shininess f, b
 
 
 def normalized3(v):
@@ -73,7 +72,6 @@ class Lighting:
         self.spot_dir = np.tile(f32([0, 0, -1]), (NLIGHTS, 1))        # eye space
         self.exponent = [0.0] * NLIGHTS
         self.cutoff = [180.0] * NLIGHTS
-        self.cos = [f32(0)] * NLIGHTS
         self.atten = np.tile(f32([1, 0, 0]), (NLIGHTS, 1))
         self.model_ambient = f32([0.2, 0.2, 0.2, 1])
         self.local_viewer = self.two_side = False
@@ -122,9 +120,7 @@ class Lighting:
         if pname == GL_SPOT_CUTOFF:
             if (p < 0 or p > 90) and p != 180:
                 return s.fail(E_VALUE)
-            e = self._set_scalar(self.cutoff, i, p)
-            self.cos[i] = cos_cutoff(self.cutoff[i])
-            return e
+            return self._set_scalar(self.cutoff, i, p)
         if pname in _ATTEN:
             if p < 0:
                 return s.fail(E_VALUE)
@@ -203,8 +199,7 @@ class Lighting:
         """Keep the current colour in the terms colour material tracks (called before
         GL_COLOR_MATERIAL or its mode changes: the material keeps the last colour)."""
         if self.state.caps[CAP_CM]:
-            for f, t in self.cm_terms:
-                self.mat[f, t] = self.state.color
+            self.mat = self.materials()
             self.serial += 1
 
     # ---- queries ------------------------------------------------------------
@@ -261,11 +256,10 @@ class Lighting:
 
     def materials(self):
         """The material as GL reports it: tracked terms follow the current colour."""
-        if not self.state.caps[CAP_CM]:
-            return self.mat.copy()
         m = self.mat.copy()
-        for f, t in self.cm_terms:
-            m[f, t] = self.state.color
+        if self.state.caps[CAP_CM]:
+            for f, t in self.cm_terms:
+                m[f, t] = self.state.color
         return m
 
     # ---- the shader key and uniforms -------------------------------------------
@@ -355,7 +349,7 @@ class Lighting:
                 lt[i, 3, :3] = normalized3(h)
                 lt[i, 3, 3] = 1
             d = normalized3(normalized3(self.spot_dir[i]))
-            lt[i, 1] = (d[0], d[1], d[2], self.cos[i])
+            lt[i, 1] = (d[0], d[1], d[2], cos_cutoff(self.cutoff[i]))
             lt[i, 2] = (*self.atten[i], self.exponent[i])
             # light x material products (alpha: the material's), then the light colours
             prod = self.color[i][None, :, :] * mat[:, :3, :]

@@ -85,7 +85,7 @@ def clipped_quads(outside, groups):
             flags.append(False)
             continue
         st, ct = np.asarray(starts, np.int64), np.asarray(counts, np.int64)
-        run, j = B._spans(st, ct // 4)
+        run, j = B._spans(ct // 4)
         lo = st[run] + (4 * j // CLIP_SEGMENT) * CLIP_SEGMENT
         hi = np.minimum(lo + CLIP_SEGMENT, st[run] + ct[run])
         flags.append(prefix[hi] - prefix[lo] > 0)
@@ -93,7 +93,7 @@ def clipped_quads(outside, groups):
 
 
 def split_key(flat):
-    """A hashable key for a quad split (bool, or clipped_runs' list)."""
+    """A hashable key for a quad split (bool, or clipped_quads' list)."""
     if isinstance(flat, list):
         return tuple(f if isinstance(f, bool) else np.packbits(f).tobytes() + bytes([len(f) % 8]) for f in flat)
     return bool(flat)
@@ -143,7 +143,7 @@ _COLUMNS = {"a_color": slice(0, 4), "a_normal": slice(4, 7), "a_tex": slice(7, 1
 
 
 class Geometry:
-    """Vertices in a GPU buffer plus their draws: a flushed batch, a shape, a display list."""
+    """Vertices in GPU buffers plus their draws: a flushed batch, or a cached shape."""
 
     def __init__(self, renderer, pos, attrs, runs, materials=None, shared=False):
         self.ctx = renderer.ctx
@@ -173,12 +173,12 @@ class Geometry:
         self.vaos = {}
         self._indices = {}
 
-    def indices(self, i, flat):
-        """Element indices of segment i (cached per quad split: flat, or B.indices' list)."""
-        k = (i, split_key(flat) if self._has_quads(i) else False)
-        idx = self._indices.get(k)
+    def indices(self, i, flat, split):
+        """Element indices of segment i for a quad split (flat, or B.indices' list;
+        split: its split_key), cached."""
+        idx = self._indices.get((i, split))
         if idx is None:
-            idx = self._indices[k] = B.indices(self.segments[i][1], flat)
+            idx = self._indices[(i, split)] = B.indices(self.segments[i][1], flat)
         return idx
 
     def _has_quads(self, i):
@@ -330,17 +330,26 @@ class Renderer:
         fill = pm[0] == pm[1] == GL["GL_FILL"]
         flat = state.shade_model == GL["GL_FLAT"]
         clipped = None
+        programs = {}           # by points or not: the state is the same for every segment
         for i, (cls, groups) in enumerate(geo.segments):
             if cls == 2 and not fill:
                 self._draw_polygon_modes(state, geo, groups, mvp, uniform_color, pm)
-            else:
-                v13 = flat
-                if not flat and geo._has_quads(i):
+                programs.clear()        # it set the uniforms of programs of its own
+                continue
+            v13 = flat
+            if geo._has_quads(i):
+                if not flat:
                     if clipped is None:
                         clipped = outside_clip_volume(geo.pos, mvp)
                     v13 = clipped_quads(clipped, groups)
-                prog, key = self.program(state, mvp, uniform_color, cls == 0, geo.vm)
-                self._elements(geo, prog, key, ("s", i, split_key(v13)), geo.indices(i, v13), cls)
+                split = split_key(v13)
+            else:
+                split = False
+            points = cls == 0
+            if points not in programs:
+                programs[points] = self.program(state, mvp, uniform_color, points, geo.vm)
+            prog, key = programs[points]
+            self._elements(geo, prog, key, ("s", i, split), geo.indices(i, v13, split), cls)
 
     def program(self, state, mvp, uniform_color, points, vertex_material=0):
         """The program for the state, with its uniforms set."""

@@ -8,9 +8,8 @@ _SIGNATURES = {
     "glEnable": "e", "glDisable": "e", "glViewport": "iiii", "glScissor": "iiii",
     "glDepthFunc": "e", "glDepthMask": "b", "glCullFace": "e", "glFrontFace": "e",
     "glLineWidth": "f", "glPointSize": "f", "glClearColor": "ffff", "glClearDepth": "d",
-    "glClearStencil": "i", "glClear": "e", "glColorMask": "bbbb", "glPolygonMode": "ee",
-    "glReadPixels": "iiiieep", "glPixelStorei": "ei", "glBindFramebuffer": "ei",
-    "glFlush": "", "glFinish": "", "glProvokingVertex": "e",
+    "glClearStencil": "i", "glClear": "e", "glColorMask": "bbbb",
+    "glReadPixels": "iiiieep", "glBindFramebuffer": "ei",
 }
 _OPTIONAL = {"glClipControl": "ee"}     # GL 4.5 / ARB_clip_control; absent on macOS
 

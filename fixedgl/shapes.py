@@ -31,6 +31,8 @@ import os
 
 import numpy as np
 
+from .enums import ENUMS
+
 __all__ = [
     "solid_teapot", "wire_teapot", "solid_cube", "wire_cube",
     "solid_sphere", "wire_sphere", "solid_cone", "wire_cone",
@@ -42,13 +44,13 @@ __all__ = [
     "Quadric", "glu_sphere", "glu_cylinder", "glu_disk", "glu_partial_disk",
 ]
 
-GL_POINTS, GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP = 0, 1, 2, 3
-GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN = 4, 5, 6
-GL_QUADS, GL_QUAD_STRIP, GL_POLYGON = 7, 8, 9
-
-GLU_SMOOTH, GLU_FLAT, GLU_NONE = 100000, 100001, 100002
-GLU_POINT, GLU_LINE, GLU_FILL, GLU_SILHOUETTE = 100010, 100011, 100012, 100013
-GLU_OUTSIDE, GLU_INSIDE = 100020, 100021
+(GL_POINTS, GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP, GL_TRIANGLES, GL_TRIANGLE_STRIP,
+ GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP, GL_POLYGON) = (ENUMS[n] for n in (
+    "GL_POINTS", "GL_LINES", "GL_LINE_LOOP", "GL_LINE_STRIP", "GL_TRIANGLES", "GL_TRIANGLE_STRIP",
+    "GL_TRIANGLE_FAN", "GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON"))
+(GLU_SMOOTH, GLU_FLAT, GLU_NONE, GLU_POINT, GLU_LINE, GLU_FILL, GLU_SILHOUETTE, GLU_OUTSIDE,
+ GLU_INSIDE) = (ENUMS["GLU_" + n] for n in (
+    "SMOOTH", "FLAT", "NONE", "POINT", "LINE", "FILL", "SILHOUETTE", "OUTSIDE", "INSIDE"))
 
 F = np.float32
 _PI = math.pi  # C's PI / M_PI as a double

@@ -5,8 +5,6 @@ Mesa does. A method returns the GL error code it set, or None. A change that
 affects drawing flushes the recorded batch first, so each call behaves as if
 it ran in order.
 """
-import math
-
 import numpy as np
 
 from . import matrices as mx
@@ -211,18 +209,12 @@ class State:
         return self._set_top(m)
 
     def mult_matrix(self, m):
-        if self.outside():
-            return E_OP
         return self._set_top(mx.mul(self.stack.top, m))
 
     def translate(self, x, y, z):
-        if self.outside():
-            return E_OP
         return self._set_top(mx.translated(self.stack.top, x, y, z))
 
     def scale(self, x, y, z):
-        if self.outside():
-            return E_OP
         return self._set_top(mx.scaled(self.stack.top, x, y, z))
 
     def rotate(self, angle, x, y, z):

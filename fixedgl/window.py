@@ -143,8 +143,7 @@ class WindowContext(Context):
 
     def _activate(self):
         glfw.make_context_current(self.window)
-        self.fbo.use()
-        self.state.renderer.applied = None
+        self.rebind()
 
     # -- showing the frame ------------------------------------------------------------
 
@@ -158,8 +157,7 @@ class WindowContext(Context):
         gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0)
         top, bottom = (fh, 0) if self.top_first else (0, fh)
         self._blit(0, 0, self.width, self.height, 0, top, fw, bottom, GL_COLOR_BUFFER_BIT, GL_NEAREST)
-        self.fbo.use()
-        self.state.renderer.applied = None             # raster state is set again on the next draw
+        self.rebind()
 
     def present(self):
         self.blit()
@@ -171,8 +169,7 @@ class WindowContext(Context):
         out = np.zeros((fh, fw, 4), np.uint8)
         self.gl.BindFramebuffer(GL_READ_FRAMEBUFFER, 0)
         self.gl.ReadPixels(0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, out.ctypes.data)
-        self.fbo.use()
-        self.state.renderer.applied = None
+        self.rebind()
         return out[::-1].copy()
 
     def release(self):

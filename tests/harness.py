@@ -154,7 +154,7 @@ def _worker(conn, kind):
                 conn.send(("ok", _run(scene, gl, w, h)))
             finally:
                 done()
-        except Exception as e:  # report, keep serving
+        except Exception:  # report, keep serving
             import traceback
             conn.send(("error", traceback.format_exc()))
 

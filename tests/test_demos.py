@@ -8,7 +8,6 @@ frame as its display callback would.
 """
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from tests.harness import compare
