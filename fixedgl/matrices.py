@@ -142,6 +142,39 @@ def ortho(l, r, b, t, n, f):
     return m
 
 
+def _gauss_inverse(m):
+    """The inverse by Gaussian elimination with partial pivoting in float32, step for
+    step as Mesa's util_invert_mat4x4 (its inverse of a general matrix, such as a
+    projective shadow matrix); None where a pivot is exactly 0."""
+    rows = [[f32(v) for v in m[r]] + [f32(r == c) for c in range(4)] for r in range(4)]
+    zero, one = f32(0), f32(1)
+    with np.errstate(all="ignore"):
+        for k in range(3):                  # eliminate variable k
+            for r in range(3, k, -1):       # the largest |pivot| bubbles up
+                if abs(rows[r][k]) > abs(rows[r - 1][k]):
+                    rows[r], rows[r - 1] = rows[r - 1], rows[r]
+            p = rows[k]
+            if p[k] == zero:
+                return None
+            for q in rows[k + 1:]:
+                f = q[k] / p[k]
+                for c in range(k + 1, 8):
+                    if c < 4 or k == 2 or p[c] != zero:     # Mesa skips zero terms first
+                        q[c] = q[c] - f * p[c]
+        if rows[3][3] == zero:
+            return None
+        s = one / rows[3][3]
+        rows[3][4:] = [v * s for v in rows[3][4:]]
+        for k in (2, 1, 0):                 # back substitution
+            p, below = rows[k], rows[k + 1]
+            mk, s = p[k + 1], one / p[k]
+            p[4:] = [s * (p[c] - below[c] * mk) for c in range(4, 8)]
+            for q in rows[:k]:
+                mq = q[k + 1]
+                q[4:] = [q[c] - below[c] * mq for c in range(4, 8)]
+    return np.array([r[4:] for r in rows], dtype=f32)
+
+
 def inverse(m):
     """Mesa's inverse: the identity where the matrix is singular. Never raises."""
     a = m.astype(np.float64)
@@ -149,7 +182,10 @@ def inverse(m):
         if not np.isfinite(a).all():
             return np.identity(4)
         affine = a[3, 0] == 0 and a[3, 1] == 0 and a[3, 2] == 0 and a[3, 3] == 1
-        det = np.linalg.det(a[:3, :3]) if affine else np.linalg.det(a)
+        if not affine:
+            g = _gauss_inverse(m)
+            return np.identity(4) if g is None or not np.isfinite(g).all() else g.astype(np.float64)
+        det = np.linalg.det(a[:3, :3])
         if not abs(det) >= 1e-25:
             return np.identity(4)
         try:

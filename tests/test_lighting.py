@@ -508,12 +508,11 @@ def singular_scene(gl, kind, normalize=True):
     gl.glPopMatrix()
 
 
-@pytest.mark.parametrize("kind", [pytest.param("shadow", marks=pytest.mark.xfail(
-    reason="camera x shadow matrix is singular only up to rounding: Mesa's float32 Gaussian "
-           "elimination (util_invert_mat4x4) finds a tiny pivot and a huge inverse whose sign "
-           "depends on rounding; matrices.inverse is not bit-exact there")), "shadow-only", "flatten"])
+@pytest.mark.parametrize("kind", ["shadow", "shadow-only", "flatten"])
 @pytest.mark.parametrize("normalize", [True, False], ids=["normalize", "raw"])
 def test_singular_modelview(reference, kind, normalize):
+    """camera x shadow is singular only up to rounding: Mesa's float32 Gaussian elimination
+    finds a tiny pivot and a huge inverse whose sign depends on each rounding."""
     compare(reference, singular_scene, kind=kind, normalize=normalize)
 
 
