@@ -17,14 +17,20 @@ import numpy as np
 
 POINTS, LINES, LINE_LOOP, LINE_STRIP = 0, 1, 2, 3
 TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN, QUADS, QUAD_STRIP, POLYGON = 4, 5, 6, 7, 8, 9
+# GL 3.2's modes with adjacency, which Mesa's compatibility profile takes in glBegin
+# (without a geometry shader only their base primitives are drawn)
+LINES_ADJ, LINE_STRIP_ADJ, TRIANGLES_ADJ, TRIANGLE_STRIP_ADJ = 10, 11, 12, 13
+PATCHES = 14
 
 # Drawing class of each mode: 0 points, 1 lines, 2 polygons.
 CLASS = {POINTS: 0, LINES: 1, LINE_LOOP: 1, LINE_STRIP: 1,
-         TRIANGLES: 2, TRIANGLE_STRIP: 2, TRIANGLE_FAN: 2, QUADS: 2, QUAD_STRIP: 2, POLYGON: 2}
+         TRIANGLES: 2, TRIANGLE_STRIP: 2, TRIANGLE_FAN: 2, QUADS: 2, QUAD_STRIP: 2, POLYGON: 2,
+         LINES_ADJ: 1, LINE_STRIP_ADJ: 1, TRIANGLES_ADJ: 2, TRIANGLE_STRIP_ADJ: 2}
 # Independent modes: (vertices per element, minimum). Runs of one of these merge.
-_INDEPENDENT = {POINTS: 1, LINES: 2, TRIANGLES: 3, QUADS: 4}
+_INDEPENDENT = {POINTS: 1, LINES: 2, TRIANGLES: 3, QUADS: 4, LINES_ADJ: 4, TRIANGLES_ADJ: 6}
 _MINIMUM = {POINTS: 1, LINES: 2, LINE_LOOP: 2, LINE_STRIP: 2, TRIANGLES: 3, TRIANGLE_STRIP: 3,
-            TRIANGLE_FAN: 3, QUADS: 4, QUAD_STRIP: 4, POLYGON: 3}
+            TRIANGLE_FAN: 3, QUADS: 4, QUAD_STRIP: 4, POLYGON: 3,
+            LINES_ADJ: 4, LINE_STRIP_ADJ: 4, TRIANGLES_ADJ: 6, TRIANGLE_STRIP_ADJ: 6}
 ATTR_WIDTH = 11     # r g b a, nx ny nz, s t r q
 
 
@@ -248,6 +254,23 @@ def _elements(mode, starts, counts, flat=False):
         if mode == TRIANGLE_FAN:
             return np.stack([s[run], b + 1, b + 2], 1)
         return np.stack([b + 1, b + 2, s[run]], 1)      # provoking: the polygon's first
+    if mode == LINES_ADJ:           # a b c d: the line b c
+        run, j = _spans(c // 4)
+        b = s[run] + 4 * j
+        return np.stack([b + 1, b + 2], 1)
+    if mode == LINE_STRIP_ADJ:      # the strip without its first and last vertex
+        run, j = _spans(c - 3)
+        b = s[run] + j
+        return np.stack([b + 1, b + 2], 1)
+    if mode == TRIANGLES_ADJ:       # vertices 0, 2, 4 of each 6
+        run, j = _spans(c // 6)
+        b = s[run] + 6 * j
+        return np.stack([b, b + 2, b + 4], 1)
+    if mode == TRIANGLE_STRIP_ADJ:  # the strip of the even vertices, as GL 3.2's table 2.4
+        run, j = _spans((c - 4) // 2)
+        b = s[run] + 2 * j
+        odd = (j & 1).astype(bool)
+        return np.stack([np.where(odd, b + 2, b), np.where(odd, b, b + 2), b + 4], 1)
     if mode in (QUADS, QUAD_STRIP):
         if mode == QUADS:
             run, j = _spans(c // 4)
@@ -304,7 +327,7 @@ def unfilled(groups):
     for mode, st, ct in groups:
         s = np.asarray(st, dtype=np.int64)
         c = np.asarray(ct, dtype=np.int64)
-        if mode in (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN):
+        if mode in (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN, TRIANGLES_ADJ, TRIANGLE_STRIP_ADJ):
             t = _elements(mode, s, c)
             f = np.ones(t.shape, bool)
         elif mode == QUADS:     # (0,1,3) (1,2,3), as flat quads are split

@@ -8,7 +8,7 @@ it ran in order.
 import numpy as np
 
 from . import matrices as mx
-from .batch import Recorder, as_number
+from .batch import CLASS, PATCHES, Recorder, as_number
 from .enums import GL
 from .lighting import Lighting
 
@@ -155,7 +155,9 @@ class State:
     def begin(self, mode):
         if self.rec.mode is not None:
             return self.fail(E_OP)
-        if not 0 <= mode <= 9:
+        if mode == PATCHES:         # Mesa: no tessellation program is bound
+            return self.fail(E_OP)
+        if mode not in CLASS:
             return self.fail(E_ENUM)
         self.rec.begin(mode)
 

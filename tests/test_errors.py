@@ -279,8 +279,10 @@ def test_begin_end_misuse(reference):
     compare(reference, begin_end_misuse_scene)
 
 
-def adjacency_scene(gl, mode):
+def adjacency_scene(gl, mode, shade="GL_SMOOTH", polygon="GL_FILL"):
     clear(gl)
+    gl.glShadeModel(getattr(gl, shade))
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, polygon))
     gl.glBegin(mode)
     for i in range(12):
         gl.glColor3f(i / 12, 1 - i / 12, 0.5)
@@ -289,13 +291,14 @@ def adjacency_scene(gl, mode):
     gl.glGetError()
 
 
-@pytest.mark.xfail(reason="Mesa's compatibility profile takes GL 3.2's adjacency modes (10-13) "
-                          "in glBegin and draws their base primitives, and gives GL_PATCHES "
-                          "(14) INVALID_OPERATION; fixedgl knows GL 1.x's ten modes and gives "
-                          "INVALID_ENUM", strict=True)
+@pytest.mark.parametrize("shade,polygon", [("GL_SMOOTH", "GL_FILL"), ("GL_FLAT", "GL_FILL"),
+                                           ("GL_FLAT", "GL_LINE")])
 @pytest.mark.parametrize("mode", [10, 11, 12, 13, 14])
-def test_adjacency_modes(reference, mode):
-    compare(reference, adjacency_scene, mode=mode)
+def test_adjacency_modes(reference, mode, shade, polygon):
+    """Mesa's compatibility profile takes GL 3.2's adjacency modes (10-13) in glBegin and
+    draws their base primitives (flat: each one's last vertex); GL_PATCHES (14) gives
+    INVALID_OPERATION."""
+    compare(reference, adjacency_scene, mode=mode, shade=shade, polygon=polygon)
 
 
 def glu_error_scene(gl):
