@@ -125,7 +125,11 @@ class Programs:
 
 
 GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE = 0x8CA2, 0x935E
-MESH_CACHE = 512               # shapes kept in GPU buffers
+MESH_CACHE = 512
+# GL 1.x points are clipped by their vertex, then drawn as a square around the pixel
+# it falls in: ff.vert moves the vertex there, and draws points with the viewport grown
+# by this many pixels a side so a vertex on the viewport's edge is not clipped after it.
+POINT_MARGIN = 128               # shapes kept in GPU buffers
 _ATTRS = (("a_pos", 16), ("a_color", 16), ("a_normal", 12), ("a_tex", 16))
 
 
@@ -359,8 +363,11 @@ class Renderer:
         if uniform_color and "u_color" in prog:     # unused (optimized out) when lighting ignores it
             prog["u_color"].value = tuple(state.color)
         if points:
-            prog["u_viewport"].value = tuple(float(v) for v in state.viewport)
+            x, y, w, h = state.viewport
+            m = POINT_MARGIN
+            prog["u_viewport"].value = (float(x), float(y), float(w), float(h))
             prog["u_point_size"].value = raster_size(state.point_size)
+            self._viewports = self.flipped((x - m, y - m, w + 2 * m, h + 2 * m)), self.flipped(state.viewport)
         state.light.uniforms(prog)
         return prog, key
 
@@ -389,7 +396,12 @@ class Renderer:
                 geo.vaos[(key, slot)] = vao
         if "u_back" in prog:
             prog["u_back"].value = back
-        vao.render(self._MODES[cls])
+        if key.points:      # the viewport grown by POINT_MARGIN (see ff.vert), then back
+            self.gl.Viewport(*self._viewports[0])
+            vao.render(self._MODES[cls])
+            self.gl.Viewport(*self._viewports[1])
+        else:
+            vao.render(self._MODES[cls])
         self.draws += 1
         if slot is None:
             vao.release()

@@ -8,8 +8,9 @@ layout(location = 3) in vec4 a_tex;
 uniform mat4 u_mvp;
 uniform vec4 u_color;       // the current colour, for meshes that carry none
 #ifdef LEGACY_POINTS
-uniform vec4 u_viewport;
+uniform vec4 u_viewport;    // the viewport; points are drawn in it grown by POINT_MARGIN
 uniform float u_point_size; // rounded, at least 1
+const float POINT_MARGIN = 128.0;
 #endif
 
 SHADE out vec4 v_front;
@@ -33,11 +34,15 @@ void main() {
     // vertex, an even-sized one on the nearest pixel corner. The window position
     // is computed as Mesa's viewport transform does, then snapped to llvmpipe's
     // 1/256 subpixel grid (round to nearest even, as lrintf) before choosing.
+    // The point is clipped by its vertex (here), not by the moved centre: that is
+    // placed in the grown viewport the renderer draws points with.
+    bool kept = all(lessThanEqual(abs(gl_Position.xy), vec2(gl_Position.w)));
     vec2 half_vp = 0.5 * u_viewport.zw;
     vec2 win = gl_Position.xy * (1.0 / gl_Position.w) * half_vp + (u_viewport.xy + half_vp);
     win = roundEven(win * 256.0) / 256.0;
     vec2 c = mod(u_point_size, 2.0) == 1.0 ? floor(win) + 0.5 : floor(win + 0.5);
-    gl_Position.xy = ((c - u_viewport.xy) / u_viewport.zw * 2.0 - 1.0) * gl_Position.w;
+    vec2 origin = u_viewport.xy - POINT_MARGIN, size = u_viewport.zw + 2.0 * POINT_MARGIN;
+    gl_Position.xy = kept ? ((c - origin) / size * 2.0 - 1.0) * gl_Position.w : vec2(2.0 * abs(gl_Position.w) + 1.0);
 #endif
 #ifdef UNIFORM_COLOR
     vec4 color = u_color;

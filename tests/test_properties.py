@@ -212,11 +212,9 @@ def edge_point_scene(gl):
     _primitive(gl, "GL_POINTS", [(0.0, 1.0, 0.0), (1.0, 0.0, 0.0), (-1.0, -0.5, 0.0), (0.5, -1.0, 0.0)], None)
 
 
-@pytest.mark.xfail(reason="an odd-sized point centred exactly on the viewport's top or right "
-                          "edge: Mesa keeps it (the centre is inside the clip volume) and draws "
-                          "the inner half of its square; ff.vert moves the vertex to the "
-                          "snapped centre half a pixel outside, so it is clipped", strict=True)
 def test_point_on_top_right_edge(reference):
+    """An odd-sized point centred exactly on the viewport's top or right edge: Mesa keeps
+    it (its vertex is inside the clip volume) and draws the inner half of its square."""
     compare(reference, edge_point_scene)
 
 
