@@ -234,3 +234,18 @@ def test_clipped_quads_split_as_mesa(reference):
                           "(608 or 1216 differ); not understood yet", strict=True)
 def test_degenerate_quad_strip(reference):
     compare(reference, degenerate_quad_scene, mode="GL_QUAD_STRIP")
+
+
+def viewport_edge_points_scene(gl, psize):
+    """Wide points on and near the edges of a viewport smaller than the window: they
+    are clipped by their vertex, and their squares reach past the viewport."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glViewport(20, 30, 60, 50)
+    gl.glPointSize(psize)
+    _primitive(gl, "GL_POINTS", [(1.0, 0.0, 0.0), (0.97, 0.97, 0.0), (-1.0, -1.0, 0.0), (1.01, 0.3, 0.0),
+                                 (0.0, -1.0, 0.0), (-0.5, 1.0, 0.0), (0.2, 1.02, 0.0)], None)
+
+
+@pytest.mark.parametrize("psize", [1, 4, 7])
+def test_points_at_a_small_viewports_edges(reference, psize):
+    compare(reference, viewport_edge_points_scene, psize=psize)
