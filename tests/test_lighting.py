@@ -375,8 +375,9 @@ def cards_scene(gl, polygon_mode="GL_LINE"):
 
 
 @pytest.mark.parametrize("polygon_mode", ["GL_LINE", pytest.param("GL_POINT", marks=pytest.mark.xfail(
-    reason="polygon mode GL_POINT: Mesa draws one extra point at x = 0 here, with lighting off "
-           "too (point rasterization, not lighting)"))])
+    reason="polygon mode GL_POINT: Mesa clips the polygon first and draws the vertices the "
+           "clipper adds as points too (one here, at x = 0, in the interpolated lit colour); "
+           "fixedgl draws the polygon's own vertices only: 1 pixel differs"))])
 def test_two_sided_polygon_modes(reference, polygon_mode):
     compare(reference, cards_scene, polygon_mode=polygon_mode)
 
