@@ -45,7 +45,7 @@ def generate(key):
     if key.uniform_color:
         defines.append("#define UNIFORM_COLOR")
     if key.points:
-        defines.append("#define LEGACY_POINTS")
+        defines += ["#define LEGACY_POINTS", f"#define POINT_MARGIN {POINT_MARGIN:.1f}"]
     decl, body, extra = glsl(key.lighting)
     defines += extra
     head = "\n".join(defines) + "\n"
@@ -125,12 +125,13 @@ class Programs:
 
 
 GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE = 0x8CA2, 0x935E
-MESH_CACHE = 512
+MESH_CACHE = 512                # shapes kept in GPU buffers
 # GL 1.x points are clipped by their vertex, then drawn as a square around the pixel
 # it falls in: ff.vert moves the vertex there, and draws points with the viewport grown
 # by this many pixels a side so a vertex on the viewport's edge is not clipped after it.
-POINT_MARGIN = 128               # shapes kept in GPU buffers
+POINT_MARGIN = 128
 _ATTRS = (("a_pos", 16), ("a_color", 16), ("a_normal", 12), ("a_tex", 16))
+_COLUMNS = {"a_color": slice(0, 4), "a_normal": slice(4, 7), "a_tex": slice(7, 11)}   # of B's attributes
 
 
 def _material_content(buf, prog):
@@ -143,7 +144,6 @@ def _material_content(buf, prog):
         else:
             fmt.append("16x")
     return (buf, " ".join(fmt), *names)
-_COLUMNS = {"a_color": slice(0, 4), "a_normal": slice(4, 7), "a_tex": slice(7, 11)}   # of B's attributes
 
 
 class Geometry:

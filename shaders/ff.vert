@@ -8,9 +8,8 @@ layout(location = 3) in vec4 a_tex;
 uniform mat4 u_mvp;
 uniform vec4 u_color;       // the current colour, for meshes that carry none
 #ifdef LEGACY_POINTS
-uniform vec4 u_viewport;    // the viewport; points are drawn in it grown by POINT_MARGIN
+uniform vec4 u_viewport;    // the viewport; points are drawn in it grown by POINT_MARGIN (a #define)
 uniform float u_point_size; // rounded, at least 1
-const float POINT_MARGIN = 128.0;
 #endif
 
 SHADE out vec4 v_front;

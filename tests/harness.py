@@ -187,6 +187,21 @@ class Reference:
         self.proc.join(5)
 
 
+# ---- scene pieces ---------------------------------------------------------------
+
+def perspective_view(gl, eye, fovy, far, clear):
+    """Clear colour and depth, depth test on, gluPerspective and a gluLookAt at the origin."""
+    gl.glClearColor(*clear, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.gluPerspective(fovy, 1.0, 1.0, far)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.gluLookAt(*eye, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+
+
 # ---- comparison ------------------------------------------------------------------
 
 def pixel_report(a, b):

@@ -12,7 +12,7 @@ import pytest
 import fixedgl
 from fixedgl import lighting
 from tests import harness
-from tests.harness import compare
+from tests.harness import compare, perspective_view
 
 WHITE = (1.0, 1.0, 1.0, 1.0)
 
@@ -65,15 +65,7 @@ def tube(gl, r=1.0, h=2.0, slices=20, stacks=6):
 
 
 def camera(gl, eye=(0.0, 3.0, 8.0), fovy=40.0):
-    gl.glClearColor(0.1, 0.1, 0.15, 1.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-    gl.glEnable(gl.GL_DEPTH_TEST)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.gluPerspective(fovy, 1.0, 1.0, 50.0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
-    gl.gluLookAt(*eye, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+    perspective_view(gl, eye, fovy, 50.0, (0.1, 0.1, 0.15))
 
 
 # ---- the seed's scenes ------------------------------------------------------------

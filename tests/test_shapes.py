@@ -9,7 +9,7 @@ import pytest
 
 import fixedgl
 import fixedgl.GLUT
-from tests.harness import compare
+from tests.harness import compare, perspective_view
 
 HAS_LIGHTING = hasattr(fixedgl.GL, "glLightfv")
 needs_lighting = pytest.mark.skipif(not HAS_LIGHTING, reason="fixedgl.GL has no glLightfv yet (lighting not landed)")
@@ -50,15 +50,7 @@ def sync_teapot(reference, name, size):
 # ---- scene pieces ---------------------------------------------------------------
 
 def view(gl, clear=(0.1, 0.12, 0.15), eye=(2.2, 2.6, 5.0), fovy=36.0):
-    gl.glClearColor(*clear, 1.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-    gl.glEnable(gl.GL_DEPTH_TEST)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.gluPerspective(fovy, 1.0, 1.0, 20.0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
-    gl.gluLookAt(*eye, 0, 0, 0, 0, 1, 0)
+    perspective_view(gl, eye, fovy, 20.0, clear)
 
 
 def raster_modes(gl, cull=None, front_face=None, polygon_mode=None, shade=None,
