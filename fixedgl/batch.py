@@ -15,12 +15,16 @@ from itertools import chain
 
 import numpy as np
 
-POINTS, LINES, LINE_LOOP, LINE_STRIP = 0, 1, 2, 3
-TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN, QUADS, QUAD_STRIP, POLYGON = 4, 5, 6, 7, 8, 9
+from .enums import GL
+
+POINTS, LINES, LINE_LOOP, LINE_STRIP = GL["GL_POINTS"], GL["GL_LINES"], GL["GL_LINE_LOOP"], GL["GL_LINE_STRIP"]
+TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN = GL["GL_TRIANGLES"], GL["GL_TRIANGLE_STRIP"], GL["GL_TRIANGLE_FAN"]
+QUADS, QUAD_STRIP, POLYGON = GL["GL_QUADS"], GL["GL_QUAD_STRIP"], GL["GL_POLYGON"]
 # GL 3.2's modes with adjacency, which Mesa's compatibility profile takes in glBegin
 # (without a geometry shader only their base primitives are drawn)
-LINES_ADJ, LINE_STRIP_ADJ, TRIANGLES_ADJ, TRIANGLE_STRIP_ADJ = 10, 11, 12, 13
-PATCHES = 14
+LINES_ADJ, LINE_STRIP_ADJ = GL["GL_LINES_ADJACENCY"], GL["GL_LINE_STRIP_ADJACENCY"]
+TRIANGLES_ADJ, TRIANGLE_STRIP_ADJ = GL["GL_TRIANGLES_ADJACENCY"], GL["GL_TRIANGLE_STRIP_ADJACENCY"]
+PATCHES = GL["GL_PATCHES"]
 
 # Drawing class of each mode: 0 points, 1 lines, 2 polygons.
 CLASS = {POINTS: 0, LINES: 1, LINE_LOOP: 1, LINE_STRIP: 1,
@@ -212,7 +216,7 @@ def pack_primitives(prims, normal, tex):
 
 # ---- assembly ------------------------------------------------------------
 
-def _spans(counts):
+def spans(counts):
     """For runs of `counts` elements: the run index and the local index of each element."""
     total = int(counts.sum())
     run = np.repeat(np.arange(len(counts)), counts)
@@ -220,19 +224,19 @@ def _spans(counts):
     return run, local
 
 
-def _elements(mode, starts, counts, flat=False):
+def element_indices(mode, starts, counts, flat=False):
     """Index arrays for runs of one mode: points (k,), lines (k,2) or triangles (k,3)."""
     s = np.asarray(starts, dtype=np.int64)
     c = np.asarray(counts, dtype=np.int64)
     if mode == POINTS:
-        run, j = _spans(c)
+        run, j = spans(c)
         return s[run] + j
     if mode == LINES:
-        run, j = _spans(c // 2)
+        run, j = spans(c // 2)
         b = s[run] + 2 * j
         return np.stack([b, b + 1], 1)
     if mode in (LINE_STRIP, LINE_LOOP):
-        run, j = _spans(c - 1)
+        run, j = spans(c - 1)
         b = s[run] + j
         seg = np.stack([b, b + 1], 1)
         if mode == LINE_LOOP:   # closing segment: its provoking vertex is the first
@@ -240,50 +244,50 @@ def _elements(mode, starts, counts, flat=False):
             seg = np.insert(seg, np.cumsum(c - 1), close, axis=0)
         return seg
     if mode == TRIANGLES:
-        run, j = _spans(c // 3)
+        run, j = spans(c // 3)
         b = s[run] + 3 * j
         return np.stack([b, b + 1, b + 2], 1)
     if mode == TRIANGLE_STRIP:
-        run, j = _spans(c - 2)
+        run, j = spans(c - 2)
         b = s[run] + j
         odd = (j & 1).astype(bool)
         return np.stack([np.where(odd, b + 1, b), np.where(odd, b, b + 1), b + 2], 1)
     if mode in (TRIANGLE_FAN, POLYGON):
-        run, j = _spans(c - 2)
+        run, j = spans(c - 2)
         b = s[run] + j
         if mode == TRIANGLE_FAN:
             return np.stack([s[run], b + 1, b + 2], 1)
         return np.stack([b + 1, b + 2, s[run]], 1)      # provoking: the polygon's first
     if mode == LINES_ADJ:           # a b c d: the line b c
-        run, j = _spans(c // 4)
+        run, j = spans(c // 4)
         b = s[run] + 4 * j
         return np.stack([b + 1, b + 2], 1)
     if mode == LINE_STRIP_ADJ:      # the strip without its first and last vertex
-        run, j = _spans(c - 3)
+        run, j = spans(c - 3)
         b = s[run] + j
         return np.stack([b + 1, b + 2], 1)
     if mode == TRIANGLES_ADJ:       # vertices 0, 2, 4 of each 6
-        run, j = _spans(c // 6)
+        run, j = spans(c // 6)
         b = s[run] + 6 * j
         return np.stack([b, b + 2, b + 4], 1)
     if mode == TRIANGLE_STRIP_ADJ:  # the strip of the even vertices, as GL 3.2's table 2.4
-        run, j = _spans((c - 4) // 2)
+        run, j = spans((c - 4) // 2)
         b = s[run] + 2 * j
         odd = (j & 1).astype(bool)
         return np.stack([np.where(odd, b + 2, b), np.where(odd, b, b + 2), b + 4], 1)
     if mode in (QUADS, QUAD_STRIP):
         if mode == QUADS:
-            run, j = _spans(c // 4)
+            run, j = spans(c // 4)
             b = s[run] + 4 * j
             v0, v1, v2, v3 = b, b + 1, b + 2, b + 3
         else:
-            run, j = _spans(c // 2 - 1)
+            run, j = spans(c // 2 - 1)
             b = s[run] + 2 * j
             v0, v1, v2, v3 = b, b + 1, b + 3, b + 2
         # Outline v0 v1 v2 v3. GL's provoking vertex is the quad's last one:
         # v3 for quads, v2 (= 2j+3) for strips; each triangle ends with it.
         # Mesa splits smooth quads along v0-v2 and flat ones along v1-v3; `flat` may
-        # also be one flag per quad (the pipeline's clipped_quads).
+        # also be one flag per quad (renderer.clipped_quads).
         if mode == QUADS:
             v13 = np.stack([np.stack([v0, v1, v3], 1), np.stack([v1, v2, v3], 1)], 1)
             v02 = np.stack([np.stack([v0, v1, v2], 1), np.stack([v0, v2, v3], 1)], 1)
@@ -312,9 +316,9 @@ def assemble(runs):
 
 def indices(groups, flat=False):
     """The element indices of one segment's groups, concatenated in order
-    (flat: for all groups, or a list with each group's, see _elements)."""
+    (flat: for all groups, or a list with each group's, see element_indices)."""
     flats = flat if isinstance(flat, list) else [flat] * len(groups)
-    parts = [_elements(mode, st, ct, f) for (mode, st, ct), f in zip(groups, flats)]
+    parts = [element_indices(mode, st, ct, f) for (mode, st, ct), f in zip(groups, flats)]
     return parts[0] if len(parts) == 1 else np.concatenate(parts)
 
 
@@ -328,19 +332,19 @@ def unfilled(groups):
         s = np.asarray(st, dtype=np.int64)
         c = np.asarray(ct, dtype=np.int64)
         if mode in (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN, TRIANGLES_ADJ, TRIANGLE_STRIP_ADJ):
-            t = _elements(mode, s, c)
+            t = element_indices(mode, s, c)
             f = np.ones(t.shape, bool)
         elif mode == QUADS:     # (0,1,3) (1,2,3), as flat quads are split
-            t = _elements(mode, s, c, True)
+            t = element_indices(mode, s, c, True)
             f = np.tile(np.array([[1, 0, 1], [1, 1, 0]], bool), (len(t) // 2, 1))
         elif mode == QUAD_STRIP:  # (2,0,3) (0,1,3) of each quad 0,1,2,3 of the strip
-            run, j = _spans(c // 2 - 1)
+            run, j = spans(c // 2 - 1)
             b = s[run] + 2 * j
             t = np.stack([np.stack([b + 2, b, b + 3], 1), np.stack([b, b + 1, b + 3], 1)], 1).reshape(-1, 3)
             f = np.tile(np.array([[1, 0, 1], [1, 1, 0]], bool), (len(b), 1))
         else:                   # POLYGON: fan (i+1, i+2, 0)
-            t = _elements(mode, s, c)
-            run, j = _spans(c - 2)
+            t = element_indices(mode, s, c)
+            run, j = spans(c - 2)
             f = np.zeros(t.shape, bool)
             f[:, 0] = True
             f[j == 0, 2] = True

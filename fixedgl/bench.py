@@ -296,12 +296,12 @@ def run_pyopengl(kind, names, frames, size, checking=True):
 
 def run_fixedgl(names, frames, size, checking=True, all_lights=False):
     import fixedgl
-    from fixedgl import GL, GLU, GLUT, context, lighting
+    from fixedgl import GL, GLU, GLUT, context, current, lighting
     saved = fixedgl.ERROR_CHECKING, lighting.ALL_LIGHTS
     fixedgl.ERROR_CHECKING = checking
     lighting.ALL_LIGHTS = all_lights
     try:
-        ctx = context.current() or context.create_headless(*size)
+        ctx = current.context() or context.create_headless(*size)
         gl = _namespace(GL, GLU, GLUT)
         result = {}
         for n in names:

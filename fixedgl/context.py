@@ -10,29 +10,22 @@ import os
 
 import numpy as np
 
+from . import current
+from .enums import GL
 from .errors import Error
 from .rawgl import RawGL
+from .renderer import Renderer
 from .state import State
-
-_current = None
-
-GL_RENDERBUFFER, GL_FRAMEBUFFER = 0x8D41, 0x8D40
-GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL_ATTACHMENT = 0x88F0, 0x821A
 
 INSTALL_HINT = ("install Mesa's EGL and software drivers: "
                 "apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri "
                 "(or run with a GPU driver that provides EGL)")
 
 
-def current():
-    return _current
-
-
 class Context:
     """A moderngl context plus the fixed-function state drawn into its framebuffer."""
 
-    def __init__(self, mgl, width, height, stencil=False, double=False):
-        from .pipeline import Renderer
+    def __init__(self, mgl, width: int, height: int, stencil: bool = False, double: bool = False):
         self.mgl = mgl
         clip_control = mgl.version_code >= 450 or "GL_ARB_clip_control" in mgl.extensions
         self.gl = RawGL(mgl.mglo._context.load, ["glClipControl"] if clip_control else [])
@@ -50,13 +43,10 @@ class Context:
         state.bits = {"depth": 24, "stencil": 8 if self.stencil else 0, "double": self.double}
         return state
 
-    def make_current(self):
-        global _current
-        if _current is not self:
+    def make_current(self) -> None:
+        if current.context() is not self:
             self._activate()
-        _current = self
-        from . import GL
-        GL._bind(self.state)
+        current.make_current(self)
 
     def _activate(self):
         """Bind this context's GL context and framebuffer (another one was current)."""
@@ -130,12 +120,8 @@ class Context:
     def release(self):
         """Free the GL context. GL calls then go to a state with no context (nothing is
         drawn) until another context is made current."""
-        global _current
         self.mgl.release()
-        if _current is self:
-            _current = None
-            from . import GL
-            GL._bind(State())
+        current.drop(self)
 
 
 class _Renderbuffers:
@@ -154,17 +140,17 @@ class _Renderbuffers:
         """A DEPTH24_STENCIL8 renderbuffer attached to fbo; its name."""
         rb = ctypes.c_uint()
         self.gen(1, ctypes.byref(rb))
-        self.bind(GL_RENDERBUFFER, rb.value)
-        self.storage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height)
+        self.bind(GL["GL_RENDERBUFFER"], rb.value)
+        self.storage(GL["GL_RENDERBUFFER"], GL["GL_DEPTH24_STENCIL8"], width, height)
         fbo.use()
-        self.attach(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, rb.value)
+        self.attach(GL["GL_FRAMEBUFFER"], GL["GL_DEPTH_STENCIL_ATTACHMENT"], GL["GL_RENDERBUFFER"], rb.value)
         return rb.value
 
     def delete(self, name):
         self.free(1, ctypes.byref(ctypes.c_uint(name)))
 
 
-def create_headless(width=300, height=300, stencil=False, double=False):
+def create_headless(width: int = 300, height: int = 300, stencil: bool = False, double: bool = False) -> Context:
     """A standalone EGL context with a width x height framebuffer."""
     try:
         import moderngl
@@ -178,8 +164,8 @@ def create_headless(width=300, height=300, stencil=False, double=False):
     return Context(mgl, width, height, stencil=stencil, double=double)
 
 
-def ensure():
+def ensure() -> Context:
     """The current context, making a default headless one if there is none."""
-    if _current is None:
+    if current.context() is None:
         create_headless()
-    return _current
+    return current.context()

@@ -19,3 +19,13 @@ class GLError(Error):
         self.description = description or GL_NAMES.get(err, hex(err))
         self.result = None
         super().__init__(f"GLError(err={err}, baseOperation={self.name}, description={self.description})")
+
+
+def check(state, e, fn):
+    """Raise GLError for the code e that fn set, as PyOpenGL checks glGetError after each
+    call while fixedgl.ERROR_CHECKING is on; not between glBegin and glEnd (state.unchecked).
+    The raised code is what glGetError would return (the first recorded), and is consumed."""
+    import fixedgl
+    if e and fixedgl.ERROR_CHECKING and not state.unchecked:
+        e, state.error = state.error or e, 0
+        raise GLError(e, fn)

@@ -1,12 +1,14 @@
-"""Lighting state: lights, light model, materials, colour material; the lighting
-part of the shader key and its uniforms.
+"""Lighting state: lights, light model, materials, colour material, and the
+uniforms they give.
 
 As Mesa's light.c and ffvertex_prog.c: positions and spot directions are taken to
 eye space by the modelview current at the glLight call and kept there; the values
 Mesa derives on the CPU in float32 (positional lights divided by w, normalized
 directions and half vectors, spot cosines, light x material products, scene
 colours) are derived here the same way and passed as uniforms; the shader
-(shaders/lighting.glsl) evaluates only the terms the key names.
+(shaders/lighting.glsl) evaluates only the terms the key names (programs.py
+makes the key and the code). As light.c, an entry point validates, returns
+early when nothing changed, flushes, stores and bumps `serial`.
 """
 import math
 import weakref
@@ -15,17 +17,16 @@ import numpy as np
 
 from . import matrices as mx
 from .enums import GL
+from .matrices import f32
 
 ALL_LIGHTS = False      # benchmarks: evaluate all 8 lights always (disabled ones contribute 0)
 
-f32 = np.float32
 E_ENUM, E_VALUE, E_OP = GL["GL_INVALID_ENUM"], GL["GL_INVALID_VALUE"], GL["GL_INVALID_OPERATION"]
 LIGHT0, NLIGHTS = GL["GL_LIGHT0"], 8
 MAX_EXPONENT = MAX_SHININESS = 128.0
 
 # Material terms, as rows of Lighting.mat[face]; per-vertex material streams use the same order.
 AMB, DIF, SPE, EMI, SHI = range(5)
-_TERM_NAMES = ("AMB", "DIF", "SPE", "EMI")
 _MAT_TERMS = {GL["GL_AMBIENT"]: (AMB,), GL["GL_DIFFUSE"]: (DIF,), GL["GL_SPECULAR"]: (SPE,),
               GL["GL_EMISSION"]: (EMI,), GL["GL_SHININESS"]: (SHI,),
               GL["GL_AMBIENT_AND_DIFFUSE"]: (AMB, DIF)}
@@ -37,8 +38,7 @@ GL_POSITION, GL_SPOT_DIRECTION = GL["GL_POSITION"], GL["GL_SPOT_DIRECTION"]
 GL_SPOT_EXPONENT, GL_SPOT_CUTOFF = GL["GL_SPOT_EXPONENT"], GL["GL_SPOT_CUTOFF"]
 GL_COLOR_INDEXES = GL["GL_COLOR_INDEXES"]
 SINGLE, SEPARATE = GL["GL_SINGLE_COLOR"], GL["GL_SEPARATE_SPECULAR_COLOR"]
-CAP_LIGHTING, CAP_CM = GL["GL_LIGHTING"], GL["GL_COLOR_MATERIAL"]
-CAP_NORMALIZE, CAP_RESCALE = GL["GL_NORMALIZE"], GL["GL_RESCALE_NORMAL"]
+CAP_CM = GL["GL_COLOR_MATERIAL"]
 
 # Uniform layout (see shaders/lighting.glsl).
 PER_LIGHT = 13
@@ -83,7 +83,6 @@ class Lighting:
         self.cm_terms = _cm_terms(self.cm_face, self.cm_mode)
         self.serial = 0         # bumped by each change of what the uniforms hold
         self._cache = None      # (serial, enabled lights, packed uniform bytes)
-        self._key = None        # (what the key depends on, the key)
         self._mv = None         # (modelview, normal matrix rows, rescale) for the last modelview
         self._vm = []           # glMaterial between glBegin/glEnd: [(attribute id, material)]
         self._vm_mask = 0       # which terms (bit 5 * face + term) were set there
@@ -93,12 +92,12 @@ class Lighting:
     def set_light(self, light, pname, values):
         """glLightfv (values: at least one float, four for colours and positions)."""
         s = self.state
-        if s.outside():
+        if s.inside_begin_end():
             return E_OP
         i = light - LIGHT0
         if not 0 <= i < NLIGHTS:
             return s.fail(E_ENUM)
-        v = _floats(values, 4)
+        v = _padded_f32(values, 4)
         if pname in _LIGHT_COLORS:
             k = _LIGHT_COLORS[pname]
             return self._change(self.color[i, k], v)
@@ -129,9 +128,9 @@ class Lighting:
 
     def set_light_model(self, pname, values):
         s = self.state
-        if s.outside():
+        if s.inside_begin_end():
             return E_OP
-        v = _floats(values, 4)
+        v = _padded_f32(values, 4)
         if pname == GL["GL_LIGHT_MODEL_AMBIENT"]:
             return self._change(self.model_ambient, v)
         if pname == GL["GL_LIGHT_MODEL_LOCAL_VIEWER"]:
@@ -152,7 +151,7 @@ class Lighting:
             return s.fail(E_ENUM)
         if pname not in _MAT_TERMS and pname != GL_COLOR_INDEXES:
             return s.fail(E_ENUM)
-        v = _floats(values, 4)
+        v = _padded_f32(values, 4)
         if pname == GL["GL_SHININESS"] and (v[0] < 0 or v[0] > MAX_SHININESS):
             return s.fail(E_VALUE)
         if pname == GL_COLOR_INDEXES:
@@ -181,7 +180,7 @@ class Lighting:
 
     def set_color_material(self, face, mode):
         s = self.state
-        if s.outside():
+        if s.inside_begin_end():
             return E_OP
         if mode not in _MAT_TERMS and mode != GL_COLOR_INDEXES:
             return s.fail(E_ENUM)
@@ -208,7 +207,7 @@ class Lighting:
         """glGetLightfv: a tuple of floats, or None (the error is set)."""
         s = self.state
         i = light - LIGHT0
-        if s.outside():
+        if s.inside_begin_end():
             return None
         if not 0 <= i < NLIGHTS:
             s.fail(E_ENUM)
@@ -227,7 +226,7 @@ class Lighting:
     def get_material(self, face, pname):
         """glGetMaterialfv: a tuple of floats, or None (the error is set)."""
         s = self.state
-        if s.outside():
+        if s.inside_begin_end():
             return None
         f = {GL["GL_FRONT"]: 0, GL["GL_BACK"]: 1}.get(face)
         if f is None:
@@ -263,39 +262,6 @@ class Lighting:
         return m
 
     # ---- the shader key and uniforms -------------------------------------------
-
-    def key(self, vertex_material=0):
-        """The lighting part of the program key, or None when GL_LIGHTING is off.
-
-        (lights, local viewer, two side, separate specular, colour-material terms,
-        normalize, rescale, shininess 0, per-vertex material terms); a light is
-        (index, positional, spot, attenuated)."""
-        caps = self.state.caps
-        if not caps[CAP_LIGHTING]:
-            return None
-        sig = (self.serial, vertex_material, ALL_LIGHTS, caps[CAP_CM], caps[CAP_NORMALIZE], caps[CAP_RESCALE],
-               *[caps[LIGHT0 + i] for i in range(NLIGHTS)])
-        if self._key is not None and self._key[0] == sig:
-            return self._key[1]
-        lights = []
-        for i in range(NLIGHTS):
-            if caps[LIGHT0 + i]:
-                positional = bool(self.position[i, 3] != 0)
-                attenuated = positional and bool((self.atten[i] != f32([1, 0, 0])).any())
-                lights.append((i, positional, self.cutoff[i] != 180.0, attenuated))
-            elif ALL_LIGHTS:
-                lights.append((i, False, False, False))
-        cm = self.cm_terms if caps[CAP_CM] else ()
-        vm = vertex_material
-        # Mesa's check_active_shininess: shininess 0 on every face that is lit
-        front = not vm & (1 << SHI) and self.mat[0, SHI, 0] == 0
-        back = not vm & (1 << (5 + SHI)) and self.mat[1, SHI, 0] == 0
-        shin_zero = front and (back or not self.two_side)
-        key = (tuple(lights), self.local_viewer, self.two_side, self.color_control == SEPARATE,
-               cm, caps[CAP_NORMALIZE], caps[CAP_RESCALE] and not caps[CAP_NORMALIZE],
-               bool(shin_zero), vm)
-        self._key = (sig, key)
-        return key
 
     def uniforms(self, prog):
         """Set the lighting uniforms the program uses."""
@@ -405,7 +371,7 @@ class Lighting:
         self.serial += 1
 
 
-def _floats(values, n):
+def _padded_f32(values, n):
     """A scalar or sequence as float32, padded to n with (0, 0, 0, 1)."""
     if np.isscalar(values):
         values = (values,)
@@ -450,68 +416,3 @@ def _handles(prog):
         h = tuple(prog.get(n, None) for n in ("u_lm", "u_lt", "u_nm", "u_nscale", "u_mv"))
         h = _HANDLE_CACHE[prog] = h if any(u is not None for u in h) else ()
     return h or None
-
-
-# ---- code generation -------------------------------------------------------------
-
-_SECTIONS = None
-
-
-def _sections():
-    global _SECTIONS
-    if _SECTIONS is None:
-        from .pipeline import shader_source
-        parts, name = {}, None
-        for line in shader_source("lighting.glsl").splitlines(keepends=True):
-            if line.startswith("//--- "):
-                name = line[6:].strip()
-                parts[name] = ""
-            elif name is not None:
-                parts[name] += line
-        _SECTIONS = parts
-    return _SECTIONS
-
-
-def glsl(key):
-    """(declarations, vertex-stage body, #defines) for a lighting key."""
-    if key is None:
-        return "", "", []
-    lights, local_viewer, two_side, separate, cm, normalize, rescale, shin_zero, vm = key
-    sec = _sections()
-    extra = ["#define LIGHTING"]
-    if two_side:
-        extra.append("#define TWO_SIDE")
-    if separate:
-        extra.append("#define SEPARATE_SPECULAR")
-    d = []
-    for flag, name in ((local_viewer, "LOCAL_VIEWER"), (normalize, "NORMALIZE"), (rescale, "RESCALE"),
-                       (shin_zero, "SHININESS_ZERO"), (vm, "VERTEX_MATERIAL"),
-                       (local_viewer or any(l[1] for l in lights), "EYE_POSITION")):
-        if flag:
-            d.append(f"#define {name}")
-    # Where each material term comes from: the vertex colour (colour material),
-    # the per-vertex material stream, or uniforms (with products from the CPU).
-    for f, side in enumerate("FB"):
-        varying = False
-        for t, term in enumerate(_TERM_NAMES):
-            if (f, t) in cm:
-                src = "color"
-            elif vm:
-                src = f"a_m{4 * f + t}"
-            else:
-                src = f"u_lm[{LM_MAT + 4 * f + t}]"
-            per_vertex = src != f"u_lm[{LM_MAT + 4 * f + t}]"
-            varying |= per_vertex and t != SPE
-            d.append(f"#define M_{term}_{side} {src}")
-            prod = f"(L({10 + t}).xyz * {src}.xyz)" if per_vertex else f"L({4 + 3 * f + t}).xyz"
-            if t != EMI:
-                d.append(f"#define P_{term}_{side} {prod}")
-        d.append(f"#define M_SHI_{side} " + (f"a_m8.{'xy'[f]}" if vm else f"u_lm[{LM_SHININESS}].{'xy'[f]}"))
-        d.append(f"#define SCENE_VAR_{side} {int(varying)}")
-    body = [sec["begin"]]
-    for i, positional, spot, attenuated in lights:
-        body.append(f"#undef LI\n#undef LP\n#undef LS\n#undef LA\n#define LI {i}\n#define LP {int(positional)}\n"
-                    f"#define LS {int(spot)}\n#define LA {int(attenuated)}\n")
-        body.append(sec["light"])
-    body.append(sec["end"])
-    return "\n".join(d) + "\n" + sec["declarations"], "".join(body), extra

@@ -27,11 +27,12 @@ Known, deliberate deviations (the C behaviour is undefined or stateful):
 import functools
 import json
 import math
-import os
+from importlib import resources
 
 import numpy as np
 
 from .enums import ENUMS
+from .matrices import f32
 
 __all__ = [
     "solid_teapot", "wire_teapot", "solid_cube", "wire_cube",
@@ -52,18 +53,17 @@ __all__ = [
  GLU_INSIDE) = (ENUMS["GLU_" + n] for n in (
     "SMOOTH", "FLAT", "NONE", "POINT", "LINE", "FILL", "SILHOUETTE", "OUTSIDE", "INSIDE"))
 
-F = np.float32
 _PI = math.pi  # C's PI / M_PI as a double
 
 
 def _prim(mode, pos, nrm=None, tex=None):
-    c = lambda a, k: None if a is None else np.ascontiguousarray(a, dtype=F).reshape(-1, k)
+    c = lambda a, k: None if a is None else np.ascontiguousarray(a, dtype=f32).reshape(-1, k)
     return (mode, c(pos, 3), c(nrm, 3), c(tex, 2))
 
 
 def _dsincos(angles):
     """(double)sin/cos of float32 angles, exactly as libm computes them."""
-    a = np.asarray(angles, dtype=F).astype(np.float64).ravel()
+    a = np.asarray(angles, dtype=f32).astype(np.float64).ravel()
     s = np.fromiter(map(math.sin, a), np.float64, a.size)
     c = np.fromiter(map(math.cos, a), np.float64, a.size)
     return s, c
@@ -75,10 +75,10 @@ def _dsincos(angles):
 def _circle_table(n, half):
     """fghCircleTable: size |n|+1 float tables; negative n runs clockwise."""
     size = abs(n)
-    angle = F(F(1 if half else 2) * F(_PI)) / F(n if n else 1)
-    s, c = _dsincos(angle * np.arange(1, size, dtype=F))  # sin(angle*i), float product
-    sint = np.empty(size + 1, F)
-    cost = np.empty(size + 1, F)
+    angle = f32(f32(1 if half else 2) * f32(_PI)) / f32(n if n else 1)
+    s, c = _dsincos(angle * np.arange(1, size, dtype=f32))  # sin(angle*i), float product
+    sint = np.empty(size + 1, f32)
+    cost = np.empty(size + 1, f32)
     sint[0], cost[0] = 0.0, 1.0
     sint[1:size], cost[1:size] = s, c
     sint[size], cost[size] = (0.0, -1.0) if half else (0.0, 1.0)
@@ -93,7 +93,7 @@ def _strips(verts, norms, a, b):
     return [_prim(GL_TRIANGLE_STRIP, verts[i], norms[i]) for i in idx]
 
 
-def _elements(mode, verts, norms, idx_rows):
+def _indexed_prims(mode, verts, norms, idx_rows):
     return [_prim(mode, verts[i], norms[i]) for i in (np.asarray(idx_rows) & 0xFFFF)]
 
 
@@ -101,15 +101,15 @@ def _elements(mode, verts, norms, idx_rows):
 # freeglut: sphere, cone, cylinder, torus (fg_geometry.c)
 
 def _sphere_mesh(radius, slices, stacks):
-    r = F(radius)
+    r = f32(radius)
     s1, c1 = _circle_table(-slices, False)
     s2, c2 = _circle_table(stacks, True)
     x = c1[None, :slices] * s2[1:stacks, None]
     y = s1[None, :slices] * s2[1:stacks, None]
     z = np.broadcast_to(c2[1:stacks, None], x.shape)
     ring = np.stack([x, y, z], axis=-1).reshape(-1, 3)
-    verts = np.concatenate([[[0, 0, r]], ring * r, [[0, 0, -r]]]).astype(F)
-    norms = np.concatenate([[[0, 0, 1]], ring, [[0, 0, -1]]]).astype(F)
+    verts = np.concatenate([[[0, 0, r]], ring * r, [[0, 0, -r]]]).astype(f32)
+    norms = np.concatenate([[[0, 0, 1]], ring, [[0, 0, -1]]]).astype(f32)
     return verts, norms
 
 
@@ -122,8 +122,8 @@ def _sphere(radius, slices, stacks, wire):
         inner = 1 + j[:, None] + np.arange(stacks - 1)[None, :] * slices
         top, bot = np.zeros((slices, 1), int), np.full((slices, 1), nv - 1)
         loops = 1 + np.arange(stacks - 1)[:, None] * slices + j[None, :]
-        return (_elements(GL_LINE_STRIP, v, n, np.hstack([top, inner, bot]))
-                + _elements(GL_LINE_LOOP, v, n, loops))
+        return (_indexed_prims(GL_LINE_STRIP, v, n, np.hstack([top, inner, bot]))
+                + _indexed_prims(GL_LINE_LOOP, v, n, loops))
     off = 1 + np.arange(stacks - 2)[:, None] * slices + j[None, :]
     a = np.vstack([j[None] + 1, off + slices, np.full((1, slices), nv - 1)])
     b = np.vstack([np.zeros((1, slices), int), off, 1 + (stacks - 2) * slices + j[None]])
@@ -139,25 +139,25 @@ def wire_sphere(radius, slices, stacks):
 
 
 def _cone_mesh(base, height, slices, stacks):
-    b, h = F(base), F(height)
-    st = F(stacks if stacks > 0 else 1)
+    b, h = f32(base), f32(height)
+    st = f32(stacks if stacks > 0 else 1)
     zstep, rstep = h / st, b / st
     L = math.sqrt(float(h * h + b * b))  # float sum, double sqrt
-    cosn, sinn = F(float(h) / L), F(float(b) / L)
+    cosn, sinn = f32(float(h) / L), f32(float(b) / L)
     s, c = _circle_table(-slices, False)
     s, c = s[:slices], c[:slices]
-    z = np.empty(stacks + 1, F)
-    r = np.empty(stacks + 1, F)
+    z = np.empty(stacks + 1, f32)
+    r = np.empty(stacks + 1, f32)
     z[0], r[0] = 0.0, b
     for i in range(stacks):  # float accumulation as in C
         z[i + 1], r[i + 1] = z[i] + zstep, r[i] - rstep
-    zero = np.zeros(slices, F)
+    zero = np.zeros(slices, f32)
     cap = np.stack([c * b, s * b, zero], -1)
     side = np.stack([c[None] * r[:, None], s[None] * r[:, None],
                      np.broadcast_to(z[:, None], (stacks + 1, slices))], -1).reshape(-1, 3)
-    side_n = np.tile(np.stack([c * cosn, s * cosn, np.full(slices, sinn, F)], -1), (stacks + 1, 1))
-    verts = np.concatenate([[[0, 0, 0]], cap, side]).astype(F)
-    norms = np.concatenate([[[0, 0, -1]], np.tile([[0, 0, -1]], (slices, 1)), side_n]).astype(F)
+    side_n = np.tile(np.stack([c * cosn, s * cosn, np.full(slices, sinn, f32)], -1), (stacks + 1, 1))
+    verts = np.concatenate([[[0, 0, 0]], cap, side]).astype(f32)
+    norms = np.concatenate([[[0, 0, -1]], np.tile([[0, 0, -1]], (slices, 1)), side_n]).astype(f32)
     return verts, norms
 
 
@@ -169,7 +169,7 @@ def _cone(base, height, slices, stacks, wire):
     if wire:
         lines = np.stack([1 + j + slices, 1 + j + (stacks + 1) * slices], -1).reshape(1, -1)
         loops = 1 + (np.arange(stacks)[:, None] + 1) * slices + j[None]
-        return _elements(GL_LINES, v, n, lines) + _elements(GL_LINE_LOOP, v, n, loops)
+        return _indexed_prims(GL_LINES, v, n, lines) + _indexed_prims(GL_LINE_LOOP, v, n, loops)
     off = 1 + (np.arange(stacks)[:, None] + 1) * slices + j[None]
     a = np.vstack([np.zeros((1, slices), int), off])
     b = np.vstack([j[None] + 1, off + slices])
@@ -185,21 +185,21 @@ def wire_cone(base, height, slices, stacks):
 
 
 def _cylinder_mesh(radius, height, slices, stacks):
-    rad, h = F(radius), F(height)
-    zstep = h / F(stacks if stacks > 0 else 1)
+    rad, h = f32(radius), f32(height)
+    zstep = h / f32(stacks if stacks > 0 else 1)
     s, c = _circle_table(-slices, False)
     s, c = s[:slices], c[:slices]
-    z = np.empty(stacks + 2, F)
+    z = np.empty(stacks + 2, f32)
     z[0] = 0.0
     for i in range(stacks + 1):
         z[i + 1] = z[i] + zstep
     zlast = z[stacks + 1] - zstep  # C steps back once: not always == z[stacks]
-    ring = lambda zz: np.stack([c * rad, s * rad, np.full(slices, zz, F)], -1)
+    ring = lambda zz: np.stack([c * rad, s * rad, np.full(slices, zz, f32)], -1)
     side = np.concatenate([ring(z[i]) for i in range(stacks + 1)])
     flat = lambda nz: np.tile([[0, 0, nz]], (slices, 1))
-    side_n = np.tile(np.stack([c, s, np.zeros(slices, F)], -1), (stacks + 1, 1))
-    verts = np.concatenate([[[0, 0, 0]], ring(F(0)), side, ring(zlast), [[0, 0, h]]]).astype(F)
-    norms = np.concatenate([[[0, 0, -1]], flat(-1), side_n, flat(1), [[0, 0, 1]]]).astype(F)
+    side_n = np.tile(np.stack([c, s, np.zeros(slices, f32)], -1), (stacks + 1, 1))
+    verts = np.concatenate([[[0, 0, 0]], ring(f32(0)), side, ring(zlast), [[0, 0, h]]]).astype(f32)
+    norms = np.concatenate([[[0, 0, -1]], flat(-1), side_n, flat(1), [[0, 0, 1]]]).astype(f32)
     return verts, norms
 
 
@@ -211,7 +211,7 @@ def _cylinder(radius, height, slices, stacks, wire):
     if wire:
         lines = np.stack([1 + j + slices, 1 + j + (stacks + 1) * slices], -1).reshape(1, -1)
         loops = 1 + (np.arange(stacks + 1)[:, None] + 1) * slices + j[None]
-        return _elements(GL_LINES, v, n, lines) + _elements(GL_LINE_LOOP, v, n, loops)
+        return _indexed_prims(GL_LINES, v, n, lines) + _indexed_prims(GL_LINE_LOOP, v, n, loops)
     off = 1 + (np.arange(stacks)[:, None] + 1) * slices + j[None]
     last = 1 + (stacks + 2) * slices + j[None]
     a = np.vstack([np.zeros((1, slices), int), off, last])
@@ -228,7 +228,7 @@ def wire_cylinder(radius, height, slices, stacks):
 
 
 def _torus_mesh(inner, outer, sides, rings):
-    ir, orad = F(inner), F(outer)
+    ir, orad = f32(inner), f32(outer)
     spsi, cpsi = _circle_table(rings, False)
     sphi, cphi = _circle_table(-sides, False)
     spsi, cpsi = spsi[:rings, None], cpsi[:rings, None]
@@ -246,7 +246,7 @@ def _torus(inner, outer, sides, rings, wire):
     v, n = _torus_mesh(inner, outer, sides, rings)
     grid = np.arange(rings)[:, None] * sides + np.arange(sides)[None]  # [ring, side]
     if wire:
-        return _elements(GL_LINE_LOOP, v, n, grid) + _elements(GL_LINE_LOOP, v, n, grid.T)
+        return _indexed_prims(GL_LINE_LOOP, v, n, grid) + _indexed_prims(GL_LINE_LOOP, v, n, grid.T)
     a = grid.T  # one strip per side, running over the rings
     ioff = np.ones((sides, 1), int)
     ioff[-1] = -(sides - 1)
@@ -341,9 +341,9 @@ _DECOMP = {4: [0, 1, 2, 0, 2, 3], 5: [0, 1, 2, 0, 2, 4, 4, 2, 3]}
 
 
 def _face_arrays(shape):
-    v = np.array(shape["v"], F).reshape(-1, 3)
+    v = np.array(shape["v"], f32).reshape(-1, 3)
     vi = np.array(shape["vi"])
-    return v[vi], np.repeat(np.array(shape["n"], F).reshape(-1, 3), shape["edges"], axis=0)
+    return v[vi], np.repeat(np.array(shape["n"], f32).reshape(-1, 3), shape["edges"], axis=0)
 
 
 def _polyhedron(verts, norms, edges, wire):
@@ -361,8 +361,8 @@ def _polyhedron(verts, norms, edges, wire):
 
 def _cube(size, wire):
     v, n = _face_arrays(_CUBE)
-    s = F(size)
-    if s != F(1):
+    s = f32(size)
+    if s != f32(1):
         v = v * s
     return _polyhedron(v, n, 4, wire)
 
@@ -423,14 +423,14 @@ def wire_tetrahedron():
 def _sponge(levels, offset, scale, wire):
     if levels < 0:
         return []
-    tv = np.array(_TETRAHEDRON["v"], F).reshape(4, 3)
+    tv = np.array(_TETRAHEDRON["v"], f32).reshape(4, 3)
     offs = np.array(offset, np.float64).reshape(1, 3)  # C keeps offsets in double
-    s = F(scale)
+    s = f32(scale)
     for _ in range(levels):  # tetrahedron i of each level goes to the corner tv[i]
-        s = F(s / F(2))
+        s = f32(s / f32(2))
         offs = (offs[:, None, :] + (s * tv)[None].astype(np.float64)).reshape(-1, 3)
     fv, fn = _face_arrays(_TETRAHEDRON)
-    verts = (offs.astype(F)[:, None, :] + s * fv[None]).reshape(-1, 3)
+    verts = (offs.astype(f32)[:, None, :] + s * fv[None]).reshape(-1, 3)
     norms = np.tile(fn, (len(offs), 1))
     return _polyhedron(verts, norms, 3, wire)
 
@@ -452,10 +452,8 @@ _TEAPOT_SOLID_N, _TEAPOT_WIRE_N = 8, 10
 @functools.lru_cache(maxsize=1)
 def _teapot_data():
     """The 10 input patches and 129 control points (constant input data)."""
-    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "newell_teapot.json")
-    with open(path) as fh:
-        d = json.load(fh)
-    cp = np.array(d["control_points"], F)
+    d = json.loads(resources.files("fixedgl.data").joinpath("newell_teapot.json").read_text())
+    cp = np.array(d["control_points"], f32)
     patches = np.array(d["patches"], np.intp)
     cp.setflags(write=False)
     patches.setflags(write=False)
@@ -464,31 +462,31 @@ def _teapot_data():
 
 def _bernstein(n):
     """pregenBernstein: cubic Bernstein values and derivatives at x = s/(n-1), float32."""
-    x = np.arange(n, dtype=F) / F(n - 1)
-    ix = F(1) - x
+    x = np.arange(n, dtype=f32) / f32(n - 1)
+    ix = f32(1) - x
     ix2, x2 = ix * ix, x * x
-    b0 = np.stack([ix * ix2, (F(3) * x) * ix2, (F(3) * x2) * ix, x * x2], -1)
-    b1 = np.stack([F(-3) * ix2, F(3) * ix2 - (F(6) * x) * ix,
-                   (F(6) * x) * ix - F(3) * x2, F(3) * x2], -1)
+    b0 = np.stack([ix * ix2, (f32(3) * x) * ix2, (f32(3) * x2) * ix, x * x2], -1)
+    b1 = np.stack([f32(-3) * ix2, f32(3) * ix2 - (f32(6) * x) * ix,
+                   (f32(6) * x) * ix - f32(3) * x2, f32(3) * x2], -1)
     return b0, b1
 
 
 def _teapot_mesh(size, n):
     """Vertices and normals of the 32 patches, freeglut's order (patch, u row, v column)."""
     cpd, patches = _teapot_data()
-    s = F(size)
+    s = f32(size)
     # orientation baked into the control points: y up, spout to +x, centred
-    pts = np.stack([(cpd[:, 0] * s) / F(2),
-                    ((cpd[:, 2] - F(1.575)) * s) / F(2),
-                    (-cpd[:, 1] * s) / F(2)], -1)
+    pts = np.stack([(cpd[:, 0] * s) / f32(2),
+                    ((cpd[:, 2] - f32(1.575)) * s) / f32(2),
+                    (-cpd[:, 1] * s) / f32(2)], -1)
     cp = pts[patches].reshape(-1, 4, 4, 3)  # [patch, i(u), j(v), xyz]
     b0, b1 = _bernstein(n)
-    z3 = np.zeros((len(cp), 4, n, 3), F)
+    z3 = np.zeros((len(cp), 4, n, 3), f32)
     v0, v1 = z3.copy(), z3.copy()  # sums over j, in C's order
     for j in range(4):
         v0 = v0 + b0[None, None, :, j, None] * cp[:, :, None, j, :]
         v1 = v1 + b1[None, None, :, j, None] * cp[:, :, None, j, :]
-    z4 = np.zeros((len(cp), n, n, 3), F)
+    z4 = np.zeros((len(cp), n, n, 3), f32)
     verts, tan1, tan2 = z4, z4.copy(), z4.copy()
     for i in range(4):
         verts = verts + b0[None, :, None, i, None] * v0[:, i, None]
@@ -517,7 +515,7 @@ def _teapot_copies(a, p):
 
 def _teapot_vn(size, n, normals_size):
     v, nrm = _teapot_mesh(size, n)
-    if normals_size is not None and F(normals_size) != F(size):
+    if normals_size is not None and f32(normals_size) != f32(size):
         nrm = _teapot_mesh(normals_size, n)[1]
     return v, nrm
 
@@ -536,7 +534,7 @@ def solid_teapot(size, normals_size=None):
     row2 = row1 + n
     cell = np.stack([row1, row2, row2 + 1, row1, row2 + 1, row1 + 1], -1).ravel()
     idx = (np.arange(npatch)[:, None] * (n * n) + cell[None]).ravel()
-    g = np.arange(n, dtype=F) / F(n - 1)
+    g = np.arange(n, dtype=f32) / f32(n - 1)
     tex = np.tile(np.stack(np.meshgrid(g, g, indexing="ij"), -1).reshape(-1, 2), (npatch, 1))
     return [_prim(GL_TRIANGLES, v[idx], nrm[idx], tex[idx])]
 
@@ -548,7 +546,7 @@ def wire_teapot(size, normals_size=None):
     v, nrm = _teapot_vn(size, n, normals_size)
     grid = np.arange(len(v)).reshape(-1, n, n)  # [patch, u, v]
     rows = np.concatenate([grid.transpose(0, 2, 1).reshape(-1, n), grid.reshape(-1, n)])
-    return _elements(GL_LINE_STRIP, v, nrm, rows)
+    return _indexed_prims(GL_LINE_STRIP, v, nrm, rows)
 
 
 # ---------------------------------------------------------------------------
@@ -584,7 +582,7 @@ def _resolve_normals(prims, current=None):
     valid = [a for a in valid if len(a)]
     if not valid:
         return prims
-    cur = valid[0][0] if current is None else np.asarray(current, F)
+    cur = valid[0][0] if current is None else np.asarray(current, f32)
     out = []
     for mode, pos, nrm, tex in prims:
         if nrm is not None and len(nrm):
@@ -593,13 +591,13 @@ def _resolve_normals(prims, current=None):
             filled = np.where((last >= 0)[:, None], nrm[np.maximum(last, 0)], cur)
             if ok.any():
                 cur = nrm[ok][-1]
-            nrm = filled.astype(F)
+            nrm = filled.astype(f32)
         out.append((mode, pos, nrm, tex))
     return out
 
 
 def _xyz(x, y, z):
-    x, y, z = np.broadcast_arrays(np.asarray(x, F), np.asarray(y, F), np.asarray(z, F))
+    x, y, z = np.broadcast_arrays(np.asarray(x, f32), np.asarray(y, f32), np.asarray(z, f32))
     return np.stack([x, y, z], -1).reshape(-1, 3)
 
 
@@ -609,7 +607,7 @@ def _pairs(a, b):
 
 
 def _tex_s(i, slices):  # 1 - (float) i / slices
-    return F(1) - np.asarray(i, F) / F(slices)
+    return f32(1) - np.asarray(i, f32) / f32(slices)
 
 
 def glu_cylinder(q, base, top, height, slices, stacks):
@@ -617,30 +615,30 @@ def glu_cylinder(q, base, top, height, slices, stacks):
     slices, stacks = min(int(slices), _CACHE_SIZE - 1), int(stacks)
     if slices < 2 or stacks < 1 or base < 0.0 or top < 0.0 or height < 0.0:
         raise ValueError("GLU_INVALID_VALUE")
-    dr = F(base - top)
-    length = F(math.sqrt(float(dr * dr) + height * height))
+    dr = f32(base - top)
+    length = f32(math.sqrt(float(dr * dr) + height * height))
     if length == 0.0:
         raise ValueError("GLU_INVALID_VALUE")
     has_n, flat, outside, tex = _glu_mode(q)
     sign = 1.0 if outside else -1.0
     zn = dr / length
-    xy = float(F(height / float(length)))
+    xy = float(f32(height / float(length)))
 
     i = np.arange(slices)
-    sd, cd = _dsincos(F(2 * _PI * i / slices))
-    sin_c, cos_c = np.append(F(sd), F(sd[0])), np.append(F(cd), F(cd[0]))
+    sd, cd = _dsincos(f32(2 * _PI * i / slices))
+    sin_c, cos_c = np.append(f32(sd), f32(sd[0])), np.append(f32(cd), f32(cd[0]))
     # normals at the vertices (cache2) and of the faces (cache3)
-    n2 = np.stack([F(sign * xy * sd), F(sign * xy * cd)], -1)
+    n2 = np.stack([f32(sign * xy * sd), f32(sign * xy * cd)], -1)
     n2 = np.vstack([n2, n2[:1]])
-    s3, c3 = _dsincos(F(2 * _PI * (i - 0.5) / slices))
-    n3 = np.stack([F(sign * xy * s3), F(sign * xy * c3)], -1)
+    s3, c3 = _dsincos(f32(2 * _PI * (i - 0.5) / slices))
+    n3 = np.stack([f32(sign * xy * s3), f32(sign * xy * c3)], -1)
     n3 = np.vstack([n3, n3[:1]])
     nring = n3 if flat else n2  # normal per slice on rings (FLAT / SMOOTH)
 
     j = np.arange(stacks + 1)
-    zs = F(j * height / stacks)
-    rs = F(base - (dr * (j.astype(F) / F(stacks))).astype(np.float64))
-    ts = j.astype(F) / F(stacks)
+    zs = f32(j * height / stacks)
+    rs = f32(base - (dr * (j.astype(f32) / f32(stacks))).astype(np.float64))
+    ts = j.astype(f32) / f32(stacks)
     ss = _tex_s(np.arange(slices + 1), slices)
 
     def ring(jj):  # vertices of the ring at stack jj, i = 0..slices
@@ -701,28 +699,28 @@ def glu_partial_disk(q, inner, outer, slices, loops, start, sweep):
     full = sweep == 360.0
     slices2 = slices if full else slices + 1
     has_n, _, outside, tex = _glu_mode(q)
-    dr = F(outer - inner)
+    dr = f32(outer - inner)
 
-    offset = float(F(start / 180.0 * _PI))
+    offset = float(f32(start / 180.0 * _PI))
     i = np.arange(slices + 1)
-    s, c = _dsincos(F(offset + (_PI * sweep / 180.0) * i / slices))
-    sin_c, cos_c = F(s), F(c)
+    s, c = _dsincos(f32(offset + (_PI * sweep / 180.0) * i / slices))
+    sin_c, cos_c = f32(s), f32(c)
     if full:
         sin_c[slices], cos_c[slices] = sin_c[0], cos_c[0]
 
     # one glNormal3f(0, 0, +-1) before everything
     nz = (0.0, 0.0, 1.0 if outside else -1.0)
     j = np.arange(loops + 1)
-    rs = F(outer - (dr * (j.astype(F) / F(loops))).astype(np.float64))
-    texr = F(rs.astype(np.float64) / outer / 2)
+    rs = f32(outer - (dr * (j.astype(f32) / f32(loops))).astype(np.float64))
+    texr = f32(rs.astype(np.float64) / outer / 2)
 
     def pr(mode, pos, tx):
-        nrm = np.tile(np.array(nz, F), (len(pos), 1)) if has_n else None
+        nrm = np.tile(np.array(nz, f32), (len(pos), 1)) if has_n else None
         return _prim(mode, pos, nrm, tx if tex else None)
 
     def tc(tr, ii):  # texLow * sinCache[i] + 0.5, in float then double
-        return np.stack([F((tr * sin_c[ii]).astype(np.float64) + 0.5),
-                         F((tr * cos_c[ii]).astype(np.float64) + 0.5)], -1)
+        return np.stack([f32((tr * sin_c[ii]).astype(np.float64) + 0.5),
+                         f32((tr * cos_c[ii]).astype(np.float64) + 0.5)], -1)
 
     def circle(jj, order=i):
         return _xyz(rs[jj] * sin_c[order], rs[jj] * cos_c[order], 0), tc(texr[jj], order)
@@ -736,8 +734,8 @@ def glu_partial_disk(q, inner, outer, slices, loops, start, sweep):
         finish = loops
         if inner == 0.0:
             finish = loops - 1
-            r = F(outer - float(dr * (F(loops - 1) / F(loops))))
-            tr = F(float(r) / outer / 2)
+            r = f32(outer - float(dr * (f32(loops - 1) / f32(loops))))
+            tr = f32(float(r) / outer / 2)
             order = i[::-1] if outside else i
             pos = np.vstack([[[0, 0, 0]], _xyz(r * sin_c[order], r * cos_c[order], 0)])
             prims.append(pr(GL_TRIANGLE_FAN, pos, np.vstack([[[0.5, 0.5]], tc(tr, order)])))
@@ -752,9 +750,9 @@ def glu_partial_disk(q, inner, outer, slices, loops, start, sweep):
         prims.append(pr(GL_POINTS, np.vstack([p for p, _ in pts]), np.vstack([t for _, t in pts])))
     elif style == GLU_LINE:
         if inner == outer:
-            pos = _xyz(F(inner * sin_c.astype(np.float64)), F(inner * cos_c.astype(np.float64)), 0)
-            tx = np.stack([F((sin_c / F(2)).astype(np.float64) + 0.5),
-                           F((cos_c / F(2)).astype(np.float64) + 0.5)], -1)
+            pos = _xyz(f32(inner * sin_c.astype(np.float64)), f32(inner * cos_c.astype(np.float64)), 0)
+            tx = np.stack([f32((sin_c / f32(2)).astype(np.float64) + 0.5),
+                           f32((cos_c / f32(2)).astype(np.float64) + 0.5)], -1)
             return [pr(GL_LINE_STRIP, pos, tx)]
         for jj in range(loops + 1):
             prims.append(pr(GL_LINE_STRIP, *circle(jj)))
@@ -778,22 +776,22 @@ def glu_sphere(q, radius, slices, stacks, normal=None):
     if slices < 2 or stacks < 1 or radius < 0.0:
         raise ValueError("GLU_INVALID_VALUE")
     has_n, flat, outside, tex = _glu_mode(q)
-    sign = F(1 if outside else -1)
+    sign = f32(1 if outside else -1)
 
     i = np.arange(slices)
-    sd, cd = _dsincos(F(2 * _PI * i / slices))
-    s1a, c1a = np.append(F(sd), F(sd[0])), np.append(F(cd), F(cd[0]))  # also cache2a
+    sd, cd = _dsincos(f32(2 * _PI * i / slices))
+    s1a, c1a = np.append(f32(sd), f32(sd[0])), np.append(f32(cd), f32(cd[0]))  # also cache2a
     j = np.arange(stacks + 1)
-    sd, cd = _dsincos(F(_PI * j / stacks))
-    s2b, c2b = sign * F(sd), sign * F(cd)
-    s1b, c1b = F(radius * sd), F(radius * cd)
+    sd, cd = _dsincos(f32(_PI * j / stacks))
+    s2b, c2b = sign * f32(sd), sign * f32(cd)
+    s1b, c1b = f32(radius * sd), f32(radius * cd)
     s1b[0] = s1b[stacks] = 0  # make sure it comes to a point
-    sd, cd = _dsincos(F(2 * _PI * (i - 0.5) / slices))
-    s3a, c3a = np.append(F(sd), F(sd[0])), np.append(F(cd), F(cd[0]))
-    sd, cd = _dsincos(F(_PI * (j - 0.5) / stacks))
-    s3b, c3b = sign * F(sd), sign * F(cd)
+    sd, cd = _dsincos(f32(2 * _PI * (i - 0.5) / slices))
+    s3a, c3a = np.append(f32(sd), f32(sd[0])), np.append(f32(cd), f32(cd[0]))
+    sd, cd = _dsincos(f32(_PI * (j - 0.5) / stacks))
+    s3b, c3b = sign * f32(sd), sign * f32(cd)
     ss = _tex_s(np.arange(slices + 1), slices)
-    tt = F(1) - j.astype(F) / F(stacks)  # 1 - (float) j / stacks
+    tt = f32(1) - j.astype(f32) / f32(stacks)  # 1 - (float) j / stacks
 
     def tex_rows(ii, jj):
         return np.stack(np.broadcast_arrays(ss[ii], tt[jj]), -1).reshape(-1, 2) if tex else None
@@ -801,13 +799,13 @@ def glu_sphere(q, radius, slices, stacks, normal=None):
     prims = []
     style = q.draw_style
     if style == GLU_FILL:
-        nan = np.full((1, 3), np.nan, F)
+        nan = np.full((1, 3), np.nan, f32)
         if not tex:
             start, finish = 1, stacks - 1
             for north in (True, False):
                 jr = 1 if north else stacks - 1
                 st2, zhi = s1b[jr], c1b[jr]
-                apex = (0, 0, F(radius) if north else -F(radius))
+                apex = (0, 0, f32(radius) if north else -f32(radius))
                 # north fan runs i = slices..0 outside, the south fan i = 0..slices
                 order = np.arange(slices + 1)
                 if north == outside:
@@ -827,7 +825,7 @@ def glu_sphere(q, radius, slices, stacks, normal=None):
                 elif has_n:
                     t3, ct3 = s2b[jr], c2b[jr]
                     jp = 0 if north else stacks  # libGLU indexes the slice cache by stacks here
-                    sa, ca = (s1a[jp], c1a[jp]) if jp <= slices else (F(0), F(0))
+                    sa, ca = (s1a[jp], c1a[jp]) if jp <= slices else (f32(0), f32(0))
                     an = (sa * s2b[jp], ca * s2b[jp], c2b[jp])
                     nrm = np.vstack([[an], _xyz(s1a[order] * t3, c1a[order] * t3, ct3)])
                 prims.append(_prim(GL_TRIANGLE_FAN, pos, nrm))

@@ -44,7 +44,7 @@ CLEAR_BITS = GL["GL_COLOR_BUFFER_BIT"] | GL["GL_DEPTH_BUFFER_BIT"] | GL["GL_STEN
 _NO_COLOR_NORMAL = (0.0,) * 7    # an attribute tuple's colour and normal: the recorder's C and N hold them
 
 
-def _floats(values):
+def _as_floats(values):
     """Floats of what a fast glColor / glNormal stored (anything else counts as 0)."""
     try:
         return tuple(float(v) for v in values)
@@ -64,6 +64,7 @@ class State:
     def __init__(self, width=0, height=0):
         self.renderer = None            # set by the context; draws batches
         self.error = 0
+        self.unchecked = False          # between glBegin and glEnd as PyOpenGL counts them: no GLError
         self.tex = (0.0, 0.0, 0.0, 1.0)
         self.rec = Recorder((1.0, 1.0, 1.0, 1.0) + (0.0, 0.0, 1.0) + self.tex)
         self.caps = dict(CAPS)
@@ -102,7 +103,7 @@ class State:
         e, self.error = self.error, 0
         return e
 
-    def outside(self):
+    def inside_begin_end(self):
         """True when called between glBegin and glEnd (and sets the error)."""
         if self.rec.mode is not None:
             self.fail(E_OP)
@@ -133,11 +134,11 @@ class State:
     @property
     def color(self):
         """The current colour: the last glColor's (GL.py's glColor3f appends it itself)."""
-        return _floats(self.rec.C[-1][1:])
+        return _as_floats(self.rec.C[-1][1:])
 
     @property
     def normal(self):
-        return _floats(self.rec.N[-1][1:])
+        return _as_floats(self.rec.N[-1][1:])
 
     def _attrs_changed(self):
         self.rec.set_attrs(_NO_COLOR_NORMAL + self.tex)
@@ -185,7 +186,7 @@ class State:
         if cap not in self.caps:
             self.fail(E_ENUM)
             return False
-        if self.outside():
+        if self.inside_begin_end():
             return False
         return self.caps[cap]
 
@@ -194,7 +195,7 @@ class State:
     def set_matrix_mode(self, mode):
         if mode not in self.stacks:
             return self.fail(E_ENUM)
-        if self.outside():
+        if self.inside_begin_end():
             return E_OP
         self.matrix_mode = mode
         self.stack = self.stacks[mode]
@@ -220,14 +221,14 @@ class State:
         return self._set_top(mx.scaled(self.stack.top, x, y, z))
 
     def rotate(self, angle, x, y, z):
-        if self.outside():
+        if self.inside_begin_end():
             return E_OP
         r = mx.rotation(angle, x, y, z)
         if r is not None:
             return self._set_top(mx.mul(self.stack.top, r))
 
     def frustum(self, l, r, b, t, n, f):
-        if self.outside():
+        if self.inside_begin_end():
             return E_OP
         l, r, b, t, n, f = (np.float32(v) for v in (l, r, b, t, n, f))   # Mesa checks floats
         if n <= 0 or f <= 0 or n == f or l == r or t == b:
@@ -235,7 +236,7 @@ class State:
         return self.mult_matrix(mx.frustum(l, r, b, t, n, f))
 
     def ortho(self, l, r, b, t, n, f):
-        if self.outside():
+        if self.inside_begin_end():
             return E_OP
         l, r, b, t, n, f = (np.float32(v) for v in (l, r, b, t, n, f))
         if l == r or b == t or n == f:
@@ -243,13 +244,13 @@ class State:
         return self.mult_matrix(mx.ortho(l, r, b, t, n, f))
 
     def push_matrix(self):
-        if self.outside():
+        if self.inside_begin_end():
             return E_OP
         if not self.stack.push():
             return self.fail(E_OVER)
 
     def pop_matrix(self):
-        if self.outside():
+        if self.inside_begin_end():
             return E_OP
         if len(self.stack.items) <= 1:
             return self.fail(E_UNDER)
@@ -272,7 +273,7 @@ class State:
             if not self.changing(raster=True):
                 return E_OP
             setattr(self, attr, value)
-        elif self.outside():
+        elif self.inside_begin_end():
             return E_OP
 
     def set_shade_model(self, mode):
@@ -354,14 +355,14 @@ class State:
 
     def draw_mesh(self, key, build):
         """Draw a cached mesh (GLUT shapes, GLU quadrics) with the current state."""
-        if self.outside():
+        if self.inside_begin_end():
             return E_OP
         self.flush()
         if self.renderer is not None:
             self.renderer.draw_mesh(self, key, build)
 
     def finish(self):
-        if self.outside():
+        if self.inside_begin_end():
             return E_OP
         self.flush()
 
@@ -373,7 +374,7 @@ class State:
         Between glBegin and glEnd: zeros of the value's size (Mesa writes nothing)."""
         g = _GETTERS.get(pname)
         v = tuple(float(v) for v in g(self)) if g is not None else self.light.get(pname)
-        if self.outside():
+        if self.inside_begin_end():
             return (0.0,) * len(v or (0,))
         if v is None:
             self.fail(E_ENUM)

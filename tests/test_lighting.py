@@ -11,6 +11,7 @@ import pytest
 
 import fixedgl
 from fixedgl import lighting
+from fixedgl.programs import lighting_key
 from tests import harness
 from tests.harness import compare, perspective_view
 
@@ -738,21 +739,24 @@ def test_state_change_keeping_the_key_compiles_nothing(reference):
 def test_key_names_only_what_the_scene_needs():
     state = fixedgl.state.State()
     GL = fixedgl.GL
-    assert state.light.key() is None
+    assert lighting_key(state) is None
     state.enable(GL.GL_LIGHTING, True)
     state.enable(GL.GL_LIGHT3, True)
-    lights, local, two, sep, cm, norm, rescale, shin0, vm = state.light.key()
-    assert lights == ((3, False, False, False),) and not (local or two or sep or cm or norm or rescale or vm)
-    assert shin0
+    k = lighting_key(state)
+    assert k.lights == ((3, False, False, False),)
+    assert not (k.local_viewer or k.two_side or k.separate_specular or k.color_material or k.normalize
+                or k.rescale_normal or k.vertex_material)
+    assert k.shininess_zero
     state.light.set_light(GL.GL_LIGHT3, GL.GL_POSITION, (1.0, 2.0, 3.0, 1.0))
     state.light.set_light(GL.GL_LIGHT3, GL.GL_SPOT_CUTOFF, (20.0,))
     state.light.set_light(GL.GL_LIGHT3, GL.GL_LINEAR_ATTENUATION, (0.5,))
     state.enable(GL.GL_COLOR_MATERIAL, True)
-    assert state.light.key()[0] == ((3, True, True, True),)
-    assert state.light.key()[4] == ((0, 0), (0, 1), (1, 0), (1, 1))
+    assert lighting_key(state).lights == ((3, True, True, True),)
+    assert lighting_key(state).lights[0].spot
+    assert lighting_key(state).color_material == ((0, 0), (0, 1), (1, 0), (1, 1))
     old = lighting.ALL_LIGHTS
     try:
         lighting.ALL_LIGHTS = True
-        assert len(state.light.key()[0]) == 8
+        assert len(lighting_key(state).lights) == 8
     finally:
         lighting.ALL_LIGHTS = old

@@ -225,7 +225,7 @@ def degenerate_quad_scene(gl, mode):
 
 def test_clipped_quads_split_as_mesa(reference):
     """Found by test_primitive_sequences: Mesa splits smooth quads along v1-v3 whenever a
-    vertex of the draw lies outside the clip volume (pipeline.outside_clip_volume)."""
+    vertex of the draw lies outside the clip volume (renderer.outside_clip_volume)."""
     compare(reference, degenerate_quad_scene, mode="GL_QUADS")
 
 

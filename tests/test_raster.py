@@ -320,7 +320,7 @@ def test_extreme_sizes(reference, width):
 # ---- batching and ordering ----------------------------------------------------------
 
 def _draws():
-    return fixedgl.context.current().state.renderer.draws
+    return fixedgl.current.context().state.renderer.draws
 
 
 def test_consecutive_blocks_are_one_draw():
@@ -536,7 +536,7 @@ def test_repeated_batches(reference, change):
 
 def test_repeated_batch_is_reused():
     def scene(gl):
-        renderer = fixedgl.context.current().state.renderer
+        renderer = fixedgl.current.context().state.renderer
         geos = []
         for frame in range(3):
             gl.glBegin(gl.GL_TRIANGLES)

@@ -3,7 +3,7 @@ and drawn with one draw call per primitive class, never per vertex."""
 import pytest
 
 import fixedgl
-from fixedgl import batch, context, pipeline
+from fixedgl import batch, current, renderer as renderer_module
 from fixedgl.GL import *
 from fixedgl.GLU import *
 from fixedgl.GLUT import *
@@ -15,7 +15,7 @@ def renderer():
     """The harness's headless context with fresh default state (one GL context per
     process: a second one would leave the harness drawing into the wrong one)."""
     harness.run_fixedgl(lambda gl: None, (32, 32))
-    r = context.current().state.renderer
+    r = current.context().state.renderer
     while r.meshes:                  # start from an empty mesh cache
         r.meshes.popitem()[1].release()
     return r
@@ -113,9 +113,9 @@ def test_polygon_mode_draws_per_face_not_per_vertex(renderer):
 
 
 def test_cache_is_bounded(renderer):
-    for i in range(pipeline.MESH_CACHE + 20):
+    for i in range(renderer_module.MESH_CACHE + 20):
         glutSolidCube(1.0 + i / 4096.0)
-    assert len(renderer.meshes) == pipeline.MESH_CACHE
+    assert len(renderer.meshes) == renderer_module.MESH_CACHE
 
 
 @pytest.mark.parametrize("draw,args", [(glutSolidCube, (0.731,)), (glutWireTorus, (0.2, 0.731, 7, 9)),

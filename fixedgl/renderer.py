@@ -1,57 +1,19 @@
-"""State key -> generated program, cached; and the renderer that draws batches.
+"""The renderer: draws recorded batches and cached meshes with the program and GL
+raster state the State asks for.
 
-As Mesa's ffvertex_prog.c: a small key decides which shader code exists;
-everything else is uniform data; a dict lookup finds the compiled program.
+Geometry holds one flush's vertices in GPU buffers; meshes (GLUT shapes, GLU
+quadrics) stay cached by their parameters. Where Mesa's draw module decides
+pixels (quad splits at clipping, polygon modes, culling), it is followed here.
 """
 from collections import OrderedDict
 import math
-from importlib import resources
-from pathlib import Path
-from typing import NamedTuple
 
 import numpy as np
 
-from . import batch as B
+from . import batch
 from . import matrices as mx
 from .enums import GL
-
-_SHADER_DIR = Path(__file__).resolve().parent.parent / "shaders"
-
-
-def shader_source(name):
-    """A GLSL file from shaders/ (the source tree, or fixedgl/shaders in a wheel)."""
-    path = _SHADER_DIR / name
-    if path.exists():
-        return path.read_text()
-    return resources.files("fixedgl").joinpath("shaders", name).read_text()
-
-
-class Key(NamedTuple):
-    """What selects the program's code. Colours, matrices and positions are uniforms."""
-    flat: bool = False
-    uniform_color: bool = False
-    points: bool = False        # GL 1.x point rasterization (not sprites)
-    lighting: tuple = None      # Lighting.key(): None when lighting is off
-
-
-def key_for(state, uniform_color=False, points=False, vertex_material=0):
-    return Key(state.shade_model == GL["GL_FLAT"], uniform_color, points, state.light.key(vertex_material))
-
-
-def generate(key):
-    """GLSL (vertex, fragment) sources for a key."""
-    from .lighting import glsl   # lighting code generation lives with its state
-    defines = ["#version 330", "#define SHADE " + ("flat" if key.flat else "")]
-    if key.uniform_color:
-        defines.append("#define UNIFORM_COLOR")
-    if key.points:
-        defines += ["#define LEGACY_POINTS", f"#define POINT_MARGIN {POINT_MARGIN:.1f}"]
-    decl, body, extra = glsl(key.lighting)
-    defines += extra
-    head = "\n".join(defines) + "\n"
-    vert = head + shader_source("ff.vert").replace("//@DECLARATIONS", decl).replace("//@LIGHTING", body)
-    frag = head + shader_source("ff.frag")
-    return vert, frag
+from .programs import POINT_MARGIN, Programs, make_key
 
 
 def outside_clip_volume(pos, mvp):
@@ -81,11 +43,11 @@ def clipped_quads(outside, groups):
     prefix = np.concatenate([[0], np.cumsum(outside)])
     flags = []
     for mode, starts, counts in groups:
-        if mode != B.QUADS:
+        if mode != batch.QUADS:
             flags.append(False)
             continue
         st, ct = np.asarray(starts, np.int64), np.asarray(counts, np.int64)
-        run, j = B._spans(ct // 4)
+        run, j = batch.spans(ct // 4)
         lo = st[run] + (4 * j // CLIP_SEGMENT) * CLIP_SEGMENT
         hi = np.minimum(lo + CLIP_SEGMENT, st[run] + ct[run])
         flags.append(prefix[hi] - prefix[lo] > 0)
@@ -106,32 +68,9 @@ def raster_size(v, rounded=True):
     return float(max(1, math.ceil(v - 0.5))) if rounded else v
 
 
-class Programs:
-    """Compiled programs by key. `compiled` counts compilations (tests use it)."""
-
-    def __init__(self, ctx):
-        self.ctx = ctx
-        self.cache = {}
-        self.compiled = 0
-
-    def get(self, key):
-        prog = self.cache.get(key)
-        if prog is None:
-            vert, frag = generate(key)
-            prog = self.ctx.program(vertex_shader=vert, fragment_shader=frag)
-            self.cache[key] = prog
-            self.compiled += 1
-        return prog
-
-
-GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE = 0x8CA2, 0x935E
 MESH_CACHE = 512                # shapes kept in GPU buffers
-# GL 1.x points are clipped by their vertex, then drawn as a square around the pixel
-# it falls in: ff.vert moves the vertex there, and draws points with the viewport grown
-# by this many pixels a side so a vertex on the viewport's edge is not clipped after it.
-POINT_MARGIN = 128
 _ATTRS = (("a_pos", 16), ("a_color", 16), ("a_normal", 12), ("a_tex", 16))
-_COLUMNS = {"a_color": slice(0, 4), "a_normal": slice(4, 7), "a_tex": slice(7, 11)}   # of B's attributes
+_COLUMNS = {"a_color": slice(0, 4), "a_normal": slice(4, 7), "a_tex": slice(7, 11)}   # of batch's attributes
 
 
 def _material_content(buf, prog):
@@ -153,7 +92,7 @@ class Geometry:
         self.ctx = renderer.ctx
         self.pos = pos
         self.attrs = attrs
-        self.segments = B.assemble(runs)
+        self.segments = batch.assemble(runs)
         # shared: store each distinct vertex once (a shape's strips and triangles repeat
         # them), so the vertex stage runs once per vertex as for freeglut's glDrawElements.
         self.remap = None
@@ -178,15 +117,15 @@ class Geometry:
         self._indices = {}
 
     def indices(self, i, flat, split):
-        """Element indices of segment i for a quad split (flat, or B.indices' list;
+        """Element indices of segment i for a quad split (flat, or batch.indices' list;
         split: its split_key), cached."""
         idx = self._indices.get((i, split))
         if idx is None:
-            idx = self._indices[(i, split)] = B.indices(self.segments[i][1], flat)
+            idx = self._indices[(i, split)] = batch.indices(self.segments[i][1], flat)
         return idx
 
     def _has_quads(self, i):
-        return any(g[0] == B.QUADS for g in self.segments[i][1])
+        return any(g[0] == batch.QUADS for g in self.segments[i][1])
 
     def buffer(self, names):
         """A vertex buffer of just the attributes `names` (in _ATTRS' order), packed the
@@ -257,7 +196,7 @@ class Renderer:
             return
         gl, c = self.gl, state.caps
         if self.top_first:
-            gl.ClipControl(GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE)
+            gl.ClipControl(GL["GL_UPPER_LEFT"], GL["GL_NEGATIVE_ONE_TO_ONE"])
         gl.Viewport(*self.flipped(state.viewport))
         gl.Scissor(*self.flipped(state.scissor))
         self._cap(GL["GL_SCISSOR_TEST"], c[GL["GL_SCISSOR_TEST"]])
@@ -317,7 +256,7 @@ class Renderer:
         """Draw a cached mesh; build() gives its primitives the first time."""
         geo = self.meshes.get(key)
         if geo is None:
-            pos, attrs, runs = B.pack_primitives(build(), state.normal, state.tex)
+            pos, attrs, runs = batch.pack_primitives(build(), state.normal, state.tex)
             geo = self.meshes[key] = Geometry(self, pos, attrs, runs, shared=True)
             if len(self.meshes) > MESH_CACHE:
                 self.meshes.popitem(last=False)[1].release()
@@ -353,11 +292,11 @@ class Renderer:
             if points not in programs:
                 programs[points] = self.program(state, mvp, uniform_color, points, geo.vm)
             prog, key = programs[points]
-            self._elements(geo, prog, key, ("s", i, split), geo.indices(i, v13, split), cls)
+            self._draw_indices(geo, prog, key, ("s", i, split), geo.indices(i, v13, split), cls)
 
     def program(self, state, mvp, uniform_color, points, vertex_material=0):
         """The program for the state, with its uniforms set."""
-        key = key_for(state, uniform_color, points, vertex_material)
+        key = make_key(state, uniform_color, points, vertex_material)
         prog = self.programs.get(key)
         prog["u_mvp"].write(mvp.T.tobytes())
         if uniform_color and "u_color" in prog:     # unused (optimized out) when lighting ignores it
@@ -371,9 +310,9 @@ class Renderer:
         state.light.uniforms(prog)
         return prog, key
 
-    _MODES = {0: 0x0000, 1: 0x0001, 2: 0x0004}
+    _MODES = {0: GL["GL_POINTS"], 1: GL["GL_LINES"], 2: GL["GL_TRIANGLES"]}   # by drawing class
 
-    def _elements(self, geo, prog, key, slot, idx, cls, back=False):
+    def _draw_indices(self, geo, prog, key, slot, idx, cls, back=False):
         """Draw indices of one class; slot None draws them once without caching."""
         if not len(idx):
             return
@@ -412,7 +351,7 @@ class Renderer:
         its triangles and edge flags (batch.unfilled), facing from each triangle's
         window-space determinant; a zero-area triangle is back-facing for culling
         and clockwise for the polygon mode (draw_pipe_cull.c, draw_pipe_unfilled.c)."""
-        tris, flags = B.unfilled(groups)
+        tris, flags = batch.unfilled(groups)
         x, y = _window_xy(geo.pos, mvp, state.viewport)
         a, b, c = tris[:, 0], tris[:, 1], tris[:, 2]
         with np.errstate(all="ignore"):
@@ -449,7 +388,7 @@ class Renderer:
             mode, prog, key = progs[faces[lo]]
             t, f, side = tris[lo:hi], flags[lo:hi], bool(back[lo])
             if mode == GL["GL_FILL"]:
-                self._elements(geo, prog, key, None, t, 2)
+                self._draw_indices(geo, prog, key, None, t, 2)
                 continue
             if mode == GL["GL_LINE"]:       # edges in draw_pipe_unfilled's order: v2v0, v0v1, v1v2
                 order = [2, 0, 1]
@@ -458,7 +397,7 @@ class Renderer:
                 order = [0, 1, 2]
                 idx = t[f]
             if not flat:
-                self._elements(geo, prog, key, None, idx, 1 if mode == GL["GL_LINE"] else 0, back=side)
+                self._draw_indices(geo, prog, key, None, idx, 1 if mode == GL["GL_LINE"] else 0, back=side)
                 continue
             # GL_FLAT: each edge and point takes its triangle's provoking (last) vertex's
             # attributes (Mesa's flatshade stage), so draw copies of the vertices carrying them.
@@ -469,7 +408,7 @@ class Renderer:
             copy = Geometry(self, geo.pos[v], geo.attrs[prov], [])
             try:
                 seq = np.arange(len(v)).reshape(idx.shape)
-                self._elements(copy, prog, key, None, seq, 1 if mode == GL["GL_LINE"] else 0, back=side)
+                self._draw_indices(copy, prog, key, None, seq, 1 if mode == GL["GL_LINE"] else 0, back=side)
             finally:
                 copy.release()
         self._cap(GL["GL_CULL_FACE"], state.caps[GL["GL_CULL_FACE"]])

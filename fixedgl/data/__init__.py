@@ -1,0 +1,1 @@
+"""Data files: the Newell teapot's patches."""

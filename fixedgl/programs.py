@@ -1,0 +1,196 @@
+"""State key -> generated program, cached.
+
+As Mesa's ffvertex_prog.c: a small key (make_key) decides which shader code
+exists; everything else is uniform data; a dict lookup finds the compiled
+program, and generate() builds the GLSL for a key from the files in shaders/.
+"""
+from importlib import resources
+from typing import NamedTuple, Optional, Tuple
+import weakref
+
+from . import lighting as lt
+from .enums import GL
+
+# GL 1.x points are clipped by their vertex, then drawn as a square around the pixel
+# it falls in: ff.vert moves the vertex there, and the renderer draws points with the
+# viewport grown by this many pixels a side so a vertex on its edge is not clipped after.
+POINT_MARGIN = 128
+
+_FLAT = GL["GL_FLAT"]
+_CAP_LIGHTING, _CAP_CM = GL["GL_LIGHTING"], GL["GL_COLOR_MATERIAL"]
+_CAP_NORMALIZE, _CAP_RESCALE = GL["GL_NORMALIZE"], GL["GL_RESCALE_NORMAL"]
+_LIGHT0 = GL["GL_LIGHT0"]
+
+
+class LightKey(NamedTuple):
+    """One enabled light's code: as Mesa's state_key.unit[i]."""
+    index: int
+    positional: bool
+    spot: bool
+    attenuated: bool
+
+
+class LightingKey(NamedTuple):
+    """The lighting part of the key, as the light fields of Mesa's struct state_key."""
+    lights: Tuple[LightKey, ...]
+    local_viewer: bool
+    two_side: bool
+    separate_specular: bool
+    color_material: tuple           # ((face, term), ...) the current colour tracks
+    normalize: bool
+    rescale_normal: bool
+    shininess_zero: bool            # Mesa's check_active_shininess found 0 on every lit face
+    vertex_material: int            # bit 5 * face + term: glMaterial between glBegin/glEnd
+
+
+class Key(NamedTuple):
+    """What selects the program's code. Colours, matrices and positions are uniforms."""
+    flat: bool = False
+    uniform_color: bool = False     # a cached mesh: the colour is a uniform, not an attribute
+    points: bool = False            # GL 1.x point rasterization (not sprites)
+    lighting: Optional[LightingKey] = None    # None when lighting is off
+
+
+def make_key(state, uniform_color: bool = False, points: bool = False, vertex_material: int = 0) -> Key:
+    return Key(state.shade_model == _FLAT, uniform_color, points, lighting_key(state, vertex_material))
+
+
+_lighting_keys = weakref.WeakKeyDictionary()    # Lighting -> (what its key depends on, the key)
+
+
+def lighting_key(state, vertex_material: int = 0) -> Optional[LightingKey]:
+    """The lighting key, or None when GL_LIGHTING is off; kept until the state it
+    depends on changes (Lighting.serial counts changes to lights and materials)."""
+    caps = state.caps
+    if not caps[_CAP_LIGHTING]:
+        return None
+    light = state.light
+    sig = (light.serial, vertex_material, lt.ALL_LIGHTS, caps[_CAP_CM], caps[_CAP_NORMALIZE],
+           caps[_CAP_RESCALE], *[caps[_LIGHT0 + i] for i in range(lt.NLIGHTS)])
+    kept = _lighting_keys.get(light)
+    if kept is not None and kept[0] == sig:
+        return kept[1]
+    lights = []
+    for i in range(lt.NLIGHTS):
+        if caps[_LIGHT0 + i]:
+            positional = bool(light.position[i, 3] != 0)
+            attenuated = positional and bool((light.atten[i] != lt.f32([1, 0, 0])).any())
+            lights.append(LightKey(i, positional, light.cutoff[i] != 180.0, attenuated))
+        elif lt.ALL_LIGHTS:
+            lights.append(LightKey(i, False, False, False))
+    vm = vertex_material
+    # Mesa's check_active_shininess: shininess 0 on every face that is lit
+    front = not vm & (1 << lt.SHI) and light.mat[0, lt.SHI, 0] == 0
+    back = not vm & (1 << (5 + lt.SHI)) and light.mat[1, lt.SHI, 0] == 0
+    key = LightingKey(
+        lights=tuple(lights), local_viewer=light.local_viewer, two_side=light.two_side,
+        separate_specular=light.color_control == lt.SEPARATE,
+        color_material=light.cm_terms if caps[_CAP_CM] else (),
+        normalize=caps[_CAP_NORMALIZE], rescale_normal=caps[_CAP_RESCALE] and not caps[_CAP_NORMALIZE],
+        shininess_zero=bool(front and (back or not light.two_side)), vertex_material=vm)
+    _lighting_keys[light] = (sig, key)
+    return key
+
+
+# ---- code generation -------------------------------------------------------------
+
+def shader_source(name: str) -> str:
+    """A GLSL file of shaders/ (shipped as the package fixedgl.shaders)."""
+    return resources.files("fixedgl.shaders").joinpath(name).read_text()
+
+
+def generate(key: Key) -> Tuple[str, str]:
+    """GLSL (vertex, fragment) sources for a key."""
+    defines = ["#version 330", "#define SHADE " + ("flat" if key.flat else "")]
+    if key.uniform_color:
+        defines.append("#define UNIFORM_COLOR")
+    if key.points:
+        defines += ["#define LEGACY_POINTS", f"#define POINT_MARGIN {POINT_MARGIN:.1f}"]
+    decl, body, extra = lighting_glsl(key.lighting)
+    defines += extra
+    head = "\n".join(defines) + "\n"
+    vert = head + shader_source("ff.vert").replace("//@DECLARATIONS", decl).replace("//@LIGHTING", body)
+    frag = head + shader_source("ff.frag")
+    return vert, frag
+
+
+_sections = {}
+
+
+def _lighting_sections():
+    """shaders/lighting.glsl's sections by name (each starts with a line `//--- name`)."""
+    if not _sections:
+        name = None
+        for line in shader_source("lighting.glsl").splitlines(keepends=True):
+            if line.startswith("//--- "):
+                name = line[6:].strip()
+                _sections[name] = ""
+            elif name is not None:
+                _sections[name] += line
+    return _sections
+
+
+def lighting_glsl(key: Optional[LightingKey]):
+    """(declarations, vertex-stage body, #defines) for a lighting key."""
+    if key is None:
+        return "", "", []
+    sec = _lighting_sections()
+    extra = ["#define LIGHTING"]
+    if key.two_side:
+        extra.append("#define TWO_SIDE")
+    if key.separate_specular:
+        extra.append("#define SEPARATE_SPECULAR")
+    vm, cm = key.vertex_material, key.color_material
+    d = []
+    for flag, name in ((key.local_viewer, "LOCAL_VIEWER"), (key.normalize, "NORMALIZE"),
+                       (key.rescale_normal, "RESCALE"), (key.shininess_zero, "SHININESS_ZERO"),
+                       (vm, "VERTEX_MATERIAL"),
+                       (key.local_viewer or any(light.positional for light in key.lights), "EYE_POSITION")):
+        if flag:
+            d.append(f"#define {name}")
+    # Where each material term comes from: the vertex colour (colour material),
+    # the per-vertex material stream, or uniforms (with products from the CPU).
+    for f, side in enumerate("FB"):
+        varying = False
+        for t, term in enumerate(("AMB", "DIF", "SPE", "EMI")):
+            uniform = f"u_lm[{lt.LM_MAT + 4 * f + t}]"
+            if (f, t) in cm:
+                src = "color"
+            elif vm:
+                src = f"a_m{4 * f + t}"
+            else:
+                src = uniform
+            per_vertex = src != uniform
+            varying |= per_vertex and t != lt.SPE
+            d.append(f"#define M_{term}_{side} {src}")
+            prod = f"(L({10 + t}).xyz * {src}.xyz)" if per_vertex else f"L({4 + 3 * f + t}).xyz"
+            if t != lt.EMI:
+                d.append(f"#define P_{term}_{side} {prod}")
+        d.append(f"#define M_SHI_{side} " + (f"a_m8.{'xy'[f]}" if vm else f"u_lm[{lt.LM_SHININESS}].{'xy'[f]}"))
+        d.append(f"#define SCENE_VAR_{side} {int(varying)}")
+    body = [sec["begin"]]
+    for light in key.lights:
+        body.append(f"#undef LI\n#undef LP\n#undef LS\n#undef LA\n#define LI {light.index}\n"
+                    f"#define LP {int(light.positional)}\n#define LS {int(light.spot)}\n"
+                    f"#define LA {int(light.attenuated)}\n")
+        body.append(sec["light"])
+    body.append(sec["end"])
+    return "\n".join(d) + "\n" + sec["declarations"], "".join(body), extra
+
+
+class Programs:
+    """Compiled programs by key. `compiled` counts compilations (tests use it)."""
+
+    def __init__(self, ctx):
+        self.ctx = ctx
+        self.cache = {}
+        self.compiled = 0
+
+    def get(self, key: Key):
+        prog = self.cache.get(key)
+        if prog is None:
+            vert, frag = generate(key)
+            prog = self.ctx.program(vertex_shader=vert, fragment_shader=frag)
+            self.cache[key] = prog
+            self.compiled += 1
+        return prog

@@ -1,0 +1,1 @@
+"""The fixed-function GLSL sources (shipped as the package fixedgl.shaders)."""
