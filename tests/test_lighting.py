@@ -1,5 +1,5 @@
 """Fixed-function lighting against Mesa: lights, materials, spotlights, colour
-material, normals, two-sided lighting, queries and errors (issue 3).
+material, normals, two-sided lighting, queries and errors.
 
 Scenes use immediate-mode meshes (a sphere of quad strips, a subdivided floor, an
 open cylinder) so that they run on the EGL reference without GLUT.
@@ -69,7 +69,7 @@ def camera(gl, eye=(0.0, 3.0, 8.0), fovy=40.0):
     perspective_view(gl, eye, fovy, 50.0, (0.1, 0.1, 0.15))
 
 
-# ---- the seed's scenes ------------------------------------------------------------
+# ---- the course demos' scenes ------------------------------------------------------
 
 def placement_scene(gl, placement, angle=30.0):
     """Teapot.cpp with a sphere: the light fixed in the scene, on the object or on the camera."""
@@ -147,7 +147,7 @@ def test_spotlight(reference, cutoff, exponent):
 
 
 @pytest.mark.parametrize("cutoff,exponent", [(15.0, 2.0), (8.0, 100.0)])
-def test_spotlight_seed_camera(reference, cutoff, exponent):
+def test_spotlight_demo_camera(reference, cutoff, exponent):
     """Spotlight.cpp's own camera and 40 x 40 floor, which runs out of the view (clipped)."""
     compare(reference, spot_scene, size=(160, 160), cutoff=cutoff, exponent=exponent, n=50, half=20.0,
             eye=(0.0, 12.0, 18.0), fovy=60.0)
