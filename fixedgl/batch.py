@@ -52,6 +52,7 @@ class Recorder:
         self.n = 0             # vertices in closed runs
         self.mode = None       # mode of the open glBegin, else None
         self.start = 0
+        self.problem = None    # the first value no number seen while packing (State.flush raises it)
 
     def __bool__(self):
         return bool(self.runs)
@@ -111,15 +112,18 @@ class Recorder:
     def same_as(self, snap):
         """Whether the closed runs hold exactly what `snap` (a snapshot) held."""
         now = self.recorded()
-        return len(now[5]) == len(snap[5]) and now == snap
+        try:
+            return len(now[5]) == len(snap[5]) and now == snap
+        except (TypeError, ValueError):     # a value no number (an array) makes == ambiguous
+            return False
 
     def discard(self):
         """Clear as take() does, without packing."""
         self.V.clear()
         self.attrs[:] = self.attrs[-1:]
         self.marks[:] = [0]
-        self.C[:] = [(0,) + self.C[-1][1:]]
-        self.N[:] = [(0,) + self.N[-1][1:]]
+        self.C[:] = [(0,) + _numbers(self.C[-1][1:])]
+        self.N[:] = [(0,) + _numbers(self.N[-1][1:])]
         self.runs = []
         self.n = self.start = 0
 
@@ -128,15 +132,49 @@ class Recorder:
         n = self.n
         try:
             pos = np.array(self.V[:4 * n], np.float32).reshape(n, 4)
-        except (TypeError, ValueError):
-            pos = _salvage(self.V[:4 * n]).reshape(n, 4)
+        except (TypeError, ValueError, OverflowError):
+            pos = self._salvage(self.V[:4 * n]).reshape(n, 4)
+        if self.problem is None and np.isnan(pos).any():      # numpy takes None as NaN
+            self._salvage(self.V[:4 * n])
         ids = np.searchsorted(np.array(self.marks), np.arange(n), side="right") - 1
         attrs = np.array(self.attrs, dtype=np.float32).reshape(-1, ATTR_WIDTH)[ids]
-        attrs[:, 0:4] = _stream(self.C, n, 4)
-        attrs[:, 4:7] = _stream(self.N, n, 3)
+        attrs[:, 0:4] = self._stream(self.C, n, 4, "glColor")
+        attrs[:, 4:7] = self._stream(self.N, n, 3, "glNormal")
         runs = self.runs
         self.discard()
         return pos, attrs, runs
+
+    def _salvage(self, values):
+        """Coordinates some of which are not numbers: those become NaN (not drawn), and
+        the first becomes `problem`, which State.flush raises once the batch is drawn."""
+        out = np.empty(len(values), np.float32)
+        for i, c in enumerate(values):
+            out[i] = v = as_number(c, np.nan) if c is not None else np.nan
+            if v != v and self.problem is None and not (isinstance(c, float) and c != c):
+                self.problem = _problem("glVertex", i // 4, c)
+        return out
+
+    def _stream(self, entries, n, width, call):
+        """Per vertex, the values of the last (first vertex, values...) entry at or before it."""
+        k = len(entries)
+        try:
+            a = np.fromiter(chain.from_iterable(entries), np.float64, k * (width + 1)).reshape(k, width + 1)
+        except (TypeError, ValueError, OverflowError):     # a value that is no number counts as 0
+            for e in entries:
+                bad = [c for c in e[1:] if as_number(c, None) is None]
+                if bad and self.problem is None:
+                    self.problem = _problem(call, e[0], bad[0])
+            a = np.array([[e[0]] + [as_number(c) for c in e[1:]] for e in entries], np.float64)
+        else:
+            if np.isnan(a).any():       # numpy takes None as NaN: it counts as 0, and raises
+                bad = [(e[0], c) for e in entries for c in e[1:] if c is None]
+                if bad:
+                    if self.problem is None:
+                        self.problem = _problem(call, *bad[0])
+                    a = np.array([[e[0]] + [as_number(c) for c in e[1:]] for e in entries], np.float64)
+        if k == 1:
+            return a[0, 1:]
+        return a[np.searchsorted(a[:, 0], np.arange(n), side="right") - 1, 1:]
 
 
 def _used(stream):
@@ -145,28 +183,27 @@ def _used(stream):
     return stream[1:] if len(stream) > 1 and stream[1][0] == 0 else stream
 
 
-def _stream(entries, n, width):
-    """Per vertex, the values of the last (first vertex, values...) entry at or before it."""
-    k = len(entries)
-    try:
-        a = np.fromiter(chain.from_iterable(entries), np.float64, k * (width + 1)).reshape(k, width + 1)
-    except (TypeError, ValueError):     # a value that is no number counts as 0
-        a = np.array([[e[0]] + [as_number(c) for c in e[1:]] for e in entries], np.float64)
-    if k == 1:
-        return a[0, 1:]
-    return a[np.searchsorted(a[:, 0], np.arange(n), side="right") - 1, 1:]
-
-
 def as_number(c, bad=0.0):
+    if c is None:
+        return bad
     try:
         return float(c)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         return bad
 
 
-def _salvage(values):
-    """Coordinates some of which are not numbers: those become NaN (not drawn)."""
-    return np.array([as_number(c, np.nan) for c in values], np.float32)
+def _numbers(values):
+    """The current colour or normal carried into the next batch, never a value no number."""
+    for c in values:
+        if type(c) is not float and as_number(c, None) is None:
+            return tuple(as_number(c) for c in values)
+    return values
+
+
+def _problem(call, index, value):
+    kind = OverflowError if isinstance(value, int) else TypeError
+    return kind(f"{call}: vertex {index} of the batch was given {value!r}, which is not a float "
+                f"(taken as NaN for a coordinate, 0 for a colour or normal component)")
 
 
 def add_run(runs, mode, start, count):

@@ -123,11 +123,17 @@ class State:
         return True
 
     def flush(self):
-        if self.rec and self.renderer is not None:
+        """Draw the recorded batch. A value that was no number raises once it is drawn
+        (the batch is gone by then, so later frames are clean)."""
+        rec = self.rec
+        if rec and self.renderer is not None:
             self.renderer.draw_batch(self)
-        elif self.rec:
-            self.light.take_vertex_materials(self.rec)
-            self.rec.take()
+        elif rec:
+            self.light.take_vertex_materials(rec)
+            rec.take()
+        if rec.problem is not None:
+            problem, rec.problem = rec.problem, None
+            raise problem
 
     # ---- current attributes -----------------------------------------------
 

@@ -72,11 +72,43 @@ def test_nan_vertex_never_poisons_the_frame(ctx):
     assert frame().max() == 0              # and the next frame is clean
 
 
-def test_non_numeric_vertex_dropped_not_raised_later(ctx):
+def test_non_numeric_vertex_raises_once_and_the_rest_is_drawn(ctx):
     glClear(GL_COLOR_BUFFER_BIT)
     triangle("not a number", 0.8)
     triangle(0.0, 0.8)
-    assert frame()[24, 32, 1] == 255
+    with pytest.raises(TypeError, match="vertex 2 of the batch was given 'not a number'"):
+        glFinish()
+    assert frame()[24, 32, 1] == 255        # the good triangle was drawn, and nothing is raised again
+
+
+@pytest.mark.parametrize("bad", ["array", "huge", "colour", "normal"])
+def test_bad_values_never_break_the_context(ctx, bad):
+    """A value no float (an array, an int beyond float range, a string) raises once, names
+    the call, and leaves later frames clean, also after a batch large enough to be kept."""
+    def floor(extra=None):
+        glBegin(GL_POINTS)
+        for i in range(300):
+            glVertex3f(-0.5 + i / 300.0, 0.0, 0.0)
+        if extra:
+            extra()
+        glEnd()
+    glClear(GL_COLOR_BUFFER_BIT)
+    floor()
+    glFinish()
+    call = {"array": lambda: glVertex3fv(np.zeros((5, 3))),
+            "huge": lambda: glVertex3f(10 ** 400, 0, 0),
+            "colour": lambda: (glColor3f("red", 0, 0), glVertex3f(0, 0, 0)),
+            "normal": lambda: (glNormal3f(None, 0, 0), glVertex3f(0, 0, 0))}[bad]
+    floor(call)
+    name = {"colour": "glColor", "normal": "glNormal"}.get(bad, "glVertex")
+    with pytest.raises((TypeError, OverflowError), match=name):
+        glFinish()
+    for _ in range(2):                      # the next frames are clean
+        glClear(GL_COLOR_BUFFER_BIT)
+        glColor3f(0, 1, 0)
+        triangle(0.0, 0.8)
+        glFinish()
+        assert frame()[24, 32, 1] == 255
 
 
 def test_singular_and_nan_matrices(ctx):
