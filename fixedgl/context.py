@@ -152,6 +152,8 @@ class _Renderbuffers:
 
 def create_headless(width: int = 300, height: int = 300, stencil: bool = False, double: bool = False) -> Context:
     """A standalone EGL context with a width x height framebuffer."""
+    if not (int(width) >= 1 and int(height) >= 1):
+        raise ValueError(f"a headless context needs a size of at least 1 x 1, not {width} x {height}")
     try:
         import moderngl
     except ImportError as e:  # pragma: no cover
@@ -160,6 +162,10 @@ def create_headless(width: int = 300, height: int = 300, stencil: bool = False, 
     try:
         mgl = moderngl.create_standalone_context(backend="egl", require=330)
     except Exception as e:
+        if "eglCreateContext" in str(e):    # EGL works; the driver has no desktop GL 3.3 context
+            raise Error(f"the EGL driver cannot make an OpenGL 3.3 core context ({e}); fixedgl needs "
+                        f"GL 3.3: use Mesa 10 or newer (llvmpipe: {INSTALL_HINT.split(': ', 1)[1]}) or a "
+                        "GPU driver with OpenGL 3.3") from None
         raise Error(f"no headless OpenGL 3.3 context could be made through EGL ({e}); {INSTALL_HINT}") from None
     return Context(mgl, width, height, stencil=stencil, double=double)
 

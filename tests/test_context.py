@@ -62,6 +62,23 @@ def test_no_egl_names_the_fix(monkeypatch):
     assert "Traceback" not in str(e.value)
 
 
+def test_a_driver_without_gl33_is_named(monkeypatch):
+    import moderngl
+
+    def old_driver(**kwargs):
+        raise Exception("eglCreateContext failed (0x3009)")
+    monkeypatch.setattr(moderngl, "create_standalone_context", old_driver)
+    with pytest.raises(fixedgl.Error, match="cannot make an OpenGL 3.3 core context") as e:
+        context.create_headless()
+    assert "needs GL 3.3" in str(e.value)
+
+
+@pytest.mark.parametrize("size", [(-5, -5), (0, 10), (10, -1)])
+def test_headless_size_must_be_positive(size):
+    with pytest.raises(ValueError, match="at least 1 x 1"):
+        context.create_headless(*size)
+
+
 def test_nan_vertex_never_poisons_the_frame(ctx):
     glClear(GL_COLOR_BUFFER_BIT)
     triangle(math.nan, 0.8)
