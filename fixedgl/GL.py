@@ -213,6 +213,93 @@ GL_DEPTH24_STENCIL8 = 0x88f0
 GL_DEPTH_STENCIL_ATTACHMENT = 0x821a
 GL_UPPER_LEFT = 0x8ca2
 GL_NEGATIVE_ONE_TO_ONE = 0x935e
+GL_TEXTURE_WIDTH = 0x1000
+GL_TEXTURE_HEIGHT = 0x1001
+GL_TEXTURE_INTERNAL_FORMAT = 0x1003
+GL_TEXTURE_BORDER_COLOR = 0x1004
+GL_TEXTURE_BORDER = 0x1005
+GL_TEXTURE_RED_SIZE = 0x805c
+GL_TEXTURE_GREEN_SIZE = 0x805d
+GL_TEXTURE_BLUE_SIZE = 0x805e
+GL_TEXTURE_ALPHA_SIZE = 0x805f
+GL_TEXTURE_LUMINANCE_SIZE = 0x8060
+GL_TEXTURE_INTENSITY_SIZE = 0x8061
+GL_TEXTURE_MAG_FILTER = 0x2800
+GL_TEXTURE_MIN_FILTER = 0x2801
+GL_TEXTURE_WRAP_S = 0x2802
+GL_TEXTURE_WRAP_T = 0x2803
+GL_TEXTURE_MIN_LOD = 0x813a
+GL_TEXTURE_MAX_LOD = 0x813b
+GL_TEXTURE_BASE_LEVEL = 0x813c
+GL_TEXTURE_MAX_LEVEL = 0x813d
+GL_GENERATE_MIPMAP = 0x8191
+GL_TEXTURE_PRIORITY = 0x8066
+GL_TEXTURE_RESIDENT = 0x8067
+GL_LINEAR = 0x2601
+GL_NEAREST_MIPMAP_NEAREST = 0x2700
+GL_LINEAR_MIPMAP_NEAREST = 0x2701
+GL_NEAREST_MIPMAP_LINEAR = 0x2702
+GL_LINEAR_MIPMAP_LINEAR = 0x2703
+GL_REPEAT = 0x2901
+GL_CLAMP = 0x2900
+GL_CLAMP_TO_EDGE = 0x812f
+GL_CLAMP_TO_BORDER = 0x812d
+GL_MIRRORED_REPEAT = 0x8370
+GL_TEXTURE_ENV = 0x2300
+GL_TEXTURE_ENV_MODE = 0x2200
+GL_TEXTURE_ENV_COLOR = 0x2201
+GL_MODULATE = 0x2100
+GL_DECAL = 0x2101
+GL_REPLACE = 0x1e01
+GL_ADD = 0x0104
+GL_COMBINE = 0x8570
+GL_INTENSITY = 0x8049
+GL_ALPHA8 = 0x803c
+GL_LUMINANCE8 = 0x8040
+GL_LUMINANCE8_ALPHA8 = 0x8045
+GL_INTENSITY8 = 0x804b
+GL_RGB8 = 0x8051
+GL_RGBA8 = 0x8058
+GL_S = 0x2000
+GL_T = 0x2001
+GL_R = 0x2002
+GL_Q = 0x2003
+GL_TEXTURE_GEN_MODE = 0x2500
+GL_OBJECT_PLANE = 0x2501
+GL_EYE_PLANE = 0x2502
+GL_OBJECT_LINEAR = 0x2401
+GL_EYE_LINEAR = 0x2400
+GL_SPHERE_MAP = 0x2402
+GL_NORMAL_MAP = 0x8511
+GL_REFLECTION_MAP = 0x8512
+GL_TEXTURE_GEN_S = 0x0c60
+GL_TEXTURE_GEN_T = 0x0c61
+GL_TEXTURE_GEN_R = 0x0c62
+GL_TEXTURE_GEN_Q = 0x0c63
+GL_TEXTURE_BINDING_1D = 0x8068
+GL_TEXTURE_BINDING_2D = 0x8069
+GL_UNPACK_ROW_LENGTH = 0x0cf2
+GL_UNPACK_SKIP_ROWS = 0x0cf3
+GL_UNPACK_SKIP_PIXELS = 0x0cf4
+GL_UNPACK_SWAP_BYTES = 0x0cf0
+GL_UNPACK_LSB_FIRST = 0x0cf1
+GL_PACK_ROW_LENGTH = 0x0d02
+GL_PACK_SKIP_ROWS = 0x0d03
+GL_PACK_SKIP_PIXELS = 0x0d04
+GL_PACK_SWAP_BYTES = 0x0d00
+GL_PACK_LSB_FIRST = 0x0d01
+GL_TEXTURE0 = 0x84c0
+GL_TEXTURE1 = 0x84c1
+GL_ACTIVE_TEXTURE = 0x84e0
+GL_MAX_TEXTURE_UNITS = 0x84e2
+GL_TEXTURE_BIT = 0x40000
+GL_PROXY_TEXTURE_2D = 0x8064
+GL_TEXTURE_3D = 0x806f
+GL_TEXTURE_CUBE_MAP = 0x8513
+GL_R8 = 0x8229
+GL_RG8 = 0x822b
+GL_TEXTURE_SWIZZLE_RGBA = 0x8e46
+GL_GENERATE_MIPMAP_HINT = 0x8192
 # ---- end of generated region (constants) ----
 
 
@@ -490,6 +577,219 @@ def _get_lighting(method, what, pname, ints, rounded, fn):
         return None
     a = _to_ints(v, pname, rounded) if ints else np.array(v, dtype=np.float32)
     return a[0] if a.size == 1 else a
+
+
+# ---- textures (textures.py) ---------------------------------------------------------
+
+def _tex_call(fn, method, *args):
+    if not _inside():
+        getattr(_s.textures, method)(*args)
+    if _s.error:
+        _check(_s.error, fn)
+
+
+def glGenTextures(n):
+    """As PyOpenGL: one name as a numpy.uint32 for n == 1, else an array of them."""
+    if _inside():
+        _check(_s.error, glGenTextures)
+        return None
+    e, names = _s.textures.gen(n)
+    _check(e, glGenTextures)
+    if n == 1:
+        return np.uint32(names[0])
+    return np.array(names, np.uint32)
+
+
+def glBindTexture(target, texture):
+    _tex_call(glBindTexture, "bind", target, texture)
+
+
+def glDeleteTextures(*args):
+    """glDeleteTextures(names) or glDeleteTextures(n, names)."""
+    names = args[-1]
+    names = [names] if np.isscalar(names) else list(names)
+    if len(args) > 1:
+        names = names[:int(args[0])]
+    _tex_call(glDeleteTextures, "delete", names)
+
+
+def glIsTexture(texture):
+    if _inside():
+        return 0
+    return int(_s.textures.is_texture(texture))
+
+
+def glTexImage2D(target, level, internalformat, width, height, border, format, type, pixels):
+    _tex_call(glTexImage2D, "tex_image", 2, target, level, internalformat, width, height, border, format, type, pixels)
+
+
+def glTexImage1D(target, level, internalformat, width, border, format, type, pixels):
+    _tex_call(glTexImage1D, "tex_image", 1, target, level, internalformat, width, 1, border, format, type, pixels)
+
+
+def glTexSubImage2D(target, level, xoffset, yoffset, width, height, format, type, pixels):
+    _tex_call(glTexSubImage2D, "tex_sub_image", 2, target, level, xoffset, yoffset, width, height, format, type, pixels)
+
+
+def glTexSubImage1D(target, level, xoffset, width, format, type, pixels):
+    _tex_call(glTexSubImage1D, "tex_sub_image", 1, target, level, xoffset, 0, width, 1, format, type, pixels)
+
+
+def glCopyTexImage2D(target, level, internalformat, x, y, width, height, border):
+    _tex_call(glCopyTexImage2D, "copy_image", target, level, internalformat, x, y, width, height, border)
+
+
+def glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height):
+    _tex_call(glCopyTexSubImage2D, "copy_image", target, level, 0, x, y, width, height, 0, (xoffset, yoffset))
+
+
+def _int_params(pname, values, colour_pnames):
+    """Integer parameters: colours as Mesa's INT_TO_FLOAT, others as they are."""
+    v = _params(values)
+    if pname in colour_pnames:
+        return [max((2.0 * int(x) + 1.0) / 4294967295.0, -1.0) for x in v]
+    return [float(int(x)) for x in v]
+
+
+def glTexParameterf(target, pname, param):
+    _tex_call(glTexParameterf, "set_parameter", target, pname, [float(param)])
+
+
+def glTexParameteri(target, pname, param):
+    _tex_call(glTexParameteri, "set_parameter", target, pname, [float(int(param))])
+
+
+def glTexParameterfv(target, pname, params):
+    _tex_call(glTexParameterfv, "set_parameter", target, pname, [float(x) for x in _params(params)])
+
+
+def glTexParameteriv(target, pname, params):
+    _tex_call(glTexParameteriv, "set_parameter", target, pname,
+              _int_params(pname, params, (GL_TEXTURE_BORDER_COLOR,)))
+
+
+def _tex_get(fn, method, ints, colour, *args):
+    """glGetTex*v: a scalar for one value, else an array, as PyOpenGL."""
+    if _inside():
+        _check(_s.error, fn)
+        return None
+    v = getattr(_s.textures, method)(*args)
+    _check(_s.error, fn)
+    if v is None:
+        return None
+    if ints:
+        a = np.array(v, np.float64)
+        a = _clamp_int32(np.trunc(a * 2147483647.0)) if colour else _clamp_int32(np.trunc(a))
+    else:
+        a = np.array(v, np.float32)
+    return a[0] if a.size == 1 else a
+
+
+def glGetTexParameterfv(target, pname):
+    return _tex_get(glGetTexParameterfv, "get_parameter", False, False, target, pname)
+
+
+def glGetTexParameteriv(target, pname):
+    return _tex_get(glGetTexParameteriv, "get_parameter", True, pname == GL_TEXTURE_BORDER_COLOR, target, pname)
+
+
+def glGetTexLevelParameterfv(target, level, pname):
+    return _tex_get(glGetTexLevelParameterfv, "get_level_parameter", False, False, target, level, pname)
+
+
+def glGetTexLevelParameteriv(target, level, pname):
+    return _tex_get(glGetTexLevelParameteriv, "get_level_parameter", True, False, target, level, pname)
+
+
+def glTexEnvf(target, pname, param):
+    _tex_call(glTexEnvf, "set_env", target, pname, [float(param)])
+
+
+def glTexEnvi(target, pname, param):
+    _tex_call(glTexEnvi, "set_env", target, pname, [float(int(param))])
+
+
+def glTexEnvfv(target, pname, params):
+    _tex_call(glTexEnvfv, "set_env", target, pname, [float(x) for x in _params(params)])
+
+
+def glTexEnviv(target, pname, params):
+    _tex_call(glTexEnviv, "set_env", target, pname, _int_params(pname, params, (GL_TEXTURE_ENV_COLOR,)))
+
+
+def glGetTexEnvfv(target, pname):
+    return _tex_get(glGetTexEnvfv, "get_env", False, False, target, pname)
+
+
+def glGetTexEnviv(target, pname):
+    return _tex_get(glGetTexEnviv, "get_env", True, pname == GL_TEXTURE_ENV_COLOR, target, pname)
+
+
+def glTexGeni(coord, pname, param):
+    _tex_call(glTexGeni, "set_gen", coord, pname, [float(int(param))])
+
+
+def glTexGenf(coord, pname, param):
+    _tex_call(glTexGenf, "set_gen", coord, pname, [float(param)])
+
+
+def glTexGenfv(coord, pname, params):
+    _tex_call(glTexGenfv, "set_gen", coord, pname, [float(x) for x in _params(params)])
+
+
+def glTexGeniv(coord, pname, params):
+    _tex_call(glTexGeniv, "set_gen", coord, pname, [float(int(x)) for x in _params(params)])
+
+
+glTexGend, glTexGendv = glTexGenf, glTexGenfv
+
+
+def glGetTexGenfv(coord, pname):
+    return _tex_get(glGetTexGenfv, "get_gen", False, False, coord, pname)
+
+
+def glGetTexGendv(coord, pname):
+    v = glGetTexGenfv(coord, pname)
+    return None if v is None else np.asarray(v, np.float64)
+
+
+def glGetTexGeniv(coord, pname):
+    return _tex_get(glGetTexGeniv, "get_gen", True, False, coord, pname)
+
+
+def glPixelStorei(pname, param):
+    _tex_call(glPixelStorei, "pixel_store", pname, param)
+
+
+def glPixelStoref(pname, param):
+    _tex_call(glPixelStoref, "pixel_store", pname, int(round(param)))
+
+
+def glGetTexImage(target, level, format, type):
+    """As PyOpenGL: tightly packed bytes for GL_UNSIGNED_BYTE, else a float32 array."""
+    if _inside():
+        _check(_s.error, glGetTexImage)
+        return None
+    _s.flush()
+    v = _s.textures.get_image(target, level, format, type)
+    _check(_s.error, glGetTexImage)
+    if v is None:
+        return None
+    return v.tobytes() if type == GL_UNSIGNED_BYTE else v
+
+
+def glActiveTexture(texture):
+    """Unit 0 only: fixedgl draws one texture unit."""
+    if texture != GL_TEXTURE0:
+        raise _errors.Error("texture units other than GL_TEXTURE0 are not drawn by fixedgl")
+
+
+glClientActiveTexture = glActiveTexture
+
+
+def glMultiTexCoord2f(target, s, t):
+    glActiveTexture(target)
+    _s.set_texcoord(s, t, 0.0, 1.0)
 
 
 # ---- generated by scripts/generate_api.py: do not edit this region (entry points) ----
@@ -1260,30 +1560,60 @@ __all__ = [
     "GL_VENDOR", "GL_RENDERER", "GL_VERSION", "GL_EXTENSIONS", "GL_SRC_ALPHA",
     "GL_ONE_MINUS_SRC_ALPHA", "GL_ZERO", "GL_ONE", "GL_NEAREST", "GL_READ_FRAMEBUFFER",
     "GL_DRAW_FRAMEBUFFER", "GL_FRAMEBUFFER", "GL_RENDERBUFFER", "GL_DEPTH24_STENCIL8",
-    "GL_DEPTH_STENCIL_ATTACHMENT", "GL_UPPER_LEFT", "GL_NEGATIVE_ONE_TO_ONE", "GLError",
-    "glBegin", "glEnd", "glDisable", "glEnable", "glFlush", "glIsEnabled", "glLoadMatrixf",
-    "glMultMatrixf", "glHint", "glGetError", "glGetString", "glReadPixels",
-    "glColorMaterial", "glVertex2d", "glVertex2dv", "glVertex2f", "glVertex2fv",
-    "glVertex2i", "glVertex2iv", "glVertex2s", "glVertex2sv", "glVertex3d", "glVertex3dv",
-    "glVertex3f", "glVertex3fv", "glVertex3i", "glVertex3iv", "glVertex3s", "glVertex3sv",
-    "glVertex4d", "glVertex4dv", "glVertex4f", "glVertex4fv", "glVertex4i", "glVertex4iv",
-    "glVertex4s", "glVertex4sv", "glNormal3b", "glNormal3bv", "glNormal3d", "glNormal3dv",
-    "glNormal3f", "glNormal3fv", "glNormal3i", "glNormal3iv", "glNormal3s", "glNormal3sv",
-    "glColor3b", "glColor3bv", "glColor3d", "glColor3dv", "glColor3f", "glColor3fv",
-    "glColor3i", "glColor3iv", "glColor3s", "glColor3sv", "glColor3ub", "glColor3ubv",
-    "glColor3ui", "glColor3uiv", "glColor3us", "glColor3usv", "glColor4b", "glColor4bv",
-    "glColor4d", "glColor4dv", "glColor4f", "glColor4fv", "glColor4i", "glColor4iv",
-    "glColor4s", "glColor4sv", "glColor4ub", "glColor4ubv", "glColor4ui", "glColor4uiv",
-    "glColor4us", "glColor4usv", "glTexCoord1d", "glTexCoord1dv", "glTexCoord1f",
-    "glTexCoord1fv", "glTexCoord1i", "glTexCoord1iv", "glTexCoord1s", "glTexCoord1sv",
-    "glTexCoord2d", "glTexCoord2dv", "glTexCoord2f", "glTexCoord2fv", "glTexCoord2i",
-    "glTexCoord2iv", "glTexCoord2s", "glTexCoord2sv", "glTexCoord3d", "glTexCoord3dv",
-    "glTexCoord3f", "glTexCoord3fv", "glTexCoord3i", "glTexCoord3iv", "glTexCoord3s",
-    "glTexCoord3sv", "glTexCoord4d", "glTexCoord4dv", "glTexCoord4f", "glTexCoord4fv",
-    "glTexCoord4i", "glTexCoord4iv", "glTexCoord4s", "glTexCoord4sv", "glMatrixMode",
-    "glLoadIdentity", "glPushMatrix", "glPopMatrix", "glTranslatef", "glTranslated",
-    "glScalef", "glScaled", "glRotatef", "glRotated", "glFrustum", "glOrtho",
-    "glShadeModel", "glPointSize", "glLineWidth", "glPolygonMode", "glCullFace",
+    "GL_DEPTH_STENCIL_ATTACHMENT", "GL_UPPER_LEFT", "GL_NEGATIVE_ONE_TO_ONE",
+    "GL_TEXTURE_WIDTH", "GL_TEXTURE_HEIGHT", "GL_TEXTURE_INTERNAL_FORMAT",
+    "GL_TEXTURE_BORDER_COLOR", "GL_TEXTURE_BORDER", "GL_TEXTURE_RED_SIZE",
+    "GL_TEXTURE_GREEN_SIZE", "GL_TEXTURE_BLUE_SIZE", "GL_TEXTURE_ALPHA_SIZE",
+    "GL_TEXTURE_LUMINANCE_SIZE", "GL_TEXTURE_INTENSITY_SIZE", "GL_TEXTURE_MAG_FILTER",
+    "GL_TEXTURE_MIN_FILTER", "GL_TEXTURE_WRAP_S", "GL_TEXTURE_WRAP_T", "GL_TEXTURE_MIN_LOD",
+    "GL_TEXTURE_MAX_LOD", "GL_TEXTURE_BASE_LEVEL", "GL_TEXTURE_MAX_LEVEL",
+    "GL_GENERATE_MIPMAP", "GL_TEXTURE_PRIORITY", "GL_TEXTURE_RESIDENT", "GL_LINEAR",
+    "GL_NEAREST_MIPMAP_NEAREST", "GL_LINEAR_MIPMAP_NEAREST", "GL_NEAREST_MIPMAP_LINEAR",
+    "GL_LINEAR_MIPMAP_LINEAR", "GL_REPEAT", "GL_CLAMP", "GL_CLAMP_TO_EDGE",
+    "GL_CLAMP_TO_BORDER", "GL_MIRRORED_REPEAT", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE",
+    "GL_TEXTURE_ENV_COLOR", "GL_MODULATE", "GL_DECAL", "GL_REPLACE", "GL_ADD", "GL_COMBINE",
+    "GL_INTENSITY", "GL_ALPHA8", "GL_LUMINANCE8", "GL_LUMINANCE8_ALPHA8", "GL_INTENSITY8",
+    "GL_RGB8", "GL_RGBA8", "GL_S", "GL_T", "GL_R", "GL_Q", "GL_TEXTURE_GEN_MODE",
+    "GL_OBJECT_PLANE", "GL_EYE_PLANE", "GL_OBJECT_LINEAR", "GL_EYE_LINEAR", "GL_SPHERE_MAP",
+    "GL_NORMAL_MAP", "GL_REFLECTION_MAP", "GL_TEXTURE_GEN_S", "GL_TEXTURE_GEN_T",
+    "GL_TEXTURE_GEN_R", "GL_TEXTURE_GEN_Q", "GL_TEXTURE_BINDING_1D",
+    "GL_TEXTURE_BINDING_2D", "GL_UNPACK_ROW_LENGTH", "GL_UNPACK_SKIP_ROWS",
+    "GL_UNPACK_SKIP_PIXELS", "GL_UNPACK_SWAP_BYTES", "GL_UNPACK_LSB_FIRST",
+    "GL_PACK_ROW_LENGTH", "GL_PACK_SKIP_ROWS", "GL_PACK_SKIP_PIXELS", "GL_PACK_SWAP_BYTES",
+    "GL_PACK_LSB_FIRST", "GL_TEXTURE0", "GL_TEXTURE1", "GL_ACTIVE_TEXTURE",
+    "GL_MAX_TEXTURE_UNITS", "GL_TEXTURE_BIT", "GL_PROXY_TEXTURE_2D", "GL_TEXTURE_3D",
+    "GL_TEXTURE_CUBE_MAP", "GL_R8", "GL_RG8", "GL_TEXTURE_SWIZZLE_RGBA",
+    "GL_GENERATE_MIPMAP_HINT", "GLError", "glBegin", "glEnd", "glDisable", "glEnable",
+    "glFlush", "glIsEnabled", "glLoadMatrixf", "glMultMatrixf", "glHint", "glGetError",
+    "glGetString", "glReadPixels", "glColorMaterial", "glGenTextures", "glBindTexture",
+    "glDeleteTextures", "glIsTexture", "glTexImage2D", "glTexImage1D", "glTexSubImage2D",
+    "glTexSubImage1D", "glCopyTexImage2D", "glCopyTexSubImage2D", "glTexParameterf",
+    "glTexParameteri", "glTexParameterfv", "glTexParameteriv", "glGetTexParameterfv",
+    "glGetTexParameteriv", "glGetTexLevelParameterfv", "glGetTexLevelParameteriv",
+    "glTexEnvf", "glTexEnvi", "glTexEnvfv", "glTexEnviv", "glGetTexEnvfv", "glGetTexEnviv",
+    "glTexGeni", "glTexGenf", "glTexGenfv", "glTexGeniv", "glGetTexGenfv", "glGetTexGendv",
+    "glGetTexGeniv", "glPixelStorei", "glPixelStoref", "glGetTexImage", "glActiveTexture",
+    "glClientActiveTexture", "glMultiTexCoord2f", "glVertex2d", "glVertex2dv", "glVertex2f",
+    "glVertex2fv", "glVertex2i", "glVertex2iv", "glVertex2s", "glVertex2sv", "glVertex3d",
+    "glVertex3dv", "glVertex3f", "glVertex3fv", "glVertex3i", "glVertex3iv", "glVertex3s",
+    "glVertex3sv", "glVertex4d", "glVertex4dv", "glVertex4f", "glVertex4fv", "glVertex4i",
+    "glVertex4iv", "glVertex4s", "glVertex4sv", "glNormal3b", "glNormal3bv", "glNormal3d",
+    "glNormal3dv", "glNormal3f", "glNormal3fv", "glNormal3i", "glNormal3iv", "glNormal3s",
+    "glNormal3sv", "glColor3b", "glColor3bv", "glColor3d", "glColor3dv", "glColor3f",
+    "glColor3fv", "glColor3i", "glColor3iv", "glColor3s", "glColor3sv", "glColor3ub",
+    "glColor3ubv", "glColor3ui", "glColor3uiv", "glColor3us", "glColor3usv", "glColor4b",
+    "glColor4bv", "glColor4d", "glColor4dv", "glColor4f", "glColor4fv", "glColor4i",
+    "glColor4iv", "glColor4s", "glColor4sv", "glColor4ub", "glColor4ubv", "glColor4ui",
+    "glColor4uiv", "glColor4us", "glColor4usv", "glTexCoord1d", "glTexCoord1dv",
+    "glTexCoord1f", "glTexCoord1fv", "glTexCoord1i", "glTexCoord1iv", "glTexCoord1s",
+    "glTexCoord1sv", "glTexCoord2d", "glTexCoord2dv", "glTexCoord2f", "glTexCoord2fv",
+    "glTexCoord2i", "glTexCoord2iv", "glTexCoord2s", "glTexCoord2sv", "glTexCoord3d",
+    "glTexCoord3dv", "glTexCoord3f", "glTexCoord3fv", "glTexCoord3i", "glTexCoord3iv",
+    "glTexCoord3s", "glTexCoord3sv", "glTexCoord4d", "glTexCoord4dv", "glTexCoord4f",
+    "glTexCoord4fv", "glTexCoord4i", "glTexCoord4iv", "glTexCoord4s", "glTexCoord4sv",
+    "glMatrixMode", "glLoadIdentity", "glPushMatrix", "glPopMatrix", "glTranslatef",
+    "glTranslated", "glScalef", "glScaled", "glRotatef", "glRotated", "glFrustum",
+    "glOrtho", "glShadeModel", "glPointSize", "glLineWidth", "glPolygonMode", "glCullFace",
     "glFrontFace", "glDepthFunc", "glDepthMask", "glColorMask", "glClearColor",
     "glClearDepth", "glClearDepthf", "glClearStencil", "glViewport", "glScissor", "glClear",
     "glFinish", "glLightf", "glLightfv", "glLighti", "glLightiv", "glLightModelf",

@@ -9,6 +9,7 @@ from typing import NamedTuple, Optional, Tuple
 import weakref
 
 from . import lighting as lt
+from . import textures as tx
 from .enums import GL
 
 # GL 1.x points are clipped by their vertex, then drawn as a square around the pixel
@@ -49,10 +50,12 @@ class Key(NamedTuple):
     uniform_color: bool = False     # a cached mesh: the colour is a uniform, not an attribute
     points: bool = False            # GL 1.x point rasterization (not sprites)
     lighting: Optional[LightingKey] = None    # None when lighting is off
+    texture: Optional[Tuple[tx.UnitKey, ...]] = None    # the enabled texture units; None when none is
 
 
 def make_key(state, uniform_color: bool = False, points: bool = False, vertex_material: int = 0) -> Key:
-    return Key(state.shade_model == _FLAT, uniform_color, points, lighting_key(state, vertex_material))
+    return Key(state.shade_model == _FLAT, uniform_color, points, lighting_key(state, vertex_material),
+               state.textures.key())
 
 
 _lighting_keys = weakref.WeakKeyDictionary()    # Lighting -> (what its key depends on, the key)
@@ -111,6 +114,20 @@ def generate(key: Key) -> Tuple[str, str]:
     head = "\n".join(defines) + "\n"
     vert = head + shader_source("ff.vert").replace("//@DECLARATIONS", decl).replace("//@LIGHTING", body)
     frag = head + shader_source("ff.frag")
+    return _splice_texture(key.texture, vert, frag)
+
+
+def _splice_texture(units, vert, frag):
+    """Put the texture units' code (textures.py, shaders/texture.glsl) at the //@TEXTURE
+    marker lines; without units the marker lines go, leaving the untextured program."""
+    vdecl = vbody = fdecl = fbody = ""
+    if units:
+        common = shader_source("texture.glsl")
+        vdecl, vbody = tx.vertex_glsl(units)
+        fdecl, fbody = tx.fragment_glsl(units)
+        fdecl = common + fdecl
+    vert = vert.replace("//@TEXTURE_DECLARATIONS\n", vdecl).replace("//@TEXTURE\n", vbody)
+    frag = frag.replace("//@TEXTURE_DECLARATIONS\n", fdecl).replace("//@TEXTURE\n", fbody)
     return vert, frag
 
 

@@ -308,6 +308,8 @@ class Renderer:
             prog["u_point_size"].value = raster_size(state.point_size)
             self._viewports = self.flipped((x - m, y - m, w + 2 * m, h + 2 * m)), self.flipped(state.viewport)
         state.light.uniforms(prog)
+        if key.texture is not None:
+            state.textures.uniforms(prog, key.texture, self.ctx)
         return prog, key
 
     _MODES = {0: GL["GL_POINTS"], 1: GL["GL_LINES"], 2: GL["GL_TRIANGLES"]}   # by drawing class

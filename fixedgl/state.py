@@ -11,6 +11,7 @@ from . import matrices as mx
 from .batch import CLASS, PATCHES, Recorder, as_number
 from .enums import GL
 from .lighting import Lighting
+from .textures import GEN_CAPS, Textures
 
 E_ENUM, E_VALUE, E_OP = GL["GL_INVALID_ENUM"], GL["GL_INVALID_VALUE"], GL["GL_INVALID_OPERATION"]
 E_OVER, E_UNDER = GL["GL_STACK_OVERFLOW"], GL["GL_STACK_UNDERFLOW"]
@@ -32,6 +33,7 @@ CAPS = {GL[n]: d for n, d in [
 ]}
 for _i in range(8):
     CAPS[GL["GL_LIGHT0"] + _i] = False
+CAPS.update({cap: False for cap in GEN_CAPS})     # texgen (textures.py)
 
 DEPTH_FUNCS = {GL[n] for n in ("GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "GL_GREATER",
                                "GL_NOTEQUAL", "GL_GEQUAL", "GL_ALWAYS")}
@@ -72,6 +74,7 @@ class State:
         self.matrix_mode = MODELVIEW
         self.stack = self.stacks[MODELVIEW]
         self.light = Lighting(self)
+        self.textures = Textures(self)
         self.shade_model = GL["GL_SMOOTH"]
         self.point_size = 1.0
         self.line_width = 1.0
@@ -425,5 +428,14 @@ _GETTERS = {
     GL["GL_STENCIL_BITS"]: lambda s: (s.bits["stencil"],),
     GL["GL_DOUBLEBUFFER"]: lambda s: (s.bits["double"],),
     GL["GL_DEPTH_RANGE"]: lambda s: (0.0, 1.0),
+    # textures (textures.py)
+    GL["GL_TEXTURE_BINDING_1D"]: lambda s: (s.textures.bound[GL["GL_TEXTURE_1D"]].name,),
+    GL["GL_TEXTURE_BINDING_2D"]: lambda s: (s.textures.bound[GL["GL_TEXTURE_2D"]].name,),
+    GL["GL_MAX_TEXTURE_SIZE"]: lambda s: (16384,),
+    GL["GL_MAX_TEXTURE_UNITS"]: lambda s: (8,),
+    GL["GL_ACTIVE_TEXTURE"]: lambda s: (GL["GL_TEXTURE0"],),
 }
+for _p in ("ALIGNMENT", "ROW_LENGTH", "SKIP_ROWS", "SKIP_PIXELS", "SWAP_BYTES", "LSB_FIRST"):
+    for _side in ("UNPACK", "PACK"):
+        _GETTERS[GL[f"GL_{_side}_{_p}"]] = (lambda pn: lambda s: s.textures.get_store(pn))(GL[f"GL_{_side}_{_p}"])
 _GETTERS.update({cap: _bool(cap) for cap in CAPS})

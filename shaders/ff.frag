@@ -11,6 +11,7 @@ SHADE in vec4 v_back2;
 #endif
 uniform bool u_back;        // lines and points drawn for back-facing polygons
 
+//@TEXTURE_DECLARATIONS
 out vec4 frag;
 
 void main() {
@@ -20,6 +21,7 @@ void main() {
 #else
     vec4 c = v_front;
 #endif
+//@TEXTURE
 #ifdef SEPARATE_SPECULAR
 #ifdef TWO_SIDE
     c.rgb += (back ? v_back2 : v_front2).rgb;

@@ -24,6 +24,7 @@ SHADE out vec4 v_back2;
 #endif
 
 //@DECLARATIONS
+//@TEXTURE_DECLARATIONS
 
 void main() {
     // As Mesa's fixed-function program: columns of P*MV, summed from x to w.
@@ -43,6 +44,7 @@ void main() {
     vec2 origin = u_viewport.xy - POINT_MARGIN, size = u_viewport.zw + 2.0 * POINT_MARGIN;
     gl_Position.xy = kept ? ((c - origin) / size * 2.0 - 1.0) * gl_Position.w : vec2(2.0 * abs(gl_Position.w) + 1.0);
 #endif
+//@TEXTURE
 #ifdef UNIFORM_COLOR
     vec4 color = u_color;
 #else

@@ -1,0 +1,848 @@
+"""Texture objects, the texture environment, texgen and pixel unpacking, as Mesa's
+compatibility profile keeps them (main/texobj.c, teximage.c, texparam.c, texenv.c,
+texgen.c).
+
+Each texture object holds a GL texture of the 3.3 core context: luminance,
+alpha and intensity images are stored as R8 / RG8 with a swizzle (L -> rrr1,
+LA -> rrrg, A -> 000r, I -> rrrr); the base format still picks the env formula.
+GL_CLAMP becomes GL_CLAMP_TO_BORDER with the coordinate clamped to [0, 1] in the
+shader (llvmpipe's PIPE_TEX_WRAP_CLAMP does that), a 1D texture a 2D one of height 1
+sampled on its row's centre. Calls validate first and change nothing on error.
+"""
+import ctypes
+from typing import NamedTuple, Tuple
+
+import numpy as np
+
+from .enums import GL
+from .errors import Error
+from . import matrices as mx
+
+E_ENUM, E_VALUE, E_OP = GL["GL_INVALID_ENUM"], GL["GL_INVALID_VALUE"], GL["GL_INVALID_OPERATION"]
+T1D, T2D = GL["GL_TEXTURE_1D"], GL["GL_TEXTURE_2D"]
+MAX_SIZE, MAX_LEVELS = 16384, 15         # llvmpipe's GL_MAX_TEXTURE_SIZE and levels
+NUNITS = 1
+
+ALPHA, LUM, LUM_A, INTENSITY = GL["GL_ALPHA"], GL["GL_LUMINANCE"], GL["GL_LUMINANCE_ALPHA"], GL["GL_INTENSITY"]
+RGB, RGBA = GL["GL_RGB"], GL["GL_RGBA"]
+# internal format -> base format
+INTERNAL = {1: LUM, 2: LUM_A, 3: RGB, 4: RGBA, ALPHA: ALPHA, LUM: LUM, LUM_A: LUM_A, INTENSITY: INTENSITY,
+            RGB: RGB, RGBA: RGBA, GL["GL_RGB8"]: RGB, GL["GL_RGBA8"]: RGBA, GL["GL_ALPHA8"]: ALPHA,
+            GL["GL_LUMINANCE8"]: LUM, GL["GL_LUMINANCE8_ALPHA8"]: LUM_A, GL["GL_INTENSITY8"]: INTENSITY}
+# base format -> (core internal format, core format, swizzle, the RGBA channels stored)
+_ZERO, _ONE = 0, 1
+_R, _G, _B, _A = 0x1903, 0x1904, 0x1905, 0x1906
+STORAGE = {
+    LUM: (GL["GL_R8"], _R, (_R, _R, _R, _ONE), (0,)),
+    LUM_A: (GL["GL_RG8"], 0x8227, (_R, _R, _R, _G), (0, 3)),
+    ALPHA: (GL["GL_R8"], _R, (_ZERO, _ZERO, _ZERO, _R), (3,)),
+    INTENSITY: (GL["GL_R8"], _R, (_R, _R, _R, _R), (0,)),
+    RGB: (GL["GL_RGB8"], RGB, (_R, _G, _B, _ONE), (0, 1, 2)),
+    RGBA: (GL["GL_RGBA8"], RGBA, (_R, _G, _B, _A), (0, 1, 2, 3)),
+}
+# client format -> its channels as indices of RGBA ("L": luminance, fills r, g, b)
+FORMATS = {RGB: (0, 1, 2), RGBA: (0, 1, 2, 3), GL["GL_BGR"]: (2, 1, 0), GL["GL_BGRA"]: (2, 1, 0, 3),
+           LUM: ("L",), LUM_A: ("L", 3), ALPHA: (3,), GL["GL_RED"]: (0,), GL["GL_GREEN"]: (1,),
+           GL["GL_BLUE"]: (2,)}
+UBYTE, FLOAT = GL["GL_UNSIGNED_BYTE"], GL["GL_FLOAT"]
+# types GL takes that fixedgl does not convert (it raises fixedgl.Error naming them)
+OTHER_TYPES = {GL["GL_BYTE"], GL["GL_SHORT"], GL["GL_UNSIGNED_SHORT"], GL["GL_INT"], GL["GL_UNSIGNED_INT"]}
+
+NEAREST, LINEAR = GL["GL_NEAREST"], GL["GL_LINEAR"]
+MIN_FILTERS = {NEAREST, LINEAR, GL["GL_NEAREST_MIPMAP_NEAREST"], GL["GL_LINEAR_MIPMAP_NEAREST"],
+               GL["GL_NEAREST_MIPMAP_LINEAR"], GL["GL_LINEAR_MIPMAP_LINEAR"]}
+CLAMP, CLAMP_TO_BORDER = GL["GL_CLAMP"], GL["GL_CLAMP_TO_BORDER"]
+WRAPS = {GL["GL_REPEAT"], CLAMP, GL["GL_CLAMP_TO_EDGE"], CLAMP_TO_BORDER, GL["GL_MIRRORED_REPEAT"]}
+P = {n: GL["GL_TEXTURE_" + n] for n in ("MIN_FILTER", "MAG_FILTER", "WRAP_S", "WRAP_T", "BORDER_COLOR",
+                                         "MIN_LOD", "MAX_LOD", "BASE_LEVEL", "MAX_LEVEL", "PRIORITY",
+                                         "RESIDENT")}
+GENERATE_MIPMAP = GL["GL_GENERATE_MIPMAP"]
+
+ENV_MODES = {GL["GL_MODULATE"], GL["GL_REPLACE"], GL["GL_DECAL"], GL["GL_BLEND"], GL["GL_ADD"]}
+COMBINE = GL["GL_COMBINE"]
+COORDS = (GL["GL_S"], GL["GL_T"], GL["GL_R"], GL["GL_Q"])
+GEN_CAPS = (GL["GL_TEXTURE_GEN_S"], GL["GL_TEXTURE_GEN_T"], GL["GL_TEXTURE_GEN_R"], GL["GL_TEXTURE_GEN_Q"])
+OBJECT_LINEAR, EYE_LINEAR, SPHERE_MAP = GL["GL_OBJECT_LINEAR"], GL["GL_EYE_LINEAR"], GL["GL_SPHERE_MAP"]
+NORMAL_MAP, REFLECTION_MAP = GL["GL_NORMAL_MAP"], GL["GL_REFLECTION_MAP"]
+# modes each coordinate takes (Mesa's texgen.c)
+GEN_MODES = {0: {OBJECT_LINEAR, EYE_LINEAR, SPHERE_MAP, NORMAL_MAP, REFLECTION_MAP},
+             1: {OBJECT_LINEAR, EYE_LINEAR, SPHERE_MAP, NORMAL_MAP, REFLECTION_MAP},
+             2: {OBJECT_LINEAR, EYE_LINEAR, NORMAL_MAP, REFLECTION_MAP},
+             3: {OBJECT_LINEAR, EYE_LINEAR}}
+
+UNPACK = {GL["GL_UNPACK_ALIGNMENT"]: "alignment", GL["GL_UNPACK_ROW_LENGTH"]: "row_length",
+          GL["GL_UNPACK_SKIP_ROWS"]: "skip_rows", GL["GL_UNPACK_SKIP_PIXELS"]: "skip_pixels",
+          GL["GL_UNPACK_SWAP_BYTES"]: "swap_bytes", GL["GL_UNPACK_LSB_FIRST"]: "lsb_first"}
+PACK = {GL["GL_PACK_ALIGNMENT"]: "alignment", GL["GL_PACK_ROW_LENGTH"]: "row_length",
+        GL["GL_PACK_SKIP_ROWS"]: "skip_rows", GL["GL_PACK_SKIP_PIXELS"]: "skip_pixels",
+        GL["GL_PACK_SWAP_BYTES"]: "swap_bytes", GL["GL_PACK_LSB_FIRST"]: "lsb_first"}
+
+
+class UnitKey(NamedTuple):
+    """One enabled texture unit's code in the program key."""
+    unit: int
+    dims: int                   # 1 or 2
+    base: int                   # the base format (picks the env formula)
+    env: int                    # GL_TEXTURE_ENV_MODE
+    texgen: Tuple[int, ...]     # per s, t, r, q: the texgen mode, 0 when off
+    clamp: bool                 # GL_CLAMP on a coordinate: clamped in the shader
+    normalize: bool             # GL_NORMALIZE, for the texgen modes that use the normal
+
+
+class Store:
+    """glPixelStorei's state, one side (unpack or pack)."""
+
+    def __init__(self):
+        self.alignment, self.row_length, self.skip_rows, self.skip_pixels = 4, 0, 0, 0
+        self.swap_bytes, self.lsb_first = 0, 0
+
+
+def unpack(store, data, width, height, nchan, itemsize):
+    """The (height, width, nchan) array of an image in client memory laid out as the
+    unpack state says. Data shorter than that raises ValueError naming the length
+    (Mesa would read past the buffer)."""
+    if isinstance(data, np.ndarray):
+        raw = np.ascontiguousarray(data).view(np.uint8).reshape(-1)
+    elif isinstance(data, (bytes, bytearray, memoryview)):
+        raw = np.frombuffer(bytes(data), np.uint8)
+    else:
+        flat = np.asarray(data, dtype=np.float64).reshape(-1)
+        raw = (flat.astype(np.float32) if itemsize == 4 else flat.astype(np.uint8)).view(np.uint8)
+    if width == 0 or height == 0:
+        return np.zeros((height, width, nchan), np.float32 if itemsize == 4 else np.uint8)
+    group = nchan * itemsize
+    row_px = store.row_length if store.row_length > 0 else width
+    a = store.alignment
+    stride = -(-row_px * group // a) * a
+    start = store.skip_rows * stride + store.skip_pixels * group
+    need = start + (height - 1) * stride + width * group
+    if len(raw) < need:
+        raise ValueError(f"image data holds {len(raw)} bytes; {width} x {height} with "
+                         f"{nchan} components of {itemsize} bytes under the unpack state needs {need}")
+    rows = np.lib.stride_tricks.as_strided(raw[start:], (height, width * group), (stride, 1))
+    out = np.ascontiguousarray(rows).reshape(height, width, group)
+    if itemsize == 4:
+        out = out.view(np.float32).reshape(height, width, nchan)
+    return out
+
+
+def to_unorm8(f):
+    """Floats to 8-bit as Mesa's _mesa_float_to_unorm: clamped, times 255, rounded to even."""
+    f = np.clip(np.nan_to_num(np.asarray(f, np.float32), nan=0.0), 0.0, 1.0)
+    return np.rint(f * np.float32(255)).astype(np.uint8)
+
+
+def convert(img, fmt, base, is_float):
+    """Client pixels of `fmt` (h, w, n) to the stored channels of `base`, uint8."""
+    h, w, _ = img.shape
+    if is_float:
+        img = to_unorm8(img)
+    rgba = np.zeros((h, w, 4), np.uint8)
+    rgba[..., 3] = 255
+    for k, c in enumerate(FORMATS[fmt]):
+        if c == "L":
+            rgba[..., 0:3] = img[..., k:k + 1]
+        else:
+            rgba[..., c] = img[..., k]
+    return np.ascontiguousarray(rgba[..., list(STORAGE[base][3])])
+
+
+# ---- raw GL ------------------------------------------------------------------
+
+_SIG = {"glGenTextures": "ip", "glDeleteTextures": "ip", "glBindTexture": "ei", "glActiveTexture": "e",
+        "glTexImage2D": "eiiiiieep", "glTexSubImage2D": "eiiiiieep", "glTexParameteri": "eei",
+        "glTexParameterf": "eef", "glTexParameteriv": "eep", "glTexParameterfv": "eep",
+        "glGenerateMipmap": "e", "glPixelStorei": "ei", "glGetTexImage": "eieep"}
+_T = {"e": ctypes.c_uint, "i": ctypes.c_int, "f": ctypes.c_float, "p": ctypes.c_void_p}
+
+
+class _Raw:
+    def __init__(self, load):
+        for name, sig in _SIG.items():
+            setattr(self, name[2:], ctypes.CFUNCTYPE(None, *(_T[c] for c in sig))(load(name)))
+
+
+_raw = {}
+_kept = []
+
+
+def _ptr(ctype, values):
+    """The address of a C array of the values (kept alive until the next call)."""
+    arr = (ctype * len(values))(*values)
+    _kept[:] = [arr]
+    return ctypes.addressof(arr)
+
+
+def raw(ctx):
+    """The texture entry points of a moderngl context."""
+    r = _raw.get(id(ctx))
+    if r is None:
+        r = _raw[id(ctx)] = _Raw(ctx.mglo._context.load)
+    return r
+
+
+# ---- objects -------------------------------------------------------------------
+
+class Level(NamedTuple):
+    width: int
+    height: int
+    internal: int       # as the caller gave it (Mesa returns it so)
+    base: int
+
+
+class Texture:
+    """A texture object: its images' sizes and formats, parameters, and the GL texture."""
+
+    def __init__(self, name, target=0):
+        self.name = name
+        self.target = target            # 0 until first bound
+        self.levels = {}                # level -> Level
+        self.min_filter = GL["GL_NEAREST_MIPMAP_LINEAR"]
+        self.mag_filter = LINEAR
+        self.wrap = [GL["GL_REPEAT"], GL["GL_REPEAT"]]
+        self.border = (0.0, 0.0, 0.0, 0.0)
+        self.min_lod, self.max_lod = -1000.0, 1000.0
+        self.base_level, self.max_level = 0, 1000
+        self.priority = 1.0
+        self.generate_mipmap = False
+        self.gl = None                  # the GL texture's name, made when first drawn or filled
+        self.dirty = True               # parameters to send
+        self.storage = None             # the base format the GL texture's swizzle is set for
+
+    @property
+    def base(self):
+        lv = self.levels.get(self.base_level)
+        return lv.base if lv is not None else RGBA
+
+
+class Unit:
+    """One texture unit's environment and texgen state."""
+
+    def __init__(self):
+        self.env_mode = GL["GL_MODULATE"]
+        self.env_color = (0.0, 0.0, 0.0, 0.0)
+        self.gen_mode = [EYE_LINEAR] * 4
+        self.object_plane = [np.array(v, np.float32) for v in np.eye(4)]
+        self.eye_plane = [np.array(v, np.float32) for v in np.eye(4)]
+
+
+def _clamp4(v):
+    return tuple(min(max(float(x), 0.0), 1.0) if x == x else 0.0 for x in v)
+
+
+class Textures:
+    """A context's texture state: objects by name, bindings, units, pixel store."""
+
+    def __init__(self, state):
+        self.state = state
+        self.objects = {}                   # name -> Texture (bound at least once, or generated)
+        self.generated = set()
+        self.defaults = {T1D: Texture(0, T1D), T2D: Texture(0, T2D)}
+        self.bound = {T1D: self.defaults[T1D], T2D: self.defaults[T2D]}
+        self.unit = Unit()
+        self.unpack, self.pack = Store(), Store()
+        self.serial = 0                     # bumped by each change to what the key reads
+        self._key = None
+
+    @property
+    def ctx(self):
+        """The moderngl context (None without a renderer: images are then not kept)."""
+        r = self.state.renderer
+        return r.ctx if r is not None else None
+
+    # -- objects --
+
+    def gen(self, n):
+        if n < 0:
+            return self.state.fail(E_VALUE), []
+        names, k = [], 1
+        while len(names) < n:
+            if k not in self.objects and k not in self.generated:
+                names.append(k)
+            k += 1
+        self.generated.update(names)
+        return None, names
+
+    def bind(self, target, name):
+        s = self.state
+        if target not in self.bound:
+            return s.fail(E_ENUM)
+        name = int(name)
+        if name == 0:
+            tex = self.defaults[target]
+        else:
+            tex = self.objects.get(name)
+            if tex is not None and tex.target not in (0, target):
+                return s.fail(E_OP)
+        if tex is self.bound[target]:
+            return None
+        if not s.changing():
+            return E_OP
+        if tex is None:
+            tex = self.objects[name] = Texture(name, target)
+            self.generated.discard(name)
+        tex.target = target
+        self.bound[target] = tex
+        self.serial += 1
+
+    def delete(self, names):
+        s = self.state
+        names = [int(x) for x in names]
+        if any(x < 0 for x in names):
+            return s.fail(E_VALUE)
+        for name in names:
+            self.generated.discard(name)
+            tex = self.objects.pop(name, None)
+            if tex is None:
+                continue
+            s.flush()
+            for target, b in self.bound.items():
+                if b is tex:
+                    self.bound[target] = self.defaults[target]
+                    self.serial += 1
+            if tex.gl is not None and self.ctx is not None:
+                raw(self.ctx).DeleteTextures(1, _ptr(ctypes.c_uint, [tex.gl]))
+
+    def is_texture(self, name):
+        tex = self.objects.get(int(name))
+        return tex is not None and tex.target != 0
+
+    # -- images --
+
+    def _target(self, target, dims):
+        ok = {1: (T1D,), 2: (T2D,)}[dims]
+        if target not in ok:
+            return None
+        return self.bound[target]
+
+    def tex_image(self, dims, target, level, internal, width, height, border, fmt, typ, data):
+        s = self.state
+        tex = self._target(target, dims)
+        if tex is None:
+            return s.fail(E_ENUM)
+        if level < 0 or level >= MAX_LEVELS:
+            return s.fail(E_VALUE)
+        if border not in (0, 1) or width < 0 or height < 0:
+            return s.fail(E_VALUE)
+        e = self._check_format(fmt, typ)
+        if e:
+            return s.fail(e)
+        base = INTERNAL.get(internal)
+        if base is None:
+            return s.fail(E_VALUE)
+        maxsize = MAX_SIZE >> level
+        if width > maxsize or height > maxsize:
+            return s.fail(E_VALUE)
+        if border:
+            raise Error("texture borders (border = 1) are not drawn by fixedgl")
+        if typ in OTHER_TYPES:
+            raise Error(f"texture data of type {typ:#x} is not converted by fixedgl (use GL_UNSIGNED_BYTE or GL_FLOAT)")
+        pixels = None
+        if data is not None:
+            pixels = convert(unpack(self.unpack, data, width, height, len(FORMATS[fmt]), 4 if typ == FLOAT else 1),
+                             fmt, base, typ == FLOAT)
+        if not s.changing():
+            return E_OP
+        tex.levels[level] = Level(width, height, internal, base)
+        self._upload(tex, level, width, height, base, pixels, full=True)
+        self.serial += 1
+
+    def tex_sub_image(self, dims, target, level, x, y, width, height, fmt, typ, data):
+        s = self.state
+        tex = self._target(target, dims)
+        if tex is None:
+            return s.fail(E_ENUM)
+        if level < 0 or level >= MAX_LEVELS:
+            return s.fail(E_VALUE)
+        if width < 0 or height < 0:
+            return s.fail(E_VALUE)
+        e = self._check_format(fmt, typ)
+        if e:
+            return s.fail(e)
+        lv = tex.levels.get(level)
+        if lv is None:
+            return s.fail(E_OP)
+        if x < 0 or y < 0 or x + width > lv.width or y + height > lv.height:
+            return s.fail(E_VALUE)
+        if typ in OTHER_TYPES:
+            raise Error(f"texture data of type {typ:#x} is not converted by fixedgl (use GL_UNSIGNED_BYTE or GL_FLOAT)")
+        pixels = convert(unpack(self.unpack, data, width, height, len(FORMATS[fmt]), 4 if typ == FLOAT else 1),
+                         fmt, lv.base, typ == FLOAT)
+        if not s.changing():
+            return E_OP
+        if width and height:
+            self._upload(tex, level, width, height, lv.base, pixels, offset=(x, y))
+
+    def copy_image(self, target, level, internal, x, y, width, height, border, sub=None):
+        """glCopyTexImage2D, or glCopyTexSubImage2D when sub = (xoffset, yoffset)."""
+        s = self.state
+        tex = self._target(target, 2)
+        if tex is None:
+            return s.fail(E_ENUM)
+        if level < 0 or level >= MAX_LEVELS or width < 0 or height < 0:
+            return s.fail(E_VALUE)
+        if sub is None:
+            base = INTERNAL.get(internal)
+            if base is None or border not in (0, 1):
+                return s.fail(E_VALUE)
+            if width > MAX_SIZE >> level or height > MAX_SIZE >> level:
+                return s.fail(E_VALUE)
+            if border:
+                raise Error("texture borders (border = 1) are not drawn by fixedgl")
+        else:
+            lv = tex.levels.get(level)
+            if lv is None:
+                return s.fail(E_OP)
+            base = lv.base
+            if sub[0] < 0 or sub[1] < 0 or sub[0] + width > lv.width or sub[1] + height > lv.height:
+                return s.fail(E_VALUE)
+        if not s.changing():
+            return E_OP
+        px = self._read_framebuffer(x, y, width, height)
+        pixels = np.ascontiguousarray(px[..., list(STORAGE[base][3])])
+        if sub is None:
+            tex.levels[level] = Level(width, height, internal, base)
+            self._upload(tex, level, width, height, base, pixels, full=True)
+            self.serial += 1
+        elif width and height:
+            self._upload(tex, level, width, height, base, pixels, offset=sub)
+
+    def _read_framebuffer(self, x, y, w, h):
+        """RGBA uint8 (h, w, 4) of the framebuffer rectangle; outside it reads 0."""
+        from . import current
+        out = np.zeros((h, w, 4), np.uint8)
+        ctx = current.context()
+        if ctx is None or not w or not h:
+            return out
+        x0, y0 = max(x, 0), max(y, 0)
+        x1, y1 = min(x + w, ctx.width), min(y + h, ctx.height)
+        if x1 > x0 and y1 > y0:
+            out[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.read(x0, y0, x1 - x0, y1 - y0)
+        return out
+
+    @staticmethod
+    def _check_format(fmt, typ):
+        if typ not in (UBYTE, FLOAT) and typ not in OTHER_TYPES:
+            return E_ENUM
+        if fmt not in FORMATS:
+            return E_ENUM
+        return 0
+
+    # -- GL side --
+
+    def _gl_texture(self, tex):
+        r = raw(self.ctx)
+        if tex.gl is None:
+            n = (ctypes.c_uint * 1)()
+            r.GenTextures(1, ctypes.addressof(n))
+            tex.gl = n[0]
+        r.ActiveTexture(GL["GL_TEXTURE0"])
+        r.BindTexture(T2D, tex.gl)
+        return r
+
+    def _upload(self, tex, level, w, h, base, pixels, full=False, offset=None):
+        if self.ctx is None:
+            return
+        r = self._gl_texture(tex)
+        core, cfmt, swz, chans = STORAGE[base]
+        r.PixelStorei(GL["GL_UNPACK_ALIGNMENT"], 1)
+        for p in ("GL_UNPACK_ROW_LENGTH", "GL_UNPACK_SKIP_ROWS", "GL_UNPACK_SKIP_PIXELS"):
+            r.PixelStorei(GL[p], 0)
+        ptr = None if pixels is None else pixels.ctypes.data
+        if full:
+            r.TexImage2D(T2D, level, core, w, h, 0, cfmt, UBYTE, ptr)
+        else:
+            r.TexSubImage2D(T2D, level, offset[0], offset[1], w, h, cfmt, UBYTE, ptr)
+        if level == tex.base_level and tex.storage != base:
+            tex.storage = base
+            r.TexParameteriv(T2D, GL["GL_TEXTURE_SWIZZLE_RGBA"], _ptr(ctypes.c_int, swz))
+        if level == tex.base_level and tex.generate_mipmap:
+            r.GenerateMipmap(T2D)
+            # GL_GENERATE_MIPMAP fills every level below the base level
+            lv = tex.levels[level]
+            w, h, k = lv.width, lv.height, level
+            while w > 1 or h > 1:
+                w, h, k = max(w >> 1, 1), max(h >> 1, 1), k + 1
+                tex.levels[k] = Level(w, h, lv.internal, lv.base)
+        tex.dirty = True
+
+    def _send_params(self, tex, r):
+        wrap = [CLAMP_TO_BORDER if w == CLAMP else w for w in tex.wrap]
+        if tex.target == T1D:
+            wrap[1] = GL["GL_CLAMP_TO_EDGE"]
+        r.TexParameteri(T2D, P["MIN_FILTER"], tex.min_filter)
+        r.TexParameteri(T2D, P["MAG_FILTER"], tex.mag_filter)
+        r.TexParameteri(T2D, P["WRAP_S"], wrap[0])
+        r.TexParameteri(T2D, P["WRAP_T"], wrap[1])
+        r.TexParameterfv(T2D, P["BORDER_COLOR"], _ptr(ctypes.c_float, _clamp4(tex.border)))
+        r.TexParameterf(T2D, P["MIN_LOD"], tex.min_lod)
+        r.TexParameterf(T2D, P["MAX_LOD"], tex.max_lod)
+        r.TexParameteri(T2D, P["BASE_LEVEL"], tex.base_level)
+        r.TexParameteri(T2D, P["MAX_LEVEL"], tex.max_level)
+        tex.dirty = False
+
+    # -- parameters --
+
+    def set_parameter(self, target, pname, values):
+        """glTexParameter*: values as floats (the integer forms converted by the caller)."""
+        s = self.state
+        if target not in self.bound:
+            return s.fail(E_ENUM)
+        tex = self.bound[target]
+        v = values[0]
+        if pname in (P["MIN_FILTER"], P["MAG_FILTER"]):
+            ok = MIN_FILTERS if pname == P["MIN_FILTER"] else (NEAREST, LINEAR)
+            if int(v) != v or int(v) not in ok:
+                return s.fail(E_ENUM)
+            attr, val = ("min_filter" if pname == P["MIN_FILTER"] else "mag_filter"), int(v)
+        elif pname in (P["WRAP_S"], P["WRAP_T"]):
+            if int(v) != v or int(v) not in WRAPS:
+                return s.fail(E_ENUM)
+            k = 0 if pname == P["WRAP_S"] else 1
+            attr, val = "wrap", [int(v) if i == k else tex.wrap[i] for i in (0, 1)]
+        elif pname == P["BORDER_COLOR"]:
+            attr, val = "border", _clamp4(values[:4])
+        elif pname in (P["MIN_LOD"], P["MAX_LOD"]):
+            attr, val = ("min_lod" if pname == P["MIN_LOD"] else "max_lod"), float(v)
+        elif pname in (P["BASE_LEVEL"], P["MAX_LEVEL"]):
+            if v < 0:
+                return s.fail(E_VALUE)
+            attr, val = ("base_level" if pname == P["BASE_LEVEL"] else "max_level"), int(v)
+        elif pname == P["PRIORITY"]:
+            attr, val = "priority", min(max(float(v), 0.0), 1.0)
+        elif pname == GENERATE_MIPMAP:
+            attr, val = "generate_mipmap", bool(v)
+        else:
+            return s.fail(E_ENUM)
+        if getattr(tex, attr) == val:
+            return s.inside_begin_end() and E_OP or None
+        if not s.changing():
+            return E_OP
+        setattr(tex, attr, val)
+        tex.dirty = True
+        self.serial += 1
+
+    def get_parameter(self, target, pname):
+        s = self.state
+        if target not in self.bound:
+            s.fail(E_ENUM)
+            return None
+        t = self.bound[target]
+        v = {P["MIN_FILTER"]: (t.min_filter,), P["MAG_FILTER"]: (t.mag_filter,),
+             P["WRAP_S"]: (t.wrap[0],), P["WRAP_T"]: (t.wrap[1],), P["BORDER_COLOR"]: t.border,
+             P["MIN_LOD"]: (t.min_lod,), P["MAX_LOD"]: (t.max_lod,), P["BASE_LEVEL"]: (t.base_level,),
+             P["MAX_LEVEL"]: (t.max_level,), P["PRIORITY"]: (t.priority,), P["RESIDENT"]: (1,),
+             GENERATE_MIPMAP: (int(t.generate_mipmap),)}.get(pname)
+        if v is None:
+            s.fail(E_ENUM)
+        return v
+
+    def get_level_parameter(self, target, level, pname):
+        s = self.state
+        if target not in self.bound:
+            s.fail(E_ENUM)
+            return None
+        if level < 0 or level >= MAX_LEVELS:
+            s.fail(E_VALUE)
+            return None
+        lv = self.bound[target].levels.get(level)
+        w, h, internal, base = lv if lv is not None else (0, 0, 1, 0)
+        chans = STORAGE[base][3] if lv is not None else ()
+        size = {GL["GL_TEXTURE_RED_SIZE"]: 0, GL["GL_TEXTURE_GREEN_SIZE"]: 1, GL["GL_TEXTURE_BLUE_SIZE"]: 2,
+                GL["GL_TEXTURE_ALPHA_SIZE"]: 3}
+        if pname == GL["GL_TEXTURE_WIDTH"]:
+            return (w,)
+        if pname == GL["GL_TEXTURE_HEIGHT"]:
+            return (h,)
+        if pname == GL["GL_TEXTURE_INTERNAL_FORMAT"]:
+            return (internal,)
+        if pname == GL["GL_TEXTURE_BORDER"]:
+            return (0,)
+        if pname in size:
+            c = size[pname]
+            if base in (LUM, LUM_A, INTENSITY) and c < 3:
+                return (0,)
+            return (8 if c in chans else 0,)
+        if pname == GL["GL_TEXTURE_LUMINANCE_SIZE"]:
+            return (8 if base in (LUM, LUM_A) else 0,)
+        if pname == GL["GL_TEXTURE_INTENSITY_SIZE"]:
+            return (8 if base == INTENSITY else 0,)
+        s.fail(E_ENUM)
+        return None
+
+    def get_image(self, target, level, fmt, typ):
+        """glGetTexImage: (h, w, n) of the format's channels, uint8 or float32."""
+        s = self.state
+        if target not in self.bound:
+            s.fail(E_ENUM)
+            return None
+        if level < 0 or level >= MAX_LEVELS:
+            s.fail(E_VALUE)
+            return None
+        e = self._check_format(fmt, typ)
+        if e:
+            s.fail(e)
+            return None
+        if typ in OTHER_TYPES:
+            raise Error(f"glGetTexImage of type {typ:#x} is not converted by fixedgl")
+        tex = self.bound[target]
+        lv = tex.levels.get(level)
+        if lv is None or self.ctx is None:
+            return np.zeros((0, 0, len(FORMATS[fmt])), np.uint8)
+        r = self._gl_texture(tex)
+        core, cfmt, swz, chans = STORAGE[lv.base]
+        buf = np.zeros((lv.height, lv.width, 4), np.uint8)
+        r.PixelStorei(GL["GL_PACK_ALIGNMENT"], 1)
+        r.GetTexImage(T2D, level, RGBA, UBYTE, buf.ctypes.data)   # with the swizzle applied
+        f = buf.astype(np.float32) * np.float32(1 / 255)
+        lum = f[..., 0] if lv.base in (LUM, LUM_A, INTENSITY) else np.minimum(f[..., 0] + f[..., 1] + f[..., 2], 1)
+        out = np.stack([lum if c == "L" else f[..., c] for c in FORMATS[fmt]], -1)
+        return out if typ == FLOAT else to_unorm8(out)
+
+    # -- environment --
+
+    def set_env(self, target, pname, values):
+        s = self.state
+        if target != GL["GL_TEXTURE_ENV"]:
+            return s.fail(E_ENUM)
+        u = self.unit
+        if pname == GL["GL_TEXTURE_ENV_MODE"]:
+            m = values[0]
+            if m == COMBINE:
+                raise Error("GL_COMBINE texture environments are not drawn by fixedgl")
+            if int(m) != m or int(m) not in ENV_MODES:
+                return s.fail(E_ENUM)
+            attr, val = "env_mode", int(m)
+        elif pname == GL["GL_TEXTURE_ENV_COLOR"]:
+            attr, val = "env_color", _clamp4(values[:4])
+        else:
+            return s.fail(E_ENUM)
+        if getattr(u, attr) == val:
+            return s.inside_begin_end() and E_OP or None
+        if not s.changing():
+            return E_OP
+        setattr(u, attr, val)
+        self.serial += 1
+
+    def get_env(self, target, pname):
+        s = self.state
+        if target != GL["GL_TEXTURE_ENV"]:
+            s.fail(E_ENUM)
+            return None
+        if pname == GL["GL_TEXTURE_ENV_MODE"]:
+            return (self.unit.env_mode,)
+        if pname == GL["GL_TEXTURE_ENV_COLOR"]:
+            return self.unit.env_color
+        s.fail(E_ENUM)
+        return None
+
+    # -- texgen --
+
+    def set_gen(self, coord, pname, values):
+        s = self.state
+        if coord not in COORDS:
+            return s.fail(E_ENUM)
+        i = COORDS.index(coord)
+        u = self.unit
+        if pname == GL["GL_TEXTURE_GEN_MODE"]:
+            m = values[0]
+            if int(m) != m or int(m) not in GEN_MODES[i]:
+                return s.fail(E_ENUM)
+            if not s.changing():
+                return E_OP
+            u.gen_mode[i] = int(m)
+        elif pname == GL["GL_OBJECT_PLANE"]:
+            if not s.changing():
+                return E_OP
+            u.object_plane[i] = np.array(values[:4], np.float32)
+        elif pname == GL["GL_EYE_PLANE"]:
+            if not s.changing():
+                return E_OP
+            # Mesa: the plane times the inverse modelview current now
+            inv = mx.inverse(s.modelview)
+            p = np.array(values[:4], np.float32)
+            u.eye_plane[i] = (p @ np.asarray(inv, np.float32)).astype(np.float32)
+        else:
+            return s.fail(E_ENUM)
+        self.serial += 1
+
+    def get_gen(self, coord, pname):
+        s = self.state
+        if coord not in COORDS:
+            s.fail(E_ENUM)
+            return None
+        i = COORDS.index(coord)
+        if pname == GL["GL_TEXTURE_GEN_MODE"]:
+            return (self.unit.gen_mode[i],)
+        if pname == GL["GL_OBJECT_PLANE"]:
+            return tuple(self.unit.object_plane[i])
+        if pname == GL["GL_EYE_PLANE"]:
+            return tuple(self.unit.eye_plane[i])
+        s.fail(E_ENUM)
+        return None
+
+    # -- pixel store --
+
+    def pixel_store(self, pname, value):
+        s = self.state
+        side = self.unpack if pname in UNPACK else self.pack if pname in PACK else None
+        if side is None:
+            return s.fail(E_ENUM)
+        attr = (UNPACK if side is self.unpack else PACK)[pname]
+        v = int(value)
+        if attr == "alignment" and v not in (1, 2, 4, 8):
+            return s.fail(E_VALUE)
+        if v < 0:
+            return s.fail(E_VALUE)
+        if s.inside_begin_end():
+            return E_OP
+        setattr(side, attr, v if attr not in ("swap_bytes", "lsb_first") else int(bool(v)))
+
+    def get_store(self, pname):
+        if pname in UNPACK:
+            return (getattr(self.unpack, UNPACK[pname]),)
+        return (getattr(self.pack, PACK[pname]),)
+
+    # -- drawing --
+
+    def current(self):
+        """The texture the enabled target of unit 0 samples, with its dimensions, or None."""
+        caps = self.state.caps
+        if caps[T2D]:
+            return self.bound[T2D], 2
+        if caps[T1D]:
+            return self.bound[T1D], 1
+        return None
+
+    def key(self):
+        """The texture part of the program key: None when no unit is enabled."""
+        caps = self.state.caps
+        if not caps[T2D] and not caps[T1D]:
+            return None
+        sig = (self.serial, caps[T2D], caps[GL["GL_NORMALIZE"]], *[caps[c] for c in GEN_CAPS])
+        if self._key is not None and self._key[0] == sig:
+            return self._key[1]
+        tex, dims = self.current()
+        gen = tuple(self.unit.gen_mode[i] if caps[GEN_CAPS[i]] else 0 for i in range(4))
+        uses_normal = any(g in (SPHERE_MAP, NORMAL_MAP, REFLECTION_MAP) for g in gen)
+        clamp = CLAMP in (tex.wrap[:1] if dims == 1 else tex.wrap)
+        k = (UnitKey(0, dims, tex.base, self.unit.env_mode, gen, clamp,
+                     uses_normal and caps[GL["GL_NORMALIZE"]]),)
+        self._key = (sig, k)
+        return k
+
+    def uniforms(self, prog, key, ctx):
+        """Bind unit 0's texture and set the texture uniforms the program uses."""
+        s = self.state
+        tex, dims = self.current()
+        r = self._gl_texture(tex)
+        if tex.storage is None:     # no image yet: incomplete, samples (0, 0, 0, 1) as Mesa's fallback
+            tex.storage = RGBA
+        if tex.dirty:
+            self._send_params(tex, r)
+        if "u_tex0" in prog:
+            prog["u_tex0"].value = 0
+        u = self.unit
+        if "u_texmat0" in prog:
+            prog["u_texmat0"].write(np.ascontiguousarray(s.stacks[GL["GL_TEXTURE"]].top.T, np.float32).tobytes())
+        if "u_envc0" in prog:
+            prog["u_envc0"].value = u.env_color
+        if "u_clamp0" in prog:
+            prog["u_clamp0"].value = tuple(float(w == CLAMP) for w in tex.wrap)
+        if "u_oplane0[0]" in prog or "u_oplane0" in prog:
+            prog["u_oplane0"].write(np.ascontiguousarray(u.object_plane, np.float32).tobytes())
+        if "u_eplane0" in prog:
+            prog["u_eplane0"].write(np.ascontiguousarray(u.eye_plane, np.float32).tobytes())
+        if "u_tmv" in prog:
+            prog["u_tmv"].write(np.ascontiguousarray(s.modelview.T, np.float32).tobytes())
+        if "u_tnm" in prog:
+            from .lighting import _normal_matrix
+            prog["u_tnm"].write(_normal_matrix(s.modelview)[0])
+
+
+# ---- GLSL -------------------------------------------------------------------------
+
+# Table 3.22/3.23 of GL 1.3 per (env mode, base format): (rgb, alpha) of the result
+# from Cf/Af (c), Cs/As (t: the swizzled texel) and Cc/Ac (u_envc0).
+_F = {
+    "GL_REPLACE": {ALPHA: ("c.rgb", "t.a"), LUM: ("t.rgb", "c.a"), LUM_A: ("t.rgb", "t.a"),
+                   INTENSITY: ("t.rgb", "t.a"), RGB: ("t.rgb", "c.a"), RGBA: ("t.rgb", "t.a")},
+    "GL_MODULATE": {ALPHA: ("c.rgb", "c.a * t.a"), LUM: ("c.rgb * t.rgb", "c.a"),
+                    LUM_A: ("c.rgb * t.rgb", "c.a * t.a"), INTENSITY: ("c.rgb * t.rgb", "c.a * t.a"),
+                    RGB: ("c.rgb * t.rgb", "c.a"), RGBA: ("c.rgb * t.rgb", "c.a * t.a")},
+    "GL_DECAL": {ALPHA: ("c.rgb", "c.a"), LUM: ("c.rgb", "c.a"), LUM_A: ("c.rgb", "c.a"),
+                 INTENSITY: ("c.rgb", "c.a"), RGB: ("t.rgb", "c.a"),
+                 RGBA: ("mix(c.rgb, t.rgb, t.a)", "c.a")},
+    "GL_BLEND": {ALPHA: ("c.rgb", "c.a * t.a"), LUM: ("mix(c.rgb, u_envc0.rgb, t.rgb)", "c.a"),
+                 LUM_A: ("mix(c.rgb, u_envc0.rgb, t.rgb)", "c.a * t.a"),
+                 INTENSITY: ("mix(c.rgb, u_envc0.rgb, t.rgb)", "mix(c.a, u_envc0.a, t.a)"),
+                 RGB: ("mix(c.rgb, u_envc0.rgb, t.rgb)", "c.a"),
+                 RGBA: ("mix(c.rgb, u_envc0.rgb, t.rgb)", "c.a * t.a")},
+    "GL_ADD": {ALPHA: ("c.rgb", "c.a * t.a"), LUM: ("c.rgb + t.rgb", "c.a"), LUM_A: ("c.rgb + t.rgb", "c.a * t.a"),
+               INTENSITY: ("c.rgb + t.rgb", "c.a + t.a"), RGB: ("c.rgb + t.rgb", "c.a"),
+               RGBA: ("c.rgb + t.rgb", "c.a * t.a")},
+}
+ENV_GLSL = {GL[m]: table for m, table in _F.items()}
+
+
+def vertex_glsl(keys):
+    """(declarations, body) of the vertex stage for the units' keys."""
+    decl, body = [], []
+    for k in keys:
+        u = k.unit
+        decl.append(f"uniform mat4 u_texmat{u};\nout vec4 v_tex{u};")
+        gen = k.texgen
+        if any(gen):
+            decl.append(f"uniform vec4 u_oplane{u}[4];\nuniform vec4 u_eplane{u}[4];")
+            body.append(f"    vec4 tc{u} = a_tex;")
+            eye = any(g in (EYE_LINEAR, SPHERE_MAP, REFLECTION_MAP) for g in gen)
+            normal = any(g in (SPHERE_MAP, NORMAL_MAP, REFLECTION_MAP) for g in gen)
+            if eye or normal:
+                decl.append("uniform vec4 u_tmv[4];\nuniform vec3 u_tnm[3];")
+            if eye:
+                body.append("    vec4 t_eye = u_tmv[0] * a_pos.x + u_tmv[1] * a_pos.y + u_tmv[2] * a_pos.z + u_tmv[3] * a_pos.w;")
+            if normal:
+                body.append("    vec3 t_n = vec3(dot(u_tnm[0], a_normal), dot(u_tnm[1], a_normal), dot(u_tnm[2], a_normal));")
+                if k.normalize:
+                    body.append("    t_n = normalize(t_n);")
+            if any(g in (SPHERE_MAP, REFLECTION_MAP) for g in gen):
+                body.append("    vec3 t_u = normalize(t_eye.xyz);\n"
+                            "    vec3 t_r = t_u - 2.0 * dot(t_n, t_u) * t_n;")
+            if SPHERE_MAP in gen:
+                body.append("    vec3 t_rz = t_r + vec3(0.0, 0.0, 1.0);\n"
+                            "    float t_m = 0.5 * inversesqrt(dot(t_rz, t_rz));\n"
+                            "    vec2 t_sm = t_r.xy * t_m + 0.5;")
+            for i, g in enumerate(gen):
+                c = "stpq"[i]
+                expr = {OBJECT_LINEAR: f"dot(a_pos, u_oplane{u}[{i}])", EYE_LINEAR: f"dot(t_eye, u_eplane{u}[{i}])",
+                        SPHERE_MAP: f"t_sm[{i}]", NORMAL_MAP: f"t_n[{i}]", REFLECTION_MAP: f"t_r[{i}]"}.get(g)
+                if expr:
+                    body.append(f"    tc{u}.{c} = {expr};")
+            src = f"tc{u}"
+        else:
+            src = "a_tex"
+        body.append(f"    v_tex{u} = u_texmat{u}[0] * {src}.x + u_texmat{u}[1] * {src}.y + "
+                    f"u_texmat{u}[2] * {src}.z + u_texmat{u}[3] * {src}.w;")
+    return "\n".join(decl) + "\n", "\n".join(body) + "\n"
+
+
+def fragment_glsl(keys):
+    """(declarations, body) of the fragment stage: each unit's texel and env formula."""
+    decl, body = [], []
+    for k in keys:
+        u = k.unit
+        decl.append(f"in vec4 v_tex{u};\nuniform sampler2D u_tex{u};\nuniform vec4 u_envc{u};")
+        coord = f"v_tex{u}.st / v_tex{u}.q" if k.dims == 2 else f"vec2(v_tex{u}.s / v_tex{u}.q, 0.5)"
+        body.append("    {")
+        if k.clamp:
+            decl.append(f"uniform vec2 u_clamp{u};")
+            body.append(f"    vec2 st = {coord};\n"
+                        f"    vec2 cst = mix(st, clamp(st, 0.0, 1.0), u_clamp{u});\n"
+                        f"    vec4 t = textureGrad(u_tex{u}, cst, dFdx(st), dFdy(st));")
+        elif k.dims == 2:
+            body.append(f"    vec4 t = textureProj(u_tex{u}, v_tex{u}.stq);")
+        else:
+            body.append(f"    vec4 t = texture(u_tex{u}, {coord});")
+        rgb, a = ENV_GLSL[k.env][k.base]
+        body.append(f"    c = clamp(vec4({rgb}, {a}), 0.0, 1.0);\n    }}")
+    return "\n".join(decl) + "\n", "\n".join(body) + "\n"
