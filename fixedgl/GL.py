@@ -679,7 +679,10 @@ def _tex_get(fn, method, ints, colour, *args):
         return None
     if ints:
         a = np.array(v, np.float64)
-        a = _clamp_int32(np.trunc(a * 2147483647.0)) if colour else _clamp_int32(np.trunc(a))
+        if colour:
+            a = _clamp_int32(np.trunc(a * 2147483647.0))
+        else:       # Mesa's lroundf for float state (LODs), exact for the rest
+            a = _clamp_int32(np.sign(a) * np.floor(np.abs(a) + 0.5))
     else:
         a = np.array(v, np.float32)
     return a[0] if a.size == 1 else a

@@ -226,6 +226,16 @@ class Unit:
         self.eye_plane = [np.array(v, np.float32) for v in np.eye(4)]
 
 
+_NEAREST_MIN = {NEAREST, GL["GL_NEAREST_MIPMAP_NEAREST"], GL["GL_NEAREST_MIPMAP_LINEAR"]}
+
+
+def _clamp_blends(tex):
+    """Whether GL_CLAMP can blend in the border: some filter is linear. (Where the
+    minification and magnification filters differ, the nearest one then also reads
+    the border at coordinate 1 exactly, where llvmpipe reads the edge texel.)"""
+    return not (tex.mag_filter == NEAREST and tex.min_filter in _NEAREST_MIN)
+
+
 def _clamp4(v):
     return tuple(min(max(float(x), 0.0), 1.0) if x == x else 0.0 for x in v)
 
@@ -467,7 +477,10 @@ class Textures:
         tex.dirty = True
 
     def _send_params(self, tex, r):
-        wrap = [CLAMP_TO_BORDER if w == CLAMP else w for w in tex.wrap]
+        # GL_CLAMP: with GL_NEAREST it is GL_CLAMP_TO_EDGE (llvmpipe clamps the texel index);
+        # with GL_LINEAR the coordinate is clamped to [0, 1] and the border blends in
+        clamp = CLAMP_TO_BORDER if _clamp_blends(tex) else GL["GL_CLAMP_TO_EDGE"]
+        wrap = [clamp if w == CLAMP else w for w in tex.wrap]
         if tex.target == T1D:
             wrap[1] = GL["GL_CLAMP_TO_EDGE"]
         r.TexParameteri(T2D, P["MIN_FILTER"], tex.min_filter)
@@ -725,7 +738,7 @@ class Textures:
         tex, dims = self.current()
         gen = tuple(self.unit.gen_mode[i] if caps[GEN_CAPS[i]] else 0 for i in range(4))
         uses_normal = any(g in (SPHERE_MAP, NORMAL_MAP, REFLECTION_MAP) for g in gen)
-        clamp = CLAMP in (tex.wrap[:1] if dims == 1 else tex.wrap)
+        clamp = CLAMP in (tex.wrap[:1] if dims == 1 else tex.wrap) and _clamp_blends(tex)
         k = (UnitKey(0, dims, tex.base, self.unit.env_mode, gen, clamp,
                      uses_normal and caps[GL["GL_NORMALIZE"]]),)
         self._key = (sig, k)
@@ -749,10 +762,10 @@ class Textures:
             prog["u_envc0"].value = u.env_color
         if "u_clamp0" in prog:
             prog["u_clamp0"].value = tuple(float(w == CLAMP) for w in tex.wrap)
-        if "u_oplane0[0]" in prog or "u_oplane0" in prog:
-            prog["u_oplane0"].write(np.ascontiguousarray(u.object_plane, np.float32).tobytes())
-        if "u_eplane0" in prog:
-            prog["u_eplane0"].write(np.ascontiguousarray(u.eye_plane, np.float32).tobytes())
+        for name, planes in (("u_oplane0", u.object_plane), ("u_eplane0", u.eye_plane)):
+            if name in prog:
+                n = prog[name].array_length
+                prog[name].write(np.ascontiguousarray(planes[:n], np.float32).tobytes())
         if "u_tmv" in prog:
             prog["u_tmv"].write(np.ascontiguousarray(s.modelview.T, np.float32).tobytes())
         if "u_tnm" in prog:
