@@ -307,16 +307,18 @@ GLError = _errors.GLError
 
 # The current State and its recorder's hot-path methods, rebound by current.py.
 _s: _State = None
-_vertex_extend = _color_append = _normal_append = _vertex_count = None
-_colors = _normals = None       # the recorder's colour and normal lists
+_vertex_extend = _color_append = _normal_append = _vertex_count = _texcoord_append = None
+_colors = _normals = _texcoords = None       # the recorder's colour, normal and texcoord lists
 
 
 def _bind(state: _State) -> None:
     global _s, _vertex_extend, _color_append, _normal_append, _vertex_count, _colors, _normals
+    global _texcoords, _texcoord_append
     _s = state
     rec = state.rec
     _vertex_extend, _color_append, _normal_append, _vertex_count = rec.V.extend, rec.C.append, rec.N.append, rec.count
     _colors, _normals = rec.C, rec.N
+    _texcoords, _texcoord_append = rec.T, rec.T.append
 
 
 _current.on_bind(_bind)
@@ -1073,7 +1075,9 @@ def glColor4usv(v):
 
 
 def glTexCoord1d(s):
-    _s.set_texcoord(s, 0.0, 0.0, 1.0)
+    c = _texcoords[-1]
+    if c[1] != s or c[2] != 0.0 or c[3] != 0.0 or c[4] != 1.0:
+        _texcoord_append((_vertex_count(), s, 0.0, 0.0, 1.0))
 
 
 def glTexCoord1dv(v):
@@ -1081,7 +1085,9 @@ def glTexCoord1dv(v):
 
 
 def glTexCoord1f(s):
-    _s.set_texcoord(s, 0.0, 0.0, 1.0)
+    c = _texcoords[-1]
+    if c[1] != s or c[2] != 0.0 or c[3] != 0.0 or c[4] != 1.0:
+        _texcoord_append((_vertex_count(), s, 0.0, 0.0, 1.0))
 
 
 def glTexCoord1fv(v):
@@ -1105,7 +1111,9 @@ def glTexCoord1sv(v):
 
 
 def glTexCoord2d(s, t):
-    _s.set_texcoord(s, t, 0.0, 1.0)
+    c = _texcoords[-1]
+    if c[1] != s or c[2] != t or c[3] != 0.0 or c[4] != 1.0:
+        _texcoord_append((_vertex_count(), s, t, 0.0, 1.0))
 
 
 def glTexCoord2dv(v):
@@ -1113,7 +1121,9 @@ def glTexCoord2dv(v):
 
 
 def glTexCoord2f(s, t):
-    _s.set_texcoord(s, t, 0.0, 1.0)
+    c = _texcoords[-1]
+    if c[1] != s or c[2] != t or c[3] != 0.0 or c[4] != 1.0:
+        _texcoord_append((_vertex_count(), s, t, 0.0, 1.0))
 
 
 def glTexCoord2fv(v):
@@ -1137,7 +1147,9 @@ def glTexCoord2sv(v):
 
 
 def glTexCoord3d(s, t, r):
-    _s.set_texcoord(s, t, r, 1.0)
+    c = _texcoords[-1]
+    if c[1] != s or c[2] != t or c[3] != r or c[4] != 1.0:
+        _texcoord_append((_vertex_count(), s, t, r, 1.0))
 
 
 def glTexCoord3dv(v):
@@ -1145,7 +1157,9 @@ def glTexCoord3dv(v):
 
 
 def glTexCoord3f(s, t, r):
-    _s.set_texcoord(s, t, r, 1.0)
+    c = _texcoords[-1]
+    if c[1] != s or c[2] != t or c[3] != r or c[4] != 1.0:
+        _texcoord_append((_vertex_count(), s, t, r, 1.0))
 
 
 def glTexCoord3fv(v):
@@ -1169,7 +1183,9 @@ def glTexCoord3sv(v):
 
 
 def glTexCoord4d(s, t, r, q):
-    _s.set_texcoord(s, t, r, q)
+    c = _texcoords[-1]
+    if c[1] != s or c[2] != t or c[3] != r or c[4] != q:
+        _texcoord_append((_vertex_count(), s, t, r, q))
 
 
 def glTexCoord4dv(v):
@@ -1177,7 +1193,9 @@ def glTexCoord4dv(v):
 
 
 def glTexCoord4f(s, t, r, q):
-    _s.set_texcoord(s, t, r, q)
+    c = _texcoords[-1]
+    if c[1] != s or c[2] != t or c[3] != r or c[4] != q:
+        _texcoord_append((_vertex_count(), s, t, r, q))
 
 
 def glTexCoord4fv(v):

@@ -45,6 +45,7 @@ class Recorder:
         self.V = []            # x, y, z, w of each vertex, flat (no tuple per vertex to free)
         self.C = [(0,) + tuple(attrs[0:4])]   # (first vertex, r, g, b, a) per glColor
         self.N = [(0,) + tuple(attrs[4:7])]   # (first vertex, x, y, z) per glNormal
+        self.T = [(0,) + tuple(attrs[7:11])]  # (first vertex, s, t, r, q) per glTexCoord
         self.attrs = [attrs]   # attribute tuples, in the order they were set (their
         #                        colour and normal are placeholders: C and N hold those)
         self.marks = [0]       # marks[i]: the first vertex that attrs[i] applies to
@@ -75,7 +76,7 @@ class Recorder:
             if marks[j] <= k:
                 break
             marks[j] = k
-        for stream in (self.C, self.N):
+        for stream in (self.C, self.N, self.T):
             for j in range(len(stream) - 1, 0, -1):
                 if stream[j][0] <= k:
                     break
@@ -101,7 +102,7 @@ class Recorder:
         The vertices come last: they are the costliest to compare."""
         n = 4 * self.n
         V = self.V if len(self.V) == n else self.V[:n]
-        return (self.runs, self.marks, _used(self.C), _used(self.N), self.attrs, V)
+        return (self.runs, self.marks, _used(self.C), _used(self.N), _used(self.T), self.attrs, V)
 
     def snapshot(self):
         """recorded(), copied (the tuples inside are shared: they never change)."""
@@ -111,7 +112,7 @@ class Recorder:
     def same_as(self, snap):
         """Whether the closed runs hold exactly what `snap` (a snapshot) held."""
         now = self.recorded()
-        return len(now[5]) == len(snap[5]) and now == snap
+        return len(now[-1]) == len(snap[-1]) and now == snap
 
     def discard(self):
         """Clear as take() does, without packing."""
@@ -120,6 +121,7 @@ class Recorder:
         self.marks[:] = [0]
         self.C[:] = [(0,) + self.C[-1][1:]]
         self.N[:] = [(0,) + self.N[-1][1:]]
+        self.T[:] = [(0,) + self.T[-1][1:]]
         self.runs = []
         self.n = self.start = 0
 
@@ -134,6 +136,7 @@ class Recorder:
         attrs = np.array(self.attrs, dtype=np.float32).reshape(-1, ATTR_WIDTH)[ids]
         attrs[:, 0:4] = _stream(self.C, n, 4)
         attrs[:, 4:7] = _stream(self.N, n, 3)
+        attrs[:, 7:11] = _stream(self.T, n, 4)
         runs = self.runs
         self.discard()
         return pos, attrs, runs

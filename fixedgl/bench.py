@@ -168,9 +168,51 @@ def teapots(gl, frame):
         gl.glPopMatrix()
 
 
+_floor_textures = {}     # id(gl) -> texture name of the texfloor checker
+
+
+def texfloor(gl, frame, n=120):
+    """The course floor textured: n x n GL_QUADS in immediate mode, a glTexCoord2f +
+    glVertex3f per vertex, an 8 x 8 RGB checker with GL_MODULATE and GL_LINEAR."""
+    glBegin, glEnd, glTexCoord2f, glVertex3f = gl.glBegin, gl.glEnd, gl.glTexCoord2f, gl.glVertex3f
+    tex = _floor_textures.get(id(gl))
+    if tex is None or not gl.glIsTexture(tex):
+        tex = _floor_textures[id(gl)] = gl.glGenTextures(1)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+        img = bytes(v for i in range(8) for j in range(8) for v in ((230, 230, 230) if (i + j) & 1 else (50, 80, 130)))
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 8, 8, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, img)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    _camera(gl)
+    gl.glRotatef(0.5 * frame, 0.0, 1.0, 0.0)
+    gl.glColor3f(0.9, 0.8, 0.7)
+    s = 20.0 / n
+    t = 1.0 / 8
+    glBegin(gl.GL_QUADS)
+    for i in range(n):
+        x = -10.0 + i * s
+        for j in range(n):
+            z = -10.0 + j * s
+            glTexCoord2f(i * t, j * t)
+            glVertex3f(x, 0.0, z)
+            glTexCoord2f(i * t, j * t + t)
+            glVertex3f(x, 0.0, z + s)
+            glTexCoord2f(i * t + t, j * t + t)
+            glVertex3f(x + s, 0.0, z + s)
+            glTexCoord2f(i * t + t, j * t)
+            glVertex3f(x + s, 0.0, z)
+    glEnd()
+    gl.glDisable(gl.GL_TEXTURE_2D)
+
+
 # name -> (scene, needs GLUT, lit)
 SCENES = {
     "floor": (floor, False, False),
+    "texfloor": (texfloor, False, False),
     "lit1": (lit1, False, True),
     "lit8": (lit8, False, True),
     "lights1": (lights1, False, True),

@@ -43,9 +43,6 @@ BATCH_LIMIT = 1 << 20      # vertices; a larger batch is drawn at the next glEnd
 CLEAR_BITS = GL["GL_COLOR_BUFFER_BIT"] | GL["GL_DEPTH_BUFFER_BIT"] | GL["GL_STENCIL_BUFFER_BIT"] | GL["GL_ACCUM_BUFFER_BIT"]
 
 
-_NO_COLOR_NORMAL = (0.0,) * 7    # an attribute tuple's colour and normal: the recorder's C and N hold them
-
-
 def _as_floats(values):
     """Floats of what a fast glColor / glNormal stored (anything else counts as 0)."""
     try:
@@ -67,8 +64,7 @@ class State:
         self.renderer = None            # set by the context; draws batches
         self.error = 0
         self.unchecked = False          # between glBegin and glEnd as PyOpenGL counts them: no GLError
-        self.tex = (0.0, 0.0, 0.0, 1.0)
-        self.rec = Recorder((1.0, 1.0, 1.0, 1.0) + (0.0, 0.0, 1.0) + self.tex)
+        self.rec = Recorder((1.0, 1.0, 1.0, 1.0) + (0.0, 0.0, 1.0) + (0.0, 0.0, 0.0, 1.0))
         self.caps = dict(CAPS)
         self.stacks = {m: mx.MatrixStack(d) for m, d in STACK_DEPTH.items()}
         self.matrix_mode = MODELVIEW
@@ -144,7 +140,14 @@ class State:
         return _as_floats(self.rec.N[-1][1:])
 
     def _attrs_changed(self):
-        self.rec.set_attrs(_NO_COLOR_NORMAL + self.tex)
+        """Start an attribute entry at the next vertex (its values are placeholders:
+        the recorder's C, N and T streams hold colour, normal and texcoords)."""
+        self.rec.set_attrs((0.0,) * 11)
+
+    @property
+    def tex(self):
+        """The current texture coordinates (GL.py's glTexCoord2f appends them itself)."""
+        return _as_floats(self.rec.T[-1][1:])
 
     def set_color(self, r, g, b, a):
         self.rec.C.append((self.rec.count(), float(r), float(g), float(b), float(a)))
@@ -153,8 +156,7 @@ class State:
         self.rec.N.append((self.rec.count(), float(x), float(y), float(z)))
 
     def set_texcoord(self, s, t, r, q):
-        self.tex = (float(s), float(t), float(r), float(q))
-        self._attrs_changed()
+        self.rec.T.append((self.rec.count(), float(s), float(t), float(r), float(q)))
 
     def begin(self, mode):
         if self.rec.mode is not None:

@@ -121,7 +121,12 @@ def gl_entry_points():
         for t in POSITION_TYPES:
             p = STRQ[:n]
             vals = list(p) + ["0.0", "0.0", "0.0", "1.0"][n:]
-            out += _def(f"glTexCoord{n}{t}", p, [f"_s.set_texcoord({', '.join(vals)})"])
+            if t in ("d", "f"):     # one append of (first vertex, s, t, r, q); nothing when current
+                cond = " or ".join(f"c[{i + 1}] != {v}" for i, v in enumerate(vals))
+                body = ["c = _texcoords[-1]", f"if {cond}:", f"    _texcoord_append((_vertex_count(), {', '.join(vals)}))"]
+            else:
+                body = [f"_s.set_texcoord({', '.join(vals)})"]
+            out += _def(f"glTexCoord{n}{t}", p, body)
             out += _def(f"glTexCoord{n}{t}v", ["v"], [f"glTexCoord{n}{t}({', '.join(f'v[{i}]' for i in range(n))})"])
     for name, method, params in STATE_CALLS:
         p = params.split()
