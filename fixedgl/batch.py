@@ -45,6 +45,7 @@ class Recorder:
         self.V = []            # x, y, z, w of each vertex, flat (no tuple per vertex to free)
         self.C = [(0,) + tuple(attrs[0:4])]   # (first vertex, r, g, b, a) per glColor
         self.N = [(0,) + tuple(attrs[4:7])]   # (first vertex, x, y, z) per glNormal
+        self.T = [(0,) + tuple(attrs[7:11])]  # (first vertex, s, t, r, q) per glTexCoord
         self.attrs = [attrs]   # attribute tuples, in the order they were set (their
         #                        colour and normal are placeholders: C and N hold those)
         self.marks = [0]       # marks[i]: the first vertex that attrs[i] applies to
@@ -76,7 +77,7 @@ class Recorder:
             if marks[j] <= k:
                 break
             marks[j] = k
-        for stream in (self.C, self.N):
+        for stream in (self.C, self.N, self.T):
             for j in range(len(stream) - 1, 0, -1):
                 if stream[j][0] <= k:
                     break
@@ -102,7 +103,7 @@ class Recorder:
         The vertices come last: they are the costliest to compare."""
         n = 4 * self.n
         V = self.V if len(self.V) == n else self.V[:n]
-        return (self.runs, self.marks, _used(self.C), _used(self.N), self.attrs, V)
+        return (self.runs, self.marks, _used(self.C), _used(self.N), _used(self.T), self.attrs, V)
 
     def snapshot(self):
         """recorded(), copied (the tuples inside are shared: they never change)."""
@@ -113,7 +114,7 @@ class Recorder:
         """Whether the closed runs hold exactly what `snap` (a snapshot) held."""
         now = self.recorded()
         try:
-            return len(now[5]) == len(snap[5]) and now == snap
+            return len(now[-1]) == len(snap[-1]) and now == snap
         except (TypeError, ValueError):     # a value no number (an array) makes == ambiguous
             return False
 
@@ -124,6 +125,7 @@ class Recorder:
         self.marks[:] = [0]
         self.C[:] = [(0,) + _numbers(self.C[-1][1:])]
         self.N[:] = [(0,) + _numbers(self.N[-1][1:])]
+        self.T[:] = [(0,) + _numbers(self.T[-1][1:])]
         self.runs = []
         self.n = self.start = 0
 
@@ -140,6 +142,7 @@ class Recorder:
         attrs = np.array(self.attrs, dtype=np.float32).reshape(-1, ATTR_WIDTH)[ids]
         attrs[:, 0:4] = self._stream(self.C, n, 4, "glColor")
         attrs[:, 4:7] = self._stream(self.N, n, 3, "glNormal")
+        attrs[:, 7:11] = self._stream(self.T, n, 4, "glTexCoord")
         runs = self.runs
         self.discard()
         return pos, attrs, runs

@@ -11,6 +11,7 @@ from . import matrices as mx
 from .batch import CLASS, PATCHES, Recorder, as_number
 from .enums import GL
 from .lighting import Lighting
+from .textures import GEN_CAPS, Textures
 
 E_ENUM, E_VALUE, E_OP = GL["GL_INVALID_ENUM"], GL["GL_INVALID_VALUE"], GL["GL_INVALID_OPERATION"]
 E_OVER, E_UNDER = GL["GL_STACK_OVERFLOW"], GL["GL_STACK_UNDERFLOW"]
@@ -32,6 +33,7 @@ CAPS = {GL[n]: d for n, d in [
 ]}
 for _i in range(8):
     CAPS[GL["GL_LIGHT0"] + _i] = False
+CAPS.update({cap: False for cap in GEN_CAPS})     # texgen (textures.py)
 
 DEPTH_FUNCS = {GL[n] for n in ("GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "GL_GREATER",
                                "GL_NOTEQUAL", "GL_GEQUAL", "GL_ALWAYS")}
@@ -39,9 +41,6 @@ FACES = {GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"]}
 POLY_MODES = {GL["GL_POINT"], GL["GL_LINE"], GL["GL_FILL"]}
 BATCH_LIMIT = 1 << 20      # vertices; a larger batch is drawn at the next glEnd
 CLEAR_BITS = GL["GL_COLOR_BUFFER_BIT"] | GL["GL_DEPTH_BUFFER_BIT"] | GL["GL_STENCIL_BUFFER_BIT"] | GL["GL_ACCUM_BUFFER_BIT"]
-
-
-_NO_COLOR_NORMAL = (0.0,) * 7    # an attribute tuple's colour and normal: the recorder's C and N hold them
 
 
 def _as_floats(values):
@@ -65,13 +64,13 @@ class State:
         self.renderer = None            # set by the context; draws batches
         self.error = 0
         self.unchecked = False          # between glBegin and glEnd as PyOpenGL counts them: no GLError
-        self.tex = (0.0, 0.0, 0.0, 1.0)
-        self.rec = Recorder((1.0, 1.0, 1.0, 1.0) + (0.0, 0.0, 1.0) + self.tex)
+        self.rec = Recorder((1.0, 1.0, 1.0, 1.0) + (0.0, 0.0, 1.0) + (0.0, 0.0, 0.0, 1.0))
         self.caps = dict(CAPS)
         self.stacks = {m: mx.MatrixStack(d) for m, d in STACK_DEPTH.items()}
         self.matrix_mode = MODELVIEW
         self.stack = self.stacks[MODELVIEW]
         self.light = Lighting(self)
+        self.textures = Textures(self)
         self.shade_model = GL["GL_SMOOTH"]
         self.point_size = 1.0
         self.line_width = 1.0
@@ -147,7 +146,14 @@ class State:
         return _as_floats(self.rec.N[-1][1:])
 
     def _attrs_changed(self):
-        self.rec.set_attrs(_NO_COLOR_NORMAL + self.tex)
+        """Start an attribute entry at the next vertex (its values are placeholders:
+        the recorder's C, N and T streams hold colour, normal and texcoords)."""
+        self.rec.set_attrs((0.0,) * 11)
+
+    @property
+    def tex(self):
+        """The current texture coordinates (GL.py's glTexCoord2f appends them itself)."""
+        return _as_floats(self.rec.T[-1][1:])
 
     def set_color(self, r, g, b, a):
         self.rec.C.append((self.rec.count(), float(r), float(g), float(b), float(a)))
@@ -156,8 +162,7 @@ class State:
         self.rec.N.append((self.rec.count(), float(x), float(y), float(z)))
 
     def set_texcoord(self, s, t, r, q):
-        self.tex = (float(s), float(t), float(r), float(q))
-        self._attrs_changed()
+        self.rec.T.append((self.rec.count(), float(s), float(t), float(r), float(q)))
 
     def begin(self, mode):
         if self.rec.mode is not None:
@@ -431,5 +436,14 @@ _GETTERS = {
     GL["GL_STENCIL_BITS"]: lambda s: (s.bits["stencil"],),
     GL["GL_DOUBLEBUFFER"]: lambda s: (s.bits["double"],),
     GL["GL_DEPTH_RANGE"]: lambda s: (0.0, 1.0),
+    # textures (textures.py)
+    GL["GL_TEXTURE_BINDING_1D"]: lambda s: (s.textures.bound[GL["GL_TEXTURE_1D"]].name,),
+    GL["GL_TEXTURE_BINDING_2D"]: lambda s: (s.textures.bound[GL["GL_TEXTURE_2D"]].name,),
+    GL["GL_MAX_TEXTURE_SIZE"]: lambda s: (16384,),
+    GL["GL_MAX_TEXTURE_UNITS"]: lambda s: (8,),
+    GL["GL_ACTIVE_TEXTURE"]: lambda s: (GL["GL_TEXTURE0"],),
 }
+for _p in ("ALIGNMENT", "ROW_LENGTH", "SKIP_ROWS", "SKIP_PIXELS", "SWAP_BYTES", "LSB_FIRST"):
+    for _side in ("UNPACK", "PACK"):
+        _GETTERS[GL[f"GL_{_side}_{_p}"]] = (lambda pn: lambda s: s.textures.get_store(pn))(GL[f"GL_{_side}_{_p}"])
 _GETTERS.update({cap: _bool(cap) for cap in CAPS})
