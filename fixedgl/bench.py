@@ -41,12 +41,20 @@ def _camera(gl, eye=(0.0, 6.0, 14.0)):
 def floor(gl, frame, n=120):
     """The course floor: n x n GL_QUADS in immediate mode, a glColor3f per quad and a
     glNormal3f + glVertex3f per vertex, lighting off."""
-    glBegin, glEnd, glColor3f, glNormal3f, glVertex3f = (
-        gl.glBegin, gl.glEnd, gl.glColor3f, gl.glNormal3f, gl.glVertex3f)
+    _floor_view(gl, frame)
+    _floor_quads(gl, n)
+
+
+def _floor_view(gl, frame):
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
     gl.glEnable(gl.GL_DEPTH_TEST)
     _camera(gl)
     gl.glRotatef(0.5 * frame, 0.0, 1.0, 0.0)
+
+
+def _floor_quads(gl, n):
+    glBegin, glEnd, glColor3f, glNormal3f, glVertex3f = (
+        gl.glBegin, gl.glEnd, gl.glColor3f, gl.glNormal3f, gl.glVertex3f)
     s = 20.0 / n
     glBegin(gl.GL_QUADS)
     for i in range(n):
@@ -66,6 +74,19 @@ def floor(gl, frame, n=120):
             glNormal3f(0.0, 1.0, 0.0)
             glVertex3f(x + s, 0.0, z)
     glEnd()
+
+
+FLOOR_LIST = 1
+
+
+def floorlist(gl, frame, n=120):
+    """The floor compiled once into a display list (at the first frame), replayed."""
+    if not gl.glIsList(FLOOR_LIST):
+        gl.glNewList(FLOOR_LIST, gl.GL_COMPILE)
+        _floor_quads(gl, n)
+        gl.glEndList()
+    _floor_view(gl, frame)
+    gl.glCallList(FLOOR_LIST)
 
 
 def _lights(gl, frame, lights):
@@ -171,6 +192,7 @@ def teapots(gl, frame):
 # name -> (scene, needs GLUT, lit)
 SCENES = {
     "floor": (floor, False, False),
+    "floorlist": (floorlist, False, False),
     "lit1": (lit1, False, True),
     "lit8": (lit8, False, True),
     "lights1": (lights1, False, True),
