@@ -213,6 +213,768 @@ GL_DEPTH24_STENCIL8 = 0x88f0
 GL_DEPTH_STENCIL_ATTACHMENT = 0x821a
 GL_UPPER_LEFT = 0x8ca2
 GL_NEGATIVE_ONE_TO_ONE = 0x935e
+GL_2D = 0x0600
+GL_2_BYTES = 0x1407
+GL_3D = 0x0601
+GL_3D_COLOR = 0x0602
+GL_3D_COLOR_TEXTURE = 0x0603
+GL_3_BYTES = 0x1408
+GL_4D_COLOR_TEXTURE = 0x0604
+GL_4_BYTES = 0x1409
+GL_ACCUM = 0x0100
+GL_ACCUM_ALPHA_BITS = 0x0d5b
+GL_ACCUM_BLUE_BITS = 0x0d5a
+GL_ACCUM_CLEAR_VALUE = 0x0b80
+GL_ACCUM_GREEN_BITS = 0x0d59
+GL_ACCUM_RED_BITS = 0x0d58
+GL_ADD = 0x0104
+GL_ALPHA_BIAS = 0x0d1d
+GL_ALPHA_SCALE = 0x0d1c
+GL_ALPHA_TEST_FUNC = 0x0bc1
+GL_ALPHA_TEST_REF = 0x0bc2
+GL_AND = 0x1501
+GL_AND_INVERTED = 0x1504
+GL_AND_REVERSE = 0x1502
+GL_ATTRIB_STACK_DEPTH = 0x0bb0
+GL_AUTO_NORMAL = 0x0d80
+GL_AUX0 = 0x0409
+GL_AUX1 = 0x040a
+GL_AUX2 = 0x040b
+GL_AUX3 = 0x040c
+GL_AUX_BUFFERS = 0x0c00
+GL_BACK_LEFT = 0x0402
+GL_BACK_RIGHT = 0x0403
+GL_BITMAP = 0x1a00
+GL_BITMAP_TOKEN = 0x0704
+GL_BLEND_DST = 0x0be0
+GL_BLEND_SRC = 0x0be1
+GL_BLUE_BIAS = 0x0d1b
+GL_BLUE_SCALE = 0x0d1a
+GL_CLAMP = 0x2900
+GL_CLEAR = 0x1500
+GL_CLIP_PLANE0 = 0x3000
+GL_CLIP_PLANE1 = 0x3001
+GL_CLIP_PLANE2 = 0x3002
+GL_CLIP_PLANE3 = 0x3003
+GL_CLIP_PLANE4 = 0x3004
+GL_CLIP_PLANE5 = 0x3005
+GL_COEFF = 0x0a00
+GL_COLOR_INDEX = 0x1900
+GL_COMPILE = 0x1300
+GL_COMPILE_AND_EXECUTE = 0x1301
+GL_COPY = 0x1503
+GL_COPY_INVERTED = 0x150c
+GL_COPY_PIXEL_TOKEN = 0x0706
+GL_CURRENT_RASTER_COLOR = 0x0b04
+GL_CURRENT_RASTER_DISTANCE = 0x0b09
+GL_CURRENT_RASTER_INDEX = 0x0b05
+GL_CURRENT_RASTER_POSITION = 0x0b07
+GL_CURRENT_RASTER_POSITION_VALID = 0x0b08
+GL_CURRENT_RASTER_TEXTURE_COORDS = 0x0b06
+GL_DECAL = 0x2101
+GL_DECR = 0x1e03
+GL_DEPTH_BIAS = 0x0d1f
+GL_DEPTH_SCALE = 0x0d1e
+GL_DOMAIN = 0x0a02
+GL_DRAW_BUFFER = 0x0c01
+GL_DRAW_PIXEL_TOKEN = 0x0705
+GL_DST_ALPHA = 0x0304
+GL_DST_COLOR = 0x0306
+GL_EQUIV = 0x1509
+GL_EVAL_BIT = 0x10000
+GL_EXP = 0x0800
+GL_EXP2 = 0x0801
+GL_EYE_LINEAR = 0x2400
+GL_EYE_PLANE = 0x2502
+GL_FEEDBACK = 0x1c01
+GL_FIXED = 0x140c
+GL_FOG_BIT = 0x0080
+GL_FOG_COLOR = 0x0b66
+GL_FOG_DENSITY = 0x0b62
+GL_FOG_END = 0x0b64
+GL_FOG_INDEX = 0x0b61
+GL_FOG_MODE = 0x0b65
+GL_FOG_START = 0x0b63
+GL_FRONT_LEFT = 0x0400
+GL_FRONT_RIGHT = 0x0401
+GL_GREEN_BIAS = 0x0d19
+GL_GREEN_SCALE = 0x0d18
+GL_HALF_FLOAT = 0x140b
+GL_HALF_NV = 0x1401
+GL_HINT_BIT = 0x8000
+GL_INCR = 0x1e02
+GL_INDEX_BITS = 0x0d51
+GL_INDEX_CLEAR_VALUE = 0x0c20
+GL_INDEX_MODE = 0x0c30
+GL_INDEX_OFFSET = 0x0d13
+GL_INDEX_SHIFT = 0x0d12
+GL_INDEX_WRITEMASK = 0x0c21
+GL_INVERT = 0x150a
+GL_KEEP = 0x1e00
+GL_LINEAR = 0x2601
+GL_LINEAR_MIPMAP_LINEAR = 0x2703
+GL_LINEAR_MIPMAP_NEAREST = 0x2701
+GL_LINE_BIT = 0x0004
+GL_LINE_RESET_TOKEN = 0x0707
+GL_LINE_STIPPLE_PATTERN = 0x0b25
+GL_LINE_STIPPLE_REPEAT = 0x0b26
+GL_LINE_TOKEN = 0x0702
+GL_LINE_WIDTH_GRANULARITY = 0x0b23
+GL_LIST_BASE = 0x0b32
+GL_LIST_BIT = 0x20000
+GL_LIST_INDEX = 0x0b33
+GL_LIST_MODE = 0x0b30
+GL_LOAD = 0x0101
+GL_LOGIC_OP = 0x0bf1
+GL_LOGIC_OP_MODE = 0x0bf0
+GL_MAP1_COLOR_4 = 0x0d90
+GL_MAP1_GRID_DOMAIN = 0x0dd0
+GL_MAP1_GRID_SEGMENTS = 0x0dd1
+GL_MAP1_INDEX = 0x0d91
+GL_MAP1_NORMAL = 0x0d92
+GL_MAP1_TEXTURE_COORD_1 = 0x0d93
+GL_MAP1_TEXTURE_COORD_2 = 0x0d94
+GL_MAP1_TEXTURE_COORD_3 = 0x0d95
+GL_MAP1_TEXTURE_COORD_4 = 0x0d96
+GL_MAP1_VERTEX_3 = 0x0d97
+GL_MAP1_VERTEX_4 = 0x0d98
+GL_MAP2_COLOR_4 = 0x0db0
+GL_MAP2_GRID_DOMAIN = 0x0dd2
+GL_MAP2_GRID_SEGMENTS = 0x0dd3
+GL_MAP2_INDEX = 0x0db1
+GL_MAP2_NORMAL = 0x0db2
+GL_MAP2_TEXTURE_COORD_1 = 0x0db3
+GL_MAP2_TEXTURE_COORD_2 = 0x0db4
+GL_MAP2_TEXTURE_COORD_3 = 0x0db5
+GL_MAP2_TEXTURE_COORD_4 = 0x0db6
+GL_MAP2_VERTEX_3 = 0x0db7
+GL_MAP2_VERTEX_4 = 0x0db8
+GL_MAP_COLOR = 0x0d10
+GL_MAP_STENCIL = 0x0d11
+GL_MAX_ATTRIB_STACK_DEPTH = 0x0d35
+GL_MAX_EVAL_ORDER = 0x0d30
+GL_MAX_LIST_NESTING = 0x0b31
+GL_MAX_NAME_STACK_DEPTH = 0x0d37
+GL_MAX_PIXEL_MAP_TABLE = 0x0d34
+GL_MODULATE = 0x2100
+GL_MULT = 0x0103
+GL_NAME_STACK_DEPTH = 0x0d70
+GL_NAND = 0x150e
+GL_NEAREST_MIPMAP_LINEAR = 0x2702
+GL_NEAREST_MIPMAP_NEAREST = 0x2700
+GL_NONE = 0x0000
+GL_NOOP = 0x1505
+GL_NOR = 0x1508
+GL_OBJECT_LINEAR = 0x2401
+GL_OBJECT_PLANE = 0x2501
+GL_ONE_MINUS_DST_ALPHA = 0x0305
+GL_ONE_MINUS_DST_COLOR = 0x0307
+GL_ONE_MINUS_SRC_COLOR = 0x0301
+GL_OR = 0x1507
+GL_ORDER = 0x0a01
+GL_OR_INVERTED = 0x150d
+GL_OR_REVERSE = 0x150b
+GL_PACK_LSB_FIRST = 0x0d01
+GL_PACK_ROW_LENGTH = 0x0d02
+GL_PACK_SKIP_PIXELS = 0x0d04
+GL_PACK_SKIP_ROWS = 0x0d03
+GL_PACK_SWAP_BYTES = 0x0d00
+GL_PASS_THROUGH_TOKEN = 0x0700
+GL_PIXEL_MAP_A_TO_A = 0x0c79
+GL_PIXEL_MAP_A_TO_A_SIZE = 0x0cb9
+GL_PIXEL_MAP_B_TO_B = 0x0c78
+GL_PIXEL_MAP_B_TO_B_SIZE = 0x0cb8
+GL_PIXEL_MAP_G_TO_G = 0x0c77
+GL_PIXEL_MAP_G_TO_G_SIZE = 0x0cb7
+GL_PIXEL_MAP_I_TO_A = 0x0c75
+GL_PIXEL_MAP_I_TO_A_SIZE = 0x0cb5
+GL_PIXEL_MAP_I_TO_B = 0x0c74
+GL_PIXEL_MAP_I_TO_B_SIZE = 0x0cb4
+GL_PIXEL_MAP_I_TO_G = 0x0c73
+GL_PIXEL_MAP_I_TO_G_SIZE = 0x0cb3
+GL_PIXEL_MAP_I_TO_I = 0x0c70
+GL_PIXEL_MAP_I_TO_I_SIZE = 0x0cb0
+GL_PIXEL_MAP_I_TO_R = 0x0c72
+GL_PIXEL_MAP_I_TO_R_SIZE = 0x0cb2
+GL_PIXEL_MAP_R_TO_R = 0x0c76
+GL_PIXEL_MAP_R_TO_R_SIZE = 0x0cb6
+GL_PIXEL_MAP_S_TO_S = 0x0c71
+GL_PIXEL_MAP_S_TO_S_SIZE = 0x0cb1
+GL_PIXEL_MODE_BIT = 0x0020
+GL_POINT_BIT = 0x0002
+GL_POINT_SIZE_GRANULARITY = 0x0b13
+GL_POINT_TOKEN = 0x0701
+GL_POLYGON_BIT = 0x0008
+GL_POLYGON_STIPPLE_BIT = 0x0010
+GL_POLYGON_TOKEN = 0x0703
+GL_Q = 0x2003
+GL_R = 0x2002
+GL_READ_BUFFER = 0x0c02
+GL_RED_BIAS = 0x0d15
+GL_RED_SCALE = 0x0d14
+GL_RENDER = 0x1c00
+GL_RENDER_MODE = 0x0c40
+GL_REPEAT = 0x2901
+GL_REPLACE = 0x1e01
+GL_RETURN = 0x0102
+GL_RGBA_MODE = 0x0c31
+GL_S = 0x2000
+GL_SCISSOR_BIT = 0x80000
+GL_SELECT = 0x1c02
+GL_SET = 0x150f
+GL_SPHERE_MAP = 0x2402
+GL_SRC_ALPHA_SATURATE = 0x0308
+GL_SRC_COLOR = 0x0300
+GL_STENCIL_CLEAR_VALUE = 0x0b91
+GL_STENCIL_FAIL = 0x0b94
+GL_STENCIL_FUNC = 0x0b92
+GL_STENCIL_PASS_DEPTH_FAIL = 0x0b95
+GL_STENCIL_PASS_DEPTH_PASS = 0x0b96
+GL_STENCIL_REF = 0x0b97
+GL_STENCIL_VALUE_MASK = 0x0b93
+GL_STENCIL_WRITEMASK = 0x0b98
+GL_STEREO = 0x0c33
+GL_SUBPIXEL_BITS = 0x0d50
+GL_T = 0x2001
+GL_TEXTURE_BIT = 0x40000
+GL_TEXTURE_BORDER = 0x1005
+GL_TEXTURE_BORDER_COLOR = 0x1004
+GL_TEXTURE_COMPONENTS = 0x1003
+GL_TEXTURE_ENV = 0x2300
+GL_TEXTURE_ENV_COLOR = 0x2201
+GL_TEXTURE_ENV_MODE = 0x2200
+GL_TEXTURE_GEN_MODE = 0x2500
+GL_TEXTURE_GEN_Q = 0x0c63
+GL_TEXTURE_GEN_R = 0x0c62
+GL_TEXTURE_GEN_S = 0x0c60
+GL_TEXTURE_GEN_T = 0x0c61
+GL_TEXTURE_HEIGHT = 0x1001
+GL_TEXTURE_MAG_FILTER = 0x2800
+GL_TEXTURE_MIN_FILTER = 0x2801
+GL_TEXTURE_WIDTH = 0x1000
+GL_TEXTURE_WRAP_S = 0x2802
+GL_TEXTURE_WRAP_T = 0x2803
+GL_TRANSFORM_BIT = 0x1000
+GL_UNPACK_LSB_FIRST = 0x0cf1
+GL_UNPACK_ROW_LENGTH = 0x0cf2
+GL_UNPACK_SKIP_PIXELS = 0x0cf4
+GL_UNPACK_SKIP_ROWS = 0x0cf3
+GL_UNPACK_SWAP_BYTES = 0x0cf0
+GL_UNSIGNED_INT64 = 0x8bc2
+GL_VIEWPORT_BIT = 0x0800
+GL_XOR = 0x1506
+GL_ZOOM_X = 0x0d16
+GL_ZOOM_Y = 0x0d17
+GL_ALPHA12 = 0x803d
+GL_ALPHA16 = 0x803e
+GL_ALPHA4 = 0x803b
+GL_ALPHA8 = 0x803c
+GL_C3F_V3F = 0x2a24
+GL_C4F_N3F_V3F = 0x2a26
+GL_C4UB_V2F = 0x2a22
+GL_C4UB_V3F = 0x2a23
+GL_CLIENT_ALL_ATTRIB_BITS = 0xffffffff
+GL_CLIENT_ATTRIB_STACK_DEPTH = 0x0bb1
+GL_CLIENT_PIXEL_STORE_BIT = 0x0001
+GL_CLIENT_VERTEX_ARRAY_BIT = 0x0002
+GL_COLOR_ARRAY = 0x8076
+GL_COLOR_ARRAY_POINTER = 0x8090
+GL_COLOR_ARRAY_SIZE = 0x8081
+GL_COLOR_ARRAY_STRIDE = 0x8083
+GL_COLOR_ARRAY_TYPE = 0x8082
+GL_COLOR_LOGIC_OP = 0x0bf2
+GL_DEPTH_BUFFER = 0x1801
+GL_EDGE_FLAG_ARRAY = 0x8079
+GL_EDGE_FLAG_ARRAY_POINTER = 0x8093
+GL_EDGE_FLAG_ARRAY_STRIDE = 0x808c
+GL_FEEDBACK_BUFFER_POINTER = 0x0df0
+GL_FEEDBACK_BUFFER_SIZE = 0x0df1
+GL_FEEDBACK_BUFFER_TYPE = 0x0df2
+GL_INDEX_ARRAY = 0x8077
+GL_INDEX_ARRAY_POINTER = 0x8091
+GL_INDEX_ARRAY_STRIDE = 0x8086
+GL_INDEX_ARRAY_TYPE = 0x8085
+GL_INDEX_LOGIC_OP = 0x0bf1
+GL_INTENSITY = 0x8049
+GL_INTENSITY12 = 0x804c
+GL_INTENSITY16 = 0x804d
+GL_INTENSITY4 = 0x804a
+GL_INTENSITY8 = 0x804b
+GL_LUMINANCE12 = 0x8041
+GL_LUMINANCE12_ALPHA12 = 0x8047
+GL_LUMINANCE12_ALPHA4 = 0x8046
+GL_LUMINANCE16 = 0x8042
+GL_LUMINANCE16_ALPHA16 = 0x8048
+GL_LUMINANCE4 = 0x803f
+GL_LUMINANCE4_ALPHA4 = 0x8043
+GL_LUMINANCE6_ALPHA2 = 0x8044
+GL_LUMINANCE8 = 0x8040
+GL_LUMINANCE8_ALPHA8 = 0x8045
+GL_MAX_CLIENT_ATTRIB_STACK_DEPTH = 0x0d3b
+GL_MODELVIEW0_EXT = 0x1700
+GL_MODELVIEW0_MATRIX_EXT = 0x0ba6
+GL_MODELVIEW0_STACK_DEPTH_EXT = 0x0ba3
+GL_N3F_V3F = 0x2a25
+GL_NORMAL_ARRAY = 0x8075
+GL_NORMAL_ARRAY_POINTER = 0x808f
+GL_NORMAL_ARRAY_STRIDE = 0x807f
+GL_NORMAL_ARRAY_TYPE = 0x807e
+GL_POLYGON_OFFSET_FACTOR = 0x8038
+GL_POLYGON_OFFSET_UNITS = 0x2a00
+GL_PROXY_TEXTURE_1D = 0x8063
+GL_PROXY_TEXTURE_2D = 0x8064
+GL_R3_G3_B2 = 0x2a10
+GL_RGB10 = 0x8052
+GL_RGB10_A2 = 0x8059
+GL_RGB12 = 0x8053
+GL_RGB16 = 0x8054
+GL_RGB4 = 0x804f
+GL_RGB5 = 0x8050
+GL_RGB5_A1 = 0x8057
+GL_RGB8 = 0x8051
+GL_RGBA12 = 0x805a
+GL_RGBA16 = 0x805b
+GL_RGBA2 = 0x8055
+GL_RGBA4 = 0x8056
+GL_RGBA8 = 0x8058
+GL_SELECTION_BUFFER_POINTER = 0x0df3
+GL_SELECTION_BUFFER_SIZE = 0x0df4
+GL_STENCIL_BUFFER = 0x1802
+GL_T2F_C3F_V3F = 0x2a2a
+GL_T2F_C4F_N3F_V3F = 0x2a2c
+GL_T2F_C4UB_V3F = 0x2a29
+GL_T2F_N3F_V3F = 0x2a2b
+GL_T2F_V3F = 0x2a27
+GL_T4F_C4F_N3F_V4F = 0x2a2d
+GL_T4F_V4F = 0x2a28
+GL_TEXTURE_ALPHA_SIZE = 0x805f
+GL_TEXTURE_BINDING_1D = 0x8068
+GL_TEXTURE_BINDING_2D = 0x8069
+GL_TEXTURE_BLUE_SIZE = 0x805e
+GL_TEXTURE_COORD_ARRAY = 0x8078
+GL_TEXTURE_COORD_ARRAY_POINTER = 0x8092
+GL_TEXTURE_COORD_ARRAY_SIZE = 0x8088
+GL_TEXTURE_COORD_ARRAY_STRIDE = 0x808a
+GL_TEXTURE_COORD_ARRAY_TYPE = 0x8089
+GL_TEXTURE_GREEN_SIZE = 0x805d
+GL_TEXTURE_INTENSITY_SIZE = 0x8061
+GL_TEXTURE_INTERNAL_FORMAT = 0x1003
+GL_TEXTURE_LUMINANCE_SIZE = 0x8060
+GL_TEXTURE_PRIORITY = 0x8066
+GL_TEXTURE_RED_SIZE = 0x805c
+GL_TEXTURE_RESIDENT = 0x8067
+GL_V2F = 0x2a20
+GL_V3F = 0x2a21
+GL_VERTEX_ARRAY = 0x8074
+GL_VERTEX_ARRAY_POINTER = 0x808e
+GL_VERTEX_ARRAY_SIZE = 0x807a
+GL_VERTEX_ARRAY_STRIDE = 0x807c
+GL_VERTEX_ARRAY_TYPE = 0x807b
+GL_ALIASED_LINE_WIDTH_RANGE = 0x846e
+GL_ALIASED_POINT_SIZE_RANGE = 0x846d
+GL_BLEND_COLOR = 0x8005
+GL_BLEND_EQUATION = 0x8009
+GL_CLAMP_TO_EDGE = 0x812f
+GL_COLOR_MATRIX = 0x80b1
+GL_COLOR_MATRIX_STACK_DEPTH = 0x80b2
+GL_COLOR_TABLE = 0x80d0
+GL_COLOR_TABLE_ALPHA_SIZE = 0x80dd
+GL_COLOR_TABLE_BIAS = 0x80d7
+GL_COLOR_TABLE_BLUE_SIZE = 0x80dc
+GL_COLOR_TABLE_FORMAT = 0x80d8
+GL_COLOR_TABLE_GREEN_SIZE = 0x80db
+GL_COLOR_TABLE_INTENSITY_SIZE = 0x80df
+GL_COLOR_TABLE_LUMINANCE_SIZE = 0x80de
+GL_COLOR_TABLE_RED_SIZE = 0x80da
+GL_COLOR_TABLE_SCALE = 0x80d6
+GL_COLOR_TABLE_WIDTH = 0x80d9
+GL_CONSTANT_ALPHA = 0x8003
+GL_CONSTANT_BORDER = 0x8151
+GL_CONSTANT_COLOR = 0x8001
+GL_CONVOLUTION_1D = 0x8010
+GL_CONVOLUTION_2D = 0x8011
+GL_CONVOLUTION_BORDER_COLOR = 0x8154
+GL_CONVOLUTION_BORDER_MODE = 0x8013
+GL_CONVOLUTION_FILTER_BIAS = 0x8015
+GL_CONVOLUTION_FILTER_SCALE = 0x8014
+GL_CONVOLUTION_FORMAT = 0x8017
+GL_CONVOLUTION_HEIGHT = 0x8019
+GL_CONVOLUTION_WIDTH = 0x8018
+GL_FUNC_ADD = 0x8006
+GL_FUNC_REVERSE_SUBTRACT = 0x800b
+GL_FUNC_SUBTRACT = 0x800a
+GL_HISTOGRAM = 0x8024
+GL_HISTOGRAM_ALPHA_SIZE = 0x802b
+GL_HISTOGRAM_BLUE_SIZE = 0x802a
+GL_HISTOGRAM_FORMAT = 0x8027
+GL_HISTOGRAM_GREEN_SIZE = 0x8029
+GL_HISTOGRAM_LUMINANCE_SIZE = 0x802c
+GL_HISTOGRAM_RED_SIZE = 0x8028
+GL_HISTOGRAM_SINK = 0x802d
+GL_HISTOGRAM_WIDTH = 0x8026
+GL_MAX = 0x8008
+GL_MAX_3D_TEXTURE_SIZE = 0x8073
+GL_MAX_COLOR_MATRIX_STACK_DEPTH = 0x80b3
+GL_MAX_CONVOLUTION_HEIGHT = 0x801b
+GL_MAX_CONVOLUTION_WIDTH = 0x801a
+GL_MAX_ELEMENTS_INDICES = 0x80e9
+GL_MAX_ELEMENTS_VERTICES = 0x80e8
+GL_MIN = 0x8007
+GL_MINMAX = 0x802e
+GL_MINMAX_FORMAT = 0x802f
+GL_MINMAX_SINK = 0x8030
+GL_ONE_MINUS_CONSTANT_ALPHA = 0x8004
+GL_ONE_MINUS_CONSTANT_COLOR = 0x8002
+GL_PACK_IMAGE_HEIGHT = 0x806c
+GL_PACK_SKIP_IMAGES = 0x806b
+GL_POST_COLOR_MATRIX_ALPHA_BIAS = 0x80bb
+GL_POST_COLOR_MATRIX_ALPHA_SCALE = 0x80b7
+GL_POST_COLOR_MATRIX_BLUE_BIAS = 0x80ba
+GL_POST_COLOR_MATRIX_BLUE_SCALE = 0x80b6
+GL_POST_COLOR_MATRIX_COLOR_TABLE = 0x80d2
+GL_POST_COLOR_MATRIX_GREEN_BIAS = 0x80b9
+GL_POST_COLOR_MATRIX_GREEN_SCALE = 0x80b5
+GL_POST_COLOR_MATRIX_RED_BIAS = 0x80b8
+GL_POST_COLOR_MATRIX_RED_SCALE = 0x80b4
+GL_POST_CONVOLUTION_ALPHA_BIAS = 0x8023
+GL_POST_CONVOLUTION_ALPHA_SCALE = 0x801f
+GL_POST_CONVOLUTION_BLUE_BIAS = 0x8022
+GL_POST_CONVOLUTION_BLUE_SCALE = 0x801e
+GL_POST_CONVOLUTION_COLOR_TABLE = 0x80d1
+GL_POST_CONVOLUTION_GREEN_BIAS = 0x8021
+GL_POST_CONVOLUTION_GREEN_SCALE = 0x801d
+GL_POST_CONVOLUTION_RED_BIAS = 0x8020
+GL_POST_CONVOLUTION_RED_SCALE = 0x801c
+GL_PROXY_COLOR_TABLE = 0x80d3
+GL_PROXY_HISTOGRAM = 0x8025
+GL_PROXY_POST_COLOR_MATRIX_COLOR_TABLE = 0x80d5
+GL_PROXY_POST_CONVOLUTION_COLOR_TABLE = 0x80d4
+GL_PROXY_TEXTURE_3D = 0x8070
+GL_REDUCE = 0x8016
+GL_REPLICATE_BORDER = 0x8153
+GL_SEPARABLE_2D = 0x8012
+GL_SMOOTH_LINE_WIDTH_GRANULARITY = 0x0b23
+GL_SMOOTH_LINE_WIDTH_RANGE = 0x0b22
+GL_SMOOTH_POINT_SIZE_GRANULARITY = 0x0b13
+GL_SMOOTH_POINT_SIZE_RANGE = 0x0b12
+GL_TABLE_TOO_LARGE = 0x8031
+GL_TEXTURE_3D = 0x806f
+GL_TEXTURE_BASE_LEVEL = 0x813c
+GL_TEXTURE_BINDING_3D = 0x806a
+GL_TEXTURE_DEPTH = 0x8071
+GL_TEXTURE_MAX_LEVEL = 0x813d
+GL_TEXTURE_MAX_LOD = 0x813b
+GL_TEXTURE_MIN_LOD = 0x813a
+GL_TEXTURE_WRAP_R = 0x8072
+GL_UNPACK_IMAGE_HEIGHT = 0x806e
+GL_UNPACK_SKIP_IMAGES = 0x806d
+GL_UNSIGNED_BYTE_2_3_3_REV = 0x8362
+GL_UNSIGNED_BYTE_3_3_2 = 0x8032
+GL_UNSIGNED_INT_10_10_10_2 = 0x8036
+GL_UNSIGNED_INT_2_10_10_10_REV = 0x8368
+GL_UNSIGNED_INT_8_8_8_8 = 0x8035
+GL_UNSIGNED_INT_8_8_8_8_REV = 0x8367
+GL_UNSIGNED_SHORT_1_5_5_5_REV = 0x8366
+GL_UNSIGNED_SHORT_4_4_4_4 = 0x8033
+GL_UNSIGNED_SHORT_4_4_4_4_REV = 0x8365
+GL_UNSIGNED_SHORT_5_5_5_1 = 0x8034
+GL_UNSIGNED_SHORT_5_6_5 = 0x8363
+GL_UNSIGNED_SHORT_5_6_5_REV = 0x8364
+GL_ACTIVE_TEXTURE = 0x84e0
+GL_ADD_SIGNED = 0x8574
+GL_CLAMP_TO_BORDER = 0x812d
+GL_CLIENT_ACTIVE_TEXTURE = 0x84e1
+GL_COMBINE = 0x8570
+GL_COMBINE_ALPHA = 0x8572
+GL_COMBINE_RGB = 0x8571
+GL_COMPRESSED_ALPHA = 0x84e9
+GL_COMPRESSED_INTENSITY = 0x84ec
+GL_COMPRESSED_LUMINANCE = 0x84ea
+GL_COMPRESSED_LUMINANCE_ALPHA = 0x84eb
+GL_COMPRESSED_RGB = 0x84ed
+GL_COMPRESSED_RGBA = 0x84ee
+GL_COMPRESSED_TEXTURE_FORMATS = 0x86a3
+GL_CONSTANT = 0x8576
+GL_DOT3_RGB = 0x86ae
+GL_DOT3_RGBA = 0x86af
+GL_INTERPOLATE = 0x8575
+GL_MAX_CUBE_MAP_TEXTURE_SIZE = 0x851c
+GL_MAX_TEXTURE_UNITS = 0x84e2
+GL_MULTISAMPLE = 0x809d
+GL_MULTISAMPLE_BIT = 0x20000000
+GL_NORMAL_MAP = 0x8511
+GL_NUM_COMPRESSED_TEXTURE_FORMATS = 0x86a2
+GL_OPERAND0_ALPHA = 0x8598
+GL_OPERAND0_RGB = 0x8590
+GL_OPERAND1_ALPHA = 0x8599
+GL_OPERAND1_RGB = 0x8591
+GL_OPERAND2_ALPHA = 0x859a
+GL_OPERAND2_RGB = 0x8592
+GL_PREVIOUS = 0x8578
+GL_PRIMARY_COLOR = 0x8577
+GL_PROXY_TEXTURE_CUBE_MAP = 0x851b
+GL_REFLECTION_MAP = 0x8512
+GL_RGB_SCALE = 0x8573
+GL_SAMPLES = 0x80a9
+GL_SAMPLE_ALPHA_TO_COVERAGE = 0x809e
+GL_SAMPLE_ALPHA_TO_ONE = 0x809f
+GL_SAMPLE_BUFFERS = 0x80a8
+GL_SAMPLE_COVERAGE = 0x80a0
+GL_SAMPLE_COVERAGE_INVERT = 0x80ab
+GL_SAMPLE_COVERAGE_VALUE = 0x80aa
+GL_SOURCE0_ALPHA = 0x8588
+GL_SOURCE0_RGB = 0x8580
+GL_SOURCE1_ALPHA = 0x8589
+GL_SOURCE1_RGB = 0x8581
+GL_SOURCE2_ALPHA = 0x858a
+GL_SOURCE2_RGB = 0x8582
+GL_SRC0_ALPHA = 0x8588
+GL_SRC0_RGB = 0x8580
+GL_SRC1_ALPHA = 0x8589
+GL_SRC1_RGB = 0x8581
+GL_SRC2_ALPHA = 0x858a
+GL_SRC2_RGB = 0x8582
+GL_SUBTRACT = 0x84e7
+GL_TEXTURE0 = 0x84c0
+GL_TEXTURE1 = 0x84c1
+GL_TEXTURE10 = 0x84ca
+GL_TEXTURE11 = 0x84cb
+GL_TEXTURE12 = 0x84cc
+GL_TEXTURE13 = 0x84cd
+GL_TEXTURE14 = 0x84ce
+GL_TEXTURE15 = 0x84cf
+GL_TEXTURE16 = 0x84d0
+GL_TEXTURE17 = 0x84d1
+GL_TEXTURE18 = 0x84d2
+GL_TEXTURE19 = 0x84d3
+GL_TEXTURE2 = 0x84c2
+GL_TEXTURE20 = 0x84d4
+GL_TEXTURE21 = 0x84d5
+GL_TEXTURE22 = 0x84d6
+GL_TEXTURE23 = 0x84d7
+GL_TEXTURE24 = 0x84d8
+GL_TEXTURE25 = 0x84d9
+GL_TEXTURE26 = 0x84da
+GL_TEXTURE27 = 0x84db
+GL_TEXTURE28 = 0x84dc
+GL_TEXTURE29 = 0x84dd
+GL_TEXTURE3 = 0x84c3
+GL_TEXTURE30 = 0x84de
+GL_TEXTURE31 = 0x84df
+GL_TEXTURE4 = 0x84c4
+GL_TEXTURE5 = 0x84c5
+GL_TEXTURE6 = 0x84c6
+GL_TEXTURE7 = 0x84c7
+GL_TEXTURE8 = 0x84c8
+GL_TEXTURE9 = 0x84c9
+GL_TEXTURE_BINDING_CUBE_MAP = 0x8514
+GL_TEXTURE_COMPRESSED = 0x86a1
+GL_TEXTURE_COMPRESSED_IMAGE_SIZE = 0x86a0
+GL_TEXTURE_COMPRESSION_HINT = 0x84ef
+GL_TEXTURE_CUBE_MAP = 0x8513
+GL_TEXTURE_CUBE_MAP_NEGATIVE_X = 0x8516
+GL_TEXTURE_CUBE_MAP_NEGATIVE_Y = 0x8518
+GL_TEXTURE_CUBE_MAP_NEGATIVE_Z = 0x851a
+GL_TEXTURE_CUBE_MAP_POSITIVE_X = 0x8515
+GL_TEXTURE_CUBE_MAP_POSITIVE_Y = 0x8517
+GL_TEXTURE_CUBE_MAP_POSITIVE_Z = 0x8519
+GL_TRANSPOSE_COLOR_MATRIX = 0x84e6
+GL_TRANSPOSE_MODELVIEW_MATRIX = 0x84e3
+GL_TRANSPOSE_PROJECTION_MATRIX = 0x84e4
+GL_TRANSPOSE_TEXTURE_MATRIX = 0x84e5
+GL_BLEND_DST_ALPHA = 0x80ca
+GL_BLEND_DST_RGB = 0x80c8
+GL_BLEND_SRC_ALPHA = 0x80cb
+GL_BLEND_SRC_RGB = 0x80c9
+GL_COLOR_SUM = 0x8458
+GL_COMPARE_R_TO_TEXTURE = 0x884e
+GL_CURRENT_FOG_COORD = 0x8453
+GL_CURRENT_FOG_COORDINATE = 0x8453
+GL_CURRENT_SECONDARY_COLOR = 0x8459
+GL_DECR_WRAP = 0x8508
+GL_DEPTH_COMPONENT16 = 0x81a5
+GL_DEPTH_COMPONENT24 = 0x81a6
+GL_DEPTH_COMPONENT32 = 0x81a7
+GL_DEPTH_TEXTURE_MODE = 0x884b
+GL_FOG_COORD = 0x8451
+GL_FOG_COORDINATE = 0x8451
+GL_FOG_COORDINATE_ARRAY = 0x8457
+GL_FOG_COORDINATE_ARRAY_POINTER = 0x8456
+GL_FOG_COORDINATE_ARRAY_STRIDE = 0x8455
+GL_FOG_COORDINATE_ARRAY_TYPE = 0x8454
+GL_FOG_COORDINATE_SOURCE = 0x8450
+GL_FOG_COORD_ARRAY = 0x8457
+GL_FOG_COORD_ARRAY_POINTER = 0x8456
+GL_FOG_COORD_ARRAY_STRIDE = 0x8455
+GL_FOG_COORD_ARRAY_TYPE = 0x8454
+GL_FOG_COORD_SRC = 0x8450
+GL_FRAGMENT_DEPTH = 0x8452
+GL_GENERATE_MIPMAP = 0x8191
+GL_GENERATE_MIPMAP_HINT = 0x8192
+GL_INCR_WRAP = 0x8507
+GL_MAX_TEXTURE_LOD_BIAS = 0x84fd
+GL_MIRRORED_REPEAT = 0x8370
+GL_POINT_DISTANCE_ATTENUATION = 0x8129
+GL_POINT_FADE_THRESHOLD_SIZE = 0x8128
+GL_POINT_SIZE_MAX = 0x8127
+GL_POINT_SIZE_MIN = 0x8126
+GL_SECONDARY_COLOR_ARRAY = 0x845e
+GL_SECONDARY_COLOR_ARRAY_POINTER = 0x845d
+GL_SECONDARY_COLOR_ARRAY_SIZE = 0x845a
+GL_SECONDARY_COLOR_ARRAY_STRIDE = 0x845c
+GL_SECONDARY_COLOR_ARRAY_TYPE = 0x845b
+GL_TEXTURE_COMPARE_FUNC = 0x884d
+GL_TEXTURE_COMPARE_MODE = 0x884c
+GL_TEXTURE_DEPTH_SIZE = 0x884a
+GL_TEXTURE_FILTER_CONTROL = 0x8500
+GL_TEXTURE_LOD_BIAS = 0x8501
+GL_ARRAY_BUFFER = 0x8892
+GL_ARRAY_BUFFER_BINDING = 0x8894
+GL_BUFFER_ACCESS = 0x88bb
+GL_BUFFER_MAPPED = 0x88bc
+GL_BUFFER_MAP_POINTER = 0x88bd
+GL_BUFFER_SIZE = 0x8764
+GL_BUFFER_USAGE = 0x8765
+GL_COLOR_ARRAY_BUFFER_BINDING = 0x8898
+GL_CURRENT_QUERY = 0x8865
+GL_DYNAMIC_COPY = 0x88ea
+GL_DYNAMIC_DRAW = 0x88e8
+GL_DYNAMIC_READ = 0x88e9
+GL_EDGE_FLAG_ARRAY_BUFFER_BINDING = 0x889b
+GL_ELEMENT_ARRAY_BUFFER = 0x8893
+GL_ELEMENT_ARRAY_BUFFER_BINDING = 0x8895
+GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING = 0x889d
+GL_FOG_COORD_ARRAY_BUFFER_BINDING = 0x889d
+GL_INDEX_ARRAY_BUFFER_BINDING = 0x8899
+GL_NORMAL_ARRAY_BUFFER_BINDING = 0x8897
+GL_QUERY_COUNTER_BITS = 0x8864
+GL_QUERY_RESULT = 0x8866
+GL_QUERY_RESULT_AVAILABLE = 0x8867
+GL_READ_ONLY = 0x88b8
+GL_READ_WRITE = 0x88ba
+GL_SAMPLES_PASSED = 0x8914
+GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING = 0x889c
+GL_STATIC_COPY = 0x88e6
+GL_STATIC_DRAW = 0x88e4
+GL_STATIC_READ = 0x88e5
+GL_STREAM_COPY = 0x88e2
+GL_STREAM_DRAW = 0x88e0
+GL_STREAM_READ = 0x88e1
+GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING = 0x889a
+GL_VERTEX_ARRAY_BUFFER_BINDING = 0x8896
+GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING = 0x889f
+GL_WEIGHT_ARRAY_BUFFER_BINDING = 0x889e
+GL_WRITE_ONLY = 0x88b9
+GL_ACTIVE_ATTRIBUTES = 0x8b89
+GL_ACTIVE_ATTRIBUTE_MAX_LENGTH = 0x8b8a
+GL_ACTIVE_UNIFORMS = 0x8b86
+GL_ACTIVE_UNIFORM_MAX_LENGTH = 0x8b87
+GL_ATTACHED_SHADERS = 0x8b85
+GL_BLEND_EQUATION_ALPHA = 0x883d
+GL_BLEND_EQUATION_RGB = 0x8009
+GL_BOOL = 0x8b56
+GL_BOOL_VEC2 = 0x8b57
+GL_BOOL_VEC3 = 0x8b58
+GL_BOOL_VEC4 = 0x8b59
+GL_COMPILE_STATUS = 0x8b81
+GL_COORD_REPLACE = 0x8862
+GL_CURRENT_PROGRAM = 0x8b8d
+GL_CURRENT_VERTEX_ATTRIB = 0x8626
+GL_DELETE_STATUS = 0x8b80
+GL_DRAW_BUFFER0 = 0x8825
+GL_DRAW_BUFFER1 = 0x8826
+GL_DRAW_BUFFER10 = 0x882f
+GL_DRAW_BUFFER11 = 0x8830
+GL_DRAW_BUFFER12 = 0x8831
+GL_DRAW_BUFFER13 = 0x8832
+GL_DRAW_BUFFER14 = 0x8833
+GL_DRAW_BUFFER15 = 0x8834
+GL_DRAW_BUFFER2 = 0x8827
+GL_DRAW_BUFFER3 = 0x8828
+GL_DRAW_BUFFER4 = 0x8829
+GL_DRAW_BUFFER5 = 0x882a
+GL_DRAW_BUFFER6 = 0x882b
+GL_DRAW_BUFFER7 = 0x882c
+GL_DRAW_BUFFER8 = 0x882d
+GL_DRAW_BUFFER9 = 0x882e
+GL_FLOAT_MAT2 = 0x8b5a
+GL_FLOAT_MAT3 = 0x8b5b
+GL_FLOAT_MAT4 = 0x8b5c
+GL_FLOAT_VEC2 = 0x8b50
+GL_FLOAT_VEC3 = 0x8b51
+GL_FLOAT_VEC4 = 0x8b52
+GL_FRAGMENT_SHADER = 0x8b30
+GL_FRAGMENT_SHADER_DERIVATIVE_HINT = 0x8b8b
+GL_INFO_LOG_LENGTH = 0x8b84
+GL_INT_VEC2 = 0x8b53
+GL_INT_VEC3 = 0x8b54
+GL_INT_VEC4 = 0x8b55
+GL_LINK_STATUS = 0x8b82
+GL_LOWER_LEFT = 0x8ca1
+GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS = 0x8b4d
+GL_MAX_DRAW_BUFFERS = 0x8824
+GL_MAX_FRAGMENT_UNIFORM_COMPONENTS = 0x8b49
+GL_MAX_TEXTURE_COORDS = 0x8871
+GL_MAX_TEXTURE_IMAGE_UNITS = 0x8872
+GL_MAX_VARYING_FLOATS = 0x8b4b
+GL_MAX_VERTEX_ATTRIBS = 0x8869
+GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS = 0x8b4c
+GL_MAX_VERTEX_UNIFORM_COMPONENTS = 0x8b4a
+GL_OBJECT_ACTIVE_UNIFORMS = 0x8b86
+GL_OBJECT_ACTIVE_UNIFORM_MAX_LENGTH = 0x8b87
+GL_OBJECT_COMPILE_STATUS = 0x8b81
+GL_OBJECT_LINK_STATUS = 0x8b82
+GL_POINT_SPRITE = 0x8861
+GL_POINT_SPRITE_COORD_ORIGIN = 0x8ca0
+GL_SAMPLER_1D = 0x8b5d
+GL_SAMPLER_1D_SHADOW = 0x8b61
+GL_SAMPLER_2D = 0x8b5e
+GL_SAMPLER_2D_SHADOW = 0x8b62
+GL_SAMPLER_3D = 0x8b5f
+GL_SAMPLER_CUBE = 0x8b60
+GL_SHADER_SOURCE_LENGTH = 0x8b88
+GL_SHADER_TYPE = 0x8b4f
+GL_SHADING_LANGUAGE_VERSION = 0x8b8c
+GL_STENCIL_BACK_FAIL = 0x8801
+GL_STENCIL_BACK_FUNC = 0x8800
+GL_STENCIL_BACK_PASS_DEPTH_FAIL = 0x8802
+GL_STENCIL_BACK_PASS_DEPTH_PASS = 0x8803
+GL_STENCIL_BACK_REF = 0x8ca3
+GL_STENCIL_BACK_VALUE_MASK = 0x8ca4
+GL_STENCIL_BACK_WRITEMASK = 0x8ca5
+GL_VALIDATE_STATUS = 0x8b83
+GL_VERTEX_ATTRIB_ARRAY_ENABLED = 0x8622
+GL_VERTEX_ATTRIB_ARRAY_NORMALIZED = 0x886a
+GL_VERTEX_ATTRIB_ARRAY_POINTER = 0x8645
+GL_VERTEX_ATTRIB_ARRAY_SIZE = 0x8623
+GL_VERTEX_ATTRIB_ARRAY_STRIDE = 0x8624
+GL_VERTEX_ATTRIB_ARRAY_TYPE = 0x8625
+GL_VERTEX_PROGRAM_POINT_SIZE = 0x8642
+GL_VERTEX_PROGRAM_TWO_SIDE = 0x8643
+GL_VERTEX_SHADER = 0x8b31
+GL_COMPRESSED_SLUMINANCE = 0x8c4a
+GL_COMPRESSED_SLUMINANCE_ALPHA = 0x8c4b
+GL_COMPRESSED_SRGB = 0x8c48
+GL_COMPRESSED_SRGB_ALPHA = 0x8c49
+GL_CURRENT_RASTER_SECONDARY_COLOR = 0x845f
+GL_FLOAT_MAT2x3 = 0x8b65
+GL_FLOAT_MAT2x4 = 0x8b66
+GL_FLOAT_MAT3x2 = 0x8b67
+GL_FLOAT_MAT3x4 = 0x8b68
+GL_FLOAT_MAT4x2 = 0x8b69
+GL_FLOAT_MAT4x3 = 0x8b6a
+GL_PIXEL_PACK_BUFFER = 0x88eb
+GL_PIXEL_PACK_BUFFER_BINDING = 0x88ed
+GL_PIXEL_UNPACK_BUFFER = 0x88ec
+GL_PIXEL_UNPACK_BUFFER_BINDING = 0x88ef
+GL_SLUMINANCE = 0x8c46
+GL_SLUMINANCE8 = 0x8c47
+GL_SLUMINANCE8_ALPHA8 = 0x8c45
+GL_SLUMINANCE_ALPHA = 0x8c44
+GL_SRGB = 0x8c40
+GL_SRGB8 = 0x8c41
+GL_SRGB8_ALPHA8 = 0x8c43
+GL_SRGB_ALPHA = 0x8c42
 # ---- end of generated region (constants) ----
 
 
@@ -333,15 +1095,8 @@ def glMultMatrixf(m):
     _check(_s.error, glMultMatrixf)
 
 
-_HINTS = (GL_PERSPECTIVE_CORRECTION_HINT, GL_POINT_SMOOTH_HINT, GL_LINE_SMOOTH_HINT,
-          GL_POLYGON_SMOOTH_HINT, GL_FOG_HINT)
-
-
 def glHint(target, mode):
-    if _inside():
-        return
-    if target not in _HINTS or mode not in (GL_DONT_CARE, GL_FASTEST, GL_NICEST):
-        _s.fail(GL_INVALID_ENUM)
+    _inside() or _s.set_hint(target, mode)
     _check(_s.error, glHint)
 
 
@@ -351,11 +1106,13 @@ def glGetError():
 
 # ---- queries ------------------------------------------------------------------------
 
-_MATRICES = (GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_TEXTURE_MATRIX)
+_MATRICES = (GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_TEXTURE_MATRIX, GL_TRANSPOSE_MODELVIEW_MATRIX,
+             GL_TRANSPOSE_PROJECTION_MATRIX, GL_TRANSPOSE_TEXTURE_MATRIX)
 # Values Mesa's glGetIntegerv maps from [-1, 1] to the integer range (its FLOAT_TO_INT);
 # other float state is rounded (IROUND).
 INT_NORMALIZED = set(_MATRICES) | {GL_CURRENT_COLOR, GL_CURRENT_NORMAL, GL_COLOR_CLEAR_VALUE,
-                                   GL_DEPTH_CLEAR_VALUE, GL_DEPTH_RANGE, GL_LIGHT_MODEL_AMBIENT}
+                                   GL_DEPTH_CLEAR_VALUE, GL_DEPTH_RANGE, GL_LIGHT_MODEL_AMBIENT,
+                                   GL_CURRENT_RASTER_COLOR, GL_ACCUM_CLEAR_VALUE, GL_CURRENT_SECONDARY_COLOR}
 _INT_MIN = -2147483648.0
 _GLBOOLEAN = {GL_DEPTH_WRITEMASK}      # held as the GLboolean given: glGetBooleanv returns it as is
 
@@ -442,6 +1199,63 @@ def glReadPixels(x, y, width, height, format, type, array=None):
         return out.reshape(width, height, len(chans)) if len(chans) > 1 else out.reshape(width, height)
     lum8 = np.rint(lum * 255).astype(np.uint8)
     return np.stack([lum8 if c == "L" else px[..., c] for c in chans], -1).tobytes()
+
+
+# ---- small GL 1.x calls
+
+def glEdgeFlag(flag):
+    _s.set_edge_flag(flag)
+
+
+def glEdgeFlagv(flag):
+    glEdgeFlag(flag[0])
+
+
+def _rect(fn, x1, y1, x2, y2):
+    """glRect: a GL_QUADS of (x1, y1), (x2, y1), (x2, y2), (x1, y2), as Mesa's."""
+    if _inside():
+        return _check(_s.error, fn)
+    _s.begin(GL_QUADS)
+    _vertex_extend((x1, y1, 0.0, 1.0, x2, y1, 0.0, 1.0, x2, y2, 0.0, 1.0, x1, y2, 0.0, 1.0))
+    _s.end()
+    _check(_s.error, fn)
+
+
+def glDrawBuffer(mode):
+    _inside() or _s.set_draw_buffer(mode)
+    _check(_s.error, glDrawBuffer)
+
+
+def glReadBuffer(mode):
+    _inside() or _s.set_draw_buffer(mode, read=True)
+    _check(_s.error, glReadBuffer)
+
+
+def glLoadTransposeMatrixf(m):
+    """16 values in row-major order: as column-major, they are the transpose."""
+    glLoadMatrixf(_matrix_arg(m).reshape(16))
+
+
+def glMultTransposeMatrixf(m):
+    glMultMatrixf(_matrix_arg(m).reshape(16))
+
+
+glLoadTransposeMatrixd = glLoadTransposeMatrixf
+glMultTransposeMatrixd = glMultTransposeMatrixf
+
+
+def _version_available():
+    """PyOpenGL's glInitGl<N>VERSION: fixedgl offers GL 1.0 to 2.1's names."""
+    return True
+
+
+glInitGl10VERSION = glInitGl11VERSION = glInitGl12VERSION = glInitGl13VERSION = _version_available
+glInitGl14VERSION = glInitGl15VERSION = glInitGl20VERSION = glInitGl21VERSION = _version_available
+
+
+def glInitImagingARB():
+    """The imaging subset is not supported (its entry points raise NotSupported)."""
+    return False
 
 
 # ---- lighting
@@ -897,6 +1711,38 @@ def glTexCoord4sv(v):
     glTexCoord4s(v[0], v[1], v[2], v[3])
 
 
+def glRectd(x1, y1, x2, y2):
+    _rect(glRectd, x1, y1, x2, y2)
+
+
+def glRectdv(v1, v2):
+    _rect(glRectdv, v1[0], v1[1], v2[0], v2[1])
+
+
+def glRectf(x1, y1, x2, y2):
+    _rect(glRectf, x1, y1, x2, y2)
+
+
+def glRectfv(v1, v2):
+    _rect(glRectfv, v1[0], v1[1], v2[0], v2[1])
+
+
+def glRecti(x1, y1, x2, y2):
+    _rect(glRecti, x1, y1, x2, y2)
+
+
+def glRectiv(v1, v2):
+    _rect(glRectiv, v1[0], v1[1], v2[0], v2[1])
+
+
+def glRects(x1, y1, x2, y2):
+    _rect(glRects, x1, y1, x2, y2)
+
+
+def glRectsv(v1, v2):
+    _rect(glRectsv, v1[0], v1[1], v2[0], v2[1])
+
+
 def glMatrixMode(mode):
     if not _inside():
         _s.set_matrix_mode(mode)
@@ -1213,6 +2059,1028 @@ glMultMatrixd = glMultMatrixf
 # ---- end of generated region (entry points) ----
 
 
+# ---- generated by scripts/generate_api.py: do not edit this region (not supported) ----
+def glAccum(*args):
+    _errors.not_supported('glAccum', 'the accumulation buffer')
+
+
+def glClearAccum(*args):
+    _errors.not_supported('glClearAccum', 'the accumulation buffer')
+
+
+def glIndexd(*args):
+    _errors.not_supported('glIndexd', 'colour-index mode')
+
+
+def glIndexdv(*args):
+    _errors.not_supported('glIndexdv', 'colour-index mode')
+
+
+def glIndexf(*args):
+    _errors.not_supported('glIndexf', 'colour-index mode')
+
+
+def glIndexfv(*args):
+    _errors.not_supported('glIndexfv', 'colour-index mode')
+
+
+def glIndexi(*args):
+    _errors.not_supported('glIndexi', 'colour-index mode')
+
+
+def glIndexiv(*args):
+    _errors.not_supported('glIndexiv', 'colour-index mode')
+
+
+def glIndexs(*args):
+    _errors.not_supported('glIndexs', 'colour-index mode')
+
+
+def glIndexsv(*args):
+    _errors.not_supported('glIndexsv', 'colour-index mode')
+
+
+def glIndexub(*args):
+    _errors.not_supported('glIndexub', 'colour-index mode')
+
+
+def glIndexubv(*args):
+    _errors.not_supported('glIndexubv', 'colour-index mode')
+
+
+def glIndexMask(*args):
+    _errors.not_supported('glIndexMask', 'colour-index mode')
+
+
+def glClearIndex(*args):
+    _errors.not_supported('glClearIndex', 'colour-index mode')
+
+
+def glMap1d(*args):
+    _errors.not_supported('glMap1d', 'evaluators')
+
+
+def glMap1f(*args):
+    _errors.not_supported('glMap1f', 'evaluators')
+
+
+def glMap2d(*args):
+    _errors.not_supported('glMap2d', 'evaluators')
+
+
+def glMap2f(*args):
+    _errors.not_supported('glMap2f', 'evaluators')
+
+
+def glMapGrid1d(*args):
+    _errors.not_supported('glMapGrid1d', 'evaluators')
+
+
+def glMapGrid1f(*args):
+    _errors.not_supported('glMapGrid1f', 'evaluators')
+
+
+def glMapGrid2d(*args):
+    _errors.not_supported('glMapGrid2d', 'evaluators')
+
+
+def glMapGrid2f(*args):
+    _errors.not_supported('glMapGrid2f', 'evaluators')
+
+
+def glEvalCoord1d(*args):
+    _errors.not_supported('glEvalCoord1d', 'evaluators')
+
+
+def glEvalCoord1dv(*args):
+    _errors.not_supported('glEvalCoord1dv', 'evaluators')
+
+
+def glEvalCoord1f(*args):
+    _errors.not_supported('glEvalCoord1f', 'evaluators')
+
+
+def glEvalCoord1fv(*args):
+    _errors.not_supported('glEvalCoord1fv', 'evaluators')
+
+
+def glEvalCoord2d(*args):
+    _errors.not_supported('glEvalCoord2d', 'evaluators')
+
+
+def glEvalCoord2dv(*args):
+    _errors.not_supported('glEvalCoord2dv', 'evaluators')
+
+
+def glEvalCoord2f(*args):
+    _errors.not_supported('glEvalCoord2f', 'evaluators')
+
+
+def glEvalCoord2fv(*args):
+    _errors.not_supported('glEvalCoord2fv', 'evaluators')
+
+
+def glEvalMesh1(*args):
+    _errors.not_supported('glEvalMesh1', 'evaluators')
+
+
+def glEvalMesh2(*args):
+    _errors.not_supported('glEvalMesh2', 'evaluators')
+
+
+def glEvalPoint1(*args):
+    _errors.not_supported('glEvalPoint1', 'evaluators')
+
+
+def glEvalPoint2(*args):
+    _errors.not_supported('glEvalPoint2', 'evaluators')
+
+
+def glGetMapdv(*args):
+    _errors.not_supported('glGetMapdv', 'evaluators')
+
+
+def glGetMapfv(*args):
+    _errors.not_supported('glGetMapfv', 'evaluators')
+
+
+def glGetMapiv(*args):
+    _errors.not_supported('glGetMapiv', 'evaluators')
+
+
+def glRenderMode(*args):
+    _errors.not_supported('glRenderMode', 'selection and feedback')
+
+
+def glSelectBuffer(*args):
+    _errors.not_supported('glSelectBuffer', 'selection and feedback')
+
+
+def glFeedbackBuffer(*args):
+    _errors.not_supported('glFeedbackBuffer', 'selection and feedback')
+
+
+def glPassThrough(*args):
+    _errors.not_supported('glPassThrough', 'selection and feedback')
+
+
+def glInitNames(*args):
+    _errors.not_supported('glInitNames', 'selection and feedback')
+
+
+def glLoadName(*args):
+    _errors.not_supported('glLoadName', 'selection and feedback')
+
+
+def glPushName(*args):
+    _errors.not_supported('glPushName', 'selection and feedback')
+
+
+def glPopName(*args):
+    _errors.not_supported('glPopName', 'selection and feedback')
+
+
+def glColorTable(*args):
+    _errors.not_supported('glColorTable', 'the imaging subset')
+
+
+def glColorSubTable(*args):
+    _errors.not_supported('glColorSubTable', 'the imaging subset')
+
+
+def glColorTableParameterfv(*args):
+    _errors.not_supported('glColorTableParameterfv', 'the imaging subset')
+
+
+def glColorTableParameteriv(*args):
+    _errors.not_supported('glColorTableParameteriv', 'the imaging subset')
+
+
+def glCopyColorTable(*args):
+    _errors.not_supported('glCopyColorTable', 'the imaging subset')
+
+
+def glCopyColorSubTable(*args):
+    _errors.not_supported('glCopyColorSubTable', 'the imaging subset')
+
+
+def glGetColorTable(*args):
+    _errors.not_supported('glGetColorTable', 'the imaging subset')
+
+
+def glGetColorTableParameterfv(*args):
+    _errors.not_supported('glGetColorTableParameterfv', 'the imaging subset')
+
+
+def glGetColorTableParameteriv(*args):
+    _errors.not_supported('glGetColorTableParameteriv', 'the imaging subset')
+
+
+def glConvolutionFilter1D(*args):
+    _errors.not_supported('glConvolutionFilter1D', 'the imaging subset')
+
+
+def glConvolutionFilter2D(*args):
+    _errors.not_supported('glConvolutionFilter2D', 'the imaging subset')
+
+
+def glConvolutionParameterf(*args):
+    _errors.not_supported('glConvolutionParameterf', 'the imaging subset')
+
+
+def glConvolutionParameterfv(*args):
+    _errors.not_supported('glConvolutionParameterfv', 'the imaging subset')
+
+
+def glConvolutionParameteri(*args):
+    _errors.not_supported('glConvolutionParameteri', 'the imaging subset')
+
+
+def glConvolutionParameteriv(*args):
+    _errors.not_supported('glConvolutionParameteriv', 'the imaging subset')
+
+
+def glCopyConvolutionFilter1D(*args):
+    _errors.not_supported('glCopyConvolutionFilter1D', 'the imaging subset')
+
+
+def glCopyConvolutionFilter2D(*args):
+    _errors.not_supported('glCopyConvolutionFilter2D', 'the imaging subset')
+
+
+def glGetConvolutionFilter(*args):
+    _errors.not_supported('glGetConvolutionFilter', 'the imaging subset')
+
+
+def glGetConvolutionParameterfv(*args):
+    _errors.not_supported('glGetConvolutionParameterfv', 'the imaging subset')
+
+
+def glGetConvolutionParameteriv(*args):
+    _errors.not_supported('glGetConvolutionParameteriv', 'the imaging subset')
+
+
+def glSeparableFilter2D(*args):
+    _errors.not_supported('glSeparableFilter2D', 'the imaging subset')
+
+
+def glGetSeparableFilter(*args):
+    _errors.not_supported('glGetSeparableFilter', 'the imaging subset')
+
+
+def glHistogram(*args):
+    _errors.not_supported('glHistogram', 'the imaging subset')
+
+
+def glGetHistogram(*args):
+    _errors.not_supported('glGetHistogram', 'the imaging subset')
+
+
+def glGetHistogramParameterfv(*args):
+    _errors.not_supported('glGetHistogramParameterfv', 'the imaging subset')
+
+
+def glGetHistogramParameteriv(*args):
+    _errors.not_supported('glGetHistogramParameteriv', 'the imaging subset')
+
+
+def glResetHistogram(*args):
+    _errors.not_supported('glResetHistogram', 'the imaging subset')
+
+
+def glMinmax(*args):
+    _errors.not_supported('glMinmax', 'the imaging subset')
+
+
+def glGetMinmax(*args):
+    _errors.not_supported('glGetMinmax', 'the imaging subset')
+
+
+def glGetMinmaxParameterfv(*args):
+    _errors.not_supported('glGetMinmaxParameterfv', 'the imaging subset')
+
+
+def glGetMinmaxParameteriv(*args):
+    _errors.not_supported('glGetMinmaxParameteriv', 'the imaging subset')
+
+
+def glResetMinmax(*args):
+    _errors.not_supported('glResetMinmax', 'the imaging subset')
+
+
+def glPixelTransferf(*args):
+    _errors.not_supported('glPixelTransferf', 'pixel transfer and pixel maps')
+
+
+def glPixelTransferi(*args):
+    _errors.not_supported('glPixelTransferi', 'pixel transfer and pixel maps')
+
+
+def glPixelMapfv(*args):
+    _errors.not_supported('glPixelMapfv', 'pixel transfer and pixel maps')
+
+
+def glPixelMapuiv(*args):
+    _errors.not_supported('glPixelMapuiv', 'pixel transfer and pixel maps')
+
+
+def glPixelMapusv(*args):
+    _errors.not_supported('glPixelMapusv', 'pixel transfer and pixel maps')
+
+
+def glGetPixelMapfv(*args):
+    _errors.not_supported('glGetPixelMapfv', 'pixel transfer and pixel maps')
+
+
+def glGetPixelMapuiv(*args):
+    _errors.not_supported('glGetPixelMapuiv', 'pixel transfer and pixel maps')
+
+
+def glGetPixelMapusv(*args):
+    _errors.not_supported('glGetPixelMapusv', 'pixel transfer and pixel maps')
+
+
+def glGenQueries(*args):
+    _errors.not_supported('glGenQueries', 'occlusion queries')
+
+
+def glDeleteQueries(*args):
+    _errors.not_supported('glDeleteQueries', 'occlusion queries')
+
+
+def glIsQuery(*args):
+    _errors.not_supported('glIsQuery', 'occlusion queries')
+
+
+def glBeginQuery(*args):
+    _errors.not_supported('glBeginQuery', 'occlusion queries')
+
+
+def glEndQuery(*args):
+    _errors.not_supported('glEndQuery', 'occlusion queries')
+
+
+def glGetQueryiv(*args):
+    _errors.not_supported('glGetQueryiv', 'occlusion queries')
+
+
+def glGetQueryObjectiv(*args):
+    _errors.not_supported('glGetQueryObjectiv', 'occlusion queries')
+
+
+def glGetQueryObjectuiv(*args):
+    _errors.not_supported('glGetQueryObjectuiv', 'occlusion queries')
+
+
+def glCreateShader(*args):
+    _errors.not_supported('glCreateShader', 'GLSL shader programs')
+
+
+def glDeleteShader(*args):
+    _errors.not_supported('glDeleteShader', 'GLSL shader programs')
+
+
+def glShaderSource(*args):
+    _errors.not_supported('glShaderSource', 'GLSL shader programs')
+
+
+def glCompileShader(*args):
+    _errors.not_supported('glCompileShader', 'GLSL shader programs')
+
+
+def glIsShader(*args):
+    _errors.not_supported('glIsShader', 'GLSL shader programs')
+
+
+def glGetShaderiv(*args):
+    _errors.not_supported('glGetShaderiv', 'GLSL shader programs')
+
+
+def glGetShaderInfoLog(*args):
+    _errors.not_supported('glGetShaderInfoLog', 'GLSL shader programs')
+
+
+def glGetShaderSource(*args):
+    _errors.not_supported('glGetShaderSource', 'GLSL shader programs')
+
+
+def glCreateProgram(*args):
+    _errors.not_supported('glCreateProgram', 'GLSL shader programs')
+
+
+def glDeleteProgram(*args):
+    _errors.not_supported('glDeleteProgram', 'GLSL shader programs')
+
+
+def glAttachShader(*args):
+    _errors.not_supported('glAttachShader', 'GLSL shader programs')
+
+
+def glDetachShader(*args):
+    _errors.not_supported('glDetachShader', 'GLSL shader programs')
+
+
+def glLinkProgram(*args):
+    _errors.not_supported('glLinkProgram', 'GLSL shader programs')
+
+
+def glUseProgram(*args):
+    _errors.not_supported('glUseProgram', 'GLSL shader programs')
+
+
+def glValidateProgram(*args):
+    _errors.not_supported('glValidateProgram', 'GLSL shader programs')
+
+
+def glIsProgram(*args):
+    _errors.not_supported('glIsProgram', 'GLSL shader programs')
+
+
+def glGetProgramiv(*args):
+    _errors.not_supported('glGetProgramiv', 'GLSL shader programs')
+
+
+def glGetProgramInfoLog(*args):
+    _errors.not_supported('glGetProgramInfoLog', 'GLSL shader programs')
+
+
+def glGetAttachedShaders(*args):
+    _errors.not_supported('glGetAttachedShaders', 'GLSL shader programs')
+
+
+def glBindAttribLocation(*args):
+    _errors.not_supported('glBindAttribLocation', 'GLSL shader programs')
+
+
+def glGetAttribLocation(*args):
+    _errors.not_supported('glGetAttribLocation', 'GLSL shader programs')
+
+
+def glGetActiveAttrib(*args):
+    _errors.not_supported('glGetActiveAttrib', 'GLSL shader programs')
+
+
+def glGetActiveUniform(*args):
+    _errors.not_supported('glGetActiveUniform', 'GLSL shader programs')
+
+
+def glGetUniformLocation(*args):
+    _errors.not_supported('glGetUniformLocation', 'GLSL shader programs')
+
+
+def glGetUniformfv(*args):
+    _errors.not_supported('glGetUniformfv', 'GLSL shader programs')
+
+
+def glGetUniformiv(*args):
+    _errors.not_supported('glGetUniformiv', 'GLSL shader programs')
+
+
+def glUniform1f(*args):
+    _errors.not_supported('glUniform1f', 'GLSL shader programs')
+
+
+def glUniform1fv(*args):
+    _errors.not_supported('glUniform1fv', 'GLSL shader programs')
+
+
+def glUniform1i(*args):
+    _errors.not_supported('glUniform1i', 'GLSL shader programs')
+
+
+def glUniform1iv(*args):
+    _errors.not_supported('glUniform1iv', 'GLSL shader programs')
+
+
+def glUniform2f(*args):
+    _errors.not_supported('glUniform2f', 'GLSL shader programs')
+
+
+def glUniform2fv(*args):
+    _errors.not_supported('glUniform2fv', 'GLSL shader programs')
+
+
+def glUniform2i(*args):
+    _errors.not_supported('glUniform2i', 'GLSL shader programs')
+
+
+def glUniform2iv(*args):
+    _errors.not_supported('glUniform2iv', 'GLSL shader programs')
+
+
+def glUniform3f(*args):
+    _errors.not_supported('glUniform3f', 'GLSL shader programs')
+
+
+def glUniform3fv(*args):
+    _errors.not_supported('glUniform3fv', 'GLSL shader programs')
+
+
+def glUniform3i(*args):
+    _errors.not_supported('glUniform3i', 'GLSL shader programs')
+
+
+def glUniform3iv(*args):
+    _errors.not_supported('glUniform3iv', 'GLSL shader programs')
+
+
+def glUniform4f(*args):
+    _errors.not_supported('glUniform4f', 'GLSL shader programs')
+
+
+def glUniform4fv(*args):
+    _errors.not_supported('glUniform4fv', 'GLSL shader programs')
+
+
+def glUniform4i(*args):
+    _errors.not_supported('glUniform4i', 'GLSL shader programs')
+
+
+def glUniform4iv(*args):
+    _errors.not_supported('glUniform4iv', 'GLSL shader programs')
+
+
+def glUniformMatrix2fv(*args):
+    _errors.not_supported('glUniformMatrix2fv', 'GLSL shader programs')
+
+
+def glUniformMatrix3fv(*args):
+    _errors.not_supported('glUniformMatrix3fv', 'GLSL shader programs')
+
+
+def glUniformMatrix4fv(*args):
+    _errors.not_supported('glUniformMatrix4fv', 'GLSL shader programs')
+
+
+def glUniformMatrix2x3fv(*args):
+    _errors.not_supported('glUniformMatrix2x3fv', 'GLSL shader programs')
+
+
+def glUniformMatrix3x2fv(*args):
+    _errors.not_supported('glUniformMatrix3x2fv', 'GLSL shader programs')
+
+
+def glUniformMatrix2x4fv(*args):
+    _errors.not_supported('glUniformMatrix2x4fv', 'GLSL shader programs')
+
+
+def glUniformMatrix4x2fv(*args):
+    _errors.not_supported('glUniformMatrix4x2fv', 'GLSL shader programs')
+
+
+def glUniformMatrix3x4fv(*args):
+    _errors.not_supported('glUniformMatrix3x4fv', 'GLSL shader programs')
+
+
+def glUniformMatrix4x3fv(*args):
+    _errors.not_supported('glUniformMatrix4x3fv', 'GLSL shader programs')
+
+
+def glVertexAttrib1d(*args):
+    _errors.not_supported('glVertexAttrib1d', 'GLSL shader programs')
+
+
+def glVertexAttrib1dv(*args):
+    _errors.not_supported('glVertexAttrib1dv', 'GLSL shader programs')
+
+
+def glVertexAttrib1f(*args):
+    _errors.not_supported('glVertexAttrib1f', 'GLSL shader programs')
+
+
+def glVertexAttrib1fv(*args):
+    _errors.not_supported('glVertexAttrib1fv', 'GLSL shader programs')
+
+
+def glVertexAttrib1s(*args):
+    _errors.not_supported('glVertexAttrib1s', 'GLSL shader programs')
+
+
+def glVertexAttrib1sv(*args):
+    _errors.not_supported('glVertexAttrib1sv', 'GLSL shader programs')
+
+
+def glVertexAttrib2d(*args):
+    _errors.not_supported('glVertexAttrib2d', 'GLSL shader programs')
+
+
+def glVertexAttrib2dv(*args):
+    _errors.not_supported('glVertexAttrib2dv', 'GLSL shader programs')
+
+
+def glVertexAttrib2f(*args):
+    _errors.not_supported('glVertexAttrib2f', 'GLSL shader programs')
+
+
+def glVertexAttrib2fv(*args):
+    _errors.not_supported('glVertexAttrib2fv', 'GLSL shader programs')
+
+
+def glVertexAttrib2s(*args):
+    _errors.not_supported('glVertexAttrib2s', 'GLSL shader programs')
+
+
+def glVertexAttrib2sv(*args):
+    _errors.not_supported('glVertexAttrib2sv', 'GLSL shader programs')
+
+
+def glVertexAttrib3d(*args):
+    _errors.not_supported('glVertexAttrib3d', 'GLSL shader programs')
+
+
+def glVertexAttrib3dv(*args):
+    _errors.not_supported('glVertexAttrib3dv', 'GLSL shader programs')
+
+
+def glVertexAttrib3f(*args):
+    _errors.not_supported('glVertexAttrib3f', 'GLSL shader programs')
+
+
+def glVertexAttrib3fv(*args):
+    _errors.not_supported('glVertexAttrib3fv', 'GLSL shader programs')
+
+
+def glVertexAttrib3s(*args):
+    _errors.not_supported('glVertexAttrib3s', 'GLSL shader programs')
+
+
+def glVertexAttrib3sv(*args):
+    _errors.not_supported('glVertexAttrib3sv', 'GLSL shader programs')
+
+
+def glVertexAttrib4d(*args):
+    _errors.not_supported('glVertexAttrib4d', 'GLSL shader programs')
+
+
+def glVertexAttrib4dv(*args):
+    _errors.not_supported('glVertexAttrib4dv', 'GLSL shader programs')
+
+
+def glVertexAttrib4f(*args):
+    _errors.not_supported('glVertexAttrib4f', 'GLSL shader programs')
+
+
+def glVertexAttrib4fv(*args):
+    _errors.not_supported('glVertexAttrib4fv', 'GLSL shader programs')
+
+
+def glVertexAttrib4s(*args):
+    _errors.not_supported('glVertexAttrib4s', 'GLSL shader programs')
+
+
+def glVertexAttrib4sv(*args):
+    _errors.not_supported('glVertexAttrib4sv', 'GLSL shader programs')
+
+
+def glVertexAttrib4bv(*args):
+    _errors.not_supported('glVertexAttrib4bv', 'GLSL shader programs')
+
+
+def glVertexAttrib4iv(*args):
+    _errors.not_supported('glVertexAttrib4iv', 'GLSL shader programs')
+
+
+def glVertexAttrib4ubv(*args):
+    _errors.not_supported('glVertexAttrib4ubv', 'GLSL shader programs')
+
+
+def glVertexAttrib4uiv(*args):
+    _errors.not_supported('glVertexAttrib4uiv', 'GLSL shader programs')
+
+
+def glVertexAttrib4usv(*args):
+    _errors.not_supported('glVertexAttrib4usv', 'GLSL shader programs')
+
+
+def glVertexAttrib4Nbv(*args):
+    _errors.not_supported('glVertexAttrib4Nbv', 'GLSL shader programs')
+
+
+def glVertexAttrib4Niv(*args):
+    _errors.not_supported('glVertexAttrib4Niv', 'GLSL shader programs')
+
+
+def glVertexAttrib4Nsv(*args):
+    _errors.not_supported('glVertexAttrib4Nsv', 'GLSL shader programs')
+
+
+def glVertexAttrib4Nubv(*args):
+    _errors.not_supported('glVertexAttrib4Nubv', 'GLSL shader programs')
+
+
+def glVertexAttrib4Nuiv(*args):
+    _errors.not_supported('glVertexAttrib4Nuiv', 'GLSL shader programs')
+
+
+def glVertexAttrib4Nusv(*args):
+    _errors.not_supported('glVertexAttrib4Nusv', 'GLSL shader programs')
+
+
+def glVertexAttrib4Nub(*args):
+    _errors.not_supported('glVertexAttrib4Nub', 'GLSL shader programs')
+
+
+def glEnableVertexAttribArray(*args):
+    _errors.not_supported('glEnableVertexAttribArray', 'GLSL shader programs')
+
+
+def glDisableVertexAttribArray(*args):
+    _errors.not_supported('glDisableVertexAttribArray', 'GLSL shader programs')
+
+
+def glGetVertexAttribdv(*args):
+    _errors.not_supported('glGetVertexAttribdv', 'GLSL shader programs')
+
+
+def glGetVertexAttribfv(*args):
+    _errors.not_supported('glGetVertexAttribfv', 'GLSL shader programs')
+
+
+def glGetVertexAttribiv(*args):
+    _errors.not_supported('glGetVertexAttribiv', 'GLSL shader programs')
+
+
+def glDrawBuffers(*args):
+    _errors.not_supported('glDrawBuffers', 'multiple draw buffers')
+
+
+def glSecondaryColor3b(*args):
+    _errors.not_supported('glSecondaryColor3b', 'secondary colour (GL_COLOR_SUM)')
+
+
+def glSecondaryColor3bv(*args):
+    _errors.not_supported('glSecondaryColor3bv', 'secondary colour (GL_COLOR_SUM)')
+
+
+def glSecondaryColor3d(*args):
+    _errors.not_supported('glSecondaryColor3d', 'secondary colour (GL_COLOR_SUM)')
+
+
+def glSecondaryColor3dv(*args):
+    _errors.not_supported('glSecondaryColor3dv', 'secondary colour (GL_COLOR_SUM)')
+
+
+def glSecondaryColor3f(*args):
+    _errors.not_supported('glSecondaryColor3f', 'secondary colour (GL_COLOR_SUM)')
+
+
+def glSecondaryColor3fv(*args):
+    _errors.not_supported('glSecondaryColor3fv', 'secondary colour (GL_COLOR_SUM)')
+
+
+def glSecondaryColor3i(*args):
+    _errors.not_supported('glSecondaryColor3i', 'secondary colour (GL_COLOR_SUM)')
+
+
+def glSecondaryColor3iv(*args):
+    _errors.not_supported('glSecondaryColor3iv', 'secondary colour (GL_COLOR_SUM)')
+
+
+def glSecondaryColor3s(*args):
+    _errors.not_supported('glSecondaryColor3s', 'secondary colour (GL_COLOR_SUM)')
+
+
+def glSecondaryColor3sv(*args):
+    _errors.not_supported('glSecondaryColor3sv', 'secondary colour (GL_COLOR_SUM)')
+
+
+def glSecondaryColor3ub(*args):
+    _errors.not_supported('glSecondaryColor3ub', 'secondary colour (GL_COLOR_SUM)')
+
+
+def glSecondaryColor3ubv(*args):
+    _errors.not_supported('glSecondaryColor3ubv', 'secondary colour (GL_COLOR_SUM)')
+
+
+def glSecondaryColor3ui(*args):
+    _errors.not_supported('glSecondaryColor3ui', 'secondary colour (GL_COLOR_SUM)')
+
+
+def glSecondaryColor3uiv(*args):
+    _errors.not_supported('glSecondaryColor3uiv', 'secondary colour (GL_COLOR_SUM)')
+
+
+def glSecondaryColor3us(*args):
+    _errors.not_supported('glSecondaryColor3us', 'secondary colour (GL_COLOR_SUM)')
+
+
+def glSecondaryColor3usv(*args):
+    _errors.not_supported('glSecondaryColor3usv', 'secondary colour (GL_COLOR_SUM)')
+
+
+def glSampleCoverage(*args):
+    _errors.not_supported('glSampleCoverage', 'multisample coverage')
+
+
+def glPointParameterf(*args):
+    _errors.not_supported('glPointParameterf', 'point parameters')
+
+
+def glPointParameterfv(*args):
+    _errors.not_supported('glPointParameterfv', 'point parameters')
+
+
+def glPointParameteri(*args):
+    _errors.not_supported('glPointParameteri', 'point parameters')
+
+
+def glPointParameteriv(*args):
+    _errors.not_supported('glPointParameteriv', 'point parameters')
+
+
+def glRasterPos2d(*args):
+    _errors.not_supported('glRasterPos2d', 'the raster position and pixel drawing')
+
+
+def glRasterPos2dv(*args):
+    _errors.not_supported('glRasterPos2dv', 'the raster position and pixel drawing')
+
+
+def glRasterPos2f(*args):
+    _errors.not_supported('glRasterPos2f', 'the raster position and pixel drawing')
+
+
+def glRasterPos2fv(*args):
+    _errors.not_supported('glRasterPos2fv', 'the raster position and pixel drawing')
+
+
+def glRasterPos2i(*args):
+    _errors.not_supported('glRasterPos2i', 'the raster position and pixel drawing')
+
+
+def glRasterPos2iv(*args):
+    _errors.not_supported('glRasterPos2iv', 'the raster position and pixel drawing')
+
+
+def glRasterPos2s(*args):
+    _errors.not_supported('glRasterPos2s', 'the raster position and pixel drawing')
+
+
+def glRasterPos2sv(*args):
+    _errors.not_supported('glRasterPos2sv', 'the raster position and pixel drawing')
+
+
+def glRasterPos3d(*args):
+    _errors.not_supported('glRasterPos3d', 'the raster position and pixel drawing')
+
+
+def glRasterPos3dv(*args):
+    _errors.not_supported('glRasterPos3dv', 'the raster position and pixel drawing')
+
+
+def glRasterPos3f(*args):
+    _errors.not_supported('glRasterPos3f', 'the raster position and pixel drawing')
+
+
+def glRasterPos3fv(*args):
+    _errors.not_supported('glRasterPos3fv', 'the raster position and pixel drawing')
+
+
+def glRasterPos3i(*args):
+    _errors.not_supported('glRasterPos3i', 'the raster position and pixel drawing')
+
+
+def glRasterPos3iv(*args):
+    _errors.not_supported('glRasterPos3iv', 'the raster position and pixel drawing')
+
+
+def glRasterPos3s(*args):
+    _errors.not_supported('glRasterPos3s', 'the raster position and pixel drawing')
+
+
+def glRasterPos3sv(*args):
+    _errors.not_supported('glRasterPos3sv', 'the raster position and pixel drawing')
+
+
+def glRasterPos4d(*args):
+    _errors.not_supported('glRasterPos4d', 'the raster position and pixel drawing')
+
+
+def glRasterPos4dv(*args):
+    _errors.not_supported('glRasterPos4dv', 'the raster position and pixel drawing')
+
+
+def glRasterPos4f(*args):
+    _errors.not_supported('glRasterPos4f', 'the raster position and pixel drawing')
+
+
+def glRasterPos4fv(*args):
+    _errors.not_supported('glRasterPos4fv', 'the raster position and pixel drawing')
+
+
+def glRasterPos4i(*args):
+    _errors.not_supported('glRasterPos4i', 'the raster position and pixel drawing')
+
+
+def glRasterPos4iv(*args):
+    _errors.not_supported('glRasterPos4iv', 'the raster position and pixel drawing')
+
+
+def glRasterPos4s(*args):
+    _errors.not_supported('glRasterPos4s', 'the raster position and pixel drawing')
+
+
+def glRasterPos4sv(*args):
+    _errors.not_supported('glRasterPos4sv', 'the raster position and pixel drawing')
+
+
+def glWindowPos2d(*args):
+    _errors.not_supported('glWindowPos2d', 'the raster position and pixel drawing')
+
+
+def glWindowPos2dv(*args):
+    _errors.not_supported('glWindowPos2dv', 'the raster position and pixel drawing')
+
+
+def glWindowPos2f(*args):
+    _errors.not_supported('glWindowPos2f', 'the raster position and pixel drawing')
+
+
+def glWindowPos2fv(*args):
+    _errors.not_supported('glWindowPos2fv', 'the raster position and pixel drawing')
+
+
+def glWindowPos2i(*args):
+    _errors.not_supported('glWindowPos2i', 'the raster position and pixel drawing')
+
+
+def glWindowPos2iv(*args):
+    _errors.not_supported('glWindowPos2iv', 'the raster position and pixel drawing')
+
+
+def glWindowPos2s(*args):
+    _errors.not_supported('glWindowPos2s', 'the raster position and pixel drawing')
+
+
+def glWindowPos2sv(*args):
+    _errors.not_supported('glWindowPos2sv', 'the raster position and pixel drawing')
+
+
+def glWindowPos3d(*args):
+    _errors.not_supported('glWindowPos3d', 'the raster position and pixel drawing')
+
+
+def glWindowPos3dv(*args):
+    _errors.not_supported('glWindowPos3dv', 'the raster position and pixel drawing')
+
+
+def glWindowPos3f(*args):
+    _errors.not_supported('glWindowPos3f', 'the raster position and pixel drawing')
+
+
+def glWindowPos3fv(*args):
+    _errors.not_supported('glWindowPos3fv', 'the raster position and pixel drawing')
+
+
+def glWindowPos3i(*args):
+    _errors.not_supported('glWindowPos3i', 'the raster position and pixel drawing')
+
+
+def glWindowPos3iv(*args):
+    _errors.not_supported('glWindowPos3iv', 'the raster position and pixel drawing')
+
+
+def glWindowPos3s(*args):
+    _errors.not_supported('glWindowPos3s', 'the raster position and pixel drawing')
+
+
+def glWindowPos3sv(*args):
+    _errors.not_supported('glWindowPos3sv', 'the raster position and pixel drawing')
+
+
+def glBitmap(*args):
+    _errors.not_supported('glBitmap', 'the raster position and pixel drawing')
+
+
+def glDrawPixels(*args):
+    _errors.not_supported('glDrawPixels', 'the raster position and pixel drawing')
+
+
+def glCopyPixels(*args):
+    _errors.not_supported('glCopyPixels', 'the raster position and pixel drawing')
+
+
+def glPixelZoom(*args):
+    _errors.not_supported('glPixelZoom', 'the raster position and pixel drawing')
+
+
+def glPushAttrib(*args):
+    _errors.not_supported('glPushAttrib', 'saving state with glPushAttrib')
+
+
+def glPopAttrib(*args):
+    _errors.not_supported('glPopAttrib', 'saving state with glPushAttrib')
+
+
+def glPushClientAttrib(*args):
+    _errors.not_supported('glPushClientAttrib', 'saving state with glPushAttrib')
+
+
+def glPopClientAttrib(*args):
+    _errors.not_supported('glPopClientAttrib', 'saving state with glPushAttrib')
+# ---- end of generated region (not supported) ----
+
+
 # ---- generated by scripts/generate_api.py: do not edit this region (names) ----
 __all__ = [
     "GL_FALSE", "GL_TRUE", "GL_NO_ERROR", "GL_INVALID_ENUM", "GL_INVALID_VALUE",
@@ -1260,9 +3128,235 @@ __all__ = [
     "GL_VENDOR", "GL_RENDERER", "GL_VERSION", "GL_EXTENSIONS", "GL_SRC_ALPHA",
     "GL_ONE_MINUS_SRC_ALPHA", "GL_ZERO", "GL_ONE", "GL_NEAREST", "GL_READ_FRAMEBUFFER",
     "GL_DRAW_FRAMEBUFFER", "GL_FRAMEBUFFER", "GL_RENDERBUFFER", "GL_DEPTH24_STENCIL8",
-    "GL_DEPTH_STENCIL_ATTACHMENT", "GL_UPPER_LEFT", "GL_NEGATIVE_ONE_TO_ONE", "GLError",
-    "glBegin", "glEnd", "glDisable", "glEnable", "glFlush", "glIsEnabled", "glLoadMatrixf",
-    "glMultMatrixf", "glHint", "glGetError", "glGetString", "glReadPixels",
+    "GL_DEPTH_STENCIL_ATTACHMENT", "GL_UPPER_LEFT", "GL_NEGATIVE_ONE_TO_ONE", "GL_2D",
+    "GL_2_BYTES", "GL_3D", "GL_3D_COLOR", "GL_3D_COLOR_TEXTURE", "GL_3_BYTES",
+    "GL_4D_COLOR_TEXTURE", "GL_4_BYTES", "GL_ACCUM", "GL_ACCUM_ALPHA_BITS",
+    "GL_ACCUM_BLUE_BITS", "GL_ACCUM_CLEAR_VALUE", "GL_ACCUM_GREEN_BITS",
+    "GL_ACCUM_RED_BITS", "GL_ADD", "GL_ALPHA_BIAS", "GL_ALPHA_SCALE", "GL_ALPHA_TEST_FUNC",
+    "GL_ALPHA_TEST_REF", "GL_AND", "GL_AND_INVERTED", "GL_AND_REVERSE",
+    "GL_ATTRIB_STACK_DEPTH", "GL_AUTO_NORMAL", "GL_AUX0", "GL_AUX1", "GL_AUX2", "GL_AUX3",
+    "GL_AUX_BUFFERS", "GL_BACK_LEFT", "GL_BACK_RIGHT", "GL_BITMAP", "GL_BITMAP_TOKEN",
+    "GL_BLEND_DST", "GL_BLEND_SRC", "GL_BLUE_BIAS", "GL_BLUE_SCALE", "GL_CLAMP", "GL_CLEAR",
+    "GL_CLIP_PLANE0", "GL_CLIP_PLANE1", "GL_CLIP_PLANE2", "GL_CLIP_PLANE3",
+    "GL_CLIP_PLANE4", "GL_CLIP_PLANE5", "GL_COEFF", "GL_COLOR_INDEX", "GL_COMPILE",
+    "GL_COMPILE_AND_EXECUTE", "GL_COPY", "GL_COPY_INVERTED", "GL_COPY_PIXEL_TOKEN",
+    "GL_CURRENT_RASTER_COLOR", "GL_CURRENT_RASTER_DISTANCE", "GL_CURRENT_RASTER_INDEX",
+    "GL_CURRENT_RASTER_POSITION", "GL_CURRENT_RASTER_POSITION_VALID",
+    "GL_CURRENT_RASTER_TEXTURE_COORDS", "GL_DECAL", "GL_DECR", "GL_DEPTH_BIAS",
+    "GL_DEPTH_SCALE", "GL_DOMAIN", "GL_DRAW_BUFFER", "GL_DRAW_PIXEL_TOKEN", "GL_DST_ALPHA",
+    "GL_DST_COLOR", "GL_EQUIV", "GL_EVAL_BIT", "GL_EXP", "GL_EXP2", "GL_EYE_LINEAR",
+    "GL_EYE_PLANE", "GL_FEEDBACK", "GL_FIXED", "GL_FOG_BIT", "GL_FOG_COLOR",
+    "GL_FOG_DENSITY", "GL_FOG_END", "GL_FOG_INDEX", "GL_FOG_MODE", "GL_FOG_START",
+    "GL_FRONT_LEFT", "GL_FRONT_RIGHT", "GL_GREEN_BIAS", "GL_GREEN_SCALE", "GL_HALF_FLOAT",
+    "GL_HALF_NV", "GL_HINT_BIT", "GL_INCR", "GL_INDEX_BITS", "GL_INDEX_CLEAR_VALUE",
+    "GL_INDEX_MODE", "GL_INDEX_OFFSET", "GL_INDEX_SHIFT", "GL_INDEX_WRITEMASK", "GL_INVERT",
+    "GL_KEEP", "GL_LINEAR", "GL_LINEAR_MIPMAP_LINEAR", "GL_LINEAR_MIPMAP_NEAREST",
+    "GL_LINE_BIT", "GL_LINE_RESET_TOKEN", "GL_LINE_STIPPLE_PATTERN",
+    "GL_LINE_STIPPLE_REPEAT", "GL_LINE_TOKEN", "GL_LINE_WIDTH_GRANULARITY", "GL_LIST_BASE",
+    "GL_LIST_BIT", "GL_LIST_INDEX", "GL_LIST_MODE", "GL_LOAD", "GL_LOGIC_OP",
+    "GL_LOGIC_OP_MODE", "GL_MAP1_COLOR_4", "GL_MAP1_GRID_DOMAIN", "GL_MAP1_GRID_SEGMENTS",
+    "GL_MAP1_INDEX", "GL_MAP1_NORMAL", "GL_MAP1_TEXTURE_COORD_1", "GL_MAP1_TEXTURE_COORD_2",
+    "GL_MAP1_TEXTURE_COORD_3", "GL_MAP1_TEXTURE_COORD_4", "GL_MAP1_VERTEX_3",
+    "GL_MAP1_VERTEX_4", "GL_MAP2_COLOR_4", "GL_MAP2_GRID_DOMAIN", "GL_MAP2_GRID_SEGMENTS",
+    "GL_MAP2_INDEX", "GL_MAP2_NORMAL", "GL_MAP2_TEXTURE_COORD_1", "GL_MAP2_TEXTURE_COORD_2",
+    "GL_MAP2_TEXTURE_COORD_3", "GL_MAP2_TEXTURE_COORD_4", "GL_MAP2_VERTEX_3",
+    "GL_MAP2_VERTEX_4", "GL_MAP_COLOR", "GL_MAP_STENCIL", "GL_MAX_ATTRIB_STACK_DEPTH",
+    "GL_MAX_EVAL_ORDER", "GL_MAX_LIST_NESTING", "GL_MAX_NAME_STACK_DEPTH",
+    "GL_MAX_PIXEL_MAP_TABLE", "GL_MODULATE", "GL_MULT", "GL_NAME_STACK_DEPTH", "GL_NAND",
+    "GL_NEAREST_MIPMAP_LINEAR", "GL_NEAREST_MIPMAP_NEAREST", "GL_NONE", "GL_NOOP", "GL_NOR",
+    "GL_OBJECT_LINEAR", "GL_OBJECT_PLANE", "GL_ONE_MINUS_DST_ALPHA",
+    "GL_ONE_MINUS_DST_COLOR", "GL_ONE_MINUS_SRC_COLOR", "GL_OR", "GL_ORDER",
+    "GL_OR_INVERTED", "GL_OR_REVERSE", "GL_PACK_LSB_FIRST", "GL_PACK_ROW_LENGTH",
+    "GL_PACK_SKIP_PIXELS", "GL_PACK_SKIP_ROWS", "GL_PACK_SWAP_BYTES",
+    "GL_PASS_THROUGH_TOKEN", "GL_PIXEL_MAP_A_TO_A", "GL_PIXEL_MAP_A_TO_A_SIZE",
+    "GL_PIXEL_MAP_B_TO_B", "GL_PIXEL_MAP_B_TO_B_SIZE", "GL_PIXEL_MAP_G_TO_G",
+    "GL_PIXEL_MAP_G_TO_G_SIZE", "GL_PIXEL_MAP_I_TO_A", "GL_PIXEL_MAP_I_TO_A_SIZE",
+    "GL_PIXEL_MAP_I_TO_B", "GL_PIXEL_MAP_I_TO_B_SIZE", "GL_PIXEL_MAP_I_TO_G",
+    "GL_PIXEL_MAP_I_TO_G_SIZE", "GL_PIXEL_MAP_I_TO_I", "GL_PIXEL_MAP_I_TO_I_SIZE",
+    "GL_PIXEL_MAP_I_TO_R", "GL_PIXEL_MAP_I_TO_R_SIZE", "GL_PIXEL_MAP_R_TO_R",
+    "GL_PIXEL_MAP_R_TO_R_SIZE", "GL_PIXEL_MAP_S_TO_S", "GL_PIXEL_MAP_S_TO_S_SIZE",
+    "GL_PIXEL_MODE_BIT", "GL_POINT_BIT", "GL_POINT_SIZE_GRANULARITY", "GL_POINT_TOKEN",
+    "GL_POLYGON_BIT", "GL_POLYGON_STIPPLE_BIT", "GL_POLYGON_TOKEN", "GL_Q", "GL_R",
+    "GL_READ_BUFFER", "GL_RED_BIAS", "GL_RED_SCALE", "GL_RENDER", "GL_RENDER_MODE",
+    "GL_REPEAT", "GL_REPLACE", "GL_RETURN", "GL_RGBA_MODE", "GL_S", "GL_SCISSOR_BIT",
+    "GL_SELECT", "GL_SET", "GL_SPHERE_MAP", "GL_SRC_ALPHA_SATURATE", "GL_SRC_COLOR",
+    "GL_STENCIL_CLEAR_VALUE", "GL_STENCIL_FAIL", "GL_STENCIL_FUNC",
+    "GL_STENCIL_PASS_DEPTH_FAIL", "GL_STENCIL_PASS_DEPTH_PASS", "GL_STENCIL_REF",
+    "GL_STENCIL_VALUE_MASK", "GL_STENCIL_WRITEMASK", "GL_STEREO", "GL_SUBPIXEL_BITS",
+    "GL_T", "GL_TEXTURE_BIT", "GL_TEXTURE_BORDER", "GL_TEXTURE_BORDER_COLOR",
+    "GL_TEXTURE_COMPONENTS", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_COLOR",
+    "GL_TEXTURE_ENV_MODE", "GL_TEXTURE_GEN_MODE", "GL_TEXTURE_GEN_Q", "GL_TEXTURE_GEN_R",
+    "GL_TEXTURE_GEN_S", "GL_TEXTURE_GEN_T", "GL_TEXTURE_HEIGHT", "GL_TEXTURE_MAG_FILTER",
+    "GL_TEXTURE_MIN_FILTER", "GL_TEXTURE_WIDTH", "GL_TEXTURE_WRAP_S", "GL_TEXTURE_WRAP_T",
+    "GL_TRANSFORM_BIT", "GL_UNPACK_LSB_FIRST", "GL_UNPACK_ROW_LENGTH",
+    "GL_UNPACK_SKIP_PIXELS", "GL_UNPACK_SKIP_ROWS", "GL_UNPACK_SWAP_BYTES",
+    "GL_UNSIGNED_INT64", "GL_VIEWPORT_BIT", "GL_XOR", "GL_ZOOM_X", "GL_ZOOM_Y",
+    "GL_ALPHA12", "GL_ALPHA16", "GL_ALPHA4", "GL_ALPHA8", "GL_C3F_V3F", "GL_C4F_N3F_V3F",
+    "GL_C4UB_V2F", "GL_C4UB_V3F", "GL_CLIENT_ALL_ATTRIB_BITS",
+    "GL_CLIENT_ATTRIB_STACK_DEPTH", "GL_CLIENT_PIXEL_STORE_BIT",
+    "GL_CLIENT_VERTEX_ARRAY_BIT", "GL_COLOR_ARRAY", "GL_COLOR_ARRAY_POINTER",
+    "GL_COLOR_ARRAY_SIZE", "GL_COLOR_ARRAY_STRIDE", "GL_COLOR_ARRAY_TYPE",
+    "GL_COLOR_LOGIC_OP", "GL_DEPTH_BUFFER", "GL_EDGE_FLAG_ARRAY",
+    "GL_EDGE_FLAG_ARRAY_POINTER", "GL_EDGE_FLAG_ARRAY_STRIDE", "GL_FEEDBACK_BUFFER_POINTER",
+    "GL_FEEDBACK_BUFFER_SIZE", "GL_FEEDBACK_BUFFER_TYPE", "GL_INDEX_ARRAY",
+    "GL_INDEX_ARRAY_POINTER", "GL_INDEX_ARRAY_STRIDE", "GL_INDEX_ARRAY_TYPE",
+    "GL_INDEX_LOGIC_OP", "GL_INTENSITY", "GL_INTENSITY12", "GL_INTENSITY16",
+    "GL_INTENSITY4", "GL_INTENSITY8", "GL_LUMINANCE12", "GL_LUMINANCE12_ALPHA12",
+    "GL_LUMINANCE12_ALPHA4", "GL_LUMINANCE16", "GL_LUMINANCE16_ALPHA16", "GL_LUMINANCE4",
+    "GL_LUMINANCE4_ALPHA4", "GL_LUMINANCE6_ALPHA2", "GL_LUMINANCE8", "GL_LUMINANCE8_ALPHA8",
+    "GL_MAX_CLIENT_ATTRIB_STACK_DEPTH", "GL_MODELVIEW0_EXT", "GL_MODELVIEW0_MATRIX_EXT",
+    "GL_MODELVIEW0_STACK_DEPTH_EXT", "GL_N3F_V3F", "GL_NORMAL_ARRAY",
+    "GL_NORMAL_ARRAY_POINTER", "GL_NORMAL_ARRAY_STRIDE", "GL_NORMAL_ARRAY_TYPE",
+    "GL_POLYGON_OFFSET_FACTOR", "GL_POLYGON_OFFSET_UNITS", "GL_PROXY_TEXTURE_1D",
+    "GL_PROXY_TEXTURE_2D", "GL_R3_G3_B2", "GL_RGB10", "GL_RGB10_A2", "GL_RGB12", "GL_RGB16",
+    "GL_RGB4", "GL_RGB5", "GL_RGB5_A1", "GL_RGB8", "GL_RGBA12", "GL_RGBA16", "GL_RGBA2",
+    "GL_RGBA4", "GL_RGBA8", "GL_SELECTION_BUFFER_POINTER", "GL_SELECTION_BUFFER_SIZE",
+    "GL_STENCIL_BUFFER", "GL_T2F_C3F_V3F", "GL_T2F_C4F_N3F_V3F", "GL_T2F_C4UB_V3F",
+    "GL_T2F_N3F_V3F", "GL_T2F_V3F", "GL_T4F_C4F_N3F_V4F", "GL_T4F_V4F",
+    "GL_TEXTURE_ALPHA_SIZE", "GL_TEXTURE_BINDING_1D", "GL_TEXTURE_BINDING_2D",
+    "GL_TEXTURE_BLUE_SIZE", "GL_TEXTURE_COORD_ARRAY", "GL_TEXTURE_COORD_ARRAY_POINTER",
+    "GL_TEXTURE_COORD_ARRAY_SIZE", "GL_TEXTURE_COORD_ARRAY_STRIDE",
+    "GL_TEXTURE_COORD_ARRAY_TYPE", "GL_TEXTURE_GREEN_SIZE", "GL_TEXTURE_INTENSITY_SIZE",
+    "GL_TEXTURE_INTERNAL_FORMAT", "GL_TEXTURE_LUMINANCE_SIZE", "GL_TEXTURE_PRIORITY",
+    "GL_TEXTURE_RED_SIZE", "GL_TEXTURE_RESIDENT", "GL_V2F", "GL_V3F", "GL_VERTEX_ARRAY",
+    "GL_VERTEX_ARRAY_POINTER", "GL_VERTEX_ARRAY_SIZE", "GL_VERTEX_ARRAY_STRIDE",
+    "GL_VERTEX_ARRAY_TYPE", "GL_ALIASED_LINE_WIDTH_RANGE", "GL_ALIASED_POINT_SIZE_RANGE",
+    "GL_BLEND_COLOR", "GL_BLEND_EQUATION", "GL_CLAMP_TO_EDGE", "GL_COLOR_MATRIX",
+    "GL_COLOR_MATRIX_STACK_DEPTH", "GL_COLOR_TABLE", "GL_COLOR_TABLE_ALPHA_SIZE",
+    "GL_COLOR_TABLE_BIAS", "GL_COLOR_TABLE_BLUE_SIZE", "GL_COLOR_TABLE_FORMAT",
+    "GL_COLOR_TABLE_GREEN_SIZE", "GL_COLOR_TABLE_INTENSITY_SIZE",
+    "GL_COLOR_TABLE_LUMINANCE_SIZE", "GL_COLOR_TABLE_RED_SIZE", "GL_COLOR_TABLE_SCALE",
+    "GL_COLOR_TABLE_WIDTH", "GL_CONSTANT_ALPHA", "GL_CONSTANT_BORDER", "GL_CONSTANT_COLOR",
+    "GL_CONVOLUTION_1D", "GL_CONVOLUTION_2D", "GL_CONVOLUTION_BORDER_COLOR",
+    "GL_CONVOLUTION_BORDER_MODE", "GL_CONVOLUTION_FILTER_BIAS",
+    "GL_CONVOLUTION_FILTER_SCALE", "GL_CONVOLUTION_FORMAT", "GL_CONVOLUTION_HEIGHT",
+    "GL_CONVOLUTION_WIDTH", "GL_FUNC_ADD", "GL_FUNC_REVERSE_SUBTRACT", "GL_FUNC_SUBTRACT",
+    "GL_HISTOGRAM", "GL_HISTOGRAM_ALPHA_SIZE", "GL_HISTOGRAM_BLUE_SIZE",
+    "GL_HISTOGRAM_FORMAT", "GL_HISTOGRAM_GREEN_SIZE", "GL_HISTOGRAM_LUMINANCE_SIZE",
+    "GL_HISTOGRAM_RED_SIZE", "GL_HISTOGRAM_SINK", "GL_HISTOGRAM_WIDTH", "GL_MAX",
+    "GL_MAX_3D_TEXTURE_SIZE", "GL_MAX_COLOR_MATRIX_STACK_DEPTH",
+    "GL_MAX_CONVOLUTION_HEIGHT", "GL_MAX_CONVOLUTION_WIDTH", "GL_MAX_ELEMENTS_INDICES",
+    "GL_MAX_ELEMENTS_VERTICES", "GL_MIN", "GL_MINMAX", "GL_MINMAX_FORMAT", "GL_MINMAX_SINK",
+    "GL_ONE_MINUS_CONSTANT_ALPHA", "GL_ONE_MINUS_CONSTANT_COLOR", "GL_PACK_IMAGE_HEIGHT",
+    "GL_PACK_SKIP_IMAGES", "GL_POST_COLOR_MATRIX_ALPHA_BIAS",
+    "GL_POST_COLOR_MATRIX_ALPHA_SCALE", "GL_POST_COLOR_MATRIX_BLUE_BIAS",
+    "GL_POST_COLOR_MATRIX_BLUE_SCALE", "GL_POST_COLOR_MATRIX_COLOR_TABLE",
+    "GL_POST_COLOR_MATRIX_GREEN_BIAS", "GL_POST_COLOR_MATRIX_GREEN_SCALE",
+    "GL_POST_COLOR_MATRIX_RED_BIAS", "GL_POST_COLOR_MATRIX_RED_SCALE",
+    "GL_POST_CONVOLUTION_ALPHA_BIAS", "GL_POST_CONVOLUTION_ALPHA_SCALE",
+    "GL_POST_CONVOLUTION_BLUE_BIAS", "GL_POST_CONVOLUTION_BLUE_SCALE",
+    "GL_POST_CONVOLUTION_COLOR_TABLE", "GL_POST_CONVOLUTION_GREEN_BIAS",
+    "GL_POST_CONVOLUTION_GREEN_SCALE", "GL_POST_CONVOLUTION_RED_BIAS",
+    "GL_POST_CONVOLUTION_RED_SCALE", "GL_PROXY_COLOR_TABLE", "GL_PROXY_HISTOGRAM",
+    "GL_PROXY_POST_COLOR_MATRIX_COLOR_TABLE", "GL_PROXY_POST_CONVOLUTION_COLOR_TABLE",
+    "GL_PROXY_TEXTURE_3D", "GL_REDUCE", "GL_REPLICATE_BORDER", "GL_SEPARABLE_2D",
+    "GL_SMOOTH_LINE_WIDTH_GRANULARITY", "GL_SMOOTH_LINE_WIDTH_RANGE",
+    "GL_SMOOTH_POINT_SIZE_GRANULARITY", "GL_SMOOTH_POINT_SIZE_RANGE", "GL_TABLE_TOO_LARGE",
+    "GL_TEXTURE_3D", "GL_TEXTURE_BASE_LEVEL", "GL_TEXTURE_BINDING_3D", "GL_TEXTURE_DEPTH",
+    "GL_TEXTURE_MAX_LEVEL", "GL_TEXTURE_MAX_LOD", "GL_TEXTURE_MIN_LOD", "GL_TEXTURE_WRAP_R",
+    "GL_UNPACK_IMAGE_HEIGHT", "GL_UNPACK_SKIP_IMAGES", "GL_UNSIGNED_BYTE_2_3_3_REV",
+    "GL_UNSIGNED_BYTE_3_3_2", "GL_UNSIGNED_INT_10_10_10_2",
+    "GL_UNSIGNED_INT_2_10_10_10_REV", "GL_UNSIGNED_INT_8_8_8_8",
+    "GL_UNSIGNED_INT_8_8_8_8_REV", "GL_UNSIGNED_SHORT_1_5_5_5_REV",
+    "GL_UNSIGNED_SHORT_4_4_4_4", "GL_UNSIGNED_SHORT_4_4_4_4_REV",
+    "GL_UNSIGNED_SHORT_5_5_5_1", "GL_UNSIGNED_SHORT_5_6_5", "GL_UNSIGNED_SHORT_5_6_5_REV",
+    "GL_ACTIVE_TEXTURE", "GL_ADD_SIGNED", "GL_CLAMP_TO_BORDER", "GL_CLIENT_ACTIVE_TEXTURE",
+    "GL_COMBINE", "GL_COMBINE_ALPHA", "GL_COMBINE_RGB", "GL_COMPRESSED_ALPHA",
+    "GL_COMPRESSED_INTENSITY", "GL_COMPRESSED_LUMINANCE", "GL_COMPRESSED_LUMINANCE_ALPHA",
+    "GL_COMPRESSED_RGB", "GL_COMPRESSED_RGBA", "GL_COMPRESSED_TEXTURE_FORMATS",
+    "GL_CONSTANT", "GL_DOT3_RGB", "GL_DOT3_RGBA", "GL_INTERPOLATE",
+    "GL_MAX_CUBE_MAP_TEXTURE_SIZE", "GL_MAX_TEXTURE_UNITS", "GL_MULTISAMPLE",
+    "GL_MULTISAMPLE_BIT", "GL_NORMAL_MAP", "GL_NUM_COMPRESSED_TEXTURE_FORMATS",
+    "GL_OPERAND0_ALPHA", "GL_OPERAND0_RGB", "GL_OPERAND1_ALPHA", "GL_OPERAND1_RGB",
+    "GL_OPERAND2_ALPHA", "GL_OPERAND2_RGB", "GL_PREVIOUS", "GL_PRIMARY_COLOR",
+    "GL_PROXY_TEXTURE_CUBE_MAP", "GL_REFLECTION_MAP", "GL_RGB_SCALE", "GL_SAMPLES",
+    "GL_SAMPLE_ALPHA_TO_COVERAGE", "GL_SAMPLE_ALPHA_TO_ONE", "GL_SAMPLE_BUFFERS",
+    "GL_SAMPLE_COVERAGE", "GL_SAMPLE_COVERAGE_INVERT", "GL_SAMPLE_COVERAGE_VALUE",
+    "GL_SOURCE0_ALPHA", "GL_SOURCE0_RGB", "GL_SOURCE1_ALPHA", "GL_SOURCE1_RGB",
+    "GL_SOURCE2_ALPHA", "GL_SOURCE2_RGB", "GL_SRC0_ALPHA", "GL_SRC0_RGB", "GL_SRC1_ALPHA",
+    "GL_SRC1_RGB", "GL_SRC2_ALPHA", "GL_SRC2_RGB", "GL_SUBTRACT", "GL_TEXTURE0",
+    "GL_TEXTURE1", "GL_TEXTURE10", "GL_TEXTURE11", "GL_TEXTURE12", "GL_TEXTURE13",
+    "GL_TEXTURE14", "GL_TEXTURE15", "GL_TEXTURE16", "GL_TEXTURE17", "GL_TEXTURE18",
+    "GL_TEXTURE19", "GL_TEXTURE2", "GL_TEXTURE20", "GL_TEXTURE21", "GL_TEXTURE22",
+    "GL_TEXTURE23", "GL_TEXTURE24", "GL_TEXTURE25", "GL_TEXTURE26", "GL_TEXTURE27",
+    "GL_TEXTURE28", "GL_TEXTURE29", "GL_TEXTURE3", "GL_TEXTURE30", "GL_TEXTURE31",
+    "GL_TEXTURE4", "GL_TEXTURE5", "GL_TEXTURE6", "GL_TEXTURE7", "GL_TEXTURE8",
+    "GL_TEXTURE9", "GL_TEXTURE_BINDING_CUBE_MAP", "GL_TEXTURE_COMPRESSED",
+    "GL_TEXTURE_COMPRESSED_IMAGE_SIZE", "GL_TEXTURE_COMPRESSION_HINT",
+    "GL_TEXTURE_CUBE_MAP", "GL_TEXTURE_CUBE_MAP_NEGATIVE_X",
+    "GL_TEXTURE_CUBE_MAP_NEGATIVE_Y", "GL_TEXTURE_CUBE_MAP_NEGATIVE_Z",
+    "GL_TEXTURE_CUBE_MAP_POSITIVE_X", "GL_TEXTURE_CUBE_MAP_POSITIVE_Y",
+    "GL_TEXTURE_CUBE_MAP_POSITIVE_Z", "GL_TRANSPOSE_COLOR_MATRIX",
+    "GL_TRANSPOSE_MODELVIEW_MATRIX", "GL_TRANSPOSE_PROJECTION_MATRIX",
+    "GL_TRANSPOSE_TEXTURE_MATRIX", "GL_BLEND_DST_ALPHA", "GL_BLEND_DST_RGB",
+    "GL_BLEND_SRC_ALPHA", "GL_BLEND_SRC_RGB", "GL_COLOR_SUM", "GL_COMPARE_R_TO_TEXTURE",
+    "GL_CURRENT_FOG_COORD", "GL_CURRENT_FOG_COORDINATE", "GL_CURRENT_SECONDARY_COLOR",
+    "GL_DECR_WRAP", "GL_DEPTH_COMPONENT16", "GL_DEPTH_COMPONENT24", "GL_DEPTH_COMPONENT32",
+    "GL_DEPTH_TEXTURE_MODE", "GL_FOG_COORD", "GL_FOG_COORDINATE", "GL_FOG_COORDINATE_ARRAY",
+    "GL_FOG_COORDINATE_ARRAY_POINTER", "GL_FOG_COORDINATE_ARRAY_STRIDE",
+    "GL_FOG_COORDINATE_ARRAY_TYPE", "GL_FOG_COORDINATE_SOURCE", "GL_FOG_COORD_ARRAY",
+    "GL_FOG_COORD_ARRAY_POINTER", "GL_FOG_COORD_ARRAY_STRIDE", "GL_FOG_COORD_ARRAY_TYPE",
+    "GL_FOG_COORD_SRC", "GL_FRAGMENT_DEPTH", "GL_GENERATE_MIPMAP",
+    "GL_GENERATE_MIPMAP_HINT", "GL_INCR_WRAP", "GL_MAX_TEXTURE_LOD_BIAS",
+    "GL_MIRRORED_REPEAT", "GL_POINT_DISTANCE_ATTENUATION", "GL_POINT_FADE_THRESHOLD_SIZE",
+    "GL_POINT_SIZE_MAX", "GL_POINT_SIZE_MIN", "GL_SECONDARY_COLOR_ARRAY",
+    "GL_SECONDARY_COLOR_ARRAY_POINTER", "GL_SECONDARY_COLOR_ARRAY_SIZE",
+    "GL_SECONDARY_COLOR_ARRAY_STRIDE", "GL_SECONDARY_COLOR_ARRAY_TYPE",
+    "GL_TEXTURE_COMPARE_FUNC", "GL_TEXTURE_COMPARE_MODE", "GL_TEXTURE_DEPTH_SIZE",
+    "GL_TEXTURE_FILTER_CONTROL", "GL_TEXTURE_LOD_BIAS", "GL_ARRAY_BUFFER",
+    "GL_ARRAY_BUFFER_BINDING", "GL_BUFFER_ACCESS", "GL_BUFFER_MAPPED",
+    "GL_BUFFER_MAP_POINTER", "GL_BUFFER_SIZE", "GL_BUFFER_USAGE",
+    "GL_COLOR_ARRAY_BUFFER_BINDING", "GL_CURRENT_QUERY", "GL_DYNAMIC_COPY",
+    "GL_DYNAMIC_DRAW", "GL_DYNAMIC_READ", "GL_EDGE_FLAG_ARRAY_BUFFER_BINDING",
+    "GL_ELEMENT_ARRAY_BUFFER", "GL_ELEMENT_ARRAY_BUFFER_BINDING",
+    "GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING", "GL_FOG_COORD_ARRAY_BUFFER_BINDING",
+    "GL_INDEX_ARRAY_BUFFER_BINDING", "GL_NORMAL_ARRAY_BUFFER_BINDING",
+    "GL_QUERY_COUNTER_BITS", "GL_QUERY_RESULT", "GL_QUERY_RESULT_AVAILABLE", "GL_READ_ONLY",
+    "GL_READ_WRITE", "GL_SAMPLES_PASSED", "GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING",
+    "GL_STATIC_COPY", "GL_STATIC_DRAW", "GL_STATIC_READ", "GL_STREAM_COPY",
+    "GL_STREAM_DRAW", "GL_STREAM_READ", "GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING",
+    "GL_VERTEX_ARRAY_BUFFER_BINDING", "GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING",
+    "GL_WEIGHT_ARRAY_BUFFER_BINDING", "GL_WRITE_ONLY", "GL_ACTIVE_ATTRIBUTES",
+    "GL_ACTIVE_ATTRIBUTE_MAX_LENGTH", "GL_ACTIVE_UNIFORMS", "GL_ACTIVE_UNIFORM_MAX_LENGTH",
+    "GL_ATTACHED_SHADERS", "GL_BLEND_EQUATION_ALPHA", "GL_BLEND_EQUATION_RGB", "GL_BOOL",
+    "GL_BOOL_VEC2", "GL_BOOL_VEC3", "GL_BOOL_VEC4", "GL_COMPILE_STATUS", "GL_COORD_REPLACE",
+    "GL_CURRENT_PROGRAM", "GL_CURRENT_VERTEX_ATTRIB", "GL_DELETE_STATUS", "GL_DRAW_BUFFER0",
+    "GL_DRAW_BUFFER1", "GL_DRAW_BUFFER10", "GL_DRAW_BUFFER11", "GL_DRAW_BUFFER12",
+    "GL_DRAW_BUFFER13", "GL_DRAW_BUFFER14", "GL_DRAW_BUFFER15", "GL_DRAW_BUFFER2",
+    "GL_DRAW_BUFFER3", "GL_DRAW_BUFFER4", "GL_DRAW_BUFFER5", "GL_DRAW_BUFFER6",
+    "GL_DRAW_BUFFER7", "GL_DRAW_BUFFER8", "GL_DRAW_BUFFER9", "GL_FLOAT_MAT2",
+    "GL_FLOAT_MAT3", "GL_FLOAT_MAT4", "GL_FLOAT_VEC2", "GL_FLOAT_VEC3", "GL_FLOAT_VEC4",
+    "GL_FRAGMENT_SHADER", "GL_FRAGMENT_SHADER_DERIVATIVE_HINT", "GL_INFO_LOG_LENGTH",
+    "GL_INT_VEC2", "GL_INT_VEC3", "GL_INT_VEC4", "GL_LINK_STATUS", "GL_LOWER_LEFT",
+    "GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS", "GL_MAX_DRAW_BUFFERS",
+    "GL_MAX_FRAGMENT_UNIFORM_COMPONENTS", "GL_MAX_TEXTURE_COORDS",
+    "GL_MAX_TEXTURE_IMAGE_UNITS", "GL_MAX_VARYING_FLOATS", "GL_MAX_VERTEX_ATTRIBS",
+    "GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS", "GL_MAX_VERTEX_UNIFORM_COMPONENTS",
+    "GL_OBJECT_ACTIVE_UNIFORMS", "GL_OBJECT_ACTIVE_UNIFORM_MAX_LENGTH",
+    "GL_OBJECT_COMPILE_STATUS", "GL_OBJECT_LINK_STATUS", "GL_POINT_SPRITE",
+    "GL_POINT_SPRITE_COORD_ORIGIN", "GL_SAMPLER_1D", "GL_SAMPLER_1D_SHADOW",
+    "GL_SAMPLER_2D", "GL_SAMPLER_2D_SHADOW", "GL_SAMPLER_3D", "GL_SAMPLER_CUBE",
+    "GL_SHADER_SOURCE_LENGTH", "GL_SHADER_TYPE", "GL_SHADING_LANGUAGE_VERSION",
+    "GL_STENCIL_BACK_FAIL", "GL_STENCIL_BACK_FUNC", "GL_STENCIL_BACK_PASS_DEPTH_FAIL",
+    "GL_STENCIL_BACK_PASS_DEPTH_PASS", "GL_STENCIL_BACK_REF", "GL_STENCIL_BACK_VALUE_MASK",
+    "GL_STENCIL_BACK_WRITEMASK", "GL_VALIDATE_STATUS", "GL_VERTEX_ATTRIB_ARRAY_ENABLED",
+    "GL_VERTEX_ATTRIB_ARRAY_NORMALIZED", "GL_VERTEX_ATTRIB_ARRAY_POINTER",
+    "GL_VERTEX_ATTRIB_ARRAY_SIZE", "GL_VERTEX_ATTRIB_ARRAY_STRIDE",
+    "GL_VERTEX_ATTRIB_ARRAY_TYPE", "GL_VERTEX_PROGRAM_POINT_SIZE",
+    "GL_VERTEX_PROGRAM_TWO_SIDE", "GL_VERTEX_SHADER", "GL_COMPRESSED_SLUMINANCE",
+    "GL_COMPRESSED_SLUMINANCE_ALPHA", "GL_COMPRESSED_SRGB", "GL_COMPRESSED_SRGB_ALPHA",
+    "GL_CURRENT_RASTER_SECONDARY_COLOR", "GL_FLOAT_MAT2x3", "GL_FLOAT_MAT2x4",
+    "GL_FLOAT_MAT3x2", "GL_FLOAT_MAT3x4", "GL_FLOAT_MAT4x2", "GL_FLOAT_MAT4x3",
+    "GL_PIXEL_PACK_BUFFER", "GL_PIXEL_PACK_BUFFER_BINDING", "GL_PIXEL_UNPACK_BUFFER",
+    "GL_PIXEL_UNPACK_BUFFER_BINDING", "GL_SLUMINANCE", "GL_SLUMINANCE8",
+    "GL_SLUMINANCE8_ALPHA8", "GL_SLUMINANCE_ALPHA", "GL_SRGB", "GL_SRGB8",
+    "GL_SRGB8_ALPHA8", "GL_SRGB_ALPHA", "GLError", "glBegin", "glEnd", "glDisable",
+    "glEnable", "glFlush", "glIsEnabled", "glLoadMatrixf", "glMultMatrixf", "glHint",
+    "glGetError", "glGetString", "glReadPixels", "glEdgeFlag", "glEdgeFlagv",
+    "glDrawBuffer", "glReadBuffer", "glLoadTransposeMatrixf", "glMultTransposeMatrixf",
+    "glLoadTransposeMatrixd", "glMultTransposeMatrixd", "glInitGl10VERSION",
+    "glInitGl11VERSION", "glInitGl12VERSION", "glInitGl13VERSION", "glInitGl14VERSION",
+    "glInitGl15VERSION", "glInitGl20VERSION", "glInitGl21VERSION", "glInitImagingARB",
     "glColorMaterial", "glVertex2d", "glVertex2dv", "glVertex2f", "glVertex2fv",
     "glVertex2i", "glVertex2iv", "glVertex2s", "glVertex2sv", "glVertex3d", "glVertex3dv",
     "glVertex3f", "glVertex3fv", "glVertex3i", "glVertex3iv", "glVertex3s", "glVertex3sv",
@@ -1280,7 +3374,8 @@ __all__ = [
     "glTexCoord2iv", "glTexCoord2s", "glTexCoord2sv", "glTexCoord3d", "glTexCoord3dv",
     "glTexCoord3f", "glTexCoord3fv", "glTexCoord3i", "glTexCoord3iv", "glTexCoord3s",
     "glTexCoord3sv", "glTexCoord4d", "glTexCoord4dv", "glTexCoord4f", "glTexCoord4fv",
-    "glTexCoord4i", "glTexCoord4iv", "glTexCoord4s", "glTexCoord4sv", "glMatrixMode",
+    "glTexCoord4i", "glTexCoord4iv", "glTexCoord4s", "glTexCoord4sv", "glRectd", "glRectdv",
+    "glRectf", "glRectfv", "glRecti", "glRectiv", "glRects", "glRectsv", "glMatrixMode",
     "glLoadIdentity", "glPushMatrix", "glPopMatrix", "glTranslatef", "glTranslated",
     "glScalef", "glScaled", "glRotatef", "glRotated", "glFrustum", "glOrtho",
     "glShadeModel", "glPointSize", "glLineWidth", "glPolygonMode", "glCullFace",
@@ -1291,6 +3386,67 @@ __all__ = [
     "glMateriali", "glMaterialiv", "glGetFloatv", "glGetDoublev", "glGetIntegerv",
     "glGetBooleanv", "glGetLightfv", "glGetLightiv", "glGetMaterialfv", "glGetMaterialiv",
     "glGetFloat", "glGetDouble", "glGetInteger", "glGetBoolean", "glLoadMatrixd",
-    "glMultMatrixd",
+    "glMultMatrixd", "glAccum", "glClearAccum", "glIndexd", "glIndexdv", "glIndexf",
+    "glIndexfv", "glIndexi", "glIndexiv", "glIndexs", "glIndexsv", "glIndexub",
+    "glIndexubv", "glIndexMask", "glClearIndex", "glMap1d", "glMap1f", "glMap2d", "glMap2f",
+    "glMapGrid1d", "glMapGrid1f", "glMapGrid2d", "glMapGrid2f", "glEvalCoord1d",
+    "glEvalCoord1dv", "glEvalCoord1f", "glEvalCoord1fv", "glEvalCoord2d", "glEvalCoord2dv",
+    "glEvalCoord2f", "glEvalCoord2fv", "glEvalMesh1", "glEvalMesh2", "glEvalPoint1",
+    "glEvalPoint2", "glGetMapdv", "glGetMapfv", "glGetMapiv", "glRenderMode",
+    "glSelectBuffer", "glFeedbackBuffer", "glPassThrough", "glInitNames", "glLoadName",
+    "glPushName", "glPopName", "glColorTable", "glColorSubTable", "glColorTableParameterfv",
+    "glColorTableParameteriv", "glCopyColorTable", "glCopyColorSubTable", "glGetColorTable",
+    "glGetColorTableParameterfv", "glGetColorTableParameteriv", "glConvolutionFilter1D",
+    "glConvolutionFilter2D", "glConvolutionParameterf", "glConvolutionParameterfv",
+    "glConvolutionParameteri", "glConvolutionParameteriv", "glCopyConvolutionFilter1D",
+    "glCopyConvolutionFilter2D", "glGetConvolutionFilter", "glGetConvolutionParameterfv",
+    "glGetConvolutionParameteriv", "glSeparableFilter2D", "glGetSeparableFilter",
+    "glHistogram", "glGetHistogram", "glGetHistogramParameterfv",
+    "glGetHistogramParameteriv", "glResetHistogram", "glMinmax", "glGetMinmax",
+    "glGetMinmaxParameterfv", "glGetMinmaxParameteriv", "glResetMinmax", "glPixelTransferf",
+    "glPixelTransferi", "glPixelMapfv", "glPixelMapuiv", "glPixelMapusv", "glGetPixelMapfv",
+    "glGetPixelMapuiv", "glGetPixelMapusv", "glGenQueries", "glDeleteQueries", "glIsQuery",
+    "glBeginQuery", "glEndQuery", "glGetQueryiv", "glGetQueryObjectiv",
+    "glGetQueryObjectuiv", "glCreateShader", "glDeleteShader", "glShaderSource",
+    "glCompileShader", "glIsShader", "glGetShaderiv", "glGetShaderInfoLog",
+    "glGetShaderSource", "glCreateProgram", "glDeleteProgram", "glAttachShader",
+    "glDetachShader", "glLinkProgram", "glUseProgram", "glValidateProgram", "glIsProgram",
+    "glGetProgramiv", "glGetProgramInfoLog", "glGetAttachedShaders", "glBindAttribLocation",
+    "glGetAttribLocation", "glGetActiveAttrib", "glGetActiveUniform",
+    "glGetUniformLocation", "glGetUniformfv", "glGetUniformiv", "glUniform1f",
+    "glUniform1fv", "glUniform1i", "glUniform1iv", "glUniform2f", "glUniform2fv",
+    "glUniform2i", "glUniform2iv", "glUniform3f", "glUniform3fv", "glUniform3i",
+    "glUniform3iv", "glUniform4f", "glUniform4fv", "glUniform4i", "glUniform4iv",
+    "glUniformMatrix2fv", "glUniformMatrix3fv", "glUniformMatrix4fv",
+    "glUniformMatrix2x3fv", "glUniformMatrix3x2fv", "glUniformMatrix2x4fv",
+    "glUniformMatrix4x2fv", "glUniformMatrix3x4fv", "glUniformMatrix4x3fv",
+    "glVertexAttrib1d", "glVertexAttrib1dv", "glVertexAttrib1f", "glVertexAttrib1fv",
+    "glVertexAttrib1s", "glVertexAttrib1sv", "glVertexAttrib2d", "glVertexAttrib2dv",
+    "glVertexAttrib2f", "glVertexAttrib2fv", "glVertexAttrib2s", "glVertexAttrib2sv",
+    "glVertexAttrib3d", "glVertexAttrib3dv", "glVertexAttrib3f", "glVertexAttrib3fv",
+    "glVertexAttrib3s", "glVertexAttrib3sv", "glVertexAttrib4d", "glVertexAttrib4dv",
+    "glVertexAttrib4f", "glVertexAttrib4fv", "glVertexAttrib4s", "glVertexAttrib4sv",
+    "glVertexAttrib4bv", "glVertexAttrib4iv", "glVertexAttrib4ubv", "glVertexAttrib4uiv",
+    "glVertexAttrib4usv", "glVertexAttrib4Nbv", "glVertexAttrib4Niv", "glVertexAttrib4Nsv",
+    "glVertexAttrib4Nubv", "glVertexAttrib4Nuiv", "glVertexAttrib4Nusv",
+    "glVertexAttrib4Nub", "glEnableVertexAttribArray", "glDisableVertexAttribArray",
+    "glGetVertexAttribdv", "glGetVertexAttribfv", "glGetVertexAttribiv", "glDrawBuffers",
+    "glSecondaryColor3b", "glSecondaryColor3bv", "glSecondaryColor3d",
+    "glSecondaryColor3dv", "glSecondaryColor3f", "glSecondaryColor3fv",
+    "glSecondaryColor3i", "glSecondaryColor3iv", "glSecondaryColor3s",
+    "glSecondaryColor3sv", "glSecondaryColor3ub", "glSecondaryColor3ubv",
+    "glSecondaryColor3ui", "glSecondaryColor3uiv", "glSecondaryColor3us",
+    "glSecondaryColor3usv", "glSampleCoverage", "glPointParameterf", "glPointParameterfv",
+    "glPointParameteri", "glPointParameteriv", "glRasterPos2d", "glRasterPos2dv",
+    "glRasterPos2f", "glRasterPos2fv", "glRasterPos2i", "glRasterPos2iv", "glRasterPos2s",
+    "glRasterPos2sv", "glRasterPos3d", "glRasterPos3dv", "glRasterPos3f", "glRasterPos3fv",
+    "glRasterPos3i", "glRasterPos3iv", "glRasterPos3s", "glRasterPos3sv", "glRasterPos4d",
+    "glRasterPos4dv", "glRasterPos4f", "glRasterPos4fv", "glRasterPos4i", "glRasterPos4iv",
+    "glRasterPos4s", "glRasterPos4sv", "glWindowPos2d", "glWindowPos2dv", "glWindowPos2f",
+    "glWindowPos2fv", "glWindowPos2i", "glWindowPos2iv", "glWindowPos2s", "glWindowPos2sv",
+    "glWindowPos3d", "glWindowPos3dv", "glWindowPos3f", "glWindowPos3fv", "glWindowPos3i",
+    "glWindowPos3iv", "glWindowPos3s", "glWindowPos3sv", "glBitmap", "glDrawPixels",
+    "glCopyPixels", "glPixelZoom", "glPushAttrib", "glPopAttrib", "glPushClientAttrib",
+    "glPopClientAttrib",
 ]
 # ---- end of generated region (names) ----

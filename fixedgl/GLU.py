@@ -26,6 +26,145 @@ GLU_INVALID_VALUE = 0x18a25
 GLU_OUT_OF_MEMORY = 0x18a26
 GLU_FALSE = 0x0000
 GLU_TRUE = 0x0001
+GLU_AUTO_LOAD_MATRIX = 0x18768
+GLU_BEGIN = 0x18704
+GLU_CCW = 0x18719
+GLU_CULLING = 0x18769
+GLU_CW = 0x18718
+GLU_DISPLAY_MODE = 0x1876c
+GLU_DOMAIN_DISTANCE = 0x18779
+GLU_EDGE_FLAG = 0x18708
+GLU_END = 0x18706
+GLU_ERROR = 0x18707
+GLU_EXTENSIONS = 0x189c1
+GLU_EXTERIOR = 0x1871b
+GLU_INCOMPATIBLE_GL_VERSION = 0x18a27
+GLU_INTERIOR = 0x1871a
+GLU_INVALID_OPERATION = 0x18a28
+GLU_MAP1_TRIM_2 = 0x18772
+GLU_MAP1_TRIM_3 = 0x18773
+GLU_NURBS_BEGIN = 0x18744
+GLU_NURBS_BEGIN_DATA = 0x1874a
+GLU_NURBS_BEGIN_DATA_EXT = 0x1874a
+GLU_NURBS_BEGIN_EXT = 0x18744
+GLU_NURBS_COLOR = 0x18747
+GLU_NURBS_COLOR_DATA = 0x1874d
+GLU_NURBS_COLOR_DATA_EXT = 0x1874d
+GLU_NURBS_COLOR_EXT = 0x18747
+GLU_NURBS_END = 0x18749
+GLU_NURBS_END_DATA = 0x1874f
+GLU_NURBS_END_DATA_EXT = 0x1874f
+GLU_NURBS_END_EXT = 0x18749
+GLU_NURBS_ERROR = 0x18707
+GLU_NURBS_ERROR1 = 0x1879b
+GLU_NURBS_ERROR10 = 0x187a4
+GLU_NURBS_ERROR11 = 0x187a5
+GLU_NURBS_ERROR12 = 0x187a6
+GLU_NURBS_ERROR13 = 0x187a7
+GLU_NURBS_ERROR14 = 0x187a8
+GLU_NURBS_ERROR15 = 0x187a9
+GLU_NURBS_ERROR16 = 0x187aa
+GLU_NURBS_ERROR17 = 0x187ab
+GLU_NURBS_ERROR18 = 0x187ac
+GLU_NURBS_ERROR19 = 0x187ad
+GLU_NURBS_ERROR2 = 0x1879c
+GLU_NURBS_ERROR20 = 0x187ae
+GLU_NURBS_ERROR21 = 0x187af
+GLU_NURBS_ERROR22 = 0x187b0
+GLU_NURBS_ERROR23 = 0x187b1
+GLU_NURBS_ERROR24 = 0x187b2
+GLU_NURBS_ERROR25 = 0x187b3
+GLU_NURBS_ERROR26 = 0x187b4
+GLU_NURBS_ERROR27 = 0x187b5
+GLU_NURBS_ERROR28 = 0x187b6
+GLU_NURBS_ERROR29 = 0x187b7
+GLU_NURBS_ERROR3 = 0x1879d
+GLU_NURBS_ERROR30 = 0x187b8
+GLU_NURBS_ERROR31 = 0x187b9
+GLU_NURBS_ERROR32 = 0x187ba
+GLU_NURBS_ERROR33 = 0x187bb
+GLU_NURBS_ERROR34 = 0x187bc
+GLU_NURBS_ERROR35 = 0x187bd
+GLU_NURBS_ERROR36 = 0x187be
+GLU_NURBS_ERROR37 = 0x187bf
+GLU_NURBS_ERROR4 = 0x1879e
+GLU_NURBS_ERROR5 = 0x1879f
+GLU_NURBS_ERROR6 = 0x187a0
+GLU_NURBS_ERROR7 = 0x187a1
+GLU_NURBS_ERROR8 = 0x187a2
+GLU_NURBS_ERROR9 = 0x187a3
+GLU_NURBS_MODE = 0x18740
+GLU_NURBS_MODE_EXT = 0x18740
+GLU_NURBS_NORMAL = 0x18746
+GLU_NURBS_NORMAL_DATA = 0x1874c
+GLU_NURBS_NORMAL_DATA_EXT = 0x1874c
+GLU_NURBS_NORMAL_EXT = 0x18746
+GLU_NURBS_RENDERER = 0x18742
+GLU_NURBS_RENDERER_EXT = 0x18742
+GLU_NURBS_TESSELLATOR = 0x18741
+GLU_NURBS_TESSELLATOR_EXT = 0x18741
+GLU_NURBS_TEXTURE_COORD = 0x18748
+GLU_NURBS_TEXTURE_COORD_DATA = 0x1874e
+GLU_NURBS_TEX_COORD_DATA_EXT = 0x1874e
+GLU_NURBS_TEX_COORD_EXT = 0x18748
+GLU_NURBS_VERTEX = 0x18745
+GLU_NURBS_VERTEX_DATA = 0x1874b
+GLU_NURBS_VERTEX_DATA_EXT = 0x1874b
+GLU_NURBS_VERTEX_EXT = 0x18745
+GLU_OBJECT_PARAMETRIC_ERROR = 0x18770
+GLU_OBJECT_PARAMETRIC_ERROR_EXT = 0x18770
+GLU_OBJECT_PATH_LENGTH = 0x18771
+GLU_OBJECT_PATH_LENGTH_EXT = 0x18771
+GLU_OUTLINE_PATCH = 0x18791
+GLU_OUTLINE_POLYGON = 0x18790
+GLU_PARAMETRIC_ERROR = 0x18778
+GLU_PARAMETRIC_TOLERANCE = 0x1876a
+GLU_PATH_LENGTH = 0x18777
+GLU_SAMPLING_METHOD = 0x1876d
+GLU_SAMPLING_TOLERANCE = 0x1876b
+GLU_TESS_BEGIN = 0x18704
+GLU_TESS_BEGIN_DATA = 0x1870a
+GLU_TESS_BOUNDARY_ONLY = 0x1872d
+GLU_TESS_COMBINE = 0x18709
+GLU_TESS_COMBINE_DATA = 0x1870f
+GLU_TESS_COORD_TOO_LARGE = 0x1873b
+GLU_TESS_EDGE_FLAG = 0x18708
+GLU_TESS_EDGE_FLAG_DATA = 0x1870e
+GLU_TESS_END = 0x18706
+GLU_TESS_END_DATA = 0x1870c
+GLU_TESS_ERROR = 0x18707
+GLU_TESS_ERROR1 = 0x18737
+GLU_TESS_ERROR2 = 0x18738
+GLU_TESS_ERROR3 = 0x18739
+GLU_TESS_ERROR4 = 0x1873a
+GLU_TESS_ERROR5 = 0x1873b
+GLU_TESS_ERROR6 = 0x1873c
+GLU_TESS_ERROR7 = 0x1873d
+GLU_TESS_ERROR8 = 0x1873e
+GLU_TESS_ERROR_DATA = 0x1870d
+GLU_TESS_MAX_COORD = 1e+150
+GLU_TESS_MISSING_BEGIN_CONTOUR = 0x18738
+GLU_TESS_MISSING_BEGIN_POLYGON = 0x18737
+GLU_TESS_MISSING_END_CONTOUR = 0x1873a
+GLU_TESS_MISSING_END_POLYGON = 0x18739
+GLU_TESS_NEED_COMBINE_CALLBACK = 0x1873c
+GLU_TESS_TOLERANCE = 0x1872e
+GLU_TESS_VERTEX = 0x18705
+GLU_TESS_VERTEX_DATA = 0x1870b
+GLU_TESS_WINDING_ABS_GEQ_TWO = 0x18726
+GLU_TESS_WINDING_NEGATIVE = 0x18725
+GLU_TESS_WINDING_NONZERO = 0x18723
+GLU_TESS_WINDING_ODD = 0x18722
+GLU_TESS_WINDING_POSITIVE = 0x18724
+GLU_TESS_WINDING_RULE = 0x1872c
+GLU_UNKNOWN = 0x1871c
+GLU_U_STEP = 0x1876e
+GLU_VERSION = 0x189c0
+GLU_VERSION_1_1 = 0x0001
+GLU_VERSION_1_2 = 0x0001
+GLU_VERSION_1_3 = 0x0001
+GLU_VERTEX = 0x18705
+GLU_V_STEP = 0x1876f
 # ---- end of generated region (constants) ----
 
 
@@ -76,11 +215,73 @@ def gluUnProject(winX, winY, winZ, model=None, proj=None, view=None):
     return _result(_mx.glu_unproject((winX, winY, winZ), *_matrices(model, proj, view)))
 
 
+def gluUnProject4(winX, winY, winZ, clipW, model=None, proj=None, view=None, nearVal=0.0, farVal=1.0):
+    """(objX, objY, objZ, objW), as libGLU: not divided by w."""
+    model, proj, view = _matrices(model, proj, view)
+    inv = _mx._glu_invert(proj.astype(np.float64) @ model.astype(np.float64))
+    if inv is None:
+        return _result(None)
+    with np.errstate(all="ignore"):
+        v = np.array([(winX - view[0]) / view[2], (winY - view[1]) / view[3],
+                      (winZ - nearVal) / (farVal - nearVal), clipW], dtype=np.float64)
+        v[:3] = v[:3] * 2 - 1
+        v = inv @ v
+    return _result(None if v[3] == 0.0 else v)
+
+
+def gluPickMatrix(x, y, delX, delY, viewport=None):
+    """As libGLU: a translate and a scale (in float) onto the current matrix; nothing for a
+    non-positive size."""
+    if delX <= 0 or delY <= 0:
+        return
+    vp = _gl.glGetIntegerv(_gl.GL_VIEWPORT) if viewport is None else viewport
+    vp = [float(c) for c in np.asarray(vp).reshape(-1)[:4]]
+    _gl.glTranslatef((vp[2] - 2 * (x - vp[0])) / delX, (vp[3] - 2 * (y - vp[1])) / delY, 0)
+    _gl.glScalef(vp[2] / delX, vp[3] / delY, 1.0)
+
+
+# ---- strings and errors, as libGLU's
+
+_ERROR_STRINGS = {
+    0: "no error", 0x0500: "invalid enumerant", 0x0501: "invalid value", 0x0502: "invalid operation",
+    0x0503: "stack overflow", 0x0504: "stack underflow", 0x0505: "out of memory",
+    100900: "invalid enumerant", 100901: "invalid value", 100902: "out of memory",
+    100903: "incompatible gl version", 100904: "invalid operation",
+}
+
+
+def gluErrorString(errCode):
+    s = _ERROR_STRINGS.get(int(errCode))
+    return None if s is None else s.encode()
+
+
+_STRINGS = {100800: b"1.3", 100801: b"GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess "}
+
+
+def gluGetString(name):
+    """GLU_VERSION and GLU_EXTENSIONS as libGLU's (its tessellator and NURBS raise NotSupported)."""
+    return _STRINGS.get(int(name))
+
+
+def gluCheckExtension(extName, extString):
+    """True when extName is one of extString's space-separated names."""
+    as_bytes = lambda s: s.encode() if isinstance(s, str) else bytes(s or b"")
+    return as_bytes(extName) in as_bytes(extString).split()
+
+
 # ---- shapes: GLU quadrics, built as libGLU builds them and cached in GPU buffers
 
 
 def gluNewQuadric():
     return _shapes.Quadric()
+
+
+def gluQuadricCallback(quad, which, func):
+    """libGLU calls a quadric's GLU_ERROR callback for a bad draw style, normals or orientation;
+    fixedgl's quadric calls raise GLError instead, so the callback is kept but not called."""
+    if which != GLU_ERROR:
+        return
+    quad.error_callback = func
 
 
 def gluDeleteQuadric(quad):
@@ -169,13 +370,188 @@ def gluPartialDisk(quad, inner, outer, slices, loops, start, sweep):
 # ---- end of generated region (entry points) ----
 
 
+# ---- generated by scripts/generate_api.py: do not edit this region (not supported) ----
+def gluNewTess(*args):
+    _errors.not_supported('gluNewTess', 'the GLU tessellator')
+
+
+def gluDeleteTess(*args):
+    _errors.not_supported('gluDeleteTess', 'the GLU tessellator')
+
+
+def gluTessBeginPolygon(*args):
+    _errors.not_supported('gluTessBeginPolygon', 'the GLU tessellator')
+
+
+def gluTessEndPolygon(*args):
+    _errors.not_supported('gluTessEndPolygon', 'the GLU tessellator')
+
+
+def gluTessBeginContour(*args):
+    _errors.not_supported('gluTessBeginContour', 'the GLU tessellator')
+
+
+def gluTessEndContour(*args):
+    _errors.not_supported('gluTessEndContour', 'the GLU tessellator')
+
+
+def gluTessVertex(*args):
+    _errors.not_supported('gluTessVertex', 'the GLU tessellator')
+
+
+def gluTessCallback(*args):
+    _errors.not_supported('gluTessCallback', 'the GLU tessellator')
+
+
+def gluTessProperty(*args):
+    _errors.not_supported('gluTessProperty', 'the GLU tessellator')
+
+
+def gluGetTessProperty(*args):
+    _errors.not_supported('gluGetTessProperty', 'the GLU tessellator')
+
+
+def gluTessNormal(*args):
+    _errors.not_supported('gluTessNormal', 'the GLU tessellator')
+
+
+def gluBeginPolygon(*args):
+    _errors.not_supported('gluBeginPolygon', 'the GLU tessellator')
+
+
+def gluEndPolygon(*args):
+    _errors.not_supported('gluEndPolygon', 'the GLU tessellator')
+
+
+def gluNextContour(*args):
+    _errors.not_supported('gluNextContour', 'the GLU tessellator')
+
+
+def gluNewNurbsRenderer(*args):
+    _errors.not_supported('gluNewNurbsRenderer', 'GLU NURBS')
+
+
+def gluDeleteNurbsRenderer(*args):
+    _errors.not_supported('gluDeleteNurbsRenderer', 'GLU NURBS')
+
+
+def gluBeginCurve(*args):
+    _errors.not_supported('gluBeginCurve', 'GLU NURBS')
+
+
+def gluEndCurve(*args):
+    _errors.not_supported('gluEndCurve', 'GLU NURBS')
+
+
+def gluBeginSurface(*args):
+    _errors.not_supported('gluBeginSurface', 'GLU NURBS')
+
+
+def gluEndSurface(*args):
+    _errors.not_supported('gluEndSurface', 'GLU NURBS')
+
+
+def gluBeginTrim(*args):
+    _errors.not_supported('gluBeginTrim', 'GLU NURBS')
+
+
+def gluEndTrim(*args):
+    _errors.not_supported('gluEndTrim', 'GLU NURBS')
+
+
+def gluNurbsCurve(*args):
+    _errors.not_supported('gluNurbsCurve', 'GLU NURBS')
+
+
+def gluNurbsSurface(*args):
+    _errors.not_supported('gluNurbsSurface', 'GLU NURBS')
+
+
+def gluPwlCurve(*args):
+    _errors.not_supported('gluPwlCurve', 'GLU NURBS')
+
+
+def gluNurbsProperty(*args):
+    _errors.not_supported('gluNurbsProperty', 'GLU NURBS')
+
+
+def gluGetNurbsProperty(*args):
+    _errors.not_supported('gluGetNurbsProperty', 'GLU NURBS')
+
+
+def gluNurbsCallback(*args):
+    _errors.not_supported('gluNurbsCallback', 'GLU NURBS')
+
+
+def gluNurbsCallbackData(*args):
+    _errors.not_supported('gluNurbsCallbackData', 'GLU NURBS')
+
+
+def gluNurbsCallbackDataEXT(*args):
+    _errors.not_supported('gluNurbsCallbackDataEXT', 'GLU NURBS')
+
+
+def gluLoadSamplingMatrices(*args):
+    _errors.not_supported('gluLoadSamplingMatrices', 'GLU NURBS')
+# ---- end of generated region (not supported) ----
+
+
 # ---- generated by scripts/generate_api.py: do not edit this region (names) ----
 __all__ = [
     "GLU_SMOOTH", "GLU_FLAT", "GLU_NONE", "GLU_POINT", "GLU_LINE", "GLU_FILL",
     "GLU_SILHOUETTE", "GLU_OUTSIDE", "GLU_INSIDE", "GLU_INVALID_ENUM", "GLU_INVALID_VALUE",
-    "GLU_OUT_OF_MEMORY", "GLU_FALSE", "GLU_TRUE", "gluLookAt", "gluPerspective",
-    "gluOrtho2D", "gluProject", "gluUnProject", "gluNewQuadric", "gluDeleteQuadric",
-    "gluQuadricDrawStyle", "gluQuadricNormals", "gluQuadricOrientation",
-    "gluQuadricTexture", "gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk",
+    "GLU_OUT_OF_MEMORY", "GLU_FALSE", "GLU_TRUE", "GLU_AUTO_LOAD_MATRIX", "GLU_BEGIN",
+    "GLU_CCW", "GLU_CULLING", "GLU_CW", "GLU_DISPLAY_MODE", "GLU_DOMAIN_DISTANCE",
+    "GLU_EDGE_FLAG", "GLU_END", "GLU_ERROR", "GLU_EXTENSIONS", "GLU_EXTERIOR",
+    "GLU_INCOMPATIBLE_GL_VERSION", "GLU_INTERIOR", "GLU_INVALID_OPERATION",
+    "GLU_MAP1_TRIM_2", "GLU_MAP1_TRIM_3", "GLU_NURBS_BEGIN", "GLU_NURBS_BEGIN_DATA",
+    "GLU_NURBS_BEGIN_DATA_EXT", "GLU_NURBS_BEGIN_EXT", "GLU_NURBS_COLOR",
+    "GLU_NURBS_COLOR_DATA", "GLU_NURBS_COLOR_DATA_EXT", "GLU_NURBS_COLOR_EXT",
+    "GLU_NURBS_END", "GLU_NURBS_END_DATA", "GLU_NURBS_END_DATA_EXT", "GLU_NURBS_END_EXT",
+    "GLU_NURBS_ERROR", "GLU_NURBS_ERROR1", "GLU_NURBS_ERROR10", "GLU_NURBS_ERROR11",
+    "GLU_NURBS_ERROR12", "GLU_NURBS_ERROR13", "GLU_NURBS_ERROR14", "GLU_NURBS_ERROR15",
+    "GLU_NURBS_ERROR16", "GLU_NURBS_ERROR17", "GLU_NURBS_ERROR18", "GLU_NURBS_ERROR19",
+    "GLU_NURBS_ERROR2", "GLU_NURBS_ERROR20", "GLU_NURBS_ERROR21", "GLU_NURBS_ERROR22",
+    "GLU_NURBS_ERROR23", "GLU_NURBS_ERROR24", "GLU_NURBS_ERROR25", "GLU_NURBS_ERROR26",
+    "GLU_NURBS_ERROR27", "GLU_NURBS_ERROR28", "GLU_NURBS_ERROR29", "GLU_NURBS_ERROR3",
+    "GLU_NURBS_ERROR30", "GLU_NURBS_ERROR31", "GLU_NURBS_ERROR32", "GLU_NURBS_ERROR33",
+    "GLU_NURBS_ERROR34", "GLU_NURBS_ERROR35", "GLU_NURBS_ERROR36", "GLU_NURBS_ERROR37",
+    "GLU_NURBS_ERROR4", "GLU_NURBS_ERROR5", "GLU_NURBS_ERROR6", "GLU_NURBS_ERROR7",
+    "GLU_NURBS_ERROR8", "GLU_NURBS_ERROR9", "GLU_NURBS_MODE", "GLU_NURBS_MODE_EXT",
+    "GLU_NURBS_NORMAL", "GLU_NURBS_NORMAL_DATA", "GLU_NURBS_NORMAL_DATA_EXT",
+    "GLU_NURBS_NORMAL_EXT", "GLU_NURBS_RENDERER", "GLU_NURBS_RENDERER_EXT",
+    "GLU_NURBS_TESSELLATOR", "GLU_NURBS_TESSELLATOR_EXT", "GLU_NURBS_TEXTURE_COORD",
+    "GLU_NURBS_TEXTURE_COORD_DATA", "GLU_NURBS_TEX_COORD_DATA_EXT",
+    "GLU_NURBS_TEX_COORD_EXT", "GLU_NURBS_VERTEX", "GLU_NURBS_VERTEX_DATA",
+    "GLU_NURBS_VERTEX_DATA_EXT", "GLU_NURBS_VERTEX_EXT", "GLU_OBJECT_PARAMETRIC_ERROR",
+    "GLU_OBJECT_PARAMETRIC_ERROR_EXT", "GLU_OBJECT_PATH_LENGTH",
+    "GLU_OBJECT_PATH_LENGTH_EXT", "GLU_OUTLINE_PATCH", "GLU_OUTLINE_POLYGON",
+    "GLU_PARAMETRIC_ERROR", "GLU_PARAMETRIC_TOLERANCE", "GLU_PATH_LENGTH",
+    "GLU_SAMPLING_METHOD", "GLU_SAMPLING_TOLERANCE", "GLU_TESS_BEGIN",
+    "GLU_TESS_BEGIN_DATA", "GLU_TESS_BOUNDARY_ONLY", "GLU_TESS_COMBINE",
+    "GLU_TESS_COMBINE_DATA", "GLU_TESS_COORD_TOO_LARGE", "GLU_TESS_EDGE_FLAG",
+    "GLU_TESS_EDGE_FLAG_DATA", "GLU_TESS_END", "GLU_TESS_END_DATA", "GLU_TESS_ERROR",
+    "GLU_TESS_ERROR1", "GLU_TESS_ERROR2", "GLU_TESS_ERROR3", "GLU_TESS_ERROR4",
+    "GLU_TESS_ERROR5", "GLU_TESS_ERROR6", "GLU_TESS_ERROR7", "GLU_TESS_ERROR8",
+    "GLU_TESS_ERROR_DATA", "GLU_TESS_MAX_COORD", "GLU_TESS_MISSING_BEGIN_CONTOUR",
+    "GLU_TESS_MISSING_BEGIN_POLYGON", "GLU_TESS_MISSING_END_CONTOUR",
+    "GLU_TESS_MISSING_END_POLYGON", "GLU_TESS_NEED_COMBINE_CALLBACK", "GLU_TESS_TOLERANCE",
+    "GLU_TESS_VERTEX", "GLU_TESS_VERTEX_DATA", "GLU_TESS_WINDING_ABS_GEQ_TWO",
+    "GLU_TESS_WINDING_NEGATIVE", "GLU_TESS_WINDING_NONZERO", "GLU_TESS_WINDING_ODD",
+    "GLU_TESS_WINDING_POSITIVE", "GLU_TESS_WINDING_RULE", "GLU_UNKNOWN", "GLU_U_STEP",
+    "GLU_VERSION", "GLU_VERSION_1_1", "GLU_VERSION_1_2", "GLU_VERSION_1_3", "GLU_VERTEX",
+    "GLU_V_STEP", "gluLookAt", "gluPerspective", "gluOrtho2D", "gluProject", "gluUnProject",
+    "gluUnProject4", "gluPickMatrix", "gluErrorString", "gluGetString", "gluCheckExtension",
+    "gluNewQuadric", "gluQuadricCallback", "gluDeleteQuadric", "gluQuadricDrawStyle",
+    "gluQuadricNormals", "gluQuadricOrientation", "gluQuadricTexture", "gluSphere",
+    "gluCylinder", "gluDisk", "gluPartialDisk", "gluNewTess", "gluDeleteTess",
+    "gluTessBeginPolygon", "gluTessEndPolygon", "gluTessBeginContour", "gluTessEndContour",
+    "gluTessVertex", "gluTessCallback", "gluTessProperty", "gluGetTessProperty",
+    "gluTessNormal", "gluBeginPolygon", "gluEndPolygon", "gluNextContour",
+    "gluNewNurbsRenderer", "gluDeleteNurbsRenderer", "gluBeginCurve", "gluEndCurve",
+    "gluBeginSurface", "gluEndSurface", "gluBeginTrim", "gluEndTrim", "gluNurbsCurve",
+    "gluNurbsSurface", "gluPwlCurve", "gluNurbsProperty", "gluGetNurbsProperty",
+    "gluNurbsCallback", "gluNurbsCallbackData", "gluNurbsCallbackDataEXT",
+    "gluLoadSamplingMatrices",
 ]
 # ---- end of generated region (names) ----

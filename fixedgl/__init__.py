@@ -5,7 +5,7 @@ lighting, GLU and GLUT) on modern OpenGL through moderngl, headless or in a wind
 """
 ERROR_CHECKING = True   # as PyOpenGL's OpenGL.ERROR_CHECKING
 
-from .errors import Error as Error, GLError as GLError  # noqa: E402
+from .errors import Error as Error, GLError as GLError, NotSupported as NotSupported  # noqa: E402
 from .GL import *  # noqa: E402,F401,F403
 from .GLU import *  # noqa: E402,F401,F403
 from .GLUT import *  # noqa: E402,F401,F403

@@ -5,6 +5,14 @@ class Error(Exception):
     """An environment fault: no GL, no display, a missing driver. The message names the fix."""
 
 
+class NotSupported(Error):
+    """An entry point or capability fixedgl does not implement; the message names the feature."""
+
+
+def not_supported(name, feature):
+    raise NotSupported(f"{name}: {feature} is not supported by fixedgl")
+
+
 class GLError(Error):
     """A GL call set an error code (raised while fixedgl.ERROR_CHECKING is on).
 

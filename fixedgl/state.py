@@ -33,8 +33,54 @@ CAPS = {GL[n]: d for n, d in [
 for _i in range(8):
     CAPS[GL["GL_LIGHT0"] + _i] = False
 
+# ---- capabilities fixedgl does not draw: glEnable of one raises fixedgl.NotSupported
+# naming it (glDisable and glIsEnabled work). Each branch that draws one deletes its line.
+UNDRAWN_CAPS = {GL[n]: what for names, what in [
+    ("GL_FOG", "fog"),
+    ("GL_TEXTURE_1D GL_TEXTURE_2D GL_TEXTURE_3D GL_TEXTURE_CUBE_MAP", "textures"),
+    ("GL_TEXTURE_GEN_S GL_TEXTURE_GEN_T GL_TEXTURE_GEN_R GL_TEXTURE_GEN_Q", "texture coordinate generation"),
+    ("GL_BLEND", "blending"),
+    ("GL_ALPHA_TEST", "the alpha test"),
+    ("GL_STENCIL_TEST", "the stencil test"),
+    ("GL_LINE_STIPPLE", "line stipple"),
+    ("GL_POLYGON_STIPPLE", "polygon stipple"),
+    (" ".join(f"GL_CLIP_PLANE{i}" for i in range(6)), "clip planes"),
+    ("GL_COLOR_LOGIC_OP", "logic ops"),
+    ("GL_POINT_SMOOTH GL_LINE_SMOOTH GL_POLYGON_SMOOTH", "antialiasing (GL_*_SMOOTH)"),
+    # features no branch implements yet
+    ("GL_INDEX_LOGIC_OP", "colour-index mode"),
+    ("GL_COLOR_SUM", "secondary colour (GL_COLOR_SUM)"),
+    ("GL_AUTO_NORMAL " + " ".join(f"GL_MAP{d}_{m}" for d in (1, 2) for m in (
+        "COLOR_4", "INDEX", "NORMAL", "TEXTURE_COORD_1", "TEXTURE_COORD_2", "TEXTURE_COORD_3",
+        "TEXTURE_COORD_4", "VERTEX_3", "VERTEX_4")), "evaluators"),
+    ("GL_POINT_SPRITE", "point sprites"),
+    ("GL_VERTEX_PROGRAM_POINT_SIZE GL_VERTEX_PROGRAM_TWO_SIDE", "GLSL shader programs"),
+    ("GL_SAMPLE_ALPHA_TO_COVERAGE GL_SAMPLE_ALPHA_TO_ONE GL_SAMPLE_COVERAGE", "multisample coverage"),
+] for n in names.split()}
+# accepted: GL_MULTISAMPLE (on by default; there is no multisample buffer, as on Mesa's
+# pbuffer), and the polygon-offset enables (offsets are 0 until glPolygonOffset exists)
+CAPS.update({c: False for c in UNDRAWN_CAPS})
+CAPS[GL["GL_MULTISAMPLE"]] = True
+# client-state capabilities: glIsEnabled answers them, glEnable does not take them
+CLIENT_CAPS = {GL[n] for n in ("GL_VERTEX_ARRAY", "GL_NORMAL_ARRAY", "GL_COLOR_ARRAY", "GL_INDEX_ARRAY",
+                               "GL_TEXTURE_COORD_ARRAY", "GL_EDGE_FLAG_ARRAY", "GL_FOG_COORD_ARRAY",
+                               "GL_SECONDARY_COLOR_ARRAY")}
+
+HINTS = tuple(GL[n] for n in (
+    "GL_PERSPECTIVE_CORRECTION_HINT", "GL_POINT_SMOOTH_HINT", "GL_LINE_SMOOTH_HINT", "GL_POLYGON_SMOOTH_HINT",
+    "GL_FOG_HINT", "GL_GENERATE_MIPMAP_HINT", "GL_TEXTURE_COMPRESSION_HINT", "GL_FRAGMENT_SHADER_DERIVATIVE_HINT"))
+HINT_MODES = {GL["GL_DONT_CARE"], GL["GL_FASTEST"], GL["GL_NICEST"]}
 DEPTH_FUNCS = {GL[n] for n in ("GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "GL_GREATER",
                                "GL_NOTEQUAL", "GL_GEQUAL", "GL_ALWAYS")}
+# Mesa, on a window with a front and a back left buffer (no stereo, no aux buffers):
+# these name buffers it has; other buffer names give GL_INVALID_OPERATION, non-names GL_INVALID_ENUM
+_BUF = {n: GL[n] for n in ("GL_NONE", "GL_FRONT_LEFT", "GL_FRONT_RIGHT", "GL_BACK_LEFT", "GL_BACK_RIGHT",
+                            "GL_FRONT", "GL_BACK", "GL_LEFT", "GL_RIGHT", "GL_FRONT_AND_BACK",
+                            "GL_AUX0", "GL_AUX1", "GL_AUX2", "GL_AUX3")}
+ALL_BUFFERS = set(_BUF.values())
+DRAW_BUFFERS = {_BUF[n] for n in ("GL_NONE", "GL_FRONT_LEFT", "GL_BACK_LEFT", "GL_FRONT", "GL_BACK",
+                                  "GL_LEFT", "GL_FRONT_AND_BACK")}
+READ_BUFFERS = {_BUF[n] for n in ("GL_FRONT_LEFT", "GL_BACK_LEFT", "GL_FRONT", "GL_BACK", "GL_LEFT")}
 FACES = {GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"]}
 POLY_MODES = {GL["GL_POINT"], GL["GL_LINE"], GL["GL_FILL"]}
 BATCH_LIMIT = 1 << 20      # vertices; a larger batch is drawn at the next glEnd
@@ -88,6 +134,10 @@ class State:
         self.scissor = (0, 0, width, height)
         self.version = 0                # bumped by each change to the raster state
         self.bits = {"depth": 24, "stencil": 0, "double": False}   # the framebuffer's, set by the context
+        self.hints = dict.fromkeys(HINTS, GL["GL_DONT_CARE"])
+        self.edge_flag = True
+        self.draw_buffer = GL["GL_BACK"]     # as Mesa's pbuffer and double-buffered windows
+        self.read_buffer = GL["GL_FRONT"]
 
     # ---- errors ---------------------------------------------------------
 
@@ -176,6 +226,10 @@ class State:
             return self.fail(E_ENUM)
         if self.rec.mode is not None:
             return self.fail(E_OP)
+        if on and cap in UNDRAWN_CAPS:
+            from .enums import GL_NAMES
+            from .errors import not_supported
+            not_supported(f"glEnable({GL_NAMES.get(cap, hex(cap))})", UNDRAWN_CAPS[cap])
         if self.caps[cap] != on:
             self.changing(raster=True)
             if cap == GL["GL_COLOR_MATERIAL"]:
@@ -183,6 +237,9 @@ class State:
             self.caps[cap] = on
 
     def is_enabled(self, cap):
+        if cap in CLIENT_CAPS and cap not in self.caps:
+            self.inside_begin_end()
+            return False
         if cap not in self.caps:
             self.fail(E_ENUM)
             return False
@@ -343,6 +400,35 @@ class State:
             return self.fail(E_VALUE)
         return self._set("scissor", (int(x), int(y), int(w), int(h)))
 
+    def set_hint(self, target, mode):
+        if target not in self.hints or mode not in HINT_MODES:
+            return self.fail(E_ENUM)
+        if self.inside_begin_end():
+            return E_OP
+        self.hints[target] = mode       # hints change no pixels in llvmpipe
+
+    def set_edge_flag(self, flag):
+        """Only GL_TRUE (the default) is drawn: GL_FALSE would hide polygon-mode edges."""
+        if not flag:
+            from .errors import not_supported
+            not_supported("glEdgeFlag", "hiding edges with glEdgeFlag(GL_FALSE)")
+        self.edge_flag = True
+
+    def set_draw_buffer(self, which, read=False):
+        """glDrawBuffer / glReadBuffer on the window: one colour buffer holds front and back."""
+        if which not in (READ_BUFFERS if read else DRAW_BUFFERS):
+            return self.fail(E_ENUM if which not in ALL_BUFFERS else E_OP)
+        if self.inside_begin_end():
+            return E_OP
+        if read:
+            self.read_buffer = which
+        elif which != self.draw_buffer:
+            if which == GL["GL_NONE"]:
+                from .errors import not_supported
+                not_supported("glDrawBuffer(GL_NONE)", "drawing to no colour buffer")
+            self.changing()
+            self.draw_buffer = which
+
     # ---- framebuffer --------------------------------------------------------
 
     def clear(self, mask):
@@ -427,3 +513,59 @@ _GETTERS = {
     GL["GL_DEPTH_RANGE"]: lambda s: (0.0, 1.0),
 }
 _GETTERS.update({cap: _bool(cap) for cap in CAPS})
+
+
+# ---- every other GL 2.1 query -------------------------------------------------------
+_GETTERS.update({h: (lambda h: lambda s: (s.hints[h],))(h) for h in HINTS})
+_GETTERS.update({
+    GL["GL_EDGE_FLAG"]: lambda s: (s.edge_flag,),
+    GL["GL_DRAW_BUFFER"]: lambda s: (s.draw_buffer,),
+    GL["GL_DRAW_BUFFER0"]: lambda s: (s.draw_buffer,),
+    GL["GL_READ_BUFFER"]: lambda s: (s.read_buffer,),
+    GL["GL_STENCIL_CLEAR_VALUE"]: lambda s: (s.clear_stencil,),
+    GL["GL_TRANSPOSE_MODELVIEW_MATRIX"]: lambda s: s.stacks[MODELVIEW].top.reshape(16),
+    GL["GL_TRANSPOSE_PROJECTION_MATRIX"]: lambda s: s.stacks[PROJECTION].top.reshape(16),
+    GL["GL_TRANSPOSE_TEXTURE_MATRIX"]: lambda s: s.stacks[TEXTURE].top.reshape(16),
+    GL["GL_CURRENT_RASTER_POSITION"]: lambda s: (0.0, 0.0, 0.0, 1.0),
+    GL["GL_CURRENT_RASTER_COLOR"]: lambda s: (1.0, 1.0, 1.0, 1.0),
+    GL["GL_CURRENT_RASTER_TEXTURE_COORDS"]: lambda s: (0.0, 0.0, 0.0, 1.0),
+    GL["GL_CURRENT_RASTER_POSITION_VALID"]: lambda s: (1,),
+})
+_GETTERS.update({cap: _bool(cap) for cap in UNDRAWN_CAPS})
+_GETTERS[GL["GL_MULTISAMPLE"]] = _bool(GL["GL_MULTISAMPLE"])
+_GETTERS.update({cap: (lambda s: (False,)) for cap in CLIENT_CAPS})
+
+# Implementation limits and the state of features fixedgl does not implement (their
+# setters raise NotSupported): Mesa's values (llvmpipe, GL 4.5 compatibility profile).
+CONSTANTS = {
+    "GL_POINT_SIZE_RANGE": (1, 255), "GL_POINT_SIZE_GRANULARITY": (0.1,),
+    "GL_LINE_WIDTH_RANGE": (1, 255), "GL_LINE_WIDTH_GRANULARITY": (0.1,),
+    "GL_ALIASED_POINT_SIZE_RANGE": (1, 255), "GL_ALIASED_LINE_WIDTH_RANGE": (1, 255),
+    "GL_MAX_VIEWPORT_DIMS": (MAX_VIEWPORT, MAX_VIEWPORT), "GL_MAX_CLIP_PLANES": (8,),
+    "GL_SUBPIXEL_BITS": (8,), "GL_MAX_ATTRIB_STACK_DEPTH": (16,), "GL_MAX_CLIENT_ATTRIB_STACK_DEPTH": (16,),
+    "GL_MAX_NAME_STACK_DEPTH": (64,), "GL_MAX_EVAL_ORDER": (30,), "GL_MAX_PIXEL_MAP_TABLE": (256,),
+    "GL_MAX_DRAW_BUFFERS": (8,), "GL_AUX_BUFFERS": (0,), "GL_STEREO": (0,), "GL_RGBA_MODE": (1,),
+    "GL_INDEX_MODE": (0,), "GL_INDEX_BITS": (0,), "GL_SAMPLES": (0,), "GL_SAMPLE_BUFFERS": (0,),
+    "GL_ACCUM_RED_BITS": (0,), "GL_ACCUM_GREEN_BITS": (0,), "GL_ACCUM_BLUE_BITS": (0,),
+    "GL_ACCUM_ALPHA_BITS": (0,), "GL_ACCUM_CLEAR_VALUE": (0, 0, 0, 0),
+    "GL_CURRENT_INDEX": (1,), "GL_CURRENT_RASTER_INDEX": (1,), "GL_CURRENT_RASTER_DISTANCE": (0,),
+    "GL_CURRENT_SECONDARY_COLOR": (0, 0, 0, 1), "GL_INDEX_CLEAR_VALUE": (0,), "GL_INDEX_WRITEMASK": (-1,),
+    "GL_RENDER_MODE": (GL["GL_RENDER"],), "GL_SELECTION_BUFFER_SIZE": (0,), "GL_FEEDBACK_BUFFER_SIZE": (0,),
+    "GL_FEEDBACK_BUFFER_TYPE": (GL["GL_2D"],), "GL_NAME_STACK_DEPTH": (0,),
+    "GL_ATTRIB_STACK_DEPTH": (0,), "GL_CLIENT_ATTRIB_STACK_DEPTH": (0,),
+    "GL_MAP1_GRID_DOMAIN": (0, 1), "GL_MAP1_GRID_SEGMENTS": (1,),
+    "GL_MAP2_GRID_DOMAIN": (0, 1, 0, 1), "GL_MAP2_GRID_SEGMENTS": (1, 1),
+    "GL_MAP_COLOR": (0,), "GL_MAP_STENCIL": (0,), "GL_INDEX_SHIFT": (0,), "GL_INDEX_OFFSET": (0,),
+    "GL_ZOOM_X": (1,), "GL_ZOOM_Y": (1,), "GL_CURRENT_PROGRAM": (0,),
+    "GL_POINT_SIZE_MIN": (0,), "GL_POINT_SIZE_MAX": (255,), "GL_POINT_FADE_THRESHOLD_SIZE": (1,),
+    "GL_POINT_DISTANCE_ATTENUATION": (1, 0, 0), "GL_POINT_SPRITE_COORD_ORIGIN": (GL["GL_UPPER_LEFT"],),
+    "GL_SAMPLE_COVERAGE_VALUE": (1,), "GL_SAMPLE_COVERAGE_INVERT": (0,),
+    "GL_MAX_VERTEX_ATTRIBS": (16,), "GL_MAX_VARYING_FLOATS": (128,),
+    "GL_MAX_VERTEX_UNIFORM_COMPONENTS": (16384,), "GL_MAX_FRAGMENT_UNIFORM_COMPONENTS": (16384,),
+}
+CONSTANTS.update({f"GL_{c}_{k}": (v,) for c in ("RED", "GREEN", "BLUE", "ALPHA", "DEPTH")
+                  for k, v in (("SCALE", 1), ("BIAS", 0))})
+CONSTANTS.update({f"GL_PIXEL_MAP_{m}_SIZE": (1,) for m in (
+    "I_TO_I", "S_TO_S", "I_TO_R", "I_TO_G", "I_TO_B", "I_TO_A", "R_TO_R", "G_TO_G", "B_TO_B", "A_TO_A")})
+for _n, _v in CONSTANTS.items():
+    _GETTERS.setdefault(GL[_n], (lambda v: lambda s: v)(_v))

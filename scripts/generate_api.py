@@ -11,6 +11,7 @@ specs below; `--check` exits 1 when a module is not current (a test runs it).
 import argparse
 import ast
 import importlib.util
+import re
 import sys
 import textwrap
 from pathlib import Path
@@ -29,7 +30,8 @@ def _enums():
 
 
 def constants(table):
-    return [f"{name} = {value:#06x}" if value >= 0 else f"{name} = {value}" for name, value in table.items()]
+    return [f"{name} = {value!r}" if isinstance(value, float) or value < 0 else f"{name} = {value:#06x}"
+            for name, value in table.items()]
 
 
 # ---- GL ---------------------------------------------------------------------------
@@ -123,6 +125,9 @@ def gl_entry_points():
             vals = list(p) + ["0.0", "0.0", "0.0", "1.0"][n:]
             out += _def(f"glTexCoord{n}{t}", p, [f"_s.set_texcoord({', '.join(vals)})"])
             out += _def(f"glTexCoord{n}{t}v", ["v"], [f"glTexCoord{n}{t}({', '.join(f'v[{i}]' for i in range(n))})"])
+    for ty in POSITION_TYPES:
+        out += _def(f"glRect{ty}", ["x1", "y1", "x2", "y2"], [f"_rect(glRect{ty}, x1, y1, x2, y2)"])
+        out += _def(f"glRect{ty}v", ["v1", "v2"], [f"_rect(glRect{ty}v, v1[0], v1[1], v2[0], v2[1])"])
     for name, method, params in STATE_CALLS:
         p = params.split()
         out += _def(name, p, ["if not _inside():", f"    _s.{method}({', '.join(p)})",
@@ -204,14 +209,115 @@ def glut_entry_points():
     return out
 
 
+# ---- entry points fixedgl does not implement ----------------------------------------
+# Each raises fixedgl.errors.NotSupported naming its feature. Names are written with
+# shell-like braces: "glIndex{d,f}{,v}" is glIndexd, glIndexdv, glIndexf, glIndexfv.
+# Families other branches implement (textures, fragment state, display lists, vertex
+# arrays and buffer objects) are not listed here: see tests/test_names.py's OTHER_BRANCHES.
+
+def expand(pattern):
+    m = re.search(r"\{([^{}]*)\}", pattern)
+    if not m:
+        return [pattern]
+    return [x for alt in m.group(1).split(",")
+            for x in expand(pattern[:m.start()] + alt + pattern[m.end():])]
+
+
+NOT_SUPPORTED = {
+    "GL.py": [
+        ("the accumulation buffer", "glAccum glClearAccum"),
+        ("colour-index mode", "glIndex{d,f,i,s,ub}{,v} glIndexMask glClearIndex"),
+        ("evaluators", "glMap{1,2}{d,f} glMapGrid{1,2}{d,f} glEvalCoord{1,2}{d,f}{,v} glEvalMesh{1,2} "
+                       "glEvalPoint{1,2} glGetMap{d,f,i}v"),
+        ("selection and feedback", "glRenderMode glSelectBuffer glFeedbackBuffer glPassThrough "
+                                   "glInitNames glLoadName glPushName glPopName"),
+        ("the imaging subset", "glColorTable glColorSubTable glColorTableParameter{f,i}v glCopyColorTable "
+                               "glCopyColorSubTable glGetColorTable glGetColorTableParameter{f,i}v "
+                               "glConvolutionFilter{1,2}D glConvolutionParameter{f,i}{,v} "
+                               "glCopyConvolutionFilter{1,2}D glGetConvolutionFilter "
+                               "glGetConvolutionParameter{f,i}v glSeparableFilter2D glGetSeparableFilter "
+                               "glHistogram glGetHistogram glGetHistogramParameter{f,i}v glResetHistogram "
+                               "glMinmax glGetMinmax glGetMinmaxParameter{f,i}v glResetMinmax"),
+        ("pixel transfer and pixel maps", "glPixelTransfer{f,i} glPixelMap{fv,uiv,usv} "
+                                          "glGetPixelMap{fv,uiv,usv}"),
+        ("occlusion queries", "glGenQueries glDeleteQueries glIsQuery glBeginQuery glEndQuery "
+                              "glGetQueryiv glGetQueryObject{i,ui}v"),
+        ("GLSL shader programs", "glCreateShader glDeleteShader glShaderSource glCompileShader glIsShader "
+                                 "glGetShaderiv glGetShaderInfoLog glGetShaderSource glCreateProgram "
+                                 "glDeleteProgram glAttachShader glDetachShader glLinkProgram glUseProgram "
+                                 "glValidateProgram glIsProgram glGetProgramiv glGetProgramInfoLog "
+                                 "glGetAttachedShaders glBindAttribLocation glGetAttribLocation "
+                                 "glGetActiveAttrib glGetActiveUniform glGetUniformLocation "
+                                 "glGetUniform{f,i}v glUniform{1,2,3,4}{f,i}{,v} "
+                                 "glUniformMatrix{2,3,4,2x3,3x2,2x4,4x2,3x4,4x3}fv "
+                                 "glVertexAttrib{1,2,3}{d,f,s}{,v} glVertexAttrib4{d,f,s}{,v} "
+                                 "glVertexAttrib4{b,i,ub,ui,us}v glVertexAttrib4N{b,i,s,ub,ui,us}v "
+                                 "glVertexAttrib4Nub glEnableVertexAttribArray glDisableVertexAttribArray "
+                                 "glGetVertexAttrib{d,f,i}v"),
+        ("multiple draw buffers", "glDrawBuffers"),
+        ("secondary colour (GL_COLOR_SUM)", "glSecondaryColor3{b,d,f,i,s,ub,ui,us}{,v}"),
+        ("multisample coverage", "glSampleCoverage"),
+        ("point parameters", "glPointParameter{f,i}{,v}"),
+        ("the raster position and pixel drawing", "glRasterPos{2,3,4}{d,f,i,s}{,v} glWindowPos{2,3}{d,f,i,s}{,v} "
+                                                  "glBitmap glDrawPixels glCopyPixels glPixelZoom"),
+        ("saving state with glPushAttrib", "glPushAttrib glPopAttrib glPushClientAttrib glPopClientAttrib"),
+    ],
+    "GLU.py": [
+        ("the GLU tessellator", "gluNewTess gluDeleteTess gluTessBeginPolygon gluTessEndPolygon "
+                                "gluTessBeginContour gluTessEndContour gluTessVertex gluTessCallback "
+                                "gluTessProperty gluGetTessProperty gluTessNormal gluBeginPolygon "
+                                "gluEndPolygon gluNextContour"),
+        ("GLU NURBS", "gluNewNurbsRenderer gluDeleteNurbsRenderer gluBeginCurve gluEndCurve gluBeginSurface "
+                      "gluEndSurface gluBeginTrim gluEndTrim gluNurbsCurve gluNurbsSurface gluPwlCurve "
+                      "gluNurbsProperty gluGetNurbsProperty gluNurbsCallback gluNurbsCallbackData "
+                      "gluNurbsCallbackDataEXT gluLoadSamplingMatrices"),
+    ],
+    "GLUT.py": [
+        ("GLUT menus", "glutCreateMenu glutDestroyMenu glutGetMenu glutSetMenu glutAddMenuEntry "
+                       "glutAddSubMenu glutChangeToMenuEntry glutChangeToSubMenu glutRemoveMenuItem "
+                       "glutAttachMenu glutDetachMenu glutGetMenuData glutSetMenuData "
+                       "glutMenuStatusFunc glutMenuStateFunc glutMenuDestroyFunc"),
+        ("GLUT game mode", "glutGameModeString glutEnterGameMode glutLeaveGameMode glutGameModeGet"),
+        ("GLUT overlays and layers", "glutEstablishOverlay glutRemoveOverlay glutUseLayer glutShowOverlay "
+                                     "glutHideOverlay glutPostOverlayRedisplay glutPostWindowOverlayRedisplay "
+                                     "glutOverlayDisplayFunc glutLayerGet"),
+        ("GLUT subwindows", "glutCreateSubWindow"),
+        ("showing, hiding and stacking windows", "glutShowWindow glutHideWindow glutIconifyWindow "
+                                                 "glutPushWindow glutPopWindow glutWindowStatusFunc"),
+        ("colour-index colormaps", "glutSetColor glutGetColor glutCopyColormap"),
+        ("video resizing", "glutVideoResizeGet glutSetupVideoResizing glutStopVideoResizing glutVideoResize "
+                           "glutVideoPan"),
+        ("input devices other than keyboard and mouse",
+         "glutSpaceballMotionFunc glutSpaceballRotateFunc glutSpaceballButtonFunc glutButtonBoxFunc "
+         "glutDialsFunc glutTabletMotionFunc glutTabletButtonFunc glutJoystickFunc glutForceJoystickFunc"),
+        ("glutInitDisplayString", "glutInitDisplayString"),
+        ("glutGetProcAddress", "glutGetProcAddress"),
+        ("glutGetModeValues", "glutGetModeValues"),
+        ("bitmap text (glBitmap)", "glutBitmapCharacter glutBitmapString"),
+    ],
+}
+
+
+def not_supported(fname):
+    out = []
+    for feature, names in NOT_SUPPORTED.get(fname, []):
+        for pattern in names.split():
+            for name in expand(pattern):
+                out += _def(name, ["*args"], [f"_errors.not_supported({name!r}, {feature!r})"])
+    return out
+
+
 # ---- writing ----------------------------------------------------------------------------
 
 def regions():
     e = _enums()
     return {
-        "GL.py": {"constants": constants(e.GL), "entry points": gl_entry_points()},
-        "GLU.py": {"constants": constants(e.GLU), "entry points": glu_entry_points()},
-        "GLUT.py": {"constants": constants(e.GLUT), "entry points": glut_entry_points()},
+        "GL.py": {"constants": constants(e.GL), "entry points": gl_entry_points(),
+                  "not supported": not_supported("GL.py")},
+        "GLU.py": {"constants": constants(e.GLU), "entry points": glu_entry_points(),
+                   "not supported": not_supported("GLU.py")},
+        "GLUT.py": {"constants": constants(e.GLUT), "entry points": glut_entry_points(),
+                    "not supported": not_supported("GLUT.py")},
     }
 
 

@@ -17,6 +17,8 @@ FREEGLUT = {
     "GLUT_KEY_SHIFT_L": 0x0070, "GLUT_KEY_SHIFT_R": 0x0071, "GLUT_KEY_CTRL_L": 0x0072,
     "GLUT_KEY_CTRL_R": 0x0073, "GLUT_KEY_ALT_L": 0x0074, "GLUT_KEY_ALT_R": 0x0075,
 }
+# GLUT names PyOpenGL has from other GLUTs (Apple's), not in freeglut's headers: PyOpenGL's values.
+NOT_FREEGLUT = {"GLUT_3_2_CORE_PROFILE", "GLUT_NO_RECOVERY"}
 HEADERS = [Path("/usr/include/GL/freeglut_std.h"), Path("/usr/include/GL/freeglut_ext.h")]
 
 
@@ -58,7 +60,7 @@ def test_glut_values_equal_freeglut_headers():
     defined = {}
     for h in HEADERS:
         defined.update(re.findall(r"#define\s+(GLUT_\w+)\s+\(?\s*(0x[0-9A-Fa-f]+|\d+)\b", h.read_text()))
-    glut = {k: v for k, v in enums.ENUMS.items() if k.startswith("GLUT_")}
+    glut = {k: v for k, v in enums.ENUMS.items() if k.startswith("GLUT_") and k not in NOT_FREEGLUT}
     assert not [k for k in glut if k not in defined]
     assert not [(k, v, defined[k]) for k, v in glut.items() if int(defined[k], 0) != v]
 
@@ -98,8 +100,11 @@ def test_star_imports():
 
 
 def test_every_exported_constant_comes_from_the_table():
-    from fixedgl import GL, GLU, GLUT
+    """GLUT's font ids excepted: they are fixedgl.fonts' (pointers in freeglut and PyOpenGL)."""
+    from fixedgl import GL, GLU, GLUT, fonts
+    for name, value in fonts.FONTS.items():
+        assert getattr(GLUT, name) == value and name in GLUT.__all__
     for module, prefix in ((GL, "GL_"), (GLU, "GLU_"), (GLUT, "GLUT_")):
         for name in module.__all__:
-            if name.startswith(prefix):
+            if name.startswith(prefix) and name not in fonts.FONTS:
                 assert getattr(module, name) == enums.ENUMS[name], name
