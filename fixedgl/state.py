@@ -55,7 +55,8 @@ UNDRAWN_CAPS = {GL[n]: what for names, what in [
         "TEXTURE_COORD_4", "VERTEX_3", "VERTEX_4")), "evaluators"),
     ("GL_POINT_SPRITE", "point sprites"),
     ("GL_VERTEX_PROGRAM_POINT_SIZE GL_VERTEX_PROGRAM_TWO_SIDE", "GLSL shader programs"),
-    ("GL_SAMPLE_ALPHA_TO_COVERAGE GL_SAMPLE_ALPHA_TO_ONE GL_SAMPLE_COVERAGE", "multisample coverage"),
+    ("GL_SAMPLE_ALPHA_TO_COVERAGE GL_SAMPLE_ALPHA_TO_ONE GL_SAMPLE_COVERAGE GL_SAMPLE_COVERAGE_INVERT",
+     "multisample coverage"),
 ] for n in names.split()}
 # accepted: GL_MULTISAMPLE (on by default; there is no multisample buffer, as on Mesa's
 # pbuffer), and the polygon-offset enables (offsets are 0 until glPolygonOffset exists)
@@ -80,7 +81,7 @@ _BUF = {n: GL[n] for n in ("GL_NONE", "GL_FRONT_LEFT", "GL_FRONT_RIGHT", "GL_BAC
 ALL_BUFFERS = set(_BUF.values())
 DRAW_BUFFERS = {_BUF[n] for n in ("GL_NONE", "GL_FRONT_LEFT", "GL_BACK_LEFT", "GL_FRONT", "GL_BACK",
                                   "GL_LEFT", "GL_FRONT_AND_BACK")}
-READ_BUFFERS = {_BUF[n] for n in ("GL_FRONT_LEFT", "GL_BACK_LEFT", "GL_FRONT", "GL_BACK", "GL_LEFT")}
+READ_BUFFERS = DRAW_BUFFERS      # Mesa's compatibility profile takes GL_NONE and GL_FRONT_AND_BACK too
 FACES = {GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"]}
 POLY_MODES = {GL["GL_POINT"], GL["GL_LINE"], GL["GL_FILL"]}
 BATCH_LIMIT = 1 << 20      # vertices; a larger batch is drawn at the next glEnd
@@ -563,6 +564,7 @@ CONSTANTS = {
     "GL_MAX_VERTEX_ATTRIBS": (16,), "GL_MAX_VARYING_FLOATS": (128,),
     "GL_MAX_VERTEX_UNIFORM_COMPONENTS": (16384,), "GL_MAX_FRAGMENT_UNIFORM_COMPONENTS": (16384,),
 }
+CONSTANTS.update({f"GL_DRAW_BUFFER{i}": (0,) for i in range(1, 8)})
 CONSTANTS.update({f"GL_{c}_{k}": (v,) for c in ("RED", "GREEN", "BLUE", "ALPHA", "DEPTH")
                   for k, v in (("SCALE", 1), ("BIAS", 0))})
 CONSTANTS.update({f"GL_PIXEL_MAP_{m}_SIZE": (1,) for m in (
