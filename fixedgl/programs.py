@@ -8,6 +8,7 @@ from importlib import resources
 from typing import NamedTuple, Optional, Tuple
 import weakref
 
+from . import fragment as fr
 from . import lighting as lt
 from .enums import GL
 
@@ -49,10 +50,12 @@ class Key(NamedTuple):
     uniform_color: bool = False     # a cached mesh: the colour is a uniform, not an attribute
     points: bool = False            # GL 1.x point rasterization (not sprites)
     lighting: Optional[LightingKey] = None    # None when lighting is off
+    fragment: Optional[fr.FragmentKey] = None  # alpha test, clip planes, fog; None when all off
 
 
 def make_key(state, uniform_color: bool = False, points: bool = False, vertex_material: int = 0) -> Key:
-    return Key(state.shade_model == _FLAT, uniform_color, points, lighting_key(state, vertex_material))
+    return Key(state.shade_model == _FLAT, uniform_color, points, lighting_key(state, vertex_material),
+               state.frag.key())
 
 
 _lighting_keys = weakref.WeakKeyDictionary()    # Lighting -> (what its key depends on, the key)
@@ -108,26 +111,70 @@ def generate(key: Key) -> Tuple[str, str]:
         defines += ["#define LEGACY_POINTS", f"#define POINT_MARGIN {POINT_MARGIN:.1f}"]
     decl, body, extra = lighting_glsl(key.lighting)
     defines += extra
+    frag_defines, sections = fragment_glsl(key.fragment)
+    defines += frag_defines
     head = "\n".join(defines) + "\n"
     vert = head + shader_source("ff.vert").replace("//@DECLARATIONS", decl).replace("//@LIGHTING", body)
     frag = head + shader_source("ff.frag")
+    for marker, code in sections.items():     # absent terms leave no trace of their marker
+        vcode, fcode = code if isinstance(code, tuple) else (code, code)
+        vert = vert.replace(f"//@{marker}\n", vcode)
+        frag = frag.replace(f"//@{marker}\n", fcode)
     return vert, frag
+
+
+_ALPHA_TESTS = {GL["GL_NEVER"]: "false", GL["GL_LESS"]: "ALPHA_VALUE < u_alpha_ref",
+                GL["GL_EQUAL"]: "ALPHA_VALUE == u_alpha_ref", GL["GL_LEQUAL"]: "ALPHA_VALUE <= u_alpha_ref",
+                GL["GL_GREATER"]: "ALPHA_VALUE > u_alpha_ref", GL["GL_NOTEQUAL"]: "ALPHA_VALUE != u_alpha_ref",
+                GL["GL_GEQUAL"]: "ALPHA_VALUE >= u_alpha_ref"}
+_FOG_MODES = {fr.LINEAR: 1, fr.EXP: 2, fr.EXP2: 3}
+_FRAGMENT_MARKERS = ("FRAGMENT_DECLARATIONS", "FRAGMENT_CLIP", "FRAGMENT_FOG", "FRAGMENT_MAIN")
+
+
+def fragment_glsl(key: Optional[fr.FragmentKey]):
+    """(#defines, {marker: code}) for the fragment key; every marker maps to "" without it."""
+    sections = dict.fromkeys(_FRAGMENT_MARKERS, "")
+    if key is None:
+        return [], sections
+    sec = _glsl_sections("fragment.glsl")
+    d = []
+    vert_decl, frag_decl = sec["vert_declarations"], sec["frag_declarations"]
+    if key.clip_planes:
+        d.append("#define CLIP_PLANES")
+        dist = "".join(f"    gl_ClipDistance[{i}] = dot(u_clip[{i}], gl_Position);\n"
+                       for i in range(fr.NPLANES) if key.clip_planes >> i & 1)
+        sections["FRAGMENT_CLIP"] = sec["vert_clip"].replace("CLIP_DISTANCES\n", dist)
+    if key.fog:
+        d += ["#define FOG %d" % _FOG_MODES[key.fog], "#define FOG_DISTANCE %d" % key.fog_distance]
+        if key.fog_coord:
+            d.append("#define FOG_COORD_SRC")
+        sections["FRAGMENT_FOG"] = sec["vert_fog"]
+    if key.alpha_func:
+        d += ["#define ALPHA_VALUE c.a", "#define ALPHA_FUNC " + _ALPHA_TESTS[key.alpha_func]]
+    sections["FRAGMENT_MAIN"] = sec["frag_main"]
+    return d, {**sections, "FRAGMENT_DECLARATIONS": (vert_decl, frag_decl)}
 
 
 _sections = {}
 
 
-def _lighting_sections():
-    """shaders/lighting.glsl's sections by name (each starts with a line `//--- name`)."""
-    if not _sections:
-        name = None
-        for line in shader_source("lighting.glsl").splitlines(keepends=True):
+def _glsl_sections(filename):
+    """A shaders/ file's sections by name (each starts with a line `//--- name`)."""
+    if filename not in _sections:
+        found, name = {}, None
+        for line in shader_source(filename).splitlines(keepends=True):
             if line.startswith("//--- "):
                 name = line[6:].strip()
-                _sections[name] = ""
+                found[name] = ""
             elif name is not None:
-                _sections[name] += line
-    return _sections
+                found[name] += line
+        _sections[filename] = found
+    return _sections[filename]
+
+
+def _lighting_sections():
+    """shaders/lighting.glsl's sections by name."""
+    return _glsl_sections("lighting.glsl")
 
 
 def lighting_glsl(key: Optional[LightingKey]):

@@ -10,6 +10,10 @@ _SIGNATURES = {
     "glLineWidth": "f", "glPointSize": "f", "glClearColor": "ffff", "glClearDepth": "d",
     "glClearStencil": "i", "glClear": "e", "glColorMask": "bbbb",
     "glReadPixels": "iiiieep", "glBindFramebuffer": "ei",
+    # per-fragment state (fragment.py)
+    "glBlendFuncSeparate": "eeee", "glBlendEquationSeparate": "ee", "glBlendColor": "ffff",
+    "glStencilFuncSeparate": "eeie", "glStencilOpSeparate": "eeee", "glStencilMaskSeparate": "ee",
+    "glPolygonOffset": "ff", "glDepthRange": "dd", "glLogicOp": "e",
 }
 _OPTIONAL = {"glClipControl": "ee"}     # GL 4.5 / ARB_clip_control; absent on macOS
 

@@ -11,9 +11,17 @@ import math
 import numpy as np
 
 from . import batch
+from . import fragment
 from . import matrices as mx
 from .enums import GL
 from .programs import POINT_MARGIN, Programs, make_key
+
+
+def clip_coordinates(pos, mvp):
+    """Clip coordinates (n, 4) summed from x to w in float32, as ff.vert sums them."""
+    x, y, z, w = pos[:, 0], pos[:, 1], pos[:, 2], pos[:, 3]
+    with np.errstate(all="ignore"):
+        return np.stack([x * mvp[r, 0] + y * mvp[r, 1] + z * mvp[r, 2] + w * mvp[r, 3] for r in range(4)], 1)
 
 
 def outside_clip_volume(pos, mvp):
@@ -209,6 +217,7 @@ class Renderer:
         gl.FrontFace(state.front_face)
         gl.LineWidth(raster_size(state.line_width, False))
         gl.PointSize(raster_size(state.point_size))
+        state.frag.apply(gl, c)
         self.applied = state.version
 
     def flipped(self, rect):
@@ -267,6 +276,7 @@ class Renderer:
     def draw(self, state, geo, uniform_color=False):
         if not len(geo.pos):
             return
+        fragment.check_drawable(state, {cls for cls, _ in geo.segments}, _polygon_modes(state))
         self.apply(state)
         mvp = mx.mul(state.projection, state.modelview)
         pm = _polygon_modes(state)
@@ -284,6 +294,8 @@ class Renderer:
                 if not flat:
                     if clipped is None:
                         clipped = outside_clip_volume(geo.pos, mvp)
+                        if fragment.enabled_planes(state):
+                            clipped |= state.frag.outside_planes(clip_coordinates(geo.pos, mvp))
                     v13 = clipped_quads(clipped, groups)
                 split = split_key(v13)
             else:
@@ -308,6 +320,7 @@ class Renderer:
             prog["u_point_size"].value = raster_size(state.point_size)
             self._viewports = self.flipped((x - m, y - m, w + 2 * m, h + 2 * m)), self.flipped(state.viewport)
         state.light.uniforms(prog)
+        state.frag.uniforms(prog, key.fragment)
         return prog, key
 
     _MODES = {0: GL["GL_POINTS"], 1: GL["GL_LINES"], 2: GL["GL_TRIANGLES"]}   # by drawing class

@@ -8,6 +8,7 @@ it ran in order.
 import numpy as np
 
 from . import matrices as mx
+from . import fragment
 from .batch import CLASS, PATCHES, Recorder, as_number
 from .enums import GL
 from .lighting import Lighting
@@ -32,6 +33,7 @@ CAPS = {GL[n]: d for n, d in [
 ]}
 for _i in range(8):
     CAPS[GL["GL_LIGHT0"] + _i] = False
+CAPS.update(fragment.CAPS)      # GL_COLOR_LOGIC_OP, GL_CLIP_PLANE0-7
 
 DEPTH_FUNCS = {GL[n] for n in ("GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "GL_GREATER",
                                "GL_NOTEQUAL", "GL_GEQUAL", "GL_ALWAYS")}
@@ -72,6 +74,7 @@ class State:
         self.matrix_mode = MODELVIEW
         self.stack = self.stacks[MODELVIEW]
         self.light = Lighting(self)
+        self.frag = fragment.Fragment(self)     # blending, stencil, alpha test, fog, clip planes
         self.shade_model = GL["GL_SMOOTH"]
         self.point_size = 1.0
         self.line_width = 1.0
@@ -424,6 +427,6 @@ _GETTERS = {
     GL["GL_DEPTH_BITS"]: lambda s: (s.bits["depth"],),
     GL["GL_STENCIL_BITS"]: lambda s: (s.bits["stencil"],),
     GL["GL_DOUBLEBUFFER"]: lambda s: (s.bits["double"],),
-    GL["GL_DEPTH_RANGE"]: lambda s: (0.0, 1.0),
 }
 _GETTERS.update({cap: _bool(cap) for cap in CAPS})
+_GETTERS.update(fragment.GETTERS)

@@ -12,6 +12,7 @@ SHADE in vec4 v_back2;
 uniform bool u_back;        // lines and points drawn for back-facing polygons
 
 out vec4 frag;
+//@FRAGMENT_DECLARATIONS
 
 void main() {
 #ifdef TWO_SIDE
@@ -28,5 +29,6 @@ void main() {
 #endif
     c = clamp(c, 0.0, 1.0);
 #endif
+//@FRAGMENT_MAIN
     frag = c;
 }

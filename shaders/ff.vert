@@ -24,10 +24,12 @@ SHADE out vec4 v_back2;
 #endif
 
 //@DECLARATIONS
+//@FRAGMENT_DECLARATIONS
 
 void main() {
     // As Mesa's fixed-function program: columns of P*MV, summed from x to w.
     gl_Position = u_mvp[0] * a_pos.x + u_mvp[1] * a_pos.y + u_mvp[2] * a_pos.z + u_mvp[3] * a_pos.w;
+//@FRAGMENT_CLIP
 #ifdef LEGACY_POINTS
     // GL 1.x points: an odd-sized square centred on the pixel holding the
     // vertex, an even-sized one on the nearest pixel corner. The window position
@@ -53,4 +55,5 @@ void main() {
 #else
     v_front = clamp(color, 0.0, 1.0);
 #endif
+//@FRAGMENT_FOG
 }

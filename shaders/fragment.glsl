@@ -1,0 +1,58 @@
+// Per-fragment terms of the fixed-function program (fixedgl/fragment.py's key):
+// user clip planes, the fog coordinate and factor, the alpha test. programs.py
+// splices each section below at its marker line in ff.vert / ff.frag, only for a
+// key that has the term (a scene without them compiles the same source as before).
+
+//--- vert_declarations
+#ifdef CLIP_PLANES
+uniform vec4 u_clip[8];     // user clip planes in clip space (Mesa's _ClipUserPlane)
+#endif
+#ifdef FOG
+out float v_fog;            // the fog coordinate (gl_FogFragCoord)
+#ifdef FOG_COORD_SRC
+uniform float u_fog_coord;  // the current glFogCoord
+#else
+uniform vec4 u_mv_rows[4];  // modelview rows: the eye position, as Mesa's DP4s
+#endif
+#endif
+//--- vert_clip
+    // gl_ClipDistance[i] = dot(plane_i, clip position), for each enabled plane
+CLIP_DISTANCES
+//--- vert_fog
+#ifdef FOG_COORD_SRC
+    v_fog = abs(u_fog_coord);
+#elif FOG_DISTANCE == 1
+    // radial: |eye position|
+    vec3 fog_eye = vec3(dot(a_pos, u_mv_rows[0]), dot(a_pos, u_mv_rows[1]), dot(a_pos, u_mv_rows[2]));
+    v_fog = sqrt(dot(fog_eye, fog_eye));
+#elif FOG_DISTANCE == 2
+    v_fog = dot(a_pos, u_mv_rows[2]);
+#else
+    v_fog = abs(dot(a_pos, u_mv_rows[2]));
+#endif
+//--- frag_declarations
+#ifdef FOG
+in float v_fog;
+uniform vec4 u_fog;         // -1/(end-start), end/(end-start), density/ln 2, density/sqrt(ln 2)
+uniform vec4 u_fog_color;
+#endif
+#ifdef ALPHA_FUNC
+uniform float u_alpha_ref;
+#endif
+//--- frag_main
+#ifdef FOG
+    // Mesa's fog lowering: the factor from the interpolated coordinate, saturated,
+    // then lerp from the fog colour (rgb only)
+#if FOG == 1
+    float fog_f = clamp(v_fog * u_fog.x + u_fog.y, 0.0, 1.0);
+#elif FOG == 2
+    float fog_f = clamp(exp2(-(v_fog * u_fog.z)), 0.0, 1.0);
+#else
+    float fog_t = v_fog * u_fog.w;
+    float fog_f = clamp(exp2(-(fog_t * fog_t)), 0.0, 1.0);
+#endif
+    c.rgb = mix(u_fog_color.rgb, c.rgb, fog_f);
+#endif
+#ifdef ALPHA_FUNC
+    if (!(ALPHA_FUNC)) discard;
+#endif
