@@ -261,7 +261,7 @@ class Fragment:
         if key is None:
             return
         if key.alpha_func and "u_alpha_ref" in prog:
-            prog["u_alpha_ref"].value = self.alpha_ref
+            prog["u_alpha_ref"].value = alpha_ref8(self.alpha_ref)
         if key.clip_planes and "u_clip" in prog:
             u = prog["u_clip"]      # as long as its highest used index
             u.write(self.clip_planes()[:u.array_length].tobytes())
@@ -331,6 +331,12 @@ class Fragment:
                     d = clip[:, 0] * p[0] + clip[:, 1] * p[1] + clip[:, 2] * p[2] + clip[:, 3] * p[3]
                 out |= d < 0
         return out
+
+
+def alpha_ref8(ref):
+    """The alpha reference as llvmpipe compares it: in the 8-bit colour buffer's
+    precision, float32 times 255 rounded to nearest even."""
+    return float(np.rint(f32(ref) * f32(255)))
 
 
 def _caps(gl):

@@ -150,7 +150,9 @@ def fragment_glsl(key: Optional[fr.FragmentKey]):
             d.append("#define FOG_COORD_SRC")
         sections["FRAGMENT_FOG"] = sec["vert_fog"]
     if key.alpha_func:
-        d += ["#define ALPHA_VALUE c.a", "#define ALPHA_FUNC " + _ALPHA_TESTS[key.alpha_func]]
+        # llvmpipe tests alpha in the colour buffer's precision: both sides as 8-bit values
+        d += ["#define ALPHA_VALUE roundEven(clamp(c.a, 0.0, 1.0) * 255.0)",
+              "#define ALPHA_FUNC " + _ALPHA_TESTS[key.alpha_func]]
     sections["FRAGMENT_MAIN"] = sec["frag_main"]
     return d, {**sections, "FRAGMENT_DECLARATIONS": (vert_decl, frag_decl)}
 

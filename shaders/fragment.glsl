@@ -37,7 +37,7 @@ uniform vec4 u_fog;         // -1/(end-start), end/(end-start), density/ln 2, de
 uniform vec4 u_fog_color;
 #endif
 #ifdef ALPHA_FUNC
-uniform float u_alpha_ref;
+uniform float u_alpha_ref;  // times 255, rounded: compared with the 8-bit alpha
 #endif
 //--- frag_main
 #ifdef FOG
