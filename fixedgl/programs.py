@@ -116,6 +116,9 @@ def generate(key: Key) -> Tuple[str, str]:
     head = "\n".join(defines) + "\n"
     vert = head + shader_source("ff.vert").replace("//@DECLARATIONS", decl).replace("//@LIGHTING", body)
     frag = head + shader_source("ff.frag")
+    if key.fragment is not None and key.fragment.fog:
+        # Mesa fogs the unclamped colour sum (the framebuffer clamps after)
+        frag = frag.replace(_COLOR_SUM_CLAMP, "")
     for marker, code in sections.items():     # absent terms leave no trace of their marker
         vcode, fcode = code if isinstance(code, tuple) else (code, code)
         vert = vert.replace(f"//@{marker}\n", vcode)
@@ -127,6 +130,7 @@ _ALPHA_TESTS = {GL["GL_NEVER"]: "false", GL["GL_LESS"]: "ALPHA_VALUE < u_alpha_r
                 GL["GL_EQUAL"]: "ALPHA_VALUE == u_alpha_ref", GL["GL_LEQUAL"]: "ALPHA_VALUE <= u_alpha_ref",
                 GL["GL_GREATER"]: "ALPHA_VALUE > u_alpha_ref", GL["GL_NOTEQUAL"]: "ALPHA_VALUE != u_alpha_ref",
                 GL["GL_GEQUAL"]: "ALPHA_VALUE >= u_alpha_ref"}
+_COLOR_SUM_CLAMP = "    c = clamp(c, 0.0, 1.0);\n"       # in ff.frag, after separate specular
 _FOG_MODES = {fr.LINEAR: 1, fr.EXP: 2, fr.EXP2: 3}
 _FRAGMENT_MARKERS = ("FRAGMENT_DECLARATIONS", "FRAGMENT_CLIP", "FRAGMENT_FOG", "FRAGMENT_MAIN")
 
