@@ -418,11 +418,11 @@ CAPS = {GL["GL_COLOR_LOGIC_OP"]: False, **{CLIP_PLANE0 + i: False for i in range
 
 _POINT, _LINE, _FILL = GL["GL_POINT"], GL["GL_LINE"], GL["GL_FILL"]
 # What fixedgl does not draw yet, by what it affects: (capability, rasterized as, feature).
+# (GL_POLYGON_SMOOTH is not here: llvmpipe draws the same pixels with it on or off.)
 _NOT_DRAWN = [
     (GL["GL_POINT_SMOOTH"], "points", "smooth points (GL_POINT_SMOOTH)"),
     (GL["GL_LINE_SMOOTH"], "lines", "smooth lines (GL_LINE_SMOOTH)"),
     (GL["GL_LINE_STIPPLE"], "lines", "line stipple (GL_LINE_STIPPLE)"),
-    (GL["GL_POLYGON_SMOOTH"], "fill", "smooth polygons (GL_POLYGON_SMOOTH)"),
     (GL["GL_POLYGON_STIPPLE"], "fill", "polygon stipple (GL_POLYGON_STIPPLE)"),
     (GL["GL_POLYGON_OFFSET_LINE"], "polygon lines", "polygon offset of GL_LINE polygons (GL_POLYGON_OFFSET_LINE)"),
     (GL["GL_POLYGON_OFFSET_POINT"], "polygon points", "polygon offset of GL_POINT polygons (GL_POLYGON_OFFSET_POINT)"),

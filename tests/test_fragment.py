@@ -513,6 +513,26 @@ def test_dither_draws_nothing_different(reference):
     compare(reference, dither_scene)
 
 
+def polygon_smooth_scene(gl):
+    """GL_POLYGON_SMOOTH with the saturate blend it is used with: llvmpipe draws the
+    polygon as without it (fixedgl accepts it so)."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glEnable(gl.GL_POLYGON_SMOOTH)
+    gl.glHint(gl.GL_POLYGON_SMOOTH_HINT, gl.GL_NICEST)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA_SATURATE, gl.GL_ONE)
+    gl.glColor3f(1.0, 0.5, 0.2)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for v in ((-0.83, -0.71), (0.77, -0.52), (0.13, 0.81)):
+        gl.glVertex2f(*v)
+    gl.glEnd()
+    gl.glIsEnabled(gl.GL_POLYGON_SMOOTH)
+
+
+def test_polygon_smooth(reference):
+    compare(reference, polygon_smooth_scene)
+
+
 # ---- queries and errors ----------------------------------------------------------------------
 
 def defaults_scene(gl):
@@ -640,8 +660,7 @@ def test_refused_between_begin_end(reference, name, args):
 
 @pytest.mark.parametrize("cap,prim", [("GL_LINE_SMOOTH", "GL_LINES"), ("GL_POINT_SMOOTH", "GL_POINTS"),
                                       ("GL_LINE_STIPPLE", "GL_LINE_STRIP"),
-                                      ("GL_POLYGON_STIPPLE", "GL_TRIANGLES"),
-                                      ("GL_POLYGON_SMOOTH", "GL_TRIANGLES")])
+                                      ("GL_POLYGON_STIPPLE", "GL_TRIANGLES")])
 def test_not_drawn_features_raise(cap, prim):
     from fixedgl import GL as F
     ctx = context.create_headless(16, 16)
