@@ -8,6 +8,7 @@ it ran in order.
 import numpy as np
 
 from . import matrices as mx
+from . import fragment
 from .batch import CLASS, PATCHES, Recorder, as_number
 from .enums import GL
 from .lighting import Lighting
@@ -34,21 +35,12 @@ CAPS = {GL[n]: d for n, d in [
 for _i in range(8):
     CAPS[GL["GL_LIGHT0"] + _i] = False
 CAPS.update({cap: False for cap in GEN_CAPS})     # texgen (textures.py)
+CAPS.update(fragment.CAPS)      # GL_COLOR_LOGIC_OP, GL_CLIP_PLANE0-7
 
 # ---- capabilities fixedgl does not draw: glEnable of one raises fixedgl.NotSupported
 # naming it (glDisable and glIsEnabled work). Each branch that draws one deletes its line.
 UNDRAWN_CAPS = {GL[n]: what for names, what in [
-    ("GL_FOG", "fog"),
     ("GL_TEXTURE_3D GL_TEXTURE_CUBE_MAP", "3D and cube-map textures"),
-    ("GL_BLEND", "blending"),
-    ("GL_ALPHA_TEST", "the alpha test"),
-    ("GL_STENCIL_TEST", "the stencil test"),
-    ("GL_LINE_STIPPLE", "line stipple"),
-    ("GL_POLYGON_STIPPLE", "polygon stipple"),
-    (" ".join(f"GL_CLIP_PLANE{i}" for i in range(6)), "clip planes"),
-    ("GL_COLOR_LOGIC_OP", "logic ops"),
-    ("GL_POINT_SMOOTH GL_LINE_SMOOTH GL_POLYGON_SMOOTH", "antialiasing (GL_*_SMOOTH)"),
-    # features no branch implements yet
     ("GL_INDEX_LOGIC_OP", "colour-index mode"),
     ("GL_COLOR_SUM", "secondary colour (GL_COLOR_SUM)"),
     ("GL_AUTO_NORMAL " + " ".join(f"GL_MAP{d}_{m}" for d in (1, 2) for m in (
@@ -117,6 +109,7 @@ class State:
         self.stack = self.stacks[MODELVIEW]
         self.light = Lighting(self)
         self.textures = Textures(self)
+        self.frag = fragment.Fragment(self)     # blending, stencil, alpha test, fog, clip planes
         self.shade_model = GL["GL_SMOOTH"]
         self.point_size = 1.0
         self.line_width = 1.0
@@ -521,7 +514,6 @@ _GETTERS = {
     GL["GL_DEPTH_BITS"]: lambda s: (s.bits["depth"],),
     GL["GL_STENCIL_BITS"]: lambda s: (s.bits["stencil"],),
     GL["GL_DOUBLEBUFFER"]: lambda s: (s.bits["double"],),
-    GL["GL_DEPTH_RANGE"]: lambda s: (0.0, 1.0),
     # textures (textures.py)
     GL["GL_TEXTURE_BINDING_1D"]: lambda s: (s.textures.bound[GL["GL_TEXTURE_1D"]].name,),
     GL["GL_TEXTURE_BINDING_2D"]: lambda s: (s.textures.bound[GL["GL_TEXTURE_2D"]].name,),
@@ -529,6 +521,7 @@ _GETTERS = {
     GL["GL_MAX_TEXTURE_UNITS"]: lambda s: (8,),
     GL["GL_ACTIVE_TEXTURE"]: lambda s: (GL["GL_TEXTURE0"],),
 }
+_GETTERS.update(fragment.GETTERS)
 for _p in ("ALIGNMENT", "ROW_LENGTH", "SKIP_ROWS", "SKIP_PIXELS", "SWAP_BYTES", "LSB_FIRST"):
     for _side in ("UNPACK", "PACK"):
         _GETTERS[GL[f"GL_{_side}_{_p}"]] = (lambda pn: lambda s: s.textures.get_store(pn))(GL[f"GL_{_side}_{_p}"])

@@ -13,6 +13,7 @@ uniform bool u_back;        // lines and points drawn for back-facing polygons
 
 //@TEXTURE_DECLARATIONS
 out vec4 frag;
+//@FRAGMENT_DECLARATIONS
 
 void main() {
 #ifdef TWO_SIDE
@@ -30,5 +31,6 @@ void main() {
 #endif
     c = clamp(c, 0.0, 1.0);
 #endif
+//@FRAGMENT_MAIN
     frag = c;
 }

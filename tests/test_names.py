@@ -19,10 +19,6 @@ VERSIONS = ("1_0", "1_1", "1_2", "1_3", "1_4", "1_5", "2_0", "2_1")
 # Families other branches implement, in parallel with this one; skipped here until they
 # land (each branch then deletes its line, and the test covers its names).
 OTHER_BRANCHES = {
-    # fragment state
-    "glBlend*", "glAlphaFunc", "glStencil*", "glFog*", "glClipPlane", "glGetClipPlane",
-    "glLineStipple", "glPolygonStipple", "glGetPolygonStipple", "glPolygonOffset", "glDepthRange",
-    "glLogicOp",
     # vertex arrays and buffer objects
     "glVertexPointer", "glNormalPointer", "glColorPointer", "glIndexPointer", "glTexCoordPointer",
     "glEdgeFlagPointer", "glFogCoordPointer", "glSecondaryColorPointer", "glVertexAttribPointer",
