@@ -1,32 +1,37 @@
-"""GLUT entry points with freeglut's names, over the loop in glut.py."""
+"""GLUT entry points with freeglut's names, over the loop in fixedgl.freeglut."""
 from .enums import GLUT as _ENUMS
 
 globals().update(_ENUMS)
 
 
 
-# ---- the loop: windows, callbacks, timers (fixedgl/glut.py holds the rules)
+# ---- the loop: windows, callbacks, timers (fixedgl/freeglut/ holds the rules)
 
-from . import glut as _glut  # noqa: E402
+from . import freeglut as _fg  # noqa: E402
+from .freeglut import state as _state  # noqa: E402
 
-_loop = _glut.loop
+_loop = _fg.loop
+
+
+def _window(window=None):
+    return _loop.windows.window(window)
 
 
 def glutInit(*args):
     """glutInit(sys.argv) or glutInit(): returns argv (bytes) without freeglut's options."""
-    return _loop.init(args)
+    return _loop.state.init(args)
 
 
 def glutInitDisplayMode(mode):
-    _loop.display_mode = int(mode)
+    _loop.state.display_mode = int(mode)
 
 
 def glutInitWindowSize(width, height):
-    _loop.init_size = (int(width), int(height))
+    _loop.state.init_size = (int(width), int(height))
 
 
 def glutInitWindowPosition(x, y):
-    _loop.init_pos = (int(x), int(y))
+    _loop.state.init_pos = (int(x), int(y))
 
 
 def glutCreateWindow(title):
@@ -34,51 +39,52 @@ def glutCreateWindow(title):
 
 
 def glutDestroyWindow(window):
-    _loop.destroy(_loop.window(int(window)))
+    _loop.destroy_window(_window(int(window)))
 
 
 def glutGetWindow():
-    return _loop.current.id if _loop.current is not None else 0
+    current = _loop.windows.current
+    return current.id if current is not None else 0
 
 
 def glutSetWindow(window):
     win = _loop.windows.get(int(window))
     if win is None or win.closing:
-        _glut.notice(f"glutSetWindow(): window ID {window} not found")
+        _fg.notice(f"glutSetWindow(): window ID {window} not found")
     else:
-        _loop.set_current(win)
+        _loop.windows.set_current(win)
 
 
 def glutSetWindowTitle(title):
-    _loop.set_title(title)
+    _window().set_title(title)
 
 
 glutSetIconTitle = glutSetWindowTitle
 
 
 def glutFullScreen():
-    _loop.full_screen(True)
+    _window().full_screen(True)
 
 
 def glutLeaveFullScreen():
-    _loop.full_screen(False)
+    _window().full_screen(False)
 
 
 def glutFullScreenToggle():
-    _loop.full_screen(None)
+    _window().full_screen(None)
 
 
 def glutReshapeWindow(width, height):
-    _loop.reshape_window(width, height)
+    _window().reshape(width, height)
 
 
 def glutPositionWindow(x, y):
-    _loop.position_window(x, y)
+    _window().move(x, y)
 
 
 def _callback(name, slot):
     def f(func):
-        _loop.set_callback(slot, func)
+        _loop.callbacks.set(slot, func)
     f.__name__ = f.__qualname__ = name
     return f
 
@@ -104,15 +110,15 @@ def glutIdleFunc(func):
 
 
 def glutPostRedisplay():
-    _loop.post_redisplay()
+    _window().redisplay = True
 
 
 def glutPostWindowRedisplay(window):
-    _loop.post_redisplay(int(window))
+    _window(int(window)).redisplay = True
 
 
 def glutSwapBuffers():
-    _loop.swap_buffers()
+    _window().swap_buffers()
 
 
 def glutMainLoop():
@@ -128,35 +134,35 @@ def glutLeaveMainLoop():
 
 
 def glutGet(what):
-    return _loop.get(what)
+    return _state.get(_loop.state, _loop.windows.current, what)
 
 
 def glutDeviceGet(what):
-    return _loop.device_get(what)
+    return _state.device_get(_loop.state, _loop.windows.current, what)
 
 
 def glutGetModifiers():
-    return _loop.get_modifiers()
+    return _state.get_modifiers(_loop.callbacks.modifiers)
 
 
 def glutSetOption(what, value):
-    _loop.set_option(what, value)
+    _state.set_option(_loop.state, what, value)
 
 
 def glutIgnoreKeyRepeat(ignore):
-    _loop.window().ignore_repeat = bool(ignore)
+    _window().ignore_repeat = bool(ignore)
 
 
 def glutSetKeyRepeat(mode):
-    _loop.key_repeat = int(mode)
+    _loop.state.key_repeat = int(mode)
 
 
 def glutSetCursor(cursor):
-    _loop.set_cursor(cursor)
+    _window().set_cursor(cursor)
 
 
 def glutWarpPointer(x, y):
-    _loop.warp_pointer(x, y)
+    _window().warp_pointer(x, y)
 
 # ---- shapes: freeglut's solids, built as freeglut builds them and cached in GPU buffers
 

@@ -17,7 +17,7 @@ import numpy as np
 from .context import Context
 from .enums import GLUT as _E
 from .errors import Error
-from .glut import Input, K
+from .events import Input, K
 
 GL_READ_FRAMEBUFFER, GL_DRAW_FRAMEBUFFER = 0x8CA8, 0x8CA9
 GL_COLOR_BUFFER_BIT, GL_NEAREST, GL_SCISSOR_TEST = 0x4000, 0x2600, 0x0C11

@@ -1,8 +1,8 @@
 """The GLUT loop: headless windows, virtual time, timers, scripted input, frame output,
 and a window under Xvfb giving the same frames as a headless run.
 
-In-process tests run headless (glut.configure(headless=True)); every run that may open
-a glfw window, or reads the FIXEDGL_* variables, is a subprocess.
+In-process tests run headless (freeglut.configure(headless=True)); every run that may
+open a glfw window, or reads the FIXEDGL_* variables, is a subprocess.
 """
 import json
 import os
@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import fixedgl as F
-from fixedgl import context, glut
+from fixedgl import context, freeglut
 from tests.harness import assert_images_match
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -22,12 +22,12 @@ SIZE = 128
 
 @pytest.fixture(autouse=True)
 def fresh_glut(monkeypatch):
-    for name in glut._ENV.values():
+    for name in freeglut.init._ENV.values():
         monkeypatch.delenv(name, raising=False)
-    glut.reset()
-    glut.configure(headless=True)
+    freeglut.reset()
+    freeglut.configure(headless=True)
     yield
-    glut.reset()
+    freeglut.reset()
 
 
 def frame_of(image):
@@ -195,9 +195,9 @@ def read_png(path):
 
 
 def run_animated(frames=8, script=SCRIPT):
-    glut.configure(headless=True, frames=frames)
-    glut.script(script)
-    images = glut.record()
+    freeglut.configure(headless=True, frames=frames)
+    freeglut.script(script)
+    images = freeglut.record()
     prog = Animated().main()
     return prog.log, images
 
@@ -261,7 +261,7 @@ def test_animated_program_frames_are_deterministic_and_match_mesa(reference):
     log, images = run_animated()
     assert log == EXPECTED
     assert len(images) == 8 and images[0].shape == (SIZE, SIZE, 4)
-    glut.reset()
+    freeglut.reset()
     log2, images2 = run_animated()
     assert log2 == log
     assert all(np.array_equal(a, b) for a, b in zip(images, images2))
@@ -296,7 +296,7 @@ def test_timers_fire_in_due_time_order_on_the_virtual_clock():
         F.glutTimerFunc(ms, timer, name)
     F.glutMainLoop()                             # returns: nothing pending after A
     assert fired == [("D", 0), ("G", 0), ("B", 10), ("C", 10), ("F", 10), ("E", 15), ("A", 30)]
-    assert glut.loop.windows == {}               # GLUT starts over, as after fgDeinitialize
+    assert freeglut.loop.windows == {}           # GLUT starts over, as after fgDeinitialize
 
 
 def test_idle_function_advances_16_ms_per_pass():
@@ -316,12 +316,12 @@ def test_idle_function_advances_16_ms_per_pass():
 
 
 def test_headless_run_without_frame_limit_ends_after_default_frames(capsys):
-    glut.configure(frames=None)
+    freeglut.configure(frames=None)
     count = []
     _window(display=lambda: count.append(1))
     F.glutIdleFunc(F.glutPostRedisplay)
     F.glutMainLoop()
-    assert len(count) == glut.DEFAULT_FRAMES == 100
+    assert len(count) == freeglut.DEFAULT_FRAMES == 100
     assert "stopped after 100 frames" in capsys.readouterr().err
 
 
@@ -335,7 +335,7 @@ def test_timer_chain_without_frames_stops_after_virtual_stall():
     _window()
     F.glutTimerFunc(0, timer, 0)
     F.glutMainLoop()        # the first pass more than 60 s after the only frame (t = 0) stops
-    assert ticks == list(range(glut.STALL_MS // 1000 + 2))
+    assert ticks == list(range(freeglut.STALL_MS // 1000 + 2))
 
 
 def test_zero_ms_timer_chain_without_frames_stops():
@@ -361,7 +361,7 @@ def test_main_loop_event_pass_by_pass():
 
 
 def test_frame_limit_ends_a_glut_main_loop_event_program():
-    glut.configure(frames=3)
+    freeglut.configure(frames=3)
     _window(display=F.glutPostRedisplay)
     with pytest.raises(SystemExit):
         while True:
@@ -381,10 +381,10 @@ def test_keyboard_special_and_mouse_through_scripted_input():
     _window(display=lambda: frames.append(1))
     for name in ("Keyboard", "KeyboardUp", "Special", "SpecialUp", "Mouse", "Motion", "PassiveMotion"):
         getattr(F, f"glut{name}Func")(log(name))
-    glut.script("1:key:a; 1:key:shift+b; 2:keydown:ctrl+c; 2:special:F1; 3:specialdown:alt+UP",
-                "@500:click:right:5:6; 4:mouse:left:down:10:11; 4:move:12:13; "
-                "4:mouse:left:up:12:13; 5:move:1:2; 5:key:esc; 5:key:colon; 5:key:+",
-                (6, "special", "shift+ctrl+PAGE_DOWN"), (6, "key", "plus"))
+    freeglut.script("1:key:a; 1:key:shift+b; 2:keydown:ctrl+c; 2:special:F1; 3:specialdown:alt+UP",
+                    "@500:click:right:5:6; 4:mouse:left:down:10:11; 4:move:12:13; "
+                    "4:mouse:left:up:12:13; 5:move:1:2; 5:key:esc; 5:key:colon; 5:key:+",
+                    (6, "special", "shift+ctrl+PAGE_DOWN"), (6, "key", "plus"))
     F.glutMainLoop()
     S, C, A = F.GLUT_ACTIVE_SHIFT, F.GLUT_ACTIVE_CTRL, F.GLUT_ACTIVE_ALT
     assert events == [
@@ -414,13 +414,13 @@ def test_wheel_buttons_and_mouse_wheel_func():
     got = []
     _window()
     F.glutMouseFunc(lambda *a: got.append(("mouse",) + a))
-    glut.script("0:click:wheelup:3:4")
+    freeglut.script("0:click:wheelup:3:4")
     F.glutMainLoop()
     assert got == [("mouse", 3, F.GLUT_DOWN, 3, 4), ("mouse", 3, F.GLUT_UP, 3, 4)]
     got.clear()
     _window()
     F.glutMouseWheelFunc(lambda *a: got.append(("wheel",) + a))
-    glut.script("0:click:wheeldown:3:4")
+    freeglut.script("0:click:wheeldown:3:4")
     F.glutMainLoop()
     assert got == [("wheel", 0, -1, 3, 4)]
 
@@ -428,14 +428,14 @@ def test_wheel_buttons_and_mouse_wheel_func():
 def test_bad_script_names_the_syntax():
     for bad in ("x:key:a", "1:key:ab", "1:special:NOPE", "1:jump", "1:key:hyper+a"):
         with pytest.raises(F.Error, match="FRAME:KIND"):
-            glut.script(bad)
+            freeglut.script(bad)
 
 
 def test_reshape_event_resizes_and_default_reshape_sets_viewport():
     sizes = []
     _window(display=lambda: sizes.append(tuple(F.glGetIntegerv(F.GL_VIEWPORT))), size=(50, 40))
-    glut.script("1:reshape:64:32")
-    images = glut.record()
+    freeglut.script("1:reshape:64:32")
+    images = freeglut.record()
     F.glutMainLoop()
     assert sizes == [(0, 0, 50, 40), (0, 0, 64, 32)]
     assert [i.shape[:2] for i in images] == [(40, 50), (32, 64)]
@@ -457,30 +457,30 @@ def test_leave_main_loop_exits_as_freeglut_by_default():
     _window(display=F.glutLeaveMainLoop)
     F.glutSetOption(F.GLUT_ACTION_ON_WINDOW_CLOSE, F.GLUT_ACTION_GLUTMAINLOOP_RETURNS)
     F.glutMainLoop()
-    assert glut.loop.windows == {}
+    assert freeglut.loop.windows == {}
 
 
 def test_closing_the_window():
     closed = []
     _window()
     F.glutCloseFunc(lambda: closed.append(1))
-    glut.script("0:close")
+    freeglut.script("0:close")
     with pytest.raises(SystemExit):
         F.glutMainLoop()
     _window()
     F.glutCloseFunc(lambda: closed.append(2))
     F.glutSetOption(F.GLUT_ACTION_ON_WINDOW_CLOSE, F.GLUT_ACTION_CONTINUE_EXECUTION)
-    glut.script("0:close")
+    freeglut.script("0:close")
     F.glutMainLoop()                              # the last window is gone: returns
     assert closed == [1, 2]
 
 
 def test_sys_exit_in_a_callback_ends_the_program_with_its_output(tmp_path):
-    glut.configure(output=str(tmp_path / "last.png"))
+    freeglut.configure(output=str(tmp_path / "last.png"))
     _window(display=lambda: F.glClear(F.GL_COLOR_BUFFER_BIT))
     F.glClearColor(0, 0, 1, 1)
     F.glutKeyboardFunc(lambda key, x, y: sys.exit(3) if key == b"q" else None)
-    glut.script("1:key:q")
+    freeglut.script("1:key:q")
     with pytest.raises(SystemExit) as e:
         F.glutMainLoop()
     assert e.value.code == 3
@@ -519,7 +519,7 @@ def test_forced_window_without_display_says_how_to_run_headless(monkeypatch):
     monkeypatch.delenv("DISPLAY", raising=False)
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
     monkeypatch.setenv("FIXEDGL_HEADLESS", "0")
-    glut.configure()
+    freeglut.configure()
     F.glutInit()
     with pytest.raises(F.Error) as e:
         F.glutCreateWindow("needs a window")

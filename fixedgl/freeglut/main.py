@@ -1,0 +1,300 @@
+"""The loop (fg_main.c): passes, timers, idle, waiting, glutMainLoop and
+glutMainLoopEvent, stopping; and the process's one Loop with its Python API."""
+from __future__ import annotations
+
+import atexit
+import heapq
+import time
+from collections import deque
+
+from .. import window as glfw_window
+from ..errors import Error
+from ..events import K
+from .callbacks import Callbacks
+from .frames import Frames, Output
+from .init import GlutState, configure, notice, setting
+from .input import Script, parse_script
+from .window import Window, Windows
+
+DEFAULT_FRAMES = 100       # a headless run without FIXEDGL_FRAMES stops after these
+STALL_MS = 60_000          # a headless run stops after this much virtual time without a frame
+STALL_PASSES = 100_000     # or after this many passes without one (timers of 0 ms)
+
+
+class Timers:
+    """glutTimerFunc's queue: due-time order, ties in registration order."""
+
+    def __init__(self):
+        self._heap = []             # (due ms, seq, func, value)
+        self._count = 0             # never reset: a timer's seq tells when it was registered
+
+    def clear(self) -> None:
+        self._heap = []
+
+    def __bool__(self):
+        return bool(self._heap)
+
+    def add(self, due: float, func, value) -> None:
+        self._count += 1
+        heapq.heappush(self._heap, (due, self._count, func, value))
+
+    def next_due(self) -> float | None:
+        return self._heap[0][0] if self._heap else None
+
+    def fire(self, now: float, stopped) -> None:
+        """Call the timers due at `now` until `stopped()`; those they register wait."""
+        last = self._count
+        while self._heap and self._heap[0][0] <= now and self._heap[0][1] <= last:
+            if stopped():
+                return
+            _, _, func, value = heapq.heappop(self._heap)
+            if func is not None:
+                func(value)
+
+
+def _frame_limit():
+    """FIXEDGL_FRAMES as a number, or None."""
+    frames = setting("frames")
+    try:
+        limit = None if frames is None else int(frames)
+        if limit is not None and limit < 0:
+            raise ValueError
+    except ValueError:
+        raise Error(f"FIXEDGL_FRAMES={frames!r}: use a number of frames (0 or more)") from None
+    return limit
+
+
+def _sleep(seconds):
+    time.sleep(seconds or 0)
+
+
+class Loop:
+    """GLUT's state and glutMainLoop: the init state, windows, callbacks, timers,
+    scripted input and frames, and the passes that run them."""
+
+    def __init__(self):
+        self.timers = Timers()      # kept: a pass firing timers sees a deinit's clear()
+        self._defaults()
+        atexit.register(self._finish_output)
+
+    def _defaults(self):
+        self.state = GlutState()
+        self.windows = Windows()
+        self.callbacks = Callbacks(self.windows, self.state, self._closed)
+        self.timers.clear()
+        self.script = Script()
+        self.events = deque()       # (Window or None, Input)
+        self.output = Output()
+        self.idle = None
+        self.running = False
+        self.stop_reason = None
+        self.last_frame_ms = 0.0
+        self.passes = self.last_frame_pass = 0
+        self.default_limit = False  # the frame limit is DEFAULT_FRAMES (no FIXEDGL_FRAMES)
+        self.platform = None        # fixedgl.window in window mode
+
+    # -- windows and timers -----------------------------------------------------
+
+    def create_window(self, title: str | bytes) -> int:
+        self.state.ensure()
+        win = self.windows.create(title, self.state, self._post)
+        if win.windowed:
+            self.platform = glfw_window
+        return win.id
+
+    def _post(self, win, ev):
+        self.events.append((win, ev))
+
+    def destroy_window(self, win: Window) -> None:
+        self.windows.destroy(win)
+        if not self.running:
+            self.windows.close_pending()
+
+    def _closed(self, win):
+        """The user closed `win`: it goes, and the loop ends unless told to continue."""
+        self.destroy_window(win)
+        if self.state.action_on_close != K.ACTION_CONTINUE_EXECUTION:
+            self.stop("closed")
+
+    def add_timer(self, ms: int, func, value) -> None:
+        self.state.ensure()
+        self.timers.add(self.state.clock.now() + max(0, int(ms)), func, value)
+
+    # -- window work ------------------------------------------------------------
+
+    def _init_work(self):
+        """A new window is shown: visibility and reshape, before its first input and display."""
+        for win in list(self.windows.values()):
+            if win.init_work and not win.closing and self.stop_reason is None:
+                win.init_work = False
+                if "display" not in win.cb:
+                    raise Error(f"no display callback registered for window {win.id} (glutDisplayFunc)")
+                self.callbacks.call(win, "visibility", (K.VISIBLE,))
+                self.callbacks.reshape(win)
+
+    def _work(self):
+        for win in list(self.windows.values()):
+            if self.stop_reason is not None:
+                return
+            if win.closing:
+                continue
+            if win.redisplay:
+                win.redisplay = False
+                if win.visible:
+                    self._display(win)
+
+    def _display(self, win):
+        previous = self.windows.current
+        self.windows.set_current(win)
+        win.cb["display"]()
+        self.last_frame_ms, self.last_frame_pass = self.state.clock.now(), self.passes
+        if self._frames().add(win.ctx):
+            self.stop("frames")
+        if previous is not None and previous is not win and not previous.closing:
+            self.windows.set_current(previous)
+
+    # -- running ----------------------------------------------------------------
+
+    def _frames(self) -> Frames:
+        """The run's Frames, made from FIXEDGL_FRAMES / OUTPUT / INPUT when a loop starts."""
+        if self.output.frames is None:
+            limit = _frame_limit()
+            self.default_limit = limit is None and self.state.headless
+            if self.default_limit:
+                limit = DEFAULT_FRAMES
+            self.output.start(setting("output"), limit)
+            if setting("input"):
+                self.script.add(parse_script(setting("input")))
+        return self.output.frames
+
+    def stop(self, reason: str) -> None:
+        if self.stop_reason is None:
+            self.stop_reason = reason
+
+    def run_pass(self) -> None:
+        """One glutMainLoopEvent: input, timers, window work."""
+        self._frames()
+        self.passes += 1
+        if self.platform is not None:
+            self.platform.poll()
+        self._init_work()
+        self.events.extend((None, ev) for ev in      # None: the current window at delivery
+                           self.script.due(self.output.count, self.state.clock.now()))
+        while self.events and self.stop_reason is None:
+            self.callbacks.dispatch(*self.events.popleft())
+        if self.timers and self.stop_reason is None:
+            self.timers.fire(self.state.clock.now(), lambda: self.stop_reason is not None)
+        self._work()
+        self.windows.close_pending()
+        if not self.windows:
+            self.stop("closed")
+        elif self.state.headless and (self.state.clock.now() - self.last_frame_ms > STALL_MS
+                                      or self.passes - self.last_frame_pass > STALL_PASSES):
+            self.stop("stall")
+
+    def _pending(self):
+        """Work for the next pass right away: events, due scripted input, window work."""
+        if self.events or self.script.pending(self.output.count, self.state.clock.now()):
+            return True
+        return any(w.init_work or (w.redisplay and w.visible) for w in self.windows.values())
+
+    def _wait(self):
+        """No idle function: sleep until the next wake-up (freeglut's fghSleepForEvents)."""
+        if self._pending():
+            return
+        wake = [t for t in (self.timers.next_due(), self.script.next_time()) if t is not None]
+        if not wake:
+            if self.script.awaits_frames():     # the program waits for input: give it the next
+                self.events.extend((None, ev) for ev in self.script.due(
+                    self.output.count, self.state.clock.now(), force=True))
+                return
+            if self.state.headless:
+                self.stop("idle")
+                return
+        wait = self.platform.wait if self.platform is not None else _sleep
+        self.state.clock.wait(min(wake) if wake else None, wait)
+
+    def main_loop(self) -> None:
+        """glutMainLoop: passes until the run ends (see the package docstring)."""
+        self.state.ensure()
+        if not self.windows:
+            raise Error("glutMainLoop called with no windows created")
+        self.stop_reason = None
+        self.running = True
+        try:
+            if self._frames().limit == 0:
+                self.stop("frames")
+            while self.stop_reason is None:
+                self.run_pass()
+                if self.stop_reason is not None:
+                    break
+                if self.idle is not None:
+                    self.idle()
+                    self.state.clock.advance(self.state.idle_ms)
+                else:
+                    self._wait()
+        finally:
+            self.running = False
+            reason, action = self.stop_reason, self.state.action_on_close
+            limit = self.output.frames.limit if self.output.frames else None
+            default = self.default_limit
+            self.deinit()
+        if reason == "frames" and default:
+            notice(f"headless run stopped after {limit} frames (FIXEDGL_FRAMES=N sets the number)")
+        elif reason == "stall":
+            notice(f"headless run stopped: no frame in {STALL_MS // 1000} s of virtual time "
+                   f"or {STALL_PASSES} passes")
+        if reason in ("leave", "closed") and action == K.ACTION_EXIT:
+            raise SystemExit(0)
+
+    def main_loop_event(self) -> None:
+        """glutMainLoopEvent: one pass; virtual time moves one idle step per call."""
+        self.state.ensure()
+        self.run_pass()
+        self.state.clock.advance(self.state.idle_ms)
+        reason, self.stop_reason = self.stop_reason, None
+        if reason in ("frames", "stall") or (reason == "closed"
+                                             and self.state.action_on_close == K.ACTION_EXIT):
+            self.deinit()
+            raise SystemExit(0)
+
+    def leave(self) -> None:
+        """glutLeaveMainLoop."""
+        self.stop("leave")
+
+    def _finish_output(self):
+        self.output.close()
+
+    def deinit(self) -> None:
+        """Start over, as freeglut's fgDeinitialize: windows closed, callbacks and timers
+        dropped."""
+        try:
+            self._finish_output()
+        finally:
+            for win in self.windows.values():
+                win.closing = True
+            self.windows.close_pending()
+            self._defaults()
+
+
+loop = Loop()
+
+
+# ---- the Python API ---------------------------------------------------------------------
+
+def script(*events: str | tuple) -> None:
+    """Add scripted input: strings in FIXEDGL_INPUT's syntax, or tuples (when, kind, *args)."""
+    for e in events:
+        text = e if isinstance(e, str) else ":".join(str(p) for p in e)
+        loop.script.add(parse_script(text))
+
+
+def record() -> list:
+    """A list that receives each frame of the coming run (RGBA uint8, top row first)."""
+    return loop.output.record()
+
+
+def reset() -> None:
+    """Forget all GLUT state and configure() overrides (for tests running many programs)."""
+    loop.deinit()
+    configure()
