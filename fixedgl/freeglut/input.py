@@ -118,6 +118,9 @@ class Script:
         self._times = []            # and at a time (ms)
         self._count = 0
 
+    def __bool__(self):
+        return bool(self._frames or self._times)
+
     def add(self, events: list[tuple[float, bool, Input]]) -> None:
         for at, timed, ev in events:
             self._count += 1

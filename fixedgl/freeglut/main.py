@@ -178,12 +178,12 @@ class Loop:
         if self.platform is not None:
             self.platform.poll()
         self._init_work()
-        self.events.extend((None, ev) for ev in      # None: the current window at delivery
-                           self.script.due(self.output.count, self.state.clock.now()))
+        if self.script:
+            self._queue_script()
         while self.events and self.stop_reason is None:
             self.callbacks.dispatch(*self.events.popleft())
         if self.timers and self.stop_reason is None:
-            self.timers.fire(self.state.clock.now(), lambda: self.stop_reason is not None)
+            self.timers.fire(self.state.clock.now(), self._stopped)
         self._work()
         self.windows.close_pending()
         if not self.windows:
@@ -192,9 +192,18 @@ class Loop:
                                       or self.passes - self.last_frame_pass > STALL_PASSES):
             self.stop("stall")
 
+    def _stopped(self):
+        return self.stop_reason is not None
+
+    def _queue_script(self, force=False):
+        """Queue the scripted events that are due (force: the next one, now)."""
+        for ev in self.script.due(self.output.count, self.state.clock.now(), force):
+            self.events.append((None, ev))      # None: the current window at delivery
+
     def _pending(self):
         """Work for the next pass right away: events, due scripted input, window work."""
-        if self.events or self.script.pending(self.output.count, self.state.clock.now()):
+        if self.events or (self.script and self.script.pending(self.output.count,
+                                                               self.state.clock.now())):
             return True
         return any(w.init_work or (w.redisplay and w.visible) for w in self.windows.values())
 
@@ -202,17 +211,17 @@ class Loop:
         """No idle function: sleep until the next wake-up (freeglut's fghSleepForEvents)."""
         if self._pending():
             return
-        wake = [t for t in (self.timers.next_due(), self.script.next_time()) if t is not None]
-        if not wake:
+        due, at = self.timers.next_due(), self.script.next_time()
+        wake = due if at is None else at if due is None else min(due, at)
+        if wake is None:
             if self.script.awaits_frames():     # the program waits for input: give it the next
-                self.events.extend((None, ev) for ev in self.script.due(
-                    self.output.count, self.state.clock.now(), force=True))
+                self._queue_script(force=True)
                 return
             if self.state.headless:
                 self.stop("idle")
                 return
         wait = self.platform.wait if self.platform is not None else _sleep
-        self.state.clock.wait(min(wake) if wake else None, wait)
+        self.state.clock.wait(wake, wait)
 
     def main_loop(self) -> None:
         """glutMainLoop: passes until the run ends (see the package docstring)."""
