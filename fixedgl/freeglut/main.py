@@ -68,6 +68,15 @@ def _sleep(seconds):
     time.sleep(seconds or 0)
 
 
+def _end_notice(reason, limit, default):
+    """Say why a headless run stopped, when the program did not ask."""
+    if reason == "frames" and default:
+        notice(f"headless run stopped after {limit} frames (FIXEDGL_FRAMES=N sets the number)")
+    elif reason == "stall":
+        notice(f"headless run stopped: no frame in {STALL_MS // 1000} s of virtual time "
+               f"or {STALL_PASSES} passes")
+
+
 class Loop:
     """GLUT's state and glutMainLoop: the init state, windows, callbacks, timers,
     scripted input and frames, and the passes that run them."""
@@ -75,7 +84,7 @@ class Loop:
     def __init__(self):
         self.timers = Timers()      # kept: a pass firing timers sees a deinit's clear()
         self._defaults()
-        atexit.register(self._finish_output)
+        atexit.register(lambda: self.output.close())
 
     def _defaults(self):
         self.state = GlutState()
@@ -97,13 +106,10 @@ class Loop:
 
     def create_window(self, title: str | bytes) -> int:
         self.state.ensure()
-        win = self.windows.create(title, self.state, self._post)
+        win = self.windows.create(title, self.state, lambda w, ev: self.events.append((w, ev)))
         if win.windowed:
             self.platform = glfw_window
         return win.id
-
-    def _post(self, win, ev):
-        self.events.append((win, ev))
 
     def destroy_window(self, win: Window) -> None:
         self.windows.destroy(win)
@@ -248,11 +254,7 @@ class Loop:
             limit = self.output.frames.limit if self.output.frames else None
             default = self.default_limit
             self.deinit()
-        if reason == "frames" and default:
-            notice(f"headless run stopped after {limit} frames (FIXEDGL_FRAMES=N sets the number)")
-        elif reason == "stall":
-            notice(f"headless run stopped: no frame in {STALL_MS // 1000} s of virtual time "
-                   f"or {STALL_PASSES} passes")
+        _end_notice(reason, limit, default)
         if reason in ("leave", "closed") and action == K.ACTION_EXIT:
             raise SystemExit(0)
 
@@ -271,14 +273,10 @@ class Loop:
         """glutLeaveMainLoop."""
         self.stop("leave")
 
-    def _finish_output(self):
-        self.output.close()
-
     def deinit(self) -> None:
-        """Start over, as freeglut's fgDeinitialize: windows closed, callbacks and timers
-        dropped."""
+        """Start over, as freeglut's fgDeinitialize: windows, callbacks and timers gone."""
         try:
-            self._finish_output()
+            self.output.close()
         finally:
             for win in self.windows.values():
                 win.closing = True
