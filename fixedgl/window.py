@@ -5,7 +5,7 @@ moderngl on it and the same offscreen framebuffer as a headless context, so it
 shows exactly the pixels a headless run renders: `present()` blits the framebuffer
 to the window and swaps (glutSwapBuffers, or glFlush when single-buffered).
 
-glfw's callbacks only translate events into glut.Input values for the loop, with
+glfw's callbacks only translate events into events.Input values for the loop, with
 freeglut's codes (keys as bytes, GLUT_KEY_*, buttons, wheel as buttons 3 and 4);
 the loop calls the program's callbacks after glfw returns, so an exception (or
 sys.exit) in a callback propagates as in any Python code.
@@ -15,13 +15,13 @@ import ctypes
 import numpy as np
 
 from .context import Context
-from .enums import GLUT as _E
+from .enums import GL as _GL, GLUT as _E
 from .errors import Error
-from .glut import Input, K
+from .events import Input, K
 
-GL_READ_FRAMEBUFFER, GL_DRAW_FRAMEBUFFER = 0x8CA8, 0x8CA9
-GL_COLOR_BUFFER_BIT, GL_NEAREST, GL_SCISSOR_TEST = 0x4000, 0x2600, 0x0C11
-GL_RGBA, GL_UNSIGNED_BYTE = 0x1908, 0x1401
+GL_READ_FRAMEBUFFER, GL_DRAW_FRAMEBUFFER = _GL["GL_READ_FRAMEBUFFER"], _GL["GL_DRAW_FRAMEBUFFER"]
+GL_COLOR_BUFFER_BIT, GL_NEAREST, GL_SCISSOR_TEST = _GL["GL_COLOR_BUFFER_BIT"], _GL["GL_NEAREST"], _GL["GL_SCISSOR_TEST"]
+GL_RGBA, GL_UNSIGNED_BYTE = _GL["GL_RGBA"], _GL["GL_UNSIGNED_BYTE"]
 
 glfw = None
 _errors = []
@@ -219,7 +219,7 @@ class WindowContext(Context):
         sx, sy = self._scale()
         glfw.set_cursor_pos(self.window, x / sx, y / sy)
 
-    # -- events -> glut.Input -------------------------------------------------------
+    # -- events -> events.Input -------------------------------------------------------
 
     def _scale(self):
         ww, wh = glfw.get_window_size(self.window)
