@@ -8,6 +8,8 @@ import math
 
 import numpy as np
 
+from . import fastmat as _fm
+
 f32 = np.float32
 IDENTITY = np.identity(4, dtype=f32)
 IDENTITY.flags.writeable = False
@@ -212,21 +214,50 @@ def inverse3(m):
 
 
 class MatrixStack:
-    """One of GL's matrix stacks; the top is replaced, never changed in place."""
+    """One of GL's matrix stacks; the top is replaced, never changed in place.
 
-    __slots__ = ("depth", "items")
+    The stack holds matrix tuples (fastmat: 16 floats, M[row, col] at 4 row + col), which
+    the matrix calls compute on directly; `top` is the top as a float32 (4, 4) array,
+    made when asked and kept while the top stays the same tuple."""
+
+    __slots__ = ("depth", "items", "_arrays")
 
     def __init__(self, depth):
         self.depth = depth
-        self.items = [IDENTITY]
+        self.items = [_fm.IDENTITY]
+        self._arrays = {id(_fm.IDENTITY): (_fm.IDENTITY, IDENTITY)}
+
+    @property
+    def t(self):
+        """The top as a matrix tuple."""
+        return self.items[-1]
+
+    @t.setter
+    def t(self, m):
+        self.items[-1] = m
 
     @property
     def top(self):
-        return self.items[-1]
+        t = self.items[-1]
+        a = self._arrays.get(id(t))
+        if a is None or a[0] is not t:
+            if len(self._arrays) >= 64:
+                self._arrays.clear()
+            arr = np.array(t, dtype=f32).reshape(4, 4)
+            arr.flags.writeable = False
+            a = self._arrays[id(t)] = (t, arr)
+        return a[1]
 
     @top.setter
     def top(self, m):
-        self.items[-1] = m
+        m = np.asarray(m, dtype=f32)
+        t = _fm.from_array(m)
+        if len(self._arrays) >= 64:
+            self._arrays.clear()
+        arr = m.copy()
+        arr.flags.writeable = False
+        self._arrays[id(t)] = (t, arr)
+        self.items[-1] = t
 
     def push(self):
         if len(self.items) >= self.depth:

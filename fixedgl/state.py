@@ -7,6 +7,7 @@ it ran in order.
 """
 import numpy as np
 
+from . import fastmat as _fm
 from . import matrices as mx
 from .batch import CLASS, PATCHES, Recorder, as_number
 from .enums import GL
@@ -200,32 +201,36 @@ class State:
         self.matrix_mode = mode
         self.stack = self.stacks[mode]
 
-    def _set_top(self, m):
+    def _set_top(self, t):
+        """Replace the current stack's top by the matrix tuple t (fastmat)."""
         if not self.changing():
             return E_OP
-        self.stack.top = m
+        self.stack.items[-1] = t
 
     def load_identity(self):
-        return self._set_top(mx.IDENTITY)
+        return self._set_top(_fm.IDENTITY)
 
     def load_matrix(self, m):
-        return self._set_top(m)
+        return self._set_top(_fm.from_array(np.asarray(m, dtype=np.float32)))
 
     def mult_matrix(self, m):
-        return self._set_top(mx.mul(self.stack.top, m))
+        if isinstance(m, tuple):
+            return self._set_top(_fm.mul(self.stack.items[-1], m))
+        return self._set_top(_fm.mul(self.stack.items[-1], _fm.from_array(np.asarray(m, dtype=np.float32))))
 
     def translate(self, x, y, z):
-        return self._set_top(mx.translated(self.stack.top, x, y, z))
+        return self._set_top(_fm.translated(self.stack.items[-1], x, y, z))
 
     def scale(self, x, y, z):
-        return self._set_top(mx.scaled(self.stack.top, x, y, z))
+        return self._set_top(_fm.scaled(self.stack.items[-1], x, y, z))
 
     def rotate(self, angle, x, y, z):
         if self.inside_begin_end():
             return E_OP
-        r = mx.rotation(angle, x, y, z)
-        if r is not None:
-            return self._set_top(mx.mul(self.stack.top, r))
+        t = self.stack.items[-1]
+        r = _fm.rotated(t, angle, x, y, z)
+        if r is not t:
+            return self._set_top(r)
 
     def frustum(self, l, r, b, t, n, f):
         if self.inside_begin_end():
@@ -254,7 +259,7 @@ class State:
             return E_OP
         if len(self.stack.items) <= 1:
             return self.fail(E_UNDER)
-        if self.stack.top is not self.stack.items[-2]:
+        if self.stack.items[-1] is not self.stack.items[-2]:
             self.changing()
         self.stack.pop()
 
@@ -382,7 +387,7 @@ class State:
 
 
 def _matrix_get(mode):
-    return lambda s: s.stacks[mode].top.T.reshape(16)
+    return lambda s: _fm.column_major(s.stacks[mode].items[-1])
 
 
 def _bool(cap):

@@ -1,0 +1,72 @@
+"""fastmat's matrix calls on Python floats are bit-identical to matrices.py's float32
+numpy code (the path the differential tests against Mesa check), for any float32
+matrix and arguments, including zeros of either sign, infinities and NaN."""
+import numpy as np
+from hypothesis import given, settings, strategies as st
+
+from fixedgl import fastmat as fm
+from fixedgl import matrices as mx
+
+f32 = np.float32
+floats = st.floats(width=32, allow_nan=True, allow_infinity=True)
+nice = st.one_of(st.sampled_from([0.0, -0.0, 1.0, -1.0, 0.5, 2.0, 90.0, -90.0, 45.0, 30.0]),
+                 st.floats(-1e3, 1e3, width=32), floats)
+angles = st.one_of(st.sampled_from([0.0, 90.0, -90.0, 180.0, 45.0, 13.0, 360.0, 1e30]), nice)
+
+
+@st.composite
+def matrices(draw):
+    vals = draw(st.lists(nice, min_size=16, max_size=16))
+    if draw(st.booleans()):       # affine (the usual modelview)
+        vals[12:16] = draw(st.sampled_from([[0.0, 0.0, 0.0, 1.0], [-0.0, 0.0, -0.0, 1.0]]))
+    return np.array(vals, f32).reshape(4, 4)
+
+
+def same(t, ref):
+    a = np.array(t, f32).reshape(4, 4)
+    ref = np.asarray(ref, f32)
+    assert a.tobytes() == ref.tobytes() or np.array_equal(a, ref, equal_nan=True) and \
+        (np.signbit(a) == np.signbit(ref)).all(), (a, ref)
+
+
+def _ref_translate(m, x, y, z):
+    with np.errstate(all="ignore"):
+        return mx.translated(m, x, y, z)
+
+
+@settings(max_examples=400, deadline=None)
+@given(matrices(), nice, nice, nice)
+def test_translate(m, x, y, z):
+    same(fm.translated(fm.from_array(m), x, y, z), _ref_translate(m, x, y, z))
+
+
+@settings(max_examples=400, deadline=None)
+@given(matrices(), nice, nice, nice)
+def test_scale(m, x, y, z):
+    with np.errstate(all="ignore"):
+        ref = mx.scaled(m, x, y, z)
+    same(fm.scaled(fm.from_array(m), x, y, z), ref)
+
+
+@settings(max_examples=400, deadline=None)
+@given(matrices(), matrices())
+def test_mul(a, b):
+    same(fm.mul(fm.from_array(a), fm.from_array(b)), mx.mul(a, b))
+
+
+axes = st.one_of(st.sampled_from([(0, 0, 1), (0, 0, -1), (0, 1, 0), (0, -1, 0), (1, 0, 0), (-1, 0, 0),
+                                  (0, 0, 2.5), (-0.0, 0.0, 1.0), (1, 1, 0), (1, 2, 3), (0, 0, 0)]),
+                 st.tuples(nice, nice, nice))
+
+
+@settings(max_examples=600, deadline=None)
+@given(matrices(), angles, axes)
+def test_rotate(m, angle, axis):
+    r = mx.rotation(angle, *axis)
+    ref = m if r is None else mx.mul(m, r)
+    same(fm.rotated(fm.from_array(m), angle, *axis), ref)
+
+
+def test_column_major():
+    m = np.arange(16, dtype=f32).reshape(4, 4)
+    assert fm.column_major(fm.from_array(m)) == tuple(m.T.reshape(16).tolist())
