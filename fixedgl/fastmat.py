@@ -27,6 +27,7 @@ _P6, _U6 = _S[6].pack, _S[6].unpack
 _P9, _U9 = _S[9].pack, _S[9].unpack
 _P12, _U12 = _S[12].pack, _S[12].unpack
 _P18, _U18 = _S[18].pack, _S[18].unpack
+_P16, _U16 = _S[16].pack, _S[16].unpack
 _P1, _U1 = _S[1].pack, _S[1].unpack
 
 
@@ -109,13 +110,47 @@ def scaled(m, x, y, z):
             r[6], r[7], r[8], m[11], r[9], r[10], r[11], m[15])
 
 
+def _gen_mul(rows):
+    """Straight-line code for a product of `rows` rows (4: matmul4, 3: matmul34)."""
+    n = 4 * rows
+    terms = 3 if rows == 3 else 4
+    prods = ", ".join(f"a{4 * (i // 4) + t} * b{4 * t + i % 4}" for t in range(terms) for i in range(n))
+    lines = [f"def f(a, b, P=_S[{n * terms}].pack, U=_S[{n * terms}].unpack, P2=_S[{n}].pack, U2=_S[{n}].unpack):",
+             "    " + ", ".join(f"a{i}" for i in range(16)) + " = a",
+             "    " + ", ".join(f"b{i}" for i in range(16)) + " = b",
+             f"    p = U(P({prods}))",
+             "    s = U2(P2(" + ", ".join(f"p[{i}] + p[{n + i}]" for i in range(n)) + "))",
+             "    s = U2(P2(" + ", ".join(f"s[{i}] + p[{2 * n + i}]" for i in range(n)) + "))"]
+    if rows == 4:
+        lines.append("    return U2(P2(" + ", ".join(f"s[{i}] + p[{3 * n + i}]" for i in range(n)) + "))")
+    else:
+        lines.append("    t = _U3(_P3(s[3] + a3, s[7] + a7, s[11] + a11))")
+        lines.append("    return (s[0], s[1], s[2], t[0], s[4], s[5], s[6], t[1], s[8], s[9], s[10], t[2],"
+                     " 0.0, 0.0, 0.0, 1.0)")
+    ns = {"_S": _S, "_U3": _U3, "_P3": _P3}
+    exec("\n".join(lines), ns)
+    return ns["f"]
+
+
+_S.update({n: struct.Struct(f"{n}f") for n in (36, 64)})
+_MUL4, _MUL34 = _gen_mul(4), _gen_mul(3)
+
+
 def mul(a, b):
     """a b as matrices.mul computes it: Mesa's matmul4, or matmul34 when both are affine
     (their bottom rows 0 0 0 1: the products with b's bottom row are left out)."""
-    if _affine(a) and _affine(b):
-        rows = 3
-    else:
-        rows = 4
+    try:
+        if a[12] == 0.0 and a[13] == 0.0 and a[14] == 0.0 and a[15] == 1.0 and \
+                b[12] == 0.0 and b[13] == 0.0 and b[14] == 0.0 and b[15] == 1.0:
+            return _MUL34(a, b)
+        return _MUL4(a, b)
+    except OverflowError:
+        return _mul_slow(a, b)
+
+
+def _mul_slow(a, b):
+    """mul with each step through r32 (values beyond float32's range become infinite)."""
+    rows = 3 if _affine(a) and _affine(b) else 4
     n = 4 * rows
     p0 = r32(*(a[i & ~3] * b[i & 3] for i in range(n)))
     p1 = r32(*(a[(i & ~3) + 1] * b[4 + (i & 3)] for i in range(n)))
@@ -232,3 +267,48 @@ def _general_rotation(s, c, x, y, z):
             one_c * zx, one_c * yz, one_c * zz)
     r = r32(a[0] + c, a[1] - zs, a[2] + ys, a[3] + zs, a[4] + c, a[5] - xs, a[6] - ys, a[7] + xs, a[8] + c)
     return (r[0], r[1], r[2], 0.0, r[3], r[4], r[5], 0.0, r[6], r[7], r[8], 0.0, 0.0, 0.0, 0.0, 1.0)
+
+
+# ---- what the draw path derives from a matrix ------------------------------------------
+
+_P9B = _S[9].pack
+_FLT_MAX = 3.4028234663852886e38
+
+
+def column_major_bytes(m):
+    """The matrix as a float32 mat4 uniform's bytes (column major)."""
+    return _P16(*column_major(m))
+
+
+def normal_matrix(m):
+    """lighting._normal_matrix for an affine matrix tuple: (the normal matrix's rows as
+    float32 bytes, the rescale factor), or None for a projective one (that path
+    inverts by Gaussian elimination: use lighting's)."""
+    if not _affine(m):
+        return None
+    a, b, c, _, d, e, f, _, g, h, i = m[:11]
+    A, B, C = e * i - f * h, f * g - d * i, d * h - e * g
+    det = a * A + b * B + c * C
+    if not abs(det) >= 1e-25 or not math.isfinite(det):
+        inv = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
+    else:
+        r = 1.0 / det
+        v = (A * r, (c * h - b * i) * r, (b * f - c * e) * r,
+             B * r, (a * i - c * g) * r, (c * d - a * f) * r,
+             C * r, (b * g - a * h) * r, (a * e - b * d) * r)
+        if not all(math.isfinite(x) for x in v):
+            inv = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
+        else:
+            inv = v
+    t = (inv[0], inv[3], inv[6], inv[1], inv[4], inv[7], inv[2], inv[5], inv[8])
+    t = r32(*t)
+    if not all(-_FLT_MAX <= x <= _FLT_MAX for x in t):   # infinite: sent as the largest float32
+        t = [min(max(x, -_FLT_MAX), _FLT_MAX) for x in t]
+    rows = _P9B(*t)
+    inv = r32(*inv)
+    sq = r32(inv[6] * inv[6], inv[7] * inv[7], inv[8] * inv[8])
+    f = f32(f32(sq[0] + sq[1]) + sq[2])
+    if not f >= 1e-12:
+        return rows, 1.0
+    scale = f32(1.0 / f32(math.sqrt(f)))
+    return rows, scale if math.isfinite(scale) else 1.0

@@ -15,9 +15,12 @@ import weakref
 
 import numpy as np
 
+from . import fastmat as _fm
 from . import matrices as mx
 from .enums import GL
 from .matrices import f32
+
+MODELVIEW = GL["GL_MODELVIEW"]
 
 ALL_LIGHTS = False      # benchmarks: evaluate all 8 lights always (disabled ones contribute 0)
 
@@ -274,9 +277,10 @@ class Lighting:
         if c is None or c[0] != self.serial or c[1] != enabled:
             lm, lt = self._pack(enabled)
             c = self._cache = (self.serial, enabled, lm, lt)
-        mv = s.modelview
+        mv = s.stacks[MODELVIEW].items[-1]     # a matrix tuple (fastmat)
         if self._mv is None or self._mv[0] is not mv:
-            self._mv = (mv,) + _normal_matrix(mv)
+            nm = _fm.normal_matrix(mv) or _normal_matrix(s.modelview)
+            self._mv = (mv,) + nm + (_fm.column_major_bytes(mv),)
         u_lm, u_lt, u_nm, u_nscale, u_mv = h
         if u_lm is not None:
             u_lm.write(c[2][:u_lm.array_length * 16])
@@ -287,7 +291,7 @@ class Lighting:
         if u_nscale is not None:
             u_nscale.value = self._mv[2]
         if u_mv is not None:
-            u_mv.write(mv.T.tobytes())
+            u_mv.write(self._mv[3])
 
     def _pack(self, enabled):
         """The uniform arrays u_lm and u_lt as bytes, derived as Mesa derives them."""

@@ -11,7 +11,7 @@ import math
 import numpy as np
 
 from . import batch
-from . import matrices as mx
+from . import fastmat as _fm
 from .enums import GL
 from .programs import POINT_MARGIN, Programs, make_key
 
@@ -171,6 +171,28 @@ def _window_xy(pos, mvp, viewport):
     return x, y
 
 
+_PROJECTION, _MODELVIEW = GL["GL_PROJECTION"], GL["GL_MODELVIEW"]
+
+
+class MVP:
+    """projection x modelview in float32 as Mesa's matmul4 (fastmat.mul), from the two
+    matrix tuples; its uniform bytes, and a (4, 4) array when asked."""
+
+    __slots__ = ("p", "m", "t", "data", "_array")
+
+    def __init__(self, p, m):
+        self.p, self.m = p, m
+        self.t = _fm.mul(p, m)
+        self.data = _fm.column_major_bytes(self.t)
+        self._array = None
+
+    @property
+    def array(self):
+        if self._array is None:
+            self._array = np.array(self.t, np.float32).reshape(4, 4)
+        return self._array
+
+
 class Renderer:
     """Draws geometry with the program and raster state a State asks for."""
 
@@ -187,6 +209,8 @@ class Renderer:
         self.draws = 0            # draw calls issued (tests and benchmarks read it)
         self.meshes = OrderedDict()   # cached Geometry of shapes, by the caller's key, LRU
         self.last_batch = None        # (Recorder.snapshot(), Geometry) of the last big batch
+        self._mvp = None              # the last MVP (Renderer.mvp)
+        self._written = {}            # id(program) -> the MVP its u_mvp holds
 
     # -- state ---------------------------------------------------------------
 
@@ -264,11 +288,19 @@ class Renderer:
             self.meshes.move_to_end(key)
         self.draw(state, geo, uniform_color=True)
 
+    def mvp(self, state):
+        """The projection times the modelview (an MVP), kept while both stay the same."""
+        p, m = state.stacks[_PROJECTION].items[-1], state.stacks[_MODELVIEW].items[-1]
+        c = self._mvp
+        if c is None or c.p is not p or c.m is not m:
+            c = self._mvp = MVP(p, m)
+        return c
+
     def draw(self, state, geo, uniform_color=False):
         if not len(geo.pos):
             return
         self.apply(state)
-        mvp = mx.mul(state.projection, state.modelview)
+        mvp = self.mvp(state)
         pm = _polygon_modes(state)
         fill = pm[0] == pm[1] == GL["GL_FILL"]
         flat = state.shade_model == GL["GL_FLAT"]
@@ -283,7 +315,7 @@ class Renderer:
             if geo._has_quads(i):
                 if not flat:
                     if clipped is None:
-                        clipped = outside_clip_volume(geo.pos, mvp)
+                        clipped = outside_clip_volume(geo.pos, mvp.array)
                     v13 = clipped_quads(clipped, groups)
                 split = split_key(v13)
             else:
@@ -298,7 +330,9 @@ class Renderer:
         """The program for the state, with its uniforms set."""
         key = make_key(state, uniform_color, points, vertex_material)
         prog = self.programs.get(key)
-        prog["u_mvp"].write(mvp.T.tobytes())
+        if self._written.get(id(prog)) is not mvp:     # the same MVP as this program's last draw
+            prog["u_mvp"].write(mvp.data)
+            self._written[id(prog)] = mvp
         if uniform_color and "u_color" in prog:     # unused (optimized out) when lighting ignores it
             prog["u_color"].value = tuple(state.color)
         if points:
@@ -352,7 +386,7 @@ class Renderer:
         window-space determinant; a zero-area triangle is back-facing for culling
         and clockwise for the polygon mode (draw_pipe_cull.c, draw_pipe_unfilled.c)."""
         tris, flags = batch.unfilled(groups)
-        x, y = _window_xy(geo.pos, mvp, state.viewport)
+        x, y = _window_xy(geo.pos, mvp.array, state.viewport)
         a, b, c = tris[:, 0], tris[:, 1], tris[:, 2]
         with np.errstate(all="ignore"):
             det = (x[a] - x[c]) * (y[b] - y[c]) - (y[a] - y[c]) * (x[b] - x[c])

@@ -70,3 +70,27 @@ def test_rotate(m, angle, axis):
 def test_column_major():
     m = np.arange(16, dtype=f32).reshape(4, 4)
     assert fm.column_major(fm.from_array(m)) == tuple(m.T.reshape(16).tolist())
+
+
+@settings(max_examples=200, deadline=None)
+@given(matrices(), matrices())
+def test_mul_slow_path(a, b):
+    """The step-by-step product (taken where a value leaves float32's range) is the same."""
+    same(fm._mul_slow(fm.from_array(a), fm.from_array(b)), mx.mul(a, b))
+
+
+@settings(max_examples=400, deadline=None)
+@given(matrices())
+def test_normal_matrix(m):
+    from fixedgl.lighting import _normal_matrix
+    fast = fm.normal_matrix(fm.from_array(m))
+    if fast is None:
+        return
+    ref = _normal_matrix(m)
+    assert fast[0] == ref[0] and (fast[1] == ref[1] or fast[1] != fast[1] and ref[1] != ref[1]), (m, fast, ref)
+
+
+@settings(max_examples=100, deadline=None)
+@given(matrices())
+def test_column_major_bytes(m):
+    assert fm.column_major_bytes(fm.from_array(m)) == np.ascontiguousarray(m.T).tobytes()
