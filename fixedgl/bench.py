@@ -168,6 +168,74 @@ def teapots(gl, frame):
         gl.glPopMatrix()
 
 
+def humanoids(gl, frame):
+    """36 humanoids of 7 parts, each part glPushMatrix, glTranslatef, glRotatef,
+    glColor3f, glScalef, glutSolidCube, glPopMatrix; lit, colour material."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    _camera(gl, (0.0, 8.0, 18.0))
+    _lights(gl, frame, 1)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    parts = [(0.0, 1.5, 0.0, 1.0, 1.4, 0.6), (0.0, 2.6, 0.0, 0.6, 0.6, 0.6), (-0.7, 1.6, 0.0, 0.3, 1.2, 0.3),
+             (0.7, 1.6, 0.0, 0.3, 1.2, 0.3), (-0.3, 0.4, 0.0, 0.35, 1.2, 0.35), (0.3, 0.4, 0.0, 0.35, 1.2, 0.35),
+             (0.0, 0.9, 0.0, 0.9, 0.2, 0.5)]
+    for k in range(36):
+        gl.glPushMatrix()
+        gl.glTranslatef(-7.5 + 3.0 * (k % 6), 0.0, -7.5 + 3.0 * (k // 6))
+        for j, (x, y, z, sx, sy, sz) in enumerate(parts):
+            gl.glPushMatrix()
+            gl.glTranslatef(x, y, z)
+            gl.glRotatef(5.0 * frame + 10.0 * j, 0.0, 1.0, 0.0)
+            gl.glColor3f(0.3 + 0.1 * j, 0.5, 0.9 - 0.02 * k)
+            gl.glScalef(sx, sy, sz)
+            gl.glutSolidCube(1.0)
+            gl.glPopMatrix()
+        gl.glPopMatrix()
+
+
+def _small_batches(gl, frame, n):
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    _camera(gl, (0.0, 0.0, 30.0))
+    side = int(math.sqrt(n))
+    d = 20.0 / side
+    for k in range(n):
+        gl.glPushMatrix()
+        gl.glTranslatef(-10.0 + d * (k % side), -10.0 + d * (k // side), 0.0)
+        gl.glColor3f(0.2 + 0.6 * ((k * 7) % 10) / 10.0, 0.5, 0.8)
+        gl.glBegin(gl.GL_QUADS)
+        gl.glVertex3f(0.0, 0.0, 0.0)
+        gl.glVertex3f(0.8 * d, 0.0, 0.0)
+        gl.glVertex3f(0.8 * d, 0.8 * d, 0.0)
+        gl.glVertex3f(0.0, 0.8 * d, 0.0)
+        gl.glEnd()
+        gl.glPopMatrix()
+
+
+def smallbatches(gl, frame):
+    """2000 quads, each its own glBegin/glEnd under its own glTranslatef."""
+    _small_batches(gl, frame, 2000)
+
+
+def smallbatches100k(gl, frame):
+    """100,000 quads, each its own glBegin/glEnd under its own glTranslatef."""
+    _small_batches(gl, frame, 100_000)
+
+
+def stripfan(gl, frame, n=2000):
+    """Alternating GL_TRIANGLE_STRIP and GL_TRIANGLE_FAN batches, no matrix change."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    _camera(gl, (0.0, 0.0, 30.0))
+    for k in range(n):
+        x, y = -10.0 + 0.45 * (k % 45), -10.0 + 0.45 * (k // 45)
+        gl.glBegin(gl.GL_TRIANGLE_STRIP if k & 1 else gl.GL_TRIANGLE_FAN)
+        gl.glVertex3f(x, y, 0.0)
+        gl.glVertex3f(x + 0.4, y, 0.0)
+        gl.glVertex3f(x + 0.4, y + 0.4, 0.0)
+        gl.glVertex3f(x, y + 0.4, 0.0)
+        gl.glEnd()
+
+
 # name -> (scene, needs GLUT, lit)
 SCENES = {
     "floor": (floor, False, False),
@@ -176,7 +244,54 @@ SCENES = {
     "lights1": (lights1, False, True),
     "lights8": (lights8, False, True),
     "teapots": (teapots, True, True),
+    "humanoids": (humanoids, True, False),
+    "smallbatches": (smallbatches, False, False),
+    "smallbatches100k": (smallbatches100k, False, False),
+    "stripfan": (stripfan, False, False),
 }
+
+_IDENT = (1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0)
+
+
+def _calls(gl):
+    """The per-call table: (name, function of no arguments), each on the given backend."""
+    q = gl.gluNewQuadric()
+    return [
+        ("glRotatef", lambda: gl.glRotatef(30.0, 0.0, 1.0, 0.0)),
+        ("gluLookAt (glLoadIdentity)", lambda: (gl.glLoadIdentity(),
+                                               gl.gluLookAt(0.0, 6.0, 14.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0))),
+        ("glTranslatef", lambda: gl.glTranslatef(0.001, 0.0, 0.0)),
+        ("glutSolidCube", lambda: gl.glutSolidCube(1.0)),
+        ("glScalef", lambda: gl.glScalef(1.0, 1.0, 1.0)),
+        ("glPushMatrix+glPopMatrix", lambda: (gl.glPushMatrix(), gl.glPopMatrix())),
+        ("glLightfv(GL_POSITION)", lambda: gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1.0, 2.0, 3.0, 1.0))),
+        ("glutSolidSphere", lambda: gl.glutSolidSphere(1.0, 16, 16)),
+        ("glMultMatrixf", lambda: gl.glMultMatrixf(_IDENT)),
+        ("glRotated", lambda: gl.glRotated(30.0, 0.0, 1.0, 0.0)),
+        ("glScaled", lambda: gl.glScaled(1.0, 1.0, 1.0)),
+        ("glTranslated", lambda: gl.glTranslated(0.001, 0.0, 0.0)),
+        ("glLoadMatrixf", lambda: gl.glLoadMatrixf(_IDENT)),
+        ("glMaterialf", lambda: gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 40.0)),
+        ("glNormal3f", lambda: gl.glNormal3f(0.0, 1.0, 0.0)),
+        ("gluPerspective (glLoadIdentity)", lambda: (gl.glLoadIdentity(), gl.gluPerspective(45.0, 1.0, 0.5, 100.0))),
+        ("gluCylinder", lambda: gl.gluCylinder(q, 1.0, 1.0, 1.0, 16, 4)),
+        ("glutSolidTorus", lambda: gl.glutSolidTorus(0.3, 1.0, 16, 16)),
+    ]
+
+
+def _time_calls(gl, n=20_000):
+    """Seconds per call of each of _calls (best of 3 x n), in a lit scene with depth test."""
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    _camera(gl)
+    out = {}
+    for name, fn in _calls(gl):
+        gl.glPushMatrix()
+        out[name] = min(timeit.repeat(fn, number=n, repeat=3)) / n
+        gl.glFinish()
+        gl.glPopMatrix()
+    return out
 
 
 def _time_frames(scene, gl, frames):
@@ -272,7 +387,9 @@ def _pyopengl_worker(kind, names, frames, size, checking, out):
             _glut_window(*size)
         gl = _namespace(GL, GLU, GLUT)
         gl.glViewport(0, 0, *size)
-        result = {n: _time_frames(SCENES[n][0], gl, frames) for n in names}
+        result = {n: _time_frames(SCENES[n][0], gl, frames) for n in names if n != "_calls"}
+        if "_calls" in names:
+            result["_calls"] = _time_calls(gl)
         result["_vertex"] = _vertex_cost(gl)
         result["_renderer"] = GL.glGetString(GL.GL_RENDERER).decode()
         out.put(result)
@@ -306,7 +423,10 @@ def run_fixedgl(names, frames, size, checking=True, all_lights=False):
         result = {}
         for n in names:
             ctx.reset(*size)
-            result[n] = _time_frames(SCENES[n][0], gl, frames)
+            if n == "_calls":
+                result[n] = _time_calls(gl)
+            else:
+                result[n] = _time_frames(SCENES[n][0], gl, frames)
         ctx.reset(*size)
         result["_vertex"] = _vertex_cost(gl)
         result["_renderer"] = ctx.mgl.info.get("GL_RENDERER", "?")
@@ -330,7 +450,11 @@ def main(argv=None):
     ap.add_argument("--size", type=_size, default=(512, 512), help="framebuffer size, WxH")
     ap.add_argument("--no-error-checking", action="store_true",
                     help="run both with error checking off (OpenGL.ERROR_CHECKING / fixedgl.ERROR_CHECKING)")
+    ap.add_argument("--calls", action="store_true",
+                    help="only the per-call table (microseconds per call, both backends, one run)")
     a = ap.parse_args(argv)
+    if a.calls:
+        return _main_calls(a)
     checking = not a.no_error_checking
     wanted = a.scene or list(SCENES) + ["vertex"]
     names = [n for n in wanted if n in SCENES]
@@ -377,6 +501,21 @@ def main(argv=None):
             print(f"glVertex3f ({who}): {v * 1e9:.0f} ns, {v / e:.2f} x an empty Python call ({e * 1e9:.0f} ns)")
     print("speed-up = PyOpenGL's frame time / fixedgl's; gain = the all-8-lights program's time / "
           "the specialized one's")
+    return 0
+
+
+def _main_calls(a):
+    checking = not a.no_error_checking
+    kind = "glut" if os.environ.get("DISPLAY") else "egl"
+    names = ["_calls"]
+    ref = run_pyopengl(kind, names, a.frames, a.size, checking)["_calls"]
+    ours = run_fixedgl(names, a.frames, a.size, checking)["_calls"]
+    print(f"per call, best of 3 x 20,000; error checking {'on' if checking else 'off'}; PyOpenGL through {kind}")
+    print(f"{'call':34} {'PyOpenGL us':>12} {'fixedgl us':>11} {'ratio':>7}")
+    for name in ours:
+        if name in ref:
+            print(f"{name:34} {ref[name] * 1e6:12.2f} {ours[name] * 1e6:11.2f} {ours[name] / ref[name]:6.2f}x")
+    print("ratio = fixedgl's time / PyOpenGL's (below 1: fixedgl is faster)")
     return 0
 
 
