@@ -10,6 +10,7 @@ import numpy as np
 from . import matrices as mx
 from .batch import CLASS, PATCHES, Recorder, as_number
 from .enums import GL
+from . import evaluators as ev
 from .lighting import Lighting
 
 E_ENUM, E_VALUE, E_OP = GL["GL_INVALID_ENUM"], GL["GL_INVALID_VALUE"], GL["GL_INVALID_OPERATION"]
@@ -32,6 +33,7 @@ CAPS = {GL[n]: d for n, d in [
 ]}
 for _i in range(8):
     CAPS[GL["GL_LIGHT0"] + _i] = False
+CAPS.update(dict.fromkeys(ev.CAPS, False))     # evaluator maps and GL_AUTO_NORMAL
 
 DEPTH_FUNCS = {GL[n] for n in ("GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "GL_GREATER",
                                "GL_NOTEQUAL", "GL_GEQUAL", "GL_ALWAYS")}
@@ -72,6 +74,7 @@ class State:
         self.matrix_mode = MODELVIEW
         self.stack = self.stacks[MODELVIEW]
         self.light = Lighting(self)
+        self.evaluators = ev.Evaluators()
         self.shade_model = GL["GL_SMOOTH"]
         self.point_size = 1.0
         self.line_width = 1.0
@@ -433,3 +436,4 @@ _GETTERS = {
     GL["GL_DEPTH_RANGE"]: lambda s: (0.0, 1.0),
 }
 _GETTERS.update({cap: _bool(cap) for cap in CAPS})
+_GETTERS.update({p: (lambda p: lambda s: s.evaluators.get(p))(p) for p in ev.GETS})
