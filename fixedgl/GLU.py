@@ -44,6 +44,18 @@ def gluPerspective(fovy, aspect, zNear, zFar):
         _current.state().mult_matrix(m)
 
 
+def gluPickMatrix(x, y, delX, delY, viewport):
+    """libGLU's: nothing for a non-positive region; else glTranslatef and glScalef of
+    values computed in double."""
+    if delX <= 0 or delY <= 0:
+        return
+    vp = [int(v) for v in np.asarray(viewport).reshape(-1)[:4]]
+    s = _current.state()
+    s.translate(*(float(_mx.f32(v)) for v in ((vp[2] - 2 * (x - vp[0])) / delX,
+                                              (vp[3] - 2 * (y - vp[1])) / delY, 0.0)))
+    s.scale(*(float(_mx.f32(v)) for v in (vp[2] / delX, vp[3] / delY, 1.0)))
+
+
 def gluOrtho2D(left, right, bottom, top):
     _current.state().ortho(left, right, bottom, top, -1.0, 1.0)
 
@@ -174,8 +186,8 @@ __all__ = [
     "GLU_SMOOTH", "GLU_FLAT", "GLU_NONE", "GLU_POINT", "GLU_LINE", "GLU_FILL",
     "GLU_SILHOUETTE", "GLU_OUTSIDE", "GLU_INSIDE", "GLU_INVALID_ENUM", "GLU_INVALID_VALUE",
     "GLU_OUT_OF_MEMORY", "GLU_FALSE", "GLU_TRUE", "gluLookAt", "gluPerspective",
-    "gluOrtho2D", "gluProject", "gluUnProject", "gluNewQuadric", "gluDeleteQuadric",
-    "gluQuadricDrawStyle", "gluQuadricNormals", "gluQuadricOrientation",
+    "gluPickMatrix", "gluOrtho2D", "gluProject", "gluUnProject", "gluNewQuadric",
+    "gluDeleteQuadric", "gluQuadricDrawStyle", "gluQuadricNormals", "gluQuadricOrientation",
     "gluQuadricTexture", "gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk",
 ]
 # ---- end of generated region (names) ----

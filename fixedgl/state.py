@@ -11,6 +11,7 @@ from . import matrices as mx
 from .batch import CLASS, PATCHES, Recorder, as_number
 from .enums import GL
 from . import evaluators as ev
+from . import select as sl
 from .lighting import Lighting
 
 E_ENUM, E_VALUE, E_OP = GL["GL_INVALID_ENUM"], GL["GL_INVALID_VALUE"], GL["GL_INVALID_OPERATION"]
@@ -75,6 +76,7 @@ class State:
         self.stack = self.stacks[MODELVIEW]
         self.light = Lighting(self)
         self.evaluators = ev.Evaluators()
+        self.selection = sl.Selection()     # glRenderMode: GL_SELECT / GL_FEEDBACK draw nothing
         self.shade_model = GL["GL_SMOOTH"]
         self.point_size = 1.0
         self.line_width = 1.0
@@ -129,7 +131,10 @@ class State:
         """Draw the recorded batch. A value that was no number raises once it is drawn
         (the batch is gone by then, so later frames are clean)."""
         rec = self.rec
-        if rec and self.renderer is not None:
+        if rec and self.selection.mode != sl.RENDER:
+            self.light.take_vertex_materials(rec)
+            self.selection.consume(self, *rec.take())
+        elif rec and self.renderer is not None:
             self.renderer.draw_batch(self)
         elif rec:
             self.light.take_vertex_materials(rec)
@@ -359,7 +364,7 @@ class State:
             return self.fail(E_VALUE)
         if not self.changing():
             return E_OP
-        if self.renderer is not None:
+        if self.renderer is not None and self.selection.mode == sl.RENDER:
             self.renderer.clear(self, mask)
 
     def draw_mesh(self, key, build):
@@ -367,7 +372,10 @@ class State:
         if self.inside_begin_end():
             return E_OP
         self.flush()
-        if self.renderer is not None:
+        if self.selection.mode != sl.RENDER:
+            from .batch import pack_primitives
+            self.selection.consume(self, *pack_primitives(build(), self.normal, self.tex), color=self.color)
+        elif self.renderer is not None:
             self.renderer.draw_mesh(self, key, build)
 
     def finish(self):
@@ -437,3 +445,11 @@ _GETTERS = {
 }
 _GETTERS.update({cap: _bool(cap) for cap in CAPS})
 _GETTERS.update({p: (lambda p: lambda s: s.evaluators.get(p))(p) for p in ev.GETS})
+_GETTERS.update({
+    GL["GL_RENDER_MODE"]: lambda s: (s.selection.mode,),
+    GL["GL_NAME_STACK_DEPTH"]: lambda s: (len(s.selection.names),),
+    GL["GL_MAX_NAME_STACK_DEPTH"]: lambda s: (sl.MAX_NAME_STACK_DEPTH,),
+    GL["GL_SELECTION_BUFFER_SIZE"]: lambda s: (s.selection.sel_size,),
+    GL["GL_FEEDBACK_BUFFER_SIZE"]: lambda s: (s.selection.fb_size,),
+    GL["GL_FEEDBACK_BUFFER_TYPE"]: lambda s: (s.selection.fb_type,),
+})
