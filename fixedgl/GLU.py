@@ -183,6 +183,20 @@ def gluPerspective(fovy, aspect, zNear, zFar):
         _current.state().mult_matrix(m)
 
 
+def gluPickMatrix(x, y, delX, delY, viewport=None):
+    """libGLU's: nothing for a non-positive region; else glTranslatef and glScalef of
+    values computed in double (viewport: the current one when not given)."""
+    if delX <= 0 or delY <= 0:
+        return
+    if viewport is None:
+        viewport = _gl.glGetIntegerv(_gl.GL_VIEWPORT)
+    vp = [int(v) for v in np.asarray(viewport).reshape(-1)[:4]]
+    s = _current.state()
+    s.translate(*(float(_mx.f32(v)) for v in ((vp[2] - 2 * (x - vp[0])) / delX,
+                                              (vp[3] - 2 * (y - vp[1])) / delY, 0.0)))
+    s.scale(*(float(_mx.f32(v)) for v in (vp[2] / delX, vp[3] / delY, 1.0)))
+
+
 def gluOrtho2D(left, right, bottom, top):
     _current.state().ortho(left, right, bottom, top, -1.0, 1.0)
 
@@ -227,17 +241,6 @@ def gluUnProject4(winX, winY, winZ, clipW, model=None, proj=None, view=None, nea
         v[:3] = v[:3] * 2 - 1
         v = inv @ v
     return _result(None if v[3] == 0.0 else v)
-
-
-def gluPickMatrix(x, y, delX, delY, viewport=None):
-    """As libGLU: a translate and a scale (in float) onto the current matrix; nothing for a
-    non-positive size."""
-    if delX <= 0 or delY <= 0:
-        return
-    vp = _gl.glGetIntegerv(_gl.GL_VIEWPORT) if viewport is None else viewport
-    vp = [float(c) for c in np.asarray(vp).reshape(-1)[:4]]
-    _gl.glTranslatef((vp[2] - 2 * (x - vp[0])) / delX, (vp[3] - 2 * (y - vp[1])) / delY, 0)
-    _gl.glScalef(vp[2] / delX, vp[3] / delY, 1.0)
 
 
 # ---- strings and errors, as libGLU's
@@ -568,20 +571,20 @@ __all__ = [
     "GLU_TESS_WINDING_NEGATIVE", "GLU_TESS_WINDING_NONZERO", "GLU_TESS_WINDING_ODD",
     "GLU_TESS_WINDING_POSITIVE", "GLU_TESS_WINDING_RULE", "GLU_UNKNOWN", "GLU_U_STEP",
     "GLU_VERSION", "GLU_VERSION_1_1", "GLU_VERSION_1_2", "GLU_VERSION_1_3", "GLU_VERTEX",
-    "GLU_V_STEP", "gluLookAt", "gluPerspective", "gluOrtho2D", "gluProject", "gluUnProject",
-    "gluUnProject4", "gluPickMatrix", "gluErrorString", "gluGetString", "gluCheckExtension",
-    "gluNewQuadric", "gluQuadricCallback", "gluDeleteQuadric", "gluQuadricDrawStyle",
-    "gluQuadricNormals", "gluQuadricOrientation", "gluQuadricTexture", "gluSphere",
-    "gluCylinder", "gluDisk", "gluPartialDisk", "gluBuild1DMipmaps", "gluBuild2DMipmaps",
-    "gluBuild3DMipmaps", "gluBuild1DMipmapLevels", "gluBuild2DMipmapLevels",
-    "gluBuild3DMipmapLevels", "gluScaleImage", "gluNewTess", "gluDeleteTess",
-    "gluTessBeginPolygon", "gluTessEndPolygon", "gluTessBeginContour", "gluTessEndContour",
-    "gluTessVertex", "gluTessCallback", "gluTessProperty", "gluGetTessProperty",
-    "gluTessNormal", "gluBeginPolygon", "gluEndPolygon", "gluNextContour",
-    "gluNewNurbsRenderer", "gluDeleteNurbsRenderer", "gluBeginCurve", "gluEndCurve",
-    "gluBeginSurface", "gluEndSurface", "gluBeginTrim", "gluEndTrim", "gluNurbsCurve",
-    "gluNurbsSurface", "gluPwlCurve", "gluNurbsProperty", "gluGetNurbsProperty",
-    "gluNurbsCallback", "gluNurbsCallbackData", "gluNurbsCallbackDataEXT",
-    "gluLoadSamplingMatrices",
+    "GLU_V_STEP", "gluLookAt", "gluPerspective", "gluPickMatrix", "gluOrtho2D",
+    "gluProject", "gluUnProject", "gluUnProject4", "gluErrorString", "gluGetString",
+    "gluCheckExtension", "gluNewQuadric", "gluQuadricCallback", "gluDeleteQuadric",
+    "gluQuadricDrawStyle", "gluQuadricNormals", "gluQuadricOrientation",
+    "gluQuadricTexture", "gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk",
+    "gluBuild1DMipmaps", "gluBuild2DMipmaps", "gluBuild3DMipmaps", "gluBuild1DMipmapLevels",
+    "gluBuild2DMipmapLevels", "gluBuild3DMipmapLevels", "gluScaleImage", "gluNewTess",
+    "gluDeleteTess", "gluTessBeginPolygon", "gluTessEndPolygon", "gluTessBeginContour",
+    "gluTessEndContour", "gluTessVertex", "gluTessCallback", "gluTessProperty",
+    "gluGetTessProperty", "gluTessNormal", "gluBeginPolygon", "gluEndPolygon",
+    "gluNextContour", "gluNewNurbsRenderer", "gluDeleteNurbsRenderer", "gluBeginCurve",
+    "gluEndCurve", "gluBeginSurface", "gluEndSurface", "gluBeginTrim", "gluEndTrim",
+    "gluNurbsCurve", "gluNurbsSurface", "gluPwlCurve", "gluNurbsProperty",
+    "gluGetNurbsProperty", "gluNurbsCallback", "gluNurbsCallbackData",
+    "gluNurbsCallbackDataEXT", "gluLoadSamplingMatrices",
 ]
 # ---- end of generated region (names) ----

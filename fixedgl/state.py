@@ -12,6 +12,8 @@ from . import matrices as mx
 from . import fragment
 from .batch import CLASS, PATCHES, Recorder, as_number
 from .enums import GL
+from . import evaluators as ev
+from . import select as sl
 from .lighting import Lighting
 from .textures import GEN_CAPS, Textures
 
@@ -37,6 +39,7 @@ for _i in range(8):
     CAPS[GL["GL_LIGHT0"] + _i] = False
 CAPS.update({cap: False for cap in GEN_CAPS})     # texgen (textures.py)
 CAPS.update(fragment.CAPS)      # GL_COLOR_LOGIC_OP, GL_CLIP_PLANE0-7
+CAPS.update(dict.fromkeys(ev.CAPS, False))     # evaluator maps and GL_AUTO_NORMAL
 
 # ---- capabilities fixedgl does not draw: glEnable of one raises fixedgl.NotSupported
 # naming it (glDisable and glIsEnabled work). Each branch that draws one deletes its line.
@@ -44,9 +47,6 @@ UNDRAWN_CAPS = {GL[n]: what for names, what in [
     ("GL_TEXTURE_3D GL_TEXTURE_CUBE_MAP", "3D and cube-map textures"),
     ("GL_INDEX_LOGIC_OP", "colour-index mode"),
     ("GL_COLOR_SUM", "secondary colour (GL_COLOR_SUM)"),
-    ("GL_AUTO_NORMAL " + " ".join(f"GL_MAP{d}_{m}" for d in (1, 2) for m in (
-        "COLOR_4", "INDEX", "NORMAL", "TEXTURE_COORD_1", "TEXTURE_COORD_2", "TEXTURE_COORD_3",
-        "TEXTURE_COORD_4", "VERTEX_3", "VERTEX_4")), "evaluators"),
     ("GL_POINT_SPRITE", "point sprites"),
     ("GL_VERTEX_PROGRAM_POINT_SIZE GL_VERTEX_PROGRAM_TWO_SIDE", "GLSL shader programs"),
     ("GL_SAMPLE_ALPHA_TO_COVERAGE GL_SAMPLE_ALPHA_TO_ONE GL_SAMPLE_COVERAGE GL_SAMPLE_COVERAGE_INVERT",
@@ -111,6 +111,8 @@ class State:
         self.light = Lighting(self)
         self.textures = Textures(self)
         self.frag = fragment.Fragment(self)     # blending, stencil, alpha test, fog, clip planes
+        self.evaluators = ev.Evaluators()
+        self.selection = sl.Selection()     # glRenderMode: GL_SELECT / GL_FEEDBACK draw nothing
         self.shade_model = GL["GL_SMOOTH"]
         self.point_size = 1.0
         self.line_width = 1.0
@@ -169,7 +171,10 @@ class State:
         """Draw the recorded batch. A value that was no number raises once it is drawn
         (the batch is gone by then, so later frames are clean)."""
         rec = self.rec
-        if rec and self.renderer is not None:
+        if rec and self.selection.mode != sl.RENDER:
+            self.light.take_vertex_materials(rec)
+            self.selection.consume(self, *rec.take())
+        elif rec and self.renderer is not None:
             self.renderer.draw_batch(self)
         elif rec:
             self.light.take_vertex_materials(rec)
@@ -445,7 +450,7 @@ class State:
             return self.fail(E_VALUE)
         if not self.changing():
             return E_OP
-        if self.renderer is not None:
+        if self.renderer is not None and self.selection.mode == sl.RENDER:
             self.renderer.clear(self, mask)
 
     def draw_mesh(self, key, build):
@@ -453,7 +458,10 @@ class State:
         if self.inside_begin_end():
             return E_OP
         self.flush()
-        if self.renderer is not None:
+        if self.selection.mode != sl.RENDER:
+            from .batch import pack_primitives
+            self.selection.consume(self, *pack_primitives(build(), self.normal, self.tex), color=self.color)
+        elif self.renderer is not None:
             self.renderer.draw_mesh(self, key, build)
 
     def finish(self):
@@ -588,3 +596,12 @@ CONSTANTS.update({f"GL_PIXEL_MAP_{m}_SIZE": (1,) for m in (
     "I_TO_I", "S_TO_S", "I_TO_R", "I_TO_G", "I_TO_B", "I_TO_A", "R_TO_R", "G_TO_G", "B_TO_B", "A_TO_A")})
 for _n, _v in CONSTANTS.items():
     _GETTERS.setdefault(GL[_n], (lambda v: lambda s: v)(_v))
+_GETTERS.update({p: (lambda p: lambda s: s.evaluators.get(p))(p) for p in ev.GETS})
+_GETTERS.update({
+    GL["GL_RENDER_MODE"]: lambda s: (s.selection.mode,),
+    GL["GL_NAME_STACK_DEPTH"]: lambda s: (len(s.selection.names),),
+    GL["GL_MAX_NAME_STACK_DEPTH"]: lambda s: (sl.MAX_NAME_STACK_DEPTH,),
+    GL["GL_SELECTION_BUFFER_SIZE"]: lambda s: (s.selection.sel_size,),
+    GL["GL_FEEDBACK_BUFFER_SIZE"]: lambda s: (s.selection.fb_size,),
+    GL["GL_FEEDBACK_BUFFER_TYPE"]: lambda s: (s.selection.fb_type,),
+})

@@ -232,10 +232,6 @@ NOT_SUPPORTED = {
     "GL.py": [
         ("the accumulation buffer", "glAccum glClearAccum"),
         ("colour-index mode", "glIndex{d,f,i,s,ub}{,v} glIndexMask glClearIndex"),
-        ("evaluators", "glMap{1,2}{d,f} glMapGrid{1,2}{d,f} glEvalCoord{1,2}{d,f}{,v} glEvalMesh{1,2} "
-                       "glEvalPoint{1,2} glGetMap{d,f,i}v"),
-        ("selection and feedback", "glRenderMode glSelectBuffer glFeedbackBuffer glPassThrough "
-                                   "glInitNames glLoadName glPushName glPopName"),
         ("the imaging subset", "glColorTable glColorSubTable glColorTableParameter{f,i}v glCopyColorTable "
                                "glCopyColorSubTable glGetColorTable glGetColorTableParameter{f,i}v "
                                "glConvolutionFilter{1,2}D glConvolutionParameter{f,i}{,v} "
