@@ -29,7 +29,7 @@ import math
 import numpy as np
 
 from . import current as _current
-from .batch import CLASS, PATCHES, Recorder, add_run
+from .batch import Recorder, add_run
 from .enums import GL
 from .state import _GETTERS, E_ENUM, E_OP, E_VALUE, State
 
@@ -163,23 +163,15 @@ class Compiler:
         t = self.rec.T[-1]
         return self.real.tex if _isnan(t[1]) else tuple(float(v) for v in t[1:])
 
-    def set_color(self, r, g, b, a):
-        self.rec.C.append((self.rec.count(), float(r), float(g), float(b), float(a)))
-
-    def set_normal(self, x, y, z):
-        self.rec.N.append((self.rec.count(), float(x), float(y), float(z)))
-
-    def set_texcoord(self, s, t, r, q):
-        self.rec.T.append((self.rec.count(), float(s), float(t), float(r), float(q)))
+    # the attribute setters append to this compiler's recorder, as a State's to its own
+    set_color, set_normal, set_texcoord = State.set_color, State.set_normal, State.set_texcoord
+    begin_error = State.begin_error
 
     # -- glBegin / glEnd: events of the chunk; errors found here are compile errors
     def begin(self, mode):
-        if self.rec.mode is not None:
-            return self.fail(E_OP)
-        if mode == PATCHES:
-            return self.fail(E_OP)
-        if mode not in CLASS:
-            return self.fail(E_ENUM)
+        e = self.begin_error(mode)
+        if e:
+            return self.fail(e)
         self.rec.mode = mode
         self.events.append((self.rec.count(), 3, "begin", mode))
 

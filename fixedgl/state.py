@@ -213,13 +213,16 @@ class State:
     def set_texcoord(self, s, t, r, q):
         self.rec.T.append((self.rec.count(), float(s), float(t), float(r), float(q)))
 
+    def begin_error(self, mode):
+        """The error glBegin(mode) sets, or 0."""
+        if self.rec.mode is not None or mode == PATCHES:    # PATCHES: Mesa has no tessellation program
+            return E_OP
+        return 0 if mode in CLASS else E_ENUM
+
     def begin(self, mode):
-        if self.rec.mode is not None:
-            return self.fail(E_OP)
-        if mode == PATCHES:         # Mesa: no tessellation program is bound
-            return self.fail(E_OP)
-        if mode not in CLASS:
-            return self.fail(E_ENUM)
+        e = self.begin_error(mode)
+        if e:
+            return self.fail(e)
         self.rec.begin(mode)
 
     def end(self):
