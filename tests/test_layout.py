@@ -78,3 +78,59 @@ def imported_modules(path):
 def test_window_and_events_do_not_import_the_loop(module):
     imports = imported_modules(PACKAGE / module)
     assert not [m for m in imports if m.startswith(("fixedgl.freeglut", "fixedgl.GLUT"))]
+
+
+def import_graph():
+    """Module -> the fixedgl modules it imports at its top level (a module importing its
+    parent package, as every `from . import x` does, is not an edge)."""
+    modules = set(package_modules())
+    graph = {}
+    for path in sorted(PACKAGE.rglob("*.py")):
+        parts = list(path.relative_to(ROOT).with_suffix("").parts)
+        is_package = parts[-1] == "__init__"
+        name = ".".join(parts[:-1] if is_package else parts)
+        package = name if is_package else name.rsplit(".", 1)[0]
+        deps = set()
+        for node in ast.parse(path.read_text()).body:
+            if isinstance(node, ast.Import):
+                deps.update(a.name for a in node.names)
+            elif isinstance(node, ast.ImportFrom):
+                base = package.split(".")[:len(package.split(".")) - node.level + 1] if node.level else []
+                mod = ".".join(base + ([node.module] if node.module else []))
+                if node.module:
+                    deps.add(mod)
+                deps.update(f"{mod}.{a.name}" for a in node.names)
+        graph[name] = {d for d in deps if d in modules and d != name and not name.startswith(d + ".")}
+    return graph
+
+
+def test_no_import_cycles():
+    """Strongly connected components of the top-level import graph (Tarjan): each must
+    be a single module."""
+    graph, index, low, stack, on, cycles = import_graph(), {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on.add(v)
+        for w in graph[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                cycles.append(sorted(comp))
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    assert "fixedgl.GL" in graph and "fixedgl.state" in graph["fixedgl.current"]
+    assert not cycles, f"import cycles: {cycles}"
