@@ -45,6 +45,12 @@ def drop(ctx) -> None:
         _bind(State())
 
 
+def bind(state) -> None:
+    """Send GL calls to `state` for now: a State, or a display-list compiler that looks
+    like one (lists.py, between glNewList and glEndList); the current context stays."""
+    _bind(state)
+
+
 def _bind(state: State) -> None:
     global _state
     _state = state

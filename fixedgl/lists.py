@@ -1,6 +1,6 @@
 """Display lists: glNewList records, glCallList replays.
 
-While a list is compiled, GL.py, GLU.py and GLUT.py are bound (current._bind) to a
+While a list is compiled, GL.py, GLU.py and GLUT.py are bound (current.bind) to a
 Compiler, which looks like a State:
 - its recorder is a batch Recorder of its own, so a glVertex3f in a list is still one
   list extend; glBegin/glEnd are kept as events at the vertex count they came at;
@@ -408,7 +408,7 @@ def new_list(s, name, mode):
         return real.fail(E_OP)
     real.flush()
     reg.compiler = Compiler(real, int(name), mode)
-    _current._bind(reg.compiler)
+    _current.bind(reg.compiler)
 
 
 def end_list(s):
@@ -424,7 +424,7 @@ def end_list(s):
         old.release()
     reg.table[c.name] = DisplayList(c.items)
     real.unchecked = c.unchecked
-    _current._bind(real)
+    _current.bind(real)
 
 
 def call_list(s, name):
