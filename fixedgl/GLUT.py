@@ -257,6 +257,39 @@ def glutBitmapHeight(font):
     return _fonts.bitmap_height(font)
 
 
+def _bitmaps(glyphs):
+    """freeglut's glBitmap calls, inside a saved pixel-store state set as fg_font.c sets it
+    (glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT) ... glPopClientAttrib)."""
+    import copy
+    from . import GL as _GL
+    s = _current.state()
+    saved = copy.copy(s.textures.unpack)
+    try:
+        for name, value in _fonts.UNPACK_STATE.items():
+            _GL.glPixelStorei(getattr(_GL, name), value)
+        for g in glyphs:
+            _GL.glBitmap(g.width, g.height, g.xorig, g.yorig, g.xmove, g.ymove, g.bitmap)
+    finally:
+        s.textures.unpack = saved
+
+
+def glutBitmapCharacter(font, character):
+    """As freeglut: the glyph's glBitmap at the raster position, which it then advances."""
+    f = _fonts.bitmap_font(font)
+    if f is None:
+        return
+    g = f.glyph(character)
+    if g is not None:
+        _bitmaps([g])
+
+
+def glutBitmapString(font, string):
+    """As freeglut: each glyph's glBitmap; a newline goes back to the line's start, one line down."""
+    f = _fonts.bitmap_font(font)
+    if f is not None:
+        _bitmaps(f.string(string))
+
+
 def glutStrokeWidth(font, character):
     return _fonts.stroke_width(font, character)
 
@@ -904,14 +937,6 @@ def glutGetProcAddress(*args):
 
 def glutGetModeValues(*args):
     _errors.not_supported('glutGetModeValues', 'glutGetModeValues')
-
-
-def glutBitmapCharacter(*args):
-    _errors.not_supported('glutBitmapCharacter', 'bitmap text (glBitmap)')
-
-
-def glutBitmapString(*args):
-    _errors.not_supported('glutBitmapString', 'bitmap text (glBitmap)')
 # ---- end of generated region (not supported) ----
 
 
@@ -987,27 +1012,27 @@ __all__ = [
     "GLUT_BITMAP_9_BY_15", "GLUT_BITMAP_8_BY_13", "GLUT_BITMAP_TIMES_ROMAN_10",
     "GLUT_BITMAP_TIMES_ROMAN_24", "GLUT_BITMAP_HELVETICA_10", "GLUT_BITMAP_HELVETICA_12",
     "GLUT_BITMAP_HELVETICA_18", "glutBitmapWidth", "glutBitmapLength", "glutBitmapHeight",
-    "glutStrokeWidth", "glutStrokeWidthf", "glutStrokeLength", "glutStrokeLengthf",
-    "glutStrokeHeight", "glutStrokeCharacter", "glutStrokeString", "glutInit",
-    "glutInitDisplayMode", "glutInitWindowSize", "glutInitWindowPosition",
-    "glutCreateWindow", "glutDestroyWindow", "glutGetWindow", "glutSetWindow",
-    "glutSetWindowTitle", "glutSetIconTitle", "glutFullScreen", "glutLeaveFullScreen",
-    "glutFullScreenToggle", "glutReshapeWindow", "glutPositionWindow", "glutTimerFunc",
-    "glutIdleFunc", "glutPostRedisplay", "glutPostWindowRedisplay", "glutSwapBuffers",
-    "glutMainLoop", "glutMainLoopEvent", "glutLeaveMainLoop", "glutGet", "glutDeviceGet",
-    "glutGetModifiers", "glutSetOption", "glutIgnoreKeyRepeat", "glutSetKeyRepeat",
-    "glutSetCursor", "glutWarpPointer", "glutCheckLoop", "glutSetWindowData",
-    "glutGetWindowData", "glutInitContextVersion", "glutInitContextFlags",
-    "glutInitContextProfile", "glutExtensionSupported", "glutReportErrors",
-    "glutDisplayFunc", "glutReshapeFunc", "glutKeyboardFunc", "glutKeyboardUpFunc",
-    "glutSpecialFunc", "glutSpecialUpFunc", "glutMouseFunc", "glutMotionFunc",
-    "glutPassiveMotionFunc", "glutMouseWheelFunc", "glutVisibilityFunc", "glutEntryFunc",
-    "glutCloseFunc", "glutWMCloseFunc", "glutSolidCube", "glutWireCube", "glutSolidSphere",
-    "glutWireSphere", "glutSolidCone", "glutWireCone", "glutSolidTorus", "glutWireTorus",
-    "glutSolidCylinder", "glutWireCylinder", "glutSolidOctahedron", "glutWireOctahedron",
-    "glutSolidTetrahedron", "glutWireTetrahedron", "glutSolidIcosahedron",
-    "glutWireIcosahedron", "glutSolidDodecahedron", "glutWireDodecahedron",
-    "glutSolidRhombicDodecahedron", "glutWireRhombicDodecahedron",
+    "glutBitmapCharacter", "glutBitmapString", "glutStrokeWidth", "glutStrokeWidthf",
+    "glutStrokeLength", "glutStrokeLengthf", "glutStrokeHeight", "glutStrokeCharacter",
+    "glutStrokeString", "glutInit", "glutInitDisplayMode", "glutInitWindowSize",
+    "glutInitWindowPosition", "glutCreateWindow", "glutDestroyWindow", "glutGetWindow",
+    "glutSetWindow", "glutSetWindowTitle", "glutSetIconTitle", "glutFullScreen",
+    "glutLeaveFullScreen", "glutFullScreenToggle", "glutReshapeWindow",
+    "glutPositionWindow", "glutTimerFunc", "glutIdleFunc", "glutPostRedisplay",
+    "glutPostWindowRedisplay", "glutSwapBuffers", "glutMainLoop", "glutMainLoopEvent",
+    "glutLeaveMainLoop", "glutGet", "glutDeviceGet", "glutGetModifiers", "glutSetOption",
+    "glutIgnoreKeyRepeat", "glutSetKeyRepeat", "glutSetCursor", "glutWarpPointer",
+    "glutCheckLoop", "glutSetWindowData", "glutGetWindowData", "glutInitContextVersion",
+    "glutInitContextFlags", "glutInitContextProfile", "glutExtensionSupported",
+    "glutReportErrors", "glutDisplayFunc", "glutReshapeFunc", "glutKeyboardFunc",
+    "glutKeyboardUpFunc", "glutSpecialFunc", "glutSpecialUpFunc", "glutMouseFunc",
+    "glutMotionFunc", "glutPassiveMotionFunc", "glutMouseWheelFunc", "glutVisibilityFunc",
+    "glutEntryFunc", "glutCloseFunc", "glutWMCloseFunc", "glutSolidCube", "glutWireCube",
+    "glutSolidSphere", "glutWireSphere", "glutSolidCone", "glutWireCone", "glutSolidTorus",
+    "glutWireTorus", "glutSolidCylinder", "glutWireCylinder", "glutSolidOctahedron",
+    "glutWireOctahedron", "glutSolidTetrahedron", "glutWireTetrahedron",
+    "glutSolidIcosahedron", "glutWireIcosahedron", "glutSolidDodecahedron",
+    "glutWireDodecahedron", "glutSolidRhombicDodecahedron", "glutWireRhombicDodecahedron",
     "glutSolidSierpinskiSponge", "glutWireSierpinskiSponge", "glutSolidTeapot",
     "glutWireTeapot", "glutCreateMenu", "glutDestroyMenu", "glutGetMenu", "glutSetMenu",
     "glutAddMenuEntry", "glutAddSubMenu", "glutChangeToMenuEntry", "glutChangeToSubMenu",
@@ -1024,6 +1049,5 @@ __all__ = [
     "glutSpaceballButtonFunc", "glutButtonBoxFunc", "glutDialsFunc", "glutTabletMotionFunc",
     "glutTabletButtonFunc", "glutJoystickFunc", "glutForceJoystickFunc",
     "glutInitDisplayString", "glutGetProcAddress", "glutGetModeValues",
-    "glutBitmapCharacter", "glutBitmapString",
 ]
 # ---- end of generated region (names) ----

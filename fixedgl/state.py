@@ -15,6 +15,7 @@ from .enums import GL
 from . import evaluators as ev
 from . import select as sl
 from .lighting import Lighting
+from . import rasterpos as rp
 from .textures import GEN_CAPS, Textures
 
 E_ENUM, E_VALUE, E_OP = GL["GL_INVALID_ENUM"], GL["GL_INVALID_VALUE"], GL["GL_INVALID_OPERATION"]
@@ -133,6 +134,7 @@ class State:
         self.edge_flag = True
         self.draw_buffer = GL["GL_BACK"]     # as Mesa's pbuffer and double-buffered windows
         self.read_buffer = GL["GL_FRONT"]
+        self.raster = rp.Raster()        # the raster position (rasterpos.py)
 
     # ---- errors ---------------------------------------------------------
 
@@ -170,6 +172,8 @@ class State:
     def flush(self):
         """Draw the recorded batch. A value that was no number raises once it is drawn
         (the batch is gone by then, so later frames are clean)."""
+        if self.raster.cache is not None:      # glBitmaps not drawn yet draw first
+            rp.flush_bitmaps(self)
         rec = self.rec
         if rec and self.selection.mode != sl.RENDER:
             self.light.take_vertex_materials(rec)
@@ -241,6 +245,8 @@ class State:
             from .errors import not_supported
             not_supported(f"glEnable({GL_NAMES.get(cap, hex(cap))})", UNDRAWN_CAPS[cap])
         if self.caps[cap] != on:
+            if cap == GL["GL_SCISSOR_TEST"]:
+                rp.flush_bitmaps(self)
             self.changing(raster=True)
             if cap == GL["GL_COLOR_MATERIAL"]:
                 self.light.color_material_changed()
@@ -412,7 +418,10 @@ class State:
     def set_scissor(self, x, y, w, h):
         if w < 0 or h < 0:
             return self.fail(E_VALUE)
-        return self._set("scissor", (int(x), int(y), int(w), int(h)))
+        box = (int(x), int(y), int(w), int(h))
+        if box != self.scissor and self.caps[GL["GL_SCISSOR_TEST"]] and self.rec.mode is None:
+            rp.flush_bitmaps(self)
+        return self._set("scissor", box)
 
     def set_hint(self, target, mode):
         if target not in self.hints or mode not in HINT_MODES:
@@ -443,6 +452,26 @@ class State:
             self.changing()
             self.draw_buffer = which
 
+    # ---- the raster position and pixel rectangles (rasterpos.py) ---------------
+
+    def raster_pos(self, x, y, z, w):
+        return rp.raster_pos(self, x, y, z, w)
+
+    def window_pos(self, x, y, z):
+        return rp.window_pos(self, x, y, z)
+
+    def bitmap(self, width, height, xorig, yorig, xmove, ymove, data):
+        return rp.bitmap(self, width, height, xorig, yorig, xmove, ymove, data)
+
+    def draw_pixels(self, width, height, format, type, data):
+        return rp.draw_pixels(self, width, height, format, type, data)
+
+    def copy_pixels(self, x, y, width, height, type):
+        return rp.copy_pixels(self, x, y, width, height, type)
+
+    def set_pixel_zoom(self, zx, zy):
+        return rp.pixel_zoom(self, zx, zy)
+
     # ---- framebuffer --------------------------------------------------------
 
     def clear(self, mask):
@@ -450,6 +479,7 @@ class State:
             return self.fail(E_VALUE)
         if not self.changing():
             return E_OP
+        rp.flush_bitmaps(self)
         if self.renderer is not None and self.selection.mode == sl.RENDER:
             self.renderer.clear(self, mask)
 
@@ -552,10 +582,15 @@ _GETTERS.update({
     GL["GL_TRANSPOSE_MODELVIEW_MATRIX"]: lambda s: s.stacks[MODELVIEW].top.reshape(16),
     GL["GL_TRANSPOSE_PROJECTION_MATRIX"]: lambda s: s.stacks[PROJECTION].top.reshape(16),
     GL["GL_TRANSPOSE_TEXTURE_MATRIX"]: lambda s: s.stacks[TEXTURE].top.reshape(16),
-    GL["GL_CURRENT_RASTER_POSITION"]: lambda s: (0.0, 0.0, 0.0, 1.0),
-    GL["GL_CURRENT_RASTER_COLOR"]: lambda s: (1.0, 1.0, 1.0, 1.0),
-    GL["GL_CURRENT_RASTER_TEXTURE_COORDS"]: lambda s: (0.0, 0.0, 0.0, 1.0),
-    GL["GL_CURRENT_RASTER_POSITION_VALID"]: lambda s: (1,),
+    # the raster position (rasterpos.py)
+    GL["GL_CURRENT_RASTER_POSITION"]: lambda s: s.raster.pos,
+    GL["GL_CURRENT_RASTER_COLOR"]: lambda s: s.raster.color,
+    GL["GL_CURRENT_RASTER_SECONDARY_COLOR"]: lambda s: s.raster.secondary,
+    GL["GL_CURRENT_RASTER_TEXTURE_COORDS"]: lambda s: s.raster.tex,
+    GL["GL_CURRENT_RASTER_POSITION_VALID"]: lambda s: (s.raster.valid,),
+    GL["GL_CURRENT_RASTER_DISTANCE"]: lambda s: (s.raster.distance,),
+    GL["GL_ZOOM_X"]: lambda s: (s.raster.zoom[0],),
+    GL["GL_ZOOM_Y"]: lambda s: (s.raster.zoom[1],),
 })
 _GETTERS.update({cap: _bool(cap) for cap in UNDRAWN_CAPS})
 _GETTERS[GL["GL_MULTISAMPLE"]] = _bool(GL["GL_MULTISAMPLE"])

@@ -130,6 +130,21 @@ def gl_entry_points():
                 body = [f"_s.set_texcoord({', '.join(vals)})"]
             out += _def(f"glTexCoord{n}{t}", p, body)
             out += _def(f"glTexCoord{n}{t}v", ["v"], [f"glTexCoord{n}{t}({', '.join(f'v[{i}]' for i in range(n))})"])
+    for n in (2, 3, 4):          # the raster position (rasterpos.py)
+        for t in POSITION_TYPES:
+            p = XYZW[:n]
+            fill = ("0.0", "0.0", "1.0")[n - 1:]
+            for name, params, vals in ((f"glRasterPos{n}{t}", p, list(p)),
+                                       (f"glRasterPos{n}{t}v", ["v"], [f"v[{i}]" for i in range(n)])):
+                out += _def(name, params, [f"_inside() or _s.raster_pos({', '.join(vals + list(fill))})",
+                                           f"_check(_s.error, {name})"])
+            if n == 4:
+                continue
+            fill = ("0.0",)[n - 2:]
+            for name, params, vals in ((f"glWindowPos{n}{t}", p, list(p)),
+                                       (f"glWindowPos{n}{t}v", ["v"], [f"v[{i}]" for i in range(n)])):
+                out += _def(name, params, [f"_inside() or _s.window_pos({', '.join(vals + list(fill))})",
+                                           f"_check(_s.error, {name})"])
     for ty in POSITION_TYPES:
         out += _def(f"glRect{ty}", ["x1", "y1", "x2", "y2"], [f"_rect(glRect{ty}, x1, y1, x2, y2)"])
         out += _def(f"glRect{ty}v", ["v1", "v2"], [f"_rect(glRect{ty}v, v1[0], v1[1], v2[0], v2[1])"])
@@ -259,8 +274,6 @@ NOT_SUPPORTED = {
         ("secondary colour (GL_COLOR_SUM)", "glSecondaryColor3{b,d,f,i,s,ub,ui,us}{,v}"),
         ("multisample coverage", "glSampleCoverage"),
         ("point parameters", "glPointParameter{f,i}{,v}"),
-        ("the raster position and pixel drawing", "glRasterPos{2,3,4}{d,f,i,s}{,v} glWindowPos{2,3}{d,f,i,s}{,v} "
-                                                  "glBitmap glDrawPixels glCopyPixels glPixelZoom"),
         ("saving state with glPushAttrib", "glPushAttrib glPopAttrib glPushClientAttrib glPopClientAttrib"),
         ("3D textures", "glTexImage3D glTexSubImage3D glCopyTexSubImage3D "
                         "glTexImage3D{b,f,i,s,ub,ui,us} glTexSubImage3D{b,f,i,s,ub,ui,us}"),
@@ -302,7 +315,6 @@ NOT_SUPPORTED = {
         ("glutInitDisplayString", "glutInitDisplayString"),
         ("glutGetProcAddress", "glutGetProcAddress"),
         ("glutGetModeValues", "glutGetModeValues"),
-        ("bitmap text (glBitmap)", "glutBitmapCharacter glutBitmapString"),
     ],
 }
 
