@@ -475,18 +475,17 @@ def copy_pixels(state, x, y, width, height, type):
     ctx = current.context()
     if ctx is None or state.renderer is None:
         return None
-    # the source rectangle as the read buffer holds it (outside the window: undefined in
-    # GL; Mesa clips the source, so those pixels are not drawn)
+    # the source rectangle (outside the window, GL leaves the pixels undefined)
     x0, y0 = max(x, 0), max(y, 0)
     x1, y1 = min(x + width, ctx.width), min(y + height, ctx.height)
     if x1 <= x0 or y1 <= y0:
         return None
-    src = ctx.read(x0, y0, x1 - x0, y1 - y0).astype(np.float32) * np.float32(1 / 255)
+    if (x0, y0, x1, y1) != (x, y, x + width, y + height):
+        not_supported("glCopyPixels", "copying from outside the window (Mesa draws undefined pixels there)")
+    src = ctx.read(x, y, width, height).astype(np.float32) * np.float32(1 / 255)
     dx, dy = _lround(r.pos[0]), _lround(r.pos[1])
-    zx, zy = r.zoom
-    dx = dx + (x0 - x) * zx
-    dy = dy + (y0 - y) * zy
-    _rects(state).draw(state, dx, dy, src, r.zoom, r.pos[2], None)
+    # st_CopyPixels reads the window (stored top row first) into a texture the same way up
+    _rects(state).draw(state, dx, dy, src, r.zoom, r.pos[2], None, inverted=ctx.top_first)
 
 
 def pixel_zoom(state, zx, zy):
@@ -498,34 +497,46 @@ def pixel_zoom(state, zx, zy):
 # ---- drawing --------------------------------------------------------------------------
 
 _VERT = """#version 330
-in vec2 a_pos;
+in vec3 a_pos;
 in vec2 a_tex;
-uniform vec2 u_size;
-uniform float u_z;
-noperspective out vec2 v_tex;
+out vec2 v_tex;
 void main() {
-    gl_Position = vec4(a_pos / u_size * 2.0 - 1.0, u_z * 2.0 - 1.0, 1.0);
+    gl_Position = vec4(a_pos, 1.0);
     v_tex = a_tex;
 }
 """
 _FRAG = """#version 330
-noperspective in vec2 v_tex;
+in vec2 v_tex;
 uniform sampler2D u_image;
 uniform sampler2D u_mask;
-uniform vec2 u_texels;
 out vec4 f_color;
 void main() {
-    ivec2 t = ivec2(clamp(floor(v_tex), vec2(0.0), u_texels - 1.0));
 #ifdef MASK
-    if (texelFetch(u_mask, t, 0).r < 0.5) discard;
+    if (texture(u_mask, v_tex).r < 0.5) discard;
 #endif
-    vec4 c = texelFetch(u_image, t, 0);
+    vec4 c = texture(u_image, v_tex);
 #ifdef ALPHA_FUNC
     if (!(ALPHA_FUNC)) discard;
 #endif
     f_color = c;
 }
 """
+
+
+def quad(x, y, w, h, zoom, z, W, H, inverted=False):
+    """st_cb_drawpixels.c's draw_textured_quad: the rectangle's clip coordinates and
+    normalized texture coordinates, in float32 as Mesa computes them."""
+    zx, zy = f32(zoom[0]), f32(zoom[1])
+    x0, y0 = f32(x), f32(y)
+    x1, y1 = f32(x) + f32(w) * zx, f32(y) + f32(h) * zy
+    cx0, cx1 = (v / f32(W) * f32(2) - f32(1) for v in (x0, x1))
+    cy0, cy1 = (v / f32(H) * f32(2) - f32(1) for v in (y0, y1))
+    cz = f32(z) * f32(2) - f32(1)
+    # st_draw_quad's triangle fan: (x0, y1), (x1, y1), (x1, y0), (x0, y0), t = 0 at y0
+    # (inverted, for an image stored top row first: t = 0 at y1)
+    tb, tt = (1, 0) if inverted else (0, 1)
+    return np.array([(cx0, cy1, cz, 0, tt), (cx1, cy1, cz, 1, tt), (cx1, cy0, cz, 1, tb), (cx0, cy0, cz, 0, tb)],
+                    np.float32)
 
 
 def _rects(state):
@@ -558,43 +569,42 @@ class PixelRects:
             prog = self.programs[key] = self.renderer.ctx.program(vertex_shader=_VERT, fragment_shader=frag)
         return prog
 
-    def draw(self, state, x, y, rgba, zoom, z, mask):
+    def draw(self, state, x, y, rgba, zoom, z, mask, inverted=False):
         """Draw the image (h, w, 4 floats) with its bottom-left at window (x, y), each texel
-        zoom[0] x zoom[1] pixels; mask (h, w bool) keeps only its set texels (glBitmap)."""
+        zoom[0] x zoom[1] pixels; mask (h, w bool) keeps only its set texels (glBitmap);
+        inverted: sampled as glCopyPixels samples its copy of a top-first window."""
         ren = self.renderer
         ctx, gl = ren.ctx, ren.gl
         h, w = rgba.shape[:2]
         ren.apply(state)
-        zx, zy = zoom
-        x1, y1 = x + w * zx, y + h * zy
-        quad = np.array([[x, y, 0, 0], [x1, y, w, 0], [x1, y1, w, h], [x, y, 0, 0], [x1, y1, w, h], [x, y1, 0, h]],
-                        np.float32)
         frag = state.frag
         alpha = frag.alpha_func if state.caps[GL["GL_ALPHA_TEST"]] and frag.alpha_func != GL["GL_ALWAYS"] else 0
         prog = self._program(mask is not None, alpha)
         from . import current
         c = current.context()
         W, H = (c.width, c.height) if c is not None else (state.viewport[2], state.viewport[3])
-        prog["u_size"].value = (float(W), float(H))
-        prog["u_z"].value = float(z)
-        prog["u_texels"].value = (float(w), float(h))
         if alpha:
             from .fragment import alpha_ref8
             prog["u_alpha_ref"].value = alpha_ref8(frag.alpha_ref)
+        if inverted:
+            rgba = rgba[::-1]
         tex = ctx.texture((w, h), 4, np.ascontiguousarray(rgba, np.float32).tobytes(), dtype="f4")
         tex.filter = (ctx.NEAREST, ctx.NEAREST)
+        tex.repeat_x = tex.repeat_y = False
         objs = [tex]
         tex.use(0)
         if "u_image" in prog:
             prog["u_image"].value = 0
         if mask is not None:
-            mt = ctx.texture((w, h), 1, (np.ascontiguousarray(mask, np.uint8) * 255).tobytes(), alignment=1)
+            m8 = np.ascontiguousarray(mask, np.uint8) * 255
+            mt = ctx.texture((w, h), 1, m8.tobytes(), alignment=1)
             mt.filter = (ctx.NEAREST, ctx.NEAREST)
+            mt.repeat_x = mt.repeat_y = False
             mt.use(1)
             prog["u_mask"].value = 1
             objs.append(mt)
-        vbo = ctx.buffer(quad.tobytes())
-        vao = ctx.vertex_array(prog, [(vbo, "2f 2f", "a_pos", "a_tex")])
+        vbo = ctx.buffer(quad(x, y, w, h, zoom, z, W, H, inverted).tobytes())
+        vao = ctx.vertex_array(prog, [(vbo, "3f 2f", "a_pos", "a_tex")])
         objs += [vbo, vao]
         # Mesa's pixel path: its own rasterizer state (no culling, offset or user clip
         # planes), the whole window as viewport, depth written as the raster z
@@ -605,7 +615,7 @@ class PixelRects:
             gl.Disable(GL["GL_CLIP_PLANE0"] + i)
         gl.DepthRange(0.0, 1.0)
         try:
-            vao.render(GL["GL_TRIANGLES"])
+            vao.render(GL["GL_TRIANGLE_FAN"])
             ren.draws += 1
         finally:
             for o in objs:

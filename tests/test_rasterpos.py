@@ -281,7 +281,10 @@ def draw_pixels(gl, variant):
     gl.glRasterPos3f(40.5, 5.5, -0.5)
     gl.glDrawPixels(17, 11, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, rgb)    # rows padded to 4
     gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
-    gl.glDrawPixels(17, 11, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, rgb)
+    # other bytes: Mesa's glDrawPixels cache (st_cb_drawpixels.c) takes an image equal in
+    # its first width * height * 3 bytes, at the same address, for the same one whatever
+    # the unpack alignment
+    gl.glDrawPixels(17, 11, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, _image(17, 11, 3, 3).tobytes())
     for zoom, pos in [((2, 2), (70, 5)), ((-1, 1), (60, 30)), ((1, -1), (5, 60)), ((1.5, 0.75), (30, 40)),
                       ((-2, -1.5), (120, 120)), ((3, 0.5), (70, 60))]:
         gl.glPixelZoom(*zoom)
@@ -329,7 +332,7 @@ def copy_pixels(gl):
         gl.glCopyPixels(0, 0, 40, 36, gl.GL_COLOR)
     gl.glPixelZoom(1, 1)
     gl.glRasterPos2f(100, 100)
-    gl.glCopyPixels(-10, -10, 30, 30, gl.GL_COLOR)      # the source partly outside the window
+    gl.glCopyPixels(90, 80, 30, 30, gl.GL_COLOR)        # overlapping its source
     gl.glCopyPixels(0, 0, 10, 10, 0x1234)
     gl.glCopyPixels(0, 0, -1, 10, gl.GL_COLOR)
 
