@@ -54,6 +54,8 @@ class Recorder:
         self.mode = None       # mode of the open glBegin, else None
         self.start = 0
         self.problem = None    # the first value no number seen while packing (State.flush raises it)
+        self.M = []            # (first vertex, projection, modelview) per block when the matrices
+        #                        changed within the batch (stream.py); empty otherwise
 
     def __bool__(self):
         return bool(self.runs)
@@ -92,7 +94,8 @@ class Recorder:
     def end(self):
         mode, start = self.mode, self.start
         self.mode = None
-        count = add_run(self.runs, mode, start, self.count() - start)
+        count = add_run(self.runs, mode, start, self.count() - start,
+                        not (self.M and self.M[-1][0] == start))     # a block under new matrices stays apart
         if count < self.count() - start:
             self._truncate(start + count)
         self.n = start + count
@@ -103,7 +106,7 @@ class Recorder:
         The vertices come last: they are the costliest to compare."""
         n = 4 * self.n
         V = self.V if len(self.V) == n else self.V[:n]
-        return (self.runs, self.marks, _used(self.C), _used(self.N), _used(self.T), self.attrs, V)
+        return (self.runs, self.marks, _used(self.C), _used(self.N), _used(self.T), self.attrs, self.M, V)
 
     def snapshot(self):
         """recorded(), copied (the tuples inside are shared: they never change)."""
@@ -127,6 +130,7 @@ class Recorder:
         self.N[:] = [(0,) + _numbers(self.N[-1][1:])]
         self.T[:] = [(0,) + _numbers(self.T[-1][1:])]
         self.runs = []
+        self.M = []
         self.n = self.start = 0
 
     def take(self):
@@ -209,15 +213,16 @@ def _problem(call, index, value):
                 f"(taken as NaN for a coordinate, 0 for a colour or normal component)")
 
 
-def add_run(runs, mode, start, count):
-    """Append a glBegin/glEnd run, dropping incomplete elements; returns the count kept."""
+def add_run(runs, mode, start, count, join=True):
+    """Append a glBegin/glEnd run, dropping incomplete elements; returns the count kept.
+    join: an independent mode's run may extend the last one."""
     per = _INDEPENDENT.get(mode)
     if per:
         count -= count % per
     if count < _MINIMUM[mode]:
         return 0
     last = runs[-1] if runs else None
-    if per and last and last[0] == mode and last[1] + last[2] == start:
+    if per and join and last and last[0] == mode and last[1] + last[2] == start:
         last[2] += count
     else:
         runs.append([mode, start, count])

@@ -53,6 +53,7 @@ class Key(NamedTuple):
     lighting: Optional[LightingKey] = None    # None when lighting is off
     texture: Optional[Tuple[tx.UnitKey, ...]] = None    # the enabled texture units; None when none is
     fragment: Optional[fr.FragmentKey] = None  # alpha test, clip planes, fog; None when all off
+    vertex_mvp: bool = False        # each vertex carries its own P x MV (stream.py)
 
 
 def make_key(state, uniform_color: bool = False, points: bool = False, vertex_material: int = 0) -> Key:
@@ -125,7 +126,20 @@ def generate(key: Key) -> Tuple[str, str]:
         vcode, fcode = code if isinstance(code, tuple) else (code, code)
         vert = vert.replace(f"//@{marker}\n", vcode)
         frag = frag.replace(f"//@{marker}\n", fcode)
+    if key.vertex_mvp:
+        vert = _vertex_mvp(vert)
     return _splice_texture(key.texture, vert, frag)
+
+
+_MVP_SUM = "u_mvp[0] * a_pos.x + u_mvp[1] * a_pos.y + u_mvp[2] * a_pos.z + u_mvp[3] * a_pos.w"
+
+
+def _vertex_mvp(vert):
+    """ff.vert with the MVP's columns from per-vertex attributes (stream.py): the same
+    sum of the same products, the matrix from elsewhere."""
+    assert _MVP_SUM in vert
+    vert = vert.replace("uniform mat4 u_mvp;", "in vec4 a_mvp0, a_mvp1, a_mvp2, a_mvp3;")
+    return vert.replace(_MVP_SUM, _MVP_SUM.replace("u_mvp[", "a_mvp").replace("]", ""))
 
 
 def _splice_texture(units, vert, frag):

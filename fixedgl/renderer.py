@@ -13,6 +13,7 @@ import numpy as np
 from . import batch
 from . import fastmat as _fm
 from . import fragment
+from . import stream
 from .enums import GL
 from .programs import POINT_MARGIN, Programs, make_key
 
@@ -266,6 +267,8 @@ class Renderer:
         """Draw the recorded batch. A frame that records what the last batch held (the
         same floor every frame) draws the GPU buffers kept from then."""
         rec = state.rec
+        if rec.M:           # blocks under matrices of their own, drawn as one (stream.py)
+            return stream.draw(self, state)
         materials = state.light.take_vertex_materials(rec)
         last = self.last_batch
         if materials is None and last is not None and rec.same_as(last[0]):

@@ -14,6 +14,7 @@ from .batch import CLASS, PATCHES, Recorder, as_number
 from .enums import GL
 from . import evaluators as ev
 from . import select as sl
+from . import stream
 from .lighting import Lighting
 from .textures import GEN_CAPS, Textures
 
@@ -269,6 +270,8 @@ class State:
 
     def _set_top(self, t):
         """Replace the current stack's top by the matrix tuple t (fastmat)."""
+        if self.rec and self.rec.mode is None and stream.mergeable(self):
+            return stream.set_top(self, t)      # the batch goes on (stream.py)
         if not self.changing():
             return E_OP
         self.stack.items[-1] = t
@@ -326,6 +329,8 @@ class State:
         if len(self.stack.items) <= 1:
             return self.fail(E_UNDER)
         if self.stack.items[-1] is not self.stack.items[-2]:
+            if self.rec and stream.mergeable(self):
+                return stream.pop(self)     # the batch goes on (stream.py)
             self.changing()
         self.stack.pop()
 
