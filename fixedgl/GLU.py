@@ -6,6 +6,7 @@ import numpy as np
 
 from . import GL as _gl
 from . import current as _current
+from . import fastmat as _fm
 from . import errors as _errors
 from . import matrices as _mx
 from . import renderer as _renderer
@@ -171,14 +172,25 @@ GLU_V_STEP = 0x1876f
 # libGLU's own GL calls go straight to GL: an error they set is not raised here but
 # stays recorded, and PyOpenGL raises it at the next checked GL call.
 
+_PLAIN = (float, int)     # argument types the fastmat versions take
+
+
 def gluLookAt(eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ):
     s = _current.state()
-    s.mult_matrix(_mx.glu_look_at((eyeX, eyeY, eyeZ), (centerX, centerY, centerZ), (upX, upY, upZ)))
+    args = (eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ)
+    if all(type(v) in _PLAIN for v in args):     # fastmat: the same float32 steps on Python floats
+        m = _fm.glu_look_at(args[0:3], args[3:6], args[6:9])
+    else:
+        m = _mx.glu_look_at((eyeX, eyeY, eyeZ), (centerX, centerY, centerZ), (upX, upY, upZ))
+    s.mult_matrix(m)
     s.translate(-eyeX, -eyeY, -eyeZ)
 
 
 def gluPerspective(fovy, aspect, zNear, zFar):
-    m = _mx.glu_perspective(fovy, aspect, zNear, zFar)
+    if type(fovy) in _PLAIN and type(aspect) in _PLAIN and type(zNear) in _PLAIN and type(zFar) in _PLAIN:
+        m = _fm.glu_perspective(fovy, aspect, zNear, zFar)
+    else:
+        m = _mx.glu_perspective(fovy, aspect, zNear, zFar)
     if m is not None:
         _current.state().mult_matrix(m)
 

@@ -312,3 +312,39 @@ def normal_matrix(m):
         return rows, 1.0
     scale = f32(1.0 / f32(math.sqrt(f)))
     return rows, scale if math.isfinite(scale) else 1.0
+
+
+# ---- GLU's matrices (matrices.glu_perspective / glu_look_at on Python floats) -----------
+
+def glu_perspective(fovy, aspect, znear, zfar):
+    """matrices.glu_perspective as a matrix tuple (libGLU computes it in double), or None
+    where libGLU returns early. Only for Python numbers: numpy scalars keep numpy's types
+    there, so they go through matrices.py."""
+    radians = fovy / 2 * math.pi / 180
+    dz = zfar - znear
+    sine = math.sin(radians)
+    if dz == 0 or sine == 0 or aspect == 0:
+        return None
+    cot = math.cos(radians) / sine
+    a, b, c, d = r32(cot / aspect, cot, -(zfar + znear) / dz, -2 * znear * zfar / dz)
+    return (a, 0.0, 0.0, 0.0, 0.0, b, 0.0, 0.0, 0.0, 0.0, c, d, 0.0, 0.0, -1.0, 0.0)
+
+
+def _normalized(v):
+    sq = r32(v[0] * v[0], v[1] * v[1], v[2] * v[2])
+    r = f32(math.sqrt(f32(f32(sq[0] + sq[1]) + sq[2])))
+    return v if r == 0 else r32(v[0] / r, v[1] / r, v[2] / r)
+
+
+def _cross(a, b):
+    p = r32(a[1] * b[2], a[2] * b[1], a[2] * b[0], a[0] * b[2], a[0] * b[1], a[1] * b[0])
+    return r32(p[0] - p[1], p[2] - p[3], p[4] - p[5])
+
+
+def glu_look_at(eye, center, up):
+    """matrices.glu_look_at (libGLU's float arithmetic) as a matrix tuple."""
+    e, c, u = r32(*eye), r32(*center), r32(*up)
+    f = _normalized(r32(c[0] - e[0], c[1] - e[1], c[2] - e[2]))
+    s = _normalized(_cross(f, u))
+    v = _cross(s, f)
+    return (s[0], s[1], s[2], 0.0, v[0], v[1], v[2], 0.0, -f[0], -f[1], -f[2], 0.0, 0.0, 0.0, 0.0, 1.0)

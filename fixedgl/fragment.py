@@ -429,12 +429,15 @@ _NOT_DRAWN = [
 ]
 
 
+_NOT_DRAWN_CAPS = tuple(c for c, _, _ in _NOT_DRAWN)
+
+
 def check_drawable(state, classes, modes):
     """Raise fixedgl.Error naming a per-fragment feature the draw needs and fixedgl does
     not draw (nothing is accepted silently). classes: drawing classes (0 points, 1 lines,
     2 triangles); modes: the (front, back) polygon modes as rasterized."""
     caps = state.caps
-    if not any(caps[c] for c, _, _ in _NOT_DRAWN):
+    if True not in map(caps.__getitem__, _NOT_DRAWN_CAPS):
         return
     kinds = set()
     if 0 in classes:

@@ -152,6 +152,15 @@ class Lighting:
         faces = _FACES.get(face)
         if faces is None:
             return s.fail(E_ENUM)
+        if pname == _SHININESS and s.rec.mode is None and type(values) is tuple:
+            # glMaterialf(face, GL_SHININESS, x) with x what the faces hold: nothing to do
+            try:
+                x = _fm.f32(values[0])
+            except (TypeError, ValueError, IndexError):
+                x = None
+            if x is not None and 0.0 <= x <= MAX_SHININESS and values[1:] in _NO_REST and \
+                    all(self.mat[f, SHI].tolist() == [x, 0.0, 0.0, 0.0] for f in faces):
+                return None
         if pname not in _MAT_TERMS and pname != GL_COLOR_INDEXES:
             return s.fail(E_ENUM)
         v = _padded_f32(values, 4)
@@ -268,30 +277,47 @@ class Lighting:
 
     def uniforms(self, prog):
         """Set the lighting uniforms the program uses."""
-        h = _handles(prog)
-        if h is None:
+        entry = _HANDLE_CACHE.get(prog)
+        if entry is None:
+            _handles(prog)
+            entry = _HANDLE_CACHE[prog]
+        h = entry[0]
+        if not h:
             return
         s = self.state
-        enabled = tuple(s.caps[LIGHT0 + i] for i in range(NLIGHTS))
+        enabled = tuple(map(s.caps.__getitem__, _LIGHT_CAPS))
         c = self._cache
         if c is None or c[0] != self.serial or c[1] != enabled:
             lm, lt = self._pack(enabled)
             c = self._cache = (self.serial, enabled, lm, lt)
         mv = s.stacks[MODELVIEW].items[-1]     # a matrix tuple (fastmat)
-        if self._mv is None or self._mv[0] is not mv:
-            nm = _fm.normal_matrix(mv) or _normal_matrix(s.modelview)
-            self._mv = (mv,) + nm + (_fm.column_major_bytes(mv),)
+        d = self._mv
+        if d is None or d[0] is not mv:
+            upper = mv[0:3] + mv[4:7] + mv[8:11]
+            if d is not None and d[4] == upper and mv[12:] == _AFFINE_ROW == d[0][12:]:
+                nm = d[1:3]     # the normal matrix comes from the upper 3 x 3 alone (affine)
+            else:
+                nm = _fm.normal_matrix(mv) or _normal_matrix(s.modelview)
+            d = self._mv = (mv,) + nm + (_fm.column_major_bytes(mv), upper)
+        # what the program holds: skip writes of the same values (the packed bytes
+        # and the matrix tuple are kept by identity while they stay the same)
+        w = entry[1]
+        if w is not None and w[0] is c and w[1] is d:
+            return
         u_lm, u_lt, u_nm, u_nscale, u_mv = h
-        if u_lm is not None:
-            u_lm.write(c[2][:u_lm.array_length * 16])
-        if u_lt is not None:
-            u_lt.write(c[3][:u_lt.array_length * 16])
-        if u_nm is not None:
-            u_nm.write(self._mv[1])
-        if u_nscale is not None:
-            u_nscale.value = self._mv[2]
-        if u_mv is not None:
-            u_mv.write(self._mv[3])
+        if w is None or w[0] is not c:
+            if u_lm is not None:
+                u_lm.write(c[2][:u_lm.array_length * 16])
+            if u_lt is not None:
+                u_lt.write(c[3][:u_lt.array_length * 16])
+        if w is None or w[1] is not d:
+            if u_nm is not None and (w is None or w[1][1] != d[1]):
+                u_nm.write(d[1])
+            if u_nscale is not None and (w is None or w[1][2] != d[2]):
+                u_nscale.value = d[2]
+            if u_mv is not None:
+                u_mv.write(d[3])
+        entry[1] = (c, d)
 
     def _pack(self, enabled):
         """The uniform arrays u_lm and u_lt as bytes, derived as Mesa derives them."""
@@ -413,10 +439,17 @@ def _normal_matrix(mv):
 _HANDLE_CACHE = weakref.WeakKeyDictionary()
 
 
+_AFFINE_ROW = (0.0, 0.0, 0.0, 1.0)
+_SHININESS = GL["GL_SHININESS"]
+_NO_REST = {(0, 0, 0), (), (0,), (0, 0)}      # what glMaterialf pads its one value with
+_LIGHT_CAPS = tuple(LIGHT0 + i for i in range(NLIGHTS))
+
+
 def _handles(prog):
     """The program's lighting uniforms (lm, lt, nm, nscale, mv), or None without lighting."""
-    h = _HANDLE_CACHE.get(prog)
-    if h is None:
+    entry = _HANDLE_CACHE.get(prog)
+    if entry is None:
         h = tuple(prog.get(n, None) for n in ("u_lm", "u_lt", "u_nm", "u_nscale", "u_mv"))
-        h = _HANDLE_CACHE[prog] = h if any(u is not None for u in h) else ()
-    return h or None
+        # [handles, (the Lighting._cache, the Lighting._mv) the program's uniforms hold]
+        entry = _HANDLE_CACHE[prog] = [h if any(u is not None for u in h) else (), None]
+    return entry[0] or None

@@ -311,10 +311,10 @@ class Renderer:
     def draw(self, state, geo, uniform_color=False):
         if not len(geo.pos):
             return
-        fragment.check_drawable(state, {cls for cls, _ in geo.segments}, _polygon_modes(state))
+        pm = _polygon_modes(state)
+        fragment.check_drawable(state, {cls for cls, _ in geo.segments}, pm)
         self.apply(state)
         mvp = self.mvp(state)
-        pm = _polygon_modes(state)
         fill = pm[0] == pm[1] == GL["GL_FILL"]
         flat = state.shade_model == GL["GL_FLAT"]
         clipped = None

@@ -164,3 +164,37 @@ def test_mvps_as_fastmat_mul():
     got = stream.mvps(np.array(ps, np.float32).reshape(-1, 4, 4), np.array(ms, np.float32).reshape(-1, 4, 4))
     want = np.array([fastmat.mul(p, m) for p, m in zip(ps, ms)], np.float32).reshape(-1, 4, 4)
     assert got.tobytes() == want.tobytes()
+
+
+# ---- GLU's matrices on Python floats (fastmat) ---------------------------------------------
+
+def test_glu_matrices_as_numpy():
+    from fixedgl import matrices
+    rng = np.random.default_rng(3)
+    vals = [0.0, -0.0, 1.0, 1e-30, 1e30, 3e38, np.inf, np.nan]
+    for i in range(3000):
+        eye, center, up = (tuple(float(v) for v in rng.standard_normal(3) * 10.0 ** rng.integers(-4, 5))
+                           for _ in range(3))
+        if i % 5 == 0:
+            up = (0.0, 1.0, 0.0)
+        if i % 11 == 0:
+            center = eye
+        if i % 13 == 0:
+            eye = tuple(rng.choice(vals) for _ in range(3))
+        want = matrices.glu_look_at(eye, center, up)
+        got = np.array(fastmat.glu_look_at(eye, center, up), np.float32).reshape(4, 4)
+        assert got.tobytes() == want.tobytes(), (eye, center, up)
+        fovy, aspect, n, f = (float(v) for v in rng.uniform(-5, 200, 4))
+        if i % 7 == 0:
+            n = f
+        if i % 17 == 0:
+            aspect = rng.choice(vals[:6])
+        want = matrices.glu_perspective(fovy, aspect, n, f)
+        got = fastmat.glu_perspective(fovy, aspect, n, f)
+        if want is None:
+            assert got is None
+        else:
+            assert np.array(got, np.float32).reshape(4, 4).tobytes() == want.tobytes()
+    for ints in [(45, 1, 1, 100), (90, 2, 3, 7)]:
+        assert np.array(fastmat.glu_perspective(*ints), np.float32).tobytes() == \
+            matrices.glu_perspective(*ints).reshape(16).tobytes()
