@@ -45,19 +45,30 @@ class LightingKey(NamedTuple):
     vertex_material: int            # bit 5 * face + term: glMaterial between glBegin/glEnd
 
 
+class UnitKey(NamedTuple):
+    """One enabled texture unit's code in the program key."""
+    unit: int
+    dims: int                   # 1 or 2
+    base: int                   # the base format (picks the env formula)
+    env: int                    # GL_TEXTURE_ENV_MODE
+    texgen: Tuple[int, ...]     # per s, t, r, q: the texgen mode, 0 when off
+    clamp: bool                 # GL_CLAMP on a coordinate: clamped in the shader
+    normalize: bool             # GL_NORMALIZE, for the texgen modes that use the normal
+
+
 class Key(NamedTuple):
     """What selects the program's code. Colours, matrices and positions are uniforms."""
     flat: bool = False
     uniform_color: bool = False     # a cached mesh: the colour is a uniform, not an attribute
     points: bool = False            # GL 1.x point rasterization (not sprites)
     lighting: Optional[LightingKey] = None    # None when lighting is off
-    texture: Optional[Tuple[tx.UnitKey, ...]] = None    # the enabled texture units; None when none is
+    texture: Optional[Tuple[UnitKey, ...]] = None    # the enabled texture units; None when none is
     fragment: Optional[fr.FragmentKey] = None  # alpha test, clip planes, fog; None when all off
 
 
 def make_key(state, uniform_color: bool = False, points: bool = False, vertex_material: int = 0) -> Key:
     return Key(state.shade_model == _FLAT, uniform_color, points, lighting_key(state, vertex_material),
-               state.textures.key(), state.frag.key())
+               texture_key(state), state.frag.key())
 
 
 _lighting_keys = weakref.WeakKeyDictionary()    # Lighting -> (what its key depends on, the key)
@@ -97,6 +108,32 @@ def lighting_key(state, vertex_material: int = 0) -> Optional[LightingKey]:
     return key
 
 
+_texture_keys = weakref.WeakKeyDictionary()     # Textures -> (what its key depends on, the key)
+_CAP_T1D, _CAP_T2D = GL["GL_TEXTURE_1D"], GL["GL_TEXTURE_2D"]
+_NORMAL_GEN = (tx.SPHERE_MAP, tx.NORMAL_MAP, tx.REFLECTION_MAP)
+
+
+def texture_key(state) -> Optional[Tuple[UnitKey, ...]]:
+    """The texture part of the key: the enabled units (unit 0 only), or None when none
+    is; kept until the state it depends on changes (Textures.serial counts changes)."""
+    caps = state.caps
+    if not caps[_CAP_T2D] and not caps[_CAP_T1D]:
+        return None
+    textures = state.textures
+    sig = (textures.serial, caps[_CAP_T2D], caps[_CAP_NORMALIZE], *[caps[c] for c in tx.GEN_CAPS])
+    kept = _texture_keys.get(textures)
+    if kept is not None and kept[0] == sig:
+        return kept[1]
+    tex, dims = textures.current()
+    unit = textures.unit
+    gen = tuple(unit.gen_mode[i] if caps[tx.GEN_CAPS[i]] else 0 for i in range(4))
+    uses_normal = any(g in _NORMAL_GEN for g in gen)
+    clamp = tx.CLAMP in (tex.wrap[:1] if dims == 1 else tex.wrap) and tx.clamp_blends(tex)
+    key = (UnitKey(0, dims, tex.base, unit.env_mode, gen, clamp, uses_normal and caps[_CAP_NORMALIZE]),)
+    _texture_keys[textures] = (sig, key)
+    return key
+
+
 # ---- code generation -------------------------------------------------------------
 
 def shader_source(name: str) -> str:
@@ -129,17 +166,109 @@ def generate(key: Key) -> Tuple[str, str]:
 
 
 def _splice_texture(units, vert, frag):
-    """Put the texture units' code (textures.py, shaders/texture.glsl) at the //@TEXTURE
-    marker lines; without units the marker lines go, leaving the untextured program."""
+    """Put the texture units' code (texture_glsl) at the //@TEXTURE marker lines;
+    without units the marker lines go, leaving the untextured program."""
     vdecl = vbody = fdecl = fbody = ""
     if units:
-        common = shader_source("texture.glsl")
-        vdecl, vbody = tx.vertex_glsl(units)
-        fdecl, fbody = tx.fragment_glsl(units)
-        fdecl = common + fdecl
+        (vdecl, vbody), (fdecl, fbody) = texture_glsl(units)
     vert = vert.replace("//@TEXTURE_DECLARATIONS\n", vdecl).replace("//@TEXTURE\n", vbody)
     frag = frag.replace("//@TEXTURE_DECLARATIONS\n", fdecl).replace("//@TEXTURE\n", fbody)
     return vert, frag
+
+
+# ---- texture units (textures.py's state; shaders/texture.glsl) -------------------------
+
+# Table 3.22/3.23 of GL 1.3 per (env mode, base format): (rgb, alpha) of the result
+# from Cf/Af (c), Cs/As (t: the swizzled texel) and Cc/Ac (u_envc0).
+_ENV = {
+    "GL_REPLACE": {tx.ALPHA: ("c.rgb", "t.a"), tx.LUM: ("t.rgb", "c.a"), tx.LUM_A: ("t.rgb", "t.a"),
+                   tx.INTENSITY: ("t.rgb", "t.a"), tx.RGB: ("t.rgb", "c.a"), tx.RGBA: ("t.rgb", "t.a")},
+    "GL_MODULATE": {tx.ALPHA: ("c.rgb", "c.a * t.a"), tx.LUM: ("c.rgb * t.rgb", "c.a"),
+                    tx.LUM_A: ("c.rgb * t.rgb", "c.a * t.a"), tx.INTENSITY: ("c.rgb * t.rgb", "c.a * t.a"),
+                    tx.RGB: ("c.rgb * t.rgb", "c.a"), tx.RGBA: ("c.rgb * t.rgb", "c.a * t.a")},
+    "GL_DECAL": {tx.ALPHA: ("c.rgb", "c.a"), tx.LUM: ("c.rgb", "c.a"), tx.LUM_A: ("c.rgb", "c.a"),
+                 tx.INTENSITY: ("c.rgb", "c.a"), tx.RGB: ("t.rgb", "c.a"),
+                 tx.RGBA: ("mix(c.rgb, t.rgb, t.a)", "c.a")},
+    "GL_BLEND": {tx.ALPHA: ("c.rgb", "c.a * t.a"), tx.LUM: ("mix(c.rgb, u_envc0.rgb, t.rgb)", "c.a"),
+                 tx.LUM_A: ("mix(c.rgb, u_envc0.rgb, t.rgb)", "c.a * t.a"),
+                 tx.INTENSITY: ("mix(c.rgb, u_envc0.rgb, t.rgb)", "mix(c.a, u_envc0.a, t.a)"),
+                 tx.RGB: ("mix(c.rgb, u_envc0.rgb, t.rgb)", "c.a"),
+                 tx.RGBA: ("mix(c.rgb, u_envc0.rgb, t.rgb)", "c.a * t.a")},
+    "GL_ADD": {tx.ALPHA: ("c.rgb", "c.a * t.a"), tx.LUM: ("c.rgb + t.rgb", "c.a"), tx.LUM_A: ("c.rgb + t.rgb", "c.a * t.a"),
+               tx.INTENSITY: ("c.rgb + t.rgb", "c.a + t.a"), tx.RGB: ("c.rgb + t.rgb", "c.a"),
+               tx.RGBA: ("c.rgb + t.rgb", "c.a * t.a")},
+}
+ENV_GLSL = {GL[m]: table for m, table in _ENV.items()}
+
+
+def _texture_vertex_glsl(keys):
+    """(declarations, body) of the vertex stage for the units' keys."""
+    decl, body = [], []
+    for k in keys:
+        u = k.unit
+        decl.append(f"uniform mat4 u_texmat{u};\nout vec4 v_tex{u};")
+        gen = k.texgen
+        if any(gen):
+            decl.append(f"uniform vec4 u_oplane{u}[4];\nuniform vec4 u_eplane{u}[4];")
+            body.append(f"    vec4 tc{u} = a_tex;")
+            eye = any(g in (tx.EYE_LINEAR, tx.SPHERE_MAP, tx.REFLECTION_MAP) for g in gen)
+            normal = any(g in (tx.SPHERE_MAP, tx.NORMAL_MAP, tx.REFLECTION_MAP) for g in gen)
+            if eye or normal:
+                decl.append("uniform vec4 u_tmv[4];\nuniform vec3 u_tnm[3];")
+            if eye:
+                body.append("    vec4 t_eye = u_tmv[0] * a_pos.x + u_tmv[1] * a_pos.y + u_tmv[2] * a_pos.z + u_tmv[3] * a_pos.w;")
+            if normal:
+                body.append("    vec3 t_n = vec3(dot(u_tnm[0], a_normal), dot(u_tnm[1], a_normal), dot(u_tnm[2], a_normal));")
+                if k.normalize:
+                    body.append("    t_n = normalize(t_n);")
+            if any(g in (tx.SPHERE_MAP, tx.REFLECTION_MAP) for g in gen):
+                body.append("    vec3 t_u = normalize(t_eye.xyz);\n"
+                            "    vec3 t_r = t_u - 2.0 * dot(t_n, t_u) * t_n;")
+            if tx.SPHERE_MAP in gen:
+                body.append("    vec3 t_rz = t_r + vec3(0.0, 0.0, 1.0);\n"
+                            "    float t_m = 0.5 * inversesqrt(dot(t_rz, t_rz));\n"
+                            "    vec2 t_sm = t_r.xy * t_m + 0.5;")
+            for i, g in enumerate(gen):
+                c = "stpq"[i]
+                expr = {tx.OBJECT_LINEAR: f"dot(a_pos, u_oplane{u}[{i}])", tx.EYE_LINEAR: f"dot(t_eye, u_eplane{u}[{i}])",
+                        tx.SPHERE_MAP: f"t_sm[{i}]", tx.NORMAL_MAP: f"t_n[{i}]", tx.REFLECTION_MAP: f"t_r[{i}]"}.get(g)
+                if expr:
+                    body.append(f"    tc{u}.{c} = {expr};")
+            src = f"tc{u}"
+        else:
+            src = "a_tex"
+        body.append(f"    v_tex{u} = u_texmat{u}[0] * {src}.x + u_texmat{u}[1] * {src}.y + "
+                    f"u_texmat{u}[2] * {src}.z + u_texmat{u}[3] * {src}.w;")
+    return "\n".join(decl) + "\n", "\n".join(body) + "\n"
+
+
+def _texture_fragment_glsl(keys):
+    """(declarations, body) of the fragment stage: each unit's texel and env formula."""
+    decl, body = [], []
+    for k in keys:
+        u = k.unit
+        decl.append(f"in vec4 v_tex{u};\nuniform sampler2D u_tex{u};\nuniform vec4 u_envc{u};")
+        coord = f"v_tex{u}.st / v_tex{u}.q" if k.dims == 2 else f"vec2(v_tex{u}.s / v_tex{u}.q, 0.5)"
+        body.append("    {")
+        if k.clamp:
+            decl.append(f"uniform vec2 u_clamp{u};")
+            body.append(f"    vec2 st = {coord};\n"
+                        f"    vec2 cst = mix(st, clamp(st, 0.0, 1.0), u_clamp{u});\n"
+                        f"    vec4 t = textureGrad(u_tex{u}, cst, dFdx(st), dFdy(st));")
+        elif k.dims == 2:
+            body.append(f"    vec4 t = textureProj(u_tex{u}, v_tex{u}.stq);")
+        else:
+            body.append(f"    vec4 t = texture(u_tex{u}, {coord});")
+        rgb, a = ENV_GLSL[k.env][k.base]
+        body.append(f"    c = clamp(vec4({rgb}, {a}), 0.0, 1.0);\n    }}")
+    return "\n".join(decl) + "\n", "\n".join(body) + "\n"
+
+
+def texture_glsl(units):
+    """((vertex declarations, body), (fragment declarations, body)) for the units' keys."""
+    vdecl, vbody = _texture_vertex_glsl(units)
+    fdecl, fbody = _texture_fragment_glsl(units)
+    return (vdecl, vbody), (shader_source("texture.glsl") + fdecl, fbody)
 
 
 _ALPHA_TESTS = {GL["GL_NEVER"]: "false", GL["GL_LESS"]: "ALPHA_VALUE < u_alpha_ref",

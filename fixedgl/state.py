@@ -16,6 +16,7 @@ from . import evaluators as ev
 from . import select as sl
 from .lighting import Lighting
 from .textures import GEN_CAPS, Textures
+from .pixels import _PNAMES as _PIXEL_STORE_PNAMES
 
 E_ENUM, E_VALUE, E_OP = GL["GL_INVALID_ENUM"], GL["GL_INVALID_VALUE"], GL["GL_INVALID_OPERATION"]
 E_OVER, E_UNDER = GL["GL_STACK_OVERFLOW"], GL["GL_STACK_UNDERFLOW"]
@@ -535,9 +536,8 @@ _GETTERS = {
     GL["GL_ACTIVE_TEXTURE"]: lambda s: (GL["GL_TEXTURE0"],),
 }
 _GETTERS.update(fragment.GETTERS)
-for _p in ("ALIGNMENT", "ROW_LENGTH", "SKIP_ROWS", "SKIP_PIXELS", "SWAP_BYTES", "LSB_FIRST"):
-    for _side in ("UNPACK", "PACK"):
-        _GETTERS[GL[f"GL_{_side}_{_p}"]] = (lambda pn: lambda s: s.textures.get_store(pn))(GL[f"GL_{_side}_{_p}"])
+for _pn in _PIXEL_STORE_PNAMES:      # pixels.PixelStore's, kept by textures.py
+    _GETTERS[_pn] = (lambda pn: lambda s: s.textures.get_store(pn))(_pn)
 _GETTERS.update({cap: _bool(cap) for cap in CAPS})
 
 

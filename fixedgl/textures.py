@@ -10,13 +10,14 @@ shader (llvmpipe's PIPE_TEX_WRAP_CLAMP does that), a 1D texture a 2D one of heig
 sampled on its row's centre. Calls validate first and change nothing on error.
 """
 import ctypes
-from typing import NamedTuple, Tuple
+from typing import NamedTuple
 
 import numpy as np
 
-from .enums import GL
+from .enums import GL, GL_NAMES
 from .errors import Error
 from . import matrices as mx
+from . import pixels as px
 
 E_ENUM, E_VALUE, E_OP = GL["GL_INVALID_ENUM"], GL["GL_INVALID_VALUE"], GL["GL_INVALID_OPERATION"]
 T1D, T2D = GL["GL_TEXTURE_1D"], GL["GL_TEXTURE_2D"]
@@ -40,13 +41,16 @@ STORAGE = {
     RGB: (GL["GL_RGB8"], RGB, (_R, _G, _B, _ONE), (0, 1, 2)),
     RGBA: (GL["GL_RGBA8"], RGBA, (_R, _G, _B, _A), (0, 1, 2, 3)),
 }
-# client format -> its channels as indices of RGBA ("L": luminance, fills r, g, b)
+# client format -> its channels as indices of RGBA ("L": luminance), for glGetTexImage
 FORMATS = {RGB: (0, 1, 2), RGBA: (0, 1, 2, 3), GL["GL_BGR"]: (2, 1, 0), GL["GL_BGRA"]: (2, 1, 0, 3),
            LUM: ("L",), LUM_A: ("L", 3), ALPHA: (3,), GL["GL_RED"]: (0,), GL["GL_GREEN"]: (1,),
            GL["GL_BLUE"]: (2,)}
 UBYTE, FLOAT = GL["GL_UNSIGNED_BYTE"], GL["GL_FLOAT"]
-# types GL takes that fixedgl does not convert (it raises fixedgl.Error naming them)
-OTHER_TYPES = {GL["GL_BYTE"], GL["GL_SHORT"], GL["GL_UNSIGNED_SHORT"], GL["GL_INT"], GL["GL_UNSIGNED_INT"]}
+# types pixels.py converts (every plain type, the 16- and 32-bit packed ones), and the
+# packed types GL takes that fixedgl does not convert (it raises fixedgl.Error naming them)
+TYPES = set(px.TYPE_DTYPES) | set(px.PACKED_TYPES)
+OTHER_TYPES = {GL["GL_UNSIGNED_BYTE_3_3_2"], GL["GL_UNSIGNED_BYTE_2_3_3_REV"],
+               GL["GL_UNSIGNED_INT_10_10_10_2"], GL["GL_UNSIGNED_INT_2_10_10_10_REV"]}
 
 NEAREST, LINEAR = GL["GL_NEAREST"], GL["GL_LINEAR"]
 MIN_FILTERS = {NEAREST, LINEAR, GL["GL_NEAREST_MIPMAP_NEAREST"], GL["GL_LINEAR_MIPMAP_NEAREST"],
@@ -70,81 +74,10 @@ GEN_MODES = {0: {OBJECT_LINEAR, EYE_LINEAR, SPHERE_MAP, NORMAL_MAP, REFLECTION_M
              2: {OBJECT_LINEAR, EYE_LINEAR, NORMAL_MAP, REFLECTION_MAP},
              3: {OBJECT_LINEAR, EYE_LINEAR}}
 
-UNPACK = {GL["GL_UNPACK_ALIGNMENT"]: "alignment", GL["GL_UNPACK_ROW_LENGTH"]: "row_length",
-          GL["GL_UNPACK_SKIP_ROWS"]: "skip_rows", GL["GL_UNPACK_SKIP_PIXELS"]: "skip_pixels",
-          GL["GL_UNPACK_SWAP_BYTES"]: "swap_bytes", GL["GL_UNPACK_LSB_FIRST"]: "lsb_first"}
-PACK = {GL["GL_PACK_ALIGNMENT"]: "alignment", GL["GL_PACK_ROW_LENGTH"]: "row_length",
-        GL["GL_PACK_SKIP_ROWS"]: "skip_rows", GL["GL_PACK_SKIP_PIXELS"]: "skip_pixels",
-        GL["GL_PACK_SWAP_BYTES"]: "swap_bytes", GL["GL_PACK_LSB_FIRST"]: "lsb_first"}
-
-
-class UnitKey(NamedTuple):
-    """One enabled texture unit's code in the program key."""
-    unit: int
-    dims: int                   # 1 or 2
-    base: int                   # the base format (picks the env formula)
-    env: int                    # GL_TEXTURE_ENV_MODE
-    texgen: Tuple[int, ...]     # per s, t, r, q: the texgen mode, 0 when off
-    clamp: bool                 # GL_CLAMP on a coordinate: clamped in the shader
-    normalize: bool             # GL_NORMALIZE, for the texgen modes that use the normal
-
-
-class Store:
-    """glPixelStorei's state, one side (unpack or pack)."""
-
-    def __init__(self):
-        self.alignment, self.row_length, self.skip_rows, self.skip_pixels = 4, 0, 0, 0
-        self.swap_bytes, self.lsb_first = 0, 0
-
-
-def unpack(store, data, width, height, nchan, itemsize):
-    """The (height, width, nchan) array of an image in client memory laid out as the
-    unpack state says. Data shorter than that raises ValueError naming the length
-    (Mesa would read past the buffer)."""
-    if isinstance(data, np.ndarray):
-        raw = np.ascontiguousarray(data).view(np.uint8).reshape(-1)
-    elif isinstance(data, (bytes, bytearray, memoryview)):
-        raw = np.frombuffer(bytes(data), np.uint8)
-    else:
-        flat = np.asarray(data, dtype=np.float64).reshape(-1)
-        raw = (flat.astype(np.float32) if itemsize == 4 else flat.astype(np.uint8)).view(np.uint8)
-    if width == 0 or height == 0:
-        return np.zeros((height, width, nchan), np.float32 if itemsize == 4 else np.uint8)
-    group = nchan * itemsize
-    row_px = store.row_length if store.row_length > 0 else width
-    a = store.alignment
-    stride = -(-row_px * group // a) * a
-    start = store.skip_rows * stride + store.skip_pixels * group
-    need = start + (height - 1) * stride + width * group
-    if len(raw) < need:
-        raise ValueError(f"image data holds {len(raw)} bytes; {width} x {height} with "
-                         f"{nchan} components of {itemsize} bytes under the unpack state needs {need}")
-    rows = np.lib.stride_tricks.as_strided(raw[start:], (height, width * group), (stride, 1))
-    out = np.ascontiguousarray(rows).reshape(height, width, group)
-    if itemsize == 4:
-        out = out.view(np.float32).reshape(height, width, nchan)
-    return out
-
-
-def to_unorm8(f):
-    """Floats to 8-bit as Mesa's _mesa_float_to_unorm: clamped, times 255, rounded to even."""
-    f = np.clip(np.nan_to_num(np.asarray(f, np.float32), nan=0.0), 0.0, 1.0)
-    return np.rint(f * np.float32(255)).astype(np.uint8)
-
-
-def convert(img, fmt, base, is_float):
-    """Client pixels of `fmt` (h, w, n) to the stored channels of `base`, uint8."""
-    h, w, _ = img.shape
-    if is_float:
-        img = to_unorm8(img)
-    rgba = np.zeros((h, w, 4), np.uint8)
-    rgba[..., 3] = 255
-    for k, c in enumerate(FORMATS[fmt]):
-        if c == "L":
-            rgba[..., 0:3] = img[..., k:k + 1]
-        else:
-            rgba[..., c] = img[..., k]
-    return np.ascontiguousarray(rgba[..., list(STORAGE[base][3])])
+class Unpacked(NamedTuple):
+    """Client pixels already read with the unpack state (pixels.unpack's array): what a
+    display list keeps of glTexImage's data, read when the list was compiled."""
+    values: np.ndarray
 
 
 # ---- raw GL ------------------------------------------------------------------
@@ -229,7 +162,7 @@ class Unit:
 _NEAREST_MIN = {NEAREST, GL["GL_NEAREST_MIPMAP_NEAREST"], GL["GL_NEAREST_MIPMAP_LINEAR"]}
 
 
-def _clamp_blends(tex):
+def clamp_blends(tex):
     """Whether GL_CLAMP can blend in the border: some filter is linear. (Where the
     minification and magnification filters differ, the nearest one then also reads
     the border at coordinate 1 exactly, where llvmpipe reads the edge texel.)"""
@@ -250,9 +183,8 @@ class Textures:
         self.defaults = {T1D: Texture(0, T1D), T2D: Texture(0, T2D)}
         self.bound = {T1D: self.defaults[T1D], T2D: self.defaults[T2D]}
         self.unit = Unit()
-        self.unpack, self.pack = Store(), Store()
+        self.store = px.PixelStore()        # glPixelStore's state, both sides
         self.serial = 0                     # bumped by each change to what the key reads
-        self._key = None
 
     @property
     def ctx(self):
@@ -345,12 +277,7 @@ class Textures:
             return s.fail(E_VALUE)
         if border:
             raise Error("texture borders (border = 1) are not drawn by fixedgl")
-        if typ in OTHER_TYPES:
-            raise Error(f"texture data of type {typ:#x} is not converted by fixedgl (use GL_UNSIGNED_BYTE or GL_FLOAT)")
-        pixels = None
-        if data is not None:
-            pixels = convert(unpack(self.unpack, data, width, height, len(FORMATS[fmt]), 4 if typ == FLOAT else 1),
-                             fmt, base, typ == FLOAT)
+        pixels = self._pixels(data, width, height, fmt, typ, base)
         if not s.changing():
             return E_OP
         tex.levels[level] = Level(width, height, internal, base)
@@ -374,10 +301,7 @@ class Textures:
             return s.fail(E_OP)
         if x < 0 or y < 0 or x + width > lv.width or y + height > lv.height:
             return s.fail(E_VALUE)
-        if typ in OTHER_TYPES:
-            raise Error(f"texture data of type {typ:#x} is not converted by fixedgl (use GL_UNSIGNED_BYTE or GL_FLOAT)")
-        pixels = convert(unpack(self.unpack, data, width, height, len(FORMATS[fmt]), 4 if typ == FLOAT else 1),
-                         fmt, lv.base, typ == FLOAT)
+        pixels = self._pixels(data, width, height, fmt, typ, lv.base)
         if not s.changing():
             return E_OP
         if width and height:
@@ -432,11 +356,40 @@ class Textures:
 
     @staticmethod
     def _check_format(fmt, typ):
-        if typ not in (UBYTE, FLOAT) and typ not in OTHER_TYPES:
+        if typ not in TYPES and typ not in OTHER_TYPES:
             return E_ENUM
         if fmt not in FORMATS:
             return E_ENUM
+        if typ in px.PACKED_TYPES and fmt not in px.PACKED_TYPES[typ][1]:
+            return E_OP
         return 0
+
+    def _unpack(self, data, width, height, fmt, typ):
+        """The client image as pixels.unpack reads it with the unpack state now."""
+        if typ in OTHER_TYPES:
+            raise Error(f"texture data of type {GL_NAMES.get(typ, hex(typ))} is not converted by fixedgl")
+        if isinstance(data, Unpacked):
+            return data.values
+        return px.unpack(data, width, height, fmt, typ, self.store)
+
+    def _pixels(self, data, width, height, fmt, typ, base):
+        """The stored channels of `base` (h, w, k) uint8 of client data; None for None."""
+        values = self._unpack(data, width, height, fmt, typ)
+        if values is None:
+            return None
+        rgba = px.to_rgba(px.to_uint8(values, typ), fmt)
+        return np.ascontiguousarray(rgba[..., list(STORAGE[base][3])])
+
+    def list_args(self, method, args):
+        """Arguments a display list keeps: glTexImage/glTexSubImage's data is read at
+        compile time with the unpack state of then (GL 2.1 section 5.4)."""
+        if method in ("tex_image", "tex_sub_image") and args[9] is not None:
+            fmt, typ = args[7], args[8]
+            if not self._check_format(fmt, typ) and typ not in OTHER_TYPES:
+                w, h = args[5:7] if method == "tex_sub_image" else args[4:6]
+                if w >= 0 and h >= 0:
+                    args = args[:9] + (Unpacked(self._unpack(args[9], w, h, fmt, typ)),)
+        return args
 
     # -- GL side --
 
@@ -479,7 +432,7 @@ class Textures:
     def _send_params(self, tex, r):
         # GL_CLAMP: with GL_NEAREST it is GL_CLAMP_TO_EDGE (llvmpipe clamps the texel index);
         # with GL_LINEAR the coordinate is clamped to [0, 1] and the border blends in
-        clamp = CLAMP_TO_BORDER if _clamp_blends(tex) else GL["GL_CLAMP_TO_EDGE"]
+        clamp = CLAMP_TO_BORDER if clamp_blends(tex) else GL["GL_CLAMP_TO_EDGE"]
         wrap = [clamp if w == CLAMP else w for w in tex.wrap]
         if tex.target == T1D:
             wrap[1] = GL["GL_CLAMP_TO_EDGE"]
@@ -596,8 +549,8 @@ class Textures:
         if e:
             s.fail(e)
             return None
-        if typ in OTHER_TYPES:
-            raise Error(f"glGetTexImage of type {typ:#x} is not converted by fixedgl")
+        if typ not in (UBYTE, FLOAT):
+            raise Error(f"glGetTexImage of type {GL_NAMES.get(typ, hex(typ))} is not converted by fixedgl")
         tex = self.bound[target]
         lv = tex.levels.get(level)
         if lv is None or self.ctx is None:
@@ -610,7 +563,7 @@ class Textures:
         f = buf.astype(np.float32) * np.float32(1 / 255)
         lum = f[..., 0] if lv.base in (LUM, LUM_A, INTENSITY) else np.minimum(f[..., 0] + f[..., 1] + f[..., 2], 1)
         out = np.stack([lum if c == "L" else f[..., c] for c in FORMATS[fmt]], -1)
-        return out if typ == FLOAT else to_unorm8(out)
+        return out if typ == FLOAT else px.float_to_uint8(out)
 
     # -- environment --
 
@@ -697,24 +650,18 @@ class Textures:
     # -- pixel store --
 
     def pixel_store(self, pname, value):
+        """glPixelStore{i,f} (pixels.PixelStore: Mesa's checks and rounding)."""
         s = self.state
-        side = self.unpack if pname in UNPACK else self.pack if pname in PACK else None
-        if side is None:
+        if pname not in px._PNAMES:
             return s.fail(E_ENUM)
-        attr = (UNPACK if side is self.unpack else PACK)[pname]
-        v = int(value)
-        if attr == "alignment" and v not in (1, 2, 4, 8):
-            return s.fail(E_VALUE)
-        if v < 0:
-            return s.fail(E_VALUE)
         if s.inside_begin_end():
             return E_OP
-        setattr(side, attr, v if attr not in ("swap_bytes", "lsb_first") else int(bool(v)))
+        e = self.store.set(pname, value)
+        if e:
+            return s.fail(e)
 
     def get_store(self, pname):
-        if pname in UNPACK:
-            return (getattr(self.unpack, UNPACK[pname]),)
-        return (getattr(self.pack, PACK[pname]),)
+        return (self.store.get(pname),)
 
     # -- drawing --
 
@@ -726,23 +673,6 @@ class Textures:
         if caps[T1D]:
             return self.bound[T1D], 1
         return None
-
-    def key(self):
-        """The texture part of the program key: None when no unit is enabled."""
-        caps = self.state.caps
-        if not caps[T2D] and not caps[T1D]:
-            return None
-        sig = (self.serial, caps[T2D], caps[GL["GL_NORMALIZE"]], *[caps[c] for c in GEN_CAPS])
-        if self._key is not None and self._key[0] == sig:
-            return self._key[1]
-        tex, dims = self.current()
-        gen = tuple(self.unit.gen_mode[i] if caps[GEN_CAPS[i]] else 0 for i in range(4))
-        uses_normal = any(g in (SPHERE_MAP, NORMAL_MAP, REFLECTION_MAP) for g in gen)
-        clamp = CLAMP in (tex.wrap[:1] if dims == 1 else tex.wrap) and _clamp_blends(tex)
-        k = (UnitKey(0, dims, tex.base, self.unit.env_mode, gen, clamp,
-                     uses_normal and caps[GL["GL_NORMALIZE"]]),)
-        self._key = (sig, k)
-        return k
 
     def uniforms(self, prog, key, ctx):
         """Bind unit 0's texture and set the texture uniforms the program uses."""
@@ -771,91 +701,3 @@ class Textures:
         if "u_tnm" in prog:
             from .lighting import _normal_matrix
             prog["u_tnm"].write(_normal_matrix(s.modelview)[0])
-
-
-# ---- GLSL -------------------------------------------------------------------------
-
-# Table 3.22/3.23 of GL 1.3 per (env mode, base format): (rgb, alpha) of the result
-# from Cf/Af (c), Cs/As (t: the swizzled texel) and Cc/Ac (u_envc0).
-_F = {
-    "GL_REPLACE": {ALPHA: ("c.rgb", "t.a"), LUM: ("t.rgb", "c.a"), LUM_A: ("t.rgb", "t.a"),
-                   INTENSITY: ("t.rgb", "t.a"), RGB: ("t.rgb", "c.a"), RGBA: ("t.rgb", "t.a")},
-    "GL_MODULATE": {ALPHA: ("c.rgb", "c.a * t.a"), LUM: ("c.rgb * t.rgb", "c.a"),
-                    LUM_A: ("c.rgb * t.rgb", "c.a * t.a"), INTENSITY: ("c.rgb * t.rgb", "c.a * t.a"),
-                    RGB: ("c.rgb * t.rgb", "c.a"), RGBA: ("c.rgb * t.rgb", "c.a * t.a")},
-    "GL_DECAL": {ALPHA: ("c.rgb", "c.a"), LUM: ("c.rgb", "c.a"), LUM_A: ("c.rgb", "c.a"),
-                 INTENSITY: ("c.rgb", "c.a"), RGB: ("t.rgb", "c.a"),
-                 RGBA: ("mix(c.rgb, t.rgb, t.a)", "c.a")},
-    "GL_BLEND": {ALPHA: ("c.rgb", "c.a * t.a"), LUM: ("mix(c.rgb, u_envc0.rgb, t.rgb)", "c.a"),
-                 LUM_A: ("mix(c.rgb, u_envc0.rgb, t.rgb)", "c.a * t.a"),
-                 INTENSITY: ("mix(c.rgb, u_envc0.rgb, t.rgb)", "mix(c.a, u_envc0.a, t.a)"),
-                 RGB: ("mix(c.rgb, u_envc0.rgb, t.rgb)", "c.a"),
-                 RGBA: ("mix(c.rgb, u_envc0.rgb, t.rgb)", "c.a * t.a")},
-    "GL_ADD": {ALPHA: ("c.rgb", "c.a * t.a"), LUM: ("c.rgb + t.rgb", "c.a"), LUM_A: ("c.rgb + t.rgb", "c.a * t.a"),
-               INTENSITY: ("c.rgb + t.rgb", "c.a + t.a"), RGB: ("c.rgb + t.rgb", "c.a"),
-               RGBA: ("c.rgb + t.rgb", "c.a * t.a")},
-}
-ENV_GLSL = {GL[m]: table for m, table in _F.items()}
-
-
-def vertex_glsl(keys):
-    """(declarations, body) of the vertex stage for the units' keys."""
-    decl, body = [], []
-    for k in keys:
-        u = k.unit
-        decl.append(f"uniform mat4 u_texmat{u};\nout vec4 v_tex{u};")
-        gen = k.texgen
-        if any(gen):
-            decl.append(f"uniform vec4 u_oplane{u}[4];\nuniform vec4 u_eplane{u}[4];")
-            body.append(f"    vec4 tc{u} = a_tex;")
-            eye = any(g in (EYE_LINEAR, SPHERE_MAP, REFLECTION_MAP) for g in gen)
-            normal = any(g in (SPHERE_MAP, NORMAL_MAP, REFLECTION_MAP) for g in gen)
-            if eye or normal:
-                decl.append("uniform vec4 u_tmv[4];\nuniform vec3 u_tnm[3];")
-            if eye:
-                body.append("    vec4 t_eye = u_tmv[0] * a_pos.x + u_tmv[1] * a_pos.y + u_tmv[2] * a_pos.z + u_tmv[3] * a_pos.w;")
-            if normal:
-                body.append("    vec3 t_n = vec3(dot(u_tnm[0], a_normal), dot(u_tnm[1], a_normal), dot(u_tnm[2], a_normal));")
-                if k.normalize:
-                    body.append("    t_n = normalize(t_n);")
-            if any(g in (SPHERE_MAP, REFLECTION_MAP) for g in gen):
-                body.append("    vec3 t_u = normalize(t_eye.xyz);\n"
-                            "    vec3 t_r = t_u - 2.0 * dot(t_n, t_u) * t_n;")
-            if SPHERE_MAP in gen:
-                body.append("    vec3 t_rz = t_r + vec3(0.0, 0.0, 1.0);\n"
-                            "    float t_m = 0.5 * inversesqrt(dot(t_rz, t_rz));\n"
-                            "    vec2 t_sm = t_r.xy * t_m + 0.5;")
-            for i, g in enumerate(gen):
-                c = "stpq"[i]
-                expr = {OBJECT_LINEAR: f"dot(a_pos, u_oplane{u}[{i}])", EYE_LINEAR: f"dot(t_eye, u_eplane{u}[{i}])",
-                        SPHERE_MAP: f"t_sm[{i}]", NORMAL_MAP: f"t_n[{i}]", REFLECTION_MAP: f"t_r[{i}]"}.get(g)
-                if expr:
-                    body.append(f"    tc{u}.{c} = {expr};")
-            src = f"tc{u}"
-        else:
-            src = "a_tex"
-        body.append(f"    v_tex{u} = u_texmat{u}[0] * {src}.x + u_texmat{u}[1] * {src}.y + "
-                    f"u_texmat{u}[2] * {src}.z + u_texmat{u}[3] * {src}.w;")
-    return "\n".join(decl) + "\n", "\n".join(body) + "\n"
-
-
-def fragment_glsl(keys):
-    """(declarations, body) of the fragment stage: each unit's texel and env formula."""
-    decl, body = [], []
-    for k in keys:
-        u = k.unit
-        decl.append(f"in vec4 v_tex{u};\nuniform sampler2D u_tex{u};\nuniform vec4 u_envc{u};")
-        coord = f"v_tex{u}.st / v_tex{u}.q" if k.dims == 2 else f"vec2(v_tex{u}.s / v_tex{u}.q, 0.5)"
-        body.append("    {")
-        if k.clamp:
-            decl.append(f"uniform vec2 u_clamp{u};")
-            body.append(f"    vec2 st = {coord};\n"
-                        f"    vec2 cst = mix(st, clamp(st, 0.0, 1.0), u_clamp{u});\n"
-                        f"    vec4 t = textureGrad(u_tex{u}, cst, dFdx(st), dFdy(st));")
-        elif k.dims == 2:
-            body.append(f"    vec4 t = textureProj(u_tex{u}, v_tex{u}.stq);")
-        else:
-            body.append(f"    vec4 t = texture(u_tex{u}, {coord});")
-        rgb, a = ENV_GLSL[k.env][k.base]
-        body.append(f"    c = clamp(vec4({rgb}, {a}), 0.0, 1.0);\n    }}")
-    return "\n".join(decl) + "\n", "\n".join(body) + "\n"

@@ -27,7 +27,8 @@ def pyopengl():
     os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
     pytest.importorskip("OpenGL")
     from OpenGL import GL, GLU, GLUT
-    return GL, GLU, GLUT
+    from OpenGL.GL.MESA import pack_invert      # GL_PACK_INVERT_MESA, which Mesa's glPixelStore takes
+    return GL, GLU, GLUT, pack_invert
 
 
 def test_values_equal_pyopengl(pyopengl):

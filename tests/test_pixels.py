@@ -102,7 +102,9 @@ def ref_enum_values(names):
 
 def test_extra_enums_match_pyopengl(mesa):
     from fixedgl import mipmap
-    names = dict(px.EXTRA_ENUMS, **{n: getattr(mipmap, n) for n in (
+    from fixedgl.enums import GL_NAMES
+    store = {GL_NAMES[p]: p for p in px._PNAMES}
+    names = dict(store, **{n: getattr(mipmap, n) for n in (
         "GLU_INVALID_OPERATION", "GL_COLOR_INDEX", "GL_BITMAP", "GL_UNSIGNED_BYTE_3_3_2",
         "GL_UNSIGNED_BYTE_2_3_3_REV", "GL_UNSIGNED_INT_10_10_10_2",
         "GL_UNSIGNED_INT_2_10_10_10_REV")})

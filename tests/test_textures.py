@@ -431,7 +431,7 @@ def test_short_data_is_refused():
     from tests import harness
     harness.run_fixedgl(lambda gl: None)
     GL.glBindTexture(GL.GL_TEXTURE_2D, 1)
-    with pytest.raises(ValueError, match="needs 33"):
+    with pytest.raises(ValueError, match="reads 33 bytes"):
         GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGB, 3, 3, 0, GL.GL_RGB, GL.GL_UNSIGNED_BYTE, b"\0" * 27)
     with pytest.raises(fixedgl.Error, match="GL_COMBINE"):
         GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_COMBINE)
