@@ -1000,13 +1000,15 @@ GLError = _errors.GLError
 _s: _State = None
 _vertex_extend = _color_append = _normal_append = _vertex_count = _texcoord_append = None
 _colors = _normals = _texcoords = None       # the recorder's colour, normal and texcoord lists
+_vertices = None                            # its vertex list: len(_vertices) >> 2 is Recorder.count()
 
 
 def _bind(state: _State) -> None:
     global _s, _vertex_extend, _color_append, _normal_append, _vertex_count, _colors, _normals
-    global _texcoords, _texcoord_append
+    global _texcoords, _texcoord_append, _vertices
     _s = state
     rec = state.rec
+    _vertices = rec.V
     _vertex_extend, _color_append, _normal_append, _vertex_count = rec.V.extend, rec.C.append, rec.N.append, rec.count
     _colors, _normals = rec.C, rec.N
     _texcoords, _texcoord_append = rec.T, rec.T.append
@@ -2083,7 +2085,7 @@ def glNormal3bv(v):
 def glNormal3d(nx, ny, nz):
     n = _normals[-1]
     if n[1] != nx or n[2] != ny or n[3] != nz:
-        _normal_append((_vertex_count(), nx, ny, nz))
+        _normal_append((len(_vertices) >> 2, nx, ny, nz))
 
 
 def glNormal3dv(v):
@@ -2093,7 +2095,7 @@ def glNormal3dv(v):
 def glNormal3f(nx, ny, nz):
     n = _normals[-1]
     if n[1] != nx or n[2] != ny or n[3] != nz:
-        _normal_append((_vertex_count(), nx, ny, nz))
+        _normal_append((len(_vertices) >> 2, nx, ny, nz))
 
 
 def glNormal3fv(v):
@@ -2127,7 +2129,7 @@ def glColor3bv(v):
 def glColor3d(red, green, blue):
     c = _colors[-1]
     if c[1] != red or c[2] != green or c[3] != blue or c[4] != 1.0:
-        _color_append((_vertex_count(), red, green, blue, 1.0))
+        _color_append((len(_vertices) >> 2, red, green, blue, 1.0))
 
 
 def glColor3dv(v):
@@ -2137,7 +2139,7 @@ def glColor3dv(v):
 def glColor3f(red, green, blue):
     c = _colors[-1]
     if c[1] != red or c[2] != green or c[3] != blue or c[4] != 1.0:
-        _color_append((_vertex_count(), red, green, blue, 1.0))
+        _color_append((len(_vertices) >> 2, red, green, blue, 1.0))
 
 
 def glColor3fv(v):
@@ -2195,7 +2197,7 @@ def glColor4bv(v):
 def glColor4d(red, green, blue, alpha):
     c = _colors[-1]
     if c[1] != red or c[2] != green or c[3] != blue or c[4] != alpha:
-        _color_append((_vertex_count(), red, green, blue, alpha))
+        _color_append((len(_vertices) >> 2, red, green, blue, alpha))
 
 
 def glColor4dv(v):
@@ -2205,7 +2207,7 @@ def glColor4dv(v):
 def glColor4f(red, green, blue, alpha):
     c = _colors[-1]
     if c[1] != red or c[2] != green or c[3] != blue or c[4] != alpha:
-        _color_append((_vertex_count(), red, green, blue, alpha))
+        _color_append((len(_vertices) >> 2, red, green, blue, alpha))
 
 
 def glColor4fv(v):
@@ -2255,7 +2257,7 @@ def glColor4usv(v):
 def glTexCoord1d(s):
     c = _texcoords[-1]
     if c[1] != s or c[2] != 0.0 or c[3] != 0.0 or c[4] != 1.0:
-        _texcoord_append((_vertex_count(), s, 0.0, 0.0, 1.0))
+        _texcoord_append((len(_vertices) >> 2, s, 0.0, 0.0, 1.0))
 
 
 def glTexCoord1dv(v):
@@ -2265,7 +2267,7 @@ def glTexCoord1dv(v):
 def glTexCoord1f(s):
     c = _texcoords[-1]
     if c[1] != s or c[2] != 0.0 or c[3] != 0.0 or c[4] != 1.0:
-        _texcoord_append((_vertex_count(), s, 0.0, 0.0, 1.0))
+        _texcoord_append((len(_vertices) >> 2, s, 0.0, 0.0, 1.0))
 
 
 def glTexCoord1fv(v):
@@ -2291,7 +2293,7 @@ def glTexCoord1sv(v):
 def glTexCoord2d(s, t):
     c = _texcoords[-1]
     if c[1] != s or c[2] != t or c[3] != 0.0 or c[4] != 1.0:
-        _texcoord_append((_vertex_count(), s, t, 0.0, 1.0))
+        _texcoord_append((len(_vertices) >> 2, s, t, 0.0, 1.0))
 
 
 def glTexCoord2dv(v):
@@ -2301,7 +2303,7 @@ def glTexCoord2dv(v):
 def glTexCoord2f(s, t):
     c = _texcoords[-1]
     if c[1] != s or c[2] != t or c[3] != 0.0 or c[4] != 1.0:
-        _texcoord_append((_vertex_count(), s, t, 0.0, 1.0))
+        _texcoord_append((len(_vertices) >> 2, s, t, 0.0, 1.0))
 
 
 def glTexCoord2fv(v):
@@ -2327,7 +2329,7 @@ def glTexCoord2sv(v):
 def glTexCoord3d(s, t, r):
     c = _texcoords[-1]
     if c[1] != s or c[2] != t or c[3] != r or c[4] != 1.0:
-        _texcoord_append((_vertex_count(), s, t, r, 1.0))
+        _texcoord_append((len(_vertices) >> 2, s, t, r, 1.0))
 
 
 def glTexCoord3dv(v):
@@ -2337,7 +2339,7 @@ def glTexCoord3dv(v):
 def glTexCoord3f(s, t, r):
     c = _texcoords[-1]
     if c[1] != s or c[2] != t or c[3] != r or c[4] != 1.0:
-        _texcoord_append((_vertex_count(), s, t, r, 1.0))
+        _texcoord_append((len(_vertices) >> 2, s, t, r, 1.0))
 
 
 def glTexCoord3fv(v):
@@ -2363,7 +2365,7 @@ def glTexCoord3sv(v):
 def glTexCoord4d(s, t, r, q):
     c = _texcoords[-1]
     if c[1] != s or c[2] != t or c[3] != r or c[4] != q:
-        _texcoord_append((_vertex_count(), s, t, r, q))
+        _texcoord_append((len(_vertices) >> 2, s, t, r, q))
 
 
 def glTexCoord4dv(v):
@@ -2373,7 +2375,7 @@ def glTexCoord4dv(v):
 def glTexCoord4f(s, t, r, q):
     c = _texcoords[-1]
     if c[1] != s or c[2] != t or c[3] != r or c[4] != q:
-        _texcoord_append((_vertex_count(), s, t, r, q))
+        _texcoord_append((len(_vertices) >> 2, s, t, r, q))
 
 
 def glTexCoord4fv(v):

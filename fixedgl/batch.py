@@ -177,6 +177,8 @@ class Recorder:
                     a = np.array([[e[0]] + [as_number(c) for c in e[1:]] for e in entries], np.float64)
         if k == 1:
             return a[0, 1:]
+        if k == n + 1 and n > 1 and a[1, 0] == 0 and a[-1, 0] == n - 1 and (np.diff(a[1:, 0]) == 1).all():
+            return a[1:, 1:]        # one entry per vertex (a texcoord each): no search
         return a[np.searchsorted(a[:, 0], np.arange(n), side="right") - 1, 1:]
 
 

@@ -103,7 +103,7 @@ def gl_entry_points():
             body = [f"_s.set_normal({', '.join(f'_NORM_{t.upper()}({c})' for c in p)})"]
         else:      # one append of (first vertex, values); nothing when it is the current normal
             body = ["n = _normals[-1]", "if n[1] != nx or n[2] != ny or n[3] != nz:",
-                    "    _normal_append((_vertex_count(), nx, ny, nz))"]
+                    "    _normal_append((len(_vertices) >> 2, nx, ny, nz))"]
         out += _def(f"glNormal3{t}", p, body)
         out += _def(f"glNormal3{t}v", ["v"], [f"glNormal3{t}(v[0], v[1], v[2])"])
     for n in (3, 4):
@@ -116,7 +116,7 @@ def gl_entry_points():
                 a = "alpha" if n == 4 else "1.0"
                 body = ["c = _colors[-1]",
                         f"if c[1] != red or c[2] != green or c[3] != blue or c[4] != {a}:",
-                        f"    _color_append((_vertex_count(), red, green, blue, {a}))"]
+                        f"    _color_append((len(_vertices) >> 2, red, green, blue, {a}))"]
             out += _def(f"glColor{n}{t}", p, body)
             out += _def(f"glColor{n}{t}v", ["v"], [f"glColor{n}{t}({', '.join(f'v[{i}]' for i in range(n))})"])
     for n in (1, 2, 3, 4):
@@ -125,7 +125,7 @@ def gl_entry_points():
             vals = list(p) + ["0.0", "0.0", "0.0", "1.0"][n:]
             if t in ("d", "f"):     # one append of (first vertex, s, t, r, q); nothing when current
                 cond = " or ".join(f"c[{i + 1}] != {v}" for i, v in enumerate(vals))
-                body = ["c = _texcoords[-1]", f"if {cond}:", f"    _texcoord_append((_vertex_count(), {', '.join(vals)}))"]
+                body = ["c = _texcoords[-1]", f"if {cond}:", f"    _texcoord_append((len(_vertices) >> 2, {', '.join(vals)}))"]
             else:
                 body = [f"_s.set_texcoord({', '.join(vals)})"]
             out += _def(f"glTexCoord{n}{t}", p, body)
