@@ -421,3 +421,33 @@ def glu_build_2d_mipmaps(width: int, height: int, format: int, type: int, data,
         img = _halve(_Flat.tight(img), is_float)
         out.append((img.shape[1], img.shape[0], img))
     return 0, out
+
+
+# ---- gluBuild1DMipmaps ----------------------------------------------------------------
+
+def glu_build_1d_mipmaps(width: int, format: int, type: int, data,
+                         store: px.PixelStore | None = None,
+                         max_texture_size: int = 16384) -> tuple[int, list]:
+    """gluBuild1DMipmaps's levels: (return code, [(width, 1, image), ...]), each image
+    (1, width, components) uint16, as libGLU uploads them (type GL_UNSIGNED_SHORT):
+    libGLU's 1D path keeps the image in its 16-bit working components (fill_image) and
+    makes each level from the one before with gluScaleImage's box filter (scale_internal),
+    the first one rescaled to the nearest power of two."""
+    code = build_2d_mipmaps_error(width, 1, format, type)
+    if code:
+        return code, []
+    if data is None:
+        raise ValueError("gluBuild1DMipmaps needs image data (libGLU reads it)")
+    if type not in px.TYPE_DTYPES or format in (GL_COLOR_INDEX, GL_STENCIL_INDEX):
+        raise NotImplementedError("gluBuild1DMipmaps for plain types and colour formats only")
+    fmt = _client_format(format)
+    img = _to_ushort(px.unpack(data, width, 1, fmt, type, _unpack_modes(store)), type)
+    target = closest_fit(width, 1, max_texture_size)[0]
+    out = []
+    while True:
+        if img.shape[1] != target:
+            img = _scale_internal(img, target, 1)
+        out.append((target, 1, img))
+        if target == 1:
+            return 0, out
+        target //= 2

@@ -271,7 +271,7 @@ NOT_SUPPORTED = {
         ("texture units other than 0 (glMultiTexCoord)", "glMultiTexCoord{1,3,4}{d,f,i,s}{,v} glMultiTexCoord2{d,i,s}{,v} glMultiTexCoord2fv"),
     ],
     "GLU.py": [
-        ("GLU mipmaps and image scaling", "gluBuild{1,2,3}DMipmaps gluBuild{1,2,3}DMipmapLevels gluScaleImage"),
+        ("GLU 3D and 1D-level mipmaps", "gluBuild3DMipmaps gluBuild1DMipmapLevels gluBuild3DMipmapLevels"),
         ("the GLU tessellator", "gluNewTess gluDeleteTess gluTessBeginPolygon gluTessEndPolygon "
                                 "gluTessBeginContour gluTessEndContour gluTessVertex gluTessCallback "
                                 "gluTessProperty gluGetTessProperty gluTessNormal gluBeginPolygon "

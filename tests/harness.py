@@ -17,6 +17,11 @@ import fixedgl
 SIZE = (128, 128)
 
 
+# Calls whose results are logged and compared (glGetError's too, as an int).
+LOGGED = ("glGet", "gluProject", "gluUnProject", "glIsEnabled", "gluBuild", "gluScaleImage", "glReadPixels",
+          "glAreTexturesResident")
+
+
 class Recorder:
     """Wraps a GL namespace: logs each call's GL error and each query's result."""
 
@@ -46,7 +51,7 @@ class Recorder:
                 self.inside = True
             elif name == "glEnd":
                 self.inside = False
-            if name.startswith(("glGet", "gluProject", "gluUnProject", "glIsEnabled")) and name != "glGetError":
+            if name.startswith(LOGGED) and name != "glGetError":
                 self.log.append((name, _plain(result)))
             elif name == "glGetError":
                 self.log.append((name, int(result)))

@@ -1,0 +1,131 @@
+"""Textures against Mesa, continued: gluBuild*Mipmaps and gluScaleImage (libGLU's),
+glReadPixels with the pack state, glMultiTexCoord, 1D copies, residency and priorities,
+textures in display lists, textured GLUT and GLU shapes, separate specular and fog
+with a texture."""
+import ctypes
+
+import numpy as np
+import pytest
+
+from tests.harness import compare
+from tests.test_textures import ortho, pattern, perspective_floor, quad
+
+# ---- gluBuild2DMipmaps, gluBuild1DMipmaps, gluBuild2DMipmapLevels ------------------------
+
+MIP_FILTERS = ("GL_NEAREST_MIPMAP_NEAREST", "GL_LINEAR_MIPMAP_NEAREST", "GL_NEAREST_MIPMAP_LINEAR",
+               "GL_LINEAR_MIPMAP_LINEAR")
+
+
+def glu_mipmaps_scene(gl, w, h, n, min_filter, alignment):
+    fmt = {1: gl.GL_LUMINANCE, 3: gl.GL_RGB, 4: gl.GL_RGBA}[n]
+    tex = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, alignment)
+    img = pattern(w, h, n, seed=3)
+    stride = -(-w * n // alignment) * alignment
+    data = np.zeros((h, stride), np.uint8)
+    data[:, :w * n] = img.reshape(h, w * n)
+    gl.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, n, w, h, fmt, gl.GL_UNSIGNED_BYTE, data.tobytes())
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, getattr(gl, min_filter))
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    perspective_floor(gl)
+    for level in range(8):
+        gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_2D, level, gl.GL_TEXTURE_WIDTH)
+        gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_2D, level, gl.GL_TEXTURE_HEIGHT)
+    gl.glGetIntegerv(gl.GL_UNPACK_ALIGNMENT)
+
+
+@pytest.mark.parametrize("min_filter", MIP_FILTERS)
+@pytest.mark.parametrize("w, h, n, alignment", [(16, 16, 3, 4), (32, 8, 4, 4), (13, 7, 3, 4), (13, 7, 3, 1),
+                                                (20, 30, 4, 4), (9, 9, 1, 1)])
+def test_glu_build_2d_mipmaps(reference, w, h, n, min_filter, alignment):
+    compare(reference, glu_mipmaps_scene, w=w, h=h, n=n, min_filter=min_filter, alignment=alignment)
+
+
+def glu_codes_scene(gl):
+    ortho(gl)
+    T, U = gl.GL_TEXTURE_2D, gl.GL_UNSIGNED_BYTE
+    data = bytes(64)
+    gl.gluBuild2DMipmaps(T, 3, 0, 4, gl.GL_RGB, U, data)                 # GLU_INVALID_VALUE
+    gl.gluBuild2DMipmaps(T, 3, 4, 4, 0x1234, U, data)                    # GLU_INVALID_ENUM
+    gl.gluBuild2DMipmaps(T, 3, 4, 4, gl.GL_RGB, 0x1234, data)
+    gl.gluBuild2DMipmaps(T, 3, 2, 2, gl.GL_RGB, gl.GL_UNSIGNED_SHORT_4_4_4_4, data)  # GLU_INVALID_OPERATION
+    gl.gluBuild2DMipmaps(T, 3, 2, 2, gl.GL_STENCIL_INDEX, U, data)
+    gl.gluBuild1DMipmaps(gl.GL_TEXTURE_1D, 3, -1, gl.GL_RGB, U, data)
+    gl.gluBuild1DMipmaps(gl.GL_TEXTURE_1D, 3, 4, 0x1234, U, data)
+    gl.gluBuild2DMipmapLevels(T, 3, 4, 4, gl.GL_RGB, U, 0, 1, 0, data)   # base > max
+    gl.gluBuild2DMipmapLevels(T, 3, 4, 4, gl.GL_RGB, U, 0, 0, 5, data)   # max past the levels
+    gl.gluBuild2DMipmapLevels(T, 3, 4, 4, gl.GL_RGB, U, 2, 1, 3, data)   # base < level
+    gl.gluBuild2DMipmapLevels(T, 3, 4, 4, 0x1234, U, 0, 0, 2, data)
+    out = ctypes.create_string_buffer(64)
+    gl.gluScaleImage(gl.GL_RGB, 2, 2, U, data, -1, 2, U, out)            # GLU_INVALID_VALUE
+    gl.gluScaleImage(0x1234, 2, 2, U, data, 2, 2, U, out)                # GLU_INVALID_ENUM
+    gl.gluScaleImage(gl.GL_RGB, 2, 2, U, data, 2, 2, gl.GL_UNSIGNED_SHORT_4_4_4_4, out)
+    gl.gluScaleImage(gl.GL_RGB, 0, 2, U, data, 2, 2, U, out)             # 0: nothing done
+    gl.glGetError()
+
+
+def test_glu_return_codes(reference):
+    compare(reference, glu_codes_scene)
+
+
+def glu_1d_and_levels_scene(gl, which, w=37, filt="GL_LINEAR_MIPMAP_LINEAR"):
+    ortho(gl)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    tex = gl.glGenTextures(1)
+    if which == "1d":
+        gl.glBindTexture(gl.GL_TEXTURE_1D, tex)
+        row = pattern(w, 1, 3, seed=5)
+        gl.gluBuild1DMipmaps(gl.GL_TEXTURE_1D, gl.GL_RGB, w, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, row.tobytes())
+        gl.glTexParameteri(gl.GL_TEXTURE_1D, gl.GL_TEXTURE_MIN_FILTER, getattr(gl, filt))
+        gl.glEnable(gl.GL_TEXTURE_1D)
+        for k, r in enumerate((0.9, 0.5, 0.2, 0.08)):      # ever smaller quads: ever higher LODs
+            gl.glPushMatrix()
+            gl.glTranslatef(-0.6 + 0.5 * k, 0.0, 0.0)
+            quad(gl, 0.0, 0.0, 1.0, 1.0, colors=False, r=r * 0.5)
+            gl.glPopMatrix()
+        for level in range(7):
+            gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_1D, level, gl.GL_TEXTURE_WIDTH)
+    else:
+        gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+        img = pattern(16, 16, 4, seed=2)
+        gl.gluBuild2DMipmapLevels(gl.GL_TEXTURE_2D, gl.GL_RGBA, 16, 16, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                                  0, 1, 3, img.tobytes())
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BASE_LEVEL, 1)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAX_LEVEL, 3)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST_MIPMAP_NEAREST)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        perspective_floor(gl)
+        for level in range(6):
+            gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_2D, level, gl.GL_TEXTURE_WIDTH)
+
+
+@pytest.mark.parametrize("w, filt", [(32, "GL_NEAREST_MIPMAP_NEAREST"), (37, "GL_LINEAR"),
+                                     (37, "GL_LINEAR_MIPMAP_LINEAR"), (5, "GL_NEAREST_MIPMAP_LINEAR")])
+def test_glu_build_1d_mipmaps(reference, w, filt):
+    compare(reference, glu_1d_and_levels_scene, which="1d", w=w, filt=filt)
+
+
+def test_glu_build_2d_mipmap_levels(reference):
+    compare(reference, glu_1d_and_levels_scene, which="levels")
+
+
+def test_glu_scale_image_writes_what_mipmap_computes():
+    """GLU.gluScaleImage is mipmap.glu_scale_image (byte for byte against libGLU in
+    tests/test_mipmap.py) with the context's pixel store; without dataOut it returns bytes."""
+    from fixedgl import GL, GLU, mipmap
+    from tests import harness
+    harness.run_fixedgl(lambda gl: None)
+    img = pattern(5, 3, 3).tobytes()
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 4)
+    out = bytearray(64)
+    assert GLU.gluScaleImage(GL.GL_RGB, 5, 3, GL.GL_UNSIGNED_BYTE, img, 7, 2, GL.GL_UNSIGNED_BYTE, out) == 0
+    from fixedgl.pixels import PixelStore
+    store = PixelStore()
+    store.set(GL.GL_UNPACK_ALIGNMENT, 1)
+    want = bytearray(64)
+    mipmap.glu_scale_image(GL.GL_RGB, 5, 3, GL.GL_UNSIGNED_BYTE, img, 7, 2, GL.GL_UNSIGNED_BYTE, store, want)
+    assert out == want
+    assert GLU.gluScaleImage(GL.GL_RGB, 5, 3, GL.GL_UNSIGNED_BYTE, img, 7, 2, GL.GL_UNSIGNED_BYTE) == bytes(want[:24 + 21])
+    GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 4)
