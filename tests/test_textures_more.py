@@ -129,3 +129,54 @@ def test_glu_scale_image_writes_what_mipmap_computes():
     assert out == want
     assert GLU.gluScaleImage(GL.GL_RGB, 5, 3, GL.GL_UNSIGNED_BYTE, img, 7, 2, GL.GL_UNSIGNED_BYTE) == bytes(want[:24 + 21])
     GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 4)
+
+
+# ---- glReadPixels with the pack state ---------------------------------------------------
+
+def points_scene(gl):
+    ortho(gl)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(0, 128, 0, 128, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glBegin(gl.GL_POINTS)
+    for y in range(6):
+        for x in range(9):
+            gl.glColor4ub(27 * x + 7, 40 * y + 3, 90 + 13 * x + y, 255 - 25 * x - 9 * y)
+            gl.glVertex2f(x + 0.5, y + 0.5)
+    gl.glEnd()
+
+
+def read_pack_scene(gl, fmt, type_, layout):
+    from fixedgl import pixels
+    points_scene(gl)
+    alignment, row_length, skip_pixels, skip_rows = layout
+    gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, alignment)
+    gl.glPixelStorei(gl.GL_PACK_ROW_LENGTH, row_length)
+    gl.glPixelStorei(gl.GL_PACK_SKIP_PIXELS, skip_pixels)
+    gl.glPixelStorei(gl.GL_PACK_SKIP_ROWS, skip_rows)
+    f, t = getattr(gl, fmt), getattr(gl, type_)
+    for w, h in ((5, 3), (7, 4), (1, 2)):
+        store = pixels.PixelStore()
+        for pname, v in ((gl.GL_PACK_ALIGNMENT, alignment), (gl.GL_PACK_ROW_LENGTH, row_length),
+                         (gl.GL_PACK_SKIP_PIXELS, skip_pixels), (gl.GL_PACK_SKIP_ROWS, skip_rows)):
+            store.set(int(pname), v)
+        size = pixels.image_size(w, h, int(f), int(t), store, pack=True) + 8
+        dtype = np.uint8 if type_ == "GL_UNSIGNED_BYTE" else np.float32
+        arr = np.full(-(-size // np.dtype(dtype).itemsize), 7, dtype)
+        got = gl.glReadPixels(1, 1, w, h, f, t, arr)
+        gl.log.append(("pixels", bytes(np.asarray(got).tobytes())))
+    gl.glGetIntegerv(gl.GL_PACK_ALIGNMENT)
+    for pname in (gl.GL_PACK_ROW_LENGTH, gl.GL_PACK_SKIP_PIXELS, gl.GL_PACK_SKIP_ROWS):
+        gl.glPixelStorei(pname, 0)               # else GL writes past PyOpenGL's own array
+    gl.glReadPixels(0, 0, 3, 2, f, t)            # PyOpenGL's own array: alignment set to 1
+    gl.glGetIntegerv(gl.GL_PACK_ALIGNMENT)
+    gl.glGetIntegerv(gl.GL_PACK_ROW_LENGTH)
+
+
+@pytest.mark.parametrize("layout", [(4, 0, 0, 0), (1, 0, 0, 0), (8, 0, 0, 0), (2, 11, 0, 0), (4, 0, 3, 2),
+                                    (1, 9, 2, 1)], ids=str)
+@pytest.mark.parametrize("type_", ["GL_UNSIGNED_BYTE", "GL_FLOAT"])
+@pytest.mark.parametrize("fmt", ["GL_RGB", "GL_RGBA", "GL_BGR", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA", "GL_ALPHA"])
+def test_read_pixels_pack_state(reference, fmt, type_, layout):
+    compare(reference, read_pack_scene, fmt=fmt, type_=type_, layout=layout)
