@@ -1423,6 +1423,58 @@ def glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height):
     _tex_call(glCopyTexSubImage2D, "copy_image", target, level, 0, x, y, width, height, 0, (xoffset, yoffset))
 
 
+def glCopyTexImage1D(target, level, internalformat, x, y, width, border):
+    _tex_call(glCopyTexImage1D, "copy_image", target, level, internalformat, x, y, width, 1, border, None, 1)
+
+
+def glCopyTexSubImage1D(target, level, xoffset, x, y, width):
+    _tex_call(glCopyTexSubImage1D, "copy_image", target, level, 0, x, y, width, 1, 0, (xoffset, 0), 1)
+
+
+def _names_arg(args):
+    """(n, names) of glAreTexturesResident / glPrioritizeTextures in PyOpenGL's forms."""
+    if len(args) == 1 or not np.isscalar(args[0]):
+        names = [int(v) for v in np.asarray(args[0], np.int64).reshape(-1)]
+        return len(names), names
+    n = int(args[0])
+    return n, [int(v) for v in np.asarray(args[1], np.int64).reshape(-1)[:max(n, 0)]]
+
+
+def glAreTexturesResident(*args):
+    """glAreTexturesResident(textures), (n, textures) or (n, textures, residences): PyOpenGL's
+    residences array (uint8), all 1 as Mesa keeps every texture resident."""
+    n, names = _names_arg(args)
+    out = args[2] if len(args) == 3 else (args[1] if len(args) == 2 and not np.isscalar(args[0]) else None)
+    out = np.zeros(max(n, 0), np.uint8) if out is None else out
+    if _inside():
+        _check(_s.error, glAreTexturesResident)
+        return out
+    if n < 0:
+        _s.fail(GL_INVALID_VALUE)
+    elif _s.textures.is_resident(names):
+        for i in range(len(out)):
+            out[i] = 1
+    _check(_s.error, glAreTexturesResident)
+    return out
+
+
+def glPrioritizeTextures(*args):
+    """glPrioritizeTextures(n, textures, priorities), or (textures, priorities)."""
+    if len(args) == 2:
+        names = [int(v) for v in np.asarray(args[0], np.int64).reshape(-1)]
+        n, priorities = len(names), args[1]
+    else:
+        n, names = _names_arg(args[:2])
+        priorities = args[2]
+    pr = [float(v) for v in np.asarray(priorities, np.float64).reshape(-1)[:max(n, 0)]]
+    if not _inside():
+        if n < 0:
+            _s.fail(GL_INVALID_VALUE)
+        else:
+            _s.textures.prioritize(names, pr)
+    _check(_s.error, glPrioritizeTextures)
+
+
 def _int_params(pname, values, colour_pnames):
     """Integer parameters: colours as Mesa's INT_TO_FLOAT, others as they are."""
     v = _params(values)
@@ -1568,11 +1620,6 @@ def glActiveTexture(texture):
 
 
 glClientActiveTexture = glActiveTexture
-
-
-def glMultiTexCoord2f(target, s, t):
-    glActiveTexture(target)
-    _s.set_texcoord(s, t, 0.0, 1.0)
 
 
 # ---- display lists (lists.py) ---------------------------------------------------------
@@ -2426,6 +2473,166 @@ def glTexCoord4s(s, t, r, q):
 
 def glTexCoord4sv(v):
     glTexCoord4s(v[0], v[1], v[2], v[3])
+
+
+def glMultiTexCoord1d(target, s):
+    if target != GL_TEXTURE0:
+        glActiveTexture(target)
+    glTexCoord1d(s)
+
+
+def glMultiTexCoord1dv(target, v):
+    glMultiTexCoord1d(target, v[0])
+
+
+def glMultiTexCoord1f(target, s):
+    if target != GL_TEXTURE0:
+        glActiveTexture(target)
+    glTexCoord1f(s)
+
+
+def glMultiTexCoord1fv(target, v):
+    glMultiTexCoord1f(target, v[0])
+
+
+def glMultiTexCoord1i(target, s):
+    if target != GL_TEXTURE0:
+        glActiveTexture(target)
+    glTexCoord1i(s)
+
+
+def glMultiTexCoord1iv(target, v):
+    glMultiTexCoord1i(target, v[0])
+
+
+def glMultiTexCoord1s(target, s):
+    if target != GL_TEXTURE0:
+        glActiveTexture(target)
+    glTexCoord1s(s)
+
+
+def glMultiTexCoord1sv(target, v):
+    glMultiTexCoord1s(target, v[0])
+
+
+def glMultiTexCoord2d(target, s, t):
+    if target != GL_TEXTURE0:
+        glActiveTexture(target)
+    glTexCoord2d(s, t)
+
+
+def glMultiTexCoord2dv(target, v):
+    glMultiTexCoord2d(target, v[0], v[1])
+
+
+def glMultiTexCoord2f(target, s, t):
+    if target != GL_TEXTURE0:
+        glActiveTexture(target)
+    glTexCoord2f(s, t)
+
+
+def glMultiTexCoord2fv(target, v):
+    glMultiTexCoord2f(target, v[0], v[1])
+
+
+def glMultiTexCoord2i(target, s, t):
+    if target != GL_TEXTURE0:
+        glActiveTexture(target)
+    glTexCoord2i(s, t)
+
+
+def glMultiTexCoord2iv(target, v):
+    glMultiTexCoord2i(target, v[0], v[1])
+
+
+def glMultiTexCoord2s(target, s, t):
+    if target != GL_TEXTURE0:
+        glActiveTexture(target)
+    glTexCoord2s(s, t)
+
+
+def glMultiTexCoord2sv(target, v):
+    glMultiTexCoord2s(target, v[0], v[1])
+
+
+def glMultiTexCoord3d(target, s, t, r):
+    if target != GL_TEXTURE0:
+        glActiveTexture(target)
+    glTexCoord3d(s, t, r)
+
+
+def glMultiTexCoord3dv(target, v):
+    glMultiTexCoord3d(target, v[0], v[1], v[2])
+
+
+def glMultiTexCoord3f(target, s, t, r):
+    if target != GL_TEXTURE0:
+        glActiveTexture(target)
+    glTexCoord3f(s, t, r)
+
+
+def glMultiTexCoord3fv(target, v):
+    glMultiTexCoord3f(target, v[0], v[1], v[2])
+
+
+def glMultiTexCoord3i(target, s, t, r):
+    if target != GL_TEXTURE0:
+        glActiveTexture(target)
+    glTexCoord3i(s, t, r)
+
+
+def glMultiTexCoord3iv(target, v):
+    glMultiTexCoord3i(target, v[0], v[1], v[2])
+
+
+def glMultiTexCoord3s(target, s, t, r):
+    if target != GL_TEXTURE0:
+        glActiveTexture(target)
+    glTexCoord3s(s, t, r)
+
+
+def glMultiTexCoord3sv(target, v):
+    glMultiTexCoord3s(target, v[0], v[1], v[2])
+
+
+def glMultiTexCoord4d(target, s, t, r, q):
+    if target != GL_TEXTURE0:
+        glActiveTexture(target)
+    glTexCoord4d(s, t, r, q)
+
+
+def glMultiTexCoord4dv(target, v):
+    glMultiTexCoord4d(target, v[0], v[1], v[2], v[3])
+
+
+def glMultiTexCoord4f(target, s, t, r, q):
+    if target != GL_TEXTURE0:
+        glActiveTexture(target)
+    glTexCoord4f(s, t, r, q)
+
+
+def glMultiTexCoord4fv(target, v):
+    glMultiTexCoord4f(target, v[0], v[1], v[2], v[3])
+
+
+def glMultiTexCoord4i(target, s, t, r, q):
+    if target != GL_TEXTURE0:
+        glActiveTexture(target)
+    glTexCoord4i(s, t, r, q)
+
+
+def glMultiTexCoord4iv(target, v):
+    glMultiTexCoord4i(target, v[0], v[1], v[2], v[3])
+
+
+def glMultiTexCoord4s(target, s, t, r, q):
+    if target != GL_TEXTURE0:
+        glActiveTexture(target)
+    glTexCoord4s(s, t, r, q)
+
+
+def glMultiTexCoord4sv(target, v):
+    glMultiTexCoord4s(target, v[0], v[1], v[2], v[3])
 
 
 def glRectd(x1, y1, x2, y2):
@@ -3769,148 +3976,8 @@ def glGetCompressedTexImage(*args):
     _errors.not_supported('glGetCompressedTexImage', 'compressed textures')
 
 
-def glCopyTexImage1D(*args):
-    _errors.not_supported('glCopyTexImage1D', '1D framebuffer copies to textures')
-
-
-def glCopyTexSubImage1D(*args):
-    _errors.not_supported('glCopyTexSubImage1D', '1D framebuffer copies to textures')
-
-
-def glAreTexturesResident(*args):
-    _errors.not_supported('glAreTexturesResident', 'texture residency and priorities')
-
-
-def glPrioritizeTextures(*args):
-    _errors.not_supported('glPrioritizeTextures', 'texture residency and priorities')
-
-
 def glGetPolygonStipple(*args):
     _errors.not_supported('glGetPolygonStipple', 'reading the polygon stipple back')
-
-
-def glMultiTexCoord1d(*args):
-    _errors.not_supported('glMultiTexCoord1d', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord1dv(*args):
-    _errors.not_supported('glMultiTexCoord1dv', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord1f(*args):
-    _errors.not_supported('glMultiTexCoord1f', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord1fv(*args):
-    _errors.not_supported('glMultiTexCoord1fv', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord1i(*args):
-    _errors.not_supported('glMultiTexCoord1i', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord1iv(*args):
-    _errors.not_supported('glMultiTexCoord1iv', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord1s(*args):
-    _errors.not_supported('glMultiTexCoord1s', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord1sv(*args):
-    _errors.not_supported('glMultiTexCoord1sv', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord3d(*args):
-    _errors.not_supported('glMultiTexCoord3d', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord3dv(*args):
-    _errors.not_supported('glMultiTexCoord3dv', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord3f(*args):
-    _errors.not_supported('glMultiTexCoord3f', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord3fv(*args):
-    _errors.not_supported('glMultiTexCoord3fv', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord3i(*args):
-    _errors.not_supported('glMultiTexCoord3i', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord3iv(*args):
-    _errors.not_supported('glMultiTexCoord3iv', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord3s(*args):
-    _errors.not_supported('glMultiTexCoord3s', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord3sv(*args):
-    _errors.not_supported('glMultiTexCoord3sv', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord4d(*args):
-    _errors.not_supported('glMultiTexCoord4d', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord4dv(*args):
-    _errors.not_supported('glMultiTexCoord4dv', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord4f(*args):
-    _errors.not_supported('glMultiTexCoord4f', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord4fv(*args):
-    _errors.not_supported('glMultiTexCoord4fv', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord4i(*args):
-    _errors.not_supported('glMultiTexCoord4i', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord4iv(*args):
-    _errors.not_supported('glMultiTexCoord4iv', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord4s(*args):
-    _errors.not_supported('glMultiTexCoord4s', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord4sv(*args):
-    _errors.not_supported('glMultiTexCoord4sv', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord2d(*args):
-    _errors.not_supported('glMultiTexCoord2d', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord2dv(*args):
-    _errors.not_supported('glMultiTexCoord2dv', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord2i(*args):
-    _errors.not_supported('glMultiTexCoord2i', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord2iv(*args):
-    _errors.not_supported('glMultiTexCoord2iv', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord2s(*args):
-    _errors.not_supported('glMultiTexCoord2s', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord2sv(*args):
-    _errors.not_supported('glMultiTexCoord2sv', 'texture units other than 0 (glMultiTexCoord)')
-
-
-def glMultiTexCoord2fv(*args):
-    _errors.not_supported('glMultiTexCoord2fv', 'texture units other than 0 (glMultiTexCoord)')
 # ---- end of generated region (not supported) ----
 
 
@@ -4197,14 +4264,15 @@ __all__ = [
     "glInitGl15VERSION", "glInitGl20VERSION", "glInitGl21VERSION", "glInitImagingARB",
     "glColorMaterial", "glGenTextures", "glBindTexture", "glDeleteTextures", "glIsTexture",
     "glTexImage2D", "glTexImage1D", "glTexSubImage2D", "glTexSubImage1D",
-    "glCopyTexImage2D", "glCopyTexSubImage2D", "glTexParameterf", "glTexParameteri",
+    "glCopyTexImage2D", "glCopyTexSubImage2D", "glCopyTexImage1D", "glCopyTexSubImage1D",
+    "glAreTexturesResident", "glPrioritizeTextures", "glTexParameterf", "glTexParameteri",
     "glTexParameterfv", "glTexParameteriv", "glGetTexParameterfv", "glGetTexParameteriv",
     "glGetTexLevelParameterfv", "glGetTexLevelParameteriv", "glTexEnvf", "glTexEnvi",
     "glTexEnvfv", "glTexEnviv", "glGetTexEnvfv", "glGetTexEnviv", "glTexGeni", "glTexGenf",
     "glTexGenfv", "glTexGeniv", "glTexGend", "glTexGendv", "glGetTexGenfv", "glGetTexGendv",
     "glGetTexGeniv", "glPixelStorei", "glPixelStoref", "glGetTexImage", "glActiveTexture",
-    "glClientActiveTexture", "glMultiTexCoord2f", "glNewList", "glEndList", "glCallList",
-    "glCallLists", "glListBase", "glGenLists", "glDeleteLists", "glIsList", "glBlendFunc",
+    "glClientActiveTexture", "glNewList", "glEndList", "glCallList", "glCallLists",
+    "glListBase", "glGenLists", "glDeleteLists", "glIsList", "glBlendFunc",
     "glBlendFuncSeparate", "glBlendEquation", "glBlendEquationSeparate", "glBlendColor",
     "glAlphaFunc", "glStencilFunc", "glStencilFuncSeparate", "glStencilOp",
     "glStencilOpSeparate", "glStencilMask", "glStencilMaskSeparate", "glPolygonOffset",
@@ -4234,6 +4302,14 @@ __all__ = [
     "glTexCoord3dv", "glTexCoord3f", "glTexCoord3fv", "glTexCoord3i", "glTexCoord3iv",
     "glTexCoord3s", "glTexCoord3sv", "glTexCoord4d", "glTexCoord4dv", "glTexCoord4f",
     "glTexCoord4fv", "glTexCoord4i", "glTexCoord4iv", "glTexCoord4s", "glTexCoord4sv",
+    "glMultiTexCoord1d", "glMultiTexCoord1dv", "glMultiTexCoord1f", "glMultiTexCoord1fv",
+    "glMultiTexCoord1i", "glMultiTexCoord1iv", "glMultiTexCoord1s", "glMultiTexCoord1sv",
+    "glMultiTexCoord2d", "glMultiTexCoord2dv", "glMultiTexCoord2f", "glMultiTexCoord2fv",
+    "glMultiTexCoord2i", "glMultiTexCoord2iv", "glMultiTexCoord2s", "glMultiTexCoord2sv",
+    "glMultiTexCoord3d", "glMultiTexCoord3dv", "glMultiTexCoord3f", "glMultiTexCoord3fv",
+    "glMultiTexCoord3i", "glMultiTexCoord3iv", "glMultiTexCoord3s", "glMultiTexCoord3sv",
+    "glMultiTexCoord4d", "glMultiTexCoord4dv", "glMultiTexCoord4f", "glMultiTexCoord4fv",
+    "glMultiTexCoord4i", "glMultiTexCoord4iv", "glMultiTexCoord4s", "glMultiTexCoord4sv",
     "glRectd", "glRectdv", "glRectf", "glRectfv", "glRecti", "glRectiv", "glRects",
     "glRectsv", "glMatrixMode", "glLoadIdentity", "glPushMatrix", "glPopMatrix",
     "glTranslatef", "glTranslated", "glScalef", "glScaled", "glRotatef", "glRotated",
@@ -4307,15 +4383,6 @@ __all__ = [
     "glTexSubImage3Dub", "glTexSubImage3Dui", "glTexSubImage3Dus", "glCompressedTexImage1D",
     "glCompressedTexImage2D", "glCompressedTexImage3D", "glCompressedTexSubImage1D",
     "glCompressedTexSubImage2D", "glCompressedTexSubImage3D", "glGetCompressedTexImage",
-    "glCopyTexImage1D", "glCopyTexSubImage1D", "glAreTexturesResident",
-    "glPrioritizeTextures", "glGetPolygonStipple", "glMultiTexCoord1d",
-    "glMultiTexCoord1dv", "glMultiTexCoord1f", "glMultiTexCoord1fv", "glMultiTexCoord1i",
-    "glMultiTexCoord1iv", "glMultiTexCoord1s", "glMultiTexCoord1sv", "glMultiTexCoord3d",
-    "glMultiTexCoord3dv", "glMultiTexCoord3f", "glMultiTexCoord3fv", "glMultiTexCoord3i",
-    "glMultiTexCoord3iv", "glMultiTexCoord3s", "glMultiTexCoord3sv", "glMultiTexCoord4d",
-    "glMultiTexCoord4dv", "glMultiTexCoord4f", "glMultiTexCoord4fv", "glMultiTexCoord4i",
-    "glMultiTexCoord4iv", "glMultiTexCoord4s", "glMultiTexCoord4sv", "glMultiTexCoord2d",
-    "glMultiTexCoord2dv", "glMultiTexCoord2i", "glMultiTexCoord2iv", "glMultiTexCoord2s",
-    "glMultiTexCoord2sv", "glMultiTexCoord2fv",
+    "glGetPolygonStipple",
 ]
 # ---- end of generated region (names) ----

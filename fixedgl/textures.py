@@ -245,6 +245,25 @@ class Textures:
             if tex.gl is not None and self.ctx is not None:
                 raw(self.ctx).DeleteTextures(1, _ptr(ctypes.c_uint, [tex.gl]))
 
+    def is_resident(self, names):
+        """glAreTexturesResident: True (every texture is resident, as in Mesa) or False
+        with GL_INVALID_VALUE for a name no texture has."""
+        for name in names:
+            if name == 0 or (name not in self.objects and name not in self.generated):
+                self.state.fail(E_VALUE)
+                return False
+        return True
+
+    def prioritize(self, names, priorities):
+        """glPrioritizeTextures: kept for GL_TEXTURE_PRIORITY; unknown names are skipped."""
+        for name, p in zip(names, priorities):
+            tex = self.objects.get(name)
+            if tex is None and name in self.generated:      # Mesa made the object at glGenTextures
+                tex = self.objects[name] = Texture(name)
+                self.generated.discard(name)
+            if tex is not None:
+                tex.priority = min(max(float(p), 0.0), 1.0)
+
     def is_texture(self, name):
         tex = self.objects.get(int(name))
         return tex is not None and tex.target != 0
@@ -307,10 +326,10 @@ class Textures:
         if width and height:
             self._upload(tex, level, width, height, lv.base, pixels, offset=(x, y))
 
-    def copy_image(self, target, level, internal, x, y, width, height, border, sub=None):
-        """glCopyTexImage2D, or glCopyTexSubImage2D when sub = (xoffset, yoffset)."""
+    def copy_image(self, target, level, internal, x, y, width, height, border, sub=None, dims=2):
+        """glCopyTexImage{1,2}D, or glCopyTexSubImage{1,2}D when sub = (xoffset, yoffset)."""
         s = self.state
-        tex = self._target(target, 2)
+        tex = self._target(target, dims)
         if tex is None:
             return s.fail(E_ENUM)
         if level < 0 or level >= MAX_LEVELS or width < 0 or height < 0:

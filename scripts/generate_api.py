@@ -130,6 +130,13 @@ def gl_entry_points():
                 body = [f"_s.set_texcoord({', '.join(vals)})"]
             out += _def(f"glTexCoord{n}{t}", p, body)
             out += _def(f"glTexCoord{n}{t}v", ["v"], [f"glTexCoord{n}{t}({', '.join(f'v[{i}]' for i in range(n))})"])
+    for n in (1, 2, 3, 4):      # unit 0 only: another unit raises, as glActiveTexture does
+        for t in POSITION_TYPES:
+            p = STRQ[:n]
+            out += _def(f"glMultiTexCoord{n}{t}", ["target", *p],
+                        ["if target != GL_TEXTURE0:", "    glActiveTexture(target)", f"glTexCoord{n}{t}({', '.join(p)})"])
+            out += _def(f"glMultiTexCoord{n}{t}v", ["target", "v"],
+                        [f"glMultiTexCoord{n}{t}(target, {', '.join(f'v[{i}]' for i in range(n))})"])
     for ty in POSITION_TYPES:
         out += _def(f"glRect{ty}", ["x1", "y1", "x2", "y2"], [f"_rect(glRect{ty}, x1, y1, x2, y2)"])
         out += _def(f"glRect{ty}v", ["v1", "v2"], [f"_rect(glRect{ty}v, v1[0], v1[1], v2[0], v2[1])"])
@@ -265,10 +272,7 @@ NOT_SUPPORTED = {
         ("3D textures", "glTexImage3D glTexSubImage3D glCopyTexSubImage3D "
                         "glTexImage3D{b,f,i,s,ub,ui,us} glTexSubImage3D{b,f,i,s,ub,ui,us}"),
         ("compressed textures", "glCompressedTex{Image,SubImage}{1,2,3}D glGetCompressedTexImage"),
-        ("1D framebuffer copies to textures", "glCopyTexImage1D glCopyTexSubImage1D"),
-        ("texture residency and priorities", "glAreTexturesResident glPrioritizeTextures"),
         ("reading the polygon stipple back", "glGetPolygonStipple"),
-        ("texture units other than 0 (glMultiTexCoord)", "glMultiTexCoord{1,3,4}{d,f,i,s}{,v} glMultiTexCoord2{d,i,s}{,v} glMultiTexCoord2fv"),
     ],
     "GLU.py": [
         ("GLU 3D and 1D-level mipmaps", "gluBuild3DMipmaps gluBuild1DMipmapLevels gluBuild3DMipmapLevels"),

@@ -180,3 +180,109 @@ def read_pack_scene(gl, fmt, type_, layout):
 @pytest.mark.parametrize("fmt", ["GL_RGB", "GL_RGBA", "GL_BGR", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA", "GL_ALPHA"])
 def test_read_pixels_pack_state(reference, fmt, type_, layout):
     compare(reference, read_pack_scene, fmt=fmt, type_=type_, layout=layout)
+
+
+# ---- glMultiTexCoord, 1D copies, residency and priorities --------------------------------
+
+MULTI_FORMS = [f"glMultiTexCoord{n}{t}{v}" for n in (1, 2, 3, 4) for t in "dfis" for v in ("", "v")]
+
+
+def multitexcoord_scene(gl):
+    """Every glMultiTexCoord form on unit 0, one small quad each (integer forms draw
+    whole-texel coordinates: the repeat wraps them onto texel 0)."""
+    ortho(gl)
+    tex = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 4, 4, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, pattern(4, 4, 3).tobytes())
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glScalef(0.25, 0.25, 1.0)        # integer coordinates land on texel centres' grid
+    gl.glTranslatef(0.5, 0.5, 0.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    for k, name in enumerate(MULTI_FORMS):
+        n = int(name[15])
+        fn = getattr(gl, name)
+        x, y = -0.95 + (k % 8) * 0.24, -0.95 + (k // 8) * 0.48
+        gl.glBegin(gl.GL_QUADS)
+        for c, (dx, dy) in enumerate(((0, 0), (0.2, 0), (0.2, 0.4), (0, 0.4))):
+            vals = [(c + k) % 4, (c * 3 + k) % 4, 0, 1][:n]
+            if name.endswith("v"):
+                fn(gl.GL_TEXTURE0, vals)
+            else:
+                fn(gl.GL_TEXTURE0, *vals)
+            gl.glVertex2f(x + dx, y + dy)
+        gl.glEnd()
+    gl.glGetFloatv(gl.GL_CURRENT_TEXTURE_COORDS)
+
+
+def test_multitexcoord_unit0(reference):
+    compare(reference, multitexcoord_scene)
+
+
+def test_multitexcoord_other_units_raise():
+    import fixedgl
+    from fixedgl import GL
+    from tests import harness
+    harness.run_fixedgl(lambda gl: None)
+    with pytest.raises(fixedgl.Error, match="GL_TEXTURE0"):
+        GL.glMultiTexCoord2f(GL.GL_TEXTURE1, 0.5, 0.5)
+    with pytest.raises(fixedgl.Error, match="GL_TEXTURE0"):
+        GL.glMultiTexCoord3iv(GL.GL_TEXTURE0 + 1, (1, 2, 3))
+
+
+def copy_1d_scene(gl):
+    ortho(gl)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(1.0, 0.5, 0.0)
+    gl.glVertex2f(-1.0, -1.0)
+    gl.glColor3f(0.0, 0.5, 1.0)
+    gl.glVertex2f(0.0, -1.0)
+    gl.glVertex2f(-1.0, 0.0)
+    gl.glEnd()
+    tex = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_1D, tex)
+    gl.glCopyTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_RGB, 0, 2, 64, 0)
+    gl.glCopyTexSubImage1D(gl.GL_TEXTURE_1D, 0, 40, 60, 60, 8)
+    gl.glCopyTexSubImage1D(gl.GL_TEXTURE_1D, 0, 60, 0, 0, 8)      # past the image: GL_INVALID_VALUE
+    gl.glGetError()
+    gl.glCopyTexImage1D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 0, 0, 8, 0)  # GL_INVALID_ENUM
+    gl.glGetError()
+    gl.glTexParameteri(gl.GL_TEXTURE_1D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glEnable(gl.GL_TEXTURE_1D)
+    gl.glColor3f(1.0, 1.0, 1.0)
+    quad(gl, colors=False, r=0.5)
+    gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_1D, 0, gl.GL_TEXTURE_WIDTH)
+
+
+def test_copy_tex_image_1d(reference):
+    compare(reference, copy_1d_scene)
+
+
+def residency_scene(gl):
+    ortho(gl)
+    a, b, c = gl.glGenTextures(3)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, a)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 2, 2, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, bytes(16))
+    gl.glAreTexturesResident([a, b])
+    gl.glAreTexturesResident([a, 999])            # GL_INVALID_VALUE
+    gl.glAreTexturesResident([0])
+    gl.glPrioritizeTextures(3, [a, b, 999], [0.25, 2.0, 0.5])
+    gl.glGetTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_PRIORITY)
+    gl.glGetTexParameteriv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_RESIDENT)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, b)
+    gl.glGetTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_PRIORITY)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, c)
+    gl.glGetTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_PRIORITY)
+    gl.glPrioritizeTextures(-1, [a], [0.5])       # GL_INVALID_VALUE
+    gl.glBegin(gl.GL_POINTS)
+    gl.glPrioritizeTextures(1, [a], [0.5])        # GL_INVALID_OPERATION
+    gl.glEnd()
+    gl.glBindTexture(gl.GL_TEXTURE_2D, a)
+    gl.glGetTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_PRIORITY)
+
+
+def test_residency_and_priorities(reference):
+    compare(reference, residency_scene)
