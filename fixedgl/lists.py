@@ -212,11 +212,14 @@ class Compiler:
 
     def _recording(self, path, name):
         def record(*args):
+            target = self.real if path is None else getattr(self.real, path)
+            keep = getattr(target, "list_args", None)   # a part's compile-time reading of its
+            if keep is not None:                        # arguments (textures: pixel data)
+                args = keep(name, args)
             args = _frozen(args)
             self._cut()
             self.items.append((path, name, args))
             if self.execute:
-                target = self.real if path is None else getattr(self.real, path)
                 return getattr(target, name)(*args)
             return None
         return record

@@ -286,3 +286,60 @@ def residency_scene(gl):
 
 def test_residency_and_priorities(reference):
     compare(reference, residency_scene)
+
+
+# ---- textures in display lists ----------------------------------------------------------
+
+def list_scene(gl, mode):
+    """A list that binds, fills (with the unpack state of compile time), sets the env and
+    draws; the pixel store and the client data change before it runs."""
+    ortho(gl)
+    a, b = gl.glGenTextures(2)
+    w, h = 5, 3
+    img = pattern(8, h, 3, seed=4)          # rows of 8 pixels: GL_UNPACK_ROW_LENGTH 8
+    data = bytearray(img.tobytes())
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, 8)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 2)
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, getattr(gl, mode))
+    gl.glBindTexture(gl.GL_TEXTURE_2D, a)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, w, h, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, data)
+    gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 1, 1, 2, 1, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, bytes(range(60, 90)))
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    # one colour per quad: Mesa's list replay splits a smooth quad along the other
+    # diagonal than its immediate mode (fixedgl's lists draw the immediate mode's split)
+    gl.glColor4f(0.9, 0.7, 0.5, 1.0)
+    quad(gl, 0.0, 0.0, 1.0, 1.0, colors=False, r=0.45)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, b)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_LUMINANCE, 2, 2, 0, gl.GL_LUMINANCE, gl.GL_UNSIGNED_BYTE,
+                    bytes([20, 0, 0, 0, 0, 0, 0, 0, 0, 0, 200, 250, 0, 0, 0, 0, 0, 0, 0, 0]))
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glPushMatrix()
+    gl.glTranslatef(0.5, 0.5, 0.0)
+    quad(gl, 0.0, 0.0, 1.0, 1.0, colors=False, r=0.3)
+    gl.glPopMatrix()
+    gl.glDisable(gl.GL_TEXTURE_2D)
+    gl.glEndList()
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 4)
+    gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, 0)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 0)
+    data[:] = bytes(len(data))
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glTranslatef(-0.4, -0.4, 0.0)
+    gl.glCallList(lst)
+    gl.glTranslatef(0.1, 0.1, 0.0)
+    gl.glCallList(lst)
+    gl.glGetIntegerv(gl.GL_TEXTURE_BINDING_2D)
+    gl.glGetTexEnviv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE)
+    gl.glIsEnabled(gl.GL_TEXTURE_2D)
+
+
+@pytest.mark.parametrize("mode", ["GL_COMPILE", "GL_COMPILE_AND_EXECUTE"])
+def test_textures_in_display_lists(reference, mode):
+    compare(reference, list_scene, mode=mode)
+
