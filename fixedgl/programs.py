@@ -251,9 +251,9 @@ def _texture_fragment_glsl(keys):
         coord = f"v_tex{u}.st / v_tex{u}.q" if k.dims == 2 else f"vec2(v_tex{u}.s / v_tex{u}.q, 0.5)"
         body.append("    {")
         if k.clamp:
-            decl.append(f"uniform vec2 u_clamp{u};")
+            decl.append(f"uniform vec2 u_clamp{u};\nuniform vec2 u_clamphi{u};")
             body.append(f"    vec2 st = {coord};\n"
-                        f"    vec2 cst = mix(st, clamp(st, 0.0, 1.0), u_clamp{u});\n"
+                        f"    vec2 cst = mix(st, clamp(st, vec2(0.0), u_clamphi{u}), u_clamp{u});\n"
                         f"    vec4 t = textureGrad(u_tex{u}, cst, dFdx(st), dFdy(st));")
         elif k.dims == 2:
             body.append(f"    vec4 t = textureProj(u_tex{u}, v_tex{u}.stq);")

@@ -163,10 +163,22 @@ _NEAREST_MIN = {NEAREST, GL["GL_NEAREST_MIPMAP_NEAREST"], GL["GL_NEAREST_MIPMAP_
 
 
 def clamp_blends(tex):
-    """Whether GL_CLAMP can blend in the border: some filter is linear. (Where the
-    minification and magnification filters differ, the nearest one then also reads
-    the border at coordinate 1 exactly, where llvmpipe reads the edge texel.)"""
+    """Whether GL_CLAMP can blend in the border: some filter is linear (where the other
+    is nearest, _clamp_top keeps it off the border)."""
     return not (tex.mag_filter == NEAREST and tex.min_filter in _NEAREST_MIN)
+
+
+def _clamp_top(tex):
+    """GL_CLAMP's upper bound on (s, t) in the shader: 1, or where one filter is nearest
+    and the other linear, a 512th of a texel below 1, so the nearest filter reads the
+    edge texel at coordinates past 1 (llvmpipe clamps its texel index) while the linear
+    one still blends the border in (its weight changes by 1/512)."""
+    nearest = (tex.mag_filter == NEAREST, tex.min_filter in _NEAREST_MIN)
+    if nearest[0] == nearest[1]:
+        return (1.0, 1.0)
+    lv = tex.levels.get(tex.base_level)
+    w, h = (lv.width, lv.height) if lv is not None else (1, 1)
+    return tuple(1.0 - 1.0 / (512.0 * max(n, 1)) for n in (w, h))
 
 
 def _clamp4(v):
@@ -711,6 +723,7 @@ class Textures:
             prog["u_envc0"].value = u.env_color
         if "u_clamp0" in prog:
             prog["u_clamp0"].value = tuple(float(w == CLAMP) for w in tex.wrap)
+            prog["u_clamphi0"].value = _clamp_top(tex)
         for name, planes in (("u_oplane0", u.object_plane), ("u_eplane0", u.eye_plane)):
             if name in prog:
                 n = prog[name].array_length

@@ -343,3 +343,159 @@ def list_scene(gl, mode):
 def test_textures_in_display_lists(reference, mode):
     compare(reference, list_scene, mode=mode)
 
+
+
+# ---- textured shapes, separate specular, GL_CLAMP with mixed filters, fog ------------------
+
+def checker_texture(gl, n=16, filt="GL_LINEAR", mipmaps=False):
+    tex = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 4)
+    img = pattern(n, n, 3, seed=6)
+    img[((np.arange(n)[:, None] // 4 + np.arange(n)[None, :] // 4) % 2).astype(bool)] //= 3
+    if mipmaps:
+        gl.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, 3, n, n, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, img.tobytes())
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR_MIPMAP_LINEAR)
+    else:
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, n, n, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, img.tobytes())
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, getattr(gl, filt))
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, getattr(gl, filt))
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    return tex
+
+
+def lights(gl, separate=False):
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (2.0, 3.0, 4.0, 0.0))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_AMBIENT_AND_DIFFUSE, (0.8, 0.7, 0.6, 1.0))
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_SPECULAR, (0.9, 0.9, 0.9, 1.0))
+    gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 24.0)
+    if separate:
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_SEPARATE_SPECULAR_COLOR)
+
+
+def teapot_scene(gl, separate, env):
+    from tests.harness import perspective_view
+    perspective_view(gl, (2.2, 2.6, 5.0), 36.0, 20.0, (0.1, 0.12, 0.15))
+    lights(gl, separate)
+    checker_texture(gl, 32, mipmaps=True)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, getattr(gl, env))
+    gl.glutSolidTeapot(1.0)
+    gl.glGetFloatv(gl.GL_CURRENT_TEXTURE_COORDS)
+    gl.glGetIntegerv(gl.GL_LIGHT_MODEL_COLOR_CONTROL)
+
+
+@pytest.mark.parametrize("separate, env", [(False, "GL_MODULATE"), (True, "GL_MODULATE"), (False, "GL_REPLACE"),
+                                           (True, "GL_DECAL")])
+def test_lit_textured_teapot(glut_reference, separate, env):
+    from tests.test_shapes import sync_teapot
+    sync_teapot(glut_reference, "glutSolidTeapot", 1.0)
+    compare(glut_reference, teapot_scene, separate=separate, env=env)
+
+
+def quadric_scene(gl, shape, lit, orientation):
+    from tests.harness import perspective_view
+    perspective_view(gl, (0.5, 1.8, 4.5), 40.0, 20.0, (0.1, 0.12, 0.15))
+    if lit:
+        lights(gl)
+    else:
+        gl.glColor3f(0.9, 0.85, 0.8)
+    checker_texture(gl, 16)
+    q = gl.gluNewQuadric()
+    gl.gluQuadricTexture(q, gl.GL_TRUE)
+    gl.gluQuadricOrientation(q, getattr(gl, orientation))
+    gl.glRotatef(-60.0, 1.0, 0.0, 0.0)
+    if shape == "sphere":
+        gl.gluSphere(q, 1.2, 20, 14)
+    elif shape == "cylinder":
+        gl.glTranslatef(0.0, 0.0, -0.8)
+        gl.gluCylinder(q, 1.0, 0.5, 1.6, 18, 4)
+    elif shape == "disk":
+        gl.gluDisk(q, 0.3, 1.3, 20, 3)
+    else:
+        gl.gluPartialDisk(q, 0.2, 1.3, 16, 3, 30.0, 250.0)
+    gl.gluDeleteQuadric(q)
+    gl.glGetFloatv(gl.GL_CURRENT_TEXTURE_COORDS)
+
+
+@pytest.mark.parametrize("orientation", ["GLU_OUTSIDE", "GLU_INSIDE"])
+@pytest.mark.parametrize("lit", [False, True])
+@pytest.mark.parametrize("shape", ["sphere", "cylinder", "disk", "partial_disk"])
+def test_textured_quadrics(reference, shape, lit, orientation):
+    compare(reference, quadric_scene, shape=shape, lit=lit, orientation=orientation)
+
+
+def separate_specular_scene(gl, separate, env):
+    from tests.harness import perspective_view
+    perspective_view(gl, (0.0, 1.5, 4.0), 45.0, 20.0, (0.0, 0.0, 0.0))
+    lights(gl, separate)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.0, 2.0, 1.0, 1.0))
+    checker_texture(gl, 8, "GL_NEAREST")
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, getattr(gl, env))
+    gl.glNormal3f(0.0, 1.0, 0.0)
+    gl.glBegin(gl.GL_QUADS)
+    n = 12
+    for i in range(n):
+        for j in range(n):
+            for di, dj in ((0, 0), (0, 1), (1, 1), (1, 0)):
+                u, v = (i + di) / n, (j + dj) / n
+                gl.glTexCoord2f(u, v)
+                gl.glVertex3f(-2.0 + 4.0 * u, 0.0, -2.0 + 4.0 * v)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("env", ["GL_MODULATE", "GL_REPLACE", "GL_ADD", "GL_BLEND"])
+@pytest.mark.parametrize("separate", [False, True])
+def test_separate_specular_with_texture(reference, separate, env):
+    compare(reference, separate_specular_scene, separate=separate, env=env)
+
+
+def clamp_mixed_scene(gl, min_filter, mag_filter, minify):
+    ortho(gl)
+    tex = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    n = 64 if minify else 4
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, n, n, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE,
+                    pattern(n, n, 3).tobytes())
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, getattr(gl, min_filter))
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, getattr(gl, mag_filter))
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_S, gl.GL_CLAMP)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_T, gl.GL_CLAMP)
+    gl.glTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR, (1.0, 0.8, 0.0, 1.0))
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glColor3f(1.0, 1.0, 1.0)
+    quad(gl, -2.0, -2.0, 3.0, 3.0, colors=False)
+
+
+@pytest.mark.parametrize("minify", [False, True])
+@pytest.mark.parametrize("min_filter, mag_filter", [("GL_NEAREST", "GL_LINEAR"), ("GL_LINEAR", "GL_NEAREST")])
+def test_clamp_with_mixed_filters(reference, min_filter, mag_filter, minify):
+    compare(reference, clamp_mixed_scene, min_filter=min_filter, mag_filter=mag_filter, minify=minify)
+
+
+def fog_texture_scene(gl, fog_mode, env):
+    from tests.harness import perspective_view
+    perspective_view(gl, (0.0, 1.2, 4.0), 60.0, 50.0, (0.1, 0.2, 0.3))
+    checker_texture(gl, 16, mipmaps=True)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, getattr(gl, env))
+    gl.glEnable(gl.GL_FOG)
+    gl.glFogi(gl.GL_FOG_MODE, getattr(gl, fog_mode))
+    gl.glFogfv(gl.GL_FOG_COLOR, (0.6, 0.3, 0.9, 1.0))
+    gl.glFogf(gl.GL_FOG_DENSITY, 0.15)
+    gl.glFogf(gl.GL_FOG_START, 2.0)
+    gl.glFogf(gl.GL_FOG_END, 14.0)
+    gl.glColor3f(0.9, 0.8, 0.7)
+    gl.glBegin(gl.GL_QUADS)
+    for s, t, x, z in ((0, 0, -6, -20), (6, 0, 6, -20), (6, 6, 6, 4), (0, 6, -6, 4)):
+        gl.glTexCoord2f(s, t)
+        gl.glVertex3f(x, 0.0, z)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("env", ["GL_MODULATE", "GL_REPLACE", "GL_DECAL"])
+@pytest.mark.parametrize("fog_mode", ["GL_LINEAR", "GL_EXP", "GL_EXP2"])
+def test_fog_after_texturing(reference, fog_mode, env):
+    compare(reference, fog_texture_scene, fog_mode=fog_mode, env=env)
