@@ -263,14 +263,14 @@ def _bitmaps(glyphs):
     import copy
     from . import GL as _GL
     s = _current.state()
-    saved = copy.copy(s.textures.unpack)
+    saved = copy.copy(s.textures.store.unpack)
     try:
         for name, value in _fonts.UNPACK_STATE.items():
             _GL.glPixelStorei(getattr(_GL, name), value)
         for g in glyphs:
             _GL.glBitmap(g.width, g.height, g.xorig, g.yorig, g.xmove, g.ymove, g.bitmap)
     finally:
-        s.textures.unpack = saved
+        s.textures.store.unpack = saved
 
 
 def glutBitmapCharacter(font, character):

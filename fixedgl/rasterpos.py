@@ -380,7 +380,7 @@ def unpack_bitmap(state, data, width, height):
     unpack state (alignment, row length, skips, LSB first); None for no pixels."""
     if width <= 0 or height <= 0 or data is None:
         return None
-    st = state.textures.unpack
+    st = state.textures.store.unpack
     row_px = st.row_length if st.row_length > 0 else width
     stride = -(-(-(-row_px // 8)) // st.alignment) * st.alignment
     raw = np.frombuffer(bytes(data) if not isinstance(data, np.ndarray) else
@@ -406,10 +406,7 @@ _OTHER_FORMATS = {GL[n] for n in ("GL_COLOR_INDEX", "GL_STENCIL_INDEX", "GL_DEPT
 
 
 def _modes(state):
-    st = state.textures.unpack
-    m = px.PixelModes(st.alignment, st.row_length, st.skip_rows, st.skip_pixels, bool(st.swap_bytes))
-    m.lsb_first = bool(st.lsb_first)
-    return m
+    return state.textures.store.unpack
 
 
 def unpack_pixels(state, width, height, format, type, data):
