@@ -1240,6 +1240,28 @@ def glPixelZoom(xfactor, yfactor):
     _check(_s.error, glPixelZoom)
 
 
+# ---- saved state (attrib.py)
+
+def glPushAttrib(mask):
+    _inside() or _s.push_attrib(mask)
+    _check(_s.error, glPushAttrib)
+
+
+def glPopAttrib():
+    _inside() or _s.pop_attrib()
+    _check(_s.error, glPopAttrib)
+
+
+def glPushClientAttrib(mask):
+    _inside() or _s.client_push_attrib(mask)
+    _check(_s.error, glPushClientAttrib)
+
+
+def glPopClientAttrib():
+    _inside() or _s.client_pop_attrib()
+    _check(_s.error, glPopClientAttrib)
+
+
 # ---- small GL 1.x calls
 
 def glEdgeFlag(flag):
@@ -3667,22 +3689,6 @@ def glPointParameteriv(*args):
     _errors.not_supported('glPointParameteriv', 'point parameters')
 
 
-def glPushAttrib(*args):
-    _errors.not_supported('glPushAttrib', 'saving state with glPushAttrib')
-
-
-def glPopAttrib(*args):
-    _errors.not_supported('glPopAttrib', 'saving state with glPushAttrib')
-
-
-def glPushClientAttrib(*args):
-    _errors.not_supported('glPushClientAttrib', 'saving state with glPushAttrib')
-
-
-def glPopClientAttrib(*args):
-    _errors.not_supported('glPopClientAttrib', 'saving state with glPushAttrib')
-
-
 def glTexImage3D(*args):
     _errors.not_supported('glTexImage3D', '3D textures')
 
@@ -4197,60 +4203,60 @@ __all__ = [
     "GL_SRGB8_ALPHA8", "GL_SRGB_ALPHA", "GLError", "glBegin", "glEnd", "glDisable",
     "glEnable", "glFlush", "glIsEnabled", "glLoadMatrixf", "glMultMatrixf", "glHint",
     "glGetError", "glGetString", "glReadPixels", "glBitmap", "glDrawPixels", "glCopyPixels",
-    "glPixelZoom", "glEdgeFlag", "glEdgeFlagv", "glDrawBuffer", "glReadBuffer",
-    "glLoadTransposeMatrixf", "glMultTransposeMatrixf", "glLoadTransposeMatrixd",
-    "glMultTransposeMatrixd", "glInitGl10VERSION", "glInitGl11VERSION", "glInitGl12VERSION",
-    "glInitGl13VERSION", "glInitGl14VERSION", "glInitGl15VERSION", "glInitGl20VERSION",
-    "glInitGl21VERSION", "glInitImagingARB", "glColorMaterial", "glGenTextures",
-    "glBindTexture", "glDeleteTextures", "glIsTexture", "glTexImage2D", "glTexImage1D",
-    "glTexSubImage2D", "glTexSubImage1D", "glCopyTexImage2D", "glCopyTexSubImage2D",
-    "glTexParameterf", "glTexParameteri", "glTexParameterfv", "glTexParameteriv",
-    "glGetTexParameterfv", "glGetTexParameteriv", "glGetTexLevelParameterfv",
-    "glGetTexLevelParameteriv", "glTexEnvf", "glTexEnvi", "glTexEnvfv", "glTexEnviv",
-    "glGetTexEnvfv", "glGetTexEnviv", "glTexGeni", "glTexGenf", "glTexGenfv", "glTexGeniv",
-    "glTexGend", "glTexGendv", "glGetTexGenfv", "glGetTexGendv", "glGetTexGeniv",
-    "glPixelStorei", "glPixelStoref", "glGetTexImage", "glActiveTexture",
-    "glClientActiveTexture", "glMultiTexCoord2f", "glNewList", "glEndList", "glCallList",
-    "glCallLists", "glListBase", "glGenLists", "glDeleteLists", "glIsList", "glBlendFunc",
-    "glBlendFuncSeparate", "glBlendEquation", "glBlendEquationSeparate", "glBlendColor",
-    "glAlphaFunc", "glStencilFunc", "glStencilFuncSeparate", "glStencilOp",
-    "glStencilOpSeparate", "glStencilMask", "glStencilMaskSeparate", "glPolygonOffset",
-    "glDepthRange", "glDepthRangef", "glLogicOp", "glClipPlane", "glGetClipPlane", "glFogf",
-    "glFogfv", "glFogi", "glFogiv", "glFogCoordf", "glFogCoordfv", "glFogCoordd",
-    "glFogCoorddv", "glLineStipple", "glPolygonStipple", "glMap1f", "glMap1d", "glMap2f",
-    "glMap2d", "glEvalCoord1f", "glEvalCoord1fv", "glEvalCoord2f", "glEvalCoord2fv",
-    "glEvalCoord1d", "glEvalCoord1dv", "glEvalCoord2d", "glEvalCoord2dv", "glEvalPoint1",
-    "glEvalPoint2", "glMapGrid1f", "glMapGrid1d", "glMapGrid2f", "glMapGrid2d",
-    "glEvalMesh1", "glEvalMesh2", "glGetMapfv", "glGetMapdv", "glGetMapiv",
-    "glSelectBuffer", "glFeedbackBuffer", "glRenderMode", "glInitNames", "glLoadName",
-    "glPushName", "glPopName", "glPassThrough", "glVertex2d", "glVertex2dv", "glVertex2f",
-    "glVertex2fv", "glVertex2i", "glVertex2iv", "glVertex2s", "glVertex2sv", "glVertex3d",
-    "glVertex3dv", "glVertex3f", "glVertex3fv", "glVertex3i", "glVertex3iv", "glVertex3s",
-    "glVertex3sv", "glVertex4d", "glVertex4dv", "glVertex4f", "glVertex4fv", "glVertex4i",
-    "glVertex4iv", "glVertex4s", "glVertex4sv", "glNormal3b", "glNormal3bv", "glNormal3d",
-    "glNormal3dv", "glNormal3f", "glNormal3fv", "glNormal3i", "glNormal3iv", "glNormal3s",
-    "glNormal3sv", "glColor3b", "glColor3bv", "glColor3d", "glColor3dv", "glColor3f",
-    "glColor3fv", "glColor3i", "glColor3iv", "glColor3s", "glColor3sv", "glColor3ub",
-    "glColor3ubv", "glColor3ui", "glColor3uiv", "glColor3us", "glColor3usv", "glColor4b",
-    "glColor4bv", "glColor4d", "glColor4dv", "glColor4f", "glColor4fv", "glColor4i",
-    "glColor4iv", "glColor4s", "glColor4sv", "glColor4ub", "glColor4ubv", "glColor4ui",
-    "glColor4uiv", "glColor4us", "glColor4usv", "glTexCoord1d", "glTexCoord1dv",
-    "glTexCoord1f", "glTexCoord1fv", "glTexCoord1i", "glTexCoord1iv", "glTexCoord1s",
-    "glTexCoord1sv", "glTexCoord2d", "glTexCoord2dv", "glTexCoord2f", "glTexCoord2fv",
-    "glTexCoord2i", "glTexCoord2iv", "glTexCoord2s", "glTexCoord2sv", "glTexCoord3d",
-    "glTexCoord3dv", "glTexCoord3f", "glTexCoord3fv", "glTexCoord3i", "glTexCoord3iv",
-    "glTexCoord3s", "glTexCoord3sv", "glTexCoord4d", "glTexCoord4dv", "glTexCoord4f",
-    "glTexCoord4fv", "glTexCoord4i", "glTexCoord4iv", "glTexCoord4s", "glTexCoord4sv",
-    "glRasterPos2d", "glRasterPos2dv", "glWindowPos2d", "glWindowPos2dv", "glRasterPos2f",
-    "glRasterPos2fv", "glWindowPos2f", "glWindowPos2fv", "glRasterPos2i", "glRasterPos2iv",
-    "glWindowPos2i", "glWindowPos2iv", "glRasterPos2s", "glRasterPos2sv", "glWindowPos2s",
-    "glWindowPos2sv", "glRasterPos3d", "glRasterPos3dv", "glWindowPos3d", "glWindowPos3dv",
-    "glRasterPos3f", "glRasterPos3fv", "glWindowPos3f", "glWindowPos3fv", "glRasterPos3i",
-    "glRasterPos3iv", "glWindowPos3i", "glWindowPos3iv", "glRasterPos3s", "glRasterPos3sv",
-    "glWindowPos3s", "glWindowPos3sv", "glRasterPos4d", "glRasterPos4dv", "glRasterPos4f",
-    "glRasterPos4fv", "glRasterPos4i", "glRasterPos4iv", "glRasterPos4s", "glRasterPos4sv",
-    "glRectd", "glRectdv", "glRectf", "glRectfv", "glRecti", "glRectiv", "glRects",
-    "glRectsv", "glMatrixMode", "glLoadIdentity", "glPushMatrix", "glPopMatrix",
+    "glPixelZoom", "glPushAttrib", "glPopAttrib", "glPushClientAttrib", "glPopClientAttrib",
+    "glEdgeFlag", "glEdgeFlagv", "glDrawBuffer", "glReadBuffer", "glLoadTransposeMatrixf",
+    "glMultTransposeMatrixf", "glLoadTransposeMatrixd", "glMultTransposeMatrixd",
+    "glInitGl10VERSION", "glInitGl11VERSION", "glInitGl12VERSION", "glInitGl13VERSION",
+    "glInitGl14VERSION", "glInitGl15VERSION", "glInitGl20VERSION", "glInitGl21VERSION",
+    "glInitImagingARB", "glColorMaterial", "glGenTextures", "glBindTexture",
+    "glDeleteTextures", "glIsTexture", "glTexImage2D", "glTexImage1D", "glTexSubImage2D",
+    "glTexSubImage1D", "glCopyTexImage2D", "glCopyTexSubImage2D", "glTexParameterf",
+    "glTexParameteri", "glTexParameterfv", "glTexParameteriv", "glGetTexParameterfv",
+    "glGetTexParameteriv", "glGetTexLevelParameterfv", "glGetTexLevelParameteriv",
+    "glTexEnvf", "glTexEnvi", "glTexEnvfv", "glTexEnviv", "glGetTexEnvfv", "glGetTexEnviv",
+    "glTexGeni", "glTexGenf", "glTexGenfv", "glTexGeniv", "glTexGend", "glTexGendv",
+    "glGetTexGenfv", "glGetTexGendv", "glGetTexGeniv", "glPixelStorei", "glPixelStoref",
+    "glGetTexImage", "glActiveTexture", "glClientActiveTexture", "glMultiTexCoord2f",
+    "glNewList", "glEndList", "glCallList", "glCallLists", "glListBase", "glGenLists",
+    "glDeleteLists", "glIsList", "glBlendFunc", "glBlendFuncSeparate", "glBlendEquation",
+    "glBlendEquationSeparate", "glBlendColor", "glAlphaFunc", "glStencilFunc",
+    "glStencilFuncSeparate", "glStencilOp", "glStencilOpSeparate", "glStencilMask",
+    "glStencilMaskSeparate", "glPolygonOffset", "glDepthRange", "glDepthRangef",
+    "glLogicOp", "glClipPlane", "glGetClipPlane", "glFogf", "glFogfv", "glFogi", "glFogiv",
+    "glFogCoordf", "glFogCoordfv", "glFogCoordd", "glFogCoorddv", "glLineStipple",
+    "glPolygonStipple", "glMap1f", "glMap1d", "glMap2f", "glMap2d", "glEvalCoord1f",
+    "glEvalCoord1fv", "glEvalCoord2f", "glEvalCoord2fv", "glEvalCoord1d", "glEvalCoord1dv",
+    "glEvalCoord2d", "glEvalCoord2dv", "glEvalPoint1", "glEvalPoint2", "glMapGrid1f",
+    "glMapGrid1d", "glMapGrid2f", "glMapGrid2d", "glEvalMesh1", "glEvalMesh2", "glGetMapfv",
+    "glGetMapdv", "glGetMapiv", "glSelectBuffer", "glFeedbackBuffer", "glRenderMode",
+    "glInitNames", "glLoadName", "glPushName", "glPopName", "glPassThrough", "glVertex2d",
+    "glVertex2dv", "glVertex2f", "glVertex2fv", "glVertex2i", "glVertex2iv", "glVertex2s",
+    "glVertex2sv", "glVertex3d", "glVertex3dv", "glVertex3f", "glVertex3fv", "glVertex3i",
+    "glVertex3iv", "glVertex3s", "glVertex3sv", "glVertex4d", "glVertex4dv", "glVertex4f",
+    "glVertex4fv", "glVertex4i", "glVertex4iv", "glVertex4s", "glVertex4sv", "glNormal3b",
+    "glNormal3bv", "glNormal3d", "glNormal3dv", "glNormal3f", "glNormal3fv", "glNormal3i",
+    "glNormal3iv", "glNormal3s", "glNormal3sv", "glColor3b", "glColor3bv", "glColor3d",
+    "glColor3dv", "glColor3f", "glColor3fv", "glColor3i", "glColor3iv", "glColor3s",
+    "glColor3sv", "glColor3ub", "glColor3ubv", "glColor3ui", "glColor3uiv", "glColor3us",
+    "glColor3usv", "glColor4b", "glColor4bv", "glColor4d", "glColor4dv", "glColor4f",
+    "glColor4fv", "glColor4i", "glColor4iv", "glColor4s", "glColor4sv", "glColor4ub",
+    "glColor4ubv", "glColor4ui", "glColor4uiv", "glColor4us", "glColor4usv", "glTexCoord1d",
+    "glTexCoord1dv", "glTexCoord1f", "glTexCoord1fv", "glTexCoord1i", "glTexCoord1iv",
+    "glTexCoord1s", "glTexCoord1sv", "glTexCoord2d", "glTexCoord2dv", "glTexCoord2f",
+    "glTexCoord2fv", "glTexCoord2i", "glTexCoord2iv", "glTexCoord2s", "glTexCoord2sv",
+    "glTexCoord3d", "glTexCoord3dv", "glTexCoord3f", "glTexCoord3fv", "glTexCoord3i",
+    "glTexCoord3iv", "glTexCoord3s", "glTexCoord3sv", "glTexCoord4d", "glTexCoord4dv",
+    "glTexCoord4f", "glTexCoord4fv", "glTexCoord4i", "glTexCoord4iv", "glTexCoord4s",
+    "glTexCoord4sv", "glRasterPos2d", "glRasterPos2dv", "glWindowPos2d", "glWindowPos2dv",
+    "glRasterPos2f", "glRasterPos2fv", "glWindowPos2f", "glWindowPos2fv", "glRasterPos2i",
+    "glRasterPos2iv", "glWindowPos2i", "glWindowPos2iv", "glRasterPos2s", "glRasterPos2sv",
+    "glWindowPos2s", "glWindowPos2sv", "glRasterPos3d", "glRasterPos3dv", "glWindowPos3d",
+    "glWindowPos3dv", "glRasterPos3f", "glRasterPos3fv", "glWindowPos3f", "glWindowPos3fv",
+    "glRasterPos3i", "glRasterPos3iv", "glWindowPos3i", "glWindowPos3iv", "glRasterPos3s",
+    "glRasterPos3sv", "glWindowPos3s", "glWindowPos3sv", "glRasterPos4d", "glRasterPos4dv",
+    "glRasterPos4f", "glRasterPos4fv", "glRasterPos4i", "glRasterPos4iv", "glRasterPos4s",
+    "glRasterPos4sv", "glRectd", "glRectdv", "glRectf", "glRectfv", "glRecti", "glRectiv",
+    "glRects", "glRectsv", "glMatrixMode", "glLoadIdentity", "glPushMatrix", "glPopMatrix",
     "glTranslatef", "glTranslated", "glScalef", "glScaled", "glRotatef", "glRotated",
     "glFrustum", "glOrtho", "glShadeModel", "glPointSize", "glLineWidth", "glPolygonMode",
     "glCullFace", "glFrontFace", "glDepthFunc", "glDepthMask", "glColorMask",
@@ -4305,8 +4311,7 @@ __all__ = [
     "glSecondaryColor3s", "glSecondaryColor3sv", "glSecondaryColor3ub",
     "glSecondaryColor3ubv", "glSecondaryColor3ui", "glSecondaryColor3uiv",
     "glSecondaryColor3us", "glSecondaryColor3usv", "glSampleCoverage", "glPointParameterf",
-    "glPointParameterfv", "glPointParameteri", "glPointParameteriv", "glPushAttrib",
-    "glPopAttrib", "glPushClientAttrib", "glPopClientAttrib", "glTexImage3D",
+    "glPointParameterfv", "glPointParameteri", "glPointParameteriv", "glTexImage3D",
     "glTexSubImage3D", "glCopyTexSubImage3D", "glTexImage3Db", "glTexImage3Df",
     "glTexImage3Di", "glTexImage3Ds", "glTexImage3Dub", "glTexImage3Dui", "glTexImage3Dus",
     "glTexSubImage3Db", "glTexSubImage3Df", "glTexSubImage3Di", "glTexSubImage3Ds",

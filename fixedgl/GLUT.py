@@ -260,17 +260,15 @@ def glutBitmapHeight(font):
 def _bitmaps(glyphs):
     """freeglut's glBitmap calls, inside a saved pixel-store state set as fg_font.c sets it
     (glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT) ... glPopClientAttrib)."""
-    import copy
     from . import GL as _GL
-    s = _current.state()
-    saved = copy.copy(s.textures.unpack)
+    _GL.glPushClientAttrib(_GL.GL_CLIENT_PIXEL_STORE_BIT)
     try:
         for name, value in _fonts.UNPACK_STATE.items():
             _GL.glPixelStorei(getattr(_GL, name), value)
         for g in glyphs:
             _GL.glBitmap(g.width, g.height, g.xorig, g.yorig, g.xmove, g.ymove, g.bitmap)
     finally:
-        s.textures.unpack = saved
+        _GL.glPopClientAttrib()
 
 
 def glutBitmapCharacter(font, character):

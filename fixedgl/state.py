@@ -16,6 +16,7 @@ from . import evaluators as ev
 from . import select as sl
 from .lighting import Lighting
 from . import rasterpos as rp
+from . import attrib
 from .textures import GEN_CAPS, Textures
 
 E_ENUM, E_VALUE, E_OP = GL["GL_INVALID_ENUM"], GL["GL_INVALID_VALUE"], GL["GL_INVALID_OPERATION"]
@@ -472,6 +473,20 @@ class State:
     def set_pixel_zoom(self, zx, zy):
         return rp.pixel_zoom(self, zx, zy)
 
+    # ---- saved state (attrib.py) -----------------------------------------------
+
+    def push_attrib(self, mask):
+        return attrib.push_attrib(self, mask)
+
+    def pop_attrib(self):
+        return attrib.pop_attrib(self)
+
+    def client_push_attrib(self, mask):      # client_*: run at once even in a display list
+        return attrib.push_client_attrib(self, mask)
+
+    def client_pop_attrib(self):
+        return attrib.pop_client_attrib(self)
+
     # ---- framebuffer --------------------------------------------------------
 
     def clear(self, mask):
@@ -591,6 +606,8 @@ _GETTERS.update({
     GL["GL_CURRENT_RASTER_DISTANCE"]: lambda s: (s.raster.distance,),
     GL["GL_ZOOM_X"]: lambda s: (s.raster.zoom[0],),
     GL["GL_ZOOM_Y"]: lambda s: (s.raster.zoom[1],),
+    GL["GL_ATTRIB_STACK_DEPTH"]: lambda s: (attrib.depth(s),),
+    GL["GL_CLIENT_ATTRIB_STACK_DEPTH"]: lambda s: (attrib.depth(s, client=True),),
 })
 _GETTERS.update({cap: _bool(cap) for cap in UNDRAWN_CAPS})
 _GETTERS[GL["GL_MULTISAMPLE"]] = _bool(GL["GL_MULTISAMPLE"])
@@ -609,15 +626,14 @@ CONSTANTS = {
     "GL_INDEX_MODE": (0,), "GL_INDEX_BITS": (0,), "GL_SAMPLES": (0,), "GL_SAMPLE_BUFFERS": (0,),
     "GL_ACCUM_RED_BITS": (0,), "GL_ACCUM_GREEN_BITS": (0,), "GL_ACCUM_BLUE_BITS": (0,),
     "GL_ACCUM_ALPHA_BITS": (0,), "GL_ACCUM_CLEAR_VALUE": (0, 0, 0, 0),
-    "GL_CURRENT_INDEX": (1,), "GL_CURRENT_RASTER_INDEX": (1,), "GL_CURRENT_RASTER_DISTANCE": (0,),
+    "GL_CURRENT_INDEX": (1,), "GL_CURRENT_RASTER_INDEX": (1,),
     "GL_CURRENT_SECONDARY_COLOR": (0, 0, 0, 1), "GL_INDEX_CLEAR_VALUE": (0,), "GL_INDEX_WRITEMASK": (-1,),
     "GL_RENDER_MODE": (GL["GL_RENDER"],), "GL_SELECTION_BUFFER_SIZE": (0,), "GL_FEEDBACK_BUFFER_SIZE": (0,),
     "GL_FEEDBACK_BUFFER_TYPE": (GL["GL_2D"],), "GL_NAME_STACK_DEPTH": (0,),
-    "GL_ATTRIB_STACK_DEPTH": (0,), "GL_CLIENT_ATTRIB_STACK_DEPTH": (0,),
     "GL_MAP1_GRID_DOMAIN": (0, 1), "GL_MAP1_GRID_SEGMENTS": (1,),
     "GL_MAP2_GRID_DOMAIN": (0, 1, 0, 1), "GL_MAP2_GRID_SEGMENTS": (1, 1),
     "GL_MAP_COLOR": (0,), "GL_MAP_STENCIL": (0,), "GL_INDEX_SHIFT": (0,), "GL_INDEX_OFFSET": (0,),
-    "GL_ZOOM_X": (1,), "GL_ZOOM_Y": (1,), "GL_CURRENT_PROGRAM": (0,),
+    "GL_CURRENT_PROGRAM": (0,),
     "GL_POINT_SIZE_MIN": (0,), "GL_POINT_SIZE_MAX": (255,), "GL_POINT_FADE_THRESHOLD_SIZE": (1,),
     "GL_POINT_DISTANCE_ATTENUATION": (1, 0, 0), "GL_POINT_SPRITE_COORD_ORIGIN": (GL["GL_UPPER_LEFT"],),
     "GL_SAMPLE_COVERAGE_VALUE": (1,), "GL_SAMPLE_COVERAGE_INVERT": (0,),

@@ -274,7 +274,6 @@ NOT_SUPPORTED = {
         ("secondary colour (GL_COLOR_SUM)", "glSecondaryColor3{b,d,f,i,s,ub,ui,us}{,v}"),
         ("multisample coverage", "glSampleCoverage"),
         ("point parameters", "glPointParameter{f,i}{,v}"),
-        ("saving state with glPushAttrib", "glPushAttrib glPopAttrib glPushClientAttrib glPopClientAttrib"),
         ("3D textures", "glTexImage3D glTexSubImage3D glCopyTexSubImage3D "
                         "glTexImage3D{b,f,i,s,ub,ui,us} glTexSubImage3D{b,f,i,s,ub,ui,us}"),
         ("compressed textures", "glCompressedTex{Image,SubImage}{1,2,3}D glGetCompressedTexImage"),
