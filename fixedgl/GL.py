@@ -1265,6 +1265,8 @@ def glPopClientAttrib():
 # ---- small GL 1.x calls
 
 def glEdgeFlag(flag):
+    if not flag and getattr(_s, "real", None) is not None:      # compiling a display list
+        _errors.not_supported("glEdgeFlag(GL_FALSE)", "edge flags in display lists")
     _s.set_edge_flag(flag)
 
 

@@ -167,7 +167,7 @@ def _restore_current(state, snap):
     state.set_color(*color)
     state.set_normal(*normal)
     state.set_texcoord(*tex)
-    state.edge_flag = edge
+    state.set_edge_flag(edge)
     state.frag.fog_coord = fog
     for n, v in zip(_RASTER, raster):
         setattr(state.raster, n, v)

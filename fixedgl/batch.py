@@ -46,6 +46,8 @@ class Recorder:
         self.C = [(0,) + tuple(attrs[0:4])]   # (first vertex, r, g, b, a) per glColor
         self.N = [(0,) + tuple(attrs[4:7])]   # (first vertex, x, y, z) per glNormal
         self.T = [(0,) + tuple(attrs[7:11])]  # (first vertex, s, t, r, q) per glTexCoord
+        self.E = [(0, 1.0)]    # (first vertex, 1.0 or 0.0) per glEdgeFlag that changed it
+        self.edges = None      # after take(): per-vertex edge flags (bool), None when all set
         self.attrs = [attrs]   # attribute tuples, in the order they were set (their
         #                        colour and normal are placeholders: C and N hold those)
         self.marks = [0]       # marks[i]: the first vertex that attrs[i] applies to
@@ -77,7 +79,7 @@ class Recorder:
             if marks[j] <= k:
                 break
             marks[j] = k
-        for stream in (self.C, self.N, self.T):
+        for stream in (self.C, self.N, self.T, self.E):
             for j in range(len(stream) - 1, 0, -1):
                 if stream[j][0] <= k:
                     break
@@ -103,7 +105,7 @@ class Recorder:
         The vertices come last: they are the costliest to compare."""
         n = 4 * self.n
         V = self.V if len(self.V) == n else self.V[:n]
-        return (self.runs, self.marks, _used(self.C), _used(self.N), _used(self.T), self.attrs, V)
+        return (self.runs, self.marks, _used(self.C), _used(self.N), _used(self.T), _used(self.E), self.attrs, V)
 
     def snapshot(self):
         """recorded(), copied (the tuples inside are shared: they never change)."""
@@ -126,6 +128,7 @@ class Recorder:
         self.C[:] = [(0,) + _numbers(self.C[-1][1:])]
         self.N[:] = [(0,) + _numbers(self.N[-1][1:])]
         self.T[:] = [(0,) + _numbers(self.T[-1][1:])]
+        self.E[:] = [(0, self.E[-1][1])]
         self.runs = []
         self.n = self.start = 0
 
@@ -143,6 +146,11 @@ class Recorder:
         attrs[:, 0:4] = self._stream(self.C, n, 4, "glColor")
         attrs[:, 4:7] = self._stream(self.N, n, 3, "glNormal")
         attrs[:, 7:11] = self._stream(self.T, n, 4, "glTexCoord")
+        self.edges = None
+        if len(self.E) > 1 or not self.E[0][1]:
+            e = self._stream(self.E, n, 1, "glEdgeFlag")
+            e = np.broadcast_to(e, (n, 1))[:, 0] != 0
+            self.edges = None if e.all() else e
         runs = self.runs
         self.discard()
         return pos, attrs, runs

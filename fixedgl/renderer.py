@@ -123,6 +123,7 @@ class Geometry:
         self.ibos = {}
         self.vaos = {}
         self._indices = {}
+        self.edges = None       # per-vertex edge flags (glEdgeFlag), None when all set
 
     def indices(self, i, flat, split):
         """Element indices of segment i for a quad split (flat, or batch.indices' list;
@@ -275,6 +276,7 @@ class Renderer:
             snap = rec.snapshot() if materials is None and rec.n >= REUSE_MIN else None
             pos, attrs, runs = rec.take()
             geo = Geometry(self, pos, attrs, runs, materials)
+            geo.edges = rec.edges
             if snap is not None:
                 if last is not None:
                     last[1].release()
@@ -401,6 +403,8 @@ class Renderer:
         window-space determinant; a zero-area triangle is back-facing for culling
         and clockwise for the polygon mode (draw_pipe_cull.c, draw_pipe_unfilled.c)."""
         tris, flags = batch.unfilled(groups)
+        if geo.edges is not None:       # draw_pipe_unfilled: edge i also needs vertex i's flag
+            flags = flags & geo.edges[tris]
         x, y = _window_xy(geo.pos, mvp.array, state.viewport)
         a, b, c = tris[:, 0], tris[:, 1], tris[:, 2]
         with np.errstate(all="ignore"):

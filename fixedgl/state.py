@@ -178,7 +178,11 @@ class State:
         rec = self.rec
         if rec and self.selection.mode != sl.RENDER:
             self.light.take_vertex_materials(rec)
-            self.selection.consume(self, *rec.take())
+            taken = rec.take()
+            if rec.edges is not None:
+                from .errors import not_supported
+                not_supported("glEdgeFlag(GL_FALSE)", "edge flags in selection and feedback modes")
+            self.selection.consume(self, *taken)
         elif rec and self.renderer is not None:
             self.renderer.draw_batch(self)
         elif rec:
@@ -432,11 +436,12 @@ class State:
         self.hints[target] = mode       # hints change no pixels in llvmpipe
 
     def set_edge_flag(self, flag):
-        """Only GL_TRUE (the default) is drawn: GL_FALSE would hide polygon-mode edges."""
-        if not flag:
-            from .errors import not_supported
-            not_supported("glEdgeFlag", "hiding edges with glEdgeFlag(GL_FALSE)")
-        self.edge_flag = True
+        """glEdgeFlag: a per-vertex stream of the recorder, as colour (allowed between glBegin
+        and glEnd); GL_LINE / GL_POINT polygons draw only the edges whose flag is set."""
+        flag = bool(flag)
+        if flag != self.edge_flag:
+            self.rec.E.append((self.rec.count(), 1.0 if flag else 0.0))
+            self.edge_flag = flag
 
     def set_draw_buffer(self, which, read=False):
         """glDrawBuffer / glReadBuffer on the window: one colour buffer holds front and back."""
