@@ -193,7 +193,7 @@ register(B["GL_POLYGON_BIT"], *_caps("GL_CULL_FACE", "GL_POLYGON_SMOOTH", "GL_PO
                                      "GL_POLYGON_OFFSET_FILL", "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT"))
 register(B["GL_PIXEL_MODE_BIT"], *_fields(None, ["read_buffer"]))
 register(B["GL_PIXEL_MODE_BIT"], _save_raster_zoom, _restore_raster_zoom)
-register(B["GL_LIGHTING_BIT"], *_fields(None, ["shade_model"]))
+register(B["GL_LIGHTING_BIT"], *_fields(None, ["shade_model"]))     # (Mesa saves no provoking vertex)
 register(B["GL_LIGHTING_BIT"], *_caps(*_LIGHT_CAPS))
 register(B["GL_DEPTH_BUFFER_BIT"], *_fields(None, ["depth_func", "clear_depth", "depth_mask"]))
 register(B["GL_DEPTH_BUFFER_BIT"], *_caps("GL_DEPTH_TEST"))

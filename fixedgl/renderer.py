@@ -181,6 +181,7 @@ def _window_xy(pos, mvp, viewport):
 
 
 _PROJECTION, _MODELVIEW = GL["GL_PROJECTION"], GL["GL_MODELVIEW"]
+_LAST_VERTEX = GL["GL_LAST_VERTEX_CONVENTION"]
 
 
 class MVP:
@@ -311,6 +312,10 @@ class Renderer:
         if not len(geo.pos):
             return
         fragment.check_drawable(state, {cls for cls, _ in geo.segments}, _polygon_modes(state))
+        if state.provoking != _LAST_VERTEX and state.shade_model == GL["GL_FLAT"]:
+            from .errors import not_supported
+            not_supported("glProvokingVertex(GL_FIRST_VERTEX_CONVENTION)",
+                          "flat shading with the first-vertex convention")
         self.apply(state)
         mvp = self.mvp(state)
         pm = _polygon_modes(state)

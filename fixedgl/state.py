@@ -136,6 +136,7 @@ class State:
         self.draw_buffer = GL["GL_BACK"]     # as Mesa's pbuffer and double-buffered windows
         self.read_buffer = GL["GL_FRONT"]
         self.raster = rp.Raster()        # the raster position (rasterpos.py)
+        self.provoking = GL["GL_LAST_VERTEX_CONVENTION"]    # glProvokingVertex
 
     # ---- errors ---------------------------------------------------------
 
@@ -478,6 +479,14 @@ class State:
     def set_pixel_zoom(self, zx, zy):
         return rp.pixel_zoom(self, zx, zy)
 
+    def set_provoking_vertex(self, mode):
+        """glProvokingVertex (GL_ARB/EXT_provoking_vertex). The first-vertex convention is
+        drawn for smooth shading (where it changes no pixel); flat-shaded primitives under
+        it raise fixedgl.NotSupported when drawn (Renderer.draw)."""
+        if mode not in (GL["GL_FIRST_VERTEX_CONVENTION"], GL["GL_LAST_VERTEX_CONVENTION"]):
+            return self.fail(E_ENUM)
+        return self._set("provoking", mode)
+
     # ---- saved state (attrib.py) -----------------------------------------------
 
     def push_attrib(self, mask):
@@ -611,12 +620,26 @@ _GETTERS.update({
     GL["GL_CURRENT_RASTER_DISTANCE"]: lambda s: (s.raster.distance,),
     GL["GL_ZOOM_X"]: lambda s: (s.raster.zoom[0],),
     GL["GL_ZOOM_Y"]: lambda s: (s.raster.zoom[1],),
+    GL["GL_PROVOKING_VERTEX"]: lambda s: (s.provoking,),
+    GL["GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION"]: lambda s: (False,),     # as llvmpipe
     GL["GL_ATTRIB_STACK_DEPTH"]: lambda s: (attrib.depth(s),),
     GL["GL_CLIENT_ATTRIB_STACK_DEPTH"]: lambda s: (attrib.depth(s, client=True),),
 })
 _GETTERS.update({cap: _bool(cap) for cap in UNDRAWN_CAPS})
 _GETTERS[GL["GL_MULTISAMPLE"]] = _bool(GL["GL_MULTISAMPLE"])
 _GETTERS.update({cap: (lambda s: (False,)) for cap in CLIENT_CAPS})
+
+# The extensions fixedgl implements as Mesa does (glGetString(GL_EXTENSIONS), glGetStringi):
+# names and order as Mesa's compatibility profile announces them
+EXTENSIONS = (
+    "GL_EXT_bgra", "GL_EXT_blend_color", "GL_EXT_blend_minmax", "GL_EXT_blend_subtract", "GL_EXT_texture_object",
+    "GL_EXT_rescale_normal", "GL_EXT_separate_specular_color", "GL_EXT_texture_edge_clamp",
+    "GL_SGIS_generate_mipmap", "GL_SGIS_texture_edge_clamp", "GL_ARB_texture_env_add", "GL_ARB_transpose_matrix",
+    "GL_EXT_blend_func_separate", "GL_EXT_fog_coord", "GL_EXT_texture_env_add", "GL_ARB_window_pos",
+    "GL_NV_fog_distance", "GL_EXT_stencil_wrap", "GL_EXT_blend_equation_separate", "GL_ARB_provoking_vertex",
+    "GL_EXT_provoking_vertex",
+)
+_GETTERS[GL["GL_NUM_EXTENSIONS"]] = lambda s: (len(EXTENSIONS),)
 
 # Implementation limits and the state of features fixedgl does not implement (their
 # setters raise NotSupported): Mesa's values (llvmpipe, GL 4.5 compatibility profile).
@@ -644,6 +667,15 @@ CONSTANTS = {
     "GL_SAMPLE_COVERAGE_VALUE": (1,), "GL_SAMPLE_COVERAGE_INVERT": (0,),
     "GL_MAX_VERTEX_ATTRIBS": (16,), "GL_MAX_VARYING_FLOATS": (128,),
     "GL_MAX_VERTEX_UNIFORM_COMPONENTS": (16384,), "GL_MAX_FRAGMENT_UNIFORM_COMPONENTS": (16384,),
+    # texture limits and the state of texture kinds fixedgl does not draw (3D, cube maps)
+    "GL_MAX_3D_TEXTURE_SIZE": (2048,), "GL_MAX_CUBE_MAP_TEXTURE_SIZE": (16384,), "GL_MAX_TEXTURE_LOD_BIAS": (16,),
+    "GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS": (192,), "GL_MAX_TEXTURE_COORDS": (8,),
+    "GL_MAX_TEXTURE_IMAGE_UNITS": (32,), "GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS": (32,),
+    "GL_TEXTURE_BINDING_3D": (0,), "GL_TEXTURE_BINDING_CUBE_MAP": (0,),
+    "GL_CLIENT_ACTIVE_TEXTURE": (GL["GL_TEXTURE0"],),
+    "GL_PACK_IMAGE_HEIGHT": (0,), "GL_PACK_SKIP_IMAGES": (0,), "GL_UNPACK_IMAGE_HEIGHT": (0,),
+    "GL_UNPACK_SKIP_IMAGES": (0,),
+    "GL_NUM_COMPRESSED_TEXTURE_FORMATS": (0,), "GL_COMPRESSED_TEXTURE_FORMATS": (),   # none: no compressed textures
 }
 CONSTANTS.update({f"GL_DRAW_BUFFER{i}": (0,) for i in range(1, 8)})
 CONSTANTS.update({f"GL_{c}_{k}": (v,) for c in ("RED", "GREEN", "BLUE", "ALPHA", "DEPTH")

@@ -16,15 +16,6 @@ VERSIONS = ("1_0", "1_1", "1_2", "1_3", "1_4", "1_5", "2_0", "2_1")
 
 # State other branches hold, skipped in the sweep until they land (each deletes its line).
 OTHER_BRANCHES = (
-    # textures and pixel store
-    "GL_TEXTURE_*", "GL_MAX_*TEXTURE*", "GL_ACTIVE_TEXTURE", "GL_CLIENT_ACTIVE_TEXTURE",
-    "GL_*COMPRESSED_TEXTURE_FORMATS", "GL_PACK_*", "GL_UNPACK_*", "GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS",
-    # fragment state
-    "GL_ALPHA_TEST_*", "GL_BLEND_*", "GL_STENCIL_*", "GL_FOG_*", "GL_CURRENT_FOG_COORD",
-    "GL_CLIP_PLANE?", "GL_LINE_STIPPLE_*", "GL_POLYGON_OFFSET_FACTOR", "GL_POLYGON_OFFSET_UNITS",
-    "GL_LOGIC_OP_MODE",
-    # display lists
-    "GL_LIST_*", "GL_MAX_LIST_NESTING",
     # vertex arrays and buffer objects
     "GL_*_ARRAY_*", "GL_*BUFFER_BINDING", "GL_MAX_ELEMENTS_*",
 )
@@ -32,13 +23,16 @@ OTHER_BRANCHES = (
 MINE = {"GL_STENCIL_CLEAR_VALUE", "GL_STENCIL_BITS"}
 # framebuffer-dependent (the harness' pbuffer has 8 stencil bits, fixedgl's headless context none)
 FRAMEBUFFER = {"GL_STENCIL_BITS"}
+# the driver's compressed formats (llvmpipe's S3TC, RGTC, ETC2...): fixedgl has no compressed
+# textures, so it has none to list
+DRIVER = {"GL_COMPRESSED_TEXTURE_FORMATS", "GL_NUM_COMPRESSED_TEXTURE_FORMATS"}
 # PyOpenGL's size table gives 1 value where GL writes 4: Mesa writes past PyOpenGL's
 # buffer and the reference process later dies of the corrupted heap
 PYOPENGL_SIZE_WRONG = {"GL_CURRENT_SECONDARY_COLOR"}
 
 
 def _skipped(name):
-    return name in FRAMEBUFFER | PYOPENGL_SIZE_WRONG or (name not in MINE and any(fnmatch.fnmatchcase(name, p) for p in OTHER_BRANCHES))
+    return name in FRAMEBUFFER | DRIVER | PYOPENGL_SIZE_WRONG or (name not in MINE and any(fnmatch.fnmatchcase(name, p) for p in OTHER_BRANCHES))
 
 
 def _gl21_names():
