@@ -347,3 +347,36 @@ def test_names_exist():
         for t in "dfis":
             assert callable(getattr(GL, f"glRasterPos{n}{t}v"))
     assert math.isfinite(1.0)
+
+
+def bitmaps_in_lists(gl):
+    """A font as display lists (glBitmap per list, the image read at compile time), the
+    raster position set in a list, and glDrawPixels in a list."""
+    gl.glClearColor(0.1, 0.1, 0.2, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    ortho(gl)
+    base = gl.glGenLists(4)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    for i in range(3):
+        gl.glNewList(base + i, gl.GL_COMPILE)
+        gl.glBitmap(10, 12, 0, 0, 12, 0, _pattern(10, 12, 20 + i))
+        gl.glEndList()
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 4)         # the lists keep what they read
+    gl.glNewList(base + 3, gl.GL_COMPILE)
+    gl.glColor3f(1, 0.5, 0)
+    gl.glRasterPos2f(20, 80)
+    gl.glDrawPixels(5, 4, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, _image(5, 4, 3, 4).tobytes() + bytes(16))
+    gl.glEndList()
+    gl.glColor3f(1, 1, 1)
+    gl.glRasterPos2i(10, 20)
+    gl.glListBase(base)
+    gl.glCallLists([0, 1, 2, 1, 0])
+    query(gl)
+    gl.glCallList(base + 3)
+    query(gl)
+    gl.glCallLists([2, 2])
+    query(gl)
+
+
+def test_bitmaps_in_lists(reference):
+    compare(reference, bitmaps_in_lists)
