@@ -81,8 +81,6 @@ def pop_attrib(state):
     if not st.server:
         return state.fail(E_UNDER)
     state.changing(raster=True)
-    from .rasterpos import flush_bitmaps
-    flush_bitmaps(state)
     if state.caps[GL["GL_COLOR_MATERIAL"]]:     # the material holds the tracked colour now
         state.light.mat = state.light.materials()
     _, saved = st.server.pop()

@@ -60,12 +60,14 @@ class BitmapCache:
     (their bits ORed) in a 512 x 32 mask drawn as one rectangle when the cache is
     flushed: before anything else draws, at glClear, glReadPixels, glFlush/glFinish, a
     scissor change, or a bitmap that does not fit or differs in colour or z. It is drawn
-    with the per-fragment state of that moment."""
+    with the per-fragment state Mesa last validated: that of the last glBitmap call
+    (`snapshot`), which validates before it flushes an earlier cache."""
 
     def __init__(self, x, y, z, color, height):
         py = (CACHE_H - height) // 2
         self.x, self.y, self.z, self.color = x, y - py, z, color
         self.mask = np.zeros((CACHE_H, CACHE_W), bool)
+        self.snapshot = None
 
     def fits(self, x, y, w, h, z, color):
         px, py = x - self.x, y - self.y
@@ -73,16 +75,29 @@ class BitmapCache:
                 and not abs(f32(z) - f32(self.z)) > Z_EPSILON)
 
 
-def flush_bitmaps(state):
-    """st_flush_bitmap_cache: draw the cached bitmaps."""
+def _snapshot(state):
+    """The per-fragment state a pixel rectangle is drawn with, as of now."""
+    import copy
+    snap = copy.copy(state)
+    snap.caps = dict(state.caps)
+    snap.frag = copy.copy(state.frag)
+    for attr in ("stencil_func", "stencil_op", "stencil_writemask"):
+        setattr(snap.frag, attr, copy.deepcopy(getattr(state.frag, attr)))
+    return snap
+
+
+def flush_bitmaps(state, snapshot=None):
+    """st_flush_bitmap_cache: draw the cached bitmaps (with `snapshot`'s state, else the
+    cache's)."""
     c = state.raster.cache
     if c is None:
         return
     state.raster.cache = None
+    _check_drawable(state, "glBitmap")      # (what Mesa's bitmap shader would do then: not drawn)
     if state.renderer is not None and c.mask.any():
         rgba = np.zeros((CACHE_H, CACHE_W, 4), np.float32)
         rgba[c.mask] = c.color
-        _rects(state).draw(state, c.x, c.y, rgba, (1.0, 1.0), c.z, c.mask)
+        _rects(state).draw(snapshot or c.snapshot or state, c.x, c.y, rgba, (1.0, 1.0), c.z, c.mask)
 
 
 # ---- float32 helpers (each operation rounded as C floats are) --------------------------
@@ -365,13 +380,15 @@ def bitmap(state, width, height, xorig, yorig, xmove, ymove, mask):
             rgba[mask] = r.color
             _rects(state).draw(state, x, y, rgba, (1.0, 1.0), r.pos[2], mask)
         else:
+            snap = _snapshot(state)       # st_Bitmap validates the state first
             c = r.cache
             if c is not None and not c.fits(x, y, width, height, r.pos[2], r.color):
-                flush_bitmaps(state)
+                flush_bitmaps(state, snap)
                 c = None
             if c is None:
                 c = r.cache = BitmapCache(x, y, r.pos[2], r.color, height)
             c.mask[y - c.y:y - c.y + height, x - c.x:x - c.x + width] |= mask
+            c.snapshot = snap
     r.pos = (float(f32(r.pos[0]) + f32(xmove)), float(f32(r.pos[1]) + f32(ymove))) + r.pos[2:]
 
 
@@ -576,6 +593,7 @@ class PixelRects:
         ren = self.renderer
         ctx, gl = ren.ctx, ren.gl
         h, w = rgba.shape[:2]
+        ren.applied = None          # (state may be a snapshot of an earlier state)
         ren.apply(state)
         frag = state.frag
         alpha = frag.alpha_func if state.caps[GL["GL_ALPHA_TEST"]] and frag.alpha_func != GL["GL_ALWAYS"] else 0

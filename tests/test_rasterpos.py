@@ -380,3 +380,59 @@ def bitmaps_in_lists(gl):
 
 def test_bitmaps_in_lists(reference):
     compare(reference, bitmaps_in_lists)
+
+
+def cache_order(gl):
+    """Mesa keeps small glBitmaps in a cache drawn at the next draw, clear, read or
+    scissor change, with the state its last glBitmap validated: a blend turned off after
+    the text still blends it, a blend changed between two glBitmaps of one cache changes
+    both; a colour or z change starts a new cache."""
+    gl.glClearColor(0.1, 0.1, 0.2, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    ortho(gl)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glColor4f(1, 0.5, 0.2, 0.5)
+    gl.glRasterPos2f(10, 10)
+    for k in range(4):
+        gl.glBitmap(16, 16, 0, 0, 8, 4, _pattern(16, 16, 30 + k))     # overlapping: ORed once
+    gl.glColor4f(0.2, 1, 0.5, 0.5)
+    gl.glRasterPos2f(10, 50)
+    gl.glBitmap(16, 16, 0, 0, 8, 0, _pattern(16, 16, 40))
+    gl.glDisable(gl.GL_BLEND)            # the cached bitmap above is still drawn blended
+    gl.glBegin(gl.GL_POINTS)
+    gl.glVertex2f(100, 100)
+    gl.glEnd()
+    gl.glEnable(gl.GL_BLEND)
+    gl.glRasterPos2f(10, 90)
+    gl.glBitmap(16, 16, 0, 0, 8, 0, _pattern(16, 16, 41))
+    gl.glBitmap(600, 2, 0, 0, 0, 0, _pattern(600, 2, 42))   # too big to cache: drawn at once
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(0, 0, 64, 128)
+    gl.glRasterPos2f(50, 110)
+    gl.glBitmap(30, 10, 0, 0, 8, 0, _pattern(30, 10, 43))
+    gl.glScissor(0, 0, 128, 128)         # with the scissor on, a new box flushes the cache first
+    gl.glRasterPos2f(70, 30)
+    gl.glBitmap(16, 16, 0, 0, 8, 0, _pattern(16, 16, 44))
+    gl.glBlendFunc(gl.GL_ONE, gl.GL_ONE)  # both bitmaps of this cache add
+    gl.glBitmap(16, 16, 0, 0, 8, 0, _pattern(16, 16, 45))
+    gl.glBlendFunc(gl.GL_ZERO, gl.GL_ONE)
+
+
+def test_bitmap_cache_order(reference):
+    compare(reference, cache_order)
+
+
+def test_cached_bitmap_then_texturing_raises():
+    import fixedgl
+    from tests.harness import run_fixedgl
+
+    def scene(gl):
+        gl.glWindowPos2i(5, 5)
+        gl.glBitmap(8, 1, 0, 0, 0, 0, bytes([0xFF]))
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        with pytest.raises(fixedgl.NotSupported, match="texturing"):
+            gl.glFinish()
+        gl.glDisable(gl.GL_TEXTURE_2D)
+    run_fixedgl(scene)
