@@ -124,6 +124,7 @@ class Geometry:
         self.ibos = {}
         self.vaos = {}
         self._indices = {}
+        self.edges = None       # per-vertex edge flags (glEdgeFlag), None when all set
 
     def indices(self, i, flat, split):
         """Element indices of segment i for a quad split (flat, or batch.indices' list;
@@ -181,6 +182,7 @@ def _window_xy(pos, mvp, viewport):
 
 
 _PROJECTION, _MODELVIEW = GL["GL_PROJECTION"], GL["GL_MODELVIEW"]
+_LAST_VERTEX = GL["GL_LAST_VERTEX_CONVENTION"]
 
 
 class MVP:
@@ -278,6 +280,7 @@ class Renderer:
             snap = rec.snapshot() if materials is None and rec.n >= REUSE_MIN else None
             pos, attrs, runs = rec.take()
             geo = Geometry(self, pos, attrs, runs, materials)
+            geo.edges = rec.edges
             if snap is not None:
                 if last is not None:
                     last[1].release()
@@ -313,6 +316,10 @@ class Renderer:
             return
         pm = _polygon_modes(state)
         fragment.check_drawable(state, {cls for cls, _ in geo.segments}, pm)
+        if state.provoking != _LAST_VERTEX and state.shade_model == GL["GL_FLAT"]:
+            from .errors import not_supported
+            not_supported("glProvokingVertex(GL_FIRST_VERTEX_CONVENTION)",
+                          "flat shading with the first-vertex convention")
         self.apply(state)
         mvp = self.mvp(state)
         fill = pm[0] == pm[1] == GL["GL_FILL"]
@@ -404,6 +411,8 @@ class Renderer:
         window-space determinant; a zero-area triangle is back-facing for culling
         and clockwise for the polygon mode (draw_pipe_cull.c, draw_pipe_unfilled.c)."""
         tris, flags = batch.unfilled(groups)
+        if geo.edges is not None:       # draw_pipe_unfilled: edge i also needs vertex i's flag
+            flags = flags & geo.edges[tris]
         x, y = _window_xy(geo.pos, mvp.array, state.viewport)
         a, b, c = tris[:, 0], tris[:, 1], tris[:, 2]
         with np.errstate(all="ignore"):
