@@ -12,6 +12,7 @@ from . import current as _current
 from . import matrices as _mx
 from . import errors as _errors
 from . import lists as _lists
+from . import arrays as _arrays
 from . import fragment as _fragment
 from . import evaluators as _ev
 from . import select as _select
@@ -1582,6 +1583,257 @@ def glIsList(list):
     v = _lists.is_list(_s, list)
     _check(_s.error, glIsList)
     return int(v)
+
+
+# ---- vertex arrays and buffer objects (arrays.py) -----------------------------------------
+
+def glEnableClientState(cap):
+    _check(_arrays.enable_client(_s, cap, True) or _s.error, glEnableClientState)
+
+
+def glDisableClientState(cap):
+    _check(_arrays.enable_client(_s, cap, False) or _s.error, glDisableClientState)
+
+
+def _pointer(fn, kind, *args):
+    """A pointer call: PyOpenGL returns the data it keeps (None for an offset)."""
+    _check(getattr(_arrays, kind)(_s, *args) or _s.error, fn)
+    a = _arrays.client(_s).arrays[_POINTER_KIND[kind]]
+    return a.data
+
+
+_POINTER_KIND = {"vertex_pointer": "vertex", "normal_pointer": "normal", "color_pointer": "color",
+                 "tex_coord_pointer": "texcoord", "index_pointer": "index", "edge_flag_pointer": "edge",
+                 "fog_coord_pointer": "fog", "secondary_color_pointer": "secondary"}
+
+
+def glVertexPointer(size, type, stride, pointer):
+    return _pointer(glVertexPointer, "vertex_pointer", size, type, stride, pointer)
+
+
+def glNormalPointer(type, stride, pointer):
+    return _pointer(glNormalPointer, "normal_pointer", type, stride, pointer)
+
+
+def glColorPointer(size, type, stride, pointer):
+    return _pointer(glColorPointer, "color_pointer", size, type, stride, pointer)
+
+
+def glTexCoordPointer(size, type, stride, pointer):
+    return _pointer(glTexCoordPointer, "tex_coord_pointer", size, type, stride, pointer)
+
+
+def glSecondaryColorPointer(size, type, stride, pointer):
+    return _pointer(glSecondaryColorPointer, "secondary_color_pointer", size, type, stride, pointer)
+
+
+def glFogCoordPointer(type, stride, pointer):
+    return _pointer(glFogCoordPointer, "fog_coord_pointer", type, stride, pointer)
+
+
+def glIndexPointer(type, stride, pointer):
+    return _pointer(glIndexPointer, "index_pointer", type, stride, pointer)
+
+
+def glEdgeFlagPointer(stride, pointer):
+    return _pointer(glEdgeFlagPointer, "edge_flag_pointer", stride, pointer)
+
+
+def _typed_pointer(name, kind, type, default_size):
+    """PyOpenGL's glVertexPointerf(array) and friends: the type fixed, the size the array's
+    last dimension (default_size for a flat one), stride 0."""
+    dtype = _arrays.DTYPES[type]
+
+    def fn(array):
+        a = _arrays.client_data(array, dtype)
+        if default_size is None:
+            return _pointer(fn, kind, type, 0, a)
+        size = a.shape[-1] if a.ndim > 1 else default_size
+        return _pointer(fn, kind, size, type, 0, a)
+    fn.__name__ = fn.__qualname__ = name
+    return fn
+
+
+glVertexPointerd = _typed_pointer("glVertexPointerd", "vertex_pointer", GL_DOUBLE, 3)
+glVertexPointerf = _typed_pointer("glVertexPointerf", "vertex_pointer", GL_FLOAT, 3)
+glVertexPointeri = _typed_pointer("glVertexPointeri", "vertex_pointer", GL_INT, 3)
+glVertexPointerb = _typed_pointer("glVertexPointerb", "vertex_pointer", GL_INT, 3)   # GL_INT, as PyOpenGL's
+glVertexPointers = _typed_pointer("glVertexPointers", "vertex_pointer", GL_SHORT, 3)
+glColorPointerb = _typed_pointer("glColorPointerb", "color_pointer", GL_BYTE, 3)
+glColorPointerd = _typed_pointer("glColorPointerd", "color_pointer", GL_DOUBLE, 3)
+glColorPointerf = _typed_pointer("glColorPointerf", "color_pointer", GL_FLOAT, 3)
+glColorPointeri = _typed_pointer("glColorPointeri", "color_pointer", GL_INT, 3)
+glColorPointers = _typed_pointer("glColorPointers", "color_pointer", GL_SHORT, 3)
+glColorPointerub = _typed_pointer("glColorPointerub", "color_pointer", GL_UNSIGNED_BYTE, 3)
+glColorPointerui = _typed_pointer("glColorPointerui", "color_pointer", GL_UNSIGNED_INT, 3)
+glColorPointerus = _typed_pointer("glColorPointerus", "color_pointer", GL_UNSIGNED_SHORT, 3)
+glNormalPointerb = _typed_pointer("glNormalPointerb", "normal_pointer", GL_BYTE, None)
+glNormalPointerd = _typed_pointer("glNormalPointerd", "normal_pointer", GL_DOUBLE, None)
+glNormalPointerf = _typed_pointer("glNormalPointerf", "normal_pointer", GL_FLOAT, None)
+glNormalPointeri = _typed_pointer("glNormalPointeri", "normal_pointer", GL_INT, None)
+glNormalPointers = _typed_pointer("glNormalPointers", "normal_pointer", GL_SHORT, None)
+glTexCoordPointerb = _typed_pointer("glTexCoordPointerb", "tex_coord_pointer", GL_BYTE, 2)
+glTexCoordPointerd = _typed_pointer("glTexCoordPointerd", "tex_coord_pointer", GL_DOUBLE, 2)
+glTexCoordPointerf = _typed_pointer("glTexCoordPointerf", "tex_coord_pointer", GL_FLOAT, 2)
+glTexCoordPointeri = _typed_pointer("glTexCoordPointeri", "tex_coord_pointer", GL_INT, 2)
+glTexCoordPointers = _typed_pointer("glTexCoordPointers", "tex_coord_pointer", GL_SHORT, 2)
+glIndexPointerb = _typed_pointer("glIndexPointerb", "index_pointer", GL_BYTE, None)
+glIndexPointerd = _typed_pointer("glIndexPointerd", "index_pointer", GL_DOUBLE, None)
+glIndexPointerf = _typed_pointer("glIndexPointerf", "index_pointer", GL_FLOAT, None)
+glIndexPointeri = _typed_pointer("glIndexPointeri", "index_pointer", GL_INT, None)
+glIndexPointers = _typed_pointer("glIndexPointers", "index_pointer", GL_SHORT, None)
+glIndexPointerub = _typed_pointer("glIndexPointerub", "index_pointer", GL_UNSIGNED_BYTE, None)
+
+
+def glEdgeFlagPointerb(array):
+    return _pointer(glEdgeFlagPointerb, "edge_flag_pointer", 0, _arrays.client_data(array, np.uint8))
+
+
+def glInterleavedArrays(format, stride, pointer):
+    _check(_arrays.interleaved_arrays(_s, format, stride, pointer) or _s.error, glInterleavedArrays)
+    return pointer
+
+
+def glGetPointerv(pname):
+    v = _arrays.get_pointer(_s, pname)
+    _check(_s.error, glGetPointerv)
+    return v
+
+
+def glArrayElement(i):
+    _arrays.array_element(_s, i)
+
+
+def glDrawArrays(mode, first, count):
+    _check(_arrays.draw_arrays(_s, mode, first, count) or _s.error, glDrawArrays)
+
+
+def glDrawElements(mode, count, type, indices):
+    _check(_arrays.draw_elements(_s, mode, count, type, indices) or _s.error, glDrawElements)
+    return indices
+
+
+def _typed_elements(name, type):
+    """PyOpenGL's glDrawElementsub(mode, indices) and friends: the count is the indices'."""
+    dtype = _arrays.INDEX_TYPES[type]
+
+    def fn(mode, indices):
+        idx = _arrays.client_data(indices, dtype).reshape(-1)
+        _check(_arrays.draw_elements(_s, mode, len(idx), type, idx, name) or _s.error, fn)
+        return idx
+    fn.__name__ = fn.__qualname__ = name
+    return fn
+
+
+glDrawElementsub = _typed_elements("glDrawElementsub", GL_UNSIGNED_BYTE)
+glDrawElementsus = _typed_elements("glDrawElementsus", GL_UNSIGNED_SHORT)
+glDrawElementsui = _typed_elements("glDrawElementsui", GL_UNSIGNED_INT)
+
+
+def glDrawRangeElements(mode, start, end, count, type, indices):
+    e = _arrays.draw_elements(_s, mode, count, type, indices, "glDrawRangeElements", start, end)
+    _check(e or _s.error, glDrawRangeElements)
+    return indices
+
+
+def glMultiDrawArrays(mode, first, count, drawcount):
+    _check(_arrays.multi_draw_arrays(_s, mode, first, count, drawcount) or _s.error, glMultiDrawArrays)
+
+
+def glMultiDrawElements(mode, count, type, indices, drawcount):
+    e = _arrays.multi_draw_elements(_s, mode, count, type, indices, drawcount)
+    _check(e or _s.error, glMultiDrawElements)
+
+
+def glGenBuffers(n, buffers=None):
+    """As PyOpenGL: one name as an int, more as a uint32 array."""
+    names = _arrays.gen_buffers(_s, n)
+    _check(_s.error, glGenBuffers)
+    if len(names) < n:          # an error: no names
+        names = [0] * n
+    return names[0] if n == 1 else np.array(names, np.uint32)
+
+
+def glDeleteBuffers(n, buffers=None):
+    """glDeleteBuffers(n, names), or glDeleteBuffers(names)."""
+    if buffers is None:
+        buffers, n = n, None
+    names = np.asarray(buffers, np.int64).reshape(-1)
+    if n is not None:
+        if n < 0:
+            _s.fail(GL_INVALID_VALUE)
+            _check(_s.error, glDeleteBuffers)
+            return
+        names = names[:n]
+    _check(_arrays.delete_buffers(_s, names) or _s.error, glDeleteBuffers)
+
+
+def glIsBuffer(buffer):
+    v = _arrays.is_buffer(_s, buffer)
+    _check(_s.error, glIsBuffer)
+    return int(v)
+
+
+def glBindBuffer(target, buffer):
+    _check(_arrays.bind_buffer(_s, target, buffer) or _s.error, glBindBuffer)
+
+
+def glBufferData(target, size, data=None, usage=None):
+    """glBufferData(target, size, data, usage), or PyOpenGL's glBufferData(target, data, usage)."""
+    if usage is None:
+        data, usage = size, data
+        raw = _arrays.raw_bytes(data)
+        size = 0 if raw is None else len(raw)
+    _check(_arrays.buffer_data(_s, target, size, data, usage) or _s.error, glBufferData)
+
+
+def glBufferSubData(target, offset, size, data=None):
+    """glBufferSubData(target, offset, size, data), or glBufferSubData(target, offset, data)."""
+    if data is None:
+        data = size
+        raw = _arrays.raw_bytes(data)
+        size = 0 if raw is None else len(raw)
+    _check(_arrays.buffer_sub_data(_s, target, offset, size, data) or _s.error, glBufferSubData)
+
+
+def glGetBufferSubData(target, offset, size, data=None):
+    v = _arrays.get_buffer_sub_data(_s, target, offset, size)
+    _check(_s.error, glGetBufferSubData)
+    if v is not None and data is not None:
+        np.frombuffer(memoryview(data).cast("B"), np.uint8)[:len(v)] = v
+        return data
+    return v
+
+
+def glGetBufferParameteriv(target, pname):
+    v = _arrays.get_buffer_parameter(_s, target, pname)
+    _check(_s.error, glGetBufferParameteriv)
+    return None if v is None else np.int32(v)
+
+
+def glMapBuffer(target, access):
+    """A numpy uint8 array on the buffer's memory (PyOpenGL returns its address)."""
+    v = _arrays.map_buffer(_s, target, access)
+    _check(_s.error, glMapBuffer)
+    return v
+
+
+def glUnmapBuffer(target):
+    v = _arrays.unmap_buffer(_s, target)
+    _check(_s.error, glUnmapBuffer)
+    return int(v)
+
+
+def glGetBufferPointerv(target, pname):
+    """GL_BUFFER_MAP_POINTER: the array glMapBuffer returned, while mapped; else None."""
+    real = getattr(_s, "real", _s)
+    if pname != GL_BUFFER_MAP_POINTER:
+        real.fail(GL_INVALID_ENUM)
+        _check(real.error, glGetBufferPointerv)
+        return None
+    buf = _arrays._bound(real, target)
+    _check(real.error, glGetBufferPointerv)
+    return None if isinstance(buf, int) or buf.mapped is None else buf.data
 
 
 # ---- per-fragment state (fragment.py): blending, tests, offset, clip planes, fog, stipple
@@ -3352,6 +3604,14 @@ def glGetVertexAttribiv(*args):
     _errors.not_supported('glGetVertexAttribiv', 'GLSL shader programs')
 
 
+def glVertexAttribPointer(*args):
+    _errors.not_supported('glVertexAttribPointer', 'GLSL shader programs')
+
+
+def glGetVertexAttribPointerv(*args):
+    _errors.not_supported('glGetVertexAttribPointerv', 'GLSL shader programs')
+
+
 def glDrawBuffers(*args):
     _errors.not_supported('glDrawBuffers', 'multiple draw buffers')
 
@@ -4159,38 +4419,53 @@ __all__ = [
     "glTexGenfv", "glTexGeniv", "glTexGend", "glTexGendv", "glGetTexGenfv", "glGetTexGendv",
     "glGetTexGeniv", "glPixelStorei", "glPixelStoref", "glGetTexImage", "glActiveTexture",
     "glClientActiveTexture", "glMultiTexCoord2f", "glNewList", "glEndList", "glCallList",
-    "glCallLists", "glListBase", "glGenLists", "glDeleteLists", "glIsList", "glBlendFunc",
-    "glBlendFuncSeparate", "glBlendEquation", "glBlendEquationSeparate", "glBlendColor",
-    "glAlphaFunc", "glStencilFunc", "glStencilFuncSeparate", "glStencilOp",
-    "glStencilOpSeparate", "glStencilMask", "glStencilMaskSeparate", "glPolygonOffset",
-    "glDepthRange", "glDepthRangef", "glLogicOp", "glClipPlane", "glGetClipPlane", "glFogf",
-    "glFogfv", "glFogi", "glFogiv", "glFogCoordf", "glFogCoordfv", "glFogCoordd",
-    "glFogCoorddv", "glLineStipple", "glPolygonStipple", "glMap1f", "glMap1d", "glMap2f",
-    "glMap2d", "glEvalCoord1f", "glEvalCoord1fv", "glEvalCoord2f", "glEvalCoord2fv",
-    "glEvalCoord1d", "glEvalCoord1dv", "glEvalCoord2d", "glEvalCoord2dv", "glEvalPoint1",
-    "glEvalPoint2", "glMapGrid1f", "glMapGrid1d", "glMapGrid2f", "glMapGrid2d",
-    "glEvalMesh1", "glEvalMesh2", "glGetMapfv", "glGetMapdv", "glGetMapiv",
-    "glSelectBuffer", "glFeedbackBuffer", "glRenderMode", "glInitNames", "glLoadName",
-    "glPushName", "glPopName", "glPassThrough", "glVertex2d", "glVertex2dv", "glVertex2f",
-    "glVertex2fv", "glVertex2i", "glVertex2iv", "glVertex2s", "glVertex2sv", "glVertex3d",
-    "glVertex3dv", "glVertex3f", "glVertex3fv", "glVertex3i", "glVertex3iv", "glVertex3s",
-    "glVertex3sv", "glVertex4d", "glVertex4dv", "glVertex4f", "glVertex4fv", "glVertex4i",
-    "glVertex4iv", "glVertex4s", "glVertex4sv", "glNormal3b", "glNormal3bv", "glNormal3d",
-    "glNormal3dv", "glNormal3f", "glNormal3fv", "glNormal3i", "glNormal3iv", "glNormal3s",
-    "glNormal3sv", "glColor3b", "glColor3bv", "glColor3d", "glColor3dv", "glColor3f",
-    "glColor3fv", "glColor3i", "glColor3iv", "glColor3s", "glColor3sv", "glColor3ub",
-    "glColor3ubv", "glColor3ui", "glColor3uiv", "glColor3us", "glColor3usv", "glColor4b",
-    "glColor4bv", "glColor4d", "glColor4dv", "glColor4f", "glColor4fv", "glColor4i",
-    "glColor4iv", "glColor4s", "glColor4sv", "glColor4ub", "glColor4ubv", "glColor4ui",
-    "glColor4uiv", "glColor4us", "glColor4usv", "glTexCoord1d", "glTexCoord1dv",
-    "glTexCoord1f", "glTexCoord1fv", "glTexCoord1i", "glTexCoord1iv", "glTexCoord1s",
-    "glTexCoord1sv", "glTexCoord2d", "glTexCoord2dv", "glTexCoord2f", "glTexCoord2fv",
-    "glTexCoord2i", "glTexCoord2iv", "glTexCoord2s", "glTexCoord2sv", "glTexCoord3d",
-    "glTexCoord3dv", "glTexCoord3f", "glTexCoord3fv", "glTexCoord3i", "glTexCoord3iv",
-    "glTexCoord3s", "glTexCoord3sv", "glTexCoord4d", "glTexCoord4dv", "glTexCoord4f",
-    "glTexCoord4fv", "glTexCoord4i", "glTexCoord4iv", "glTexCoord4s", "glTexCoord4sv",
-    "glRectd", "glRectdv", "glRectf", "glRectfv", "glRecti", "glRectiv", "glRects",
-    "glRectsv", "glMatrixMode", "glLoadIdentity", "glPushMatrix", "glPopMatrix",
+    "glCallLists", "glListBase", "glGenLists", "glDeleteLists", "glIsList",
+    "glEnableClientState", "glDisableClientState", "glVertexPointer", "glNormalPointer",
+    "glColorPointer", "glTexCoordPointer", "glSecondaryColorPointer", "glFogCoordPointer",
+    "glIndexPointer", "glEdgeFlagPointer", "glVertexPointerd", "glVertexPointerf",
+    "glVertexPointeri", "glVertexPointerb", "glVertexPointers", "glColorPointerb",
+    "glColorPointerd", "glColorPointerf", "glColorPointeri", "glColorPointers",
+    "glColorPointerub", "glColorPointerui", "glColorPointerus", "glNormalPointerb",
+    "glNormalPointerd", "glNormalPointerf", "glNormalPointeri", "glNormalPointers",
+    "glTexCoordPointerb", "glTexCoordPointerd", "glTexCoordPointerf", "glTexCoordPointeri",
+    "glTexCoordPointers", "glIndexPointerb", "glIndexPointerd", "glIndexPointerf",
+    "glIndexPointeri", "glIndexPointers", "glIndexPointerub", "glEdgeFlagPointerb",
+    "glInterleavedArrays", "glGetPointerv", "glArrayElement", "glDrawArrays",
+    "glDrawElements", "glDrawElementsub", "glDrawElementsus", "glDrawElementsui",
+    "glDrawRangeElements", "glMultiDrawArrays", "glMultiDrawElements", "glGenBuffers",
+    "glDeleteBuffers", "glIsBuffer", "glBindBuffer", "glBufferData", "glBufferSubData",
+    "glGetBufferSubData", "glGetBufferParameteriv", "glMapBuffer", "glUnmapBuffer",
+    "glGetBufferPointerv", "glBlendFunc", "glBlendFuncSeparate", "glBlendEquation",
+    "glBlendEquationSeparate", "glBlendColor", "glAlphaFunc", "glStencilFunc",
+    "glStencilFuncSeparate", "glStencilOp", "glStencilOpSeparate", "glStencilMask",
+    "glStencilMaskSeparate", "glPolygonOffset", "glDepthRange", "glDepthRangef",
+    "glLogicOp", "glClipPlane", "glGetClipPlane", "glFogf", "glFogfv", "glFogi", "glFogiv",
+    "glFogCoordf", "glFogCoordfv", "glFogCoordd", "glFogCoorddv", "glLineStipple",
+    "glPolygonStipple", "glMap1f", "glMap1d", "glMap2f", "glMap2d", "glEvalCoord1f",
+    "glEvalCoord1fv", "glEvalCoord2f", "glEvalCoord2fv", "glEvalCoord1d", "glEvalCoord1dv",
+    "glEvalCoord2d", "glEvalCoord2dv", "glEvalPoint1", "glEvalPoint2", "glMapGrid1f",
+    "glMapGrid1d", "glMapGrid2f", "glMapGrid2d", "glEvalMesh1", "glEvalMesh2", "glGetMapfv",
+    "glGetMapdv", "glGetMapiv", "glSelectBuffer", "glFeedbackBuffer", "glRenderMode",
+    "glInitNames", "glLoadName", "glPushName", "glPopName", "glPassThrough", "glVertex2d",
+    "glVertex2dv", "glVertex2f", "glVertex2fv", "glVertex2i", "glVertex2iv", "glVertex2s",
+    "glVertex2sv", "glVertex3d", "glVertex3dv", "glVertex3f", "glVertex3fv", "glVertex3i",
+    "glVertex3iv", "glVertex3s", "glVertex3sv", "glVertex4d", "glVertex4dv", "glVertex4f",
+    "glVertex4fv", "glVertex4i", "glVertex4iv", "glVertex4s", "glVertex4sv", "glNormal3b",
+    "glNormal3bv", "glNormal3d", "glNormal3dv", "glNormal3f", "glNormal3fv", "glNormal3i",
+    "glNormal3iv", "glNormal3s", "glNormal3sv", "glColor3b", "glColor3bv", "glColor3d",
+    "glColor3dv", "glColor3f", "glColor3fv", "glColor3i", "glColor3iv", "glColor3s",
+    "glColor3sv", "glColor3ub", "glColor3ubv", "glColor3ui", "glColor3uiv", "glColor3us",
+    "glColor3usv", "glColor4b", "glColor4bv", "glColor4d", "glColor4dv", "glColor4f",
+    "glColor4fv", "glColor4i", "glColor4iv", "glColor4s", "glColor4sv", "glColor4ub",
+    "glColor4ubv", "glColor4ui", "glColor4uiv", "glColor4us", "glColor4usv", "glTexCoord1d",
+    "glTexCoord1dv", "glTexCoord1f", "glTexCoord1fv", "glTexCoord1i", "glTexCoord1iv",
+    "glTexCoord1s", "glTexCoord1sv", "glTexCoord2d", "glTexCoord2dv", "glTexCoord2f",
+    "glTexCoord2fv", "glTexCoord2i", "glTexCoord2iv", "glTexCoord2s", "glTexCoord2sv",
+    "glTexCoord3d", "glTexCoord3dv", "glTexCoord3f", "glTexCoord3fv", "glTexCoord3i",
+    "glTexCoord3iv", "glTexCoord3s", "glTexCoord3sv", "glTexCoord4d", "glTexCoord4dv",
+    "glTexCoord4f", "glTexCoord4fv", "glTexCoord4i", "glTexCoord4iv", "glTexCoord4s",
+    "glTexCoord4sv", "glRectd", "glRectdv", "glRectf", "glRectfv", "glRecti", "glRectiv",
+    "glRects", "glRectsv", "glMatrixMode", "glLoadIdentity", "glPushMatrix", "glPopMatrix",
     "glTranslatef", "glTranslated", "glScalef", "glScaled", "glRotatef", "glRotated",
     "glFrustum", "glOrtho", "glShadeModel", "glPointSize", "glLineWidth", "glPolygonMode",
     "glCullFace", "glFrontFace", "glDepthFunc", "glDepthMask", "glColorMask",
@@ -4239,38 +4514,38 @@ __all__ = [
     "glVertexAttrib4Nsv", "glVertexAttrib4Nubv", "glVertexAttrib4Nuiv",
     "glVertexAttrib4Nusv", "glVertexAttrib4Nub", "glEnableVertexAttribArray",
     "glDisableVertexAttribArray", "glGetVertexAttribdv", "glGetVertexAttribfv",
-    "glGetVertexAttribiv", "glDrawBuffers", "glSecondaryColor3b", "glSecondaryColor3bv",
-    "glSecondaryColor3d", "glSecondaryColor3dv", "glSecondaryColor3f",
-    "glSecondaryColor3fv", "glSecondaryColor3i", "glSecondaryColor3iv",
-    "glSecondaryColor3s", "glSecondaryColor3sv", "glSecondaryColor3ub",
-    "glSecondaryColor3ubv", "glSecondaryColor3ui", "glSecondaryColor3uiv",
-    "glSecondaryColor3us", "glSecondaryColor3usv", "glSampleCoverage", "glPointParameterf",
-    "glPointParameterfv", "glPointParameteri", "glPointParameteriv", "glRasterPos2d",
-    "glRasterPos2dv", "glRasterPos2f", "glRasterPos2fv", "glRasterPos2i", "glRasterPos2iv",
-    "glRasterPos2s", "glRasterPos2sv", "glRasterPos3d", "glRasterPos3dv", "glRasterPos3f",
-    "glRasterPos3fv", "glRasterPos3i", "glRasterPos3iv", "glRasterPos3s", "glRasterPos3sv",
-    "glRasterPos4d", "glRasterPos4dv", "glRasterPos4f", "glRasterPos4fv", "glRasterPos4i",
-    "glRasterPos4iv", "glRasterPos4s", "glRasterPos4sv", "glWindowPos2d", "glWindowPos2dv",
-    "glWindowPos2f", "glWindowPos2fv", "glWindowPos2i", "glWindowPos2iv", "glWindowPos2s",
-    "glWindowPos2sv", "glWindowPos3d", "glWindowPos3dv", "glWindowPos3f", "glWindowPos3fv",
-    "glWindowPos3i", "glWindowPos3iv", "glWindowPos3s", "glWindowPos3sv", "glBitmap",
-    "glDrawPixels", "glCopyPixels", "glPixelZoom", "glPushAttrib", "glPopAttrib",
-    "glPushClientAttrib", "glPopClientAttrib", "glTexImage3D", "glTexSubImage3D",
-    "glCopyTexSubImage3D", "glTexImage3Db", "glTexImage3Df", "glTexImage3Di",
-    "glTexImage3Ds", "glTexImage3Dub", "glTexImage3Dui", "glTexImage3Dus",
-    "glTexSubImage3Db", "glTexSubImage3Df", "glTexSubImage3Di", "glTexSubImage3Ds",
-    "glTexSubImage3Dub", "glTexSubImage3Dui", "glTexSubImage3Dus", "glCompressedTexImage1D",
-    "glCompressedTexImage2D", "glCompressedTexImage3D", "glCompressedTexSubImage1D",
-    "glCompressedTexSubImage2D", "glCompressedTexSubImage3D", "glGetCompressedTexImage",
-    "glCopyTexImage1D", "glCopyTexSubImage1D", "glAreTexturesResident",
-    "glPrioritizeTextures", "glGetPolygonStipple", "glMultiTexCoord1d",
-    "glMultiTexCoord1dv", "glMultiTexCoord1f", "glMultiTexCoord1fv", "glMultiTexCoord1i",
-    "glMultiTexCoord1iv", "glMultiTexCoord1s", "glMultiTexCoord1sv", "glMultiTexCoord3d",
-    "glMultiTexCoord3dv", "glMultiTexCoord3f", "glMultiTexCoord3fv", "glMultiTexCoord3i",
-    "glMultiTexCoord3iv", "glMultiTexCoord3s", "glMultiTexCoord3sv", "glMultiTexCoord4d",
-    "glMultiTexCoord4dv", "glMultiTexCoord4f", "glMultiTexCoord4fv", "glMultiTexCoord4i",
-    "glMultiTexCoord4iv", "glMultiTexCoord4s", "glMultiTexCoord4sv", "glMultiTexCoord2d",
-    "glMultiTexCoord2dv", "glMultiTexCoord2i", "glMultiTexCoord2iv", "glMultiTexCoord2s",
-    "glMultiTexCoord2sv", "glMultiTexCoord2fv",
+    "glGetVertexAttribiv", "glVertexAttribPointer", "glGetVertexAttribPointerv",
+    "glDrawBuffers", "glSecondaryColor3b", "glSecondaryColor3bv", "glSecondaryColor3d",
+    "glSecondaryColor3dv", "glSecondaryColor3f", "glSecondaryColor3fv",
+    "glSecondaryColor3i", "glSecondaryColor3iv", "glSecondaryColor3s",
+    "glSecondaryColor3sv", "glSecondaryColor3ub", "glSecondaryColor3ubv",
+    "glSecondaryColor3ui", "glSecondaryColor3uiv", "glSecondaryColor3us",
+    "glSecondaryColor3usv", "glSampleCoverage", "glPointParameterf", "glPointParameterfv",
+    "glPointParameteri", "glPointParameteriv", "glRasterPos2d", "glRasterPos2dv",
+    "glRasterPos2f", "glRasterPos2fv", "glRasterPos2i", "glRasterPos2iv", "glRasterPos2s",
+    "glRasterPos2sv", "glRasterPos3d", "glRasterPos3dv", "glRasterPos3f", "glRasterPos3fv",
+    "glRasterPos3i", "glRasterPos3iv", "glRasterPos3s", "glRasterPos3sv", "glRasterPos4d",
+    "glRasterPos4dv", "glRasterPos4f", "glRasterPos4fv", "glRasterPos4i", "glRasterPos4iv",
+    "glRasterPos4s", "glRasterPos4sv", "glWindowPos2d", "glWindowPos2dv", "glWindowPos2f",
+    "glWindowPos2fv", "glWindowPos2i", "glWindowPos2iv", "glWindowPos2s", "glWindowPos2sv",
+    "glWindowPos3d", "glWindowPos3dv", "glWindowPos3f", "glWindowPos3fv", "glWindowPos3i",
+    "glWindowPos3iv", "glWindowPos3s", "glWindowPos3sv", "glBitmap", "glDrawPixels",
+    "glCopyPixels", "glPixelZoom", "glPushAttrib", "glPopAttrib", "glPushClientAttrib",
+    "glPopClientAttrib", "glTexImage3D", "glTexSubImage3D", "glCopyTexSubImage3D",
+    "glTexImage3Db", "glTexImage3Df", "glTexImage3Di", "glTexImage3Ds", "glTexImage3Dub",
+    "glTexImage3Dui", "glTexImage3Dus", "glTexSubImage3Db", "glTexSubImage3Df",
+    "glTexSubImage3Di", "glTexSubImage3Ds", "glTexSubImage3Dub", "glTexSubImage3Dui",
+    "glTexSubImage3Dus", "glCompressedTexImage1D", "glCompressedTexImage2D",
+    "glCompressedTexImage3D", "glCompressedTexSubImage1D", "glCompressedTexSubImage2D",
+    "glCompressedTexSubImage3D", "glGetCompressedTexImage", "glCopyTexImage1D",
+    "glCopyTexSubImage1D", "glAreTexturesResident", "glPrioritizeTextures",
+    "glGetPolygonStipple", "glMultiTexCoord1d", "glMultiTexCoord1dv", "glMultiTexCoord1f",
+    "glMultiTexCoord1fv", "glMultiTexCoord1i", "glMultiTexCoord1iv", "glMultiTexCoord1s",
+    "glMultiTexCoord1sv", "glMultiTexCoord3d", "glMultiTexCoord3dv", "glMultiTexCoord3f",
+    "glMultiTexCoord3fv", "glMultiTexCoord3i", "glMultiTexCoord3iv", "glMultiTexCoord3s",
+    "glMultiTexCoord3sv", "glMultiTexCoord4d", "glMultiTexCoord4dv", "glMultiTexCoord4f",
+    "glMultiTexCoord4fv", "glMultiTexCoord4i", "glMultiTexCoord4iv", "glMultiTexCoord4s",
+    "glMultiTexCoord4sv", "glMultiTexCoord2d", "glMultiTexCoord2dv", "glMultiTexCoord2i",
+    "glMultiTexCoord2iv", "glMultiTexCoord2s", "glMultiTexCoord2sv", "glMultiTexCoord2fv",
 ]
 # ---- end of generated region (names) ----

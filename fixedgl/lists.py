@@ -236,7 +236,7 @@ class Compiler:
             chunk = Chunk(rec, self.events)
             self.items.append(chunk)
             if self.execute:
-                chunk.replay(self.real)
+                chunk.replay(self.real, executing=True)
         self.events = []
         mode = rec.mode
         rec.discard()
@@ -281,9 +281,11 @@ class Chunk:
         inherit = (np.isnan(attrs[:, 0]), np.isnan(attrs[:, 4]), np.isnan(attrs[:, 7]))
         self.packed = (pos, attrs, runs, inherit)
 
-    def replay(self, state):
+    def replay(self, state, executing=False):
+        """executing: GL_COMPILE_AND_EXECUTE running the chunk as it is compiled (drawn as
+        immediate mode is; a list's replay splits quads as Mesa's lists do, see draw)."""
         if self.balanced and state.rec.mode is None:
-            self.draw(state)
+            self.draw(state, executing)
             color, normal, tex = self.final
             if color is not None:
                 state.set_color(*color)
@@ -294,7 +296,7 @@ class Chunk:
         else:
             self.feed(state)
 
-    def draw(self, state):
+    def draw(self, state, executing=False):
         if self.packed is None:
             return
         state.flush()
@@ -313,6 +315,7 @@ class Chunk:
                 a[:, 0:4] = 1.0
             self.geo = [r, Geometry(r, pos, a, runs), None]
         geo = self.geo[1]
+        geo.split13 = not executing     # Mesa's lists draw quads as indexed triangles, split v1-v3
         if self.geo[2] != want:
             a = geo.attrs
             for (cols, mask), v in zip(((slice(0, 4), ic), (slice(4, 7), inn), (slice(7, 11), it)), want):

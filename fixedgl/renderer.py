@@ -123,6 +123,8 @@ class Geometry:
         self.ibos = {}
         self.vaos = {}
         self._indices = {}
+        # Mesa splits the quads of a glDrawElements along v1-v3 whatever the shading (arrays.py)
+        self.split13 = False
 
     def indices(self, i, flat, split):
         """Element indices of segment i for a quad split (flat, or batch.indices' list;
@@ -321,9 +323,9 @@ class Renderer:
                 self._draw_polygon_modes(state, geo, groups, mvp, uniform_color, pm)
                 programs.clear()        # it set the uniforms of programs of its own
                 continue
-            v13 = flat
+            v13 = flat or geo.split13
             if geo._has_quads(i):
-                if not flat:
+                if not v13:
                     if clipped is None:
                         clipped = outside_clip_volume(geo.pos, mvp.array)
                         if fragment.enabled_planes(state):

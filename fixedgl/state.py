@@ -56,7 +56,7 @@ UNDRAWN_CAPS = {GL[n]: what for names, what in [
 # pbuffer), and the polygon-offset enables (offsets are 0 until glPolygonOffset exists)
 CAPS.update({c: False for c in UNDRAWN_CAPS})
 CAPS[GL["GL_MULTISAMPLE"]] = True
-# client-state capabilities: glIsEnabled answers them, glEnable does not take them
+# client-state capabilities (arrays.py): glEnableClientState, and glEnable as Mesa's compatibility profile
 CLIENT_CAPS = {GL[n] for n in ("GL_VERTEX_ARRAY", "GL_NORMAL_ARRAY", "GL_COLOR_ARRAY", "GL_INDEX_ARRAY",
                                "GL_TEXTURE_COORD_ARRAY", "GL_EDGE_FLAG_ARRAY", "GL_FOG_COORD_ARRAY",
                                "GL_SECONDARY_COLOR_ARRAY")}
@@ -232,6 +232,9 @@ class State:
     # ---- enables ---------------------------------------------------------
 
     def enable(self, cap, on):
+        if cap in CLIENT_CAPS:      # Mesa's compatibility profile takes them as client state
+            from .arrays import enable_client
+            return enable_client(self, cap, on)
         if cap not in self.caps:
             return self.fail(E_ENUM)
         if self.rec.mode is not None:
@@ -247,9 +250,9 @@ class State:
             self.caps[cap] = on
 
     def is_enabled(self, cap):
-        if cap in CLIENT_CAPS and cap not in self.caps:
-            self.inside_begin_end()
-            return False
+        if cap in CLIENT_CAPS:
+            from .arrays import is_client_enabled
+            return False if self.inside_begin_end() else is_client_enabled(self, cap)
         if cap not in self.caps:
             self.fail(E_ENUM)
             return False

@@ -217,8 +217,8 @@ def glut_entry_points():
 # ---- entry points fixedgl does not implement ----------------------------------------
 # Each raises fixedgl.errors.NotSupported naming its feature. Names are written with
 # shell-like braces: "glIndex{d,f}{,v}" is glIndexd, glIndexdv, glIndexf, glIndexfv.
-# Families other branches implement (textures, fragment state, display lists, vertex
-# arrays and buffer objects) are not listed here: see tests/test_names.py's OTHER_BRANCHES.
+# Families other branches implement (textures, fragment state, display lists)
+# are not listed here: see tests/test_names.py's OTHER_BRANCHES.
 
 def expand(pattern):
     m = re.search(r"\{([^{}]*)\}", pattern)
@@ -254,7 +254,7 @@ NOT_SUPPORTED = {
                                  "glVertexAttrib{1,2,3}{d,f,s}{,v} glVertexAttrib4{d,f,s}{,v} "
                                  "glVertexAttrib4{b,i,ub,ui,us}v glVertexAttrib4N{b,i,s,ub,ui,us}v "
                                  "glVertexAttrib4Nub glEnableVertexAttribArray glDisableVertexAttribArray "
-                                 "glGetVertexAttrib{d,f,i}v"),
+                                 "glGetVertexAttrib{d,f,i}v glVertexAttribPointer glGetVertexAttribPointerv"),
         ("multiple draw buffers", "glDrawBuffers"),
         ("secondary colour (GL_COLOR_SUM)", "glSecondaryColor3{b,d,f,i,s,ub,ui,us}{,v}"),
         ("multisample coverage", "glSampleCoverage"),

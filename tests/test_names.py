@@ -18,15 +18,7 @@ VERSIONS = ("1_0", "1_1", "1_2", "1_3", "1_4", "1_5", "2_0", "2_1")
 
 # Families other branches implement, in parallel with this one; skipped here until they
 # land (each branch then deletes its line, and the test covers its names).
-OTHER_BRANCHES = {
-    # vertex arrays and buffer objects
-    "glVertexPointer", "glNormalPointer", "glColorPointer", "glIndexPointer", "glTexCoordPointer",
-    "glEdgeFlagPointer", "glFogCoordPointer", "glSecondaryColorPointer", "glVertexAttribPointer",
-    "glGetPointerv", "glGetVertexAttribPointerv", "glInterleavedArrays", "glDrawArrays", "glDrawElements",
-    "glDrawRangeElements", "glMultiDraw*", "glArrayElement", "glEnableClientState",
-    "glDisableClientState", "glGenBuffers", "glDeleteBuffers", "glBindBuffer", "glIsBuffer",
-    "glBufferData", "glBufferSubData", "glGetBuffer*", "glMapBuffer", "glUnmapBuffer",
-}
+OTHER_BRANCHES: set = set()
 # PyOpenGL's namespaces also hold its own submodules; they are no GL names
 MODULES = (types.ModuleType,)
 

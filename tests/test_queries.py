@@ -25,8 +25,6 @@ OTHER_BRANCHES = (
     "GL_LOGIC_OP_MODE",
     # display lists
     "GL_LIST_*", "GL_MAX_LIST_NESTING",
-    # vertex arrays and buffer objects
-    "GL_*_ARRAY_*", "GL_*BUFFER_BINDING", "GL_MAX_ELEMENTS_*",
 )
 # GL_STENCIL_CLEAR_VALUE is glClearStencil's, here; GL_STENCIL_BITS the framebuffer's
 MINE = {"GL_STENCIL_CLEAR_VALUE", "GL_STENCIL_BITS"}
