@@ -371,6 +371,8 @@ def as_float(a, v, immediate):
     """Values of array `a` as floats. Normalized integers: as Mesa's vertex fetch converts
     them for a draw (signed: c / max, at least -1), or as glColor*b / glNormal*s do
     (immediate: glArrayElement and compiled draws, (2c + 1) / (2^b - 1))."""
+    if v.dtype.kind == "f" and a.size != BGRA:
+        return v
     out = v.astype(np.float64)
     if a.normalized and v.dtype.kind in "iu":
         if v.dtype.kind == "u":
@@ -530,66 +532,101 @@ def _draw(s, draws, fn_name):
     draws = [d for d in draws if d[2] > 0]
     if not draws:
         return None
-    compiling = s is not real
-    parts, runs, n = [], [], 0
-    for mode, first, count, idx in draws:
-        if idx is None:
-            pos, attrs = gather(real, fn_name, first=first, count=count, immediate=compiling)
-        else:
-            pos, attrs = gather(real, fn_name, idx=idx, immediate=compiling)
-        if compiling:
+    if s is not real:           # compiled into a display list, dereferenced now
+        for mode, first, count, idx in draws:
+            if idx is None:
+                pos, attrs = gather(real, fn_name, first=first, count=count, immediate=True)
+            else:
+                pos, attrs = gather(real, fn_name, idx=idx, immediate=True)
             _compile(s, mode, pos, attrs)
-            continue
-        k = add_run(runs, mode, n, len(pos))
-        if k:
-            parts.append((pos[:k], attrs[:k]))
-            n += k
-    if compiling or not parts:
         return None
-    pos = parts[0][0] if len(parts) == 1 else np.concatenate([p for p, _ in parts])
-    attrs = parts[0][1] if len(parts) == 1 else np.concatenate([a for _, a in parts])
     real.flush()
-    if real.selection.mode != GL["GL_RENDER"]:
-        real.selection.consume(real, pos, attrs, runs)
-        return None
     r = real.renderer
-    if r is None:
-        return None
-    from .renderer import Geometry
-    indexed = draws[0][3] is not None
-    geo = _cached(c, r, pos, attrs, runs, indexed)
-    if geo is None:
-        geo = Geometry(r, pos, attrs, runs)
-        geo.split13 = indexed
-        try:
-            r.draw(real, geo)
-        finally:
-            geo.release()
+    render = real.selection.mode == GL["GL_RENDER"]
+    if not render or r is None:
+        geo = None
     else:
-        r.draw(real, geo)
+        sig = _signature(real, c, draws)
+        geo = _reused(c, r, sig)
+    if geo is None:
+        parts, runs, n = [], [], 0
+        for mode, first, count, idx in draws:
+            if idx is None:
+                pos, attrs = gather(real, fn_name, first=first, count=count)
+            else:
+                pos, attrs = gather(real, fn_name, idx=idx)
+            k = add_run(runs, mode, n, len(pos))
+            if k:
+                parts.append((pos[:k], attrs[:k]))
+                n += k
+        if not parts:
+            return None
+        pos = parts[0][0] if len(parts) == 1 else np.concatenate([p for p, _ in parts])
+        attrs = parts[0][1] if len(parts) == 1 else np.concatenate([a for _, a in parts])
+        if not render:
+            real.selection.consume(real, pos, attrs, runs)
+            return None
+        if r is None:
+            return None
+        from .renderer import Geometry
+        geo = Geometry(r, pos, attrs, runs)
+        geo.split13 = draws[0][3] is not None     # indexed quads, as Mesa splits them
+        if len(pos) < REUSE_MIN:
+            try:
+                r.draw(real, geo)
+            finally:
+                geo.release()
+            return None
+        _keep(c, r, sig, geo)
+    r.draw(real, geo)
     return None
 
 
-REUSE_MIN = 256     # vertices: smaller draws are packed again, not compared
+REUSE_MIN = 256     # vertices: smaller draws are gathered again, not compared
+
+_DRAWN = ("vertex", "color", "normal", "texcoord")
 
 
-def _cached(c, r, pos, attrs, runs, indexed):
-    """A Geometry kept from the last draw when this one is the same (the same floor every
-    frame), else a new one kept for next time; None for small draws."""
-    if len(pos) < REUSE_MIN:
-        return None
-    from .renderer import Geometry
-    key = ([tuple(x) for x in runs], indexed)
+def _signature(real, c, draws):
+    """What a draw reads: the arrays' formats and memory (client arrays as the objects
+    given, buffers with their version), the current values standing in for disabled
+    arrays, and the draws (their indices as arrays, compared by value)."""
+    fmt, mem = [], []
+    for kind in _DRAWN:
+        a = c.arrays[kind]
+        if not a.enabled:
+            fmt.append(None)
+            continue
+        b = a.buffer
+        fmt.append((a.size, a.type, a.stride, a.offset, b, b.version if b is not None else None))
+        if b is None:
+            mem.append(a.data)
+    for kind in _DRAWN:
+        a = c.arrays[kind]
+        if not a.enabled:
+            fmt.append((tuple(real.color) if kind == "color" else tuple(real.normal) if kind == "normal"
+                        else tuple(real.tex) if kind == "texcoord" else None))
+    shape = tuple((mode, first, count, idx is None) for mode, first, count, idx in draws)
+    mem += [idx for _, _, _, idx in draws if idx is not None]
+    return tuple(fmt), shape, mem
+
+
+def _reused(c, r, sig):
+    """The Geometry of the last big draw when this one reads exactly what it read."""
     last = c.last
-    if last is not None and last[0] == key and last[1] is r and np.array_equal(last[2], pos) \
-            and np.array_equal(last[3], attrs):
-        return last[4]
-    if last is not None:
-        last[4].release()
-    geo = Geometry(r, pos, attrs, runs)
-    geo.split13 = indexed
-    c.last = (key, r, pos, attrs, geo)
-    return geo
+    if last is None or last[0] is not r or last[1] != sig[0] or last[2] != sig[1]:
+        return None
+    mem = sig[2]
+    if len(mem) != len(last[3]) or any(m is None or s.shape != m.shape or s.dtype != m.dtype
+                                       or not np.array_equal(s, m) for s, m in zip(last[3], mem)):
+        return None
+    return last[4]
+
+
+def _keep(c, r, sig, geo):
+    if c.last is not None:
+        c.last[4].release()
+    c.last = (r, sig[0], sig[1], [None if m is None else m.copy() for m in sig[2]], geo)
 
 
 def _compile(s, mode, pos, attrs):

@@ -89,6 +89,38 @@ def floorlist(gl, frame, n=120):
     gl.glCallList(FLOOR_LIST)
 
 
+_floor_arrays = {}      # id(gl) -> (vertices, colours, normals) of the floor, float32
+
+
+def floorarrays(gl, frame, n=120):
+    """The floor's geometry from client arrays (numpy, built once): glDrawArrays(GL_QUADS)."""
+    arrays = _floor_arrays.get(id(gl))
+    if arrays is None:
+        import numpy as np
+        s = 20.0 / n
+        i, j = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
+        x, z = (-10.0 + i * s).ravel(), (-10.0 + j * s).ravel()
+        y = np.zeros_like(x)
+        v = np.stack([np.stack([x, y, z], 1), np.stack([x, y, z + s], 1), np.stack([x + s, y, z + s], 1),
+                      np.stack([x + s, y, z], 1)], 1).reshape(-1, 3)
+        c = np.where(((i + j) & 1).ravel()[:, None], (0.9, 0.9, 0.9), (0.2, 0.3, 0.5))
+        arrays = _floor_arrays[id(gl)] = (np.ascontiguousarray(v, np.float32),
+                                          np.ascontiguousarray(np.repeat(c, 4, 0), np.float32),
+                                          np.tile(np.array([[0.0, 1.0, 0.0]], np.float32), (len(v), 1)))
+    v, c, nrm = arrays
+    _floor_view(gl, frame)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, v)
+    gl.glColorPointer(3, gl.GL_FLOAT, 0, c)
+    gl.glNormalPointer(gl.GL_FLOAT, 0, nrm)
+    gl.glDrawArrays(gl.GL_QUADS, 0, len(v))
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+    gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+
+
 def _lights(gl, frame, lights):
     gl.glEnable(gl.GL_LIGHTING)
     for i in range(lights):
@@ -303,6 +335,7 @@ SCENES = {
     "floor": (floor, False, False),
     "texfloor": (texfloor, False, False),
     "floorlist": (floorlist, False, False),
+    "floorarrays": (floorarrays, False, False),
     "lit1": (lit1, False, True),
     "lit8": (lit8, False, True),
     "lights1": (lights1, False, True),

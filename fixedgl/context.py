@@ -61,6 +61,8 @@ class Context:
 
     def reset(self, width, height):
         """Start over with default GL state at a new size, keeping the GL context."""
+        if current.context() is not self:     # the new buffers belong to this GL context
+            self._activate()
         self.resize(width, height)
         state = self._new_state(self.width, self.height)
         state.renderer = self.state.renderer

@@ -24,9 +24,33 @@ def clip_coordinates(pos, mvp):
         return np.stack([x * mvp[r, 0] + y * mvp[r, 1] + z * mvp[r, 2] + w * mvp[r, 3] for r in range(4)], 1)
 
 
+FAST_CLIP_MIN = 4096    # vertices: from here the clip test is one matmul, then exact near the planes
+
+
 def outside_clip_volume(pos, mvp):
     """Per vertex: clip coordinates with |x|, |y| or |z| > w, each summed from x to w in
-    float32 as ff.vert sums them (one row at a time: numpy is quickest so)."""
+    float32 as ff.vert sums them. Large arrays are tested with one float32 matmul (its
+    rounding differs from the ordered sums by a few ulps of the terms' magnitude), and
+    the vertices within a margin of that of a plane, or not finite, are tested again
+    exactly: the same answer at a fraction of the cost."""
+    if len(pos) >= FAST_CLIP_MIN and pos.dtype == np.float32:
+        m = np.asarray(mvp, np.float32)
+        with np.errstate(all="ignore"):
+            c = pos @ m.T
+            size = np.abs(pos) @ np.abs(m.T)
+            d = np.abs(c[:, :3]).max(1) - c[:, 3]
+            margin = 1e-5 * size.max(1)
+            near = ~(np.abs(d) > margin)        # NaN and infinities included
+        out = d > 0
+        if near.any():
+            k = np.flatnonzero(near)
+            out[k] = _outside_exact(pos[k], mvp)
+        return out
+    return _outside_exact(pos, mvp)
+
+
+def _outside_exact(pos, mvp):
+    """outside_clip_volume by ordered float32 sums (one row at a time: numpy is quickest so)."""
     x, y, z, w = pos[:, 0], pos[:, 1], pos[:, 2], pos[:, 3]
     with np.errstate(all="ignore"):
         cw = x * mvp[3, 0] + y * mvp[3, 1] + z * mvp[3, 2] + w * mvp[3, 3]
