@@ -126,10 +126,11 @@ def _real(s):
     return getattr(s, "real", s)
 
 
-def _inside(s):
-    """True inside glBegin/glEnd (of the State, or of a list being compiled): GL_INVALID_OPERATION."""
+def _inside(s, compiled=False):
+    """True inside glBegin/glEnd: GL_INVALID_OPERATION. (A draw compiled inside a glBegin of
+    the list being compiled is not: see _compile.)"""
     real = _real(s)
-    if real.rec.mode is not None or s.rec.mode is not None:
+    if real.rec.mode is not None:
         real.fail(E_OP)
         return True
     return False
@@ -431,7 +432,7 @@ def _check_mode(real, mode):
 
 def draw_arrays(s, mode, first, count, fn_name="glDrawArrays"):
     real = _real(s)
-    if _inside(s):
+    if _inside(s, True):
         return E_OP
     if count < 0:
         return real.fail(E_VALUE)
@@ -442,7 +443,7 @@ def draw_arrays(s, mode, first, count, fn_name="glDrawArrays"):
 
 def multi_draw_arrays(s, mode, firsts, counts, drawcount):
     real = _real(s)
-    if _inside(s):
+    if _inside(s, True):
         return E_OP
     if drawcount < 0:
         return real.fail(E_VALUE)
@@ -486,7 +487,7 @@ def element_indices(real, count, type, indices, fn_name):
 
 def draw_elements(s, mode, count, type, indices, fn_name="glDrawElements", start=None, end=None):
     real = _real(s)
-    if _inside(s):
+    if _inside(s, True):
         return E_OP
     if count < 0:
         return real.fail(E_VALUE)
@@ -504,7 +505,7 @@ def draw_elements(s, mode, count, type, indices, fn_name="glDrawElements", start
 
 def multi_draw_elements(s, mode, counts, type, indices, drawcount):
     real = _real(s)
-    if _inside(s):
+    if _inside(s, True):
         return E_OP
     if drawcount < 0:
         return real.fail(E_VALUE)
@@ -533,6 +534,10 @@ def _draw(s, draws, fn_name):
     if not draws:
         return None
     if s is not real:           # compiled into a display list, dereferenced now
+        if s.rec.mode is not None:
+            # inside the list's own glBegin, Mesa records a GL_INVALID_OPERATION and
+            # the elements go into the open primitive
+            s.fail(E_OP)
         for mode, first, count, idx in draws:
             if idx is None:
                 pos, attrs = gather(real, fn_name, first=first, count=count, immediate=True)
@@ -634,7 +639,9 @@ def _compile(s, mode, pos, attrs):
     texcoord (those of enabled arrays) and vertex, then glEnd, as Mesa compiles it."""
     c = client(s.real)
     arrays = c.arrays
-    s.begin(mode)
+    nested = s.rec.mode is not None
+    if not nested:
+        s.begin(mode)
     rec = s.rec
     n0 = rec.count()
     k = len(pos)
@@ -645,7 +652,8 @@ def _compile(s, mode, pos, attrs):
             vals = attrs[:, cols].astype(np.float64).tolist()
             stream.extend(tuple([i] + v) for i, v in zip(at, vals))
     rec.V.extend(pos.astype(np.float64).reshape(-1).tolist())
-    s.end()
+    if not nested:
+        s.end()
 
 
 def array_element(s, i):

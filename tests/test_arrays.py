@@ -750,3 +750,65 @@ def list_quads_scene(gl, mode, shade):
 @pytest.mark.parametrize("mode", ["GL_COMPILE", "GL_COMPILE_AND_EXECUTE"])
 def test_list_quads_split_as_mesa(reference, mode, shade):
     compare(reference, list_quads_scene, mode=mode, shade=shade)
+
+
+def redraw_scene(gl, buffer):
+    """The same big draw twice with its memory changed in between (in place, or by
+    glBufferSubData): the second draw reads the new values."""
+    _ortho(gl)
+    v = _grid(16, 1.0).astype(np.float32)          # 1024 vertices
+    c = _colors(len(v), 3, "GL_FLOAT")
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    if buffer:
+        b = gl.glGenBuffers(1)
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, b)
+        gl.glBufferData(gl.GL_ARRAY_BUFFER, v.nbytes + c.nbytes, None, gl.GL_STATIC_DRAW)
+        gl.glBufferSubData(gl.GL_ARRAY_BUFFER, 0, v.nbytes, v)
+        gl.glBufferSubData(gl.GL_ARRAY_BUFFER, v.nbytes, c.nbytes, c)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, None)
+        gl.glColorPointer(3, gl.GL_FLOAT, 0, ctypes.c_void_p(v.nbytes))
+    else:
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, v)
+        gl.glColorPointer(3, gl.GL_FLOAT, 0, c)
+    gl.glDrawArrays(gl.GL_QUADS, 0, len(v))
+    gl.glDrawArrays(gl.GL_QUADS, 0, len(v))
+    c[: len(c) // 2] = (1.0, 0.2, 0.2)
+    if buffer:
+        gl.glBufferSubData(gl.GL_ARRAY_BUFFER, v.nbytes, c.nbytes, c)
+    gl.glTranslatef(0.5, 0.5, 0.0)
+    gl.glDrawArrays(gl.GL_QUADS, 0, len(v))
+    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+    gl.glColor3f(0.2, 0.9, 0.2)
+    gl.glTranslatef(0.5, 0.5, 0.0)
+    gl.glDrawArrays(gl.GL_QUADS, 0, len(v) // 2)
+    _array_state(gl)
+
+
+@pytest.mark.parametrize("buffer", [False, True])
+def test_redraw_reads_new_memory(reference, buffer):
+    compare(reference, redraw_scene, buffer=buffer)
+
+
+
+def draw_in_list_begin_scene(gl):
+    """A glDrawArrays compiled between the list's own glBegin and glEnd: Mesa records a
+    GL_INVALID_OPERATION (raised when the list runs) and its elements join the open primitive."""
+    _ortho(gl)
+    v, c = _ring(6)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, v)
+    gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+    gl.glEnd()
+    gl.glEndList()
+    gl.glGetError()
+    gl.glGetIntegerv(gl.GL_VERTEX_ARRAY_SIZE)
+    gl.glCallList(1)
+    gl.glGetError()
+    gl.glDrawArrays(gl.GL_TRIANGLES, 3, 3)
+
+
+def test_draw_in_list_begin(reference):
+    compare(reference, draw_in_list_begin_scene)
