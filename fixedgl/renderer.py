@@ -24,33 +24,9 @@ def clip_coordinates(pos, mvp):
         return np.stack([x * mvp[r, 0] + y * mvp[r, 1] + z * mvp[r, 2] + w * mvp[r, 3] for r in range(4)], 1)
 
 
-FAST_CLIP_MIN = 4096    # vertices: from here the clip test is one matmul, then exact near the planes
-
-
 def outside_clip_volume(pos, mvp):
     """Per vertex: clip coordinates with |x|, |y| or |z| > w, each summed from x to w in
-    float32 as ff.vert sums them. Large arrays are tested with one float32 matmul (its
-    rounding differs from the ordered sums by a few ulps of the terms' magnitude), and
-    the vertices within a margin of that of a plane, or not finite, are tested again
-    exactly: the same answer at a fraction of the cost."""
-    if len(pos) >= FAST_CLIP_MIN and pos.dtype == np.float32:
-        m = np.asarray(mvp, np.float32)
-        with np.errstate(all="ignore"):
-            c = pos @ m.T
-            size = np.abs(pos) @ np.abs(m.T)
-            d = np.abs(c[:, :3]).max(1) - c[:, 3]
-            margin = 1e-5 * size.max(1)
-            near = ~(np.abs(d) > margin)        # NaN and infinities included
-        out = d > 0
-        if near.any():
-            k = np.flatnonzero(near)
-            out[k] = _outside_exact(pos[k], mvp)
-        return out
-    return _outside_exact(pos, mvp)
-
-
-def _outside_exact(pos, mvp):
-    """outside_clip_volume by ordered float32 sums (one row at a time: numpy is quickest so)."""
+    float32 as ff.vert sums them (one row at a time: numpy is quickest so)."""
     x, y, z, w = pos[:, 0], pos[:, 1], pos[:, 2], pos[:, 3]
     with np.errstate(all="ignore"):
         cw = x * mvp[3, 0] + y * mvp[3, 1] + z * mvp[3, 2] + w * mvp[3, 3]
@@ -149,6 +125,7 @@ class Geometry:
         self._indices = {}
         # Mesa splits the quads of a glDrawElements along v1-v3 whatever the shading (arrays.py)
         self.split13 = False
+        self.clipped = None     # (MVP tuple, per-vertex outside_clip_volume) (Renderer._clipped)
 
     def indices(self, i, flat, split):
         """Element indices of segment i for a quad split (flat, or batch.indices' list;
@@ -351,9 +328,7 @@ class Renderer:
             if geo._has_quads(i):
                 if not v13:
                     if clipped is None:
-                        clipped = outside_clip_volume(geo.pos, mvp.array)
-                        if fragment.enabled_planes(state):
-                            clipped |= state.frag.outside_planes(clip_coordinates(geo.pos, mvp.array))
+                        clipped = self._clipped(state, geo, mvp)
                     v13 = clipped_quads(clipped, groups)
                 split = split_key(v13)
             else:
@@ -363,6 +338,19 @@ class Renderer:
                 programs[points] = self.program(state, mvp, uniform_color, points, geo.vm)
             prog, key = programs[points]
             self._draw_indices(geo, prog, key, ("s", i, split), geo.indices(i, v13, split), cls)
+
+    def _clipped(self, state, geo, mvp):
+        """Per vertex of geo, whether it needs clipping: kept on geo while the MVP stays the
+        same (a static view redrawing retained geometry), without user clip planes."""
+        if fragment.enabled_planes(state):
+            clipped = outside_clip_volume(geo.pos, mvp.array)
+            return clipped | state.frag.outside_planes(clip_coordinates(geo.pos, mvp.array))
+        kept = geo.clipped
+        if kept is not None and kept[0] == mvp.t:
+            return kept[1]
+        clipped = outside_clip_volume(geo.pos, mvp.array)
+        geo.clipped = (mvp.t, clipped)
+        return clipped
 
     def program(self, state, mvp, uniform_color, points, vertex_material=0):
         """The program for the state, with its uniforms set."""
