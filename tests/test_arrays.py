@@ -812,3 +812,40 @@ def draw_in_list_begin_scene(gl):
 
 def test_draw_in_list_begin(reference):
     compare(reference, draw_in_list_begin_scene)
+
+
+def feedback_scene(gl, indexed):
+    """Array draws in GL_FEEDBACK and GL_SELECT go through the same stages as immediate mode."""
+    from tests.test_select import _feedback, _records
+    perspective_view(gl, (0.3, 0.4, 3.0), 50.0, 10.0, (0.0, 0.0, 0.0))
+    v = np.array([[-1.0, -1.0, 0.0], [1.0, -0.8, 0.5], [0.0, 1.0, 2.7], [-0.5, -0.5, -1.0], [0.5, -0.5, -1.0],
+                  [0.5, 0.5, -1.2], [-0.5, 0.5, -1.2]], np.float32)
+    c = _colors(len(v), 4, "GL_FLOAT")
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, v)
+    gl.glColorPointer(4, gl.GL_FLOAT, 0, c)
+    gl.glFeedbackBuffer(2000, gl.GL_3D_COLOR)
+    gl.glRenderMode(gl.GL_FEEDBACK)
+    if indexed:
+        gl.glDrawElements(gl.GL_TRIANGLES, 3, gl.GL_UNSIGNED_BYTE, np.array([2, 0, 1], np.uint8))
+        gl.glDrawElements(gl.GL_LINE_LOOP, 4, gl.GL_UNSIGNED_BYTE, np.array([3, 5, 4, 6], np.uint8))
+        gl.glDrawElements(gl.GL_QUADS, 4, gl.GL_UNSIGNED_BYTE, np.array([3, 4, 5, 6], np.uint8))
+    else:
+        gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+        gl.glDrawArrays(gl.GL_QUADS, 3, 4)
+        gl.glDrawArrays(gl.GL_LINE_STRIP, 2, 4)
+    _feedback(gl, gl.glRenderMode(gl.GL_RENDER))
+    gl.glSelectBuffer(64)
+    gl.glRenderMode(gl.GL_SELECT)
+    gl.glInitNames()
+    gl.glPushName(7)
+    gl.glDrawArrays(gl.GL_TRIANGLE_FAN, 3, 4)
+    gl.glLoadName(8)
+    gl.glDrawArrays(gl.GL_POINTS, 0, 2)
+    _records(gl, gl.glRenderMode(gl.GL_RENDER))
+
+
+@pytest.mark.parametrize("indexed", [False, True])
+def test_feedback_and_select(reference, indexed):
+    compare(reference, feedback_scene, indexed=indexed)
