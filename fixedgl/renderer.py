@@ -125,6 +125,9 @@ class Geometry:
         self.vaos = {}
         self._indices = {}
         self.edges = None       # per-vertex edge flags (glEdgeFlag), None when all set
+        # Mesa splits the quads of a glDrawElements along v1-v3 whatever the shading (arrays.py)
+        self.split13 = False
+        self.clipped = None     # (MVP tuple, per-vertex outside_clip_volume) (Renderer._clipped)
 
     def indices(self, i, flat, split):
         """Element indices of segment i for a quad split (flat, or batch.indices' list;
@@ -331,13 +334,11 @@ class Renderer:
                 self._draw_polygon_modes(state, geo, groups, mvp, uniform_color, pm)
                 programs.clear()        # it set the uniforms of programs of its own
                 continue
-            v13 = flat
+            v13 = flat or geo.split13
             if geo._has_quads(i):
-                if not flat:
+                if not v13:
                     if clipped is None:
-                        clipped = outside_clip_volume(geo.pos, mvp.array)
-                        if fragment.enabled_planes(state):
-                            clipped |= state.frag.outside_planes(clip_coordinates(geo.pos, mvp.array))
+                        clipped = self._clipped(state, geo, mvp)
                     v13 = clipped_quads(clipped, groups)
                 split = split_key(v13)
             else:
@@ -347,6 +348,19 @@ class Renderer:
                 programs[points] = self.program(state, mvp, uniform_color, points, geo.vm)
             prog, key = programs[points]
             self._draw_indices(geo, prog, key, ("s", i, split), geo.indices(i, v13, split), cls)
+
+    def _clipped(self, state, geo, mvp):
+        """Per vertex of geo, whether it needs clipping: kept on geo while the MVP stays the
+        same (a static view redrawing retained geometry), without user clip planes."""
+        if fragment.enabled_planes(state):
+            clipped = outside_clip_volume(geo.pos, mvp.array)
+            return clipped | state.frag.outside_planes(clip_coordinates(geo.pos, mvp.array))
+        kept = geo.clipped
+        if kept is not None and kept[0] == mvp.t:
+            return kept[1]
+        clipped = outside_clip_volume(geo.pos, mvp.array)
+        geo.clipped = (mvp.t, clipped)
+        return clipped
 
     def program(self, state, mvp, uniform_color, points, vertex_material=0):
         """The program for the state, with its uniforms set."""

@@ -16,8 +16,6 @@ VERSIONS = ("1_0", "1_1", "1_2", "1_3", "1_4", "1_5", "2_0", "2_1")
 
 # State other branches hold, skipped in the sweep until they land (each deletes its line).
 OTHER_BRANCHES = (
-    # vertex arrays and buffer objects
-    "GL_*_ARRAY_*", "GL_*BUFFER_BINDING", "GL_MAX_ELEMENTS_*",
 )
 # GL_STENCIL_CLEAR_VALUE is glClearStencil's, here; GL_STENCIL_BITS the framebuffer's
 MINE = {"GL_STENCIL_CLEAR_VALUE", "GL_STENCIL_BITS"}
