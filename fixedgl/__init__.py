@@ -9,3 +9,4 @@ from .errors import Error as Error, GLError as GLError, NotSupported as NotSuppo
 from .GL import *  # noqa: E402,F401,F403
 from .GLU import *  # noqa: E402,F401,F403
 from .GLUT import *  # noqa: E402,F401,F403
+from .freeglut.frames import show as show  # noqa: E402

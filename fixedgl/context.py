@@ -113,6 +113,11 @@ class Context:
         """The whole frame as RGBA uint8, top row first (for PNG output)."""
         return self.read(0, 0, self.width, self.height)[::-1].copy()
 
+    def _repr_png_(self):
+        """The current frame as PNG bytes: a context shows itself inline in Jupyter."""
+        from .freeglut.frames import png_bytes
+        return png_bytes(self.image())
+
     def present(self):
         """Show the frame (a window copies it to the screen; headless does nothing)."""
         self.state.flush()

@@ -12,7 +12,8 @@ from ..events import K
 from .frames import IDLE_STEP_MS, Clock
 
 _ENV = {"headless": "FIXEDGL_HEADLESS", "frames": "FIXEDGL_FRAMES", "output": "FIXEDGL_OUTPUT",
-        "input": "FIXEDGL_INPUT", "clock": "FIXEDGL_CLOCK"}
+        "input": "FIXEDGL_INPUT", "clock": "FIXEDGL_CLOCK",
+        "progress": "FIXEDGL_PROGRESS", "first": "FIXEDGL_FIRST_FRAME"}
 _overrides = {}
 
 
@@ -24,9 +25,11 @@ def notice(text: str) -> None:
 
 def configure(**settings: bool | int | float | str | None) -> None:
     """Override FIXEDGL_* variables in this process: headless, frames, output, input,
-    clock ('virtual' or 'real'), idle_ms. A value of None goes back to the variable;
+    clock ('virtual' or 'real'), progress (0: no progress line), first (the first frame
+    saved; those before it are drawn, not saved), idle_ms, progress_after (seconds of a
+    run before its progress line shows). A value of None goes back to the variable;
     no arguments drop every override."""
-    unknown = set(settings) - set(_ENV) - {"idle_ms"}
+    unknown = set(settings) - set(_ENV) - {"idle_ms", "progress_after"}
     if unknown:
         raise TypeError(f"configure() got unknown settings {sorted(unknown)}")
     if not settings:

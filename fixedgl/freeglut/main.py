@@ -11,7 +11,7 @@ from .. import window as glfw_window
 from ..errors import Error
 from ..events import K
 from .callbacks import Callbacks
-from .frames import Frames, Output
+from .frames import Frames, Output, Progress, notebook_display, run_progress_text
 from .init import GlutState, configure, notice, setting
 from .input import Script, parse_script
 from .window import Window, Windows
@@ -64,6 +64,18 @@ def _frame_limit():
     return limit
 
 
+def _first_frame():
+    """FIXEDGL_FIRST_FRAME as a number (0 when unset)."""
+    first = setting("first")
+    try:
+        n = 0 if first is None else int(first)
+        if n < 0:
+            raise ValueError
+    except ValueError:
+        raise Error(f"FIXEDGL_FIRST_FRAME={first!r}: use a frame number (0 or more)") from None
+    return n
+
+
 def _sleep(seconds):
     time.sleep(seconds or 0)
 
@@ -101,6 +113,8 @@ class Loop:
         self.passes = self.last_frame_pass = 0
         self.default_limit = False  # the frame limit is DEFAULT_FRAMES (no FIXEDGL_FRAMES)
         self.platform = None        # fixedgl.window in window mode
+        self.progress = None        # the headless run's progress line
+        self.inline = None          # IPython's display, in a Jupyter kernel
 
     # -- windows and timers -----------------------------------------------------
 
@@ -154,8 +168,12 @@ class Loop:
         self.windows.set_current(win)
         win.cb["display"]()
         self.last_frame_ms, self.last_frame_pass = self.state.clock.now(), self.passes
-        if self._frames().add(win.ctx):
+        frames = self._frames()
+        if frames.add(win.ctx, self.last_frame_ms):
             self.stop("frames")
+        if self.progress is not None:
+            self.progress.update(lambda: run_progress_text(frames.count, self.last_frame_ms,
+                                                           self.progress.elapsed()))
         if previous is not None and previous is not win and not previous.closing:
             self.windows.set_current(previous)
 
@@ -168,7 +186,11 @@ class Loop:
             self.default_limit = limit is None and self.state.headless
             if self.default_limit:
                 limit = DEFAULT_FRAMES
-            self.output.start(setting("output"), limit)
+            self.inline = notebook_display() if self.state.headless else None
+            self.output.start(setting("output"), limit, _first_frame(), keep_last=self.inline is not None,
+                              keep_all=self.inline is not None and not self.default_limit)
+            if self.state.headless:
+                self.progress = Progress()
             if setting("input"):
                 self.script.add(parse_script(setting("input")))
         return self.output.frames
@@ -251,10 +273,15 @@ class Loop:
         finally:
             self.running = False
             reason, action = self.stop_reason, self.state.action_on_close
-            limit = self.output.frames.limit if self.output.frames else None
-            default = self.default_limit
+            frames = self.output.frames
+            limit = frames.limit if frames else None
+            default, inline, progress = self.default_limit, self.inline, self.progress
+            if progress is not None and frames is not None:
+                progress.close(lambda: run_progress_text(frames.count, self.last_frame_ms, progress.elapsed()))
             self.deinit()
         _end_notice(reason, limit, default)
+        if inline is not None and frames is not None and frames.shown() is not None:
+            inline(frames.shown())
         if reason in ("leave", "closed") and action == K.ACTION_EXIT:
             raise SystemExit(0)
 
