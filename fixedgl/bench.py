@@ -298,6 +298,44 @@ def texfloor(gl, frame, n=120):
     gl.glDisable(gl.GL_TEXTURE_2D)
 
 
+def animated(gl, frame):
+    """The course-style animated program of demos/animated.py as a scene: a GL_LINES grid
+    floor unlit, a lit colour-material teapot turning 5 degrees a frame."""
+    gl.glClearColor(0.9, 0.95, 1.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glColorMaterial(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
+    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 40.0)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_NORMALIZE)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.gluPerspective(45.0, 1.0, 1.0, 200.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.gluLookAt(0.0, 6.0, 20.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (10.0, 20.0, 10.0, 1.0))
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glColor3f(0.3, 0.3, 0.3)
+    gl.glBegin(gl.GL_LINES)
+    for i in range(-20, 21, 2):
+        gl.glVertex3f(-20.0, 0.0, float(i))
+        gl.glVertex3f(20.0, 0.0, float(i))
+        gl.glVertex3f(float(i), 0.0, -20.0)
+        gl.glVertex3f(float(i), 0.0, 20.0)
+    gl.glEnd()
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glPushMatrix()
+    gl.glTranslatef(0.0, 1.5, 0.0)
+    gl.glRotatef((5.0 * frame) % 360.0, 0.0, 1.0, 0.0)
+    gl.glColor3f(0.9, 0.5, 0.1)
+    gl.glutSolidTeapot(2.0)
+    gl.glPopMatrix()
+
+
 # name -> (scene, needs GLUT, lit)
 SCENES = {
     "floor": (floor, False, False),
@@ -312,6 +350,7 @@ SCENES = {
     "smallbatches": (smallbatches, False, False),
     "smallbatches100k": (smallbatches100k, False, False),
     "stripfan": (stripfan, False, False),
+    "animated": (animated, True, True),
 }
 
 _IDENT = (1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0)
@@ -516,7 +555,15 @@ def main(argv=None):
                     help="run both with error checking off (OpenGL.ERROR_CHECKING / fixedgl.ERROR_CHECKING)")
     ap.add_argument("--calls", action="store_true",
                     help="only the per-call table (microseconds per call, both backends, one run)")
+    ap.add_argument("--report", metavar="DIR", default=None,
+                    help="write the speed-against-error report (report.md, report.csv, charts) into DIR")
+    ap.add_argument("--quick", action="store_true", help="with --report: a short run (fewer frames, smaller sizes)")
+    ap.add_argument("--max-vertices", type=float, default=None, help="with --report: the largest vertex count")
+    ap.add_argument("--max-calls", type=float, default=None, help="with --report: the largest draw-call count")
     a = ap.parse_args(argv)
+    if a.report:
+        from .report import main_report
+        return main_report(a)
     if a.calls:
         return _main_calls(a)
     checking = not a.no_error_checking
@@ -536,10 +583,15 @@ def main(argv=None):
         glut_names = []
     egl_names = [n for n in names if not SCENES[n][1]]
 
+    from .freeglut.frames import Progress
+    progress = Progress(after=0.0)
+    progress.update(f"bench: PyOpenGL, {len(egl_names)} scenes on EGL")
     ref = run_pyopengl("egl", egl_names, a.frames, a.size, checking)
     if glut_names:
+        progress.update(f"bench: PyOpenGL, {len(glut_names)} scenes in freeglut")
         ref.update({k: v for k, v in run_pyopengl("glut", glut_names, a.frames, a.size, checking).items()
                     if not k.startswith("_")})
+    progress.update(f"bench: fixedgl, {len(names)} scenes")
     ours = run_fixedgl(names, a.frames, a.size, checking)
     lit = [n for n in names if SCENES[n][2]]
     generic = {}
@@ -551,6 +603,7 @@ def main(argv=None):
             ours[n] = min(ours[n], again[n])
             generic[n] = min(generic[n], more[n])
 
+    progress.close()
     print(f"PyOpenGL on {ref['_renderer']}; fixedgl on {ours['_renderer']}; {a.size[0]}x{a.size[1]}, "
           f"median of {a.frames} frames, error checking {'on' if checking else 'off'}")
     print(f"{'scene':10} {'PyOpenGL ms':>12} {'fixedgl ms':>11} {'speed-up':>9}   {'all 8 lights ms':>15} {'gain':>5}")

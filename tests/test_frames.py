@@ -297,3 +297,33 @@ def test_contact_sheet_tiles_equal_the_frames(rendered, tmp_path):
         assert np.array_equal(sheet[y0:y1, x0:x1], frame)
         label = sheet[y1:y1 + render.LABEL_H, x0:x1]
         assert (label > 128).any()          # the frame number is written under the tile
+
+
+# ---- the speed-against-error report -------------------------------------------------------
+
+def test_report_quick_writes_the_fields(tmp_path):
+    """`python -m fixedgl.bench --report DIR --quick` (tiny sizes): the files and their
+    fields, not the speeds."""
+    pytest.importorskip("OpenGL")
+    out = tmp_path / "rep"
+    cmd = [sys.executable, "-m", "fixedgl.bench", "--report", str(out), "--quick", "--frames", "1",
+           "--size", "64x64", "--max-vertices", "1e3", "--max-calls", "10",
+           "--scene", "floor", "--scene", "lights1", "--scene", "animated"]
+    r = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, timeout=600)
+    assert r.returncode == 0, r.stderr
+    md = (out / "report.md").read_text()
+    for field in ("machine:", "renderer:", "versions:", "PyOpenGL", "floor ms", "fixedgl / floor",
+                  "worst level", "within 1 level", "## Scaling", "draw calls", "jobs"):
+        assert field in md
+    import csv
+    rows = list(csv.DictReader(open(out / "report.csv")))
+    assert set(rows[0]) == {"section", "name", "option", "backend", "x", "frame_ms", "worst_level", "within_1_share"}
+    scenes = {(r["name"], r["backend"]) for r in rows if r["section"] == "scene"}
+    assert {("floor", "fixedgl"), ("floor", "PyOpenGL"), ("floor", "floor"), ("lights1", "fixedgl")} <= scenes
+    fl = next(r for r in rows if r["section"] == "scene" and r["name"] == "floor" and r["backend"] == "fixedgl")
+    assert fl["worst_level"] != "" and 0.0 <= float(fl["within_1_share"]) <= 1.0
+    assert {r["backend"] for r in rows if r["section"] == "scaling vertices"} == {"fixedgl", "PyOpenGL", "floor"}
+    assert {r["x"] for r in rows if r["section"] == "scaling calls"} == {"1", "10"}
+    assert {r["option"] for r in rows if r["section"] == "jobs"} == {"1 jobs", "2 jobs", "4 jobs"}
+    for png in ("speed_vs_error.png", "scaling.png"):
+        assert Image.open(out / png).format == "PNG"
