@@ -453,9 +453,9 @@ def chart(path, title, xlabel, ylabel, series, logx=True, logy=False, lines=Fals
         dr.line([L - 5, Y, L, Y], fill="black")
         dr.line([L, Y, W - R, Y], fill=(230, 230, 230))
         dr.text((8, Y - 6), f"{v:.3g}", fill="black")
-    dr.text((L, 12), title, fill="black")
+    dr.text((L, 4), title, fill="black")
     dr.text(((W - R + L) // 2 - 60, H - 24), xlabel, fill="black")
-    dr.text((8, T - 28), ylabel, fill="black")
+    dr.text((8, T - 18), ylabel, fill="black")
     for i, (label, s) in enumerate(series.items()):
         color = COLORS.get(label.split(" (")[0], ((i * 67) % 255, (i * 131) % 255, (i * 29) % 255))
         good = [(x, y, t) for x, y, t in s if x and x > 0 and y is not None and (y > 0 or not logy)]
