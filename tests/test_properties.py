@@ -60,16 +60,24 @@ inner_call = st.sampled_from([None, None, None, ("glLoadIdentity",), ("glShadeMo
 cap = st.sampled_from(["GL_DEPTH_TEST", "GL_CULL_FACE", "GL_SCISSOR_TEST", BAD])
 
 def _no_flat_quad(prim):
-    """False for a quad-strip quad with three collinear corners: fixedgl's pixels differ
-    from Mesa's there when it is clipped (test_degenerate_quad_strip below)."""
+    """False for a quad-strip quad with three collinear corners, or one that is not convex
+    (GL leaves those undefined): fixedgl's pixels differ from Mesa's there when it is
+    clipped (test_degenerate_quad_strip and test_nonconvex_clipped_quad_strip below)."""
     _, mode, verts, _ = prim
     if mode != "GL_QUAD_STRIP":
         return True
     for q in (verts[i:i + 4] for i in range(0, len(verts) - 3, 2)):
+        turns = []
         for a, b, c in ((0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)):
             (x0, y0, _), (x1, y1, _), (x2, y2, _) = q[a], q[b], q[c]
             if (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0) == 0:
                 return False
+        outline = [q[0], q[1], q[3], q[2]]          # a strip's quad is v0 v1 v3 v2
+        for k in range(4):
+            (x0, y0, _), (x1, y1, _), (x2, y2, _) = outline[k], outline[(k + 1) % 4], outline[(k + 2) % 4]
+            turns.append((x1 - x0) * (y2 - y1) - (y1 - y0) * (x2 - x1) > 0)
+        if len(set(turns)) > 1:
+            return False
     return True
 
 
@@ -234,6 +242,34 @@ def test_clipped_quads_split_as_mesa(reference):
                           "(608 or 1216 differ); not understood yet", strict=True)
 def test_degenerate_quad_strip(reference):
     compare(reference, degenerate_quad_scene, mode="GL_QUAD_STRIP")
+
+
+def nonconvex_quad_strip_scene(gl):
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glShadeModel(gl.GL_SMOOTH)
+    gl.glBegin(gl.GL_QUAD_STRIP)
+    for c, v in zip([(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 0)],
+                    [(0.0, 0.0, 0.0), (0.0, -1.0, 0.0), (1.25, 0.0, 0.0), (0.5, 0.5, 0.0)]):
+        gl.glColor3f(*c)
+        gl.glVertex3f(*v)
+    gl.glEnd()
+
+
+@pytest.mark.xfail(reason="found by test_primitive_sequences: a self-intersecting quad-strip quad "
+                          "that needs clipping is split along v1-v2 by fixedgl and along v0-v3 "
+                          "by Mesa (320 pixels differ); convex clipped strips match", strict=True)
+def test_nonconvex_clipped_quad_strip(reference):
+    compare(reference, nonconvex_quad_strip_scene)
+
+
+@pytest.mark.xfail(reason="found by test_primitive_sequences: a wide point, an empty line strip, "
+                          "then a line strip starting with a zero-length segment at the point "
+                          "(5 pixels differ by up to 229); not understood yet", strict=True)
+def test_point_then_degenerate_line_strip(reference):
+    check(reference, [("glShadeModel", "GL_FLAT"), ("glPointSize", 3.0),
+                      ("prim", "GL_POINTS", [(0.0, 0.0, 0.0)], None), ("prim", "GL_LINE_STRIP", [], None),
+                      ("prim", "GL_LINE_STRIP", [(0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.875, 0.0)], None)])
+
 
 
 def viewport_edge_points_scene(gl, psize):
