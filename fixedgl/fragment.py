@@ -56,6 +56,7 @@ class FragmentKey(NamedTuple):
     fog: int = 0                # GL_LINEAR / GL_EXP / GL_EXP2 when GL_FOG is on
     fog_coord: bool = False     # GL_FOG_COORD_SRC is GL_FOG_COORD
     fog_distance: int = 0       # 0 |z_eye|, 1 radial, 2 signed z_eye (NV_fog_distance)
+    smooth: int = 0             # smooth.py: 1 smooth lines, 2 smooth points drawn as quads
 
 
 class Fragment:
@@ -420,8 +421,9 @@ _POINT, _LINE, _FILL = GL["GL_POINT"], GL["GL_LINE"], GL["GL_FILL"]
 # What fixedgl does not draw yet, by what it affects: (capability, rasterized as, feature).
 # (GL_POLYGON_SMOOTH is not here: llvmpipe draws the same pixels with it on or off.)
 _NOT_DRAWN = [
-    (GL["GL_POINT_SMOOTH"], "points", "smooth points (GL_POINT_SMOOTH)"),
-    (GL["GL_LINE_SMOOTH"], "lines", "smooth lines (GL_LINE_SMOOTH)"),
+    # smooth lines are drawn (smooth.py), but not yet those of GL_LINE polygons: where their
+    # edges overlap under the depth test and blending, pixels differ from Mesa's
+    (GL["GL_LINE_SMOOTH"], "polygon lines", "smooth lines of GL_LINE polygons (GL_LINE_SMOOTH)"),
     (GL["GL_LINE_STIPPLE"], "lines", "line stipple (GL_LINE_STIPPLE)"),
     (GL["GL_POLYGON_STIPPLE"], "fill", "polygon stipple (GL_POLYGON_STIPPLE)"),
     (GL["GL_POLYGON_OFFSET_LINE"], "polygon lines", "polygon offset of GL_LINE polygons (GL_POLYGON_OFFSET_LINE)"),

@@ -13,6 +13,7 @@ import numpy as np
 from . import batch
 from . import fastmat as _fm
 from . import fragment
+from . import smooth as _smooth
 from .enums import GL
 from .programs import POINT_MARGIN, Programs, make_key
 
@@ -333,20 +334,30 @@ class Renderer:
             else:
                 split = False
             points = cls == 0
+            sm = _smooth.kind(state, cls) if cls < 2 else 0
+            if sm:
+                self._draw_smooth(state, geo, geo.indices(i, False, False), mvp, uniform_color, sm)
+                continue
             if points not in programs:
                 programs[points] = self.program(state, mvp, uniform_color, points, geo.vm)
             prog, key = programs[points]
             self._draw_indices(geo, prog, key, ("s", i, split), geo.indices(i, v13, split), cls)
 
-    def program(self, state, mvp, uniform_color, points, vertex_material=0):
-        """The program for the state, with its uniforms set."""
+    def program(self, state, mvp, uniform_color, points, vertex_material=0, smooth=0):
+        """The program for the state, with its uniforms set (smooth: the smooth.py
+        term, for lines or points drawn as quads)."""
         key = make_key(state, uniform_color, points, vertex_material)
+        if smooth:
+            frag = key.fragment or fragment.FragmentKey()
+            key = key._replace(points=False, fragment=frag._replace(smooth=smooth))
         prog = self.programs.get(key)
         if self._written.get(id(prog)) is not mvp:     # the same MVP as this program's last draw
             prog["u_mvp"].write(mvp.data)
             self._written[id(prog)] = mvp
         if uniform_color and "u_color" in prog:     # unused (optimized out) when lighting ignores it
             prog["u_color"].value = tuple(state.color)
+        if smooth:
+            prog["u_viewport"].value = tuple(float(v) for v in self.flipped(state.viewport))
         if points:
             x, y, w, h = state.viewport
             m = POINT_MARGIN
@@ -445,6 +456,11 @@ class Renderer:
             else:
                 order = [0, 1, 2]
                 idx = t[f]
+            sm = _smooth.kind(state, 1 if mode == GL["GL_LINE"] else 0)
+            if sm:
+                prov = np.repeat(t[:, 2:3], 3, 1)[f[:, order]] if flat else None
+                self._draw_smooth(state, geo, idx, mvp, uniform_color, sm, back=side, prov=prov)
+                continue
             if not flat:
                 self._draw_indices(geo, prog, key, None, idx, 1 if mode == GL["GL_LINE"] else 0, back=side)
                 continue
@@ -461,3 +477,39 @@ class Renderer:
             finally:
                 copy.release()
         self._cap(GL["GL_CULL_FACE"], state.caps[GL["GL_CULL_FACE"]])
+
+    def _draw_smooth(self, state, geo, idx, mvp, uniform_color, sm, back=False, prov=None):
+        """Smooth lines or points as Mesa's draw module draws them: quads (smooth.py).
+        prov: per primitive, the vertex whose attributes it takes (GL_FLAT polygon modes)."""
+        flat = state.shade_model == GL["GL_FLAT"]
+        verts, attr_verts, off, aa, tri_idx = _smooth.expand(self, state, geo, idx, mvp, sm, flat, prov)
+        if not len(tri_idx):
+            return
+        prog, key = self.program(state, mvp, uniform_color, False, geo.vm, smooth=sm)
+        pos, attrs = geo.pos[verts], geo.attrs[attr_verts]
+        cols = {"a_pos": pos, "a_aa_off": off, "a_aa": aa}
+        cols.update({n: attrs[:, sl] for n, sl in _COLUMNS.items()})
+        bufs, content = [], []
+        for name in ("a_pos", "a_color", "a_normal", "a_tex", "a_aa_off", "a_aa"):
+            if name in prog:
+                data = np.ascontiguousarray(cols[name], np.float32)
+                b = self.ctx.buffer(data.tobytes())
+                bufs.append(b)
+                content.append((b, f"{data.shape[1]}f", name))
+        ibo = self.ctx.buffer(np.ascontiguousarray(tri_idx, np.uint32).tobytes())
+        vao = self.ctx.vertex_array(prog, content, index_buffer=ibo, index_element_size=4)
+        if "u_back" in prog:
+            prog["u_back"].value = back
+        gl = self.gl
+        gl.Disable(GL["GL_CULL_FACE"])
+        gl.Disable(GL["GL_POLYGON_OFFSET_FILL"])
+        try:
+            vao.render(self._MODES[2])
+            self.draws += 1
+        finally:
+            self._cap(GL["GL_CULL_FACE"], state.caps[GL["GL_CULL_FACE"]])
+            self._cap(GL["GL_POLYGON_OFFSET_FILL"], state.caps[GL["GL_POLYGON_OFFSET_FILL"]])
+            vao.release()
+            ibo.release()
+            for b in bufs:
+                b.release()

@@ -15,9 +15,23 @@ uniform float u_fog_coord;  // the current glFogCoord
 uniform vec4 u_mv_rows[4];  // modelview rows: the eye position, as Mesa's DP4s
 #endif
 #endif
+#ifdef SMOOTH
+uniform vec4 u_viewport;    // as stored (y down): smooth.py's quads are built in that window space
+in vec2 a_aa_off;           // the corner's offset from its vertex, in pixels
+in vec4 a_aa;               // Mesa's coverage varying
+out vec4 v_aa;
+#endif
 //--- vert_clip
     // gl_ClipDistance[i] = dot(plane_i, clip position), for each enabled plane
 CLIP_DISTANCES
+//--- vert_smooth
+    {   // the window position as llvmpipe computes it (y down), moved to the quad's corner
+        vec2 aa_half = 0.5 * u_viewport.zw;
+        vec2 aa_win = gl_Position.xy * (1.0 / gl_Position.w) * vec2(aa_half.x, -aa_half.y)
+                      + (u_viewport.xy + aa_half) + a_aa_off;
+        gl_Position.xy = (aa_win - (u_viewport.xy + aa_half)) / vec2(aa_half.x, -aa_half.y) * gl_Position.w;
+        v_aa = a_aa;
+    }
 //--- vert_fog
 #ifdef FOG_COORD_SRC
     v_fog = abs(u_fog_coord);
@@ -36,6 +50,9 @@ in float v_fog;
 uniform vec4 u_fog;         // -1/(end-start), end/(end-start), density/ln 2, density/sqrt(ln 2)
 uniform vec4 u_fog_color;
 #endif
+#ifdef SMOOTH
+in vec4 v_aa;
+#endif
 #ifdef ALPHA_FUNC
 uniform float u_alpha_ref;  // times 255, rounded: compared with the 8-bit alpha
 #endif
@@ -52,6 +69,17 @@ uniform float u_alpha_ref;  // times 255, rounded: compared with the 8-bit alpha
     float fog_f = clamp(exp2(-(fog_t * fog_t)), 0.0, 1.0);
 #endif
     c.rgb = mix(u_fog_color.rgb, c.rgb, fog_f);
+#endif
+#ifdef SMOOTH
+#if SMOOTH == 1
+    // Mesa's aaline lowering: the coverage across times the coverage along
+    c.a = c.a * (clamp(v_aa.y - abs(v_aa.x), 0.0, 1.0) * min(clamp(v_aa.w - abs(v_aa.z), 0.0, 1.0), v_aa.w * 2.0 - 1.0));
+#elif SMOOTH == 2
+    // Mesa's aapoint lowering: the squared distance in the unit square
+    float aa_d = v_aa.x * v_aa.x + v_aa.y * v_aa.y;
+    if (v_aa.w < aa_d) discard;
+    c.a = c.a * (v_aa.z >= aa_d ? (1.0 / (v_aa.w - v_aa.z)) * (v_aa.w - aa_d) : v_aa.w);
+#endif
 #endif
 #ifdef ALPHA_FUNC
     if (!(ALPHA_FUNC)) discard;

@@ -1,0 +1,157 @@
+"""Smooth lines and points against Mesa (fixedgl/smooth.py): llvmpipe draws them as
+Mesa's draw module does, as quads with a coverage factor on alpha (draw_pipe_aaline.c,
+draw_pipe_aapoint.c); with GL_BLEND off the quad's colour is written whole.
+"""
+import math
+
+import pytest
+
+import fixedgl
+from fixedgl import context
+from tests.harness import compare, perspective_view
+from tests.test_lighting import sphere
+
+
+def ortho(gl, blend):
+    gl.glClearColor(0.1, 0.2, 0.3, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(-1, 1, -1, 1, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    if blend:
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+
+
+def smooth_lines_scene(gl, width=1.0, blend=True, alpha=1.0, flat=False, short=False):
+    """A fan of lines at every angle, a strip and a loop, one shorter than a pixel."""
+    ortho(gl, blend)
+    gl.glEnable(gl.GL_LINE_SMOOTH)
+    gl.glLineWidth(width)
+    if flat:
+        gl.glShadeModel(gl.GL_FLAT)
+    gl.glBegin(gl.GL_LINES)
+    for i in range(24):
+        a = i * 0.26
+        gl.glColor4f(1.0, 0.8, 0.2, alpha)
+        gl.glVertex2f(0.05 * math.cos(a), 0.05 * math.sin(a))
+        gl.glColor4f(0.2, 0.9, 1.0, alpha)
+        gl.glVertex2f(0.9 * math.cos(a), 0.9 * math.sin(a))
+    if short:
+        gl.glVertex2f(0.93, -0.93)
+        gl.glVertex2f(0.934, -0.931)
+    gl.glEnd()
+    gl.glBegin(gl.GL_LINE_STRIP)
+    gl.glColor4f(1, 1, 1, alpha)
+    for i in range(5):
+        gl.glVertex2f(-0.95 + 0.3 * i, -0.95 + 0.07 * i * i)
+    gl.glEnd()
+    gl.glBegin(gl.GL_LINE_LOOP)
+    gl.glColor4f(1, 0.3, 0.6, alpha)
+    for v in ((0.5, 0.6), (0.9, 0.62), (0.7, 0.95)):
+        gl.glVertex2f(*v)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("width", [1.0, 1.5, 3.0, 0.5])
+@pytest.mark.parametrize("blend", [True, False])
+def test_smooth_lines(reference, width, blend):
+    compare(reference, smooth_lines_scene, width=width, blend=blend)
+
+
+@pytest.mark.xfail(reason="a line shorter than a pixel: one pixel of its quad differs from Mesa's "
+                   "by up to 12 levels (coverage along the line scaled by min(.., length) as "
+                   "Mesa's aaline lowering; the remaining difference is not found yet)", strict=True)
+def test_smooth_line_shorter_than_a_pixel(reference):
+    compare(reference, smooth_lines_scene, short=True)
+
+
+@pytest.mark.parametrize("flat", [False, True])
+def test_smooth_lines_translucent(reference, flat):
+    compare(reference, smooth_lines_scene, width=2.0, alpha=0.6, flat=flat)
+
+
+def smooth_points_scene(gl, psize=4.0, blend=True, alpha=1.0):
+    ortho(gl, blend)
+    gl.glEnable(gl.GL_POINT_SMOOTH)
+    gl.glPointSize(psize)
+    gl.glBegin(gl.GL_POINTS)
+    for i in range(40):
+        gl.glColor4f(1.0, 0.5 + i / 80, 0.2, alpha)
+        gl.glVertex2f(-0.9 + 0.045 * i, -0.8 + 0.037 * i + 0.013 * (i % 3))
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("psize", [1.0, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0])
+def test_smooth_points(reference, psize):
+    compare(reference, smooth_points_scene, psize=psize, alpha=0.7)
+
+
+@pytest.mark.parametrize("blend", [True, False])
+def test_smooth_points_opaque(reference, blend):
+    compare(reference, smooth_points_scene, psize=5.0, blend=blend)
+
+
+def grid_scene(gl, mode="lines", width=1.0, flat=False, lit=False):
+    """A smooth grid in perspective under the depth test, or a sphere's vertices as
+    smooth points (glPolygonMode GL_POINT)."""
+    perspective_view(gl, (1.0, 2.0, 4.0), 40.0, 20.0, (0.1, 0.2, 0.3))
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glEnable(gl.GL_LINE_SMOOTH)
+    gl.glEnable(gl.GL_POINT_SMOOTH)
+    gl.glLineWidth(width)
+    gl.glPointSize(3.0)
+    if flat:
+        gl.glShadeModel(gl.GL_FLAT)
+    if lit:
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+    if mode == "points":
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_POINT)
+        gl.glColor3f(0.9, 0.6, 0.3)
+        sphere(gl, 1.0, 12, 8)
+        return
+    gl.glBegin(gl.GL_LINES)
+    for i in range(-5, 6):
+        gl.glColor3f(1, 0.5 + i / 12, 0.2)
+        gl.glVertex3f(i * 0.2, 0, -1.0)
+        gl.glColor3f(0.2, 0.5, 1)
+        gl.glVertex3f(i * 0.2, 0, 1.0)
+        gl.glVertex3f(-1.0, 0, i * 0.2)
+        gl.glColor3f(1, 1, 1)
+        gl.glVertex3f(1.0, 0, i * 0.2)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("kw", [{}, {"width": 2.0}, {"flat": True}, {"mode": "points"},
+                                {"mode": "points", "flat": True, "lit": True}],
+                         ids=["lines", "wide", "flat", "points", "points-flat-lit"])
+def test_smooth_in_perspective(reference, kw):
+    compare(reference, grid_scene, **kw)
+
+
+def test_smooth_lines_not_drawn_raise():
+    """Smooth lines that Mesa clips, and smooth GL_LINE polygons, raise naming what."""
+    from fixedgl import GL as F
+    ctx = context.create_headless(16, 16)
+    try:
+        F.glEnable(F.GL_LINE_SMOOTH)
+        F.glBegin(F.GL_LINES)
+        F.glVertex2f(0, 0)
+        F.glVertex2f(3, 0)
+        F.glEnd()
+        with pytest.raises(fixedgl.Error, match="GL_LINE_SMOOTH"):
+            F.glFinish()
+        F.glPolygonMode(F.GL_FRONT_AND_BACK, F.GL_LINE)
+        F.glBegin(F.GL_TRIANGLES)
+        for v in ((0, 0), (0.5, 0), (0, 0.5)):
+            F.glVertex2f(*v)
+        F.glEnd()
+        with pytest.raises(fixedgl.Error, match="GL_LINE_SMOOTH"):
+            F.glFinish()
+    finally:
+        ctx.release()
