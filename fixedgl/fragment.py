@@ -57,6 +57,7 @@ class FragmentKey(NamedTuple):
     fog_coord: bool = False     # GL_FOG_COORD_SRC is GL_FOG_COORD
     fog_distance: int = 0       # 0 |z_eye|, 1 radial, 2 signed z_eye (NV_fog_distance)
     smooth: int = 0             # smooth.py: 1 smooth lines, 2 smooth points drawn as quads
+    line_stipple: bool = False  # stipple.py: lines drawn with per-line stipple attributes
 
 
 class Fragment:
@@ -273,6 +274,8 @@ class Fragment:
                 prog["u_fog_color"].value = self.fog_color
             if "u_fog_coord" in prog:
                 prog["u_fog_coord"].value = self.fog_coord
+        if key.line_stipple and "u_stipple" in prog:
+            prog["u_stipple"].value = self.line_stipple
         if key.fog and "u_mv_rows" in prog:
             u = prog["u_mv_rows"]
             u.write(np.ascontiguousarray(self.state.modelview[:u.array_length], f32).tobytes())
@@ -424,7 +427,7 @@ _NOT_DRAWN = [
     # smooth lines are drawn (smooth.py), but not yet those of GL_LINE polygons: where their
     # edges overlap under the depth test and blending, pixels differ from Mesa's
     (GL["GL_LINE_SMOOTH"], "polygon lines", "smooth lines of GL_LINE polygons (GL_LINE_SMOOTH)"),
-    (GL["GL_LINE_STIPPLE"], "lines", "line stipple (GL_LINE_STIPPLE)"),
+    (GL["GL_LINE_STIPPLE"], "polygon lines", "line stipple of GL_LINE polygons (GL_LINE_STIPPLE)"),
     (GL["GL_POLYGON_STIPPLE"], "fill", "polygon stipple (GL_POLYGON_STIPPLE)"),
     (GL["GL_POLYGON_OFFSET_LINE"], "polygon lines", "polygon offset of GL_LINE polygons (GL_POLYGON_OFFSET_LINE)"),
     (GL["GL_POLYGON_OFFSET_POINT"], "polygon points", "polygon offset of GL_POINT polygons (GL_POLYGON_OFFSET_POINT)"),
@@ -436,6 +439,9 @@ def check_drawable(state, classes, modes):
     not draw (nothing is accepted silently). classes: drawing classes (0 points, 1 lines,
     2 triangles); modes: the (front, back) polygon modes as rasterized."""
     caps = state.caps
+    if caps[GL["GL_LINE_STIPPLE"]] and caps[GL["GL_LINE_SMOOTH"]] and classes & {1, 2}:
+        raise Error("fixedgl does not draw smooth stippled lines (GL_LINE_SMOOTH with GL_LINE_STIPPLE) "
+                    "yet; glDisable one of them to draw")
     if not any(caps[c] for c, _, _ in _NOT_DRAWN):
         return
     kinds = set()

@@ -173,6 +173,9 @@ def fragment_glsl(key: Optional[fr.FragmentKey]):
         # llvmpipe tests alpha in the colour buffer's precision: both sides as 8-bit values
         d += ["#define ALPHA_VALUE roundEven(clamp(c.a, 0.0, 1.0) * 255.0)",
               "#define ALPHA_FUNC " + _ALPHA_TESTS[key.alpha_func]]
+    if key.line_stipple:
+        d.append("#define LINE_STIPPLE")
+        sections["FRAGMENT_CLIP"] += sec["vert_stipple"]
     if key.smooth:
         d.append("#define SMOOTH %d" % key.smooth)
         sections["FRAGMENT_CLIP"] += sec["vert_smooth"]

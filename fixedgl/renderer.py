@@ -14,6 +14,7 @@ from . import batch
 from . import fastmat as _fm
 from . import fragment
 from . import smooth as _smooth
+from . import stipple as _stipple
 from .enums import GL
 from .programs import POINT_MARGIN, Programs, make_key
 
@@ -334,6 +335,9 @@ class Renderer:
             else:
                 split = False
             points = cls == 0
+            if cls == 1 and state.caps[_stipple.LINE_STIPPLE]:
+                self._draw_stippled(state, geo, groups, geo.indices(i, False, False), mvp, uniform_color)
+                continue
             sm = _smooth.kind(state, cls) if cls < 2 else 0
             if sm:
                 self._draw_smooth(state, geo, geo.indices(i, False, False), mvp, uniform_color, sm)
@@ -343,13 +347,16 @@ class Renderer:
             prog, key = programs[points]
             self._draw_indices(geo, prog, key, ("s", i, split), geo.indices(i, v13, split), cls)
 
-    def program(self, state, mvp, uniform_color, points, vertex_material=0, smooth=0):
+    def program(self, state, mvp, uniform_color, points, vertex_material=0, smooth=0, stipple=False):
         """The program for the state, with its uniforms set (smooth: the smooth.py
         term, for lines or points drawn as quads)."""
         key = make_key(state, uniform_color, points, vertex_material)
         if smooth:
             frag = key.fragment or fragment.FragmentKey()
             key = key._replace(points=False, fragment=frag._replace(smooth=smooth))
+        if stipple:
+            frag = key.fragment or fragment.FragmentKey()
+            key = key._replace(fragment=frag._replace(line_stipple=True))
         prog = self.programs.get(key)
         if self._written.get(id(prog)) is not mvp:     # the same MVP as this program's last draw
             prog["u_mvp"].write(mvp.data)
@@ -487,16 +494,31 @@ class Renderer:
             return
         prog, key = self.program(state, mvp, uniform_color, False, geo.vm, smooth=sm)
         pos, attrs = geo.pos[verts], geo.attrs[attr_verts]
-        cols = {"a_pos": pos, "a_aa_off": off, "a_aa": aa}
+        self._draw_copies(state, prog, back, {"a_pos": pos, "a_aa_off": off, "a_aa": aa}, attrs, tri_idx, 2)
+
+    def _draw_stippled(self, state, geo, groups, idx, mvp, uniform_color):
+        """Stippled lines (stipple.py): copies of each line's two vertices carrying its
+        stipple numbers, the pattern tested per fragment."""
+        verts, data, data2 = _stipple.expand(self, state, geo, groups, idx, mvp)
+        if not len(verts):
+            return
+        prog, key = self.program(state, mvp, uniform_color, False, geo.vm, stipple=True)
+        self._draw_copies(state, prog, False, {"a_pos": geo.pos[verts], "a_stipple": data, "a_stipple2": data2},
+                          geo.attrs[verts], np.arange(len(verts)), 1)
+
+    def _draw_copies(self, state, prog, back, extra, attrs, idx, cls):
+        """Draw vertex copies once: positions and extra attributes by name, the batch
+        attributes `attrs`, elements `idx` of drawing class cls, cull and fill offset off."""
+        cols = dict(extra)
         cols.update({n: attrs[:, sl] for n, sl in _COLUMNS.items()})
         bufs, content = [], []
-        for name in ("a_pos", "a_color", "a_normal", "a_tex", "a_aa_off", "a_aa"):
-            if name in prog:
+        for name in ("a_pos", "a_color", "a_normal", "a_tex", "a_aa_off", "a_aa", "a_stipple", "a_stipple2"):
+            if name in prog and name in cols:
                 data = np.ascontiguousarray(cols[name], np.float32)
                 b = self.ctx.buffer(data.tobytes())
                 bufs.append(b)
                 content.append((b, f"{data.shape[1]}f", name))
-        ibo = self.ctx.buffer(np.ascontiguousarray(tri_idx, np.uint32).tobytes())
+        ibo = self.ctx.buffer(np.ascontiguousarray(idx, np.uint32).tobytes())
         vao = self.ctx.vertex_array(prog, content, index_buffer=ibo, index_element_size=4)
         if "u_back" in prog:
             prog["u_back"].value = back
@@ -504,7 +526,7 @@ class Renderer:
         gl.Disable(GL["GL_CULL_FACE"])
         gl.Disable(GL["GL_POLYGON_OFFSET_FILL"])
         try:
-            vao.render(self._MODES[2])
+            vao.render(self._MODES[cls])
             self.draws += 1
         finally:
             self._cap(GL["GL_CULL_FACE"], state.caps[GL["GL_CULL_FACE"]])

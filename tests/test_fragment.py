@@ -658,8 +658,7 @@ def test_refused_between_begin_end(reference, name, args):
 
 # ---- not drawn yet: raise, naming the feature ------------------------------------------------
 
-@pytest.mark.parametrize("cap,prim", [("GL_LINE_STIPPLE", "GL_LINE_STRIP"),
-                                      ("GL_POLYGON_STIPPLE", "GL_TRIANGLES")])
+@pytest.mark.parametrize("cap,prim", [("GL_POLYGON_STIPPLE", "GL_TRIANGLES")])
 def test_not_drawn_features_raise(cap, prim):
     from fixedgl import GL as F
     ctx = context.create_headless(16, 16)

@@ -155,3 +155,69 @@ def test_smooth_lines_not_drawn_raise():
             F.glFinish()
     finally:
         ctx.release()
+
+
+# ---- line stipple -------------------------------------------------------------------
+
+def stipple_scene(gl, pattern=0x0F0F, factor=1, pixels=False, width=1.0, flat=False):
+    """Stippled lines in every direction, strips and loops; in pixel coordinates
+    (glOrtho to the window, integer vertices, as course code draws) or not."""
+    gl.glClearColor(0.1, 0.2, 0.3, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    if pixels:
+        gl.glOrtho(0, 128, 0, 128, -1, 1)
+    else:
+        gl.glOrtho(-1, 1, -1, 1, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    if pixels:
+        gl.glTranslatef(64, 64, 0)
+        gl.glScalef(64, 64, 1)
+    if flat:
+        gl.glShadeModel(gl.GL_FLAT)
+    gl.glEnable(gl.GL_LINE_STIPPLE)
+    gl.glLineStipple(factor, pattern)
+    gl.glLineWidth(width)
+
+    def v(x, y):
+        if pixels:
+            gl.glVertex2f(round(x * 64) / 64, round(y * 64) / 64)
+        else:
+            gl.glVertex2f(x, y)
+    gl.glBegin(gl.GL_LINES)
+    for i in range(16):
+        a = i * 0.3927 + 0.05
+        gl.glColor3f(1.0, 0.8, 0.2)
+        v(0.1 * math.cos(a), 0.1 * math.sin(a))
+        gl.glColor3f(0.2, 0.9, 1.0)
+        v(0.6 * math.cos(a), 0.6 * math.sin(a))
+    gl.glEnd()
+    gl.glBegin(gl.GL_LINE_STRIP)
+    gl.glColor3f(1, 1, 1)
+    for i in range(6):
+        v(-0.95 + 0.3 * i, -0.95 + 0.05 * i * i)
+    gl.glEnd()
+    gl.glBegin(gl.GL_LINE_LOOP)
+    gl.glColor3f(1, 0.3, 0.6)
+    for p in ((0.5, 0.6), (0.9, 0.62), (0.7, 0.95), (0.45, 0.8)):
+        v(*p)
+    gl.glEnd()
+    gl.glBegin(gl.GL_LINE_STRIP)
+    gl.glColor3f(0.4, 1, 0.4)
+    for p in ((-0.9, 0.9), (-0.4, 0.9), (-0.4, 0.4), (-0.9, 0.4), (-0.9, 0.85)):
+        v(*p)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("pixels", [False, True], ids=["ndc", "pixels"])
+@pytest.mark.parametrize("pattern,factor", [(0x0F0F, 1), (0xAAAA, 1), (0x00FF, 2), (0x1C47, 3),
+                                            (0x8001, 1), (0xFFFF, 1), (0x3333, 256)])
+def test_line_stipple(reference, pattern, factor, pixels):
+    compare(reference, stipple_scene, pattern=pattern, factor=factor, pixels=pixels)
+
+
+@pytest.mark.parametrize("kw", [{"width": 3.0}, {"flat": True}, {"width": 2.0, "pixels": True}])
+def test_line_stipple_wide_flat(reference, kw):
+    compare(reference, stipple_scene, pattern=0x33FF, factor=2, **kw)
