@@ -57,7 +57,7 @@ class FragmentKey(NamedTuple):
     fog_coord: bool = False     # GL_FOG_COORD_SRC is GL_FOG_COORD
     fog_distance: int = 0       # 0 |z_eye|, 1 radial, 2 signed z_eye (NV_fog_distance)
     smooth: int = 0             # smooth.py: 1 smooth lines, 2 smooth points drawn as quads
-    line_stipple: bool = False  # stipple.py: lines drawn with per-line stipple attributes
+    line_stipple: bool = False  # stipple.py: sub-lines made on the CPU, positions given in window space
 
 
 class Fragment:
@@ -274,8 +274,6 @@ class Fragment:
                 prog["u_fog_color"].value = self.fog_color
             if "u_fog_coord" in prog:
                 prog["u_fog_coord"].value = self.fog_coord
-        if key.line_stipple and "u_stipple" in prog:
-            prog["u_stipple"].value = self.line_stipple
         if key.fog and "u_mv_rows" in prog:
             u = prog["u_mv_rows"]
             u.write(np.ascontiguousarray(self.state.modelview[:u.array_length], f32).tobytes())

@@ -174,8 +174,8 @@ def fragment_glsl(key: Optional[fr.FragmentKey]):
         d += ["#define ALPHA_VALUE roundEven(clamp(c.a, 0.0, 1.0) * 255.0)",
               "#define ALPHA_FUNC " + _ALPHA_TESTS[key.alpha_func]]
     if key.line_stipple:
-        d.append("#define LINE_STIPPLE")
-        sections["FRAGMENT_CLIP"] += sec["vert_stipple"]
+        d.append("#define LINE_STIPPLE_SEGMENTS")
+        sections["FRAGMENT_CLIP"] += sec["vert_stipple_segments"]
     if key.smooth:
         d.append("#define SMOOTH %d" % key.smooth)
         sections["FRAGMENT_CLIP"] += sec["vert_smooth"]

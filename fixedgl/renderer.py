@@ -358,12 +358,12 @@ class Renderer:
             frag = key.fragment or fragment.FragmentKey()
             key = key._replace(fragment=frag._replace(line_stipple=True))
         prog = self.programs.get(key)
-        if self._written.get(id(prog)) is not mvp:     # the same MVP as this program's last draw
+        if self._written.get(id(prog)) is not mvp and "u_mvp" in prog:   # the same MVP as its last draw
             prog["u_mvp"].write(mvp.data)
             self._written[id(prog)] = mvp
         if uniform_color and "u_color" in prog:     # unused (optimized out) when lighting ignores it
             prog["u_color"].value = tuple(state.color)
-        if smooth:
+        if (smooth or stipple) and "u_viewport" in prog:
             prog["u_viewport"].value = tuple(float(v) for v in self.flipped(state.viewport))
         if points:
             x, y, w, h = state.viewport
@@ -497,14 +497,12 @@ class Renderer:
         self._draw_copies(state, prog, back, {"a_pos": pos, "a_aa_off": off, "a_aa": aa}, attrs, tri_idx, 2)
 
     def _draw_stippled(self, state, geo, groups, idx, mvp, uniform_color):
-        """Stippled lines (stipple.py): copies of each line's two vertices carrying its
-        stipple numbers, the pattern tested per fragment."""
-        verts, data, data2 = _stipple.expand(self, state, geo, groups, idx, mvp)
-        if not len(verts):
-            return
+        """Stippled lines: Mesa's sub-lines, made on the CPU (stipple.py)."""
         prog, key = self.program(state, mvp, uniform_color, False, geo.vm, stipple=True)
-        self._draw_copies(state, prog, False, {"a_pos": geo.pos[verts], "a_stipple": data, "a_stipple2": data2},
-                          geo.attrs[verts], np.arange(len(verts)), 1)
+        _stipple.check_linear(key)
+        win, attrs, pos = _stipple.segments(self, state, geo, groups, idx, mvp)
+        if len(win):
+            self._draw_copies(state, prog, False, {"a_pos": pos, "a_win": win}, attrs, np.arange(len(win)), 1)
 
     def _draw_copies(self, state, prog, back, extra, attrs, idx, cls):
         """Draw vertex copies once: positions and extra attributes by name, the batch
@@ -512,7 +510,7 @@ class Renderer:
         cols = dict(extra)
         cols.update({n: attrs[:, sl] for n, sl in _COLUMNS.items()})
         bufs, content = [], []
-        for name in ("a_pos", "a_color", "a_normal", "a_tex", "a_aa_off", "a_aa", "a_stipple", "a_stipple2"):
+        for name in ("a_pos", "a_color", "a_normal", "a_tex", "a_aa_off", "a_aa", "a_win"):
             if name in prog and name in cols:
                 data = np.ascontiguousarray(cols[name], np.float32)
                 b = self.ctx.buffer(data.tobytes())

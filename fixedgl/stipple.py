@@ -7,11 +7,15 @@ step is drawn; runs of drawn steps are emitted as lines from t = start / length 
 i / length (the last to t = 1); then counter += length (a float). The counter is 0 at
 each glBegin, and at each line of GL_LINES.
 
-Here the whole line is drawn and the fragment stage discards what the sub-lines would
-not cover: a pixel belongs to the step whose sub-line exits its diamond, the one
-ending past the pixel's exit edge along the major axis. The per-line numbers (window
-start on the major axis with the direction, int(counter), length) are flat attributes
-of copies of the line's two vertices (a_stipple), computed here in float32 as Mesa.
+Where the vertex stage is linear in its inputs (no lighting, fog or texgen: SEGMENTS),
+the sub-lines are made here as Mesa makes them: their endpoints' window positions and
+attributes interpolated in float32 (screen_interp), the position passed as a_win (window
+x, y, NDC z, 1/w) and drawn by llvmpipe's line rasterizer as Mesa's are, pixel for pixel.
+Otherwise the draw raises: Mesa interpolates the lit (fogged, texgen) outputs linearly
+in window space along the line, which a vertex stage run on interpolated inputs does not
+give (tried: testing the pattern per fragment on the whole line differs from Mesa by up
+to 94 levels in perspective, and by a pixel row where a sub-line's own 1/256 snapping
+moves it).
 """
 import numpy as np
 
@@ -23,7 +27,93 @@ f32 = np.float32
 LINE_STIPPLE = GL["GL_LINE_STIPPLE"]
 
 
-def counters(groups, nlines_check=None):
+def check_linear(key):
+    """Raise unless the program's vertex stage is linear in its inputs."""
+    if key.lighting is not None or (key.fragment is not None and key.fragment.fog) \
+            or any(any(u.texgen) for u in key.texture or ()):
+        raise Error("fixedgl does not draw stippled lines (GL_LINE_STIPPLE) with lighting, fog or "
+                    "texgen on yet (Mesa interpolates their outputs along the line in window space)")
+
+
+def sub_lines(x, y, reset, factor, pattern):
+    """draw_pipe_stipple's sub-lines: (line index, t0, t1) arrays, float32 t."""
+    lines, t0s, t1s = [], [], []
+    counter = f32(0)
+    for k in range(len(x)):
+        if reset[k]:
+            counter = f32(0)
+        x0, x1, y0, y1 = x[k, 0], x[k, 1], y[k, 0], y[k, 1]
+        dx = x0 - x1 if x0 > x1 else x1 - x0
+        dy = y0 - y1 if y0 > y1 else y1 - y0
+        length = max(dx, dy)
+        c = int(counter)
+        state, start = False, 0
+        steps = int(np.ceil(length)) if length > 0 else 0
+        for i in range(steps):
+            on = bool(pattern >> (((c + i) // factor) & 15) & 1)
+            if on != state:
+                if state:
+                    if start != i:
+                        lines.append(k)
+                        t0s.append(f32(start) / length)
+                        t1s.append(f32(i) / length)
+                else:
+                    start = i
+                state = on
+        if state and start < length:
+            lines.append(k)
+            t0s.append(f32(start) / length)
+            t1s.append(f32(1))
+        counter = f32(counter + f32(steps))
+    return np.array(lines, np.int64), np.array(t0s, f32), np.array(t1s, f32)
+
+
+def _lerp(a, b, t):
+    """Mesa's screen_interp, keeping the endpoint where t is 0 or 1 as emit_segment does."""
+    t = t[:, None]
+    with np.errstate(all="ignore"):
+        v = a + t * (b - a)
+    return np.where(t == 0, a, np.where(t == 1, b, v)).astype(f32)
+
+
+def segments(renderer, state, geo, groups, idx, mvp):
+    """The sub-lines' vertices, 2 per sub-line: (a_win (window x, y, NDC z, 1/w),
+    batch attributes interpolated, positions of their lines' first vertices)."""
+    from .renderer import clip_coordinates
+    from . import smooth
+    idx = _check(state, geo, idx, mvp)
+    pos = geo.pos[idx.reshape(-1)]
+    clip = clip_coordinates(pos, mvp.array)
+    x, y = smooth.window(clip, renderer.flipped(state.viewport))
+    with np.errstate(all="ignore"):
+        iw = f32(1) / clip[:, 3]
+        z = clip[:, 2] * iw
+    win = np.stack([x, y, z, iw], 1).astype(f32).reshape(-1, 2, 4)
+    factor, pattern = state.frag.line_stipple
+    k, t0, t1 = sub_lines(x.reshape(-1, 2), y.reshape(-1, 2), counters(groups), factor, pattern)
+    attrs = geo.attrs[idx.reshape(-1)].astype(f32).reshape(-1, 2, geo.attrs.shape[1])
+    attrs[:, :, 0:4] = np.clip(attrs[:, :, 0:4], 0, 1)     # the vertex stage clamps colours
+    wa, wb, aa, ab = win[k, 0], win[k, 1], attrs[k, 0], attrs[k, 1]
+    if state.shade_model == GL["GL_FLAT"]:      # Mesa's flatshade stage comes first
+        aa = ab
+    out_win = np.stack([_lerp(wa, wb, t0), _lerp(wa, wb, t1)], 1).reshape(-1, 4)
+    out_attrs = np.stack([_lerp(aa, ab, t0), _lerp(aa, ab, t1)], 1).reshape(-1, aa.shape[1])
+    return out_win, out_attrs, np.repeat(geo.pos[idx[k, 0]], 2, 0)
+
+
+def _check(state, geo, idx, mvp):
+    from .renderer import outside_clip_volume
+    from . import fragment
+    idx = np.asarray(idx, np.int64).reshape(-1, 2)
+    if outside_clip_volume(geo.pos[idx.reshape(-1)], mvp.array).any() or fragment.enabled_planes(state):
+        raise Error("fixedgl does not draw stippled lines (GL_LINE_STIPPLE) that Mesa clips "
+                    "(a vertex outside the view volume or a user clip plane on)")
+    if geo.vm:
+        raise Error("fixedgl does not draw stippled lines with glMaterial between glBegin/glEnd")
+    return idx
+
+
+def counters(groups):
     """Per line of a segment's groups (in batch.indices' order): whether the stipple
     counter restarts at it."""
     out = []
@@ -42,45 +132,3 @@ def counters(groups, nlines_check=None):
             reset[first[per > 0]] = True
         out.append(reset)
     return np.concatenate(out) if out else np.zeros(0, bool)
-
-
-def line_data(x, y, reset):
-    """Per line (x, y: (n, 2) window coordinates, float32): (start on the major axis,
-    start on the minor axis, slope minor / major, direction: +-1 along x, +-2 along y),
-    and (int(counter) at its start, length)."""
-    n = len(x)
-    out = np.zeros((n, 4), f32)
-    out2 = np.zeros((n, 2), f32)
-    counter = f32(0)
-    for k in range(n):
-        if reset[k]:
-            counter = f32(0)
-        x0, x1, y0, y1 = x[k, 0], x[k, 1], y[k, 0], y[k, 1]
-        dx = x0 - x1 if x0 > x1 else x1 - x0
-        dy = y0 - y1 if y0 > y1 else y1 - y0
-        length = max(dx, dy)
-        with np.errstate(all="ignore"):
-            if dx >= dy:
-                out[k] = x0, y0, (y1 - y0) / (x1 - x0) if x1 != x0 else 0.0, (1.0 if x1 >= x0 else -1.0)
-            else:
-                out[k] = y0, x0, (x1 - x0) / (y1 - y0), (2.0 if y1 >= y0 else -2.0)
-        out2[k] = int(counter), length
-        # Mesa 22's stage advances the counter by its whole steps (i < length: ceil)
-        counter = f32(counter + np.ceil(length))
-    return out, out2
-
-
-def expand(renderer, state, geo, groups, idx, mvp):
-    """(vertex indices into geo, 2 per line; the per-vertex a_stipple, a_stipple2 values)."""
-    from .renderer import clip_coordinates, outside_clip_volume
-    from . import fragment, smooth
-    idx = np.asarray(idx, np.int64).reshape(-1, 2)
-    pos = geo.pos[idx.reshape(-1)]
-    if outside_clip_volume(pos, mvp.array).any() or fragment.enabled_planes(state):
-        raise Error("fixedgl does not draw stippled lines (GL_LINE_STIPPLE) that Mesa clips "
-                    "(a vertex outside the view volume or a user clip plane on)")
-    if geo.vm:
-        raise Error("fixedgl does not draw stippled lines with glMaterial between glBegin/glEnd")
-    x, y = smooth.window(clip_coordinates(pos, mvp.array), renderer.flipped(state.viewport))
-    data, data2 = line_data(x.reshape(-1, 2), y.reshape(-1, 2), counters(groups))
-    return idx.reshape(-1), np.repeat(data, 2, 0), np.repeat(data2, 2, 0)

@@ -21,18 +21,19 @@ in vec2 a_aa_off;           // the corner's offset from its vertex, in pixels
 in vec4 a_aa;               // Mesa's coverage varying
 out vec4 v_aa;
 #endif
-#ifdef LINE_STIPPLE
-in vec4 a_stipple;          // per line: window start on the major and minor axes, slope, direction
-in vec2 a_stipple2;         // per line: int(counter) at its start, length
-flat out vec4 v_stipple;
-flat out vec2 v_stipple2;
+#ifdef LINE_STIPPLE_SEGMENTS
+uniform vec4 u_viewport;    // as stored (y down)
+in vec4 a_win;              // a stipple sub-line's vertex: window x, y (y down), NDC z, 1/w
 #endif
 //--- vert_clip
     // gl_ClipDistance[i] = dot(plane_i, clip position), for each enabled plane
 CLIP_DISTANCES
-//--- vert_stipple
-    v_stipple = a_stipple;
-    v_stipple2 = a_stipple2;
+//--- vert_stipple_segments
+    {
+        vec2 st_half = 0.5 * u_viewport.zw;
+        gl_Position = vec4((a_win.xy - (u_viewport.xy + st_half)) / vec2(st_half.x, -st_half.y), a_win.z, 1.0)
+                      * (1.0 / a_win.w);
+    }
 //--- vert_smooth
     {   // the window position as llvmpipe computes it (y down), moved to the quad's corner
         vec2 aa_half = 0.5 * u_viewport.zw;
@@ -62,34 +63,10 @@ uniform vec4 u_fog_color;
 #ifdef SMOOTH
 in vec4 v_aa;
 #endif
-#ifdef LINE_STIPPLE
-flat in vec4 v_stipple;
-flat in vec2 v_stipple2;
-uniform ivec2 u_stipple;    // factor, pattern
-#endif
 #ifdef ALPHA_FUNC
 uniform float u_alpha_ref;  // times 255, rounded: compared with the 8-bit alpha
 #endif
 //--- frag_main
-#ifdef LINE_STIPPLE
-    {   // the pixel step whose sub-line (draw_pipe_stipple.c) exits this pixel's diamond:
-        // where the line leaves |da| + |db| < 0.5 around the centre, along the major axis
-        float st_s = sign(v_stipple.w);
-        bool st_x = abs(v_stipple.w) < 1.5;
-        vec2 st_c = st_x ? gl_FragCoord.xy : gl_FragCoord.yx;
-        float st_m = v_stipple.z * st_s;
-        // (in the column of the one-pixel line, the pixel it crosses: wide lines as theirs)
-        float st_b0 = v_stipple.y + v_stipple.z * (st_c.x - v_stipple.x);
-        float st_d = st_b0 - (floor(st_b0) + 0.5);
-        float st_t = (0.5 - st_d) / (1.0 + st_m);
-        if (st_d + st_m * st_t < 0.0)
-            st_t = (0.5 + st_d) / (1.0 - st_m);
-        float st_u = (st_c.x + st_s * st_t - v_stipple.x) * st_s;
-        int st_j = clamp(int(ceil(st_u)) - 1, 0, max(int(ceil(v_stipple2.y)) - 1, 0));
-        int st_b = ((int(v_stipple2.x) + st_j) / u_stipple.x) & 15;
-        if (((u_stipple.y >> st_b) & 1) == 0) discard;
-    }
-#endif
 #ifdef FOG
     // Mesa's fog lowering: the factor from the interpolated coordinate, saturated,
     // then lerp from the fog colour (rgb only)

@@ -8,7 +8,7 @@ import pytest
 
 import fixedgl
 from fixedgl import context
-from tests.harness import compare, perspective_view
+from tests.harness import compare, perspective_view, run_fixedgl
 from tests.test_lighting import sphere
 
 
@@ -221,3 +221,62 @@ def test_line_stipple(reference, pattern, factor, pixels):
 @pytest.mark.parametrize("kw", [{"width": 3.0}, {"flat": True}, {"width": 2.0, "pixels": True}])
 def test_line_stipple_wide_flat(reference, kw):
     compare(reference, stipple_scene, pattern=0x33FF, factor=2, **kw)
+
+
+def stipple_grid_scene(gl, lit=False, fog=False):
+    """A stippled grid and loop in perspective under the depth test (lit or fogged: not
+    drawn by fixedgl yet)."""
+    perspective_view(gl, (1.0, 2.0, 4.0), 40.0, 20.0, (0.1, 0.2, 0.3))
+    gl.glEnable(gl.GL_LINE_STIPPLE)
+    gl.glLineStipple(2, 0x3F3F)
+    if lit:
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        gl.glNormal3f(0.0, 1.0, 0.3)
+    if fog:
+        gl.glEnable(gl.GL_FOG)
+        gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+        gl.glFogf(gl.GL_FOG_START, 3.0)
+        gl.glFogf(gl.GL_FOG_END, 6.0)
+    gl.glBegin(gl.GL_LINES)
+    for i in range(-5, 6):
+        gl.glColor3f(1, 0.5 + i / 12, 0.2)
+        gl.glVertex3f(i * 0.2, 0, -1.0)
+        gl.glColor3f(0.2, 0.5, 1)
+        gl.glVertex3f(i * 0.2, 0, 1.0)
+        gl.glVertex3f(-1.0, 0, i * 0.2)
+        gl.glColor3f(1, 1, 1)
+        gl.glVertex3f(1.0, 0, i * 0.2)
+    gl.glEnd()
+    gl.glBegin(gl.GL_LINE_LOOP)
+    for i in range(24):
+        a = i * math.pi / 12
+        gl.glVertex3f(1.1 * math.cos(a), 0.3, 1.1 * math.sin(a))
+    gl.glEnd()
+
+
+def test_line_stipple_in_perspective(reference):
+    compare(reference, stipple_grid_scene)
+
+
+@pytest.mark.parametrize("kw", [{"lit": True}, {"fog": True}], ids=["lit", "fog"])
+def test_line_stipple_not_drawn_raise(kw):
+    """Lit or fogged stippled lines raise naming what is not drawn."""
+    with pytest.raises(fixedgl.Error, match="GL_LINE_STIPPLE"):
+        run_fixedgl(lambda gl: stipple_grid_scene(gl, **kw))
+
+
+def test_line_stipple_clipped_raise():
+    from fixedgl import GL as F
+    ctx = context.create_headless(16, 16)
+    try:
+        F.glEnable(F.GL_LINE_STIPPLE)
+        F.glBegin(F.GL_LINES)
+        F.glVertex2f(0, 0)
+        F.glVertex2f(3, 0)
+        F.glEnd()
+        with pytest.raises(fixedgl.Error, match="GL_LINE_STIPPLE"):
+            F.glFinish()
+    finally:
+        ctx.release()
