@@ -1724,8 +1724,20 @@ def glLineStipple(factor, pattern):
 
 
 def glPolygonStipple(mask):
-    _inside() or _s.frag.set_polygon_stipple(mask)
+    _inside() or _s.frag.set_polygon_stipple(mask, _s.textures.unpack)
     _check(_s.error, glPolygonStipple)
+
+
+def glGetPolygonStipple(mask=None):
+    """The 32 x 32 pattern as 128 bytes (a numpy uint8 array, the form PyOpenGL means to
+    return); a given buffer of at least 128 bytes is filled too, as C's form."""
+    data = None if _inside() else _s.frag.get_polygon_stipple(_s.textures.pack)
+    _check(_s.error, glGetPolygonStipple)
+    if data is None:
+        return None
+    if mask is not None:
+        np.asarray(mask).reshape(-1).view(np.uint8)[:128] = data
+    return data
 
 
 # ---- evaluators (evaluators.py) ----------------------------------------------------
@@ -3744,10 +3756,6 @@ def glPrioritizeTextures(*args):
     _errors.not_supported('glPrioritizeTextures', 'texture residency and priorities')
 
 
-def glGetPolygonStipple(*args):
-    _errors.not_supported('glGetPolygonStipple', 'reading the polygon stipple back')
-
-
 def glMultiTexCoord1d(*args):
     _errors.not_supported('glMultiTexCoord1d', 'texture units other than 0 (glMultiTexCoord)')
 
@@ -4165,11 +4173,11 @@ __all__ = [
     "glStencilOpSeparate", "glStencilMask", "glStencilMaskSeparate", "glPolygonOffset",
     "glDepthRange", "glDepthRangef", "glLogicOp", "glClipPlane", "glGetClipPlane", "glFogf",
     "glFogfv", "glFogi", "glFogiv", "glFogCoordf", "glFogCoordfv", "glFogCoordd",
-    "glFogCoorddv", "glLineStipple", "glPolygonStipple", "glMap1f", "glMap1d", "glMap2f",
-    "glMap2d", "glEvalCoord1f", "glEvalCoord1fv", "glEvalCoord2f", "glEvalCoord2fv",
-    "glEvalCoord1d", "glEvalCoord1dv", "glEvalCoord2d", "glEvalCoord2dv", "glEvalPoint1",
-    "glEvalPoint2", "glMapGrid1f", "glMapGrid1d", "glMapGrid2f", "glMapGrid2d",
-    "glEvalMesh1", "glEvalMesh2", "glGetMapfv", "glGetMapdv", "glGetMapiv",
+    "glFogCoorddv", "glLineStipple", "glPolygonStipple", "glGetPolygonStipple", "glMap1f",
+    "glMap1d", "glMap2f", "glMap2d", "glEvalCoord1f", "glEvalCoord1fv", "glEvalCoord2f",
+    "glEvalCoord2fv", "glEvalCoord1d", "glEvalCoord1dv", "glEvalCoord2d", "glEvalCoord2dv",
+    "glEvalPoint1", "glEvalPoint2", "glMapGrid1f", "glMapGrid1d", "glMapGrid2f",
+    "glMapGrid2d", "glEvalMesh1", "glEvalMesh2", "glGetMapfv", "glGetMapdv", "glGetMapiv",
     "glSelectBuffer", "glFeedbackBuffer", "glRenderMode", "glInitNames", "glLoadName",
     "glPushName", "glPopName", "glPassThrough", "glVertex2d", "glVertex2dv", "glVertex2f",
     "glVertex2fv", "glVertex2i", "glVertex2iv", "glVertex2s", "glVertex2sv", "glVertex3d",
@@ -4263,14 +4271,13 @@ __all__ = [
     "glCompressedTexImage2D", "glCompressedTexImage3D", "glCompressedTexSubImage1D",
     "glCompressedTexSubImage2D", "glCompressedTexSubImage3D", "glGetCompressedTexImage",
     "glCopyTexImage1D", "glCopyTexSubImage1D", "glAreTexturesResident",
-    "glPrioritizeTextures", "glGetPolygonStipple", "glMultiTexCoord1d",
-    "glMultiTexCoord1dv", "glMultiTexCoord1f", "glMultiTexCoord1fv", "glMultiTexCoord1i",
-    "glMultiTexCoord1iv", "glMultiTexCoord1s", "glMultiTexCoord1sv", "glMultiTexCoord3d",
-    "glMultiTexCoord3dv", "glMultiTexCoord3f", "glMultiTexCoord3fv", "glMultiTexCoord3i",
-    "glMultiTexCoord3iv", "glMultiTexCoord3s", "glMultiTexCoord3sv", "glMultiTexCoord4d",
-    "glMultiTexCoord4dv", "glMultiTexCoord4f", "glMultiTexCoord4fv", "glMultiTexCoord4i",
-    "glMultiTexCoord4iv", "glMultiTexCoord4s", "glMultiTexCoord4sv", "glMultiTexCoord2d",
-    "glMultiTexCoord2dv", "glMultiTexCoord2i", "glMultiTexCoord2iv", "glMultiTexCoord2s",
-    "glMultiTexCoord2sv", "glMultiTexCoord2fv",
+    "glPrioritizeTextures", "glMultiTexCoord1d", "glMultiTexCoord1dv", "glMultiTexCoord1f",
+    "glMultiTexCoord1fv", "glMultiTexCoord1i", "glMultiTexCoord1iv", "glMultiTexCoord1s",
+    "glMultiTexCoord1sv", "glMultiTexCoord3d", "glMultiTexCoord3dv", "glMultiTexCoord3f",
+    "glMultiTexCoord3fv", "glMultiTexCoord3i", "glMultiTexCoord3iv", "glMultiTexCoord3s",
+    "glMultiTexCoord3sv", "glMultiTexCoord4d", "glMultiTexCoord4dv", "glMultiTexCoord4f",
+    "glMultiTexCoord4fv", "glMultiTexCoord4i", "glMultiTexCoord4iv", "glMultiTexCoord4s",
+    "glMultiTexCoord4sv", "glMultiTexCoord2d", "glMultiTexCoord2dv", "glMultiTexCoord2i",
+    "glMultiTexCoord2iv", "glMultiTexCoord2s", "glMultiTexCoord2sv", "glMultiTexCoord2fv",
 ]
 # ---- end of generated region (names) ----

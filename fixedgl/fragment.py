@@ -58,6 +58,7 @@ class FragmentKey(NamedTuple):
     fog_distance: int = 0       # 0 |z_eye|, 1 radial, 2 signed z_eye (NV_fog_distance)
     smooth: int = 0             # smooth.py: 1 smooth lines, 2 smooth points drawn as quads
     line_stipple: bool = False  # stipple.py: sub-lines made on the CPU, positions given in window space
+    polygon_stipple: bool = False   # GL_POLYGON_STIPPLE, for filled polygons: the pattern by window position
 
 
 class Fragment:
@@ -229,11 +230,28 @@ class Fragment:
     def set_line_stipple(self, factor, pattern):
         return self._set("line_stipple", (min(max(int(factor), 1), 256), int(pattern) & 0xFFFF))
 
-    def set_polygon_stipple(self, mask):
-        data = bytes(bytearray(mask))[:128] if not isinstance(mask, bytes) else mask[:128]
-        if len(data) < 128:
-            raise ValueError("glPolygonStipple needs 128 bytes (32 rows of 32 bits)")
-        return self._set("polygon_stipple", data)
+    def stipple_rows(self):
+        """The pattern as 32 rows (bottom first) of 32 bits, the leftmost pixel the
+        most significant bit (glPolygonStipple's default unpacking)."""
+        return np.frombuffer(self.polygon_stipple, ">u4").astype(np.uint32)
+
+    def set_polygon_stipple(self, mask, store=None):
+        """glPolygonStipple: a 32 x 32 bitmap unpacked as Mesa's _mesa_unpack_bitmap
+        (store: the unpack state; rows padded to its alignment, row length and skips in
+        bits, GL_UNPACK_LSB_FIRST)."""
+        return self._set("polygon_stipple", unpack_bitmap32(mask, store))
+
+    def get_polygon_stipple(self, store=None):
+        """glGetPolygonStipple's 128 bytes, packed by the pack state (GL_PACK_LSB_FIRST;
+        a layout larger than 128 bytes is not written here: it raises)."""
+        if store is not None and (store.row_length not in (0, 32) or store.skip_rows or store.skip_pixels
+                                  or store.alignment > 4):
+            raise Error("fixedgl does not pack glGetPolygonStipple with GL_PACK_ROW_LENGTH, "
+                        "GL_PACK_SKIP_* or GL_PACK_ALIGNMENT 8 (the image would be larger than 128 bytes)")
+        data = np.frombuffer(self.polygon_stipple, np.uint8)
+        if store is not None and store.lsb_first:
+            data = np.packbits(np.unpackbits(data, bitorder="big"), bitorder="little")
+        return data.copy()
 
     # ---- key and uniforms ---------------------------------------------------------
 
@@ -274,6 +292,11 @@ class Fragment:
                 prog["u_fog_color"].value = self.fog_color
             if "u_fog_coord" in prog:
                 prog["u_fog_coord"].value = self.fog_coord
+        if key.polygon_stipple and "u_pstipple" in prog:
+            prog["u_pstipple"].write(self.stipple_rows().tobytes())
+            r = self.state.renderer      # the framebuffer's stored order: window y from the bottom
+            if "u_pstipple_h" in prog:
+                prog["u_pstipple_h"].value = int(r.height) if r.top_first else 0
         if key.fog and "u_mv_rows" in prog:
             u = prog["u_mv_rows"]
             u.write(np.ascontiguousarray(self.state.modelview[:u.array_length], f32).tobytes())
@@ -333,6 +356,31 @@ class Fragment:
                     d = clip[:, 0] * p[0] + clip[:, 1] * p[1] + clip[:, 2] * p[2] + clip[:, 3] * p[3]
                 out |= d < 0
         return out
+
+
+def unpack_bitmap32(mask, store=None):
+    """32 rows of 32 bits (4 bytes each, leftmost pixel in the first byte's top bit) from
+    a client bitmap laid out as the unpack state says."""
+    raw = np.frombuffer(bytes(bytearray(np.asarray(mask, np.uint8).reshape(-1).tobytes()
+                                        if isinstance(mask, np.ndarray) else mask)), np.uint8)
+    align = store.alignment if store is not None else 4
+    length = (store.row_length or 32) if store is not None else 32
+    skip_rows = store.skip_rows if store is not None else 0
+    skip_pixels = store.skip_pixels if store is not None else 0
+    lsb = bool(store.lsb_first) if store is not None else False
+    stride = (length + 7) // 8
+    if stride % align:
+        stride += align - stride % align
+    rows = []
+    for r in range(32):
+        at = (skip_rows + r) * stride + skip_pixels // 8
+        chunk = raw[at:at + 5]
+        if at + (skip_pixels % 8 + 32 + 7) // 8 > len(raw):
+            raise ValueError(f"glPolygonStipple: the bitmap needs more than the {len(raw)} bytes given")
+        bits = np.unpackbits(chunk, bitorder="little" if lsb else "big")
+        off = skip_pixels % 8
+        rows.append(np.packbits(bits[off:off + 32], bitorder="big"))
+    return bytes(np.concatenate(rows))
 
 
 def alpha_ref8(ref):
@@ -426,7 +474,6 @@ _NOT_DRAWN = [
     # edges overlap under the depth test and blending, pixels differ from Mesa's
     (GL["GL_LINE_SMOOTH"], "polygon lines", "smooth lines of GL_LINE polygons (GL_LINE_SMOOTH)"),
     (GL["GL_LINE_STIPPLE"], "polygon lines", "line stipple of GL_LINE polygons (GL_LINE_STIPPLE)"),
-    (GL["GL_POLYGON_STIPPLE"], "fill", "polygon stipple (GL_POLYGON_STIPPLE)"),
     (GL["GL_POLYGON_OFFSET_LINE"], "polygon lines", "polygon offset of GL_LINE polygons (GL_POLYGON_OFFSET_LINE)"),
     (GL["GL_POLYGON_OFFSET_POINT"], "polygon points", "polygon offset of GL_POINT polygons (GL_POLYGON_OFFSET_POINT)"),
 ]

@@ -173,6 +173,8 @@ def fragment_glsl(key: Optional[fr.FragmentKey]):
         # llvmpipe tests alpha in the colour buffer's precision: both sides as 8-bit values
         d += ["#define ALPHA_VALUE roundEven(clamp(c.a, 0.0, 1.0) * 255.0)",
               "#define ALPHA_FUNC " + _ALPHA_TESTS[key.alpha_func]]
+    if key.polygon_stipple:
+        d.append("#define POLYGON_STIPPLE")
     if key.line_stipple:
         d.append("#define LINE_STIPPLE_SEGMENTS")
         sections["FRAGMENT_CLIP"] += sec["vert_stipple_segments"]

@@ -182,6 +182,7 @@ def _window_xy(pos, mvp, viewport):
 
 
 _PROJECTION, _MODELVIEW = GL["GL_PROJECTION"], GL["GL_MODELVIEW"]
+_POLYGON_STIPPLE = GL["GL_POLYGON_STIPPLE"]
 
 
 class MVP:
@@ -317,7 +318,7 @@ class Renderer:
         fill = pm[0] == pm[1] == GL["GL_FILL"]
         flat = state.shade_model == GL["GL_FLAT"]
         clipped = None
-        programs = {}           # by points or not: the state is the same for every segment
+        programs = {}           # by drawing class: the state is the same for every segment
         for i, (cls, groups) in enumerate(geo.segments):
             if cls == 2 and not fill:
                 self._draw_polygon_modes(state, geo, groups, mvp, uniform_color, pm)
@@ -342,12 +343,13 @@ class Renderer:
             if sm:
                 self._draw_smooth(state, geo, geo.indices(i, False, False), mvp, uniform_color, sm)
                 continue
-            if points not in programs:
-                programs[points] = self.program(state, mvp, uniform_color, points, geo.vm)
-            prog, key = programs[points]
+            if cls not in programs:
+                programs[cls] = self.program(state, mvp, uniform_color, points, geo.vm, fill=cls == 2)
+            prog, key = programs[cls]
             self._draw_indices(geo, prog, key, ("s", i, split), geo.indices(i, v13, split), cls)
 
-    def program(self, state, mvp, uniform_color, points, vertex_material=0, smooth=0, stipple=False):
+    def program(self, state, mvp, uniform_color, points, vertex_material=0, smooth=0, stipple=False,
+                fill=False):
         """The program for the state, with its uniforms set (smooth: the smooth.py
         term, for lines or points drawn as quads)."""
         key = make_key(state, uniform_color, points, vertex_material)
@@ -357,6 +359,9 @@ class Renderer:
         if stipple:
             frag = key.fragment or fragment.FragmentKey()
             key = key._replace(fragment=frag._replace(line_stipple=True))
+        if fill and state.caps[_POLYGON_STIPPLE]:       # filled polygons only
+            frag = key.fragment or fragment.FragmentKey()
+            key = key._replace(fragment=frag._replace(polygon_stipple=True))
         prog = self.programs.get(key)
         if self._written.get(id(prog)) is not mvp and "u_mvp" in prog:   # the same MVP as its last draw
             prog["u_mvp"].write(mvp.data)
@@ -443,7 +448,8 @@ class Renderer:
         progs = []
         for face in (0, 1):
             mode = pm[face]
-            progs.append((mode,) + self.program(state, mvp, uniform_color, mode == GL["GL_POINT"], geo.vm))
+            progs.append((mode,) + self.program(state, mvp, uniform_color, mode == GL["GL_POINT"], geo.vm,
+                                                fill=mode == GL["GL_FILL"]))
         # Mesa draws triangle by triangle: keep that order, one draw per run of triangles
         # sharing a mode (and colour side, where two-sided lighting makes it matter;
         # zero-area triangles take the front colours).

@@ -267,7 +267,6 @@ NOT_SUPPORTED = {
         ("compressed textures", "glCompressedTex{Image,SubImage}{1,2,3}D glGetCompressedTexImage"),
         ("1D framebuffer copies to textures", "glCopyTexImage1D glCopyTexSubImage1D"),
         ("texture residency and priorities", "glAreTexturesResident glPrioritizeTextures"),
-        ("reading the polygon stipple back", "glGetPolygonStipple"),
         ("texture units other than 0 (glMultiTexCoord)", "glMultiTexCoord{1,3,4}{d,f,i,s}{,v} glMultiTexCoord2{d,i,s}{,v} glMultiTexCoord2fv"),
     ],
     "GLU.py": [

@@ -63,10 +63,21 @@ uniform vec4 u_fog_color;
 #ifdef SMOOTH
 in vec4 v_aa;
 #endif
+#ifdef POLYGON_STIPPLE
+uniform uint u_pstipple[32];    // rows from the window's bottom, leftmost pixel in bit 31
+uniform int u_pstipple_h;       // the framebuffer's height when stored top row first, else 0
+#endif
 #ifdef ALPHA_FUNC
 uniform float u_alpha_ref;  // times 255, rounded: compared with the 8-bit alpha
 #endif
 //--- frag_main
+#ifdef POLYGON_STIPPLE
+    {   // the pattern by window position, y from the window's bottom
+        ivec2 ps = ivec2(gl_FragCoord.xy);
+        int ps_y = u_pstipple_h > 0 ? u_pstipple_h - 1 - ps.y : ps.y;
+        if (((u_pstipple[ps_y & 31] >> uint(31 - (ps.x & 31))) & 1u) == 0u) discard;
+    }
+#endif
 #ifdef FOG
     // Mesa's fog lowering: the factor from the interpolated coordinate, saturated,
     // then lerp from the fog colour (rgb only)

@@ -4,6 +4,8 @@ draw_pipe_aapoint.c); with GL_BLEND off the quad's colour is written whole.
 """
 import math
 
+import numpy as np
+
 import pytest
 
 import fixedgl
@@ -280,3 +282,120 @@ def test_line_stipple_clipped_raise():
             F.glFinish()
     finally:
         ctx.release()
+
+
+# ---- polygon stipple ----------------------------------------------------------------
+
+# the Red Book's "fly" (polys.c), and an asymmetric pattern that shows any flip or shift
+FLY = bytes([
+    0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x03, 0x80, 0x01, 0xC0, 0x06, 0xC0, 0x03, 0x60,
+    0x04, 0x60, 0x06, 0x20, 0x04, 0x30, 0x0C, 0x20, 0x04, 0x18, 0x18, 0x20, 0x04, 0x0C, 0x30, 0x20,
+    0x04, 0x06, 0x60, 0x20, 0x44, 0x03, 0xC0, 0x22, 0x44, 0x01, 0x80, 0x22, 0x44, 0x01, 0x80, 0x22,
+    0x44, 0x01, 0x80, 0x22, 0x44, 0x01, 0x80, 0x22, 0x44, 0x01, 0x80, 0x22, 0x44, 0x01, 0x80, 0x22,
+    0x66, 0x01, 0x80, 0x66, 0x33, 0x01, 0x80, 0xCC, 0x19, 0x81, 0x81, 0x98, 0x0C, 0xC1, 0x83, 0x30,
+    0x07, 0xE1, 0x87, 0xE0, 0x03, 0x3F, 0xFC, 0xC0, 0x03, 0x31, 0x8C, 0xC0, 0x03, 0x33, 0xCC, 0xC0,
+    0x06, 0x64, 0x26, 0x60, 0x0C, 0xCC, 0x33, 0x30, 0x18, 0xCC, 0x33, 0x18, 0x10, 0xC4, 0x23, 0x08,
+    0x10, 0x63, 0xC6, 0x08, 0x10, 0x30, 0x0C, 0x08, 0x10, 0x18, 0x18, 0x08, 0x10, 0x00, 0x00, 0x08])
+RAMP = bytes((r * 7 + c * 3 + (r >> 2)) & 0xFF if c != 0 else (1 << (r & 7)) for r in range(32) for c in range(4))
+
+
+def pstipple_scene(gl, pattern=FLY, modes=False, lit=False):
+    """Stippled quads and a triangle fan over a cleared background; a lit sphere."""
+    gl.glClearColor(0.1, 0.2, 0.3, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(-1, 1, -1, 1, -2, 2)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glEnable(gl.GL_POLYGON_STIPPLE)
+    gl.glPolygonStipple(pattern)
+    gl.glBegin(gl.GL_QUADS)
+    gl.glColor3f(1.0, 0.8, 0.2)
+    for v in ((-0.9, -0.9), (0.1, -0.9), (0.1, 0.1), (-0.9, 0.1)):
+        gl.glVertex2f(*v)
+    gl.glColor3f(0.3, 0.9, 0.5)
+    for v in ((0.0, 0.2), (0.95, 0.25), (0.9, 0.95), (0.05, 0.9)):
+        gl.glVertex2f(*v)
+    gl.glEnd()
+    gl.glBegin(gl.GL_LINES)        # lines are not polygon-stippled
+    gl.glColor3f(1, 1, 1)
+    gl.glVertex2f(-0.9, 0.5)
+    gl.glVertex2f(-0.1, 0.6)
+    gl.glEnd()
+    if modes:       # GL_LINE back faces: their edges are not stippled, the filled front faces are
+        gl.glPolygonMode(gl.GL_BACK, gl.GL_LINE)
+    if lit:
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glColor3f(0.9, 0.3, 0.6)
+    gl.glBegin(gl.GL_TRIANGLE_FAN)
+    gl.glNormal3f(0, 0, 1)
+    gl.glVertex2f(0.5, -0.5)
+    for i in range(9):
+        a = i * 0.8
+        gl.glVertex2f(0.5 + 0.4 * math.cos(a), -0.5 + 0.4 * math.sin(a))
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("size", [(128, 128), (100, 70), (67, 45)])
+@pytest.mark.parametrize("pattern", [FLY, RAMP], ids=["fly", "ramp"])
+def test_polygon_stipple(reference, pattern, size):
+    compare(reference, pstipple_scene, size=size, pattern=pattern)
+
+
+@pytest.mark.parametrize("kw", [{"modes": True}, {"lit": True}], ids=["modes", "lit"])
+def test_polygon_stipple_with(reference, kw):
+    compare(reference, pstipple_scene, size=(100, 70), **kw)
+
+
+def _get_polygon_stipple(gl):
+    """glGetPolygonStipple's 128 bytes. PyOpenGL 3.1.10's wrapper fails to finalise
+    (its output size is a float), so the reference calls the raw C entry point."""
+    buf = np.zeros(128, np.uint8)
+    if gl._modules[0].__name__.startswith("fixedgl"):     # unlogged, as the raw call is
+        out = gl._modules[0].glGetPolygonStipple()
+        gl._modules[0].glGetPolygonStipple(buf)
+        assert out is None or (np.asarray(out) == buf).all()
+    else:
+        from OpenGL.raw.GL.VERSION.GL_1_0 import glGetPolygonStipple
+        glGetPolygonStipple(buf)
+    return buf
+
+
+def get_pstipple_scene(gl):
+    """glPolygonStipple under unpack modes, read back under pack modes: the bytes are
+    drawn as points' colours (one pixel a byte), so the images compare them."""
+    gl.glClearColor(0, 0, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(0, 128, 0, 128, -1, 1)
+    reads = []
+    gl.glPolygonStipple(RAMP)
+    reads.append(_get_polygon_stipple(gl))
+    gl.glPixelStorei(gl.GL_PACK_LSB_FIRST, 1)
+    reads.append(_get_polygon_stipple(gl))
+    gl.glPixelStorei(gl.GL_PACK_LSB_FIRST, 0)
+    for pname, value in (("GL_UNPACK_LSB_FIRST", 1), ("GL_UNPACK_SKIP_ROWS", 2), ("GL_UNPACK_SKIP_PIXELS", 5),
+                         ("GL_UNPACK_ROW_LENGTH", 40), ("GL_UNPACK_ALIGNMENT", 8)):
+        gl.glPixelStorei(getattr(gl, pname), value)
+        gl.glPolygonStipple(RAMP + FLY + RAMP)
+        gl.glPixelStorei(getattr(gl, pname), {"GL_UNPACK_ALIGNMENT": 4}.get(pname, 0))
+        reads.append(_get_polygon_stipple(gl))
+    gl.glBegin(gl.GL_POINTS)
+    for r, data in enumerate(reads):
+        for i, b in enumerate(data):
+            gl.glColor3ub(int(b), 0, 0)
+            gl.glVertex2f(i + 0.5, r + 0.5)
+    gl.glEnd()
+    gl.glGetError()
+    gl.glBegin(gl.GL_TRIANGLES)
+    _get_polygon_stipple(gl)        # GL_INVALID_OPERATION inside glBegin/glEnd
+    gl.glEnd()
+    gl.glGetError()
+
+
+def test_get_polygon_stipple(reference):
+    compare(reference, get_pstipple_scene)
