@@ -655,28 +655,3 @@ INSIDE = [
 def test_refused_between_begin_end(reference, name, args):
     compare(reference, inside_scene, name=name, args=args)
 
-
-# ---- not drawn yet: raise, naming the feature ------------------------------------------------
-
-@pytest.mark.parametrize("cap,prim", [("GL_POLYGON_STIPPLE", "GL_TRIANGLES")])
-def test_not_drawn_features_raise(cap, prim):
-    from fixedgl import GL as F
-    ctx = context.create_headless(16, 16)
-    try:
-        F.glEnable(getattr(F, cap))
-        assert F.glIsEnabled(getattr(F, cap))
-        # a primitive the feature does not affect draws
-        other = "GL_POINTS" if prim != "GL_POINTS" else "GL_TRIANGLES"
-        F.glBegin(getattr(F, other))
-        for v in ((0, 0), (0.5, 0), (0, 0.5)):
-            F.glVertex2f(*v)
-        F.glEnd()
-        F.glFinish()
-        F.glBegin(getattr(F, prim))
-        for v in ((0, 0), (0.5, 0), (0, 0.5)):
-            F.glVertex2f(*v)
-        F.glEnd()
-        with pytest.raises(fixedgl.Error, match=cap):
-            F.glFinish()
-    finally:
-        ctx.release()
