@@ -7,7 +7,6 @@ the reference has one.
 """
 import math
 
-import numpy as np
 import pytest
 
 import fixedgl
