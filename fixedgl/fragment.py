@@ -59,6 +59,7 @@ class FragmentKey(NamedTuple):
     smooth: int = 0             # smooth.py: 1 smooth lines, 2 smooth points drawn as quads
     line_stipple: bool = False  # stipple.py: sub-lines made on the CPU, positions given in window space
     polygon_stipple: bool = False   # GL_POLYGON_STIPPLE, for filled polygons: the pattern by window position
+    window_z: bool = False      # offset.py: the window z of each vertex given (polygon offset of lines, points)
 
 
 class Fragment:
@@ -474,8 +475,6 @@ _NOT_DRAWN = [
     # edges overlap under the depth test and blending, pixels differ from Mesa's
     (GL["GL_LINE_SMOOTH"], "polygon lines", "smooth lines of GL_LINE polygons (GL_LINE_SMOOTH)"),
     (GL["GL_LINE_STIPPLE"], "polygon lines", "line stipple of GL_LINE polygons (GL_LINE_STIPPLE)"),
-    (GL["GL_POLYGON_OFFSET_LINE"], "polygon lines", "polygon offset of GL_LINE polygons (GL_POLYGON_OFFSET_LINE)"),
-    (GL["GL_POLYGON_OFFSET_POINT"], "polygon points", "polygon offset of GL_POINT polygons (GL_POLYGON_OFFSET_POINT)"),
 ]
 
 
@@ -487,6 +486,12 @@ def check_drawable(state, classes, modes):
     if caps[GL["GL_LINE_STIPPLE"]] and caps[GL["GL_LINE_SMOOTH"]] and classes & {1, 2}:
         raise Error("fixedgl does not draw smooth stippled lines (GL_LINE_SMOOTH with GL_LINE_STIPPLE) "
                     "yet; glDisable one of them to draw")
+    if 2 in classes and modes[0] != modes[1] and (
+            (caps[GL["GL_POLYGON_OFFSET_LINE"]] and _LINE in modes)
+            or (caps[GL["GL_POLYGON_OFFSET_POINT"]] and _POINT in modes)):
+        raise Error("fixedgl does not draw polygon offset (GL_POLYGON_OFFSET_LINE / GL_POLYGON_OFFSET_POINT) "
+                    "with different front and back polygon modes yet (Mesa decides it by a draw's first "
+                    "triangle); glDisable it to draw without")
     if not any(caps[c] for c, _, _ in _NOT_DRAWN):
         return
     kinds = set()

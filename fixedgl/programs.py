@@ -175,6 +175,9 @@ def fragment_glsl(key: Optional[fr.FragmentKey]):
               "#define ALPHA_FUNC " + _ALPHA_TESTS[key.alpha_func]]
     if key.polygon_stipple:
         d.append("#define POLYGON_STIPPLE")
+    if key.window_z:
+        d.append("#define WINDOW_Z")
+        sections["FRAGMENT_CLIP"] += sec["vert_window_z"]
     if key.line_stipple:
         d.append("#define LINE_STIPPLE_SEGMENTS")
         sections["FRAGMENT_CLIP"] += sec["vert_stipple_segments"]

@@ -13,6 +13,7 @@ import numpy as np
 from . import batch
 from . import fastmat as _fm
 from . import fragment
+from . import offset as _offset
 from . import smooth as _smooth
 from . import stipple as _stipple
 from .enums import GL
@@ -349,7 +350,7 @@ class Renderer:
             self._draw_indices(geo, prog, key, ("s", i, split), geo.indices(i, v13, split), cls)
 
     def program(self, state, mvp, uniform_color, points, vertex_material=0, smooth=0, stipple=False,
-                fill=False):
+                fill=False, zwin=False):
         """The program for the state, with its uniforms set (smooth: the smooth.py
         term, for lines or points drawn as quads)."""
         key = make_key(state, uniform_color, points, vertex_material)
@@ -359,6 +360,9 @@ class Renderer:
         if stipple:
             frag = key.fragment or fragment.FragmentKey()
             key = key._replace(fragment=frag._replace(line_stipple=True))
+        if zwin:
+            frag = key.fragment or fragment.FragmentKey()
+            key = key._replace(fragment=frag._replace(window_z=True))
         if fill and state.caps[_POLYGON_STIPPLE]:       # filled polygons only
             frag = key.fragment or fragment.FragmentKey()
             key = key._replace(fragment=frag._replace(polygon_stipple=True))
@@ -368,6 +372,8 @@ class Renderer:
             self._written[id(prog)] = mvp
         if uniform_color and "u_color" in prog:     # unused (optimized out) when lighting ignores it
             prog["u_color"].value = tuple(state.color)
+        if zwin and "u_depth_range" in prog:
+            prog["u_depth_range"].value = state.frag.depth_range
         if (smooth or stipple) and "u_viewport" in prog:
             prog["u_viewport"].value = tuple(float(v) for v in self.flipped(state.viewport))
         if points:
@@ -470,6 +476,9 @@ class Renderer:
                 order = [0, 1, 2]
                 idx = t[f]
             sm = _smooth.kind(state, 1 if mode == GL["GL_LINE"] else 0)
+            if _offset.wanted(state, mode):
+                self._draw_offset(state, geo, t, f, order, idx, mvp, uniform_color, mode, side, flat)
+                continue
             if sm:
                 prov = np.repeat(t[:, 2:3], 3, 1)[f[:, order]] if flat else None
                 self._draw_smooth(state, geo, idx, mvp, uniform_color, sm, back=side, prov=prov)
@@ -502,6 +511,30 @@ class Renderer:
         pos, attrs = geo.pos[verts], geo.attrs[attr_verts]
         self._draw_copies(state, prog, back, {"a_pos": pos, "a_aa_off": off, "a_aa": aa}, attrs, tri_idx, 2)
 
+    def _draw_offset(self, state, geo, t, f, order, idx, mvp, uniform_color, mode, side, flat):
+        """GL_LINE / GL_POINT polygons with their polygon offset (offset.py): copies of
+        each triangle's edge or point vertices carrying its offset window z."""
+        points = mode == GL["GL_POINT"]
+        if _smooth.kind(state, 0 if points else 1):
+            raise fragment.Error("fixedgl does not draw smooth points of GL_POINT polygons with "
+                                 "GL_POLYGON_OFFSET_POINT yet")
+        used = np.unique(t)
+        clip = np.zeros((len(geo.pos), 4), np.float32)
+        clip[used] = clip_coordinates(geo.pos[used], mvp.array)
+        x, y = _smooth.window(clip, self.flipped(state.viewport))
+        z = _offset.window_z(state, clip)
+        zoff = _offset.triangle_offsets(state, x, y, z, t)
+        tri = np.repeat(np.arange(len(t))[:, None], 3, 1)[f[:, order]]
+        v = idx.reshape(-1)
+        tri_v = np.repeat(tri, 1 if points else 2)
+        zwin = _offset.saturate(z[v] + zoff[tri_v])
+        src = v
+        if flat:                        # the triangle's provoking (last) vertex's attributes
+            src = t[tri_v, 2]
+        prog, key = self.program(state, mvp, uniform_color, points, geo.vm, zwin=True)
+        self._draw_copies(state, prog, side, {"a_pos": geo.pos[v], "a_zwin": zwin[:, None]}, geo.attrs[src],
+                          np.arange(len(v)), 0 if points else 1, key=key)
+
     def _draw_stippled(self, state, geo, groups, idx, mvp, uniform_color):
         """Stippled lines: Mesa's sub-lines, made on the CPU (stipple.py)."""
         prog, key = self.program(state, mvp, uniform_color, False, geo.vm, stipple=True)
@@ -510,13 +543,13 @@ class Renderer:
         if len(win):
             self._draw_copies(state, prog, False, {"a_pos": pos, "a_win": win}, attrs, np.arange(len(win)), 1)
 
-    def _draw_copies(self, state, prog, back, extra, attrs, idx, cls):
+    def _draw_copies(self, state, prog, back, extra, attrs, idx, cls, key=None):
         """Draw vertex copies once: positions and extra attributes by name, the batch
         attributes `attrs`, elements `idx` of drawing class cls, cull and fill offset off."""
         cols = dict(extra)
         cols.update({n: attrs[:, sl] for n, sl in _COLUMNS.items()})
         bufs, content = [], []
-        for name in ("a_pos", "a_color", "a_normal", "a_tex", "a_aa_off", "a_aa", "a_win"):
+        for name in ("a_pos", "a_color", "a_normal", "a_tex", "a_aa_off", "a_aa", "a_win", "a_zwin"):
             if name in prog and name in cols:
                 data = np.ascontiguousarray(cols[name], np.float32)
                 b = self.ctx.buffer(data.tobytes())
@@ -530,9 +563,13 @@ class Renderer:
         gl.Disable(GL["GL_CULL_FACE"])
         gl.Disable(GL["GL_POLYGON_OFFSET_FILL"])
         try:
+            if key is not None and key.points:      # the viewport grown by POINT_MARGIN, then back
+                gl.Viewport(*self._viewports[0])
             vao.render(self._MODES[cls])
             self.draws += 1
         finally:
+            if key is not None and key.points:
+                gl.Viewport(*self._viewports[1])
             self._cap(GL["GL_CULL_FACE"], state.caps[GL["GL_CULL_FACE"]])
             self._cap(GL["GL_POLYGON_OFFSET_FILL"], state.caps[GL["GL_POLYGON_OFFSET_FILL"]])
             vao.release()

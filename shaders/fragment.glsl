@@ -25,6 +25,10 @@ out vec4 v_aa;
 uniform vec4 u_viewport;    // as stored (y down)
 in vec4 a_win;              // a stipple sub-line's vertex: window x, y (y down), NDC z, 1/w
 #endif
+#ifdef WINDOW_Z
+uniform vec2 u_depth_range;
+in float a_zwin;            // the vertex's window z, polygon offset applied (offset.py)
+#endif
 //--- vert_clip
     // gl_ClipDistance[i] = dot(plane_i, clip position), for each enabled plane
 CLIP_DISTANCES
@@ -34,6 +38,10 @@ CLIP_DISTANCES
         gl_Position = vec4((a_win.xy - (u_viewport.xy + st_half)) / vec2(st_half.x, -st_half.y), a_win.z, 1.0)
                       * (1.0 / a_win.w);
     }
+//--- vert_window_z
+    gl_Position.z = u_depth_range.y == u_depth_range.x ? 0.0
+        : (a_zwin - (u_depth_range.x + u_depth_range.y) * 0.5) / ((u_depth_range.y - u_depth_range.x) * 0.5)
+          * gl_Position.w;
 //--- vert_smooth
     {   // the window position as llvmpipe computes it (y down), moved to the quad's corner
         vec2 aa_half = 0.5 * u_viewport.zw;

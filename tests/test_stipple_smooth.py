@@ -399,3 +399,61 @@ def get_pstipple_scene(gl):
 
 def test_get_polygon_stipple(reference):
     compare(reference, get_pstipple_scene)
+
+
+# ---- polygon offset of GL_LINE / GL_POINT polygons ---------------------------------------------
+
+def outline_scene(gl, factor=-1.0, units=-1.0, mode="GL_LINE", flat=False, lit=True, func="GL_LESS", on=True):
+    """A lit sphere filled, then drawn again as lines (points) with a polygon offset
+    toward the eye, as course code outlines solids."""
+    perspective_view(gl, (1.0, 2.0, 4.0), 40.0, 20.0, (0.1, 0.2, 0.3))
+    gl.glDepthFunc(getattr(gl, func))
+    if lit:
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glColor3f(0.9, 0.5, 0.2)
+    sphere(gl, 1.0, 16, 10)
+    gl.glDisable(gl.GL_LIGHTING)
+    if flat:
+        gl.glShadeModel(gl.GL_FLAT)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, mode))
+    if on:
+        gl.glEnable(gl.GL_POLYGON_OFFSET_LINE if mode == "GL_LINE" else gl.GL_POLYGON_OFFSET_POINT)
+    gl.glPolygonOffset(factor, units)
+    gl.glPointSize(2.0)
+    gl.glColor3f(0.1, 0.1, 0.1)
+    sphere(gl, 1.0, 16, 10)
+    # a floor quad: its outline offset by the slope of a steep plane
+    gl.glBegin(gl.GL_QUADS)
+    gl.glColor3f(1, 1, 1)
+    for v in ((-1.0, -1, -1.0), (1.0, -1, -1.0), (1.0, -1, 1.0), (-1.0, -1, 1.0)):
+        gl.glVertex3f(*v)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("kw", [{}, {"factor": 0.0, "units": -2.0}, {"factor": -2.0, "units": 0.0},
+                                {"factor": 1.0, "units": 1.0}, {"mode": "GL_POINT"}, {"flat": True},
+                                {"func": "GL_LEQUAL", "factor": 0.0, "units": 0.0},
+                                {"func": "GL_LEQUAL", "on": False}],
+                         ids=["outline", "units", "factor", "away", "points", "flat", "none", "off"])
+def test_polygon_offset_line_point(reference, kw):
+    compare(reference, outline_scene, **kw)
+
+
+def test_polygon_offset_mixed_modes_raise():
+    """Different front and back modes with a line offset on: Mesa decides the offset by
+    a draw's first triangle; fixedgl raises, naming it."""
+    from fixedgl import GL as F
+    ctx = context.create_headless(16, 16)
+    try:
+        F.glEnable(F.GL_POLYGON_OFFSET_LINE)
+        F.glPolygonMode(F.GL_BACK, F.GL_LINE)
+        F.glBegin(F.GL_TRIANGLES)
+        for v in ((0, 0), (0.5, 0), (0, 0.5)):
+            F.glVertex2f(*v)
+        F.glEnd()
+        with pytest.raises(fixedgl.Error, match="GL_POLYGON_OFFSET_LINE"):
+            F.glFinish()
+    finally:
+        ctx.release()
