@@ -504,11 +504,13 @@ class Renderer:
         """Smooth lines or points as Mesa's draw module draws them: quads (smooth.py).
         prov: per primitive, the vertex whose attributes it takes (GL_FLAT polygon modes)."""
         flat = state.shade_model == GL["GL_FLAT"]
-        verts, attr_verts, off, aa, tri_idx = _smooth.expand(self, state, geo, idx, mvp, sm, flat, prov)
+        prog, key = self.program(state, mvp, uniform_color, False, geo.vm, smooth=sm)
+        linear = _stipple.linear(key)
+        pos_all, attrs_all, verts, attr_verts, off, aa, tri_idx = _smooth.expand(
+            self, state, geo, idx, mvp, sm, flat, prov, linear)
         if not len(tri_idx):
             return
-        prog, key = self.program(state, mvp, uniform_color, False, geo.vm, smooth=sm)
-        pos, attrs = geo.pos[verts], geo.attrs[attr_verts]
+        pos, attrs = pos_all[verts], attrs_all[attr_verts]
         self._draw_copies(state, prog, back, {"a_pos": pos, "a_aa_off": off, "a_aa": aa}, attrs, tri_idx, 2)
 
     def _draw_offset(self, state, geo, t, f, order, idx, mvp, uniform_color, mode, side, flat):

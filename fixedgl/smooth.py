@@ -94,25 +94,38 @@ LINE_TRIS_FLAT = np.array([1, 0, 2, 3, 1, 2])
 POINT_TRIS = np.array([0, 1, 2, 0, 2, 3])
 
 
-def expand(renderer, state, geo, idx, mvp, smooth, flat, prov=None):
+def expand(renderer, state, geo, idx, mvp, smooth, flat, prov=None, linear=False):
     """(vertex indices into geo (4 per primitive), the vertices whose attributes each
     corner takes, corner offsets, coverage varyings, triangle indices into the corners)
     for lines (idx pairs) or points; prov: per primitive, the vertex whose attributes
     all its corners take (None: each corner its endpoint's)."""
-    from .renderer import clip_coordinates, outside_clip_volume
+    from .renderer import clip_coordinates
     per = 2 if smooth == LINES else 1
     idx = np.asarray(idx, np.int64).reshape(-1, per)
     own = prov is None
     prov = idx[:, -1] if own else np.asarray(prov, np.int64).reshape(-1)
-    used = idx.reshape(-1)
-    pos = geo.pos[used]
-    if outside_clip_volume(pos, mvp.array).any() or _planes(state):
+    if _planes(state):
         raise Error("fixedgl does not draw smooth lines or points (GL_LINE_SMOOTH, GL_POINT_SMOOTH) "
-                    "that Mesa clips (a vertex outside the view volume or a user clip plane on)")
+                    "with a user clip plane on yet")
     if geo.vm:
         raise Error("fixedgl does not draw smooth lines or points with glMaterial between glBegin/glEnd")
-    clip = clip_coordinates(pos, mvp.array)
-    x, y = window(clip, renderer.flipped(state.viewport))
+    pos_all, attrs_all = geo.pos, geo.attrs
+    clip_all = np.zeros((len(geo.pos), 4), f32)
+    clip_all[idx.reshape(-1)] = clip_coordinates(geo.pos[idx.reshape(-1)], mvp.array)
+    c = clip_all[idx]
+    with np.errstate(all="ignore"):
+        outside = ((np.abs(c[..., :3]) > c[..., 3:4]).any(-1))
+    if smooth == POINTS and outside.any():     # the clip stage drops a point whole
+        keep = ~outside[:, 0]
+        idx, prov = idx[keep], prov[keep]
+    elif smooth == LINES and outside.any():
+        if not linear:
+            raise Error("fixedgl does not draw smooth lines (GL_LINE_SMOOTH) that Mesa clips with "
+                        "lighting, fog or texgen on yet (Mesa interpolates their outputs)")
+        idx, prov, pos_all, attrs_all, clip_all = _clip_lines(idx, prov, c, outside, geo, flat, clip_all)
+    used = idx.reshape(-1)
+    x, y = window(clip_all[used], renderer.flipped(state.viewport))
+    wx, wy = x, y
     n = len(idx)
     if smooth == LINES:
         from .renderer import raster_size
@@ -130,7 +143,64 @@ def expand(renderer, state, geo, idx, mvp, smooth, flat, prov=None):
         tris = POINT_TRIS
     tri_idx = (np.arange(n)[:, None] * 4 + tris[None, :]).reshape(-1)
     attr_verts = verts if own else np.repeat(prov[:, None], 4, 1)
-    return verts.reshape(-1), attr_verts.reshape(-1), off.reshape(-1, 2), aa.reshape(-1, 4), tri_idx
+    # the corners' window positions, as Mesa's stage adds the offsets to its vertices'
+    if smooth == LINES:
+        base = np.stack([x[:, [0, 0, 1, 1]], y[:, [0, 0, 1, 1]]], -1)
+    else:
+        base = np.repeat(np.stack([wx, wy], -1)[:, None, :], 4, 1)
+    off = (base + off).astype(f32)
+    return (pos_all, attrs_all, verts.reshape(-1), attr_verts.reshape(-1), off.reshape(-1, 2),
+            aa.reshape(-1, 4), tri_idx)
+
+
+# the view volume's planes as draw_pipe_clip tests them: dot(plane, clip position)
+_PLANES = np.array([[-1, 0, 0, 1], [1, 0, 0, 1], [0, -1, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1], [0, 0, -1, 1]],
+                   np.float32)
+
+
+def _clip_lines(idx, prov, c, outside, geo, flat, clip_all):
+    """Lines cut as draw_pipe_clip's do_clip_line: t0, t1 from each plane the line
+    crosses (float32); a cut end becomes a new vertex, its position and attributes
+    interpolated (the vertex stage being linear, its inputs; colours clamped first as
+    it clamps them); flat shading gives it the provoking vertex's (copy_flat). Returns
+    the lines and the grown vertex arrays."""
+    pos, attrs, clips = [geo.pos], [geo.attrs], [clip_all]
+    n0 = len(geo.pos)
+    new_idx, new_prov = idx.copy(), prov.copy()
+    keep = np.ones(len(idx), bool)
+    extra = 0
+    for k in np.flatnonzero(outside.any(1)):
+        c0, c1 = c[k, 0], c[k, 1]
+        t0, t1 = np.float32(0), np.float32(0)
+        for p in _PLANES:
+            dp0 = np.float32(p[0] * c0[0] + p[1] * c0[1] + p[2] * c0[2] + p[3] * c0[3])
+            dp1 = np.float32(p[0] * c1[0] + p[1] * c1[1] + p[2] * c1[2] + p[3] * c1[3])
+            if dp1 < 0:
+                t1 = max(t1, np.float32(dp1 / (dp1 - dp0)))
+            if dp0 < 0:
+                t0 = max(t0, np.float32(dp0 / (dp0 - dp1)))
+            if t0 + t1 >= 1:
+                keep[k] = False
+                break
+        if not keep[k]:
+            continue
+        a, b = idx[k]
+        for end, t, src, dst in ((0, t0, a, b), (1, t1, b, a)):
+            if not outside[k, end]:
+                continue
+            pa, pb = geo.pos[src].astype(np.float32), geo.pos[dst].astype(np.float32)
+            aa = geo.attrs[src].astype(np.float32).copy()
+            ab = geo.attrs[dst].astype(np.float32).copy()
+            aa[:4], ab[:4] = np.clip(aa[:4], 0, 1), np.clip(ab[:4], 0, 1)
+            pos.append((pa + t * (pb - pa))[None])
+            ca, cb = (c0, c1) if end == 0 else (c1, c0)
+            clips.append((ca + t * (cb - ca)).astype(f32)[None])     # Mesa's interp, in clip space
+            attrs.append(geo.attrs[b][None].astype(np.float32) if flat else (aa + t * (ab - aa))[None])
+            new_idx[k, end] = n0 + extra
+            extra += 1
+    new_prov = np.where(prov == idx[:, -1], new_idx[:, -1], prov)    # a polygon edge's own provoking vertex stays
+    return (new_idx[keep], new_prov[keep], np.concatenate(pos).astype(np.float32), np.concatenate(attrs),
+            np.concatenate(clips))
 
 
 def _planes(state):

@@ -27,10 +27,15 @@ f32 = np.float32
 LINE_STIPPLE = GL["GL_LINE_STIPPLE"]
 
 
+def linear(key):
+    """Whether the program's vertex stage is linear in its inputs (colours clamped)."""
+    return not (key.lighting is not None or (key.fragment is not None and key.fragment.fog)
+                or any(any(u.texgen) for u in key.texture or ()))
+
+
 def check_linear(key):
     """Raise unless the program's vertex stage is linear in its inputs."""
-    if key.lighting is not None or (key.fragment is not None and key.fragment.fog) \
-            or any(any(u.texgen) for u in key.texture or ()):
+    if not linear(key):
         raise Error("fixedgl does not draw stippled lines (GL_LINE_STIPPLE) with lighting, fog or "
                     "texgen on yet (Mesa interpolates their outputs along the line in window space)")
 

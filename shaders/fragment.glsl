@@ -17,7 +17,7 @@ uniform vec4 u_mv_rows[4];  // modelview rows: the eye position, as Mesa's DP4s
 #endif
 #ifdef SMOOTH
 uniform vec4 u_viewport;    // as stored (y down): smooth.py's quads are built in that window space
-in vec2 a_aa_off;           // the corner's offset from its vertex, in pixels
+in vec2 a_aa_off;           // the corner's window position (y down)
 in vec4 a_aa;               // Mesa's coverage varying
 out vec4 v_aa;
 #endif
@@ -43,11 +43,9 @@ CLIP_DISTANCES
         : (a_zwin - (u_depth_range.x + u_depth_range.y) * 0.5) / ((u_depth_range.y - u_depth_range.x) * 0.5)
           * gl_Position.w;
 //--- vert_smooth
-    {   // the window position as llvmpipe computes it (y down), moved to the quad's corner
+    {   // the quad's corner, its window position (y down) made on the CPU as Mesa's stage makes it
         vec2 aa_half = 0.5 * u_viewport.zw;
-        vec2 aa_win = gl_Position.xy * (1.0 / gl_Position.w) * vec2(aa_half.x, -aa_half.y)
-                      + (u_viewport.xy + aa_half) + a_aa_off;
-        gl_Position.xy = (aa_win - (u_viewport.xy + aa_half)) / vec2(aa_half.x, -aa_half.y) * gl_Position.w;
+        gl_Position.xy = (a_aa_off - (u_viewport.xy + aa_half)) / vec2(aa_half.x, -aa_half.y) * gl_Position.w;
         v_aa = a_aa;
     }
 //--- vert_fog

@@ -96,7 +96,7 @@ def test_smooth_points_opaque(reference, blend):
     compare(reference, smooth_points_scene, psize=5.0, blend=blend)
 
 
-def grid_scene(gl, mode="lines", width=1.0, flat=False, lit=False):
+def grid_scene(gl, mode="lines", width=1.0, flat=False, lit=False, extent=1.0):
     """A smooth grid in perspective under the depth test, or a sphere's vertices as
     smooth points (glPolygonMode GL_POINT)."""
     perspective_view(gl, (1.0, 2.0, 4.0), 40.0, 20.0, (0.1, 0.2, 0.3))
@@ -120,34 +120,40 @@ def grid_scene(gl, mode="lines", width=1.0, flat=False, lit=False):
     gl.glBegin(gl.GL_LINES)
     for i in range(-5, 6):
         gl.glColor3f(1, 0.5 + i / 12, 0.2)
-        gl.glVertex3f(i * 0.2, 0, -1.0)
+        gl.glVertex3f(i * 0.2 * extent, 0, -extent)
         gl.glColor3f(0.2, 0.5, 1)
-        gl.glVertex3f(i * 0.2, 0, 1.0)
-        gl.glVertex3f(-1.0, 0, i * 0.2)
+        gl.glVertex3f(i * 0.2 * extent, 0, extent)
+        gl.glVertex3f(-extent, 0, i * 0.2 * extent)
         gl.glColor3f(1, 1, 1)
-        gl.glVertex3f(1.0, 0, i * 0.2)
+        gl.glVertex3f(extent, 0, i * 0.2 * extent)
     gl.glEnd()
 
 
 @pytest.mark.parametrize("kw", [{}, {"width": 2.0}, {"flat": True}, {"mode": "points"},
-                                {"mode": "points", "flat": True, "lit": True}],
-                         ids=["lines", "wide", "flat", "points", "points-flat-lit"])
+                                {"mode": "points", "flat": True, "lit": True}, {"extent": 3.0},
+                                pytest.param({"extent": 8.0, "width": 1.5}, marks=pytest.mark.xfail(
+                                    strict=True, reason="lines cut by the near plane: one pixel of 16384 "
+                                    "differs (by 207); the cut vertex's z and w come from its interpolated "
+                                    "object position, Mesa's from clip space"))],
+                         ids=["lines", "wide", "flat", "points", "points-flat-lit", "clipped", "near-clipped"])
 def test_smooth_in_perspective(reference, kw):
     compare(reference, grid_scene, **kw)
 
 
 def test_smooth_lines_not_drawn_raise():
-    """Smooth lines that Mesa clips, and smooth GL_LINE polygons, raise naming what."""
+    """Lit smooth lines that Mesa clips, and smooth GL_LINE polygons, raise naming what."""
     from fixedgl import GL as F
     ctx = context.create_headless(16, 16)
     try:
         F.glEnable(F.GL_LINE_SMOOTH)
+        F.glEnable(F.GL_LIGHTING)
         F.glBegin(F.GL_LINES)
         F.glVertex2f(0, 0)
         F.glVertex2f(3, 0)
         F.glEnd()
         with pytest.raises(fixedgl.Error, match="GL_LINE_SMOOTH"):
             F.glFinish()
+        F.glDisable(F.GL_LIGHTING)
         F.glPolygonMode(F.GL_FRONT_AND_BACK, F.GL_LINE)
         F.glBegin(F.GL_TRIANGLES)
         for v in ((0, 0), (0.5, 0), (0, 0.5)):
@@ -457,3 +463,36 @@ def test_polygon_offset_mixed_modes_raise():
             F.glFinish()
     finally:
         ctx.release()
+
+
+def offscreen_scene(gl, what="lines", width=1.0):
+    """Smooth lines and points running off the window's edges (inside the depth range)."""
+    ortho(gl, True)
+    gl.glEnable(gl.GL_LINE_SMOOTH)
+    gl.glEnable(gl.GL_POINT_SMOOTH)
+    gl.glLineWidth(width)
+    gl.glPointSize(6.0)
+    if what == "points":
+        gl.glBegin(gl.GL_POINTS)
+        for i in range(30):
+            gl.glColor4f(1, 0.5, 0.2, 0.8)
+            gl.glVertex2f(-1.02 + 0.07 * i, 1.0 - 0.069 * i)
+            gl.glVertex2f(0.99 + 0.003 * i, -0.9 + 0.06 * i)
+        gl.glEnd()
+        return
+    if what == "flat":
+        gl.glShadeModel(gl.GL_FLAT)
+    gl.glBegin(gl.GL_LINES)
+    for i in range(12):
+        a = i * 0.52 + 0.1
+        gl.glColor4f(1.0, 0.8, 0.2, 1.0)
+        gl.glVertex2f(0.3 * math.cos(a), 0.3 * math.sin(a))
+        gl.glColor4f(0.2, 0.9, 1.0, 0.5)
+        gl.glVertex2f(2.5 * math.cos(a), 2.5 * math.sin(a))
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("kw", [{}, {"width": 2.5}, {"what": "points"}, {"what": "flat"}],
+                         ids=["lines", "wide", "points", "flat"])
+def test_smooth_off_the_window(reference, kw):
+    compare(reference, offscreen_scene, **kw)
