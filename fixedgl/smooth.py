@@ -122,7 +122,7 @@ def expand(renderer, state, geo, idx, mvp, smooth, flat, prov=None, linear=False
         if not linear:
             raise Error("fixedgl does not draw smooth lines (GL_LINE_SMOOTH) that Mesa clips with "
                         "lighting, fog or texgen on yet (Mesa interpolates their outputs)")
-        idx, prov, pos_all, attrs_all, clip_all = _clip_lines(idx, prov, c, outside, geo, flat, clip_all)
+        idx, prov, pos_all, attrs_all, clip_all, _ = _clip_lines(idx, prov, c, outside, geo, flat, clip_all)
     used = idx.reshape(-1)
     x, y = window(clip_all[used], renderer.flipped(state.viewport))
     wx, wy = x, y
@@ -200,7 +200,7 @@ def _clip_lines(idx, prov, c, outside, geo, flat, clip_all):
             extra += 1
     new_prov = np.where(prov == idx[:, -1], new_idx[:, -1], prov)    # a polygon edge's own provoking vertex stays
     return (new_idx[keep], new_prov[keep], np.concatenate(pos).astype(np.float32), np.concatenate(attrs),
-            np.concatenate(clips))
+            np.concatenate(clips), keep)
 
 
 def _planes(state):

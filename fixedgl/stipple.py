@@ -7,8 +7,10 @@ step is drawn; runs of drawn steps are emitted as lines from t = start / length 
 i / length (the last to t = 1); then counter += length (a float). The counter is 0 at
 each glBegin, and at each line of GL_LINES.
 
-Where the vertex stage is linear in its inputs (no lighting, fog or texgen: SEGMENTS),
-the sub-lines are made here as Mesa makes them: their endpoints' window positions and
+Where the vertex stage is linear in its inputs (no lighting, fog or texgen), lines are
+first cut by the view volume as Mesa's clip stage cuts them (smooth._clip_lines; a line
+cut away whole takes its counter reset with it), then the sub-lines are made here as
+Mesa makes them: their endpoints' window positions and
 attributes interpolated in float32 (screen_interp), the position passed as a_win (window
 x, y, NDC z, 1/w) and drawn by llvmpipe's line rasterizer as Mesa's are, pixel for pixel.
 Otherwise the draw raises: Mesa interpolates the lit (fogged, texgen) outputs linearly
@@ -87,32 +89,41 @@ def segments(renderer, state, geo, groups, idx, mvp):
     from .renderer import clip_coordinates
     from . import smooth
     idx = _check(state, geo, idx, mvp)
-    pos = geo.pos[idx.reshape(-1)]
-    clip = clip_coordinates(pos, mvp.array)
+    flat = state.shade_model == GL["GL_FLAT"]
+    clip_all = np.zeros((len(geo.pos), 4), f32)
+    clip_all[idx.reshape(-1)] = clip_coordinates(geo.pos[idx.reshape(-1)], mvp.array)
+    c = clip_all[idx]
+    with np.errstate(all="ignore"):
+        outside = (np.abs(c[..., :3]) > c[..., 3:4]).any(-1)
+    pos_all, attrs_all = geo.pos, geo.attrs
+    reset = counters(groups)
+    if outside.any():       # Mesa's clip stage comes first: the stipple counts the cut lines
+        idx, _, pos_all, attrs_all, clip_all, keep = smooth._clip_lines(
+            idx, idx[:, -1], c, outside, geo, flat, clip_all)
+        reset = reset[keep]
+    clip = clip_all[idx.reshape(-1)]
     x, y = smooth.window(clip, renderer.flipped(state.viewport))
     with np.errstate(all="ignore"):
         iw = f32(1) / clip[:, 3]
         z = clip[:, 2] * iw
     win = np.stack([x, y, z, iw], 1).astype(f32).reshape(-1, 2, 4)
     factor, pattern = state.frag.line_stipple
-    k, t0, t1 = sub_lines(x.reshape(-1, 2), y.reshape(-1, 2), counters(groups), factor, pattern)
-    attrs = geo.attrs[idx.reshape(-1)].astype(f32).reshape(-1, 2, geo.attrs.shape[1])
+    k, t0, t1 = sub_lines(x.reshape(-1, 2), y.reshape(-1, 2), reset, factor, pattern)
+    attrs = attrs_all[idx.reshape(-1)].astype(f32).reshape(-1, 2, attrs_all.shape[1])
     attrs[:, :, 0:4] = np.clip(attrs[:, :, 0:4], 0, 1)     # the vertex stage clamps colours
     wa, wb, aa, ab = win[k, 0], win[k, 1], attrs[k, 0], attrs[k, 1]
-    if state.shade_model == GL["GL_FLAT"]:      # Mesa's flatshade stage comes first
+    if flat:                                    # Mesa's flatshade stage comes first
         aa = ab
     out_win = np.stack([_lerp(wa, wb, t0), _lerp(wa, wb, t1)], 1).reshape(-1, 4)
     out_attrs = np.stack([_lerp(aa, ab, t0), _lerp(aa, ab, t1)], 1).reshape(-1, aa.shape[1])
-    return out_win, out_attrs, np.repeat(geo.pos[idx[k, 0]], 2, 0)
+    return out_win, out_attrs, np.repeat(pos_all[idx[k, 0]], 2, 0)
 
 
 def _check(state, geo, idx, mvp):
-    from .renderer import outside_clip_volume
     from . import fragment
     idx = np.asarray(idx, np.int64).reshape(-1, 2)
-    if outside_clip_volume(geo.pos[idx.reshape(-1)], mvp.array).any() or fragment.enabled_planes(state):
-        raise Error("fixedgl does not draw stippled lines (GL_LINE_STIPPLE) that Mesa clips "
-                    "(a vertex outside the view volume or a user clip plane on)")
+    if fragment.enabled_planes(state):
+        raise Error("fixedgl does not draw stippled lines (GL_LINE_STIPPLE) with a user clip plane on yet")
     if geo.vm:
         raise Error("fixedgl does not draw stippled lines with glMaterial between glBegin/glEnd")
     return idx

@@ -231,7 +231,7 @@ def test_line_stipple_wide_flat(reference, kw):
     compare(reference, stipple_scene, pattern=0x33FF, factor=2, **kw)
 
 
-def stipple_grid_scene(gl, lit=False, fog=False):
+def stipple_grid_scene(gl, lit=False, fog=False, extent=1.0):
     """A stippled grid and loop in perspective under the depth test (lit or fogged: not
     drawn by fixedgl yet)."""
     perspective_view(gl, (1.0, 2.0, 4.0), 40.0, 20.0, (0.1, 0.2, 0.3))
@@ -250,12 +250,12 @@ def stipple_grid_scene(gl, lit=False, fog=False):
     gl.glBegin(gl.GL_LINES)
     for i in range(-5, 6):
         gl.glColor3f(1, 0.5 + i / 12, 0.2)
-        gl.glVertex3f(i * 0.2, 0, -1.0)
+        gl.glVertex3f(i * 0.2 * extent, 0, -extent)
         gl.glColor3f(0.2, 0.5, 1)
-        gl.glVertex3f(i * 0.2, 0, 1.0)
-        gl.glVertex3f(-1.0, 0, i * 0.2)
+        gl.glVertex3f(i * 0.2 * extent, 0, extent)
+        gl.glVertex3f(-extent, 0, i * 0.2 * extent)
         gl.glColor3f(1, 1, 1)
-        gl.glVertex3f(1.0, 0, i * 0.2)
+        gl.glVertex3f(extent, 0, i * 0.2 * extent)
     gl.glEnd()
     gl.glBegin(gl.GL_LINE_LOOP)
     for i in range(24):
@@ -264,8 +264,9 @@ def stipple_grid_scene(gl, lit=False, fog=False):
     gl.glEnd()
 
 
-def test_line_stipple_in_perspective(reference):
-    compare(reference, stipple_grid_scene)
+@pytest.mark.parametrize("extent", [1.0, 3.0])
+def test_line_stipple_in_perspective(reference, extent):
+    compare(reference, stipple_grid_scene, extent=extent)
 
 
 @pytest.mark.parametrize("kw", [{"lit": True}, {"fog": True}], ids=["lit", "fog"])
@@ -275,19 +276,36 @@ def test_line_stipple_not_drawn_raise(kw):
         run_fixedgl(lambda gl: stipple_grid_scene(gl, **kw))
 
 
-def test_line_stipple_clipped_raise():
-    from fixedgl import GL as F
-    ctx = context.create_headless(16, 16)
-    try:
-        F.glEnable(F.GL_LINE_STIPPLE)
-        F.glBegin(F.GL_LINES)
-        F.glVertex2f(0, 0)
-        F.glVertex2f(3, 0)
-        F.glEnd()
-        with pytest.raises(fixedgl.Error, match="GL_LINE_STIPPLE"):
-            F.glFinish()
-    finally:
-        ctx.release()
+def stipple_offscreen_scene(gl, flat=False):
+    """Stippled lines, a strip and a loop running off the window's edges."""
+    ortho(gl, False)
+    if flat:
+        gl.glShadeModel(gl.GL_FLAT)
+    gl.glEnable(gl.GL_LINE_STIPPLE)
+    gl.glLineStipple(2, 0x1C47)
+    gl.glBegin(gl.GL_LINES)
+    for i in range(12):
+        a = i * 0.52 + 0.1
+        gl.glColor3f(1.0, 0.8, 0.2)
+        gl.glVertex2f(0.3 * math.cos(a), 0.3 * math.sin(a))
+        gl.glColor3f(0.2, 0.9, 1.0)
+        gl.glVertex2f(2.5 * math.cos(a), 2.5 * math.sin(a))
+    gl.glEnd()
+    gl.glBegin(gl.GL_LINE_STRIP)
+    gl.glColor3f(1, 1, 1)
+    for v in ((-1.5, -0.8), (-0.5, -0.7), (0.2, -1.6), (0.6, -0.6), (1.7, -0.5)):
+        gl.glVertex2f(*v)
+    gl.glEnd()
+    gl.glBegin(gl.GL_LINE_LOOP)
+    gl.glColor3f(1, 0.3, 0.6)
+    for v in ((-2.0, 2.0), (-1.2, 2.0), (-0.6, 0.6), (-1.3, 0.7)):       # the first line is cut away
+        gl.glVertex2f(*v)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("flat", [False, True])
+def test_line_stipple_off_the_window(reference, flat):
+    compare(reference, stipple_offscreen_scene, flat=flat)
 
 
 # ---- polygon stipple ----------------------------------------------------------------
