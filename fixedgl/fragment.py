@@ -471,8 +471,10 @@ _POINT, _LINE, _FILL = GL["GL_POINT"], GL["GL_LINE"], GL["GL_FILL"]
 # What fixedgl does not draw yet, by what it affects: (capability, rasterized as, feature).
 # (GL_POLYGON_SMOOTH is not here: llvmpipe draws the same pixels with it on or off.)
 _NOT_DRAWN = [
-    # smooth lines are drawn (smooth.py), but not yet those of GL_LINE polygons: where their
-    # edges overlap under the depth test and blending, pixels differ from Mesa's
+    # smooth lines are drawn (smooth.py), but not yet those of GL_LINE polygons: a shared
+    # edge is drawn twice (once each way); under the depth test with blending, which of its
+    # pixels pass the second time turns on last-bit depth differences, and there fixedgl's
+    # pixels differ from Mesa's (1.6% of a wire sphere, by up to 52 levels)
     (GL["GL_LINE_SMOOTH"], "polygon lines", "smooth lines of GL_LINE polygons (GL_LINE_SMOOTH)"),
     (GL["GL_LINE_STIPPLE"], "polygon lines", "line stipple of GL_LINE polygons (GL_LINE_STIPPLE)"),
 ]

@@ -8,9 +8,11 @@ alpha: with GL_BLEND off, the quad's whole area is written in the colour).
 
 Here the quads are built on the CPU: each endpoint (point) is copied to the quad's
 corners with all its attributes, so the vertex stage computes the same colours, and
-two per-corner attributes carry Mesa's numbers in float32: the window-space offset
-of the corner (a_aa_off, added to the vertex's window position in ff.vert) and the
-coverage varying (a_aa). Lines: half width hw = 1 for widths up to 1, else
+two per-corner attributes carry Mesa's numbers in float32: the corner's window
+position (a_aa_off: the vertex's window position, as Mesa's viewport transform gives
+it, plus Mesa's offset; ff.vert takes it back to clip space with the vertex's w) and
+the coverage varying (a_aa). Points outside the view volume are dropped whole and
+lines cut as Mesa's clip stage does it first (_clip_lines). Lines: half width hw = 1 for widths up to 1, else
 width / 2 + 0.5; the quad runs 0.5 px beyond each end; coverage is
 sat(hw - |s|) * min(sat(hl - |t|), 2 hl - 1) with hl = length / 2 + 0.5. Points: radius 1 up to
 size 2, else size / 2; fragments with (s^2 + t^2) > 1 are discarded; coverage
