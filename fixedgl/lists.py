@@ -312,6 +312,7 @@ class Chunk:
             if uniform:
                 a[:, 0:4] = 1.0
             self.geo = [r, Geometry(r, pos, a, runs), None]
+            self.geo[1].from_list = True
         geo = self.geo[1]
         if self.geo[2] != want:
             a = geo.attrs

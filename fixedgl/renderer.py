@@ -126,6 +126,7 @@ class Geometry:
         self.ibos = {}
         self.vaos = {}
         self._indices = {}
+        self.from_list = False      # a display list's geometry (lists.py)
 
     def indices(self, i, flat, split):
         """Element indices of segment i for a quad split (flat, or batch.indices' list;

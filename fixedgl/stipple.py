@@ -126,6 +126,10 @@ def _check(state, geo, idx, mvp):
         raise Error("fixedgl does not draw stippled lines (GL_LINE_STIPPLE) with a user clip plane on yet")
     if geo.vm:
         raise Error("fixedgl does not draw stippled lines with glMaterial between glBegin/glEnd")
+    if getattr(geo, "from_list", False):
+        # Mesa's display lists count the pattern differently (a GL_LINE_STRIP after GL_LINES
+        # in one list takes another phase; the cause is not found yet)
+        raise Error("fixedgl does not draw stippled lines (GL_LINE_STIPPLE) from display lists yet")
     return idx
 
 

@@ -514,3 +514,48 @@ def offscreen_scene(gl, what="lines", width=1.0):
                          ids=["lines", "wide", "points", "flat"])
 def test_smooth_off_the_window(reference, kw):
     compare(reference, offscreen_scene, **kw)
+
+
+def list_scene(gl, use_list=True):
+    """Smooth lines and polygon stipple compiled into a display list, called twice."""
+    ortho(gl, False)
+    lst = gl.glGenLists(1)
+    if use_list:
+        gl.glNewList(lst, gl.GL_COMPILE)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glEnable(gl.GL_LINE_SMOOTH)
+    gl.glBegin(gl.GL_LINE_LOOP)
+    for v in ((-0.8, -0.2), (0.7, -0.3), (0.2, 0.8)):
+        gl.glColor4f(1, 1, 0.5, 0.8)
+        gl.glVertex2f(*v)
+    gl.glEnd()
+    gl.glDisable(gl.GL_LINE_SMOOTH)
+    gl.glEnable(gl.GL_POLYGON_STIPPLE)
+    gl.glPolygonStipple(FLY)
+    gl.glRectf(-0.5, -0.5, 0.5, 0.0)
+    if use_list:
+        gl.glEndList()
+        gl.glCallList(lst)
+        gl.glDisable(gl.GL_POLYGON_STIPPLE)
+        gl.glCallList(lst)
+
+
+@pytest.mark.parametrize("use_list", [True, False], ids=["list", "immediate"])
+def test_in_display_lists(reference, use_list):
+    compare(reference, list_scene, use_list=use_list)
+
+
+def stipple_list_scene(gl):
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    stipple_scene(gl, pattern=0x0F0F, factor=2)
+    gl.glEndList()
+    gl.glCallList(lst)
+
+
+def test_line_stipple_in_display_lists_raise():
+    """Mesa's display lists stipple a GL_LINE_STRIP after GL_LINES with another phase
+    (cause not found yet): fixedgl raises for stippled lines from lists."""
+    with pytest.raises(fixedgl.Error, match="GL_LINE_STIPPLE"):
+        run_fixedgl(stipple_list_scene)
