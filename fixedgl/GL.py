@@ -2140,8 +2140,20 @@ def glLineStipple(factor, pattern):
 
 
 def glPolygonStipple(mask):
-    _inside() or _s.frag.set_polygon_stipple(mask)
+    _inside() or _s.frag.set_polygon_stipple(mask, _s.textures.store.unpack)
     _check(_s.error, glPolygonStipple)
+
+
+def glGetPolygonStipple(mask=None):
+    """The 32 x 32 pattern as 128 bytes (a numpy uint8 array, the form PyOpenGL means to
+    return); a given buffer of at least 128 bytes is filled too, as C's form."""
+    data = None if _inside() else _s.frag.get_polygon_stipple(_s.textures.store.pack)
+    _check(_s.error, glGetPolygonStipple)
+    if data is None:
+        return None
+    if mask is not None:
+        np.asarray(mask).reshape(-1).view(np.uint8)[:128] = data
+    return data
 
 
 # ---- evaluators (evaluators.py) ----------------------------------------------------
@@ -4318,10 +4330,6 @@ def glCompressedTexSubImage3D(*args):
 
 def glGetCompressedTexImage(*args):
     _errors.not_supported('glGetCompressedTexImage', 'compressed textures')
-
-
-def glGetPolygonStipple(*args):
-    _errors.not_supported('glGetPolygonStipple', 'reading the polygon stipple back')
 # ---- end of generated region (not supported) ----
 
 
@@ -4642,11 +4650,11 @@ __all__ = [
     "glStencilOpSeparate", "glStencilMask", "glStencilMaskSeparate", "glPolygonOffset",
     "glDepthRange", "glDepthRangef", "glLogicOp", "glClipPlane", "glGetClipPlane", "glFogf",
     "glFogfv", "glFogi", "glFogiv", "glFogCoordf", "glFogCoordfv", "glFogCoordd",
-    "glFogCoorddv", "glLineStipple", "glPolygonStipple", "glMap1f", "glMap1d", "glMap2f",
-    "glMap2d", "glEvalCoord1f", "glEvalCoord1fv", "glEvalCoord2f", "glEvalCoord2fv",
-    "glEvalCoord1d", "glEvalCoord1dv", "glEvalCoord2d", "glEvalCoord2dv", "glEvalPoint1",
-    "glEvalPoint2", "glMapGrid1f", "glMapGrid1d", "glMapGrid2f", "glMapGrid2d",
-    "glEvalMesh1", "glEvalMesh2", "glGetMapfv", "glGetMapdv", "glGetMapiv",
+    "glFogCoorddv", "glLineStipple", "glPolygonStipple", "glGetPolygonStipple", "glMap1f",
+    "glMap1d", "glMap2f", "glMap2d", "glEvalCoord1f", "glEvalCoord1fv", "glEvalCoord2f",
+    "glEvalCoord2fv", "glEvalCoord1d", "glEvalCoord1dv", "glEvalCoord2d", "glEvalCoord2dv",
+    "glEvalPoint1", "glEvalPoint2", "glMapGrid1f", "glMapGrid1d", "glMapGrid2f",
+    "glMapGrid2d", "glEvalMesh1", "glEvalMesh2", "glGetMapfv", "glGetMapdv", "glGetMapiv",
     "glSelectBuffer", "glFeedbackBuffer", "glRenderMode", "glInitNames", "glLoadName",
     "glPushName", "glPopName", "glPassThrough", "glVertex2d", "glVertex2dv", "glVertex2f",
     "glVertex2fv", "glVertex2i", "glVertex2iv", "glVertex2s", "glVertex2sv", "glVertex3d",
@@ -4746,6 +4754,5 @@ __all__ = [
     "glTexSubImage3Dub", "glTexSubImage3Dui", "glTexSubImage3Dus", "glCompressedTexImage1D",
     "glCompressedTexImage2D", "glCompressedTexImage3D", "glCompressedTexSubImage1D",
     "glCompressedTexSubImage2D", "glCompressedTexSubImage3D", "glGetCompressedTexImage",
-    "glGetPolygonStipple",
 ]
 # ---- end of generated region (names) ----

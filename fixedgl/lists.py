@@ -309,6 +309,7 @@ class Chunk:
             if uniform:
                 a[:, 0:4] = 1.0
             self.geo = [r, Geometry(r, pos, a, runs), None]
+            self.geo[1].from_list = True
         geo = self.geo[1]
         geo.split13 = not executing     # Mesa's lists draw quads as indexed triangles, split v1-v3
         if self.geo[2] != want:

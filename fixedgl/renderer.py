@@ -14,6 +14,9 @@ from . import batch
 from . import fastmat as _fm
 from . import fragment
 from . import stream
+from . import offset as _offset
+from . import smooth as _smooth
+from . import stipple as _stipple
 from .enums import GL
 from .programs import POINT_MARGIN, Programs, make_key
 
@@ -128,6 +131,7 @@ class Geometry:
         # Mesa splits the quads of a glDrawElements along v1-v3 whatever the shading (arrays.py)
         self.split13 = False
         self.clipped = None     # (MVP tuple, per-vertex outside_clip_volume) (Renderer._clipped)
+        self.from_list = False      # a display list's geometry (lists.py)
 
     def indices(self, i, flat, split):
         """Element indices of segment i for a quad split (flat, or batch.indices' list;
@@ -186,6 +190,7 @@ def _window_xy(pos, mvp, viewport):
 
 _PROJECTION, _MODELVIEW = GL["GL_PROJECTION"], GL["GL_MODELVIEW"]
 _LAST_VERTEX = GL["GL_LAST_VERTEX_CONVENTION"]
+_POLYGON_STIPPLE = GL["GL_POLYGON_STIPPLE"]
 
 
 class MVP:
@@ -328,7 +333,7 @@ class Renderer:
         fill = pm[0] == pm[1] == GL["GL_FILL"]
         flat = state.shade_model == GL["GL_FLAT"]
         clipped = None
-        programs = {}           # by points or not: the state is the same for every segment
+        programs = {}           # by drawing class: the state is the same for every segment
         for i, (cls, groups) in enumerate(geo.segments):
             if cls == 2 and not fill:
                 self._draw_polygon_modes(state, geo, groups, mvp, uniform_color, pm)
@@ -344,9 +349,16 @@ class Renderer:
             else:
                 split = False
             points = cls == 0
-            if points not in programs:
-                programs[points] = self.program(state, mvp, uniform_color, points, geo.vm)
-            prog, key = programs[points]
+            if cls == 1 and state.caps[_stipple.LINE_STIPPLE]:
+                self._draw_stippled(state, geo, groups, geo.indices(i, False, False), mvp, uniform_color)
+                continue
+            sm = _smooth.kind(state, cls) if cls < 2 else 0
+            if sm:
+                self._draw_smooth(state, geo, geo.indices(i, False, False), mvp, uniform_color, sm)
+                continue
+            if cls not in programs:
+                programs[cls] = self.program(state, mvp, uniform_color, points, geo.vm, fill=cls == 2)
+            prog, key = programs[cls]
             self._draw_indices(geo, prog, key, ("s", i, split), geo.indices(i, v13, split), cls)
 
     def _clipped(self, state, geo, mvp):
@@ -362,15 +374,33 @@ class Renderer:
         geo.clipped = (mvp.t, clipped)
         return clipped
 
-    def program(self, state, mvp, uniform_color, points, vertex_material=0):
-        """The program for the state, with its uniforms set."""
+    def program(self, state, mvp, uniform_color, points, vertex_material=0, smooth=0, stipple=False,
+                fill=False, zwin=False):
+        """The program for the state, with its uniforms set (smooth: the smooth.py
+        term, for lines or points drawn as quads)."""
         key = make_key(state, uniform_color, points, vertex_material)
+        if smooth:
+            frag = key.fragment or fragment.FragmentKey()
+            key = key._replace(points=False, fragment=frag._replace(smooth=smooth))
+        if stipple:
+            frag = key.fragment or fragment.FragmentKey()
+            key = key._replace(fragment=frag._replace(line_stipple=True))
+        if zwin:
+            frag = key.fragment or fragment.FragmentKey()
+            key = key._replace(fragment=frag._replace(window_z=True))
+        if fill and state.caps[_POLYGON_STIPPLE]:       # filled polygons only
+            frag = key.fragment or fragment.FragmentKey()
+            key = key._replace(fragment=frag._replace(polygon_stipple=True))
         prog = self.programs.get(key)
-        if self._written.get(id(prog)) is not mvp:     # the same MVP as this program's last draw
+        if self._written.get(id(prog)) is not mvp and "u_mvp" in prog:   # the same MVP as its last draw
             prog["u_mvp"].write(mvp.data)
             self._written[id(prog)] = mvp
         if uniform_color and "u_color" in prog:     # unused (optimized out) when lighting ignores it
             prog["u_color"].value = tuple(state.color)
+        if zwin and "u_depth_range" in prog:
+            prog["u_depth_range"].value = state.frag.depth_range
+        if (smooth or stipple) and "u_viewport" in prog:
+            prog["u_viewport"].value = tuple(float(v) for v in self.flipped(state.viewport))
         if points:
             x, y, w, h = state.viewport
             m = POINT_MARGIN
@@ -451,7 +481,8 @@ class Renderer:
         progs = []
         for face in (0, 1):
             mode = pm[face]
-            progs.append((mode,) + self.program(state, mvp, uniform_color, mode == GL["GL_POINT"], geo.vm))
+            progs.append((mode,) + self.program(state, mvp, uniform_color, mode == GL["GL_POINT"], geo.vm,
+                                                fill=mode == GL["GL_FILL"]))
         # Mesa draws triangle by triangle: keep that order, one draw per run of triangles
         # sharing a mode (and colour side, where two-sided lighting makes it matter;
         # zero-area triangles take the front colours).
@@ -471,6 +502,14 @@ class Renderer:
             else:
                 order = [0, 1, 2]
                 idx = t[f]
+            sm = _smooth.kind(state, 1 if mode == GL["GL_LINE"] else 0)
+            if _offset.wanted(state, mode):
+                self._draw_offset(state, geo, t, f, order, idx, mvp, uniform_color, mode, side, flat)
+                continue
+            if sm:
+                prov = np.repeat(t[:, 2:3], 3, 1)[f[:, order]] if flat else None
+                self._draw_smooth(state, geo, idx, mvp, uniform_color, sm, back=side, prov=prov)
+                continue
             if not flat:
                 self._draw_indices(geo, prog, key, None, idx, 1 if mode == GL["GL_LINE"] else 0, back=side)
                 continue
@@ -487,3 +526,82 @@ class Renderer:
             finally:
                 copy.release()
         self._cap(GL["GL_CULL_FACE"], state.caps[GL["GL_CULL_FACE"]])
+
+    def _draw_smooth(self, state, geo, idx, mvp, uniform_color, sm, back=False, prov=None):
+        """Smooth lines or points as Mesa's draw module draws them: quads (smooth.py).
+        prov: per primitive, the vertex whose attributes it takes (GL_FLAT polygon modes)."""
+        flat = state.shade_model == GL["GL_FLAT"]
+        prog, key = self.program(state, mvp, uniform_color, False, geo.vm, smooth=sm)
+        linear = _stipple.linear(key)
+        pos_all, attrs_all, verts, attr_verts, off, aa, tri_idx = _smooth.expand(
+            self, state, geo, idx, mvp, sm, flat, prov, linear)
+        if not len(tri_idx):
+            return
+        pos, attrs = pos_all[verts], attrs_all[attr_verts]
+        self._draw_copies(state, prog, back, {"a_pos": pos, "a_aa_off": off, "a_aa": aa}, attrs, tri_idx, 2)
+
+    def _draw_offset(self, state, geo, t, f, order, idx, mvp, uniform_color, mode, side, flat):
+        """GL_LINE / GL_POINT polygons with their polygon offset (offset.py): copies of
+        each triangle's edge or point vertices carrying its offset window z."""
+        points = mode == GL["GL_POINT"]
+        if _smooth.kind(state, 0 if points else 1):
+            raise fragment.Error("fixedgl does not draw smooth points of GL_POINT polygons with "
+                                 "GL_POLYGON_OFFSET_POINT yet")
+        used = np.unique(t)
+        clip = np.zeros((len(geo.pos), 4), np.float32)
+        clip[used] = clip_coordinates(geo.pos[used], mvp.array)
+        x, y = _smooth.window(clip, self.flipped(state.viewport))
+        z = _offset.window_z(state, clip)
+        zoff = _offset.triangle_offsets(state, x, y, z, t)
+        tri = np.repeat(np.arange(len(t))[:, None], 3, 1)[f[:, order]]
+        v = idx.reshape(-1)
+        tri_v = np.repeat(tri, 1 if points else 2)
+        zwin = _offset.saturate(z[v] + zoff[tri_v])
+        src = v
+        if flat:                        # the triangle's provoking (last) vertex's attributes
+            src = t[tri_v, 2]
+        prog, key = self.program(state, mvp, uniform_color, points, geo.vm, zwin=True)
+        self._draw_copies(state, prog, side, {"a_pos": geo.pos[v], "a_zwin": zwin[:, None]}, geo.attrs[src],
+                          np.arange(len(v)), 0 if points else 1, key=key)
+
+    def _draw_stippled(self, state, geo, groups, idx, mvp, uniform_color):
+        """Stippled lines: Mesa's sub-lines, made on the CPU (stipple.py)."""
+        prog, key = self.program(state, mvp, uniform_color, False, geo.vm, stipple=True)
+        _stipple.check_linear(key)
+        win, attrs, pos = _stipple.segments(self, state, geo, groups, idx, mvp)
+        if len(win):
+            self._draw_copies(state, prog, False, {"a_pos": pos, "a_win": win}, attrs, np.arange(len(win)), 1)
+
+    def _draw_copies(self, state, prog, back, extra, attrs, idx, cls, key=None):
+        """Draw vertex copies once: positions and extra attributes by name, the batch
+        attributes `attrs`, elements `idx` of drawing class cls, cull and fill offset off."""
+        cols = dict(extra)
+        cols.update({n: attrs[:, sl] for n, sl in _COLUMNS.items()})
+        bufs, content = [], []
+        for name in ("a_pos", "a_color", "a_normal", "a_tex", "a_aa_off", "a_aa", "a_win", "a_zwin"):
+            if name in prog and name in cols:
+                data = np.ascontiguousarray(cols[name], np.float32)
+                b = self.ctx.buffer(data.tobytes())
+                bufs.append(b)
+                content.append((b, f"{data.shape[1]}f", name))
+        ibo = self.ctx.buffer(np.ascontiguousarray(idx, np.uint32).tobytes())
+        vao = self.ctx.vertex_array(prog, content, index_buffer=ibo, index_element_size=4)
+        if "u_back" in prog:
+            prog["u_back"].value = back
+        gl = self.gl
+        gl.Disable(GL["GL_CULL_FACE"])
+        gl.Disable(GL["GL_POLYGON_OFFSET_FILL"])
+        try:
+            if key is not None and key.points:      # the viewport grown by POINT_MARGIN, then back
+                gl.Viewport(*self._viewports[0])
+            vao.render(self._MODES[cls])
+            self.draws += 1
+        finally:
+            if key is not None and key.points:
+                gl.Viewport(*self._viewports[1])
+            self._cap(GL["GL_CULL_FACE"], state.caps[GL["GL_CULL_FACE"]])
+            self._cap(GL["GL_POLYGON_OFFSET_FILL"], state.caps[GL["GL_POLYGON_OFFSET_FILL"]])
+            vao.release()
+            ibo.release()
+            for b in bufs:
+                b.release()

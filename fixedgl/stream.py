@@ -31,7 +31,9 @@ ENABLED = True
 _PROJECTION, _MODELVIEW, _TEXTURE = GL["GL_PROJECTION"], GL["GL_MODELVIEW"], GL["GL_TEXTURE"]
 _FILL, _FLAT = GL["GL_FILL"], GL["GL_FLAT"]
 # state under which the modelview reaches more than gl_Position (or the draw leaves the GPU)
-_BLOCKING = tuple(GL[n] for n in ("GL_LIGHTING", "GL_TEXTURE_1D", "GL_TEXTURE_2D", "GL_ALPHA_TEST", "GL_FOG")) + \
+# (smooth and stippled lines and points are built on the CPU in window space: smooth.py, stipple.py)
+_BLOCKING = tuple(GL[n] for n in ("GL_LIGHTING", "GL_TEXTURE_1D", "GL_TEXTURE_2D", "GL_ALPHA_TEST", "GL_FOG",
+                                  "GL_LINE_SMOOTH", "GL_POINT_SMOOTH", "GL_LINE_STIPPLE")) + \
     tuple(fragment.CLIP_PLANE0 + i for i in range(fragment.NPLANES))
 
 

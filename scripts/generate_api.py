@@ -284,7 +284,6 @@ NOT_SUPPORTED = {
         ("3D textures", "glTexImage3D glTexSubImage3D glCopyTexSubImage3D "
                         "glTexImage3D{b,f,i,s,ub,ui,us} glTexSubImage3D{b,f,i,s,ub,ui,us}"),
         ("compressed textures", "glCompressedTex{Image,SubImage}{1,2,3}D glGetCompressedTexImage"),
-        ("reading the polygon stipple back", "glGetPolygonStipple"),
     ],
     "GLU.py": [
         ("GLU 3D and 1D-level mipmaps", "gluBuild3DMipmaps gluBuild1DMipmapLevels gluBuild3DMipmapLevels"),
