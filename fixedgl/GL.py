@@ -7,6 +7,7 @@ points that differ only by suffix are generated (scripts/generate_api.py).
 """
 import numpy as np
 
+from . import args as _args
 from . import context as _context
 from . import current as _current
 from . import matrices as _mx
@@ -986,6 +987,7 @@ GL_SRGB_ALPHA = 0x8c42
 
 
 GLError = _errors.GLError
+_real, _index = _args.real, _args.index       # argument type checks of the generated calls (args.py)
 
 # The current State and its recorder's hot-path methods, rebound by current.py.
 _s: _State = None
@@ -1047,6 +1049,10 @@ def _NORM_UI(c):
 
 def glBegin(mode):
     """As PyOpenGL's: checking stops here even when glBegin fails, until glEnd."""
+    try:
+        _index(mode)
+    except Exception:
+        mode = _args.scalars(glBegin, "i", mode)
     _s.unchecked = True
     _s.begin(mode)
 
@@ -1057,12 +1063,20 @@ def glEnd():
 
 
 def glDisable(cap):
+    try:
+        _index(cap)
+    except Exception:
+        cap = _args.scalars(glDisable, "i", cap)
     if not _inside():
         _s.enable(cap, False)
     _check(_s.error, glDisable)
 
 
 def glEnable(cap):
+    try:
+        _index(cap)
+    except Exception:
+        cap = _args.scalars(glEnable, "i", cap)
     if not _inside():
         _s.enable(cap, True)
     _check(_s.error, glEnable)
@@ -1086,6 +1100,8 @@ def glIsEnabled(cap):
 
 def _matrix_arg(m):
     """16 values, column major; anything else raises ValueError before GL sees it, as PyOpenGL."""
+    if isinstance(m, (list, tuple)) and np.asarray(m).dtype.kind not in "biuf":    # numpy parses strings
+        raise _args.BadArgument(f"Expected 16 numbers, got {m!r}")
     try:
         return _mx.from_column_major(m)
     except (ValueError, TypeError):
@@ -1225,6 +1241,10 @@ def glEdgeFlagv(flag):
 
 def _rect(fn, x1, y1, x2, y2):
     """glRect: a GL_QUADS of (x1, y1), (x2, y1), (x2, y2), (x1, y2), as Mesa's."""
+    try:
+        _real(x1 + y1 + x2 + y2)
+    except Exception:
+        x1, y1, x2, y2 = _args.scalars(fn, "ffff", x1, y1, x2, y2)
     if _inside():
         return _check(_s.error, fn)
     _s.begin(GL_QUADS)
@@ -1972,7 +1992,11 @@ def glVertex2d(x, y):
 
 
 def glVertex2dv(v):
-    _vertex_extend((v[0], v[1], 0.0, 1.0))
+    try:
+        x, y = v
+    except (TypeError, ValueError):
+        _args.sequence(glVertex2dv, v, 2)
+    _vertex_extend((x, y, 0.0, 1.0))
 
 
 def glVertex2f(x, y):
@@ -1980,7 +2004,11 @@ def glVertex2f(x, y):
 
 
 def glVertex2fv(v):
-    _vertex_extend((v[0], v[1], 0.0, 1.0))
+    try:
+        x, y = v
+    except (TypeError, ValueError):
+        _args.sequence(glVertex2fv, v, 2)
+    _vertex_extend((x, y, 0.0, 1.0))
 
 
 def glVertex2i(x, y):
@@ -1988,7 +2016,11 @@ def glVertex2i(x, y):
 
 
 def glVertex2iv(v):
-    _vertex_extend((v[0], v[1], 0.0, 1.0))
+    try:
+        x, y = v
+    except (TypeError, ValueError):
+        _args.sequence(glVertex2iv, v, 2)
+    _vertex_extend((x, y, 0.0, 1.0))
 
 
 def glVertex2s(x, y):
@@ -1996,7 +2028,11 @@ def glVertex2s(x, y):
 
 
 def glVertex2sv(v):
-    _vertex_extend((v[0], v[1], 0.0, 1.0))
+    try:
+        x, y = v
+    except (TypeError, ValueError):
+        _args.sequence(glVertex2sv, v, 2)
+    _vertex_extend((x, y, 0.0, 1.0))
 
 
 def glVertex3d(x, y, z):
@@ -2004,7 +2040,11 @@ def glVertex3d(x, y, z):
 
 
 def glVertex3dv(v):
-    _vertex_extend((v[0], v[1], v[2], 1.0))
+    try:
+        x, y, z = v
+    except (TypeError, ValueError):
+        _args.sequence(glVertex3dv, v, 3)
+    _vertex_extend((x, y, z, 1.0))
 
 
 def glVertex3f(x, y, z):
@@ -2012,7 +2052,11 @@ def glVertex3f(x, y, z):
 
 
 def glVertex3fv(v):
-    _vertex_extend((v[0], v[1], v[2], 1.0))
+    try:
+        x, y, z = v
+    except (TypeError, ValueError):
+        _args.sequence(glVertex3fv, v, 3)
+    _vertex_extend((x, y, z, 1.0))
 
 
 def glVertex3i(x, y, z):
@@ -2020,7 +2064,11 @@ def glVertex3i(x, y, z):
 
 
 def glVertex3iv(v):
-    _vertex_extend((v[0], v[1], v[2], 1.0))
+    try:
+        x, y, z = v
+    except (TypeError, ValueError):
+        _args.sequence(glVertex3iv, v, 3)
+    _vertex_extend((x, y, z, 1.0))
 
 
 def glVertex3s(x, y, z):
@@ -2028,7 +2076,11 @@ def glVertex3s(x, y, z):
 
 
 def glVertex3sv(v):
-    _vertex_extend((v[0], v[1], v[2], 1.0))
+    try:
+        x, y, z = v
+    except (TypeError, ValueError):
+        _args.sequence(glVertex3sv, v, 3)
+    _vertex_extend((x, y, z, 1.0))
 
 
 def glVertex4d(x, y, z, w):
@@ -2036,7 +2088,11 @@ def glVertex4d(x, y, z, w):
 
 
 def glVertex4dv(v):
-    _vertex_extend((v[0], v[1], v[2], v[3]))
+    try:
+        x, y, z, w = v
+    except (TypeError, ValueError):
+        _args.sequence(glVertex4dv, v, 4)
+    _vertex_extend((x, y, z, w))
 
 
 def glVertex4f(x, y, z, w):
@@ -2044,7 +2100,11 @@ def glVertex4f(x, y, z, w):
 
 
 def glVertex4fv(v):
-    _vertex_extend((v[0], v[1], v[2], v[3]))
+    try:
+        x, y, z, w = v
+    except (TypeError, ValueError):
+        _args.sequence(glVertex4fv, v, 4)
+    _vertex_extend((x, y, z, w))
 
 
 def glVertex4i(x, y, z, w):
@@ -2052,7 +2112,11 @@ def glVertex4i(x, y, z, w):
 
 
 def glVertex4iv(v):
-    _vertex_extend((v[0], v[1], v[2], v[3]))
+    try:
+        x, y, z, w = v
+    except (TypeError, ValueError):
+        _args.sequence(glVertex4iv, v, 4)
+    _vertex_extend((x, y, z, w))
 
 
 def glVertex4s(x, y, z, w):
@@ -2060,7 +2124,11 @@ def glVertex4s(x, y, z, w):
 
 
 def glVertex4sv(v):
-    _vertex_extend((v[0], v[1], v[2], v[3]))
+    try:
+        x, y, z, w = v
+    except (TypeError, ValueError):
+        _args.sequence(glVertex4sv, v, 4)
+    _vertex_extend((x, y, z, w))
 
 
 def glNormal3b(nx, ny, nz):
@@ -2068,7 +2136,11 @@ def glNormal3b(nx, ny, nz):
 
 
 def glNormal3bv(v):
-    glNormal3b(v[0], v[1], v[2])
+    try:
+        nx, ny, nz = v
+    except (TypeError, ValueError):
+        _args.sequence(glNormal3bv, v, 3)
+    glNormal3b(nx, ny, nz)
 
 
 def glNormal3d(nx, ny, nz):
@@ -2078,7 +2150,11 @@ def glNormal3d(nx, ny, nz):
 
 
 def glNormal3dv(v):
-    glNormal3d(v[0], v[1], v[2])
+    try:
+        nx, ny, nz = v
+    except (TypeError, ValueError):
+        _args.sequence(glNormal3dv, v, 3)
+    glNormal3d(nx, ny, nz)
 
 
 def glNormal3f(nx, ny, nz):
@@ -2088,7 +2164,11 @@ def glNormal3f(nx, ny, nz):
 
 
 def glNormal3fv(v):
-    glNormal3f(v[0], v[1], v[2])
+    try:
+        nx, ny, nz = v
+    except (TypeError, ValueError):
+        _args.sequence(glNormal3fv, v, 3)
+    glNormal3f(nx, ny, nz)
 
 
 def glNormal3i(nx, ny, nz):
@@ -2096,7 +2176,11 @@ def glNormal3i(nx, ny, nz):
 
 
 def glNormal3iv(v):
-    glNormal3i(v[0], v[1], v[2])
+    try:
+        nx, ny, nz = v
+    except (TypeError, ValueError):
+        _args.sequence(glNormal3iv, v, 3)
+    glNormal3i(nx, ny, nz)
 
 
 def glNormal3s(nx, ny, nz):
@@ -2104,7 +2188,11 @@ def glNormal3s(nx, ny, nz):
 
 
 def glNormal3sv(v):
-    glNormal3s(v[0], v[1], v[2])
+    try:
+        nx, ny, nz = v
+    except (TypeError, ValueError):
+        _args.sequence(glNormal3sv, v, 3)
+    glNormal3s(nx, ny, nz)
 
 
 def glColor3b(red, green, blue):
@@ -2112,7 +2200,11 @@ def glColor3b(red, green, blue):
 
 
 def glColor3bv(v):
-    glColor3b(v[0], v[1], v[2])
+    try:
+        red, green, blue = v
+    except (TypeError, ValueError):
+        _args.sequence(glColor3bv, v, 3)
+    glColor3b(red, green, blue)
 
 
 def glColor3d(red, green, blue):
@@ -2122,7 +2214,11 @@ def glColor3d(red, green, blue):
 
 
 def glColor3dv(v):
-    glColor3d(v[0], v[1], v[2])
+    try:
+        red, green, blue = v
+    except (TypeError, ValueError):
+        _args.sequence(glColor3dv, v, 3)
+    glColor3d(red, green, blue)
 
 
 def glColor3f(red, green, blue):
@@ -2132,7 +2228,11 @@ def glColor3f(red, green, blue):
 
 
 def glColor3fv(v):
-    glColor3f(v[0], v[1], v[2])
+    try:
+        red, green, blue = v
+    except (TypeError, ValueError):
+        _args.sequence(glColor3fv, v, 3)
+    glColor3f(red, green, blue)
 
 
 def glColor3i(red, green, blue):
@@ -2140,7 +2240,11 @@ def glColor3i(red, green, blue):
 
 
 def glColor3iv(v):
-    glColor3i(v[0], v[1], v[2])
+    try:
+        red, green, blue = v
+    except (TypeError, ValueError):
+        _args.sequence(glColor3iv, v, 3)
+    glColor3i(red, green, blue)
 
 
 def glColor3s(red, green, blue):
@@ -2148,7 +2252,11 @@ def glColor3s(red, green, blue):
 
 
 def glColor3sv(v):
-    glColor3s(v[0], v[1], v[2])
+    try:
+        red, green, blue = v
+    except (TypeError, ValueError):
+        _args.sequence(glColor3sv, v, 3)
+    glColor3s(red, green, blue)
 
 
 def glColor3ub(red, green, blue):
@@ -2156,7 +2264,11 @@ def glColor3ub(red, green, blue):
 
 
 def glColor3ubv(v):
-    glColor3ub(v[0], v[1], v[2])
+    try:
+        red, green, blue = v
+    except (TypeError, ValueError):
+        _args.sequence(glColor3ubv, v, 3)
+    glColor3ub(red, green, blue)
 
 
 def glColor3ui(red, green, blue):
@@ -2164,7 +2276,11 @@ def glColor3ui(red, green, blue):
 
 
 def glColor3uiv(v):
-    glColor3ui(v[0], v[1], v[2])
+    try:
+        red, green, blue = v
+    except (TypeError, ValueError):
+        _args.sequence(glColor3uiv, v, 3)
+    glColor3ui(red, green, blue)
 
 
 def glColor3us(red, green, blue):
@@ -2172,7 +2288,11 @@ def glColor3us(red, green, blue):
 
 
 def glColor3usv(v):
-    glColor3us(v[0], v[1], v[2])
+    try:
+        red, green, blue = v
+    except (TypeError, ValueError):
+        _args.sequence(glColor3usv, v, 3)
+    glColor3us(red, green, blue)
 
 
 def glColor4b(red, green, blue, alpha):
@@ -2180,7 +2300,11 @@ def glColor4b(red, green, blue, alpha):
 
 
 def glColor4bv(v):
-    glColor4b(v[0], v[1], v[2], v[3])
+    try:
+        red, green, blue, alpha = v
+    except (TypeError, ValueError):
+        _args.sequence(glColor4bv, v, 4)
+    glColor4b(red, green, blue, alpha)
 
 
 def glColor4d(red, green, blue, alpha):
@@ -2190,7 +2314,11 @@ def glColor4d(red, green, blue, alpha):
 
 
 def glColor4dv(v):
-    glColor4d(v[0], v[1], v[2], v[3])
+    try:
+        red, green, blue, alpha = v
+    except (TypeError, ValueError):
+        _args.sequence(glColor4dv, v, 4)
+    glColor4d(red, green, blue, alpha)
 
 
 def glColor4f(red, green, blue, alpha):
@@ -2200,7 +2328,11 @@ def glColor4f(red, green, blue, alpha):
 
 
 def glColor4fv(v):
-    glColor4f(v[0], v[1], v[2], v[3])
+    try:
+        red, green, blue, alpha = v
+    except (TypeError, ValueError):
+        _args.sequence(glColor4fv, v, 4)
+    glColor4f(red, green, blue, alpha)
 
 
 def glColor4i(red, green, blue, alpha):
@@ -2208,7 +2340,11 @@ def glColor4i(red, green, blue, alpha):
 
 
 def glColor4iv(v):
-    glColor4i(v[0], v[1], v[2], v[3])
+    try:
+        red, green, blue, alpha = v
+    except (TypeError, ValueError):
+        _args.sequence(glColor4iv, v, 4)
+    glColor4i(red, green, blue, alpha)
 
 
 def glColor4s(red, green, blue, alpha):
@@ -2216,7 +2352,11 @@ def glColor4s(red, green, blue, alpha):
 
 
 def glColor4sv(v):
-    glColor4s(v[0], v[1], v[2], v[3])
+    try:
+        red, green, blue, alpha = v
+    except (TypeError, ValueError):
+        _args.sequence(glColor4sv, v, 4)
+    glColor4s(red, green, blue, alpha)
 
 
 def glColor4ub(red, green, blue, alpha):
@@ -2224,7 +2364,11 @@ def glColor4ub(red, green, blue, alpha):
 
 
 def glColor4ubv(v):
-    glColor4ub(v[0], v[1], v[2], v[3])
+    try:
+        red, green, blue, alpha = v
+    except (TypeError, ValueError):
+        _args.sequence(glColor4ubv, v, 4)
+    glColor4ub(red, green, blue, alpha)
 
 
 def glColor4ui(red, green, blue, alpha):
@@ -2232,7 +2376,11 @@ def glColor4ui(red, green, blue, alpha):
 
 
 def glColor4uiv(v):
-    glColor4ui(v[0], v[1], v[2], v[3])
+    try:
+        red, green, blue, alpha = v
+    except (TypeError, ValueError):
+        _args.sequence(glColor4uiv, v, 4)
+    glColor4ui(red, green, blue, alpha)
 
 
 def glColor4us(red, green, blue, alpha):
@@ -2240,7 +2388,11 @@ def glColor4us(red, green, blue, alpha):
 
 
 def glColor4usv(v):
-    glColor4us(v[0], v[1], v[2], v[3])
+    try:
+        red, green, blue, alpha = v
+    except (TypeError, ValueError):
+        _args.sequence(glColor4usv, v, 4)
+    glColor4us(red, green, blue, alpha)
 
 
 def glTexCoord1d(s):
@@ -2250,7 +2402,11 @@ def glTexCoord1d(s):
 
 
 def glTexCoord1dv(v):
-    glTexCoord1d(v[0])
+    try:
+        s, = v
+    except (TypeError, ValueError):
+        _args.sequence(glTexCoord1dv, v, 1)
+    glTexCoord1d(s)
 
 
 def glTexCoord1f(s):
@@ -2260,7 +2416,11 @@ def glTexCoord1f(s):
 
 
 def glTexCoord1fv(v):
-    glTexCoord1f(v[0])
+    try:
+        s, = v
+    except (TypeError, ValueError):
+        _args.sequence(glTexCoord1fv, v, 1)
+    glTexCoord1f(s)
 
 
 def glTexCoord1i(s):
@@ -2268,7 +2428,11 @@ def glTexCoord1i(s):
 
 
 def glTexCoord1iv(v):
-    glTexCoord1i(v[0])
+    try:
+        s, = v
+    except (TypeError, ValueError):
+        _args.sequence(glTexCoord1iv, v, 1)
+    glTexCoord1i(s)
 
 
 def glTexCoord1s(s):
@@ -2276,7 +2440,11 @@ def glTexCoord1s(s):
 
 
 def glTexCoord1sv(v):
-    glTexCoord1s(v[0])
+    try:
+        s, = v
+    except (TypeError, ValueError):
+        _args.sequence(glTexCoord1sv, v, 1)
+    glTexCoord1s(s)
 
 
 def glTexCoord2d(s, t):
@@ -2286,7 +2454,11 @@ def glTexCoord2d(s, t):
 
 
 def glTexCoord2dv(v):
-    glTexCoord2d(v[0], v[1])
+    try:
+        s, t = v
+    except (TypeError, ValueError):
+        _args.sequence(glTexCoord2dv, v, 2)
+    glTexCoord2d(s, t)
 
 
 def glTexCoord2f(s, t):
@@ -2296,7 +2468,11 @@ def glTexCoord2f(s, t):
 
 
 def glTexCoord2fv(v):
-    glTexCoord2f(v[0], v[1])
+    try:
+        s, t = v
+    except (TypeError, ValueError):
+        _args.sequence(glTexCoord2fv, v, 2)
+    glTexCoord2f(s, t)
 
 
 def glTexCoord2i(s, t):
@@ -2304,7 +2480,11 @@ def glTexCoord2i(s, t):
 
 
 def glTexCoord2iv(v):
-    glTexCoord2i(v[0], v[1])
+    try:
+        s, t = v
+    except (TypeError, ValueError):
+        _args.sequence(glTexCoord2iv, v, 2)
+    glTexCoord2i(s, t)
 
 
 def glTexCoord2s(s, t):
@@ -2312,7 +2492,11 @@ def glTexCoord2s(s, t):
 
 
 def glTexCoord2sv(v):
-    glTexCoord2s(v[0], v[1])
+    try:
+        s, t = v
+    except (TypeError, ValueError):
+        _args.sequence(glTexCoord2sv, v, 2)
+    glTexCoord2s(s, t)
 
 
 def glTexCoord3d(s, t, r):
@@ -2322,7 +2506,11 @@ def glTexCoord3d(s, t, r):
 
 
 def glTexCoord3dv(v):
-    glTexCoord3d(v[0], v[1], v[2])
+    try:
+        s, t, r = v
+    except (TypeError, ValueError):
+        _args.sequence(glTexCoord3dv, v, 3)
+    glTexCoord3d(s, t, r)
 
 
 def glTexCoord3f(s, t, r):
@@ -2332,7 +2520,11 @@ def glTexCoord3f(s, t, r):
 
 
 def glTexCoord3fv(v):
-    glTexCoord3f(v[0], v[1], v[2])
+    try:
+        s, t, r = v
+    except (TypeError, ValueError):
+        _args.sequence(glTexCoord3fv, v, 3)
+    glTexCoord3f(s, t, r)
 
 
 def glTexCoord3i(s, t, r):
@@ -2340,7 +2532,11 @@ def glTexCoord3i(s, t, r):
 
 
 def glTexCoord3iv(v):
-    glTexCoord3i(v[0], v[1], v[2])
+    try:
+        s, t, r = v
+    except (TypeError, ValueError):
+        _args.sequence(glTexCoord3iv, v, 3)
+    glTexCoord3i(s, t, r)
 
 
 def glTexCoord3s(s, t, r):
@@ -2348,7 +2544,11 @@ def glTexCoord3s(s, t, r):
 
 
 def glTexCoord3sv(v):
-    glTexCoord3s(v[0], v[1], v[2])
+    try:
+        s, t, r = v
+    except (TypeError, ValueError):
+        _args.sequence(glTexCoord3sv, v, 3)
+    glTexCoord3s(s, t, r)
 
 
 def glTexCoord4d(s, t, r, q):
@@ -2358,7 +2558,11 @@ def glTexCoord4d(s, t, r, q):
 
 
 def glTexCoord4dv(v):
-    glTexCoord4d(v[0], v[1], v[2], v[3])
+    try:
+        s, t, r, q = v
+    except (TypeError, ValueError):
+        _args.sequence(glTexCoord4dv, v, 4)
+    glTexCoord4d(s, t, r, q)
 
 
 def glTexCoord4f(s, t, r, q):
@@ -2368,7 +2572,11 @@ def glTexCoord4f(s, t, r, q):
 
 
 def glTexCoord4fv(v):
-    glTexCoord4f(v[0], v[1], v[2], v[3])
+    try:
+        s, t, r, q = v
+    except (TypeError, ValueError):
+        _args.sequence(glTexCoord4fv, v, 4)
+    glTexCoord4f(s, t, r, q)
 
 
 def glTexCoord4i(s, t, r, q):
@@ -2376,7 +2584,11 @@ def glTexCoord4i(s, t, r, q):
 
 
 def glTexCoord4iv(v):
-    glTexCoord4i(v[0], v[1], v[2], v[3])
+    try:
+        s, t, r, q = v
+    except (TypeError, ValueError):
+        _args.sequence(glTexCoord4iv, v, 4)
+    glTexCoord4i(s, t, r, q)
 
 
 def glTexCoord4s(s, t, r, q):
@@ -2384,7 +2596,11 @@ def glTexCoord4s(s, t, r, q):
 
 
 def glTexCoord4sv(v):
-    glTexCoord4s(v[0], v[1], v[2], v[3])
+    try:
+        s, t, r, q = v
+    except (TypeError, ValueError):
+        _args.sequence(glTexCoord4sv, v, 4)
+    glTexCoord4s(s, t, r, q)
 
 
 def glRectd(x1, y1, x2, y2):
@@ -2420,6 +2636,10 @@ def glRectsv(v1, v2):
 
 
 def glMatrixMode(mode):
+    try:
+        _index(mode)
+    except Exception:
+        mode = _args.scalars(glMatrixMode, 'i', mode)
     if not _inside():
         _s.set_matrix_mode(mode)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2448,6 +2668,10 @@ def glPopMatrix():
 
 
 def glTranslatef(x, y, z):
+    try:
+        _real(x + y + z)
+    except Exception:
+        x, y, z = _args.scalars(glTranslatef, 'fff', x, y, z)
     if not _inside():
         _s.translate(x, y, z)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2455,6 +2679,10 @@ def glTranslatef(x, y, z):
 
 
 def glTranslated(x, y, z):
+    try:
+        _real(x + y + z)
+    except Exception:
+        x, y, z = _args.scalars(glTranslated, 'fff', x, y, z)
     if not _inside():
         _s.translate(x, y, z)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2462,6 +2690,10 @@ def glTranslated(x, y, z):
 
 
 def glScalef(x, y, z):
+    try:
+        _real(x + y + z)
+    except Exception:
+        x, y, z = _args.scalars(glScalef, 'fff', x, y, z)
     if not _inside():
         _s.scale(x, y, z)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2469,6 +2701,10 @@ def glScalef(x, y, z):
 
 
 def glScaled(x, y, z):
+    try:
+        _real(x + y + z)
+    except Exception:
+        x, y, z = _args.scalars(glScaled, 'fff', x, y, z)
     if not _inside():
         _s.scale(x, y, z)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2476,6 +2712,10 @@ def glScaled(x, y, z):
 
 
 def glRotatef(angle, x, y, z):
+    try:
+        _real(angle + x + y + z)
+    except Exception:
+        angle, x, y, z = _args.scalars(glRotatef, 'ffff', angle, x, y, z)
     if not _inside():
         _s.rotate(angle, x, y, z)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2483,6 +2723,10 @@ def glRotatef(angle, x, y, z):
 
 
 def glRotated(angle, x, y, z):
+    try:
+        _real(angle + x + y + z)
+    except Exception:
+        angle, x, y, z = _args.scalars(glRotated, 'ffff', angle, x, y, z)
     if not _inside():
         _s.rotate(angle, x, y, z)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2490,6 +2734,10 @@ def glRotated(angle, x, y, z):
 
 
 def glFrustum(left, right, bottom, top, zNear, zFar):
+    try:
+        _real(left + right + bottom + top + zNear + zFar)
+    except Exception:
+        left, right, bottom, top, zNear, zFar = _args.scalars(glFrustum, 'ffffff', left, right, bottom, top, zNear, zFar)
     if not _inside():
         _s.frustum(left, right, bottom, top, zNear, zFar)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2497,6 +2745,10 @@ def glFrustum(left, right, bottom, top, zNear, zFar):
 
 
 def glOrtho(left, right, bottom, top, zNear, zFar):
+    try:
+        _real(left + right + bottom + top + zNear + zFar)
+    except Exception:
+        left, right, bottom, top, zNear, zFar = _args.scalars(glOrtho, 'ffffff', left, right, bottom, top, zNear, zFar)
     if not _inside():
         _s.ortho(left, right, bottom, top, zNear, zFar)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2504,6 +2756,10 @@ def glOrtho(left, right, bottom, top, zNear, zFar):
 
 
 def glShadeModel(mode):
+    try:
+        _index(mode)
+    except Exception:
+        mode = _args.scalars(glShadeModel, 'i', mode)
     if not _inside():
         _s.set_shade_model(mode)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2511,6 +2767,10 @@ def glShadeModel(mode):
 
 
 def glPointSize(size):
+    try:
+        _real(size)
+    except Exception:
+        size = _args.scalars(glPointSize, 'f', size)
     if not _inside():
         _s.set_point_size(size)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2518,6 +2778,10 @@ def glPointSize(size):
 
 
 def glLineWidth(width):
+    try:
+        _real(width)
+    except Exception:
+        width = _args.scalars(glLineWidth, 'f', width)
     if not _inside():
         _s.set_line_width(width)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2525,6 +2789,10 @@ def glLineWidth(width):
 
 
 def glPolygonMode(face, mode):
+    try:
+        _index(face + mode)
+    except Exception:
+        face, mode = _args.scalars(glPolygonMode, 'ii', face, mode)
     if not _inside():
         _s.set_polygon_mode(face, mode)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2532,6 +2800,10 @@ def glPolygonMode(face, mode):
 
 
 def glCullFace(mode):
+    try:
+        _index(mode)
+    except Exception:
+        mode = _args.scalars(glCullFace, 'i', mode)
     if not _inside():
         _s.set_cull_face(mode)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2539,6 +2811,10 @@ def glCullFace(mode):
 
 
 def glFrontFace(mode):
+    try:
+        _index(mode)
+    except Exception:
+        mode = _args.scalars(glFrontFace, 'i', mode)
     if not _inside():
         _s.set_front_face(mode)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2546,6 +2822,10 @@ def glFrontFace(mode):
 
 
 def glDepthFunc(func):
+    try:
+        _index(func)
+    except Exception:
+        func = _args.scalars(glDepthFunc, 'i', func)
     if not _inside():
         _s.set_depth_func(func)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2553,6 +2833,10 @@ def glDepthFunc(func):
 
 
 def glDepthMask(flag):
+    try:
+        _index(flag)
+    except Exception:
+        flag = _args.scalars(glDepthMask, 'i', flag)
     if not _inside():
         _s.set_depth_mask(flag)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2560,6 +2844,10 @@ def glDepthMask(flag):
 
 
 def glColorMask(red, green, blue, alpha):
+    try:
+        _index(red + green + blue + alpha)
+    except Exception:
+        red, green, blue, alpha = _args.scalars(glColorMask, 'iiii', red, green, blue, alpha)
     if not _inside():
         _s.set_color_mask(red, green, blue, alpha)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2567,6 +2855,10 @@ def glColorMask(red, green, blue, alpha):
 
 
 def glClearColor(red, green, blue, alpha):
+    try:
+        _real(red + green + blue + alpha)
+    except Exception:
+        red, green, blue, alpha = _args.scalars(glClearColor, 'ffff', red, green, blue, alpha)
     if not _inside():
         _s.set_clear_color(red, green, blue, alpha)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2574,6 +2866,10 @@ def glClearColor(red, green, blue, alpha):
 
 
 def glClearDepth(depth):
+    try:
+        _real(depth)
+    except Exception:
+        depth = _args.scalars(glClearDepth, 'f', depth)
     if not _inside():
         _s.set_clear_depth(depth)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2581,6 +2877,10 @@ def glClearDepth(depth):
 
 
 def glClearDepthf(depth):
+    try:
+        _real(depth)
+    except Exception:
+        depth = _args.scalars(glClearDepthf, 'f', depth)
     if not _inside():
         _s.set_clear_depth(depth)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2588,6 +2888,10 @@ def glClearDepthf(depth):
 
 
 def glClearStencil(s):
+    try:
+        _index(s)
+    except Exception:
+        s = _args.scalars(glClearStencil, 'i', s)
     if not _inside():
         _s.set_clear_stencil(s)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2595,6 +2899,10 @@ def glClearStencil(s):
 
 
 def glViewport(x, y, width, height):
+    try:
+        _index(x + y + width + height)
+    except Exception:
+        x, y, width, height = _args.scalars(glViewport, 'iiii', x, y, width, height)
     if not _inside():
         _s.set_viewport(x, y, width, height)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2602,6 +2910,10 @@ def glViewport(x, y, width, height):
 
 
 def glScissor(x, y, width, height):
+    try:
+        _index(x + y + width + height)
+    except Exception:
+        x, y, width, height = _args.scalars(glScissor, 'iiii', x, y, width, height)
     if not _inside():
         _s.set_scissor(x, y, width, height)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2609,6 +2921,10 @@ def glScissor(x, y, width, height):
 
 
 def glClear(mask):
+    try:
+        _index(mask)
+    except Exception:
+        mask = _args.scalars(glClear, 'i', mask)
     if not _inside():
         _s.clear(mask)
     if _s.error:       # PyOpenGL checks glGetError after each call
@@ -2623,72 +2939,168 @@ def glFinish():
 
 
 def glLightf(light, pname, param):
+    try:
+        _index(light + pname)
+    except Exception:
+        light, pname = _args.scalars(glLightf, 'ii', light, pname)
+    try:
+        _real(param)
+    except Exception:
+        param = _args.scalars(glLightf, 'f', param, first=3)
     e = _s.light.set_light(light, pname, (param, 0, 0, 0))
     if e:
         _check(e, glLightf)
 
 
 def glLightfv(light, pname, params):
+    try:
+        _index(light + pname)
+    except Exception:
+        light, pname = _args.scalars(glLightfv, 'ii', light, pname)
+    try:
+        _real(sum(params))
+    except Exception:
+        params = _args.floats(glLightfv, params)
     e = _s.light.set_light(light, pname, params)
     if e:
         _check(e, glLightfv)
 
 
 def glLighti(light, pname, param):
+    try:
+        _index(light + pname)
+    except Exception:
+        light, pname = _args.scalars(glLighti, 'ii', light, pname)
+    try:
+        _index(param)
+    except Exception:
+        param = _args.scalars(glLighti, 'i', param, first=3)
     e = _s.light.set_light(light, pname, _from_ints(pname, (param, 0, 0, 0)))
     if e:
         _check(e, glLighti)
 
 
 def glLightiv(light, pname, params):
+    try:
+        _index(light + pname)
+    except Exception:
+        light, pname = _args.scalars(glLightiv, 'ii', light, pname)
+    try:
+        _real(sum(params))
+    except Exception:
+        params = _args.floats(glLightiv, params)
     e = _s.light.set_light(light, pname, _from_ints(pname, params))
     if e:
         _check(e, glLightiv)
 
 
 def glLightModelf(pname, param):
+    try:
+        _index(pname)
+    except Exception:
+        pname = _args.scalars(glLightModelf, 'i', pname)
+    try:
+        _real(param)
+    except Exception:
+        param = _args.scalars(glLightModelf, 'f', param, first=2)
     e = _s.light.set_light_model(pname, (param, 0, 0, 0))
     if e:
         _check(e, glLightModelf)
 
 
 def glLightModelfv(pname, params):
+    try:
+        _index(pname)
+    except Exception:
+        pname = _args.scalars(glLightModelfv, 'i', pname)
+    try:
+        _real(sum(params))
+    except Exception:
+        params = _args.floats(glLightModelfv, params)
     e = _s.light.set_light_model(pname, params)
     if e:
         _check(e, glLightModelfv)
 
 
 def glLightModeli(pname, param):
+    try:
+        _index(pname)
+    except Exception:
+        pname = _args.scalars(glLightModeli, 'i', pname)
+    try:
+        _index(param)
+    except Exception:
+        param = _args.scalars(glLightModeli, 'i', param, first=2)
     e = _s.light.set_light_model(pname, _from_ints(pname, (param, 0, 0, 0)))
     if e:
         _check(e, glLightModeli)
 
 
 def glLightModeliv(pname, params):
+    try:
+        _index(pname)
+    except Exception:
+        pname = _args.scalars(glLightModeliv, 'i', pname)
+    try:
+        _real(sum(params))
+    except Exception:
+        params = _args.floats(glLightModeliv, params)
     e = _s.light.set_light_model(pname, _from_ints(pname, params))
     if e:
         _check(e, glLightModeliv)
 
 
 def glMaterialf(face, pname, param):
+    try:
+        _index(face + pname)
+    except Exception:
+        face, pname = _args.scalars(glMaterialf, 'ii', face, pname)
+    try:
+        _real(param)
+    except Exception:
+        param = _args.scalars(glMaterialf, 'f', param, first=3)
     e = _s.light.set_material(face, pname, (param, 0, 0, 0))
     if e:
         _check(e, glMaterialf)
 
 
 def glMaterialfv(face, pname, params):
+    try:
+        _index(face + pname)
+    except Exception:
+        face, pname = _args.scalars(glMaterialfv, 'ii', face, pname)
+    try:
+        _real(sum(params))
+    except Exception:
+        params = _args.floats(glMaterialfv, params)
     e = _s.light.set_material(face, pname, params)
     if e:
         _check(e, glMaterialfv)
 
 
 def glMateriali(face, pname, param):
+    try:
+        _index(face + pname)
+    except Exception:
+        face, pname = _args.scalars(glMateriali, 'ii', face, pname)
+    try:
+        _index(param)
+    except Exception:
+        param = _args.scalars(glMateriali, 'i', param, first=3)
     e = _s.light.set_material(face, pname, _from_ints(pname, (param, 0, 0, 0)))
     if e:
         _check(e, glMateriali)
 
 
 def glMaterialiv(face, pname, params):
+    try:
+        _index(face + pname)
+    except Exception:
+        face, pname = _args.scalars(glMaterialiv, 'ii', face, pname)
+    try:
+        _real(sum(params))
+    except Exception:
+        params = _args.floats(glMaterialiv, params)
     e = _s.light.set_material(face, pname, _from_ints(pname, params))
     if e:
         _check(e, glMaterialiv)
@@ -4274,3 +4686,5 @@ __all__ = [
     "glMultiTexCoord2sv", "glMultiTexCoord2fv",
 ]
 # ---- end of generated region (names) ----
+
+_args.guard(globals(), _args.GL_SIGNATURES)       # argument types of hand-written calls

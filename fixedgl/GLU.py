@@ -5,6 +5,7 @@ The constants and the quadric entry points are generated (scripts/generate_api.p
 import numpy as np
 
 from . import GL as _gl
+from . import args as _args
 from . import current as _current
 from . import errors as _errors
 from . import matrices as _mx
@@ -172,12 +173,18 @@ GLU_V_STEP = 0x1876f
 # stays recorded, and PyOpenGL raises it at the next checked GL call.
 
 def gluLookAt(eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ):
+    try:
+        _args.real(eyeX + eyeY + eyeZ + centerX + centerY + centerZ + upX + upY + upZ)
+    except Exception:
+        eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ = _args.scalars(
+            gluLookAt, "f" * 9, eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ)
     s = _current.state()
     s.mult_matrix(_mx.glu_look_at((eyeX, eyeY, eyeZ), (centerX, centerY, centerZ), (upX, upY, upZ)))
     s.translate(-eyeX, -eyeY, -eyeZ)
 
 
 def gluPerspective(fovy, aspect, zNear, zFar):
+    fovy, aspect, zNear, zFar = _args.scalars(gluPerspective, "ffff", fovy, aspect, zNear, zFar)
     m = _mx.glu_perspective(fovy, aspect, zNear, zFar)
     if m is not None:
         _current.state().mult_matrix(m)
@@ -186,6 +193,7 @@ def gluPerspective(fovy, aspect, zNear, zFar):
 def gluPickMatrix(x, y, delX, delY, viewport=None):
     """libGLU's: nothing for a non-positive region; else glTranslatef and glScalef of
     values computed in double (viewport: the current one when not given)."""
+    x, y, delX, delY = _args.scalars(gluPickMatrix, "ffff", x, y, delX, delY)
     if delX <= 0 or delY <= 0:
         return
     if viewport is None:
@@ -198,6 +206,7 @@ def gluPickMatrix(x, y, delX, delY, viewport=None):
 
 
 def gluOrtho2D(left, right, bottom, top):
+    left, right, bottom, top = _args.scalars(gluOrtho2D, "ffff", left, right, bottom, top)
     _current.state().ortho(left, right, bottom, top, -1.0, 1.0)
 
 

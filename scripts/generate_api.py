@@ -84,6 +84,32 @@ LIGHTING_GETTERS = [("glGetLightfv", "get_light", "light", False, ()),
                     ("glGetMaterialiv", "get_material", "face", True, ("GL_SHININESS", "GL_COLOR_INDEXES"))]
 
 
+# STATE_CALLS whose parameters are GLint, GLenum, GLbitfield or GLboolean (PyOpenGL's
+# ctypes conversion refuses floats for them); the others take GLfloat or GLdouble.
+INT_PARAMS = {"glMatrixMode", "glShadeModel", "glPolygonMode", "glCullFace", "glFrontFace", "glDepthFunc",
+              "glDepthMask", "glColorMask", "glClearStencil", "glViewport", "glScissor", "glClear"}
+
+
+def _checked_scalars(name, params, kind=None, first=1):
+    """Argument types checked at the call in one C call on their sum (fixedgl/args.py);
+    the slow path unwraps ctypes scalars or raises BadArgument, before any state changes."""
+    if not params:
+        return []
+    kind = kind or ("i" if name in INT_PARAMS else "f")
+    check = "_index" if kind == "i" else "_real"
+    return ["try:", f"    {check}({' + '.join(params)})", "except Exception:",
+            f"    {', '.join(params)} = _args.scalars({name}, {kind * len(params)!r}, {', '.join(params)}"
+            + (f", first={first})" if first != 1 else ")")]
+
+
+def _unpacked(name, params):
+    """A vector argument unpacked into its n components: a wrong length raises ValueError
+    (PyOpenGL checks the array's size), a non-sequence BadArgument; values are checked at flush."""
+    target = ", ".join(params) + ("," if len(params) == 1 else "")
+    return ["try:", f"    {target} = v", "except (TypeError, ValueError):",
+            f"    _args.sequence({name}, v, {len(params)})"]
+
+
 def _def(name, params, body):
     return [f"def {name}({', '.join(params)}):"] + ["    " + line for line in body] + ["", ""]
 
@@ -96,7 +122,7 @@ def gl_entry_points():
             fill = ("0.0", "0.0", "1.0")[n - 1:]
             out += _def(f"glVertex{n}{t}", p, [f"_vertex_extend(({', '.join(p + fill)}))"])
             out += _def(f"glVertex{n}{t}v", ["v"],
-                        [f"_vertex_extend(({', '.join([f'v[{i}]' for i in range(n)] + list(fill))}))"])
+                        _unpacked(f"glVertex{n}{t}v", p) + [f"_vertex_extend(({', '.join(p + fill)}))"])
     for t in NORMAL_TYPES:
         p = ("nx", "ny", "nz")
         if t in NORMALIZED:
@@ -105,7 +131,7 @@ def gl_entry_points():
             body = ["n = _normals[-1]", "if n[1] != nx or n[2] != ny or n[3] != nz:",
                     "    _normal_append((_vertex_count(), nx, ny, nz))"]
         out += _def(f"glNormal3{t}", p, body)
-        out += _def(f"glNormal3{t}v", ["v"], [f"glNormal3{t}(v[0], v[1], v[2])"])
+        out += _def(f"glNormal3{t}v", ["v"], _unpacked(f"glNormal3{t}v", p) + [f"glNormal3{t}({', '.join(p)})"])
     for n in (3, 4):
         for t in COLOR_TYPES:
             p = RGBA[:n]
@@ -118,7 +144,7 @@ def gl_entry_points():
                         f"if c[1] != red or c[2] != green or c[3] != blue or c[4] != {a}:",
                         f"    _color_append((_vertex_count(), red, green, blue, {a}))"]
             out += _def(f"glColor{n}{t}", p, body)
-            out += _def(f"glColor{n}{t}v", ["v"], [f"glColor{n}{t}({', '.join(f'v[{i}]' for i in range(n))})"])
+            out += _def(f"glColor{n}{t}v", ["v"], _unpacked(f"glColor{n}{t}v", p) + [f"glColor{n}{t}({', '.join(p)})"])
     for n in (1, 2, 3, 4):
         for t in POSITION_TYPES:
             p = STRQ[:n]
@@ -129,13 +155,13 @@ def gl_entry_points():
             else:
                 body = [f"_s.set_texcoord({', '.join(vals)})"]
             out += _def(f"glTexCoord{n}{t}", p, body)
-            out += _def(f"glTexCoord{n}{t}v", ["v"], [f"glTexCoord{n}{t}({', '.join(f'v[{i}]' for i in range(n))})"])
+            out += _def(f"glTexCoord{n}{t}v", ["v"], _unpacked(f"glTexCoord{n}{t}v", p) + [f"glTexCoord{n}{t}({', '.join(p)})"])
     for ty in POSITION_TYPES:
         out += _def(f"glRect{ty}", ["x1", "y1", "x2", "y2"], [f"_rect(glRect{ty}, x1, y1, x2, y2)"])
         out += _def(f"glRect{ty}v", ["v1", "v2"], [f"_rect(glRect{ty}v, v1[0], v1[1], v2[0], v2[1])"])
     for name, method, params in STATE_CALLS:
         p = params.split()
-        out += _def(name, p, ["if not _inside():", f"    _s.{method}({', '.join(p)})",
+        out += _def(name, p, _checked_scalars(name, p) + ["if not _inside():", f"    _s.{method}({', '.join(p)})",
                               "if _s.error:       # PyOpenGL checks glGetError after each call",
                               f"    _check(_s.error, {name})"])
     for prefix, method, head in LIGHTING_CALLS:
@@ -146,7 +172,15 @@ def gl_entry_points():
             values = "(param, 0, 0, 0)" if arg == "param" else "params"
             if conv:
                 values = f"{conv}(pname, {values})"
-            out += _def(name, h + [arg], [f"e = _s.light.{method}({', '.join(h)}, {values})",
+            enums = ["try:", f"    _index({' + '.join(h)})", "except Exception:",
+                     f"    {', '.join(h)} = _args.scalars({name}, {'i' * len(h)!r}, {', '.join(h)})"]
+            if arg == "param":
+                check = _checked_scalars(name, [arg], "i" if suffix == "i" else "f", len(h) + 1)
+            else:       # the sum refuses strings, None, complex and nested sequences in one C loop
+                check = ["try:", "    _real(sum(params))", "except Exception:",
+                         f"    params = _args.floats({name}, params)"]
+            check = enums + check
+            out += _def(name, h + [arg], check + [f"e = _s.light.{method}({', '.join(h)}, {values})",
                                           "if e:", f"    _check(e, {name})"])
     for name, dtype in GETTERS:
         out += _def(name, ["pname"], [f"return _get(pname, {dtype}, {name})"])

@@ -112,7 +112,7 @@ def test_bad_values_never_break_the_context(ctx, bad):
     glClear(GL_COLOR_BUFFER_BIT)
     floor()
     glFinish()
-    call = {"array": lambda: glVertex3fv(np.zeros((5, 3))),
+    call = {"array": lambda: glVertex3fv(np.zeros((3, 3))),     # three rows: caught at flush
             "huge": lambda: glVertex3f(10 ** 400, 0, 0),
             "colour": lambda: (glColor3f("red", 0, 0), glVertex3f(0, 0, 0)),
             "normal": lambda: (glNormal3f(None, 0, 0), glVertex3f(0, 0, 0))}[bad]
