@@ -1242,7 +1242,10 @@ def glEdgeFlagv(flag):
 def _rect(fn, x1, y1, x2, y2):
     """glRect: a GL_QUADS of (x1, y1), (x2, y1), (x2, y2), (x1, y2), as Mesa's."""
     try:
-        _real(x1 + y1 + x2 + y2)
+        _real(x1)
+        _real(y1)
+        _real(x2)
+        _real(y2)
     except Exception:
         x1, y1, x2, y2 = _args.scalars(fn, "ffff", x1, y1, x2, y2)
     if _inside():
@@ -2669,7 +2672,9 @@ def glPopMatrix():
 
 def glTranslatef(x, y, z):
     try:
-        _real(x + y + z)
+        _real(x)
+        _real(y)
+        _real(z)
     except Exception:
         x, y, z = _args.scalars(glTranslatef, 'fff', x, y, z)
     if not _inside():
@@ -2680,7 +2685,9 @@ def glTranslatef(x, y, z):
 
 def glTranslated(x, y, z):
     try:
-        _real(x + y + z)
+        _real(x)
+        _real(y)
+        _real(z)
     except Exception:
         x, y, z = _args.scalars(glTranslated, 'fff', x, y, z)
     if not _inside():
@@ -2691,7 +2698,9 @@ def glTranslated(x, y, z):
 
 def glScalef(x, y, z):
     try:
-        _real(x + y + z)
+        _real(x)
+        _real(y)
+        _real(z)
     except Exception:
         x, y, z = _args.scalars(glScalef, 'fff', x, y, z)
     if not _inside():
@@ -2702,7 +2711,9 @@ def glScalef(x, y, z):
 
 def glScaled(x, y, z):
     try:
-        _real(x + y + z)
+        _real(x)
+        _real(y)
+        _real(z)
     except Exception:
         x, y, z = _args.scalars(glScaled, 'fff', x, y, z)
     if not _inside():
@@ -2713,7 +2724,10 @@ def glScaled(x, y, z):
 
 def glRotatef(angle, x, y, z):
     try:
-        _real(angle + x + y + z)
+        _real(angle)
+        _real(x)
+        _real(y)
+        _real(z)
     except Exception:
         angle, x, y, z = _args.scalars(glRotatef, 'ffff', angle, x, y, z)
     if not _inside():
@@ -2724,7 +2738,10 @@ def glRotatef(angle, x, y, z):
 
 def glRotated(angle, x, y, z):
     try:
-        _real(angle + x + y + z)
+        _real(angle)
+        _real(x)
+        _real(y)
+        _real(z)
     except Exception:
         angle, x, y, z = _args.scalars(glRotated, 'ffff', angle, x, y, z)
     if not _inside():
@@ -2735,7 +2752,12 @@ def glRotated(angle, x, y, z):
 
 def glFrustum(left, right, bottom, top, zNear, zFar):
     try:
-        _real(left + right + bottom + top + zNear + zFar)
+        _real(left)
+        _real(right)
+        _real(bottom)
+        _real(top)
+        _real(zNear)
+        _real(zFar)
     except Exception:
         left, right, bottom, top, zNear, zFar = _args.scalars(glFrustum, 'ffffff', left, right, bottom, top, zNear, zFar)
     if not _inside():
@@ -2746,7 +2768,12 @@ def glFrustum(left, right, bottom, top, zNear, zFar):
 
 def glOrtho(left, right, bottom, top, zNear, zFar):
     try:
-        _real(left + right + bottom + top + zNear + zFar)
+        _real(left)
+        _real(right)
+        _real(bottom)
+        _real(top)
+        _real(zNear)
+        _real(zFar)
     except Exception:
         left, right, bottom, top, zNear, zFar = _args.scalars(glOrtho, 'ffffff', left, right, bottom, top, zNear, zFar)
     if not _inside():
@@ -2790,7 +2817,8 @@ def glLineWidth(width):
 
 def glPolygonMode(face, mode):
     try:
-        _index(face + mode)
+        _index(face)
+        _index(mode)
     except Exception:
         face, mode = _args.scalars(glPolygonMode, 'ii', face, mode)
     if not _inside():
@@ -2845,7 +2873,10 @@ def glDepthMask(flag):
 
 def glColorMask(red, green, blue, alpha):
     try:
-        _index(red + green + blue + alpha)
+        _index(red)
+        _index(green)
+        _index(blue)
+        _index(alpha)
     except Exception:
         red, green, blue, alpha = _args.scalars(glColorMask, 'iiii', red, green, blue, alpha)
     if not _inside():
@@ -2856,7 +2887,10 @@ def glColorMask(red, green, blue, alpha):
 
 def glClearColor(red, green, blue, alpha):
     try:
-        _real(red + green + blue + alpha)
+        _real(red)
+        _real(green)
+        _real(blue)
+        _real(alpha)
     except Exception:
         red, green, blue, alpha = _args.scalars(glClearColor, 'ffff', red, green, blue, alpha)
     if not _inside():
@@ -2900,7 +2934,10 @@ def glClearStencil(s):
 
 def glViewport(x, y, width, height):
     try:
-        _index(x + y + width + height)
+        _index(x)
+        _index(y)
+        _index(width)
+        _index(height)
     except Exception:
         x, y, width, height = _args.scalars(glViewport, 'iiii', x, y, width, height)
     if not _inside():
@@ -2911,7 +2948,10 @@ def glViewport(x, y, width, height):
 
 def glScissor(x, y, width, height):
     try:
-        _index(x + y + width + height)
+        _index(x)
+        _index(y)
+        _index(width)
+        _index(height)
     except Exception:
         x, y, width, height = _args.scalars(glScissor, 'iiii', x, y, width, height)
     if not _inside():
@@ -2940,7 +2980,8 @@ def glFinish():
 
 def glLightf(light, pname, param):
     try:
-        _index(light + pname)
+        _index(light)
+        _index(pname)
     except Exception:
         light, pname = _args.scalars(glLightf, 'ii', light, pname)
     try:
@@ -2954,7 +2995,8 @@ def glLightf(light, pname, param):
 
 def glLightfv(light, pname, params):
     try:
-        _index(light + pname)
+        _index(light)
+        _index(pname)
     except Exception:
         light, pname = _args.scalars(glLightfv, 'ii', light, pname)
     try:
@@ -2968,7 +3010,8 @@ def glLightfv(light, pname, params):
 
 def glLighti(light, pname, param):
     try:
-        _index(light + pname)
+        _index(light)
+        _index(pname)
     except Exception:
         light, pname = _args.scalars(glLighti, 'ii', light, pname)
     try:
@@ -2982,7 +3025,8 @@ def glLighti(light, pname, param):
 
 def glLightiv(light, pname, params):
     try:
-        _index(light + pname)
+        _index(light)
+        _index(pname)
     except Exception:
         light, pname = _args.scalars(glLightiv, 'ii', light, pname)
     try:
@@ -3052,7 +3096,8 @@ def glLightModeliv(pname, params):
 
 def glMaterialf(face, pname, param):
     try:
-        _index(face + pname)
+        _index(face)
+        _index(pname)
     except Exception:
         face, pname = _args.scalars(glMaterialf, 'ii', face, pname)
     try:
@@ -3066,7 +3111,8 @@ def glMaterialf(face, pname, param):
 
 def glMaterialfv(face, pname, params):
     try:
-        _index(face + pname)
+        _index(face)
+        _index(pname)
     except Exception:
         face, pname = _args.scalars(glMaterialfv, 'ii', face, pname)
     try:
@@ -3080,7 +3126,8 @@ def glMaterialfv(face, pname, params):
 
 def glMateriali(face, pname, param):
     try:
-        _index(face + pname)
+        _index(face)
+        _index(pname)
     except Exception:
         face, pname = _args.scalars(glMateriali, 'ii', face, pname)
     try:
@@ -3094,7 +3141,8 @@ def glMateriali(face, pname, param):
 
 def glMaterialiv(face, pname, params):
     try:
-        _index(face + pname)
+        _index(face)
+        _index(pname)
     except Exception:
         face, pname = _args.scalars(glMaterialiv, 'ii', face, pname)
     try:

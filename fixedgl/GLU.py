@@ -173,11 +173,8 @@ GLU_V_STEP = 0x1876f
 # stays recorded, and PyOpenGL raises it at the next checked GL call.
 
 def gluLookAt(eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ):
-    try:
-        _args.real(eyeX + eyeY + eyeZ + centerX + centerY + centerZ + upX + upY + upZ)
-    except Exception:
-        eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ = _args.scalars(
-            gluLookAt, "f" * 9, eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ)
+    eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ = _args.scalars(
+        gluLookAt, "f" * 9, eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ)
     s = _current.state()
     s.mult_matrix(_mx.glu_look_at((eyeX, eyeY, eyeZ), (centerX, centerY, centerZ), (upX, upY, upZ)))
     s.translate(-eyeX, -eyeY, -eyeZ)

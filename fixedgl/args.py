@@ -8,10 +8,11 @@ with __index__: bool, numpy integers) and refuses floats. A refused argument rai
 ctypes.ArgumentError and nothing changes. fixedgl raises `BadArgument`, which is both
 a ctypes.ArgumentError (as PyOpenGL's) and a TypeError, naming the call and argument.
 
-The generated entry points check all their scalars in one C call on their sum
-(`real(x + y + z)`, `index(x + y + w + h)`): that refuses every bad kind above and
-costs about 40 ns. When it raises, `scalars` looks at each argument, unwraps ctypes
-scalars and either returns the values or raises BadArgument.
+The generated entry points check each scalar with one C call (`real(x)`, `index(w)`,
+about 12 ns each; a sum of the arguments would be cheaper but numpy scalars take ctypes
+values into their arithmetic): that refuses every bad kind above, and ctypes scalars.
+When it raises, `scalars` looks at each argument, unwraps ctypes scalars and either
+returns the values or raises BadArgument.
 """
 import ctypes
 import math
@@ -141,7 +142,7 @@ def _checker(fn, kinds):
     ints = [p for p, k in zip(params, kinds) if k == "i"]
     reals = [p for p, k in zip(params, kinds) if k == "f"]
     vecs = [p for p, k in zip(params, kinds) if k == "v"]
-    fast = ([f"_index({' + '.join(ints)})"] if ints else []) + ([f"_real({' + '.join(reals)})"] if reals else [])
+    fast = [f"_index({p})" for p in ints] + [f"_real({p})" for p in reals]
     fast += [f"_real(sum({p}))" for p in vecs]
     scal = [p for p in params if p not in vecs]
     slow = ([f"({', '.join(scal)},) = _tuple(_scalars(_fn, {''.join(k for k in kinds if k != 'v')!r}, "

@@ -91,13 +91,14 @@ INT_PARAMS = {"glMatrixMode", "glShadeModel", "glPolygonMode", "glCullFace", "gl
 
 
 def _checked_scalars(name, params, kind=None, first=1):
-    """Argument types checked at the call in one C call on their sum (fixedgl/args.py);
-    the slow path unwraps ctypes scalars or raises BadArgument, before any state changes."""
+    """Argument types checked at the call, one C call each (fixedgl/args.py: about 12 ns
+    an argument); the slow path unwraps ctypes scalars or raises BadArgument, before any
+    state changes."""
     if not params:
         return []
     kind = kind or ("i" if name in INT_PARAMS else "f")
     check = "_index" if kind == "i" else "_real"
-    return ["try:", f"    {check}({' + '.join(params)})", "except Exception:",
+    return ["try:"] + [f"    {check}({p})" for p in params] + ["except Exception:",
             f"    {', '.join(params)} = _args.scalars({name}, {kind * len(params)!r}, {', '.join(params)}"
             + (f", first={first})" if first != 1 else ")")]
 
@@ -172,7 +173,7 @@ def gl_entry_points():
             values = "(param, 0, 0, 0)" if arg == "param" else "params"
             if conv:
                 values = f"{conv}(pname, {values})"
-            enums = ["try:", f"    _index({' + '.join(h)})", "except Exception:",
+            enums = ["try:"] + [f"    _index({p})" for p in h] + ["except Exception:",
                      f"    {', '.join(h)} = _args.scalars({name}, {'i' * len(h)!r}, {', '.join(h)})"]
             if arg == "param":
                 check = _checked_scalars(name, [arg], "i" if suffix == "i" else "f", len(h) + 1)
