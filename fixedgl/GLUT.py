@@ -331,7 +331,7 @@ def glutInitDisplayMode(mode):
 
 
 def glutInitWindowSize(width, height):
-    _loop.state.init_size = (int(width), int(height))
+    _loop.state.set_init_size(int(width), int(height))
 
 
 def glutInitWindowPosition(x, y):

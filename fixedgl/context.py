@@ -73,8 +73,13 @@ class Context:
         width, height = max(int(width), 1), max(int(height), 1)
         if (width, height) == (self.width, self.height):
             return
-        self._release_buffers()
         m = self.mgl
+        limit = m.info.get("GL_MAX_RENDERBUFFER_SIZE", 16384)
+        if width > limit or height > limit:     # Mesa's EGL pbuffer takes it, clamping the viewport
+            raise Error(f"a {width} x {height} framebuffer is larger than the driver's "
+                        f"GL_MAX_RENDERBUFFER_SIZE of {limit}: fixedgl draws into renderbuffers, so "
+                        f"each side must be at most {limit} pixels")
+        self._release_buffers()
         self._color = m.renderbuffer((width, height), 4)
         self._depth = None if self.stencil else m.depth_renderbuffer((width, height))
         self.fbo = m.framebuffer(self._color, self._depth)
@@ -167,7 +172,11 @@ def create_headless(width: int = 300, height: int = 300, stencil: bool = False, 
                         f"GL 3.3: use Mesa 10 or newer (llvmpipe: {INSTALL_HINT.split(': ', 1)[1]}) or a "
                         "GPU driver with OpenGL 3.3") from None
         raise Error(f"no headless OpenGL 3.3 context could be made through EGL ({e}); {INSTALL_HINT}") from None
-    return Context(mgl, width, height, stencil=stencil, double=double)
+    try:
+        return Context(mgl, width, height, stencil=stencil, double=double)
+    except Error:
+        mgl.release()
+        raise
 
 
 def ensure() -> Context:

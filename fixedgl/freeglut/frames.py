@@ -58,6 +58,32 @@ def write_png(path: str, image) -> None:
     Image.fromarray(np.ascontiguousarray(image[..., :3])).save(path)
 
 
+def check_output(output: str) -> None:
+    """FIXEDGL_OUTPUT is writable, before the first frame: an image extension pillow
+    writes, and a folder that is (or can be made) a writable directory."""
+    path = output % 0 if "%" in output else output
+    ext = os.path.splitext(path)[1].lower()
+    try:
+        from PIL import Image
+    except ImportError:
+        raise Error("saving frames needs pillow: pip install pillow") from None
+    Image.init()
+    fmt = Image.registered_extensions().get(ext)
+    if fmt is None or fmt not in Image.SAVE:
+        raise Error(f"FIXEDGL_OUTPUT={output!r}: {ext or 'no extension'} is not an image type "
+                    "fixedgl can write; use .png (or another extension pillow saves)")
+    folder = os.path.dirname(os.path.abspath(path))
+    probe = folder
+    while not os.path.exists(probe):        # the nearest existing folder must take the new ones
+        probe = os.path.dirname(probe)
+    if not os.path.isdir(probe):
+        raise Error(f"FIXEDGL_OUTPUT={output!r}: {probe} is a file, not a folder")
+    if not os.access(probe, os.W_OK | os.X_OK):
+        raise Error(f"FIXEDGL_OUTPUT={output!r}: the folder {probe} is not writable")
+    if os.path.isdir(path) or (os.path.exists(path) and not os.access(path, os.W_OK)):
+        raise Error(f"FIXEDGL_OUTPUT={output!r}: {path} cannot be written")
+
+
 class Frames:
     """The frames of a run: counted, handed to record() lists, saved for FIXEDGL_OUTPUT.
 
@@ -76,6 +102,8 @@ class Frames:
             except (TypeError, ValueError):
                 raise Error(f"FIXEDGL_OUTPUT={output!r}: a % pattern takes the frame number, "
                             "e.g. frame_%03d.png") from None
+        if output:
+            check_output(output)
 
     def add(self, ctx) -> bool:
         """Frame `count` is in ctx's framebuffer. True once the frame limit is reached."""

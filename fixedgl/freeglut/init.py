@@ -83,6 +83,7 @@ class GlutState:
         self.display_mode = K.RGBA | K.SINGLE | K.DEPTH
         self.init_pos = (-1, -1)
         self.init_size = (300, 300)
+        self.init_size_used = True      # freeglut's fgState.Size.Use: false after a size <= 0
         self.key_repeat = K.KEY_REPEAT_DEFAULT
         self.action_on_close = K.ACTION_EXIT
 
@@ -104,6 +105,16 @@ class GlutState:
             self.idle_ms = float(_overrides.get("idle_ms", IDLE_STEP_MS))
         return argv or [b"fixedgl"]
 
+    def set_init_size(self, width: int, height: int) -> None:
+        """glutInitWindowSize as freeglut's: a width or height <= 0 keeps the values but
+        leaves the size unused, so windows get the default 300 x 300 and glutGet answers -1."""
+        self.init_size = (int(width), int(height))
+        self.init_size_used = width > 0 and height > 0
+
+    def window_size(self) -> tuple[int, int]:
+        """The size a new window gets."""
+        return self.init_size if self.init_size_used else (300, 300)
+
     def ensure(self) -> None:
         """glutInit() if the program has not called it."""
         if not self.initialized:
@@ -118,7 +129,7 @@ class GlutState:
                 if a == b"-geometry":
                     m = re.fullmatch(rb"(?:(\d+)x(\d+))?(?:([+-]\d+)([+-]\d+))?", argv[i + 1])
                     if m and m.group(1):
-                        self.init_size = (int(m.group(1)), int(m.group(2)))
+                        self.set_init_size(int(m.group(1)), int(m.group(2)))
                     if m and m.group(3):
                         self.init_pos = (int(m.group(3)), int(m.group(4)))
                 i += 2

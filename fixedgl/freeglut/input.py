@@ -3,6 +3,7 @@ that holds them until their frame or their time (syntax in fixedgl.freeglut's do
 from __future__ import annotations
 
 import heapq
+import math
 import re
 from typing import NamedTuple
 
@@ -102,6 +103,8 @@ def parse_script(text: str) -> list[tuple[float, bool, Input]]:
             when, kind, *args = [p.strip() for p in item.split(":")]
             timed = when.startswith("@")
             at = float(when[1:]) if timed else int(when)
+            if not math.isfinite(at):
+                raise ValueError(f"the time {when[1:]!r} is not a finite number of milliseconds")
             events += [(at, timed, i) for i in _inputs(kind, args)]
         except (ValueError, IndexError, KeyError) as e:
             raise Error(f"scripted input {item!r}: {e or 'bad event'}; the syntax is "

@@ -25,7 +25,8 @@ _GET = {
     K.ELAPSED_TIME: lambda st: int(st.clock.now()),
     K.INIT_STATE: lambda st: int(st.initialized),
     K.INIT_WINDOW_X: lambda st: st.init_pos[0], K.INIT_WINDOW_Y: lambda st: st.init_pos[1],
-    K.INIT_WINDOW_WIDTH: lambda st: st.init_size[0], K.INIT_WINDOW_HEIGHT: lambda st: st.init_size[1],
+    K.INIT_WINDOW_WIDTH: lambda st: st.init_size[0] if st.init_size_used else -1,
+    K.INIT_WINDOW_HEIGHT: lambda st: st.init_size[1] if st.init_size_used else -1,
     K.INIT_DISPLAY_MODE: lambda st: st.display_mode,
     K.DISPLAY_MODE_POSSIBLE: lambda st: int(not st.display_mode & (K.INDEX | K.STEREO | K.LUMINANCE)),
     K.SCREEN_WIDTH: lambda st: screen(st.headless)[0][0],
@@ -97,9 +98,9 @@ def set_option(state, what: int, value: int) -> None:
     elif what == K.INIT_WINDOW_Y:
         state.init_pos = (state.init_pos[0], value)
     elif what == K.INIT_WINDOW_WIDTH:
-        state.init_size = (value, state.init_size[1])
+        state.set_init_size(value, state.init_size[1])
     elif what == K.INIT_WINDOW_HEIGHT:
-        state.init_size = (state.init_size[0], value)
+        state.set_init_size(state.init_size[0], value)
     elif what == K.INIT_DISPLAY_MODE:
         state.display_mode = value
     # other options (context version, multisampling, ...) do not apply here

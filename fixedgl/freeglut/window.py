@@ -108,7 +108,7 @@ class Windows(dict):
         """A window of glutInitWindowSize / Position and the display mode in `state`
         (a GlutState); `post(window, input)` queues its events."""
         title = title.decode() if isinstance(title, bytes) else str(title)
-        (x, y), (w, h) = state.init_pos, state.init_size
+        (x, y), (w, h) = state.init_pos, state.window_size()
         stencil, double = bool(state.display_mode & K.STENCIL), bool(state.display_mode & K.DOUBLE)
         if state.headless:
             ctx = _offscreen(w, h, stencil, double)
