@@ -61,6 +61,7 @@ class Context:
 
     def reset(self, width, height):
         """Start over with default GL state at a new size, keeping the GL context."""
+        self.make_current()         # its GL context, before it makes new buffers
         self.resize(width, height)
         state = self._new_state(self.width, self.height)
         state.renderer = self.state.renderer
@@ -121,6 +122,7 @@ class Context:
     def present(self):
         """Show the frame (a window copies it to the screen; headless does nothing)."""
         self.state.flush()
+        self.state.renderer.frame_done()
 
     def release(self):
         """Free the GL context. GL calls then go to a state with no context (nothing is

@@ -37,6 +37,9 @@ def outside_clip_volume(pos, mvp):
 
 
 REUSE_MIN = 256         # vertices: smaller batches are packed again, not compared
+# A kept batch costs about 128 bytes a vertex (its snapshot's Python floats): batches
+# above this are not kept (64 MB), and a kept one no frame used is released (frame_done).
+REUSE_MAX = 1 << 19
 CLIP_SEGMENT = 4096     # vertices: Mesa's draw module cuts a primitive into pieces of this size
 
 
@@ -217,6 +220,7 @@ class Renderer:
         self.draws = 0            # draw calls issued (tests and benchmarks read it)
         self.meshes = OrderedDict()   # cached Geometry of shapes, by the caller's key, LRU
         self.last_batch = None        # (Recorder.snapshot(), Geometry) of the last big batch
+        self.last_batch_used = False  # whether a batch drew from it since the last frame_done
         self._mvp = None              # the last MVP (Renderer.mvp)
         self._written = {}            # id(program) -> the MVP its u_mvp holds
 
@@ -271,19 +275,27 @@ class Renderer:
         if materials is None and last is not None and rec.same_as(last[0]):
             rec.discard()
             geo = last[1]
+            self.last_batch_used = True
         else:
-            snap = rec.snapshot() if materials is None and rec.n >= REUSE_MIN else None
+            snap = rec.snapshot() if materials is None and REUSE_MIN <= rec.n <= REUSE_MAX else None
             pos, attrs, runs = rec.take()
             geo = Geometry(self, pos, attrs, runs, materials)
             if snap is not None:
                 if last is not None:
                     last[1].release()
-                self.last_batch = (snap, geo)
+                self.last_batch, self.last_batch_used = (snap, geo), True
         try:
             self.draw(state, geo)
         finally:
             if self.last_batch is None or geo is not self.last_batch[1]:
                 geo.release()
+
+    def frame_done(self):
+        """A frame was shown: the kept batch goes when no batch of that frame used it."""
+        if self.last_batch is not None and not self.last_batch_used:
+            self.last_batch[1].release()
+            self.last_batch = None
+        self.last_batch_used = False
 
     def draw_mesh(self, state, key, build):
         """Draw a cached mesh; build() gives its primitives the first time."""

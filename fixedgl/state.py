@@ -78,7 +78,7 @@ DRAW_BUFFERS = {_BUF[n] for n in ("GL_NONE", "GL_FRONT_LEFT", "GL_BACK_LEFT", "G
 READ_BUFFERS = DRAW_BUFFERS      # Mesa's compatibility profile takes GL_NONE and GL_FRONT_AND_BACK too
 FACES = {GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"]}
 POLY_MODES = {GL["GL_POINT"], GL["GL_LINE"], GL["GL_FILL"]}
-BATCH_LIMIT = 1 << 20      # vertices; a larger batch is drawn at the next glEnd
+BATCH_LIMIT = 1 << 18      # vertices (about 60 MB recorded); a larger batch is drawn at the next glEnd
 CLEAR_BITS = GL["GL_COLOR_BUFFER_BIT"] | GL["GL_DEPTH_BUFFER_BIT"] | GL["GL_STENCIL_BUFFER_BIT"] | GL["GL_ACCUM_BUFFER_BIT"]
 
 
@@ -228,6 +228,8 @@ class State:
         self.rec.end()
         if self.rec.n >= BATCH_LIMIT:
             self.flush()
+            if self.renderer is not None:   # llvmpipe holds a drawn part's data until flushed
+                self.renderer.gl.Flush()
 
     # ---- enables ---------------------------------------------------------
 

@@ -162,6 +162,7 @@ class WindowContext(Context):
     def present(self):
         self.blit()
         glfw.swap_buffers(self.window)
+        self.state.renderer.frame_done()
 
     def screen_image(self):
         """The window's back buffer as RGBA, top row first (after blit(), for tests)."""

@@ -119,3 +119,16 @@ def test_input_times_must_be_finite(when):
     with pytest.raises(Error, match="finite"):
         parse_script(f"{when}:key:a")
     assert parse_script("@16.5:key:a")[0][0] == 16.5
+
+
+def test_reset_after_another_context_was_released_draws_into_the_new_size():
+    """reset() makes its GL context current before it makes the new buffers (the suite's
+    shared context was left drawing into a stale size after a test released its own)."""
+    a = context.create_headless(16, 16)
+    b = context.create_headless(8, 8)
+    b.release()
+    a.reset(40, 30)
+    F.glClearColor(1, 0, 0, 1)
+    F.glClear(F.GL_COLOR_BUFFER_BIT)
+    assert F.glReadPixels(39, 29, 1, 1, F.GL_RGB, F.GL_UNSIGNED_BYTE) == b"\xff\x00\x00"
+    a.release()
