@@ -26,13 +26,15 @@ def clip_coordinates(pos, mvp):
 
 def outside_clip_volume(pos, mvp):
     """Per vertex: clip coordinates with |x|, |y| or |z| > w, each summed from x to w in
-    float32 as ff.vert sums them (one row at a time: numpy is quickest so)."""
+    float32 as ff.vert sums them (one row at a time: numpy is quickest so). A NaN
+    coordinate counts as outside (not |x| <= w), as in Mesa's clip test: its quad goes
+    through the draw pipeline, which drops only the triangles with that vertex."""
     x, y, z, w = pos[:, 0], pos[:, 1], pos[:, 2], pos[:, 3]
     with np.errstate(all="ignore"):
         cw = x * mvp[3, 0] + y * mvp[3, 1] + z * mvp[3, 2] + w * mvp[3, 3]
         out = np.zeros(len(pos), bool)
         for r in range(3):
-            out |= np.abs(x * mvp[r, 0] + y * mvp[r, 1] + z * mvp[r, 2] + w * mvp[r, 3]) > cw
+            out |= ~(np.abs(x * mvp[r, 0] + y * mvp[r, 1] + z * mvp[r, 2] + w * mvp[r, 3]) <= cw)
     return out
 
 

@@ -55,7 +55,7 @@ void main() {
 #ifdef LIGHTING
 //@LIGHTING
 #else
-    v_front = clamp(color, 0.0, 1.0);
+    v_front = mix(clamp(color, 0.0, 1.0), vec4(1.0), isnan(color));   // NaN clamps to 1, as in Mesa
 #endif
 //@FRAGMENT_FOG
 }
