@@ -148,9 +148,17 @@ def mul(a, b):
         return _mul_slow(a, b)
 
 
-def _mul_slow(a, b):
+def mul4(a, b):
+    """a b as Mesa's matmul4 always (glMultMatrix, whose product Mesa flags general)."""
+    try:
+        return _MUL4(a, b)
+    except OverflowError:
+        return _mul_slow(a, b, True)
+
+
+def _mul_slow(a, b, general=False):
     """mul with each step through r32 (values beyond float32's range become infinite)."""
-    rows = 3 if _affine(a) and _affine(b) else 4
+    rows = 3 if not general and _affine(a) and _affine(b) else 4
     n = 4 * rows
     p0 = r32(*(a[i & ~3] * b[i & 3] for i in range(n)))
     p1 = r32(*(a[(i & ~3) + 1] * b[4 + (i & 3)] for i in range(n)))

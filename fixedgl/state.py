@@ -281,10 +281,14 @@ class State:
     def load_matrix(self, m):
         return self._set_top(_fm.from_array(np.asarray(m, dtype=np.float32)))
 
-    def mult_matrix(self, m):
+    def mult_matrix(self, m, general=True):
+        """glMultMatrix: Mesa flags the product general and takes matmul4, whose bottom
+        row turns NaN when m holds a NaN or infinity; glOrtho and glFrustum (general
+        False) take matmul34 where both matrices are affine."""
+        mul = _fm.mul4 if general else _fm.mul
         if isinstance(m, tuple):
-            return self._set_top(_fm.mul(self.stack.items[-1], m))
-        return self._set_top(_fm.mul(self.stack.items[-1], _fm.from_array(np.asarray(m, dtype=np.float32))))
+            return self._set_top(mul(self.stack.items[-1], m))
+        return self._set_top(mul(self.stack.items[-1], _fm.from_array(np.asarray(m, dtype=np.float32))))
 
     def translate(self, x, y, z):
         return self._set_top(_fm.translated(self.stack.items[-1], x, y, z))
@@ -306,7 +310,7 @@ class State:
         l, r, b, t, n, f = (np.float32(v) for v in (l, r, b, t, n, f))   # Mesa checks floats
         if n <= 0 or f <= 0 or n == f or l == r or t == b:
             return self.fail(E_VALUE)
-        return self.mult_matrix(mx.frustum(l, r, b, t, n, f))
+        return self.mult_matrix(mx.frustum(l, r, b, t, n, f), general=False)
 
     def ortho(self, l, r, b, t, n, f):
         if self.inside_begin_end():
@@ -314,7 +318,7 @@ class State:
         l, r, b, t, n, f = (np.float32(v) for v in (l, r, b, t, n, f))
         if l == r or b == t or n == f:
             return self.fail(E_VALUE)
-        return self.mult_matrix(mx.ortho(l, r, b, t, n, f))
+        return self.mult_matrix(mx.ortho(l, r, b, t, n, f), general=False)
 
     def push_matrix(self):
         if self.inside_begin_end():

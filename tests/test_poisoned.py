@@ -60,3 +60,30 @@ def quad_scene(gl, bad, smooth=True, which=0):
 def test_non_finite_vertex_in_quads(reference, bad, which, smooth):
     """Mesa splits the quad in two triangles and drops only those with the bad vertex."""
     compare(reference, quad_scene, bad=bad, which=which, smooth=smooth)
+
+
+def nan_matrix_scene(gl, call, args):
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glTranslatef(0.1, 0.2, 0.3)
+    getattr(gl, call)(*args)
+    gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX)
+    gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX)
+    gl.glMultMatrixf([1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0, 0, 0.5, 0.5, 0, 1.0])
+    gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX)
+
+
+NAN_CALLS = [("glOrtho", (NAN, 1, -1, 1, -1, 1)), ("glOrtho", (-1, 1, -1, 1, NAN, 1)),
+             ("glFrustum", (NAN, 1, -1, 1, 1, 10)), ("gluLookAt", (NAN, 0, 5, 0, 0, 0, 0, 1, 0)),
+             ("gluLookAt", (0, 0, 5, 0, 0, 0, 0, NAN, 0)), ("glTranslatef", (NAN, 0, 0)),
+             ("glRotatef", (NAN, 0, 0, 1)), ("glRotatef", (30, NAN, 0, 1)), ("glScalef", (INF, 1, 1)),
+             ("gluPerspective", (NAN, 1, 1, 10)), ("gluOrtho2D", (NAN, 1, -1, 1))]
+
+
+@pytest.mark.parametrize("call,args", NAN_CALLS, ids=[f"{c}-{i}" for i, (c, _) in enumerate(NAN_CALLS)])
+def test_nan_matrices_read_back_as_mesa(reference, call, args):
+    compare(reference, nan_matrix_scene, call=call, args=args)
