@@ -736,6 +736,9 @@ class Textures:
         if self._key is not None and self._key[0] == sig:
             return self._key[1]
         tex, dims = self.current()
+        if tex.storage is None:     # no image: incomplete, and Mesa's fixed function then
+            self._key = (sig, None)     # draws as if texturing were off (the fuzzer found it)
+            return None
         gen = tuple(self.unit.gen_mode[i] if caps[GEN_CAPS[i]] else 0 for i in range(4))
         uses_normal = any(g in (SPHERE_MAP, NORMAL_MAP, REFLECTION_MAP) for g in gen)
         clamp = CLAMP in (tex.wrap[:1] if dims == 1 else tex.wrap) and _clamp_blends(tex)

@@ -1,0 +1,226 @@
+"""The fuzzer: random call sequences over the landed API (matrices, raster and fragment
+state, lighting, textures, display lists, evaluators, enables, calls inside glBegin/glEnd
+and wrong argument types), valid and invalid, run on Mesa (PyOpenGL) and on fixedgl.
+After every call the GL errors and the queried state are compared, and the image at the
+end. Derandomized and bounded for CI; FIXEDGL_FUZZ_EXAMPLES=10000 runs a long one."""
+import os
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from tests.harness import SIZE, _bound, assert_images_match, assert_logs_match, run_fixedgl
+from tests.test_properties import BAD, MATRIX_OPS, STATE_OPS, _arg, _primitive
+
+EXAMPLES = int(os.environ.get("FIXEDGL_FUZZ_EXAMPLES", "30"))
+SETTINGS = dict(deadline=None, derandomize=True, database=None, max_examples=EXAMPLES,
+                suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture,
+                                       HealthCheck.data_too_large])
+
+unit = st.sampled_from([0.0, 0.25, 0.5, 1.0])
+rgba = st.tuples(unit, unit, unit, st.sampled_from([1.0, 0.5]))
+light = st.sampled_from(["GL_LIGHT0", "GL_LIGHT1", BAD])
+xy = st.sampled_from([-0.8, -0.35, 0.0, 0.3, 0.75])
+vertex = st.tuples(xy, xy, st.sampled_from([-0.5, 0.0, 0.4]))
+normal = st.sampled_from([(0, 0, 1), (0, 1, 0), (0.6, 0, 0.8), (0, 0, 2)])
+texcoord = st.tuples(st.sampled_from([0.0, 0.5, 1.0, 2.0]), st.sampled_from([0.0, 1.0, -0.5]))
+CAPS = ["GL_LIGHTING", "GL_LIGHT0", "GL_LIGHT1", "GL_COLOR_MATERIAL", "GL_NORMALIZE", "GL_BLEND",
+        "GL_ALPHA_TEST", "GL_TEXTURE_2D", "GL_FOG", "GL_DEPTH_TEST", "GL_CULL_FACE", "GL_MAP1_VERTEX_3", BAD]
+
+LIGHT_OPS = st.one_of(
+    st.tuples(st.just("glLightfv"), light, st.sampled_from(["GL_DIFFUSE", "GL_AMBIENT", "GL_SPECULAR", BAD]), rgba),
+    st.tuples(st.just("glLightfv"), light, st.just("GL_POSITION"),
+              st.tuples(xy, xy, st.sampled_from([1.0, 2.0]), st.sampled_from([0.0, 1.0]))),
+    st.tuples(st.just("glLightf"), light, st.sampled_from(["GL_SPOT_EXPONENT", "GL_SPOT_CUTOFF",
+                                                           "GL_LINEAR_ATTENUATION"]),
+              st.sampled_from([0.0, 10.0, 45.0, 180.0, -1.0, 200.0])),
+    st.tuples(st.just("glMaterialfv"), st.sampled_from(["GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK", BAD]),
+              st.sampled_from(["GL_DIFFUSE", "GL_AMBIENT", "GL_SPECULAR", "GL_EMISSION",
+                               "GL_AMBIENT_AND_DIFFUSE"]), rgba),
+    st.tuples(st.just("glMaterialf"), st.just("GL_FRONT_AND_BACK"), st.just("GL_SHININESS"),
+              st.sampled_from([0.0, 20.0, 128.0, 129.0, -1.0])),
+    st.tuples(st.just("glLightModelfv"), st.just("GL_LIGHT_MODEL_AMBIENT"), rgba),
+    st.tuples(st.just("glLightModeli"), st.sampled_from(["GL_LIGHT_MODEL_TWO_SIDE", "GL_LIGHT_MODEL_LOCAL_VIEWER"]),
+              st.sampled_from([0, 1])),
+    st.tuples(st.just("glColorMaterial"), st.sampled_from(["GL_FRONT", "GL_FRONT_AND_BACK", BAD]),
+              st.sampled_from(["GL_DIFFUSE", "GL_AMBIENT_AND_DIFFUSE", "GL_EMISSION", BAD])),
+)
+
+FRAGMENT_OPS = st.one_of(
+    st.tuples(st.just("glBlendFunc"), st.sampled_from(["GL_SRC_ALPHA", "GL_ONE", "GL_ZERO", BAD]),
+              st.sampled_from(["GL_ONE_MINUS_SRC_ALPHA", "GL_ONE", "GL_ZERO"])),
+    st.tuples(st.just("glAlphaFunc"), st.sampled_from(["GL_GREATER", "GL_LESS", "GL_ALWAYS", BAD]),
+              st.sampled_from([0.0, 0.5, 0.75])),
+    st.tuples(st.just("glFogi"), st.just("GL_FOG_MODE"), st.sampled_from(["GL_LINEAR", "GL_EXP", BAD])),
+    st.tuples(st.just("glFogf"), st.sampled_from(["GL_FOG_START", "GL_FOG_END", "GL_FOG_DENSITY"]),
+              st.sampled_from([0.0, 0.5, 2.0, -1.0])),
+    st.tuples(st.just("glFogfv"), st.just("GL_FOG_COLOR"), rgba),
+    st.tuples(st.just("glDepthRange"), unit, unit),
+)
+
+TEXTURE_OPS = st.one_of(
+    st.tuples(st.just("glBindTexture"), st.sampled_from(["GL_TEXTURE_2D", BAD]), st.sampled_from([0, 1, 2])),
+    st.tuples(st.just("teximage"), st.sampled_from([1, 2, 3]), st.sampled_from([0, 1, -1])),
+    st.tuples(st.just("glTexParameteri"), st.just("GL_TEXTURE_2D"),
+              st.sampled_from(["GL_TEXTURE_MIN_FILTER", "GL_TEXTURE_MAG_FILTER", "GL_TEXTURE_WRAP_S", BAD]),
+              st.sampled_from(["GL_NEAREST", "GL_LINEAR", "GL_REPEAT", "GL_CLAMP_TO_EDGE", BAD])),
+    st.tuples(st.just("glTexEnvi"), st.just("GL_TEXTURE_ENV"), st.just("GL_TEXTURE_ENV_MODE"),
+              st.sampled_from(["GL_MODULATE", "GL_REPLACE", "GL_DECAL", "GL_BLEND", BAD])),
+)
+
+EVAL_OPS = st.one_of(
+    st.tuples(st.just("map1"), st.lists(vertex, min_size=2, max_size=4)),
+    st.tuples(st.just("glMapGrid1f"), st.sampled_from([0, 1, 5, -1]), st.just(0.0), st.just(1.0)),
+    st.tuples(st.just("glEvalMesh1"), st.sampled_from(["GL_LINE", "GL_POINT", BAD]), st.just(0),
+              st.sampled_from([0, 3, 5])),
+)
+
+# A wrong argument type: both refuse the call (PyOpenGL: ctypes.ArgumentError, TypeError
+# or ValueError; fixedgl: BadArgument or ValueError) and nothing changes.
+BAD_TYPE_OPS = st.sampled_from([
+    ("glTranslatef", None, 0.0, 0.0), ("glRotatef", "30", 0.0, 0.0, 1.0), ("glScalef", 1j, 1.0, 1.0),
+    ("glViewport", 0, 0, 1.5, 64), ("glEnable", None), ("glMatrixMode", 5888.0),
+    ("glClearColor", None, 0.0, 0.0, 1.0), ("glLightf", "GL_LIGHT0", "GL_SPOT_EXPONENT", "2"),
+    ("glVertex3fv", [1.0, 2.0, 3.0, 4.0, 5.0]), ("glColor3fv", [1.0, 0.0]),
+    ("gluLookAt", None, 0.0, 5.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0), ("gluPerspective", "45", 1.0, 1.0, 10.0),
+    ("glBlendFunc", None, "GL_ONE"), ("glLoadMatrixf", [1.0] * 15), ("glPointSize", [2.0]),
+    ("glOrtho", None, 1.0, -1.0, 1.0, -1.0, 1.0), ("glShadeModel", "GL_FLAT "),
+]).map(lambda op: ("bad",) + op)
+
+
+def _prim():
+    return st.tuples(st.just("prim2"), st.sampled_from(["GL_TRIANGLES", "GL_QUADS", "GL_LINES", "GL_POINTS",
+                                                       "GL_TRIANGLE_FAN", "GL_LINE_STRIP"]),
+                     st.lists(st.tuples(vertex, normal, texcoord), min_size=0, max_size=8),
+                     st.sampled_from([None, None, ("glNormal3f", 0.0, 0.0, 1.0), ("glTexCoord2f", 0.5, 0.5),
+                                      ("glMaterialfv", "GL_FRONT", "GL_DIFFUSE", (1.0, 0.0, 0.0, 1.0)),
+                                      ("glBindTexture", "GL_TEXTURE_2D", 1), ("glNewList", 3, "GL_COMPILE"),
+                                      ("glLightfv", "GL_LIGHT0", "GL_DIFFUSE", (1.0, 1.0, 1.0, 1.0))]))
+
+
+SIMPLE = st.one_of(MATRIX_OPS, STATE_OPS, LIGHT_OPS, FRAGMENT_OPS, _prim())
+LIST_OPS = st.one_of(
+    st.tuples(st.just("list"), st.sampled_from([1, 2, 0]), st.sampled_from(["GL_COMPILE", "GL_COMPILE_AND_EXECUTE", BAD]),
+              st.lists(SIMPLE, min_size=0, max_size=5)),
+    st.tuples(st.just("glCallList"), st.sampled_from([1, 2, 9])),
+    st.tuples(st.just("glDeleteLists"), st.sampled_from([1, 2]), st.sampled_from([1, 0, -1])),
+    st.tuples(st.just("glEndList")),
+)
+def _convex_strip_quads(op):
+    """False for a GL_QUAD_STRIP with a non-convex quad (a known difference when it is
+    clipped: tests/test_fuzz_found.py::test_clipped_bowtie_quad_strip)."""
+    if op[0] != "prim" or op[1] != "GL_QUAD_STRIP":
+        return True
+    v = op[2]
+    for q in (v[i:i + 4] for i in range(0, len(v) - 3, 2)):
+        outline = [q[0], q[1], q[3], q[2]]
+        signs = set()
+        for k in range(4):
+            (x0, y0, _), (x1, y1, _), (x2, y2, _) = outline[k], outline[(k + 1) % 4], outline[(k + 2) % 4]
+            c = (x1 - x0) * (y2 - y1) - (y1 - y0) * (x2 - x1)
+            signs.add(c > 0 if c else None)
+        if len(signs - {None}) > 1:
+            return False
+    return True
+
+
+OPS = st.one_of(MATRIX_OPS, STATE_OPS, LIGHT_OPS, LIGHT_OPS, FRAGMENT_OPS, TEXTURE_OPS, EVAL_OPS, LIST_OPS,
+                _prim(), _prim(), BAD_TYPE_OPS,
+                st.tuples(st.sampled_from(["glEnable", "glDisable"]), st.sampled_from(CAPS))).filter(_convex_strip_quads)
+
+QUERIED = ["GL_MODELVIEW_MATRIX", "GL_PROJECTION_MATRIX", "GL_TEXTURE_MATRIX", "GL_MODELVIEW_STACK_DEPTH",
+           "GL_PROJECTION_STACK_DEPTH", "GL_MATRIX_MODE", "GL_VIEWPORT", "GL_CURRENT_COLOR", "GL_CURRENT_NORMAL",
+           "GL_CURRENT_TEXTURE_COORDS", "GL_TEXTURE_BINDING_2D", "GL_LIST_INDEX", "GL_LIST_MODE",
+           "GL_BLEND_SRC", "GL_ALPHA_TEST_FUNC", "GL_ALPHA_TEST_REF", "GL_FOG_MODE", "GL_FOG_START",
+           "GL_DEPTH_RANGE", "GL_LIGHT_MODEL_AMBIENT", "GL_COLOR_MATERIAL_PARAMETER", "GL_SHADE_MODEL",
+           "GL_MAP1_GRID_DOMAIN", "GL_MAP1_GRID_SEGMENTS"]
+QUERIED_CAPS = [c for c in CAPS if c != BAD]
+
+
+def _query(gl):
+    for p in QUERIED:
+        gl.glGetFloatv(getattr(gl, p))
+    for c in QUERIED_CAPS:
+        gl.glIsEnabled(getattr(gl, c))
+    for pname in ("GL_DIFFUSE", "GL_POSITION", "GL_SPOT_CUTOFF"):
+        gl.glGetLightfv(gl.GL_LIGHT0, getattr(gl, pname))
+    for pname in ("GL_DIFFUSE", "GL_SHININESS", "GL_EMISSION"):
+        gl.glGetMaterialfv(gl.GL_FRONT, getattr(gl, pname))
+
+
+def _args(gl, args):
+    return [tuple(args_) if isinstance(args_, tuple) else _arg(gl, args_) for args_ in args]
+
+
+def _run(gl, op, inside=False):
+    name, *args = op
+    if name == "prim":
+        _primitive(gl, *args)
+    elif name == "prim2":
+        mode, verts, inner = args
+        gl.glBegin(getattr(gl, mode))
+        for i, (v, n, t) in enumerate(verts):
+            gl.glColor4f(0.2 + 0.1 * (i % 7), 0.9 - 0.1 * (i % 5), 0.5, 0.75)
+            gl.glNormal3f(*n)
+            gl.glTexCoord2f(*t)
+            if inner is not None and i == 1:
+                _run(gl, inner, inside=True)
+            gl.glVertex3f(*v)
+        gl.glEnd()
+    elif name == "list":
+        n, mode, body = args
+        gl.glNewList(n, _arg(gl, mode))
+        for sub in body:
+            _run(gl, sub)
+        gl.glEndList()
+    elif name == "teximage":
+        size, level = args
+        data = bytes((37 * i + 11) % 256 for i in range(size * size * 3))
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, level, gl.GL_RGB, size, size, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, data)
+    elif name == "map1":
+        (pts,) = args
+        gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, [list(p) for p in pts])
+    elif name in ("push_n", "pop_n"):
+        for _ in range(args[0]):
+            (gl.glPushMatrix if name == "push_n" else gl.glPopMatrix)()
+    elif name == "query":
+        _query(gl)
+    elif name == "bad":
+        name, *args = args
+        try:
+            getattr(gl, name)(*_args(gl, args))
+        except Exception as e:      # PyOpenGL: ctypes.ArgumentError (no TypeError), TypeError, ValueError
+            kind = "ValueError" if isinstance(e, ValueError) else "refused"
+            if type(e).__name__ == "GLError":
+                raise
+            gl.log.append(("raised", kind))
+        else:
+            gl.log.append(("raised", None))
+    else:
+        getattr(gl, name)(*_args(gl, args))
+
+
+def fuzz_scene(gl, ops):
+    gl.glClearColor(0.1, 0.1, 0.1, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)     # tight rows: fixedgl refuses short images
+    for op in ops:
+        _run(gl, op)
+        gl.glGetError()
+        _query(gl)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    _run(gl, ("prim2", "GL_TRIANGLES", [((-0.8, -0.7, 0.1), (0, 0, 1), (0, 0)), ((0.7, -0.6, -0.2), (0, 0, 1), (1, 0)),
+                                       ((0.0, 0.8, 0.3), (0, 0.6, 0.8), (0.5, 1))], None))
+    gl.glGetError()
+
+
+def check(reference, ops):
+    ref_img, ref_log = reference.run(fuzz_scene, SIZE, ops=ops)
+    img, log = run_fixedgl(_bound(fuzz_scene, {"ops": ops}), SIZE)
+    assert_logs_match(log, ref_log)
+    assert_images_match(img, ref_img)
+
+
+@settings(**SETTINGS)
+@given(ops=st.lists(OPS, min_size=1, max_size=12))
+def test_fuzz_sequences(reference, ops):
+    check(reference, ops)

@@ -1,0 +1,41 @@
+"""Minimal failing cases the fuzzer (tests/test_fuzz.py) found, as plain regression tests."""
+import pytest
+
+from tests.harness import compare
+
+
+def incomplete_texture_scene(gl, tex_coord=True):
+    gl.glClearColor(0.1, 0.1, 0.1, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glEnable(gl.GL_TEXTURE_2D)           # texture 0 has no image: incomplete
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor4f(0.2, 0.9, 0.5, 0.75)
+    if tex_coord:
+        gl.glTexCoord2f(0.5, 0.5)
+    gl.glVertex3f(-0.8, -0.7, 0.1)
+    gl.glVertex3f(0.7, -0.6, -0.2)
+    gl.glVertex3f(0.0, 0.8, 0.3)
+    gl.glEnd()
+    gl.glGetError()
+
+
+def test_incomplete_texture_draws_as_mesa(reference):
+    """Texturing on with no image: Mesa draws as if it were off (fixedgl drew black)."""
+    compare(reference, incomplete_texture_scene)
+
+
+def bowtie_quad_strip_scene(gl):
+    gl.glClearColor(0.1, 0.1, 0.1, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glBegin(gl.GL_QUAD_STRIP)
+    for i, v in enumerate([(1.25, 0.5, 0.0), (0.0, 0.0, 0.0), (-1.0, 0.0, 0.0), (0.0, 1.25, 0.0)]):
+        gl.glColor3f(*[(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 0)][i])
+        gl.glVertex3f(*v)
+    gl.glEnd()
+
+
+@pytest.mark.xfail(strict=True, reason="a self-intersecting GL_QUAD_STRIP quad that needs clipping: Mesa's "
+                   "draw pipeline splits it into other triangles than fixedgl's (0,1,2) (3,0,2); "
+                   "renderer.clipped_quads mirrors that split for GL_QUADS only")
+def test_clipped_bowtie_quad_strip(reference):
+    compare(reference, bowtie_quad_strip_scene)
