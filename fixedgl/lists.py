@@ -93,7 +93,7 @@ def registry(state) -> Lists:
 # ---- compiling ----------------------------------------------------------------------------
 
 class _Part:
-    """A part of the State (`light`, `textures`) while compiling: its method calls are recorded."""
+    """A part of the State (`light`, `textures`, `frag`) while compiling: its method calls are recorded."""
 
     def __init__(self, compiler, path):
         self._compiler = compiler
@@ -247,7 +247,7 @@ class Compiler:
         rec.attrs[:] = [_UNSET]
 
 
-_PARTS = {"light", "textures"}
+_PARTS = {"light", "textures", "frag"}
 
 
 class Chunk:

@@ -39,3 +39,24 @@ def bowtie_quad_strip_scene(gl):
                    "renderer.clipped_quads mirrors that split for GL_QUADS only")
 def test_clipped_bowtie_quad_strip(reference):
     compare(reference, bowtie_quad_strip_scene)
+
+
+def fragment_state_in_list_scene(gl, mode):
+    """Per-fragment calls in a list are recorded, not run, under GL_COMPILE."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glNewList(1, getattr(gl, mode))
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glAlphaFunc(gl.GL_LESS, 0.5)
+    gl.glFogf(gl.GL_FOG_START, 0.5)
+    gl.glDepthRange(0.2, 0.7)
+    gl.glEndList()
+    for p in ("GL_BLEND_SRC", "GL_ALPHA_TEST_FUNC", "GL_FOG_START", "GL_DEPTH_RANGE"):
+        gl.glGetFloatv(getattr(gl, p))
+    gl.glCallList(1)
+    for p in ("GL_BLEND_SRC", "GL_ALPHA_TEST_FUNC", "GL_FOG_START", "GL_DEPTH_RANGE"):
+        gl.glGetFloatv(getattr(gl, p))
+
+
+@pytest.mark.parametrize("mode", ["GL_COMPILE", "GL_COMPILE_AND_EXECUTE"])
+def test_fragment_state_in_a_list(reference, mode):
+    compare(reference, fragment_state_in_list_scene, mode=mode)
