@@ -5,6 +5,7 @@ The constants and the quadric entry points are generated (scripts/generate_api.p
 import numpy as np
 
 from . import GL as _gl
+from . import args as _args
 from . import current as _current
 from . import fastmat as _fm
 from . import errors as _errors
@@ -176,6 +177,8 @@ _PLAIN = (float, int)     # argument types the fastmat versions take
 
 
 def gluLookAt(eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ):
+    eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ = _args.scalars(
+        gluLookAt, "f" * 9, eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ)
     s = _current.state()
     args = (eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ)
     if all(type(v) in _PLAIN for v in args):     # fastmat: the same float32 steps on Python floats
@@ -187,6 +190,7 @@ def gluLookAt(eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ):
 
 
 def gluPerspective(fovy, aspect, zNear, zFar):
+    fovy, aspect, zNear, zFar = _args.scalars(gluPerspective, "ffff", fovy, aspect, zNear, zFar)
     if type(fovy) in _PLAIN and type(aspect) in _PLAIN and type(zNear) in _PLAIN and type(zFar) in _PLAIN:
         m = _fm.glu_perspective(fovy, aspect, zNear, zFar)
     else:
@@ -198,6 +202,7 @@ def gluPerspective(fovy, aspect, zNear, zFar):
 def gluPickMatrix(x, y, delX, delY, viewport=None):
     """libGLU's: nothing for a non-positive region; else glTranslatef and glScalef of
     values computed in double (viewport: the current one when not given)."""
+    x, y, delX, delY = _args.scalars(gluPickMatrix, "ffff", x, y, delX, delY)
     if delX <= 0 or delY <= 0:
         return
     if viewport is None:
@@ -210,6 +215,7 @@ def gluPickMatrix(x, y, delX, delY, viewport=None):
 
 
 def gluOrtho2D(left, right, bottom, top):
+    left, right, bottom, top = _args.scalars(gluOrtho2D, "ffff", left, right, bottom, top)
     _current.state().ortho(left, right, bottom, top, -1.0, 1.0)
 
 

@@ -126,6 +126,9 @@ def texture_key(state) -> Optional[Tuple[UnitKey, ...]]:
     if kept is not None and kept[0] == sig:
         return kept[1]
     tex, dims = textures.current()
+    if tex.base_level not in tex.levels:    # no image: incomplete, and Mesa's fixed function
+        _texture_keys[textures] = (sig, None)   # then draws as if texturing were off
+        return None
     unit = textures.unit
     gen = tuple(unit.gen_mode[i] if caps[tx.GEN_CAPS[i]] else 0 for i in range(4))
     uses_normal = any(g in _NORMAL_GEN for g in gen)
