@@ -1001,6 +1001,15 @@ GL_SRGB = 0x8c40
 GL_SRGB8 = 0x8c41
 GL_SRGB8_ALPHA8 = 0x8c43
 GL_SRGB_ALPHA = 0x8c42
+GL_INT_2_10_10_10_REV = 0x8d9f
+GL_SRC1_COLOR = 0x88f9
+GL_ONE_MINUS_SRC1_COLOR = 0x88fa
+GL_ONE_MINUS_SRC1_ALPHA = 0x88fb
+GL_FOG_DISTANCE_MODE_NV = 0x855a
+GL_EYE_RADIAL_NV = 0x855b
+GL_EYE_PLANE_ABSOLUTE_NV = 0x855c
+GL_DEPTH_STENCIL = 0x84f9
+GL_RG = 0x8227
 # ---- end of generated region (constants) ----
 
 
@@ -5069,25 +5078,27 @@ __all__ = [
     "GL_PIXEL_PACK_BUFFER", "GL_PIXEL_PACK_BUFFER_BINDING", "GL_PIXEL_UNPACK_BUFFER",
     "GL_PIXEL_UNPACK_BUFFER_BINDING", "GL_SLUMINANCE", "GL_SLUMINANCE8",
     "GL_SLUMINANCE8_ALPHA8", "GL_SLUMINANCE_ALPHA", "GL_SRGB", "GL_SRGB8",
-    "GL_SRGB8_ALPHA8", "GL_SRGB_ALPHA", "GLError", "glBegin", "glEnd", "glDisable",
-    "glEnable", "glFlush", "glIsEnabled", "glLoadMatrixf", "glMultMatrixf", "glHint",
-    "glGetError", "glGetString", "glGetStringi", "glProvokingVertex",
-    "glProvokingVertexEXT", "glReadPixels", "glBitmap", "glDrawPixels", "glCopyPixels",
-    "glPixelZoom", "glPushAttrib", "glPopAttrib", "glPushClientAttrib", "glPopClientAttrib",
-    "glEdgeFlag", "glEdgeFlagv", "glDrawBuffer", "glReadBuffer", "glLoadTransposeMatrixf",
-    "glMultTransposeMatrixf", "glLoadTransposeMatrixd", "glMultTransposeMatrixd",
-    "glInitGl10VERSION", "glInitGl11VERSION", "glInitGl12VERSION", "glInitGl13VERSION",
-    "glInitGl14VERSION", "glInitGl15VERSION", "glInitGl20VERSION", "glInitGl21VERSION",
-    "glInitImagingARB", "glColorMaterial", "glGenTextures", "glBindTexture",
-    "glDeleteTextures", "glIsTexture", "glTexImage2D", "glTexImage1D", "glTexSubImage2D",
-    "glTexSubImage1D", "glCopyTexImage2D", "glCopyTexSubImage2D", "glCopyTexImage1D",
-    "glCopyTexSubImage1D", "glAreTexturesResident", "glPrioritizeTextures",
-    "glTexParameterf", "glTexParameteri", "glTexParameterfv", "glTexParameteriv",
-    "glGetTexParameterfv", "glGetTexParameteriv", "glGetTexLevelParameterfv",
-    "glGetTexLevelParameteriv", "glTexEnvf", "glTexEnvi", "glTexEnvfv", "glTexEnviv",
-    "glGetTexEnvfv", "glGetTexEnviv", "glTexGeni", "glTexGenf", "glTexGenfv", "glTexGeniv",
-    "glTexGend", "glTexGendv", "glGetTexGenfv", "glGetTexGendv", "glGetTexGeniv",
-    "glPixelStorei", "glPixelStoref", "glGetTexImage", "glActiveTexture",
+    "GL_SRGB8_ALPHA8", "GL_SRGB_ALPHA", "GL_INT_2_10_10_10_REV", "GL_SRC1_COLOR",
+    "GL_ONE_MINUS_SRC1_COLOR", "GL_ONE_MINUS_SRC1_ALPHA", "GL_FOG_DISTANCE_MODE_NV",
+    "GL_EYE_RADIAL_NV", "GL_EYE_PLANE_ABSOLUTE_NV", "GL_DEPTH_STENCIL", "GL_RG", "GLError",
+    "glBegin", "glEnd", "glDisable", "glEnable", "glFlush", "glIsEnabled", "glLoadMatrixf",
+    "glMultMatrixf", "glHint", "glGetError", "glGetString", "glGetStringi",
+    "glProvokingVertex", "glProvokingVertexEXT", "glReadPixels", "glBitmap", "glDrawPixels",
+    "glCopyPixels", "glPixelZoom", "glPushAttrib", "glPopAttrib", "glPushClientAttrib",
+    "glPopClientAttrib", "glEdgeFlag", "glEdgeFlagv", "glDrawBuffer", "glReadBuffer",
+    "glLoadTransposeMatrixf", "glMultTransposeMatrixf", "glLoadTransposeMatrixd",
+    "glMultTransposeMatrixd", "glInitGl10VERSION", "glInitGl11VERSION", "glInitGl12VERSION",
+    "glInitGl13VERSION", "glInitGl14VERSION", "glInitGl15VERSION", "glInitGl20VERSION",
+    "glInitGl21VERSION", "glInitImagingARB", "glColorMaterial", "glGenTextures",
+    "glBindTexture", "glDeleteTextures", "glIsTexture", "glTexImage2D", "glTexImage1D",
+    "glTexSubImage2D", "glTexSubImage1D", "glCopyTexImage2D", "glCopyTexSubImage2D",
+    "glCopyTexImage1D", "glCopyTexSubImage1D", "glAreTexturesResident",
+    "glPrioritizeTextures", "glTexParameterf", "glTexParameteri", "glTexParameterfv",
+    "glTexParameteriv", "glGetTexParameterfv", "glGetTexParameteriv",
+    "glGetTexLevelParameterfv", "glGetTexLevelParameteriv", "glTexEnvf", "glTexEnvi",
+    "glTexEnvfv", "glTexEnviv", "glGetTexEnvfv", "glGetTexEnviv", "glTexGeni", "glTexGenf",
+    "glTexGenfv", "glTexGeniv", "glTexGend", "glTexGendv", "glGetTexGenfv", "glGetTexGendv",
+    "glGetTexGeniv", "glPixelStorei", "glPixelStoref", "glGetTexImage", "glActiveTexture",
     "glClientActiveTexture", "glNewList", "glEndList", "glCallList", "glCallLists",
     "glListBase", "glGenLists", "glDeleteLists", "glIsList", "glEnableClientState",
     "glDisableClientState", "glVertexPointer", "glNormalPointer", "glColorPointer",

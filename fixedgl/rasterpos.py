@@ -34,7 +34,7 @@ _SEPARATE = GL["GL_SEPARATE_SPECULAR_COLOR"]
 _FOG_COORD = GL["GL_FOG_COORD"]
 _GEN = (GL["GL_TEXTURE_GEN_S"], GL["GL_TEXTURE_GEN_T"], GL["GL_TEXTURE_GEN_R"], GL["GL_TEXTURE_GEN_Q"])
 _OBJECT_LINEAR, _EYE_LINEAR, _SPHERE = GL["GL_OBJECT_LINEAR"], GL["GL_EYE_LINEAR"], GL["GL_SPHERE_MAP"]
-_REFLECTION, _NORMAL_MAP = 0x8512, 0x8511
+_REFLECTION, _NORMAL_MAP = GL["GL_REFLECTION_MAP"], GL["GL_NORMAL_MAP"]
 
 
 class Raster:
@@ -419,7 +419,7 @@ def unpack_bitmap(state, data, width, height):
 
 _COLOR_FORMATS = {GL[n] for n in ("GL_RED", "GL_GREEN", "GL_BLUE", "GL_ALPHA", "GL_RGB", "GL_RGBA", "GL_BGR",
                                   "GL_BGRA", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA")}
-_OTHER_FORMATS = {GL[n] for n in ("GL_COLOR_INDEX", "GL_STENCIL_INDEX", "GL_DEPTH_COMPONENT")} | {0x84F9}
+_OTHER_FORMATS = {GL[n] for n in ("GL_COLOR_INDEX", "GL_STENCIL_INDEX", "GL_DEPTH_COMPONENT", "GL_DEPTH_STENCIL")}
 
 
 def _modes(state):
@@ -474,9 +474,9 @@ def copy_pixels(state, x, y, width, height, type):
         return E_OP
     if width < 0 or height < 0:
         return state.fail(E_VALUE)
-    if type not in (GL["GL_COLOR"], GL["GL_DEPTH"], GL["GL_STENCIL"], 0x84F9):
+    if type not in (GL["GL_COLOR"], GL["GL_DEPTH"], GL["GL_STENCIL"], GL["GL_DEPTH_STENCIL"]):
         return state.fail(E_ENUM)
-    if type == GL["GL_STENCIL"] and not state.bits["stencil"] or type == 0x84F9 and not state.bits["stencil"]:
+    if type == GL["GL_STENCIL"] and not state.bits["stencil"] or type == GL["GL_DEPTH_STENCIL"] and not state.bits["stencil"]:
         return state.fail(E_OP)
     if type != GL["GL_COLOR"]:
         not_supported("glCopyPixels", "copying depth and stencil pixels")

@@ -32,10 +32,10 @@ INTERNAL = {1: LUM, 2: LUM_A, 3: RGB, 4: RGBA, ALPHA: ALPHA, LUM: LUM, LUM_A: LU
             GL["GL_LUMINANCE8"]: LUM, GL["GL_LUMINANCE8_ALPHA8"]: LUM_A, GL["GL_INTENSITY8"]: INTENSITY}
 # base format -> (core internal format, core format, swizzle, the RGBA channels stored)
 _ZERO, _ONE = 0, 1
-_R, _G, _B, _A = 0x1903, 0x1904, 0x1905, 0x1906
+_R, _G, _B, _A = GL["GL_RED"], GL["GL_GREEN"], GL["GL_BLUE"], GL["GL_ALPHA"]
 STORAGE = {
     LUM: (GL["GL_R8"], _R, (_R, _R, _R, _ONE), (0,)),
-    LUM_A: (GL["GL_RG8"], 0x8227, (_R, _R, _R, _G), (0, 3)),
+    LUM_A: (GL["GL_RG8"], GL["GL_RG"], (_R, _R, _R, _G), (0, 3)),
     ALPHA: (GL["GL_R8"], _R, (_ZERO, _ZERO, _ZERO, _R), (3,)),
     INTENSITY: (GL["GL_R8"], _R, (_R, _R, _R, _R), (0,)),
     RGB: (GL["GL_RGB8"], RGB, (_R, _G, _B, _ONE), (0, 1, 2)),

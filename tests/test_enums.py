@@ -28,7 +28,8 @@ def pyopengl():
     pytest.importorskip("OpenGL")
     from OpenGL import GL, GLU, GLUT
     from OpenGL.GL.MESA import pack_invert      # GL_PACK_INVERT_MESA, which Mesa's glPixelStore takes
-    return GL, GLU, GLUT, pack_invert
+    from OpenGL.GL.NV import fog_distance       # GL_NV_fog_distance, which Mesa exposes
+    return GL, GLU, GLUT, pack_invert, fog_distance
 
 
 def test_values_equal_pyopengl(pyopengl):
