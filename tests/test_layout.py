@@ -134,3 +134,20 @@ def test_no_import_cycles():
             visit(v)
     assert "fixedgl.GL" in graph and "fixedgl.state" in graph["fixedgl.current"]
     assert not cycles, f"import cycles: {cycles}"
+
+
+def test_readme_names_every_module():
+    """The README's "How it works" table has a line for every module of the package."""
+    text = (ROOT / "README.md").read_text()
+    table = text[text.index("## How it works"):text.index("## Not yet supported")]
+    named = set()
+    for cell in (line.split("|")[1] for line in table.splitlines() if line.startswith("| `")):
+        base = ""
+        for name in (c.strip(" `") for c in cell.split(",")):
+            if "/" in name:
+                base = name.rsplit("/", 1)[0] + "/" if name.endswith(".py") else name
+            named.add(name if "/" in name else base + name)
+    missing = [f"fixedgl/{p.name}" for p in sorted(PACKAGE.glob("*.py"))
+               if p.name != "__init__.py" and f"fixedgl/{p.name}" not in named]
+    assert not missing, f"modules the README's table does not name: {missing}"
+    assert "fixedgl/freeglut/" in named
