@@ -1197,7 +1197,7 @@ def glReadPixels(x, y, width, height, format, type, array=None):
     elif type not in (GL_UNSIGNED_BYTE, GL_FLOAT):
         _s.fail(GL_INVALID_ENUM)
     else:
-        ctx = _context.ensure()
+        ctx = _context.ensure("glReadPixels")
         _s.flush()
         x0, y0 = max(x, 0), max(y, 0)
         x1, y1 = min(x + width, ctx.width), min(y + height, ctx.height)

@@ -10,7 +10,7 @@ import os
 
 import numpy as np
 
-from . import current
+from . import current, native
 from .enums import GL
 from .errors import Error
 from .rawgl import RawGL
@@ -37,6 +37,9 @@ class Context:
         self.state.renderer = Renderer(mgl, self.gl)
         self.resize(width, height)
         self.make_current()
+        key = native.current()
+        if key is not None:
+            current.owned.add(key)              # never attached to as a program's own context
 
     def _new_state(self, width, height):
         state = State(width, height)
@@ -113,6 +116,9 @@ class Context:
         """The whole frame as RGBA uint8, top row first (for PNG output)."""
         return self.read(0, 0, self.width, self.height)[::-1].copy()
 
+    def sync(self):
+        """Follow the window's size (attached contexts); a framebuffer of ours keeps it."""
+
     def present(self):
         """Show the frame (a window copies it to the screen; headless does nothing)."""
         self.state.flush()
@@ -170,8 +176,26 @@ def create_headless(width: int = 300, height: int = 300, stencil: bool = False, 
     return Context(mgl, width, height, stencil=stencil, double=double)
 
 
-def ensure() -> Context:
-    """The current context, making a default headless one if there is none."""
-    if current.context() is None:
-        create_headless()
-    return current.context()
+def ensure(what: str = "this call") -> Context:
+    """The current context: the native one attached if the program made one current;
+    fixedgl.Error naming the fix if there is none (no headless context is made here)."""
+    ctx = current.context()
+    if ctx is None:
+        current.state().renderer         # an Unbound state attaches to a current native context
+        ctx = current.context()
+    if ctx is None:
+        current.state().no_context(what)
+    ctx.sync()
+    return ctx
+
+
+def attach():
+    """Draw into the native GL context current on this thread (see fixedgl/attached.py)."""
+    from .attached import attach as _attach
+    return _attach()
+
+
+def detach(ctx=None):
+    """Stop drawing into an attached context (default: the current one)."""
+    from .attached import detach as _detach
+    return _detach(ctx)

@@ -160,9 +160,11 @@ def test_released_context_is_not_drawn_into():
     a = context.create_headless(32, 32)
     b = context.create_headless(16, 16)
     b.release()
-    glClear(GL_COLOR_BUFFER_BIT)        # no current context: nothing happens, nothing crashes
+    with pytest.raises(fixedgl.Error, match="was released"):    # no current context: never silent
+        glClear(GL_COLOR_BUFFER_BIT)
     triangle(0.0, 0.8)
-    glFinish()
+    with pytest.raises(fixedgl.Error, match="was released"):
+        glFinish()
     a.make_current()
     glClearColor(1, 0, 0, 1)
     glClear(GL_COLOR_BUFFER_BIT)
