@@ -127,8 +127,8 @@ class AttachedContext(Context):
         else:
             color, depth, stencil = _FBO_ATTACHMENTS
         out = {}
-        for name, attachment, pname in (("alpha", color, 0x2215), ("depth", depth, 0x2216),
-                                        ("stencil", stencil, 0x2217)):
+        for name, attachment, pname in (("alpha", color, 0x8215), ("depth", depth, 0x8216),
+                                        ("stencil", stencil, 0x8217)):
             v = ctypes.c_int(0)
             self._attachment(GL["GL_DRAW_FRAMEBUFFER"], attachment, pname, ctypes.byref(v))
             out[name] = v.value
