@@ -588,3 +588,9 @@ __all__ = [
     "gluNurbsCallbackDataEXT", "gluLoadSamplingMatrices",
 ]
 # ---- end of generated region (names) ----
+
+# ---- PyOpenGL's ctypes types, as OpenGL.GLU has them (pyopengl.py) ----
+from . import pyopengl as _pyopengl  # noqa: E402
+
+globals().update({n: getattr(_pyopengl, n) for n in _pyopengl.GLU_TYPES})
+__all__ += _pyopengl.GLU_TYPES

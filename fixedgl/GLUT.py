@@ -330,6 +330,19 @@ def glutInitDisplayMode(mode):
     _loop.state.display_mode = int(mode)
 
 
+def glutInitDisplayString(string):
+    """freeglut's parser: each token sets its display-mode bit (the rest is ignored, as
+    freeglut does); samples=N sets GLUT_MULTISAMPLE's samples."""
+    from .freeglut.init import notice, parse_display_string
+    text = string.decode() if isinstance(string, bytes) else str(string)
+    mode, samples, warnings = parse_display_string(text)
+    for w in warnings:
+        notice(f"WARNING - {w}")
+    _loop.state.display_mode = mode
+    if samples is not None:
+        _loop.state.samples = samples
+
+
 def glutInitWindowSize(width, height):
     _loop.state.init_size = (int(width), int(height))
 
@@ -894,10 +907,6 @@ def glutForceJoystickFunc(*args):
     _errors.not_supported('glutForceJoystickFunc', 'input devices other than keyboard and mouse')
 
 
-def glutInitDisplayString(*args):
-    _errors.not_supported('glutInitDisplayString', 'glutInitDisplayString')
-
-
 def glutGetProcAddress(*args):
     _errors.not_supported('glutGetProcAddress', 'glutGetProcAddress')
 
@@ -989,25 +998,25 @@ __all__ = [
     "GLUT_BITMAP_HELVETICA_18", "glutBitmapWidth", "glutBitmapLength", "glutBitmapHeight",
     "glutStrokeWidth", "glutStrokeWidthf", "glutStrokeLength", "glutStrokeLengthf",
     "glutStrokeHeight", "glutStrokeCharacter", "glutStrokeString", "glutInit",
-    "glutInitDisplayMode", "glutInitWindowSize", "glutInitWindowPosition",
-    "glutCreateWindow", "glutDestroyWindow", "glutGetWindow", "glutSetWindow",
-    "glutSetWindowTitle", "glutSetIconTitle", "glutFullScreen", "glutLeaveFullScreen",
-    "glutFullScreenToggle", "glutReshapeWindow", "glutPositionWindow", "glutTimerFunc",
-    "glutIdleFunc", "glutPostRedisplay", "glutPostWindowRedisplay", "glutSwapBuffers",
-    "glutMainLoop", "glutMainLoopEvent", "glutLeaveMainLoop", "glutGet", "glutDeviceGet",
-    "glutGetModifiers", "glutSetOption", "glutIgnoreKeyRepeat", "glutSetKeyRepeat",
-    "glutSetCursor", "glutWarpPointer", "glutCheckLoop", "glutSetWindowData",
-    "glutGetWindowData", "glutInitContextVersion", "glutInitContextFlags",
-    "glutInitContextProfile", "glutExtensionSupported", "glutReportErrors",
-    "glutDisplayFunc", "glutReshapeFunc", "glutKeyboardFunc", "glutKeyboardUpFunc",
-    "glutSpecialFunc", "glutSpecialUpFunc", "glutMouseFunc", "glutMotionFunc",
-    "glutPassiveMotionFunc", "glutMouseWheelFunc", "glutVisibilityFunc", "glutEntryFunc",
-    "glutCloseFunc", "glutWMCloseFunc", "glutSolidCube", "glutWireCube", "glutSolidSphere",
-    "glutWireSphere", "glutSolidCone", "glutWireCone", "glutSolidTorus", "glutWireTorus",
-    "glutSolidCylinder", "glutWireCylinder", "glutSolidOctahedron", "glutWireOctahedron",
-    "glutSolidTetrahedron", "glutWireTetrahedron", "glutSolidIcosahedron",
-    "glutWireIcosahedron", "glutSolidDodecahedron", "glutWireDodecahedron",
-    "glutSolidRhombicDodecahedron", "glutWireRhombicDodecahedron",
+    "glutInitDisplayMode", "glutInitDisplayString", "glutInitWindowSize",
+    "glutInitWindowPosition", "glutCreateWindow", "glutDestroyWindow", "glutGetWindow",
+    "glutSetWindow", "glutSetWindowTitle", "glutSetIconTitle", "glutFullScreen",
+    "glutLeaveFullScreen", "glutFullScreenToggle", "glutReshapeWindow",
+    "glutPositionWindow", "glutTimerFunc", "glutIdleFunc", "glutPostRedisplay",
+    "glutPostWindowRedisplay", "glutSwapBuffers", "glutMainLoop", "glutMainLoopEvent",
+    "glutLeaveMainLoop", "glutGet", "glutDeviceGet", "glutGetModifiers", "glutSetOption",
+    "glutIgnoreKeyRepeat", "glutSetKeyRepeat", "glutSetCursor", "glutWarpPointer",
+    "glutCheckLoop", "glutSetWindowData", "glutGetWindowData", "glutInitContextVersion",
+    "glutInitContextFlags", "glutInitContextProfile", "glutExtensionSupported",
+    "glutReportErrors", "glutDisplayFunc", "glutReshapeFunc", "glutKeyboardFunc",
+    "glutKeyboardUpFunc", "glutSpecialFunc", "glutSpecialUpFunc", "glutMouseFunc",
+    "glutMotionFunc", "glutPassiveMotionFunc", "glutMouseWheelFunc", "glutVisibilityFunc",
+    "glutEntryFunc", "glutCloseFunc", "glutWMCloseFunc", "glutSolidCube", "glutWireCube",
+    "glutSolidSphere", "glutWireSphere", "glutSolidCone", "glutWireCone", "glutSolidTorus",
+    "glutWireTorus", "glutSolidCylinder", "glutWireCylinder", "glutSolidOctahedron",
+    "glutWireOctahedron", "glutSolidTetrahedron", "glutWireTetrahedron",
+    "glutSolidIcosahedron", "glutWireIcosahedron", "glutSolidDodecahedron",
+    "glutWireDodecahedron", "glutSolidRhombicDodecahedron", "glutWireRhombicDodecahedron",
     "glutSolidSierpinskiSponge", "glutWireSierpinskiSponge", "glutSolidTeapot",
     "glutWireTeapot", "glutCreateMenu", "glutDestroyMenu", "glutGetMenu", "glutSetMenu",
     "glutAddMenuEntry", "glutAddSubMenu", "glutChangeToMenuEntry", "glutChangeToSubMenu",
@@ -1023,7 +1032,12 @@ __all__ = [
     "glutVideoResize", "glutVideoPan", "glutSpaceballMotionFunc", "glutSpaceballRotateFunc",
     "glutSpaceballButtonFunc", "glutButtonBoxFunc", "glutDialsFunc", "glutTabletMotionFunc",
     "glutTabletButtonFunc", "glutJoystickFunc", "glutForceJoystickFunc",
-    "glutInitDisplayString", "glutGetProcAddress", "glutGetModeValues",
-    "glutBitmapCharacter", "glutBitmapString",
+    "glutGetProcAddress", "glutGetModeValues", "glutBitmapCharacter", "glutBitmapString",
 ]
 # ---- end of generated region (names) ----
+
+# ---- PyOpenGL's ctypes types, as OpenGL.GLUT has them (pyopengl.py) ----
+from . import pyopengl as _pyopengl  # noqa: E402
+
+globals().update({n: getattr(_pyopengl, n) for n in _pyopengl.TYPES})
+__all__ += _pyopengl.TYPES

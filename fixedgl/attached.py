@@ -173,6 +173,9 @@ class AttachedContext(Context):
         self.gl.ReadPixels(x, y, w, h, GL["GL_RGBA"], GL["GL_UNSIGNED_BYTE"], out.ctypes.data)
         return out
 
+    def _read_name(self):
+        return self.fb
+
     def present(self):
         """glFlush of a single-buffered window: draw the batch and flush the GL."""
         self.state.flush()

@@ -112,6 +112,21 @@ class Context:
         px = np.frombuffer(data, dtype=np.uint8).reshape(h, w, 4)
         return px[::-1] if self.top_first else px
 
+    def read_raw(self, x, y, w, h, fmt, typ, dtype):
+        """One component (depth or stencil) of the window rectangle, converted by the GL
+        to `typ`, bottom row first: (h, w) of dtype."""
+        self.state.flush()
+        out = np.zeros((h, w), dtype)
+        self.gl.BindFramebuffer(GL["GL_READ_FRAMEBUFFER"], self._read_name())
+        self.gl.PixelStorei(GL["GL_PACK_ALIGNMENT"], 1)
+        rx, ry, _, _ = self.state.renderer.flipped((x, y, w, h))
+        self.gl.ReadPixels(rx, ry, w, h, fmt, typ, out.ctypes.data)
+        self.rebind()
+        return out[::-1] if self.top_first else out
+
+    def _read_name(self):
+        return self.fbo.glo
+
     def image(self):
         """The whole frame as RGBA uint8, top row first (for PNG output)."""
         return self.read(0, 0, self.width, self.height)[::-1].copy()

@@ -9,7 +9,7 @@ _SIGNATURES = {
     "glDepthFunc": "e", "glDepthMask": "b", "glCullFace": "e", "glFrontFace": "e",
     "glLineWidth": "f", "glPointSize": "f", "glClearColor": "ffff", "glClearDepth": "d",
     "glClearStencil": "i", "glClear": "e", "glColorMask": "bbbb",
-    "glReadPixels": "iiiieep", "glBindFramebuffer": "ei",
+    "glReadPixels": "iiiieep", "glBindFramebuffer": "ei", "glPixelStorei": "ei",
     # per-fragment state (fragment.py)
     "glBlendFuncSeparate": "eeee", "glBlendEquationSeparate": "ee", "glBlendColor": "ffff",
     "glStencilFuncSeparate": "eeie", "glStencilOpSeparate": "eeee", "glStencilMaskSeparate": "ee",

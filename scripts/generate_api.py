@@ -299,7 +299,6 @@ NOT_SUPPORTED = {
         ("input devices other than keyboard and mouse",
          "glutSpaceballMotionFunc glutSpaceballRotateFunc glutSpaceballButtonFunc glutButtonBoxFunc "
          "glutDialsFunc glutTabletMotionFunc glutTabletButtonFunc glutJoystickFunc glutForceJoystickFunc"),
-        ("glutInitDisplayString", "glutInitDisplayString"),
         ("glutGetProcAddress", "glutGetProcAddress"),
         ("glutGetModeValues", "glutGetModeValues"),
         ("bitmap text (glBitmap)", "glutBitmapCharacter glutBitmapString"),

@@ -70,6 +70,58 @@ NO_DISPLAY = ("FIXEDGL_HEADLESS=0 asks for a window, but there is no display (DI
               "`Xvfb :99 -screen 0 1280x1024x24 & export DISPLAY=:99`.")
 
 
+# ---- glutInitDisplayString (fg_init.c) -----------------------------------------------
+
+# freeglut 3.4's tokens in its order (the freeglut the tests compare with): a token
+# matches the first one it begins (up to its comparator), so "d" is depth, "rgb" is rgba
+# and "acc" is acca, which sets nothing. samples=N also sets the number of samples, as
+# freeglut 3.6 reads it.
+_TOKENS = ("alpha acca acc blue buffer conformant depth double green index num red rgba rgb "
+           "luminance stencil single stereo samples slow win32pdf win32pfd xvisual xstaticgray "
+           "xgrayscale xstaticcolor xpseudocolor xtruecolor xdirectcolor xstaticgrey xgreyscale "
+           "xstaticcolour xpseudocolour xtruecolour xdirectcolour borderless aux").split()
+_TOKEN_FLAGS = {"alpha": K.ALPHA, "acc": K.ACCUM, "depth": K.DEPTH,
+                "double": K.DOUBLE, "index": K.INDEX, "rgba": K.RGBA, "rgb": K.RGB,
+                "luminance": K.LUMINANCE, "stencil": K.STENCIL, "single": K.SINGLE,
+                "stereo": K.STEREO, "samples": K.MULTISAMPLE, "borderless": K.BORDERLESS,
+                "aux": K.AUX}
+
+
+def _criterion(token):
+    """freeglut's parseCriteria: ('=', value), ('none', None), or another comparison."""
+    m = re.search(r"[=><!~]", token)
+    if m is None:
+        return "none", None
+    rest = token[m.start():]
+    if len(rest) < 2:
+        return "invalid", None
+    op = rest[:2] if rest[:2] in (">=", "<=", "!=") else rest[0]
+    try:
+        return op, int(rest[len(op):])
+    except ValueError:
+        return op, 0
+
+
+def parse_display_string(text: str):
+    """glutInitDisplayString: (display mode, samples or None), and freeglut's warnings
+    for tokens it does not know."""
+    mode, samples, warnings = 0, None, []
+    for token in re.split(r"[ \t]+", text.strip()):
+        if not token:
+            continue
+        n = len(re.split(r"[=<>~!]", token, maxsplit=1)[0])
+        name = next((t for t in _TOKENS if len(t) >= n and t[:n] == token[:n]), None)
+        if name is None:
+            warnings.append(f"Display string token not recognized:  {token}")
+            continue
+        mode |= _TOKEN_FLAGS.get(name, 0)
+        if name == "samples":
+            op, value = _criterion(token)
+            if op in ("=", "none"):
+                samples = 4 if op == "none" else value
+    return mode, samples, warnings
+
+
 # ---- glutInit -------------------------------------------------------------------------
 
 class GlutState:
@@ -81,6 +133,7 @@ class GlutState:
         self.clock = Clock(True)
         self.idle_ms = IDLE_STEP_MS
         self.display_mode = K.RGBA | K.SINGLE | K.DEPTH
+        self.samples = 4                # GLUT_MULTISAMPLE's samples (glutInitDisplayString)
         self.init_pos = (-1, -1)
         self.init_size = (300, 300)
         self.key_repeat = K.KEY_REPEAT_DEFAULT

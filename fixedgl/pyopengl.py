@@ -1,0 +1,125 @@
+"""PyOpenGL's own names beside GL's: the ctypes types (OpenGL.raw.GL._types), the array
+types (GLfloat_4, ...), and the suffixless aliases and dispatchers of OpenGL.GL
+(OpenGL/GL/__init__.py and OpenGL/GL/exceptional.py), so that PyOpenGL programs port
+by the import swap.
+
+The scalar types are ctypes' own (GLfloat is a c_float, with the same `_type_`), made
+usable as values: float(), int(), comparison and hashing give the value, and a scalar
+is a sequence of one, so glMaterialfv(GL_FRONT, GL_SHININESS, GLfloat(50.0)) and
+glVertex3f(GLfloat(1), ...) work as in PyOpenGL.
+"""
+import ctypes
+
+import numpy as np
+
+
+def _scalar(base, name):
+    """A ctypes scalar type usable as a Python number and as a one-value array."""
+    def value(self):
+        return self.value
+
+    ns = {
+        "__slots__": (),
+        "__float__": lambda self: float(self.value),
+        "__int__": lambda self: int(self.value),
+        "__index__": lambda self: int(self.value),
+        "__bool__": lambda self: bool(self.value),
+        "__eq__": lambda self, other: self.value == (other.value if isinstance(other, ctypes._SimpleCData)
+                                                     else other),
+        "__hash__": lambda self: hash(self.value),
+        "__len__": lambda self: 1,
+        "__getitem__": lambda self, i: (self.value,)[i],
+        "__iter__": lambda self: iter((self.value,)),
+        "__array__": lambda self, dtype=None, copy=None: np.array([self.value], dtype=dtype),
+        "__repr__": lambda self: f"{name}({self.value!r})",
+    }
+    return type(name, (base,), ns)
+
+
+def _bytes_scalar(base, name):
+    return type(name, (base,), {"__slots__": ()})
+
+
+GLfloat = _scalar(ctypes.c_float, "c_float")
+GLdouble = _scalar(ctypes.c_double, "c_double")
+GLint = _scalar(ctypes.c_int, "c_int")
+GLuint = _scalar(ctypes.c_uint, "c_uint")
+GLbyte = _scalar(ctypes.c_byte, "c_byte")
+GLubyte = _scalar(ctypes.c_ubyte, "c_ubyte")
+GLshort = _scalar(ctypes.c_short, "c_short")
+GLushort = _scalar(ctypes.c_ushort, "c_ushort")
+GLlong = _scalar(ctypes.c_long, "c_long")
+GLulong = _scalar(ctypes.c_ulong, "c_ulong")
+
+# As OpenGL.raw.GL._types names them (the same ctypes type under several names).
+GLboolean = GLubyte
+GLenum = GLbitfield = GLsizei = GLhandle = GLhandleARB = GLuint
+GLclampf = GLfloat
+GLclampd = GLdouble
+GLclampx = GLfixed = GLint
+GLhalfARB = GLhalfNV = GLushort
+GLint64 = GLint64EXT = GLintptr = GLintptrARB = GLvdpauSurfaceNV = GLlong
+GLuint64 = GLuint64EXT = GLsizeiptr = GLsizeiptrARB = GLulong
+GLchar = GLcharARB = _bytes_scalar(ctypes.c_char, "c_char")
+GLvoidp = GLeglImageOES = ctypes.c_void_p
+GLvoid = None
+
+GLfloat_2, GLfloat_3, GLfloat_4 = GLfloat * 2, GLfloat * 3, GLfloat * 4
+GLdouble_2, GLdouble_3, GLdouble_4 = GLdouble * 2, GLdouble * 3, GLdouble * 4
+GLubyte_3 = GLubyte * 3
+
+TYPES = ["GLfloat", "GLdouble", "GLint", "GLuint", "GLbyte", "GLubyte", "GLshort", "GLushort",
+         "GLulong", "GLboolean", "GLenum", "GLbitfield", "GLsizei", "GLhandle", "GLhandleARB",
+         "GLclampf", "GLclampd", "GLclampx", "GLfixed", "GLhalfARB", "GLhalfNV", "GLint64",
+         "GLint64EXT", "GLintptr", "GLintptrARB", "GLvdpauSurfaceNV", "GLuint64", "GLuint64EXT",
+         "GLsizeiptr", "GLsizeiptrARB", "GLchar", "GLcharARB", "GLvoidp", "GLeglImageOES", "GLvoid",
+         "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3", "GLdouble_4", "GLubyte_3"]
+GLU_TYPES = ["GLboolean", "GLdouble", "GLenum", "GLfloat", "GLint", "GLsizei", "GLubyte", "GLvoid"]
+
+
+def gl_aliases(gl):
+    """OpenGL.GL's aliases and dispatchers, over fixedgl.GL's functions (module `gl`)."""
+    def glColor(*args):
+        """glColor3fv / glColor4fv for one sequence, glColor3d / glColor4d for 3 or 4 values."""
+        if len(args) == 1:
+            v = np.asarray(args[0], np.float32).reshape(-1)
+            return {3: gl.glColor3fv, 4: gl.glColor4fv}[v.size](v)
+        if len(args) in (3, 4):
+            return (gl.glColor3d if len(args) == 3 else gl.glColor4d)(*args)
+        raise ValueError(f"Don't know how to handle arguments: {args}")
+
+    def _by_count(name, table):
+        def dispatch(*args):
+            if len(args) == 1:
+                args = args[0]
+            return table[len(args)](*args)
+        dispatch.__name__ = dispatch.__qualname__ = name
+        dispatch.__doc__ = f"{name}2d / 3d / 4d by the number of values (one sequence or the values)"
+        return dispatch
+
+    def glMaterial(faces, constant, *args):
+        """glMaterialfv for one value or sequence, else glMaterialf."""
+        if len(args) == 1:
+            if args[0] is None:
+                raise ValueError(f"Null value in glMaterial: {args}")
+            return gl.glMaterialfv(faces, constant, np.asarray(args[0], np.float32).reshape(-1))
+        return gl.glMaterialf(faces, constant, *args)
+
+    def glTexParameter(target, pname, parameter):
+        """glTexParameterf for a float, glTexParameteri for an int, else glTexParameterfv."""
+        if isinstance(parameter, float):
+            return gl.glTexParameterf(target, pname, parameter)
+        if isinstance(parameter, int):
+            return gl.glTexParameteri(target, pname, parameter)
+        return gl.glTexParameterfv(target, pname, np.asarray(parameter, np.float32).reshape(-1))
+
+    return {
+        "glRotate": gl.glRotated, "glTranslate": gl.glTranslated, "glScale": gl.glScaled,
+        "glLight": gl.glLightfv, "glTexCoord": gl.glTexCoord2d, "glNormal": gl.glNormal3d,
+        "glGetPolygonStippleub": gl.glGetPolygonStipple,
+        "glColor": glColor, "glMaterial": glMaterial, "glTexParameter": glTexParameter,
+        "glVertex": _by_count("glVertex", {2: gl.glVertex2d, 3: gl.glVertex3d, 4: gl.glVertex4d}),
+        "glRasterPos": _by_count("glRasterPos", {2: gl.glRasterPos2d, 3: gl.glRasterPos3d,
+                                                 4: gl.glRasterPos4d}),
+        "GLerror": gl.GLError,
+    }
