@@ -96,6 +96,7 @@ class AttachedContext(Context):
         self.double = bool(self._int(GL["GL_DOUBLEBUFFER"])) if self.fb == 0 else False
         bits = self._bits()
         self.stencil = bits["stencil"] > 0
+        self.alpha = bits["alpha"] > 0
         self.fbo = None
         size = self._size()
         self.width, self.height = size

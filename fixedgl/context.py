@@ -25,8 +25,10 @@ INSTALL_HINT = ("install Mesa's EGL and software drivers: "
 class Context:
     """A moderngl context plus the fixed-function state drawn into its framebuffer."""
 
-    def __init__(self, mgl, width: int, height: int, stencil: bool = False, double: bool = False):
+    def __init__(self, mgl, width: int, height: int, stencil: bool = False, double: bool = False,
+                 alpha: bool = True):
         self.mgl = mgl
+        self.alpha = alpha          # False: an RGB colour buffer (reads alpha 1, as an RGB visual)
         clip_control = mgl.version_code >= 450 or "GL_ARB_clip_control" in mgl.extensions
         self.gl = RawGL(mgl.mglo._context.load, ["glClipControl"] if clip_control else [])
         self.stencil = stencil
@@ -43,7 +45,8 @@ class Context:
 
     def _new_state(self, width, height):
         state = State(width, height)
-        state.bits = {"depth": 24, "stencil": 8 if self.stencil else 0, "double": self.double}
+        state.bits = {"depth": 24, "stencil": 8 if self.stencil else 0, "double": self.double,
+                      "alpha": 8 if self.alpha else 0}
         return state
 
     def make_current(self) -> None:
@@ -78,7 +81,7 @@ class Context:
             return
         self._release_buffers()
         m = self.mgl
-        self._color = m.renderbuffer((width, height), 4)
+        self._color = m.renderbuffer((width, height), 4 if self.alpha else 3)
         self._depth = None if self.stencil else m.depth_renderbuffer((width, height))
         self.fbo = m.framebuffer(self._color, self._depth)
         if self.stencil:        # moderngl has no depth-stencil renderbuffer: make one
@@ -171,8 +174,10 @@ class _Renderbuffers:
         self.free(1, ctypes.byref(ctypes.c_uint(name)))
 
 
-def create_headless(width: int = 300, height: int = 300, stencil: bool = False, double: bool = False) -> Context:
-    """A standalone EGL context with a width x height framebuffer."""
+def create_headless(width: int = 300, height: int = 300, stencil: bool = False, double: bool = False,
+                    alpha: bool = True) -> Context:
+    """A standalone EGL context with a width x height framebuffer (RGBA8, or RGB8 with
+    alpha=False: alpha then reads 1, as in a window without GLUT_ALPHA)."""
     if not (int(width) >= 1 and int(height) >= 1):
         raise ValueError(f"a headless context needs a size of at least 1 x 1, not {width} x {height}")
     try:
@@ -188,7 +193,7 @@ def create_headless(width: int = 300, height: int = 300, stencil: bool = False, 
                         f"GL 3.3: use Mesa 10 or newer (llvmpipe: {INSTALL_HINT.split(': ', 1)[1]}) or a "
                         "GPU driver with OpenGL 3.3") from None
         raise Error(f"no headless OpenGL 3.3 context could be made through EGL ({e}); {INSTALL_HINT}") from None
-    return Context(mgl, width, height, stencil=stencil, double=double)
+    return Context(mgl, width, height, stencil=stencil, double=double, alpha=alpha)
 
 
 def ensure(what: str = "this call") -> Context:

@@ -523,7 +523,7 @@ _GETTERS = {
     GL["GL_RED_BITS"]: lambda s: (8,),
     GL["GL_GREEN_BITS"]: lambda s: (8,),
     GL["GL_BLUE_BITS"]: lambda s: (8,),
-    GL["GL_ALPHA_BITS"]: lambda s: (8,),
+    GL["GL_ALPHA_BITS"]: lambda s: (s.bits.get("alpha", 8),),
     GL["GL_DEPTH_BITS"]: lambda s: (s.bits["depth"],),
     GL["GL_STENCIL_BITS"]: lambda s: (s.bits["stencil"],),
     GL["GL_DOUBLEBUFFER"]: lambda s: (s.bits["double"],),

@@ -116,7 +116,7 @@ class _Loader:
 class WindowContext(Context):
     """A glfw window showing a Context's offscreen framebuffer."""
 
-    def __init__(self, title, x, y, width, height, stencil=False, double=False):
+    def __init__(self, title, x, y, width, height, stencil=False, double=False, alpha=True):
         start()
         import moderngl
         self.window = _open(title, x, y, width, height)
@@ -138,7 +138,7 @@ class WindowContext(Context):
         #                                          or _HANDLED when the key event delivered it
         self._mods = 0
         fw, fh = glfw.get_framebuffer_size(self.window)
-        super().__init__(mgl, fw or width, fh or height, stencil=stencil, double=double)
+        super().__init__(mgl, fw or width, fh or height, stencil=stencil, double=double, alpha=alpha)
         self._callbacks()
 
     def _activate(self):

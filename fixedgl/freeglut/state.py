@@ -44,10 +44,10 @@ _GET = {
 _GET_WINDOW = {
     K.WINDOW_X: lambda w: w.position()[0], K.WINDOW_Y: lambda w: w.position()[1],
     K.WINDOW_WIDTH: lambda w: w.ctx.width, K.WINDOW_HEIGHT: lambda w: w.ctx.height,
-    K.WINDOW_BUFFER_SIZE: lambda w: 32, K.WINDOW_DEPTH_SIZE: lambda w: 24,
+    K.WINDOW_BUFFER_SIZE: lambda w: 32 if w.ctx.alpha else 24, K.WINDOW_DEPTH_SIZE: lambda w: 24,
     K.WINDOW_STENCIL_SIZE: lambda w: 8 if w.ctx.stencil else 0,
     K.WINDOW_RED_SIZE: lambda w: 8, K.WINDOW_GREEN_SIZE: lambda w: 8,
-    K.WINDOW_BLUE_SIZE: lambda w: 8, K.WINDOW_ALPHA_SIZE: lambda w: 8,
+    K.WINDOW_BLUE_SIZE: lambda w: 8, K.WINDOW_ALPHA_SIZE: lambda w: 8 if w.ctx.alpha else 0,
     K.WINDOW_DOUBLEBUFFER: lambda w: int(w.ctx.double), K.WINDOW_RGBA: lambda w: 1,
     K.WINDOW_CURSOR: lambda w: w.cursor, K.FULL_SCREEN: lambda w: int(w.fullscreen),
     K.WINDOW_BORDER_WIDTH: lambda w: w.border()[0],

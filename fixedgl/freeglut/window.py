@@ -85,15 +85,15 @@ class Window:
         self.ctx.present()
 
 
-def _offscreen(w, h, stencil, double):
+def _offscreen(w, h, stencil, double, alpha):
     for i, ctx in enumerate(_spares):
-        if ctx.stencil == stencil:
+        if ctx.stencil == stencil and ctx.alpha == alpha:
             del _spares[i]
             ctx.make_current()              # its GL context, before it makes new buffers
             ctx.double = double             # before reset: the new state reads it
             ctx.reset(w, h)
             return ctx
-    return context.create_headless(w, h, stencil=stencil, double=double)
+    return context.create_headless(w, h, stencil=stencil, double=double, alpha=alpha)
 
 
 class Windows(dict):
@@ -110,13 +110,14 @@ class Windows(dict):
         title = title.decode() if isinstance(title, bytes) else str(title)
         (x, y), (w, h) = state.init_pos, state.init_size
         stencil, double = bool(state.display_mode & K.STENCIL), bool(state.display_mode & K.DOUBLE)
+        alpha = bool(state.display_mode & K.ALPHA)     # without GLUT_ALPHA: an RGB visual, as on X11
         if state.headless:
-            ctx = _offscreen(w, h, stencil, double)
+            ctx = _offscreen(w, h, stencil, double, alpha)
         else:
             if not display_available():
                 raise Error(NO_DISPLAY)
             try:
-                ctx = glfw_window.WindowContext(title, x, y, w, h, stencil, double)
+                ctx = glfw_window.WindowContext(title, x, y, w, h, stencil, double, alpha)
             except Error as e:
                 raise Error(f"{e}; FIXEDGL_HEADLESS=1 runs headless") from None
         win = Window(self.next_id, ctx, title, max(x, 0), max(y, 0))
