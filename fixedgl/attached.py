@@ -177,7 +177,7 @@ class AttachedContext(Context):
     def _read_name(self):
         return self.fb
 
-    def present(self):
+    def present(self, frame=True):
         """glFlush of a single-buffered window: draw the batch and flush the GL."""
         self.state.flush()
         self._flush()

@@ -137,9 +137,14 @@ class Context:
     def sync(self):
         """Follow the window's size (attached contexts); a framebuffer of ours keeps it."""
 
-    def present(self):
-        """Show the frame (a window copies it to the screen; headless does nothing)."""
+    on_present = None           # called after each present (the GLUT loop counts frames)
+
+    def present(self, frame=True):
+        """Show the frame (a window copies it to the screen; headless does nothing).
+        frame=False: a window system refresh, no new frame."""
         self.state.flush()
+        if frame and self.on_present is not None:
+            self.on_present()
 
     def release(self):
         """Free the GL context. GL calls then go to a state with no context (nothing is

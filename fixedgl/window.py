@@ -159,9 +159,11 @@ class WindowContext(Context):
         self._blit(0, 0, self.width, self.height, 0, top, fw, bottom, GL_COLOR_BUFFER_BIT, GL_NEAREST)
         self.rebind()
 
-    def present(self):
+    def present(self, frame=True):
         self.blit()
         glfw.swap_buffers(self.window)
+        if frame and self.on_present is not None:
+            self.on_present()
 
     def screen_image(self):
         """The window's back buffer as RGBA, top row first (after blit(), for tests)."""

@@ -67,7 +67,7 @@ class Callbacks:
             self.call(win, "close", ())         # freeglut's WM close handling
             self.closed(win)
         elif kind == "refresh":
-            win.ctx.present()
+            win.ctx.present(frame=False)        # the window system shows the frame again
         elif kind == "visibility":
             win.visible = args[0] == K.VISIBLE
             win.redisplay = win.redisplay or win.visible

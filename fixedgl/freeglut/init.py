@@ -12,7 +12,7 @@ from ..events import K
 from .frames import IDLE_STEP_MS, Clock
 
 _ENV = {"headless": "FIXEDGL_HEADLESS", "frames": "FIXEDGL_FRAMES", "output": "FIXEDGL_OUTPUT",
-        "input": "FIXEDGL_INPUT", "clock": "FIXEDGL_CLOCK"}
+        "input": "FIXEDGL_INPUT", "clock": "FIXEDGL_CLOCK", "fps": "FIXEDGL_FPS"}
 _overrides = {}
 
 
@@ -24,7 +24,7 @@ def notice(text: str) -> None:
 
 def configure(**settings: bool | int | float | str | None) -> None:
     """Override FIXEDGL_* variables in this process: headless, frames, output, input,
-    clock ('virtual' or 'real'), idle_ms. A value of None goes back to the variable;
+    clock ('virtual' or 'real'), fps (the frame rate of virtual time, 60), idle_ms. A value of None goes back to the variable;
     no arguments drop every override."""
     unknown = set(settings) - set(_ENV) - {"idle_ms"}
     if unknown:
@@ -132,6 +132,7 @@ class GlutState:
         self.headless = True
         self.clock = Clock(True)
         self.idle_ms = IDLE_STEP_MS
+        self.frame_ms = 1000.0 / 60     # virtual time a frame takes when nothing else moves it
         self.display_mode = K.RGBA | K.SINGLE | K.DEPTH
         self.samples = 4                # GLUT_MULTISAMPLE's samples (glutInitDisplayString)
         self.init_pos = (-1, -1)
@@ -155,6 +156,13 @@ class GlutState:
                 raise Error(f"FIXEDGL_CLOCK={clock!r}: use virtual or real")
             self.clock = Clock(clock == "virtual" if clock else self.headless)
             self.idle_ms = float(_overrides.get("idle_ms", IDLE_STEP_MS))
+            fps = setting("fps")
+            try:
+                self.frame_ms = 1000.0 / float(fps if fps is not None else 60)
+                if not self.frame_ms > 0:
+                    raise ValueError
+            except (ValueError, ZeroDivisionError):
+                raise Error(f"FIXEDGL_FPS={fps!r}: use a frame rate above 0 (frames per second)") from None
         return argv or [b"fixedgl"]
 
     def ensure(self) -> None:

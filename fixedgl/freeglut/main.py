@@ -99,6 +99,8 @@ class Loop:
         self.stop_reason = None
         self.last_frame_ms = 0.0
         self.passes = self.last_frame_pass = 0
+        self.in_display = None      # the window whose display callback runs: its frame is taken at its end
+        self.presented = False      # a frame was swapped outside a display since the loop moved the clock
         self.default_limit = False  # the frame limit is DEFAULT_FRAMES (no FIXEDGL_FRAMES)
         self.platform = None        # fixedgl.window in window mode
 
@@ -107,6 +109,7 @@ class Loop:
     def create_window(self, title: str | bytes) -> int:
         self.state.ensure()
         win = self.windows.create(title, self.state, lambda w, ev: self.events.append((w, ev)))
+        win.ctx.on_present = lambda win=win: self._presented(win)
         if win.windowed:
             self.platform = glfw_window
         return win.id
@@ -152,12 +155,34 @@ class Loop:
     def _display(self, win):
         previous = self.windows.current
         self.windows.set_current(win)
-        win.cb["display"]()
+        self.in_display = win
+        try:
+            win.cb["display"]()
+        finally:
+            self.in_display = None
+        self._frame(win)
+        if previous is not None and previous is not win and not previous.closing:
+            self.windows.set_current(previous)
+
+    def _presented(self, win):
+        """glutSwapBuffers (or a single-buffered glFlush): a frame, whichever callback
+        presents it; a display callback's frame is taken once, at its end, as always."""
+        if self.in_display is None and self.output.frames is not None and not win.closing:
+            self._frame(win)
+            self.presented = True
+
+    def _frame(self, win):
         self.last_frame_ms, self.last_frame_pass = self.state.clock.now(), self.passes
         if self._frames().add(win.ctx):
             self.stop("frames")
-        if previous is not None and previous is not win and not previous.closing:
-            self.windows.set_current(previous)
+
+    def _frame_time(self):
+        """A frame was swapped outside a display callback and nothing moved the clock
+        since: it takes one frame interval (time-based animation then moves). Display
+        callbacks' frames keep their times (a redisplay posted by input comes at once)."""
+        if self.presented and self.state.clock.now() == self.last_frame_ms:
+            self.state.clock.advance(self.state.frame_ms)
+        self.presented = False
 
     # -- running ----------------------------------------------------------------
 
@@ -248,6 +273,7 @@ class Loop:
                     self.state.clock.advance(self.state.idle_ms)
                 else:
                     self._wait()
+                self._frame_time()
         finally:
             self.running = False
             reason, action = self.stop_reason, self.state.action_on_close
