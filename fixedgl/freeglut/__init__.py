@@ -18,7 +18,8 @@ Window or headless
     for a window (with no display glutCreateWindow raises fixedgl.Error saying how to
     run headless). Unset: a window when there is a display (DISPLAY or WAYLAND_DISPLAY;
     always on macOS and Windows) and glfw starts, else headless, with one notice on
-    stderr. A headless window is an offscreen framebuffer of the window's size (RGBA8,
+    stderr. A headless window is an offscreen framebuffer of the window's size (RGBA8; RGB8,
+    reading alpha 1, without GLUT_ALPHA, as an X11 RGB visual;
     24-bit depth, 8-bit stencil with GLUT_STENCIL); drawing works with or without a
     main loop. A window draws into the same kind of framebuffer and shows it
     (glutSwapBuffers, or glFlush when single-buffered), so both give the same pixels.
@@ -28,7 +29,9 @@ One pass of the loop (glutMainLoopEvent), in both modes
     2. timers that are due, in due-time order (ties in registration order); a timer
        registered during this step waits for the next pass;
     3. window work: display, if a redisplay is posted. Each display is one frame,
-       numbered from 0.
+       numbered from 0, taken when the display callback returns (however often it
+       swaps). A glutSwapBuffers (single-buffered: glFlush) in any other callback
+       (idle, timer, input) is a frame of its own, counted the same way.
     A new window first gets visibility(GLUT_VISIBLE) and reshape(w, h) (the default
     reshape calls glViewport(0, 0, w, h)), before any input, as on X11.
     glutMainLoop repeats passes; between them it calls the idle function if there is
@@ -38,6 +41,9 @@ Virtual time (headless; FIXEDGL_CLOCK=virtual or real picks either clock in eith
     GLUT_ELAPSED_TIME reads the clock in whole ms, 0 at glutInit; callbacks take no time.
     With an idle function each pass moves the clock IDLE_STEP_MS = 16 ms (one 60 Hz
     frame). Without one, when nothing is posted the clock jumps to the next wake-up.
+    A frame swapped outside a display callback takes 1000 / FIXEDGL_FPS ms (60 frames
+    a second by default; configure(fps=)) when nothing else moved the clock in its
+    pass, so a program that redraws from its keyboard callback animates in time.
     A 50 ms timer that re-arms itself and posts a redisplay thus gives frame k at
     t = 50 k ms.
 
@@ -64,7 +70,7 @@ Frames (in both modes; all windows' displays, in the order drawn)
     glutGet(GLUT_SCREEN_WIDTH / HEIGHT) reports VIRTUAL_SCREEN.
 
 Python API (fixedgl.freeglut): configure(headless=, frames=, output=, input=, clock=,
-idle_ms=) overrides the variables; script(...) adds scripted input; record() collects
+fps=, idle_ms=) overrides the variables; script(...) adds scripted input; record() collects
 frames; reset() forgets everything (tests that run several programs in one process).
 
 Scripted input (both modes): FIXEDGL_INPUT="2:key:a; 5:special:shift+LEFT;
