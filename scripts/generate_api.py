@@ -282,10 +282,6 @@ NOT_SUPPORTED = {
                       "gluNurbsCallbackDataEXT gluLoadSamplingMatrices"),
     ],
     "GLUT.py": [
-        ("GLUT menus", "glutCreateMenu glutDestroyMenu glutGetMenu glutSetMenu glutAddMenuEntry "
-                       "glutAddSubMenu glutChangeToMenuEntry glutChangeToSubMenu glutRemoveMenuItem "
-                       "glutAttachMenu glutDetachMenu glutGetMenuData glutSetMenuData "
-                       "glutMenuStatusFunc glutMenuStateFunc glutMenuDestroyFunc"),
         ("GLUT game mode", "glutGameModeString glutEnterGameMode glutLeaveGameMode glutGameModeGet"),
         ("GLUT overlays and layers", "glutEstablishOverlay glutRemoveOverlay glutUseLayer glutShowOverlay "
                                      "glutHideOverlay glutPostOverlayRedisplay glutPostWindowOverlayRedisplay "

@@ -91,6 +91,13 @@ separated by ; or newlines; each is WHEN:KIND[:ARGS], for the current window:
                          number.
     move:X:Y             motion(x, y) while a button is down, else passiveMotion.
     reshape:W:H          the user resizes the window.      close   the user closes it.
+    menu:[BUTTON:]VALUE  choose the entry of value VALUE (depth first through submenus)
+                         of the menu attached to BUTTON (default: the first attached of
+                         right, left, middle): menu status callbacks, then the menu's
+                         callback(VALUE). A press of a button with a menu attached opens
+                         the menu (status callbacks only) instead of reaching the mouse
+                         callback, as in freeglut. In a window fixedgl draws no popup:
+                         the press prints the menu's entries and this syntax.
     MODS: shift, ctrl, alt, super, joined with +; glutGetModifiers reads them in the
     callback. Keyboard and special callbacks get the pointer's last position.
 """

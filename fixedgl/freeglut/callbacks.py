@@ -77,6 +77,12 @@ class Callbacks:
         elif kind == "motion":
             win.pointer = args
             self.call(win, "motion" if win.buttons else "passive", args, ev.mods)
+        elif kind == "menu":
+            self.state.menus.choose(win, args[0], args[1], windows.set_current)
+        elif kind == "mouse" and args[0] in win.menus:
+            button, state, x, y = args          # the menu opens instead of the mouse callback
+            win.pointer = (x, y)
+            self.state.menus.pressed(win, button, state, x, y, win.windowed)
         elif kind == "mouse":
             button, state, x, y = args
             win.pointer = (x, y)

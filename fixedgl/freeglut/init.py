@@ -135,6 +135,7 @@ class GlutState:
         self.frame_ms = 1000.0 / 60     # virtual time a frame takes when nothing else moves it
         self.display_mode = K.RGBA | K.SINGLE | K.DEPTH
         self.samples = 4                # GLUT_MULTISAMPLE's samples (glutInitDisplayString)
+        self.menus = None               # the loop's menus.Menus (glutGet(GLUT_MENU_NUM_ITEMS))
         self.init_pos = (-1, -1)
         self.init_size = (300, 300)
         self.key_repeat = K.KEY_REPEAT_DEFAULT

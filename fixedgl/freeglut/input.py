@@ -88,6 +88,9 @@ def _inputs(kind, args):
         return [Input("reshape", (int(args[0]), int(args[1])))]
     if kind == "close":
         return [Input("close")]
+    if kind == "menu":
+        button = _button(args[0]) if len(args) == 2 else None
+        return [Input("menu", (button, int(args[-1])))]
     raise ValueError(f"unknown event kind {kind!r}")
 
 

@@ -14,6 +14,7 @@ from .callbacks import Callbacks
 from .frames import Frames, Output
 from .init import GlutState, configure, notice, setting
 from .input import Script, parse_script
+from .menus import Menus
 from .window import Window, Windows
 
 DEFAULT_FRAMES = 100       # a headless run without FIXEDGL_FRAMES stops after these
@@ -88,6 +89,7 @@ class Loop:
 
     def _defaults(self):
         self.state = GlutState()
+        self.menus = self.state.menus = Menus()
         self.windows = Windows()
         self.callbacks = Callbacks(self.windows, self.state, self._closed)
         self.timers.clear()

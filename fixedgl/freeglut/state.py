@@ -36,7 +36,7 @@ _GET = {
     K.VERSION: lambda st: 30400,          # freeglut 3.4.0
     K.RENDERING_CONTEXT: lambda st: K.CREATE_NEW_CONTEXT,
     K.DIRECT_RENDERING: lambda st: K.TRY_DIRECT_CONTEXT,
-    K.MENU_NUM_ITEMS: lambda st: 0,
+    K.MENU_NUM_ITEMS: lambda st: st.menus.num_items(),
     K.SKIP_STALE_MOTION_EVENTS: lambda st: 0, K.GEOMETRY_VISUALIZE_NORMALS: lambda st: 0,
     K.INIT_MAJOR_VERSION: lambda st: 1, K.INIT_MINOR_VERSION: lambda st: 0,
     K.INIT_FLAGS: lambda st: 0, K.INIT_PROFILE: lambda st: 0,

@@ -32,6 +32,7 @@ class Window:
         self.ignore_repeat = False
         self.pointer = (0, 0)
         self.buttons = set()
+        self.menus = {}             # button -> the menu attached to it (menus.Menu)
         self.post = lambda ev: None  # queues an Input for this window (set by Windows.create)
 
     @property
