@@ -136,6 +136,7 @@ class AttachedContext(Context):
         while self._error():                    # a missing buffer answers an error: not the program's
             pass
         out["double"] = self.double
+        out["samples"] = self._int(0x80A9)      # GL_SAMPLES: a multisampled window resolves itself
         return out
 
     def _size(self):
@@ -174,7 +175,7 @@ class AttachedContext(Context):
         self.gl.ReadPixels(x, y, w, h, GL["GL_RGBA"], GL["GL_UNSIGNED_BYTE"], out.ctypes.data)
         return out
 
-    def _read_name(self):
+    def _read_name(self, fmt):
         return self.fb
 
     def present(self, frame=True):

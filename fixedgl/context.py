@@ -26,8 +26,10 @@ class Context:
     """A moderngl context plus the fixed-function state drawn into its framebuffer."""
 
     def __init__(self, mgl, width: int, height: int, stencil: bool = False, double: bool = False,
-                 alpha: bool = True):
+                 alpha: bool = True, samples: int = 0):
         self.mgl = mgl
+        self.samples = min(int(samples), mgl.max_samples) if samples else 0   # multisampled: resolved to read
+        self._sample_zero = None
         self.alpha = alpha          # False: an RGB colour buffer (reads alpha 1, as an RGB visual)
         clip_control = mgl.version_code >= 450 or "GL_ARB_clip_control" in mgl.extensions
         self.gl = RawGL(mgl.mglo._context.load, ["glClipControl"] if clip_control else [])
@@ -46,7 +48,7 @@ class Context:
     def _new_state(self, width, height):
         state = State(width, height)
         state.bits = {"depth": 24, "stencil": 8 if self.stencil else 0, "double": self.double,
-                      "alpha": 8 if self.alpha else 0}
+                      "alpha": 8 if self.alpha else 0, "samples": self.samples}
         return state
 
     def make_current(self) -> None:
@@ -80,24 +82,59 @@ class Context:
         if (width, height) == (self.width, self.height):
             return
         self._release_buffers()
-        m = self.mgl
-        self._color = m.renderbuffer((width, height), 4 if self.alpha else 3)
-        self._depth = None if self.stencil else m.depth_renderbuffer((width, height))
-        self.fbo = m.framebuffer(self._color, self._depth)
-        if self.stencil:        # moderngl has no depth-stencil renderbuffer: make one
-            self._stencil_rb = self._renderbuffer_calls().make(width, height, self.fbo)
+        self.fbo, self._color, self._depth, self._stencil_rb = self._buffers(width, height, self.samples)
+        if self.samples:        # the single-sampled copy reads and blits come from
+            self._resolve = self._buffers(width, height, 0)
         self.width, self.height = width, height
         self.state.renderer.height = height
         self.rebind()
 
+    def _buffers(self, width, height, samples):
+        """(framebuffer, colour, depth, depth-stencil renderbuffer name) of the size."""
+        m = self.mgl
+        if samples:             # a texture: resolved by a shader (multisample.py)
+            color = m.texture((width, height), 4 if self.alpha else 3, samples=samples)
+        else:
+            color = m.renderbuffer((width, height), 4 if self.alpha else 3)
+        depth = None if self.stencil else m.depth_renderbuffer((width, height), samples=samples)
+        fbo = m.framebuffer(color, depth)
+        stencil = None
+        if self.stencil:        # moderngl has no depth-stencil renderbuffer: make one
+            stencil = self._renderbuffer_calls().make(width, height, fbo, samples)
+        return fbo, color, depth, stencil
+
     def _release_buffers(self):
         if self.fbo is None:
             return
-        for o in (self.fbo, self._color, self._depth):
-            if o is not None:
-                o.release()
-        if self.stencil:
-            self._renderbuffer_calls().delete(self._stencil_rb)
+        sets = [(self.fbo, self._color, self._depth, self._stencil_rb)]
+        if self.samples:
+            sets.append(self._resolve)
+        for fbo, color, depth, stencil in sets:
+            for o in (fbo, color, depth):
+                if o is not None:
+                    o.release()
+            if stencil is not None:
+                self._renderbuffer_calls().delete(stencil)
+
+    def resolved(self, mask=None):
+        """The framebuffer to read: this one, or (multisampled) its single-sampled copy,
+        resolved as Mesa resolves a window: the colour's sample 0, or a blit of `mask`."""
+        if not self.samples:
+            return self.fbo
+        self.state.flush()
+        gl, w, h = self.gl, self.width, self.height
+        if mask is None:
+            if self._sample_zero is None:
+                from .multisample import SampleZero
+                self._sample_zero = SampleZero(self.mgl)
+            self._sample_zero.resolve(gl, self._color, self._resolve[0], w, h)
+        else:
+            gl.Disable(GL["GL_SCISSOR_TEST"])   # the scissor test clips blits
+            gl.BindFramebuffer(GL["GL_READ_FRAMEBUFFER"], self.fbo.glo)
+            gl.BindFramebuffer(GL["GL_DRAW_FRAMEBUFFER"], self._resolve[0].glo)
+            gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, mask, GL["GL_NEAREST"])
+        self.rebind()
+        return self._resolve[0]
 
     def _renderbuffer_calls(self):
         return _Renderbuffers(self.mgl.mglo._context.load)
@@ -111,7 +148,9 @@ class Context:
         """RGBA pixels of the window rectangle, bottom row first as glReadPixels gives them."""
         self.state.flush()
         rect = self.state.renderer.flipped((x, y, w, h))
-        data = self.fbo.read(viewport=rect, components=4, alignment=1)
+        data = self.resolved().read(viewport=rect, components=4, alignment=1)
+        if self.samples:
+            self.rebind()
         px = np.frombuffer(data, dtype=np.uint8).reshape(h, w, 4)
         return px[::-1] if self.top_first else px
 
@@ -120,14 +159,17 @@ class Context:
         to `typ`, bottom row first: (h, w) of dtype."""
         self.state.flush()
         out = np.zeros((h, w), dtype)
-        self.gl.BindFramebuffer(GL["GL_READ_FRAMEBUFFER"], self._read_name())
+        self.gl.BindFramebuffer(GL["GL_READ_FRAMEBUFFER"], self._read_name(fmt))
         self.gl.PixelStorei(GL["GL_PACK_ALIGNMENT"], 1)
         rx, ry, _, _ = self.state.renderer.flipped((x, y, w, h))
         self.gl.ReadPixels(rx, ry, w, h, fmt, typ, out.ctypes.data)
         self.rebind()
         return out[::-1] if self.top_first else out
 
-    def _read_name(self):
+    def _read_name(self, fmt):
+        if self.samples:
+            bit = GL["GL_DEPTH_BUFFER_BIT"] if fmt == GL["GL_DEPTH_COMPONENT"] else GL["GL_STENCIL_BUFFER_BIT"]
+            return self.resolved(bit).glo
         return self.fbo.glo
 
     def image(self):
@@ -163,14 +205,18 @@ class _Renderbuffers:
         self.free = fn("glDeleteRenderbuffers", i, ctypes.POINTER(u))
         self.bind = fn("glBindRenderbuffer", u, u)
         self.storage = fn("glRenderbufferStorage", u, u, i, i)
+        self.storage_ms = fn("glRenderbufferStorageMultisample", u, i, u, i, i)
         self.attach = fn("glFramebufferRenderbuffer", u, u, u, u)
 
-    def make(self, width, height, fbo):
+    def make(self, width, height, fbo, samples=0):
         """A DEPTH24_STENCIL8 renderbuffer attached to fbo; its name."""
         rb = ctypes.c_uint()
         self.gen(1, ctypes.byref(rb))
         self.bind(GL["GL_RENDERBUFFER"], rb.value)
-        self.storage(GL["GL_RENDERBUFFER"], GL["GL_DEPTH24_STENCIL8"], width, height)
+        if samples:
+            self.storage_ms(GL["GL_RENDERBUFFER"], samples, GL["GL_DEPTH24_STENCIL8"], width, height)
+        else:
+            self.storage(GL["GL_RENDERBUFFER"], GL["GL_DEPTH24_STENCIL8"], width, height)
         fbo.use()
         self.attach(GL["GL_FRAMEBUFFER"], GL["GL_DEPTH_STENCIL_ATTACHMENT"], GL["GL_RENDERBUFFER"], rb.value)
         return rb.value
@@ -180,7 +226,7 @@ class _Renderbuffers:
 
 
 def create_headless(width: int = 300, height: int = 300, stencil: bool = False, double: bool = False,
-                    alpha: bool = True) -> Context:
+                    alpha: bool = True, samples: int = 0) -> Context:
     """A standalone EGL context with a width x height framebuffer (RGBA8, or RGB8 with
     alpha=False: alpha then reads 1, as in a window without GLUT_ALPHA)."""
     if not (int(width) >= 1 and int(height) >= 1):
@@ -198,7 +244,7 @@ def create_headless(width: int = 300, height: int = 300, stencil: bool = False, 
                         f"GL 3.3: use Mesa 10 or newer (llvmpipe: {INSTALL_HINT.split(': ', 1)[1]}) or a "
                         "GPU driver with OpenGL 3.3") from None
         raise Error(f"no headless OpenGL 3.3 context could be made through EGL ({e}); {INSTALL_HINT}") from None
-    return Context(mgl, width, height, stencil=stencil, double=double, alpha=alpha)
+    return Context(mgl, width, height, stencil=stencil, double=double, alpha=alpha, samples=samples)
 
 
 def ensure(what: str = "this call") -> Context:

@@ -10,6 +10,7 @@ _SIGNATURES = {
     "glLineWidth": "f", "glPointSize": "f", "glClearColor": "ffff", "glClearDepth": "d",
     "glClearStencil": "i", "glClear": "e", "glColorMask": "bbbb",
     "glReadPixels": "iiiieep", "glBindFramebuffer": "ei", "glPixelStorei": "ei",
+    "glBlitFramebuffer": "iiiiiiiiee",
     # per-fragment state (fragment.py)
     "glBlendFuncSeparate": "eeee", "glBlendEquationSeparate": "ee", "glBlendColor": "ffff",
     "glStencilFuncSeparate": "eeie", "glStencilOpSeparate": "eeee", "glStencilMaskSeparate": "ee",

@@ -237,6 +237,7 @@ class Renderer:
         gl.DepthMask(state.depth_mask)
         gl.ColorMask(*state.color_mask)
         self._cap(GL["GL_CULL_FACE"], c[GL["GL_CULL_FACE"]])
+        self._cap(GL["GL_MULTISAMPLE"], c[GL["GL_MULTISAMPLE"]])    # matters with samples only
         gl.CullFace(state.cull_face)
         gl.FrontFace(state.front_face)
         gl.LineWidth(raster_size(state.line_width, False))

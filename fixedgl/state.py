@@ -559,6 +559,9 @@ _GETTERS.update({
 })
 _GETTERS.update({cap: _bool(cap) for cap in UNDRAWN_CAPS})
 _GETTERS[GL["GL_MULTISAMPLE"]] = _bool(GL["GL_MULTISAMPLE"])
+# the framebuffer's samples (GLUT_MULTISAMPLE; a multisampled window attached)
+_GETTERS[GL["GL_SAMPLES"]] = lambda s: (s.bits.get("samples", 0),)
+_GETTERS[GL["GL_SAMPLE_BUFFERS"]] = lambda s: (1 if s.bits.get("samples", 0) else 0,)
 _GETTERS.update({cap: (lambda s: (False,)) for cap in CLIENT_CAPS})
 
 # Implementation limits and the state of features fixedgl does not implement (their

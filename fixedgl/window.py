@@ -116,7 +116,7 @@ class _Loader:
 class WindowContext(Context):
     """A glfw window showing a Context's offscreen framebuffer."""
 
-    def __init__(self, title, x, y, width, height, stencil=False, double=False, alpha=True):
+    def __init__(self, title, x, y, width, height, stencil=False, double=False, alpha=True, samples=0):
         start()
         import moderngl
         self.window = _open(title, x, y, width, height)
@@ -138,7 +138,8 @@ class WindowContext(Context):
         #                                          or _HANDLED when the key event delivered it
         self._mods = 0
         fw, fh = glfw.get_framebuffer_size(self.window)
-        super().__init__(mgl, fw or width, fh or height, stencil=stencil, double=double, alpha=alpha)
+        super().__init__(mgl, fw or width, fh or height, stencil=stencil, double=double, alpha=alpha,
+                         samples=samples)
         self._callbacks()
 
     def _activate(self):
@@ -152,8 +153,9 @@ class WindowContext(Context):
         self.state.flush()
         gl = self.gl
         fw, fh = glfw.get_framebuffer_size(self.window)
+        source = self.resolved()                       # multisampled: its resolved copy
         gl.Disable(GL_SCISSOR_TEST)                    # the scissor test clips blits
-        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, self.fbo.glo)
+        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, source.glo)
         gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0)
         top, bottom = (fh, 0) if self.top_first else (0, fh)
         self._blit(0, 0, self.width, self.height, 0, top, fw, bottom, GL_COLOR_BUFFER_BIT, GL_NEAREST)

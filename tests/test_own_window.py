@@ -56,8 +56,11 @@ else:
 '''
 
 GLFW = HEADER + SCENE + '''
+import os
 import glfw
 glfw.init()
+if int(os.environ.get("TEST_SAMPLES", "0")):
+    glfw.window_hint(glfw.SAMPLES, int(os.environ["TEST_SAMPLES"]))
 if core:
     glfw.window_hint(glfw.CONTEXT_VERSION_MAJOR, 3)
     glfw.window_hint(glfw.CONTEXT_VERSION_MINOR, 3)
@@ -72,7 +75,8 @@ glfw.poll_events()
 width, height = glfw.get_framebuffer_size(window)
 b = frame(width, height, 60.0)
 glfw.swap_buffers(window)
-info = [glGetIntegerv(GL_DEPTH_BITS), glGetIntegerv(GL_STENCIL_BITS), glGetError()]
+info = [glGetIntegerv(GL_DEPTH_BITS), glGetIntegerv(GL_STENCIL_BITS), glGetIntegerv(GL_SAMPLES),
+        glGetIntegerv(GL_SAMPLE_BUFFERS), glGetError()]
 if backend == "fixedgl":
     import fixedgl.current, fixedgl.attached
     assert isinstance(fixedgl.current.context(), fixedgl.attached.AttachedContext)
@@ -117,6 +121,17 @@ def test_glfw_window_matches_mesa_and_follows_resizing(tmp_path, core):
     assert ours["a"].shape == (240, 320, 4) and ours["b"].shape == ref["b"].shape == (150, 200, 4)
     assert_images_match(ours["a"], ref["a"])
     assert_images_match(ours["b"], ref["b"])     # after the resize
+    assert ours["info"].tolist() == ref["info"].tolist()
+
+
+@needs_display
+def test_multisampled_glfw_window_matches_mesa(tmp_path):
+    env = {"TEST_SAMPLES": "4"}
+    ref = run(GLFW, "mesa", tmp_path, env=env)
+    ours = run(GLFW, "fixedgl", tmp_path, core=True, env=env)
+    assert ref["info"][2] == 4
+    assert_images_match(ours["a"], ref["a"])
+    assert_images_match(ours["b"], ref["b"])
     assert ours["info"].tolist() == ref["info"].tolist()
 
 

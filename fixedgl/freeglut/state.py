@@ -50,12 +50,13 @@ _GET_WINDOW = {
     K.WINDOW_BLUE_SIZE: lambda w: 8, K.WINDOW_ALPHA_SIZE: lambda w: 8 if w.ctx.alpha else 0,
     K.WINDOW_DOUBLEBUFFER: lambda w: int(w.ctx.double), K.WINDOW_RGBA: lambda w: 1,
     K.WINDOW_CURSOR: lambda w: w.cursor, K.FULL_SCREEN: lambda w: int(w.fullscreen),
+    K.WINDOW_NUM_SAMPLES: lambda w: w.ctx.samples,
     K.WINDOW_BORDER_WIDTH: lambda w: w.border()[0],
     K.WINDOW_BORDER_HEIGHT: lambda w: w.border()[1],
 }
 _GET_ZERO = {K.WINDOW_ACCUM_RED_SIZE, K.WINDOW_ACCUM_GREEN_SIZE, K.WINDOW_ACCUM_BLUE_SIZE,
              K.WINDOW_ACCUM_ALPHA_SIZE, K.WINDOW_PARENT, K.WINDOW_NUM_CHILDREN,
-             K.WINDOW_COLORMAP_SIZE, K.WINDOW_NUM_SAMPLES, K.WINDOW_STEREO,
+             K.WINDOW_COLORMAP_SIZE, K.WINDOW_STEREO,
              K.WINDOW_FORMAT_ID, K.WINDOW_SRGB}
 
 

@@ -86,15 +86,15 @@ class Window:
         self.ctx.present()
 
 
-def _offscreen(w, h, stencil, double, alpha):
+def _offscreen(w, h, stencil, double, alpha, samples):
     for i, ctx in enumerate(_spares):
-        if ctx.stencil == stencil and ctx.alpha == alpha:
+        if ctx.stencil == stencil and ctx.alpha == alpha and ctx.samples == min(samples, ctx.mgl.max_samples):
             del _spares[i]
             ctx.make_current()              # its GL context, before it makes new buffers
             ctx.double = double             # before reset: the new state reads it
             ctx.reset(w, h)
             return ctx
-    return context.create_headless(w, h, stencil=stencil, double=double, alpha=alpha)
+    return context.create_headless(w, h, stencil=stencil, double=double, alpha=alpha, samples=samples)
 
 
 class Windows(dict):
@@ -112,13 +112,14 @@ class Windows(dict):
         (x, y), (w, h) = state.init_pos, state.init_size
         stencil, double = bool(state.display_mode & K.STENCIL), bool(state.display_mode & K.DOUBLE)
         alpha = bool(state.display_mode & K.ALPHA)     # without GLUT_ALPHA: an RGB visual, as on X11
+        samples = state.samples if state.display_mode & K.MULTISAMPLE else 0
         if state.headless:
-            ctx = _offscreen(w, h, stencil, double, alpha)
+            ctx = _offscreen(w, h, stencil, double, alpha, samples)
         else:
             if not display_available():
                 raise Error(NO_DISPLAY)
             try:
-                ctx = glfw_window.WindowContext(title, x, y, w, h, stencil, double, alpha)
+                ctx = glfw_window.WindowContext(title, x, y, w, h, stencil, double, alpha, samples)
             except Error as e:
                 raise Error(f"{e}; FIXEDGL_HEADLESS=1 runs headless") from None
         win = Window(self.next_id, ctx, title, max(x, 0), max(y, 0))
