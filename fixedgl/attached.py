@@ -234,4 +234,4 @@ def detach(ctx: AttachedContext | None = None) -> None:
     current.attached.pop(ctx.native, None)
     refused.add(ctx.native)
     ctx.state.ctx = None
-    current.drop(ctx, released=False)
+    current.drop(ctx)

@@ -41,7 +41,7 @@ class Context:
         self.state.renderer = Renderer(mgl, self.gl)
         self.resize(width, height)
         self.make_current()
-        key = native.current()
+        key = native.current(self.native_api)
         if key is not None:
             current.owned.add(key)              # never attached to as a program's own context
 
@@ -180,6 +180,7 @@ class Context:
         """Follow the window's size (attached contexts); a framebuffer of ours keeps it."""
 
     on_present = None           # called after each present (the GLUT loop counts frames)
+    native_api = "egl"          # the window-system API of the context (a glfw window: any)
 
     def present(self, frame=True):
         """Show the frame (a window copies it to the screen; headless does nothing).

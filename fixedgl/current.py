@@ -31,8 +31,9 @@ NO_CONTEXT = ("{what} needs a GL context, and there is none: call "
               "fixedgl.context.create_headless() (offscreen), glutCreateWindow (a GLUT window), "
               "or make your own window's OpenGL 3.3 context current first (e.g. "
               "glfw.make_context_current(window)); fixedgl then draws into it")
-RELEASED = ("{what}: the GL context was released (Context.release()); make another "
-            "context current, or create one (fixedgl.context.create_headless(), glutCreateWindow)")
+RELEASED = ("{what}: the GL context was released (Context.release()) or detached "
+            "(fixedgl.context.detach()); make another context current, attach() again, or create "
+            "one (fixedgl.context.create_headless(), glutCreateWindow)")
 
 
 _probing = [False]       # inside a probe (or building a State): no probe
@@ -85,6 +86,8 @@ def _try_attach(state):
     if key is None or key in owned:
         return
     from . import attached as _attached
+    if key in _attached.refused:            # detach()ed: not again until attach()
+        return
     ctx = attached.get(key)
     if ctx is None:
         _attached.attach(state=state)
@@ -118,12 +121,12 @@ def make_current(ctx) -> None:
     _bind(ctx.state)
 
 
-def drop(ctx, released=True) -> None:
+def drop(ctx) -> None:
     """ctx is gone: if it was current, later calls go to an Unbound State."""
     global _context
     if _context is ctx:
         _context = None
-        _bind(Unbound(released))
+        _bind(Unbound(True))
 
 
 def _bind(state: State) -> None:

@@ -67,9 +67,11 @@ def _probes():
     return _apis
 
 
-def current():
-    """(api, handle) of the GL context current on this thread, or None."""
+def current(only=None):
+    """(api, handle) of the GL context current on this thread (of API `only`), or None."""
     for api, get in _probes():
+        if only is not None and api != only:
+            continue
         handle = get()
         if handle:
             return api, handle

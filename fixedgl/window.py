@@ -116,6 +116,8 @@ class _Loader:
 class WindowContext(Context):
     """A glfw window showing a Context's offscreen framebuffer."""
 
+    native_api = None           # GLX, EGL, WGL or CGL: whatever glfw made current
+
     def __init__(self, title, x, y, width, height, stencil=False, double=False, alpha=True, samples=0):
         start()
         import moderngl

@@ -192,3 +192,35 @@ def test_explicit_attach_needs_a_current_context():
     from fixedgl import context
     with pytest.raises(fixedgl.Error, match="fixedgl's own|no OpenGL context is current"):
         context.attach()
+
+
+@needs_display
+def test_detach_and_attach_again(tmp_path):
+    program = '''
+import glfw, numpy as np
+import fixedgl
+from fixedgl import context, current
+from fixedgl.GL import *
+glfw.init()
+window = glfw.create_window(40, 30, "attach", None, None)
+glfw.make_context_current(window)
+glClearColor(0, 1, 0, 1)
+glClear(GL_COLOR_BUFFER_BIT)                   # attaches to the window
+ctx = current.context()
+assert type(ctx).__name__ == "AttachedContext" and (ctx.width, ctx.height) == (40, 30)
+context.detach()
+try:
+    glClear(GL_COLOR_BUFFER_BIT)
+except fixedgl.Error:
+    pass
+else:
+    raise AssertionError("drew after detach()")
+again = context.attach()
+glClearColor(1, 0, 0, 1)
+glClear(GL_COLOR_BUFFER_BIT)
+px = np.frombuffer(glReadPixels(0, 0, 40, 30, GL_RGBA, GL_UNSIGNED_BYTE), np.uint8).reshape(30, 40, 4)
+assert (px[..., :3] == [255, 0, 0]).all(), px[0, 0]
+print("ok")
+'''
+    r = subprocess.run([sys.executable, "-c", program], capture_output=True, text=True)
+    assert r.stdout.strip() == "ok", r.stderr
