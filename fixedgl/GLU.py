@@ -666,3 +666,9 @@ def gluScaleImage(format, wIn, hIn, typeIn, dataIn, wOut, hOut, typeOut, dataOut
     if code:
         raise _errors.Error(f"gluScaleImage: {gluErrorString(code).decode()}")
     return bytes(out or b"")
+
+# ---- PyOpenGL's ctypes types, as OpenGL.GLU has them (pyopengl.py) ----
+from . import pyopengl as _pyopengl  # noqa: E402
+
+globals().update({n: getattr(_pyopengl, n) for n in _pyopengl.GLU_TYPES})
+__all__ += _pyopengl.GLU_TYPES

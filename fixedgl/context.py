@@ -10,7 +10,7 @@ import os
 
 import numpy as np
 
-from . import current
+from . import current, native
 from .enums import GL
 from .errors import Error
 from .rawgl import RawGL
@@ -25,8 +25,12 @@ INSTALL_HINT = ("install Mesa's EGL and software drivers: "
 class Context:
     """A moderngl context plus the fixed-function state drawn into its framebuffer."""
 
-    def __init__(self, mgl, width: int, height: int, stencil: bool = False, double: bool = False):
+    def __init__(self, mgl, width: int, height: int, stencil: bool = False, double: bool = False,
+                 alpha: bool = True, samples: int = 0):
         self.mgl = mgl
+        self.samples = min(int(samples), mgl.max_samples) if samples else 0   # multisampled: resolved to read
+        self._sample_zero = None
+        self.alpha = alpha          # False: an RGB colour buffer (reads alpha 1, as an RGB visual)
         clip_control = mgl.version_code >= 450 or "GL_ARB_clip_control" in mgl.extensions
         self.gl = RawGL(mgl.mglo._context.load, ["glClipControl"] if clip_control else [])
         self.stencil = stencil
@@ -37,10 +41,14 @@ class Context:
         self.state.renderer = Renderer(mgl, self.gl)
         self.resize(width, height)
         self.make_current()
+        key = native.current(self.native_api)
+        if key is not None:
+            current.owned.add(key)              # never attached to as a program's own context
 
     def _new_state(self, width, height):
         state = State(width, height)
-        state.bits = {"depth": 24, "stencil": 8 if self.stencil else 0, "double": self.double}
+        state.bits = {"depth": 24, "stencil": 8 if self.stencil else 0, "double": self.double,
+                      "alpha": 8 if self.alpha else 0, "samples": self.samples}
         return state
 
     def make_current(self) -> None:
@@ -82,23 +90,59 @@ class Context:
                         f"GL_MAX_RENDERBUFFER_SIZE of {limit}: fixedgl draws into renderbuffers, so "
                         f"each side must be at most {limit} pixels")
         self._release_buffers()
-        self._color = m.renderbuffer((width, height), 4)
-        self._depth = None if self.stencil else m.depth_renderbuffer((width, height))
-        self.fbo = m.framebuffer(self._color, self._depth)
-        if self.stencil:        # moderngl has no depth-stencil renderbuffer: make one
-            self._stencil_rb = self._renderbuffer_calls().make(width, height, self.fbo)
+        self.fbo, self._color, self._depth, self._stencil_rb = self._buffers(width, height, self.samples)
+        if self.samples:        # the single-sampled copy reads and blits come from
+            self._resolve = self._buffers(width, height, 0)
         self.width, self.height = width, height
         self.state.renderer.height = height
         self.rebind()
 
+    def _buffers(self, width, height, samples):
+        """(framebuffer, colour, depth, depth-stencil renderbuffer name) of the size."""
+        m = self.mgl
+        if samples:             # a texture: resolved by a shader (multisample.py)
+            color = m.texture((width, height), 4 if self.alpha else 3, samples=samples)
+        else:
+            color = m.renderbuffer((width, height), 4 if self.alpha else 3)
+        depth = None if self.stencil else m.depth_renderbuffer((width, height), samples=samples)
+        fbo = m.framebuffer(color, depth)
+        stencil = None
+        if self.stencil:        # moderngl has no depth-stencil renderbuffer: make one
+            stencil = self._renderbuffer_calls().make(width, height, fbo, samples)
+        return fbo, color, depth, stencil
+
     def _release_buffers(self):
         if self.fbo is None:
             return
-        for o in (self.fbo, self._color, self._depth):
-            if o is not None:
-                o.release()
-        if self.stencil:
-            self._renderbuffer_calls().delete(self._stencil_rb)
+        sets = [(self.fbo, self._color, self._depth, self._stencil_rb)]
+        if self.samples:
+            sets.append(self._resolve)
+        for fbo, color, depth, stencil in sets:
+            for o in (fbo, color, depth):
+                if o is not None:
+                    o.release()
+            if stencil is not None:
+                self._renderbuffer_calls().delete(stencil)
+
+    def resolved(self, mask=None):
+        """The framebuffer to read: this one, or (multisampled) its single-sampled copy,
+        resolved as Mesa resolves a window: the colour's sample 0, or a blit of `mask`."""
+        if not self.samples:
+            return self.fbo
+        self.state.flush()
+        gl, w, h = self.gl, self.width, self.height
+        if mask is None:
+            if self._sample_zero is None:
+                from .multisample import SampleZero
+                self._sample_zero = SampleZero(self.mgl)
+            self._sample_zero.resolve(gl, self._color, self._resolve[0], w, h)
+        else:
+            gl.Disable(GL["GL_SCISSOR_TEST"])   # the scissor test clips blits
+            gl.BindFramebuffer(GL["GL_READ_FRAMEBUFFER"], self.fbo.glo)
+            gl.BindFramebuffer(GL["GL_DRAW_FRAMEBUFFER"], self._resolve[0].glo)
+            gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, mask, GL["GL_NEAREST"])
+        self.rebind()
+        return self._resolve[0]
 
     def _renderbuffer_calls(self):
         return _Renderbuffers(self.mgl.mglo._context.load)
@@ -112,9 +156,29 @@ class Context:
         """RGBA pixels of the window rectangle, bottom row first as glReadPixels gives them."""
         self.state.flush()
         rect = self.state.renderer.flipped((x, y, w, h))
-        data = self.fbo.read(viewport=rect, components=4, alignment=1)
+        data = self.resolved().read(viewport=rect, components=4, alignment=1)
+        if self.samples:
+            self.rebind()
         px = np.frombuffer(data, dtype=np.uint8).reshape(h, w, 4)
         return px[::-1] if self.top_first else px
+
+    def read_raw(self, x, y, w, h, fmt, typ, dtype):
+        """One component (depth or stencil) of the window rectangle, converted by the GL
+        to `typ`, bottom row first: (h, w) of dtype."""
+        self.state.flush()
+        out = np.zeros((h, w), dtype)
+        self.gl.BindFramebuffer(GL["GL_READ_FRAMEBUFFER"], self._read_name(fmt))
+        self.gl.PixelStorei(GL["GL_PACK_ALIGNMENT"], 1)
+        rx, ry, _, _ = self.state.renderer.flipped((x, y, w, h))
+        self.gl.ReadPixels(rx, ry, w, h, fmt, typ, out.ctypes.data)
+        self.rebind()
+        return out[::-1] if self.top_first else out
+
+    def _read_name(self, fmt):
+        if self.samples:
+            bit = GL["GL_DEPTH_BUFFER_BIT"] if fmt == GL["GL_DEPTH_COMPONENT"] else GL["GL_STENCIL_BUFFER_BIT"]
+            return self.resolved(bit).glo
+        return self.fbo.glo
 
     def image(self):
         """The whole frame as RGBA uint8, top row first (for PNG output)."""
@@ -125,10 +189,19 @@ class Context:
         from .freeglut.frames import png_bytes
         return png_bytes(self.image())
 
-    def present(self):
-        """Show the frame (a window copies it to the screen; headless does nothing)."""
+    def sync(self):
+        """Follow the window's size (attached contexts); a framebuffer of ours keeps it."""
+
+    on_present = None           # called after each present (the GLUT loop counts frames)
+    native_api = "egl"          # the window-system API of the context (a glfw window: any)
+
+    def present(self, frame=True):
+        """Show the frame (a window copies it to the screen; headless does nothing).
+        frame=False: a window system refresh, no new frame."""
         self.state.flush()
         self.state.renderer.frame_done()
+        if frame and self.on_present is not None:
+            self.on_present()
 
     def release(self):
         """Free the GL context. GL calls then go to a state with no context (nothing is
@@ -147,14 +220,18 @@ class _Renderbuffers:
         self.free = fn("glDeleteRenderbuffers", i, ctypes.POINTER(u))
         self.bind = fn("glBindRenderbuffer", u, u)
         self.storage = fn("glRenderbufferStorage", u, u, i, i)
+        self.storage_ms = fn("glRenderbufferStorageMultisample", u, i, u, i, i)
         self.attach = fn("glFramebufferRenderbuffer", u, u, u, u)
 
-    def make(self, width, height, fbo):
+    def make(self, width, height, fbo, samples=0):
         """A DEPTH24_STENCIL8 renderbuffer attached to fbo; its name."""
         rb = ctypes.c_uint()
         self.gen(1, ctypes.byref(rb))
         self.bind(GL["GL_RENDERBUFFER"], rb.value)
-        self.storage(GL["GL_RENDERBUFFER"], GL["GL_DEPTH24_STENCIL8"], width, height)
+        if samples:
+            self.storage_ms(GL["GL_RENDERBUFFER"], samples, GL["GL_DEPTH24_STENCIL8"], width, height)
+        else:
+            self.storage(GL["GL_RENDERBUFFER"], GL["GL_DEPTH24_STENCIL8"], width, height)
         fbo.use()
         self.attach(GL["GL_FRAMEBUFFER"], GL["GL_DEPTH_STENCIL_ATTACHMENT"], GL["GL_RENDERBUFFER"], rb.value)
         return rb.value
@@ -163,8 +240,10 @@ class _Renderbuffers:
         self.free(1, ctypes.byref(ctypes.c_uint(name)))
 
 
-def create_headless(width: int = 300, height: int = 300, stencil: bool = False, double: bool = False) -> Context:
-    """A standalone EGL context with a width x height framebuffer."""
+def create_headless(width: int = 300, height: int = 300, stencil: bool = False, double: bool = False,
+                    alpha: bool = True, samples: int = 0) -> Context:
+    """A standalone EGL context with a width x height framebuffer (RGBA8, or RGB8 with
+    alpha=False: alpha then reads 1, as in a window without GLUT_ALPHA)."""
     if not (int(width) >= 1 and int(height) >= 1):
         raise ValueError(f"a headless context needs a size of at least 1 x 1, not {width} x {height}")
     try:
@@ -181,14 +260,32 @@ def create_headless(width: int = 300, height: int = 300, stencil: bool = False, 
                         "GPU driver with OpenGL 3.3") from None
         raise Error(f"no headless OpenGL 3.3 context could be made through EGL ({e}); {INSTALL_HINT}") from None
     try:
-        return Context(mgl, width, height, stencil=stencil, double=double)
+        return Context(mgl, width, height, stencil=stencil, double=double, alpha=alpha, samples=samples)
     except Error:
         mgl.release()
         raise
 
 
-def ensure() -> Context:
-    """The current context, making a default headless one if there is none."""
-    if current.context() is None:
-        create_headless()
-    return current.context()
+def ensure(what: str = "this call") -> Context:
+    """The current context: the native one attached if the program made one current;
+    fixedgl.Error naming the fix if there is none (no headless context is made here)."""
+    ctx = current.context()
+    if ctx is None:
+        current.state().renderer         # an Unbound state attaches to a current native context
+        ctx = current.context()
+    if ctx is None:
+        current.state().no_context(what)
+    ctx.sync()
+    return ctx
+
+
+def attach():
+    """Draw into the native GL context current on this thread (see fixedgl/attached.py)."""
+    from .attached import attach as _attach
+    return _attach()
+
+
+def detach(ctx=None):
+    """Stop drawing into an attached context (default: the current one)."""
+    from .attached import detach as _detach
+    return _detach(ctx)

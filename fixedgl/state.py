@@ -600,7 +600,7 @@ _GETTERS = {
     GL["GL_RED_BITS"]: lambda s: (8,),
     GL["GL_GREEN_BITS"]: lambda s: (8,),
     GL["GL_BLUE_BITS"]: lambda s: (8,),
-    GL["GL_ALPHA_BITS"]: lambda s: (8,),
+    GL["GL_ALPHA_BITS"]: lambda s: (s.bits.get("alpha", 8),),
     GL["GL_DEPTH_BITS"]: lambda s: (s.bits["depth"],),
     GL["GL_STENCIL_BITS"]: lambda s: (s.bits["stencil"],),
     GL["GL_DOUBLEBUFFER"]: lambda s: (s.bits["double"],),
@@ -644,6 +644,9 @@ _GETTERS.update({
 })
 _GETTERS.update({cap: _bool(cap) for cap in UNDRAWN_CAPS})
 _GETTERS[GL["GL_MULTISAMPLE"]] = _bool(GL["GL_MULTISAMPLE"])
+# the framebuffer's samples (GLUT_MULTISAMPLE; a multisampled window attached)
+_GETTERS[GL["GL_SAMPLES"]] = lambda s: (s.bits.get("samples", 0),)
+_GETTERS[GL["GL_SAMPLE_BUFFERS"]] = lambda s: (1 if s.bits.get("samples", 0) else 0,)
 _GETTERS.update({cap: (lambda s: (False,)) for cap in CLIENT_CAPS})
 
 # The extensions fixedgl implements as Mesa does (glGetString(GL_EXTENSIONS), glGetStringi):

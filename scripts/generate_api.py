@@ -332,10 +332,6 @@ NOT_SUPPORTED = {
                       "gluNurbsCallbackDataEXT gluLoadSamplingMatrices"),
     ],
     "GLUT.py": [
-        ("GLUT menus", "glutCreateMenu glutDestroyMenu glutGetMenu glutSetMenu glutAddMenuEntry "
-                       "glutAddSubMenu glutChangeToMenuEntry glutChangeToSubMenu glutRemoveMenuItem "
-                       "glutAttachMenu glutDetachMenu glutGetMenuData glutSetMenuData "
-                       "glutMenuStatusFunc glutMenuStateFunc glutMenuDestroyFunc"),
         ("GLUT game mode", "glutGameModeString glutEnterGameMode glutLeaveGameMode glutGameModeGet"),
         ("GLUT overlays and layers", "glutEstablishOverlay glutRemoveOverlay glutUseLayer glutShowOverlay "
                                      "glutHideOverlay glutPostOverlayRedisplay glutPostWindowOverlayRedisplay "
@@ -349,7 +345,6 @@ NOT_SUPPORTED = {
         ("input devices other than keyboard and mouse",
          "glutSpaceballMotionFunc glutSpaceballRotateFunc glutSpaceballButtonFunc glutButtonBoxFunc "
          "glutDialsFunc glutTabletMotionFunc glutTabletButtonFunc glutJoystickFunc glutForceJoystickFunc"),
-        ("glutInitDisplayString", "glutInitDisplayString"),
         ("glutGetProcAddress", "glutGetProcAddress"),
         ("glutGetModeValues", "glutGetModeValues"),
     ],

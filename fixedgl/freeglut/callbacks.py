@@ -67,7 +67,7 @@ class Callbacks:
             self.call(win, "close", ())         # freeglut's WM close handling
             self.closed(win)
         elif kind == "refresh":
-            win.ctx.present()
+            win.ctx.present(frame=False)        # the window system shows the frame again
         elif kind == "visibility":
             win.visible = args[0] == K.VISIBLE
             win.redisplay = win.redisplay or win.visible
@@ -77,6 +77,12 @@ class Callbacks:
         elif kind == "motion":
             win.pointer = args
             self.call(win, "motion" if win.buttons else "passive", args, ev.mods)
+        elif kind == "menu":
+            self.state.menus.choose(win, args[0], args[1], windows.set_current)
+        elif kind == "mouse" and args[0] in win.menus:
+            button, state, x, y = args          # the menu opens instead of the mouse callback
+            win.pointer = (x, y)
+            self.state.menus.pressed(win, button, state, x, y, win.windowed)
         elif kind == "mouse":
             button, state, x, y = args
             win.pointer = (x, y)

@@ -12,7 +12,7 @@ from ..events import K
 from .frames import IDLE_STEP_MS, Clock
 
 _ENV = {"headless": "FIXEDGL_HEADLESS", "frames": "FIXEDGL_FRAMES", "output": "FIXEDGL_OUTPUT",
-        "input": "FIXEDGL_INPUT", "clock": "FIXEDGL_CLOCK",
+        "input": "FIXEDGL_INPUT", "clock": "FIXEDGL_CLOCK", "fps": "FIXEDGL_FPS",
         "progress": "FIXEDGL_PROGRESS", "first": "FIXEDGL_FIRST_FRAME"}
 _overrides = {}
 
@@ -25,9 +25,10 @@ def notice(text: str) -> None:
 
 def configure(**settings: bool | int | float | str | None) -> None:
     """Override FIXEDGL_* variables in this process: headless, frames, output, input,
-    clock ('virtual' or 'real'), progress (0: no progress line), first (the first frame
-    saved; those before it are drawn, not saved), idle_ms, progress_after (seconds of a
-    run before its progress line shows). A value of None goes back to the variable;
+    clock ('virtual' or 'real'), fps (the frame rate of virtual time, 60), progress (0: no
+    progress line), first (the first frame saved; those before it are drawn, not saved),
+    idle_ms, progress_after (seconds of a run before its progress line shows). A value of
+    None goes back to the variable;
     no arguments drop every override."""
     unknown = set(settings) - set(_ENV) - {"idle_ms", "progress_after"}
     if unknown:
@@ -73,6 +74,58 @@ NO_DISPLAY = ("FIXEDGL_HEADLESS=0 asks for a window, but there is no display (DI
               "`Xvfb :99 -screen 0 1280x1024x24 & export DISPLAY=:99`.")
 
 
+# ---- glutInitDisplayString (fg_init.c) -----------------------------------------------
+
+# freeglut 3.4's tokens in its order (the freeglut the tests compare with): a token
+# matches the first one it begins (up to its comparator), so "d" is depth, "rgb" is rgba
+# and "acc" is acca, which sets nothing. samples=N also sets the number of samples, as
+# freeglut 3.6 reads it.
+_TOKENS = ("alpha acca acc blue buffer conformant depth double green index num red rgba rgb "
+           "luminance stencil single stereo samples slow win32pdf win32pfd xvisual xstaticgray "
+           "xgrayscale xstaticcolor xpseudocolor xtruecolor xdirectcolor xstaticgrey xgreyscale "
+           "xstaticcolour xpseudocolour xtruecolour xdirectcolour borderless aux").split()
+_TOKEN_FLAGS = {"alpha": K.ALPHA, "acc": K.ACCUM, "depth": K.DEPTH,
+                "double": K.DOUBLE, "index": K.INDEX, "rgba": K.RGBA, "rgb": K.RGB,
+                "luminance": K.LUMINANCE, "stencil": K.STENCIL, "single": K.SINGLE,
+                "stereo": K.STEREO, "samples": K.MULTISAMPLE, "borderless": K.BORDERLESS,
+                "aux": K.AUX}
+
+
+def _criterion(token):
+    """freeglut's parseCriteria: ('=', value), ('none', None), or another comparison."""
+    m = re.search(r"[=><!~]", token)
+    if m is None:
+        return "none", None
+    rest = token[m.start():]
+    if len(rest) < 2:
+        return "invalid", None
+    op = rest[:2] if rest[:2] in (">=", "<=", "!=") else rest[0]
+    try:
+        return op, int(rest[len(op):])
+    except ValueError:
+        return op, 0
+
+
+def parse_display_string(text: str):
+    """glutInitDisplayString: (display mode, samples or None), and freeglut's warnings
+    for tokens it does not know."""
+    mode, samples, warnings = 0, None, []
+    for token in re.split(r"[ \t]+", text.strip()):
+        if not token:
+            continue
+        n = len(re.split(r"[=<>~!]", token, maxsplit=1)[0])
+        name = next((t for t in _TOKENS if len(t) >= n and t[:n] == token[:n]), None)
+        if name is None:
+            warnings.append(f"Display string token not recognized:  {token}")
+            continue
+        mode |= _TOKEN_FLAGS.get(name, 0)
+        if name == "samples":
+            op, value = _criterion(token)
+            if op in ("=", "none"):
+                samples = 4 if op == "none" else value
+    return mode, samples, warnings
+
+
 # ---- glutInit -------------------------------------------------------------------------
 
 class GlutState:
@@ -83,7 +136,10 @@ class GlutState:
         self.headless = True
         self.clock = Clock(True)
         self.idle_ms = IDLE_STEP_MS
+        self.frame_ms = 1000.0 / 60     # virtual time a frame takes when nothing else moves it
         self.display_mode = K.RGBA | K.SINGLE | K.DEPTH
+        self.samples = 4                # GLUT_MULTISAMPLE's samples (glutInitDisplayString)
+        self.menus = None               # the loop's menus.Menus (glutGet(GLUT_MENU_NUM_ITEMS))
         self.init_pos = (-1, -1)
         self.init_size = (300, 300)
         self.init_size_used = True      # freeglut's fgState.Size.Use: false after a size <= 0
@@ -106,6 +162,13 @@ class GlutState:
                 raise Error(f"FIXEDGL_CLOCK={clock!r}: use virtual or real")
             self.clock = Clock(clock == "virtual" if clock else self.headless)
             self.idle_ms = float(_overrides.get("idle_ms", IDLE_STEP_MS))
+            fps = setting("fps")
+            try:
+                self.frame_ms = 1000.0 / float(fps if fps is not None else 60)
+                if not self.frame_ms > 0:
+                    raise ValueError
+            except (ValueError, ZeroDivisionError):
+                raise Error(f"FIXEDGL_FPS={fps!r}: use a frame rate above 0 (frames per second)") from None
         return argv or [b"fixedgl"]
 
     def set_init_size(self, width: int, height: int) -> None:

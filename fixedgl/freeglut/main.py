@@ -14,6 +14,7 @@ from .callbacks import Callbacks
 from .frames import Frames, Output, Progress, notebook_display, run_progress_text
 from .init import GlutState, configure, notice, setting
 from .input import Script, parse_script
+from .menus import Menus
 from .window import Window, Windows
 
 DEFAULT_FRAMES = 100       # a headless run without FIXEDGL_FRAMES stops after these
@@ -100,6 +101,7 @@ class Loop:
 
     def _defaults(self):
         self.state = GlutState()
+        self.menus = self.state.menus = Menus()
         self.windows = Windows()
         self.callbacks = Callbacks(self.windows, self.state, self._closed)
         self.timers.clear()
@@ -111,6 +113,8 @@ class Loop:
         self.stop_reason = None
         self.last_frame_ms = 0.0
         self.passes = self.last_frame_pass = 0
+        self.in_display = None      # the window whose display callback runs: its frame is taken at its end
+        self.presented = False      # a frame was swapped outside a display since the loop moved the clock
         self.default_limit = False  # the frame limit is DEFAULT_FRAMES (no FIXEDGL_FRAMES)
         self.platform = None        # fixedgl.window in window mode
         self.progress = None        # the headless run's progress line
@@ -121,6 +125,7 @@ class Loop:
     def create_window(self, title: str | bytes) -> int:
         self.state.ensure()
         win = self.windows.create(title, self.state, lambda w, ev: self.events.append((w, ev)))
+        win.ctx.on_present = lambda win=win: self._presented(win)
         if win.windowed:
             self.platform = glfw_window
         return win.id
@@ -166,7 +171,23 @@ class Loop:
     def _display(self, win):
         previous = self.windows.current
         self.windows.set_current(win)
-        win.cb["display"]()
+        self.in_display = win
+        try:
+            win.cb["display"]()
+        finally:
+            self.in_display = None
+        self._frame(win)
+        if previous is not None and previous is not win and not previous.closing:
+            self.windows.set_current(previous)
+
+    def _presented(self, win):
+        """glutSwapBuffers (or a single-buffered glFlush): a frame, whichever callback
+        presents it; a display callback's frame is taken once, at its end, as always."""
+        if self.in_display is None and self.output.frames is not None and not win.closing:
+            self._frame(win)
+            self.presented = True
+
+    def _frame(self, win):
         self.last_frame_ms, self.last_frame_pass = self.state.clock.now(), self.passes
         frames = self._frames()
         if frames.add(win.ctx, self.last_frame_ms):
@@ -174,8 +195,14 @@ class Loop:
         if self.progress is not None:
             self.progress.update(lambda: run_progress_text(frames.count, self.last_frame_ms,
                                                            self.progress.elapsed()))
-        if previous is not None and previous is not win and not previous.closing:
-            self.windows.set_current(previous)
+
+    def _frame_time(self):
+        """A frame was swapped outside a display callback and nothing moved the clock
+        since: it takes one frame interval (time-based animation then moves). Display
+        callbacks' frames keep their times (a redisplay posted by input comes at once)."""
+        if self.presented and self.state.clock.now() == self.last_frame_ms:
+            self.state.clock.advance(self.state.frame_ms)
+        self.presented = False
 
     # -- running ----------------------------------------------------------------
 
@@ -270,6 +297,7 @@ class Loop:
                     self.state.clock.advance(self.state.idle_ms)
                 else:
                     self._wait()
+                self._frame_time()
         finally:
             self.running = False
             reason, action = self.stop_reason, self.state.action_on_close

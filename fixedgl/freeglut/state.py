@@ -37,7 +37,7 @@ _GET = {
     K.VERSION: lambda st: 30400,          # freeglut 3.4.0
     K.RENDERING_CONTEXT: lambda st: K.CREATE_NEW_CONTEXT,
     K.DIRECT_RENDERING: lambda st: K.TRY_DIRECT_CONTEXT,
-    K.MENU_NUM_ITEMS: lambda st: 0,
+    K.MENU_NUM_ITEMS: lambda st: st.menus.num_items(),
     K.SKIP_STALE_MOTION_EVENTS: lambda st: 0, K.GEOMETRY_VISUALIZE_NORMALS: lambda st: 0,
     K.INIT_MAJOR_VERSION: lambda st: 1, K.INIT_MINOR_VERSION: lambda st: 0,
     K.INIT_FLAGS: lambda st: 0, K.INIT_PROFILE: lambda st: 0,
@@ -45,18 +45,19 @@ _GET = {
 _GET_WINDOW = {
     K.WINDOW_X: lambda w: w.position()[0], K.WINDOW_Y: lambda w: w.position()[1],
     K.WINDOW_WIDTH: lambda w: w.ctx.width, K.WINDOW_HEIGHT: lambda w: w.ctx.height,
-    K.WINDOW_BUFFER_SIZE: lambda w: 32, K.WINDOW_DEPTH_SIZE: lambda w: 24,
+    K.WINDOW_BUFFER_SIZE: lambda w: 32 if w.ctx.alpha else 24, K.WINDOW_DEPTH_SIZE: lambda w: 24,
     K.WINDOW_STENCIL_SIZE: lambda w: 8 if w.ctx.stencil else 0,
     K.WINDOW_RED_SIZE: lambda w: 8, K.WINDOW_GREEN_SIZE: lambda w: 8,
-    K.WINDOW_BLUE_SIZE: lambda w: 8, K.WINDOW_ALPHA_SIZE: lambda w: 8,
+    K.WINDOW_BLUE_SIZE: lambda w: 8, K.WINDOW_ALPHA_SIZE: lambda w: 8 if w.ctx.alpha else 0,
     K.WINDOW_DOUBLEBUFFER: lambda w: int(w.ctx.double), K.WINDOW_RGBA: lambda w: 1,
     K.WINDOW_CURSOR: lambda w: w.cursor, K.FULL_SCREEN: lambda w: int(w.fullscreen),
+    K.WINDOW_NUM_SAMPLES: lambda w: w.ctx.samples,
     K.WINDOW_BORDER_WIDTH: lambda w: w.border()[0],
     K.WINDOW_BORDER_HEIGHT: lambda w: w.border()[1],
 }
 _GET_ZERO = {K.WINDOW_ACCUM_RED_SIZE, K.WINDOW_ACCUM_GREEN_SIZE, K.WINDOW_ACCUM_BLUE_SIZE,
              K.WINDOW_ACCUM_ALPHA_SIZE, K.WINDOW_PARENT, K.WINDOW_NUM_CHILDREN,
-             K.WINDOW_COLORMAP_SIZE, K.WINDOW_NUM_SAMPLES, K.WINDOW_STEREO,
+             K.WINDOW_COLORMAP_SIZE, K.WINDOW_STEREO,
              K.WINDOW_FORMAT_ID, K.WINDOW_SRGB}
 
 

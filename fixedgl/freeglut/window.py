@@ -32,6 +32,7 @@ class Window:
         self.ignore_repeat = False
         self.pointer = (0, 0)
         self.buttons = set()
+        self.menus = {}             # button -> the menu attached to it (menus.Menu)
         self.post = lambda ev: None  # queues an Input for this window (set by Windows.create)
 
     @property
@@ -85,15 +86,15 @@ class Window:
         self.ctx.present()
 
 
-def _offscreen(w, h, stencil, double):
+def _offscreen(w, h, stencil, double, alpha, samples):
     for i, ctx in enumerate(_spares):
-        if ctx.stencil == stencil:
+        if ctx.stencil == stencil and ctx.alpha == alpha and ctx.samples == min(samples, ctx.mgl.max_samples):
             del _spares[i]
             ctx.make_current()              # its GL context, before it makes new buffers
             ctx.double = double             # before reset: the new state reads it
             ctx.reset(w, h)
             return ctx
-    return context.create_headless(w, h, stencil=stencil, double=double)
+    return context.create_headless(w, h, stencil=stencil, double=double, alpha=alpha, samples=samples)
 
 
 class Windows(dict):
@@ -110,13 +111,15 @@ class Windows(dict):
         title = title.decode() if isinstance(title, bytes) else str(title)
         (x, y), (w, h) = state.init_pos, state.window_size()
         stencil, double = bool(state.display_mode & K.STENCIL), bool(state.display_mode & K.DOUBLE)
+        alpha = bool(state.display_mode & K.ALPHA)     # without GLUT_ALPHA: an RGB visual, as on X11
+        samples = state.samples if state.display_mode & K.MULTISAMPLE else 0
         if state.headless:
-            ctx = _offscreen(w, h, stencil, double)
+            ctx = _offscreen(w, h, stencil, double, alpha, samples)
         else:
             if not display_available():
                 raise Error(NO_DISPLAY)
             try:
-                ctx = glfw_window.WindowContext(title, x, y, w, h, stencil, double)
+                ctx = glfw_window.WindowContext(title, x, y, w, h, stencil, double, alpha, samples)
             except Error as e:
                 raise Error(f"{e}; FIXEDGL_HEADLESS=1 runs headless") from None
         win = Window(self.next_id, ctx, title, max(x, 0), max(y, 0))
