@@ -161,6 +161,32 @@ class WindowContext(Context):
         gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0)
         top, bottom = (fh, 0) if self.top_first else (0, fh)
         self._blit(0, 0, self.width, self.height, 0, top, fw, bottom, GL_COLOR_BUFFER_BIT, GL_NEAREST)
+        self._draw_overlay()
+        self.rebind()
+
+    overlay = ()                # [(x, y, RGBA image top row first)]: the open GLUT menus
+
+    def show(self):
+        """Show the frame again, with the overlay (a menu opened or closed): no new frame."""
+        self.blit()
+        glfw.swap_buffers(self.window)
+
+    def _draw_overlay(self):
+        """Copy each overlay image onto the window's back buffer (after the frame's blit)."""
+        if not self.overlay:
+            return
+        fw, fh = glfw.get_framebuffer_size(self.window)
+        gl = self.gl
+        for x, y, image in self.overlay:
+            h, w = image.shape[:2]
+            tex = self.mgl.texture((w, h), 4, np.ascontiguousarray(image[::-1]).tobytes())
+            fbo = self.mgl.framebuffer([tex])
+            gl.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo.glo)
+            gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0)
+            x0, y0 = int(x), fh - int(y) - h
+            self._blit(0, 0, w, h, x0, y0, x0 + w, y0 + h, GL_COLOR_BUFFER_BIT, GL_NEAREST)
+            fbo.release()
+            tex.release()
         self.rebind()
 
     def present(self, frame=True):

@@ -118,3 +118,60 @@ def test_a_menu_choice_that_cannot_be_made_is_named(script, message):
     freeglut.script(script)
     with pytest.raises(fixedgl.Error, match=message):
         MenuProgram().main()
+
+
+WINDOW_MENU = r'''
+import json
+import numpy as np
+import fixedgl as F
+from fixedgl import current, popup
+chosen, status, shots = [], [], []
+F.glutInit()
+F.glutInitDisplayMode(F.GLUT_DOUBLE | F.GLUT_RGB)
+F.glutInitWindowSize(200, 160)
+F.glutInitWindowPosition(0, 0)
+F.glutCreateWindow(b"popup")
+F.glutDisplayFunc(lambda: (F.glClearColor(0, 0, 1, 1), F.glClear(F.GL_COLOR_BUFFER_BIT), F.glutSwapBuffers()))
+sub = F.glutCreateMenu(lambda v: chosen.append(("sub", v)))
+F.glutAddMenuEntry(b"small", 11)
+F.glutAddMenuEntry(b"large", 12)
+F.glutCreateMenu(lambda v: chosen.append(("top", v)))
+F.glutAddMenuEntry(b"red", 1)
+F.glutAddSubMenu(b"size", sub)
+F.glutAddMenuEntry(b"blue", 3)
+F.glutAttachMenu(F.GLUT_RIGHT_BUTTON)
+F.glutMenuStatusFunc(lambda s, x, y: status.append(s))
+eh = popup.entry_height()
+w, _ = popup.box_size(["red", "size", "blue"])
+def shot(v):
+    ctx = current.context()
+    ctx.blit()
+    img = ctx.screen_image()
+    shots.append([int(img[20 + 2 + eh // 2, 20 + w // 2, 2]), int(img[150, 190, 2])])
+F.glutTimerFunc(0, lambda v: None, 0)
+x3, y3 = 25, 20 + 2 + 2 * eh + eh // 2          # over "blue"
+xs, ys = 25, 20 + 2 + eh + eh // 2              # over "size": opens the submenu
+script = (f"1:mouse:right:down:20:20; 1:move:{x3}:{y3}; 1:mouse:right:up:{x3}:{y3}; "
+          f"2:mouse:right:down:20:20; 2:move:{xs}:{ys}; 2:move:{20 + w + 10}:{20 + eh + 2 + eh // 2}; "
+          f"2:mouse:right:up:{20 + w + 10}:{20 + eh + 2 + eh // 2}; "
+          f"3:click:right:20:20; 3:click:right:{x3}:{y3}; 3:close")
+from fixedgl import freeglut
+freeglut.script(script)
+F.glutIdleFunc(None)
+F.glutMainLoop()
+'''
+
+
+@pytest.mark.skipif(not os.environ.get("DISPLAY"), reason="needs an X display (Xvfb)")
+def test_window_popup_chooses_entries_and_submenu_entries(tmp_path):
+    program = WINDOW_MENU.replace("F.glutMainLoop()\n", "F.glutMainLoop()\n") + (
+        "\n")
+    path = tmp_path / "popup.py"
+    path.write_text(program.replace("F.glutMainLoop()", "try:\n    F.glutMainLoop()\nexcept SystemExit:\n    pass\n"
+                                    "print(json.dumps([chosen, status]))"))
+    env = {**os.environ, "FIXEDGL_HEADLESS": "0", "FIXEDGL_FRAMES": "5", "FIXEDGL_CLOCK": "virtual"}
+    r = subprocess.run([sys.executable, str(path)], capture_output=True, text=True, env=env)
+    assert r.returncode == 0, r.stderr
+    chosen, status = __import__("json").loads(r.stdout.strip().splitlines()[-1])
+    assert chosen == [["top", 3], ["sub", 11], ["top", 3]]
+    assert status == [1, 0] * 3

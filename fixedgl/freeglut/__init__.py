@@ -96,8 +96,8 @@ separated by ; or newlines; each is WHEN:KIND[:ARGS], for the current window:
                          right, left, middle): menu status callbacks, then the menu's
                          callback(VALUE). A press of a button with a menu attached opens
                          the menu (status callbacks only) instead of reaching the mouse
-                         callback, as in freeglut. In a window fixedgl draws no popup:
-                         the press prints the menu's entries and this syntax.
+                         callback, as in freeglut. In a window the press opens a popup
+                         (fixedgl/popup.py) that the pointer drives as freeglut's.
     MODS: shift, ctrl, alt, super, joined with +; glutGetModifiers reads them in the
     callback. Keyboard and special callbacks get the pointer's last position.
 """

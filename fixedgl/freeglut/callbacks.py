@@ -60,6 +60,15 @@ class Callbacks:
             return
         kind, args = ev.kind, ev.args
         windows.set_current(win)
+        menus = self.state.menus
+        if kind in ("mouse", "motion") and menus.popup is not None:    # an open popup takes the pointer
+            win.pointer = args[-2:]
+            if kind == "motion":
+                menus.popup_motion(*args)
+            else:
+                menus.pressed(menus.popup_window, next(iter(menus.popup_window.menus)), args[1],
+                              args[2], args[3], True, windows.set_current)
+            return
         if kind == "reshape":
             win.ctx.resize(*args)
             self.reshape(win)
@@ -82,7 +91,7 @@ class Callbacks:
         elif kind == "mouse" and args[0] in win.menus:
             button, state, x, y = args          # the menu opens instead of the mouse callback
             win.pointer = (x, y)
-            self.state.menus.pressed(win, button, state, x, y, win.windowed)
+            self.state.menus.pressed(win, button, state, x, y, win.windowed, windows.set_current)
         elif kind == "mouse":
             button, state, x, y = args
             win.pointer = (x, y)

@@ -7,14 +7,14 @@ the mouse callback, as in freeglut. Headless, a menu entry is chosen by scripted
 of the menu attached to BUTTON, by default the first attached of right, left, middle).
 Choosing calls the status callbacks (GLUT_MENU_IN_USE, then GLUT_MENU_NOT_IN_USE), then
 the menu's callback with the entry's value, with that menu and the window current.
-In a window, fixedgl draws no popup: pressing an attached button prints the menu and
-how to choose from it by script, once per menu.
+In a glfw window the button opens a popup (fixedgl/popup.py draws it over the frame,
+never into it): moving highlights an entry and opens a submenu, releasing over an
+entry chooses it; a click without moving leaves the menu open until the next click.
 """
 from __future__ import annotations
 
 from ..errors import Error
 from ..events import K
-from .init import notice
 
 
 class Entry:
@@ -31,6 +31,25 @@ class Menu:
         self.destroy_callback = None
 
 
+class _Level:
+    """One open menu box of a popup, at (x, y) from the window's top left."""
+
+    def __init__(self, menu, x, y):
+        self.menu, self.x, self.y, self.highlight = menu, x, y, None
+
+    def size(self):
+        from .. import popup
+        return popup.box_size([e.label for e in self.menu.entries])
+
+    def index(self, x, y):
+        from .. import popup
+        w, h = self.size()
+        if not (self.x <= x < self.x + w and self.y + popup.BORDER <= y < self.y + h - popup.BORDER):
+            return None
+        i = (y - self.y - popup.BORDER) // popup.entry_height()
+        return i if i < len(self.menu.entries) else None
+
+
 def _label(label):
     return label.decode() if isinstance(label, bytes) else str(label)
 
@@ -44,7 +63,9 @@ class Menus:
         self.next_id = 1
         self.status = None          # glutMenuStatusFunc(status, x, y)
         self.state = None           # glutMenuStateFunc(status)
-        self._shown = set()
+        self.popup = None           # [Level] of the open popup, in a window
+        self.popup_window = None
+        self._press = None          # where the popup was opened
 
     # -- building -----------------------------------------------------------------
 
@@ -129,19 +150,87 @@ class Menus:
         if self.status is not None:
             self.status(status, x, y)
 
-    def pressed(self, win, button, state, x, y, windowed) -> None:
-        """A press or release of a button with a menu: the menu opens and closes with
-        nothing chosen (a script chooses with menu:VALUE)."""
+    def pressed(self, win, button, state, x, y, windowed, set_current=None) -> None:
+        """A press or release of a button with a menu. Headless the menu opens and closes
+        with nothing chosen (a script chooses with menu:VALUE); a window shows a popup."""
         menu = win.menus[button]
+        if windowed:
+            return self._popup_button(win, menu, state, x, y, set_current)
         saved, self.current = self.current, menu
         try:
             self._notify(K.MENU_IN_USE if state == K.DOWN else K.MENU_NOT_IN_USE, x, y)
         finally:
             self.current = saved
-        if windowed and state == K.DOWN and menu.id not in self._shown:
-            self._shown.add(menu.id)
-            notice(f"GLUT menu {menu.id} on button {button}: fixedgl draws no popup menu; "
-                   f"choose an entry with FIXEDGL_INPUT=\"N:menu:VALUE\". Entries: " + self.describe(menu))
+
+    # -- the popup of a window ----------------------------------------------------
+
+    def _popup_button(self, win, menu, state, x, y, set_current):
+        if self.popup is None:
+            if state == K.DOWN:
+                self.popup, self.popup_window, self._press = [_Level(menu, x, y)], win, (x, y)
+                saved, self.current = self.current, menu
+                self._notify(K.MENU_IN_USE, x, y)
+                self.current = saved
+                self._show()
+            return
+        if state == K.DOWN:
+            return
+        hit = self._hit(x, y)
+        if hit is None and (x, y) == self._press:
+            self._press = None                  # a click: the menu stays open
+            return
+        self._close(x, y)
+        if hit is not None and hit[0].entries[hit[1]].submenu is None:
+            owner, entry = hit[0], hit[0].entries[hit[1]]
+            saved = self.current
+            set_current(win)
+            self.current = owner
+            try:
+                owner.callback(entry.value)
+            finally:
+                self.current = saved if saved is None or saved.id in self.menus else None
+
+    def popup_motion(self, x, y) -> None:
+        """The pointer moves over an open popup: highlight, open or close submenus."""
+        for depth in range(len(self.popup) - 1, -1, -1):
+            level = self.popup[depth]
+            i = level.index(x, y)
+            if i is None:
+                continue
+            del self.popup[depth + 1:]
+            level.highlight = i
+            sub = level.menu.entries[i].submenu
+            if sub is not None:
+                from .. import popup
+                self.popup.append(_Level(sub, level.x + level.size()[0], level.y + i * popup.entry_height()))
+            self._show()
+            return
+        self.popup[-1].highlight = None
+        self._show()
+
+    def _hit(self, x, y):
+        for level in reversed(self.popup):
+            i = level.index(x, y)
+            if i is not None and i < len(level.menu.entries):
+                return level.menu, i
+        return None
+
+    def _close(self, x, y):
+        win = self.popup_window
+        self.popup = self.popup_window = None
+        saved, self.current = self.current, win.menus and next(iter(win.menus.values()))
+        self._notify(K.MENU_NOT_IN_USE, x, y)
+        self.current = saved
+        win.ctx.overlay = []
+        win.ctx.show()
+
+    def _show(self):
+        from .. import popup
+        ctx = self.popup_window.ctx
+        ctx.overlay = [(lv.x, lv.y, popup.render([e.label for e in lv.menu.entries],
+                                                [e.submenu is not None for e in lv.menu.entries],
+                                                lv.highlight)) for lv in self.popup]
+        ctx.show()
 
     def describe(self, menu, depth=0) -> str:
         parts = []
