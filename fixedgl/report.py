@@ -394,10 +394,12 @@ def run_floor(jobs, size):
 # ---- errors, jobs --------------------------------------------------------------------------
 
 def pixel_error(a, b):
-    """(worst channel difference in levels, share of pixels within 1 level) of two RGBA frames."""
+    """(worst channel difference in levels, share of pixels within 1 level) of two frames'
+    colours. Alpha is left out: the GLUT scenes' reference is a freeglut window without
+    an alpha channel (it reads 255), while fixedgl's benchmark context keeps alpha."""
     if a is None or b is None:
         return None, None
-    d = np.abs(a.astype(np.int16) - b.astype(np.int16)).max(axis=-1)
+    d = np.abs(a[..., :3].astype(np.int16) - b[..., :3].astype(np.int16)).max(axis=-1)
     return int(d.max()), float((d <= 1).mean())
 
 
