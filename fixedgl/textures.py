@@ -288,16 +288,21 @@ class Textures:
             return None
         return self.bound[target]
 
-    def tex_image(self, dims, target, level, internal, width, height, border, fmt, typ, data):
-        s = self.state
+    def _image_target(self, dims, target, level, width, height, fmt, typ):
+        """(texture, 0), or (None, the error) for glTex{Sub}Image's common checks, in Mesa's order."""
         tex = self._target(target, dims)
         if tex is None:
-            return s.fail(E_ENUM)
-        if level < 0 or level >= MAX_LEVELS:
-            return s.fail(E_VALUE)
-        if border not in (0, 1) or width < 0 or height < 0:
-            return s.fail(E_VALUE)
+            return None, E_ENUM
+        if level < 0 or level >= MAX_LEVELS or width < 0 or height < 0:
+            return None, E_VALUE
         e = self._check_format(fmt, typ)
+        return (None, e) if e else (tex, 0)
+
+    def tex_image(self, dims, target, level, internal, width, height, border, fmt, typ, data):
+        s = self.state
+        if border not in (0, 1) and self._target(target, dims) is not None and 0 <= level < MAX_LEVELS:
+            return s.fail(E_VALUE)
+        tex, e = self._image_target(dims, target, level, width, height, fmt, typ)
         if e:
             return s.fail(e)
         base = INTERNAL.get(internal)
@@ -317,14 +322,7 @@ class Textures:
 
     def tex_sub_image(self, dims, target, level, x, y, width, height, fmt, typ, data):
         s = self.state
-        tex = self._target(target, dims)
-        if tex is None:
-            return s.fail(E_ENUM)
-        if level < 0 or level >= MAX_LEVELS:
-            return s.fail(E_VALUE)
-        if width < 0 or height < 0:
-            return s.fail(E_VALUE)
-        e = self._check_format(fmt, typ)
+        tex, e = self._image_target(dims, target, level, width, height, fmt, typ)
         if e:
             return s.fail(e)
         lv = tex.levels.get(level)
