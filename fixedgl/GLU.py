@@ -599,8 +599,8 @@ def _upload_levels(fn, dims, target, internal, format, type, levels, first=0, ke
     read with the caller's unpack state: textures.Unpacked)."""
     from .textures import Unpacked
     s = _current.state()
-    if _gl._inside():
-        _gl._check(s.error, fn)
+    if s.inside_begin_end():         # GL_INVALID_OPERATION, raised at glEnd as GL's own calls
+        _errors.check(s, s.error, fn)
         return
     for k, (w, h, img) in enumerate(levels):
         level = first + k
