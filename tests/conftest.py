@@ -21,3 +21,15 @@ def glut_reference():
     ref = Reference("glut")
     yield ref
     ref.close()
+
+
+@pytest.fixture
+def fresh_glut(monkeypatch):
+    """GLUT started over, headless, with no FIXEDGL_* variable of the environment."""
+    from fixedgl import freeglut
+    for name in freeglut.init._ENV.values():
+        monkeypatch.delenv(name, raising=False)
+    freeglut.reset()
+    freeglut.configure(headless=True)
+    yield
+    freeglut.reset()

@@ -12,13 +12,8 @@ from fixedgl.freeglut.input import parse_script
 
 
 @pytest.fixture(autouse=True)
-def fresh_glut(monkeypatch):
-    for name in freeglut.init._ENV.values():
-        monkeypatch.delenv(name, raising=False)
-    freeglut.reset()
-    freeglut.configure(headless=True)
-    yield
-    freeglut.reset()
+def _glut(fresh_glut):
+    """Every test here starts from a fresh headless GLUT (conftest.fresh_glut)."""
 
 
 SIZES = [(0, 0), (-5, -5), (0, 200), (200, 0), (-5, 100), (200, 150)]

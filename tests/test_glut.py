@@ -21,13 +21,8 @@ SIZE = 128
 
 
 @pytest.fixture(autouse=True)
-def fresh_glut(monkeypatch):
-    for name in freeglut.init._ENV.values():
-        monkeypatch.delenv(name, raising=False)
-    freeglut.reset()
-    freeglut.configure(headless=True)
-    yield
-    freeglut.reset()
+def _glut(fresh_glut):
+    """Every test here starts from a fresh headless GLUT (conftest.fresh_glut)."""
 
 
 def frame_of(image):
