@@ -22,11 +22,8 @@ N = 6
 
 
 @pytest.fixture(autouse=True)
-def fresh_glut():
-    freeglut.reset()
-    freeglut.configure(headless=True)
-    yield
-    freeglut.reset()
+def _glut(fresh_glut):
+    """Every test here starts from a fresh headless GLUT (conftest.fresh_glut)."""
 
 
 def run_demo(**settings):
