@@ -7,7 +7,7 @@ import sys
 import pytest
 
 import fixedgl as F
-from fixedgl import Error, context, freeglut
+from fixedgl import Error, context
 from fixedgl.freeglut.input import parse_script
 
 

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import fixedgl as F
-from fixedgl import context, current, freeglut
+from fixedgl import current, freeglut
 from tests.harness import assert_images_match
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
