@@ -587,7 +587,8 @@ __all__ = [
     "gluNurbsCurve", "gluNurbsSurface", "gluPwlCurve", "gluNurbsProperty",
     "gluGetNurbsProperty", "gluNurbsCallback", "gluNurbsCallbackData",
     "gluNurbsCallbackDataEXT", "gluLoadSamplingMatrices", "gluBuild2DMipmaps",
-    "gluBuild1DMipmaps", "gluBuild2DMipmapLevels", "gluScaleImage",
+    "gluBuild1DMipmaps", "gluBuild2DMipmapLevels", "gluScaleImage", "GLboolean", "GLdouble",
+    "GLenum", "GLfloat", "GLint", "GLsizei", "GLubyte", "GLvoid",
 ]
 # ---- end of generated region (names) ----
 
@@ -667,8 +668,7 @@ def gluScaleImage(format, wIn, hIn, typeIn, dataIn, wOut, hOut, typeOut, dataOut
         raise _errors.Error(f"gluScaleImage: {gluErrorString(code).decode()}")
     return bytes(out or b"")
 
-# ---- PyOpenGL's ctypes types, as OpenGL.GLU has them (pyopengl.py) ----
-from . import pyopengl as _pyopengl  # noqa: E402
-
-globals().update({n: getattr(_pyopengl, n) for n in _pyopengl.GLU_TYPES})
-__all__ += _pyopengl.GLU_TYPES
+# ---- PyOpenGL's ctypes types, as its GLU module has them (pyopengl.py)
+from .pyopengl import (  # noqa: E402,F401 (PyOpenGL's names, re-exported)
+    GLboolean, GLdouble, GLenum, GLfloat, GLint, GLsizei, GLubyte, GLvoid,
+)

@@ -1069,12 +1069,22 @@ __all__ = [
     "glutStopVideoResizing", "glutVideoResize", "glutVideoPan", "glutSpaceballMotionFunc",
     "glutSpaceballRotateFunc", "glutSpaceballButtonFunc", "glutButtonBoxFunc",
     "glutDialsFunc", "glutTabletMotionFunc", "glutTabletButtonFunc", "glutJoystickFunc",
-    "glutForceJoystickFunc", "glutGetProcAddress", "glutGetModeValues",
+    "glutForceJoystickFunc", "glutGetProcAddress", "glutGetModeValues", "GLfloat",
+    "GLdouble", "GLint", "GLuint", "GLbyte", "GLubyte", "GLshort", "GLushort", "GLulong",
+    "GLboolean", "GLenum", "GLbitfield", "GLsizei", "GLhandle", "GLhandleARB", "GLclampf",
+    "GLclampd", "GLclampx", "GLfixed", "GLhalfARB", "GLhalfNV", "GLint64", "GLint64EXT",
+    "GLintptr", "GLintptrARB", "GLvdpauSurfaceNV", "GLuint64", "GLuint64EXT", "GLsizeiptr",
+    "GLsizeiptrARB", "GLchar", "GLcharARB", "GLvoidp", "GLeglImageOES", "GLvoid",
+    "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3", "GLdouble_4",
+    "GLubyte_3",
 ]
 # ---- end of generated region (names) ----
 
-# ---- PyOpenGL's ctypes types, as OpenGL.GLUT has them (pyopengl.py) ----
-from . import pyopengl as _pyopengl  # noqa: E402
-
-globals().update({n: getattr(_pyopengl, n) for n in _pyopengl.TYPES})
-__all__ += _pyopengl.TYPES
+# ---- PyOpenGL's ctypes types, as its GLUT module has them (pyopengl.py)
+from .pyopengl import (  # noqa: E402,F401 (PyOpenGL's names, re-exported)
+    GLfloat, GLdouble, GLint, GLuint, GLbyte, GLubyte, GLshort, GLushort, GLulong, GLboolean,
+    GLenum, GLbitfield, GLsizei, GLhandle, GLhandleARB, GLclampf, GLclampd, GLclampx, GLfixed,
+    GLhalfARB, GLhalfNV, GLint64, GLint64EXT, GLintptr, GLintptrARB, GLvdpauSurfaceNV, GLuint64,
+    GLuint64EXT, GLsizeiptr, GLsizeiptrARB, GLchar, GLcharARB, GLvoidp, GLeglImageOES, GLvoid,
+    GLfloat_2, GLfloat_3, GLfloat_4, GLdouble_2, GLdouble_3, GLdouble_4, GLubyte_3,
+)

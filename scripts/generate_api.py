@@ -384,7 +384,7 @@ def render(text, name, lines):
     return f"{before}{head}\n{body}\n{foot}{after}"
 
 
-PUBLIC = {"GL.py": ("gl", "GL_", "GLError"), "GLU.py": ("glu", "GLU_"), "GLUT.py": ("glut", "GLUT_")}
+PUBLIC = {"GL.py": ("gl", "GL"), "GLU.py": ("glu", "GL"), "GLUT.py": ("glut", "GL")}   # GL*: types too
 
 
 def public_names(text, prefixes):
@@ -396,6 +396,8 @@ def public_names(text, prefixes):
         elif isinstance(node, ast.Assign):
             found = [n.id for t in node.targets for n in (t.elts if isinstance(t, ast.Tuple) else [t])
                      if isinstance(n, ast.Name)]
+        elif isinstance(node, ast.ImportFrom) and node.level == 1 and node.module == "pyopengl":
+            found = [a.asname or a.name for a in node.names]
         else:
             continue
         names += [n for n in found if n.startswith(prefixes) and n not in names]
