@@ -5,6 +5,10 @@ Mesa does. A method returns the GL error code it set, or None. A change that
 affects drawing flushes the recorded batch first, so each call behaves as if
 it ran in order.
 """
+from __future__ import annotations
+
+from typing import Optional
+
 import numpy as np
 
 from . import fastmat as _fm
@@ -142,26 +146,26 @@ class State:
 
     # ---- errors ---------------------------------------------------------
 
-    def fail(self, code):
+    def fail(self, code: int) -> int:
         if not self.error:
             self.error = code
         return code
 
-    def get_error(self):
+    def get_error(self) -> int:
         if self.rec.mode is not None:
             self.fail(E_OP)
             return 0
         e, self.error = self.error, 0
         return e
 
-    def inside_begin_end(self):
+    def inside_begin_end(self) -> bool:
         """True when called between glBegin and glEnd (and sets the error)."""
         if self.rec.mode is not None:
             self.fail(E_OP)
             return True
         return False
 
-    def changing(self, raster=False):
+    def changing(self, raster: bool = False) -> bool:
         """Call before a change that affects drawing; False inside glBegin/glEnd.
         raster: the change is to state the renderer sets on the GL (Renderer.apply)."""
         if self.rec.mode is not None:
@@ -173,7 +177,7 @@ class State:
             self.version += 1
         return True
 
-    def flush(self):
+    def flush(self) -> None:
         """Draw the recorded batch. A value that was no number raises once it is drawn
         (the batch is gone by then, so later frames are clean)."""
         if self.raster.cache is not None:      # glBitmaps not drawn yet draw first
@@ -198,12 +202,12 @@ class State:
     # ---- current attributes -----------------------------------------------
 
     @property
-    def color(self):
+    def color(self) -> tuple:
         """The current colour: the last glColor's (GL.py's glColor3f appends it itself)."""
         return _as_floats(self.rec.C[-1][1:])
 
     @property
-    def normal(self):
+    def normal(self) -> tuple:
         return _as_floats(self.rec.N[-1][1:])
 
     def _attrs_changed(self):
@@ -212,32 +216,32 @@ class State:
         self.rec.set_attrs((0.0,) * 11)
 
     @property
-    def tex(self):
+    def tex(self) -> tuple:
         """The current texture coordinates (GL.py's glTexCoord2f appends them itself)."""
         return _as_floats(self.rec.T[-1][1:])
 
-    def set_color(self, r, g, b, a):
+    def set_color(self, r: float, g: float, b: float, a: float) -> Optional[int]:
         self.rec.C.append((self.rec.count(), float(r), float(g), float(b), float(a)))
 
-    def set_normal(self, x, y, z):
+    def set_normal(self, x: float, y: float, z: float) -> Optional[int]:
         self.rec.N.append((self.rec.count(), float(x), float(y), float(z)))
 
-    def set_texcoord(self, s, t, r, q):
+    def set_texcoord(self, s: float, t: float, r: float, q: float) -> Optional[int]:
         self.rec.T.append((self.rec.count(), float(s), float(t), float(r), float(q)))
 
-    def begin_error(self, mode):
+    def begin_error(self, mode: int) -> int:
         """The error glBegin(mode) sets, or 0."""
         if self.rec.mode is not None or mode == PATCHES:    # PATCHES: Mesa has no tessellation program
             return E_OP
         return 0 if mode in CLASS else E_ENUM
 
-    def begin(self, mode):
+    def begin(self, mode: int) -> Optional[int]:
         e = self.begin_error(mode)
         if e:
             return self.fail(e)
         self.rec.begin(mode)
 
-    def end(self):
+    def end(self) -> Optional[int]:
         if self.rec.mode is None:
             return self.fail(E_OP)
         self.rec.end()
@@ -248,7 +252,7 @@ class State:
 
     # ---- enables ---------------------------------------------------------
 
-    def enable(self, cap, on):
+    def enable(self, cap: int, on: bool) -> Optional[int]:
         if cap in CLIENT_CAPS:      # Mesa's compatibility profile takes them as client state
             from .arrays import enable_client
             return enable_client(self, cap, on)
@@ -268,7 +272,7 @@ class State:
                 self.light.color_material_changed()
             self.caps[cap] = on
 
-    def is_enabled(self, cap):
+    def is_enabled(self, cap: int) -> bool:
         if cap in CLIENT_CAPS:
             from .arrays import is_client_enabled
             return False if self.inside_begin_end() else is_client_enabled(self, cap)
@@ -281,7 +285,7 @@ class State:
 
     # ---- matrices --------------------------------------------------------
 
-    def set_matrix_mode(self, mode):
+    def set_matrix_mode(self, mode: int) -> Optional[int]:
         if mode not in self.stacks:
             return self.fail(E_ENUM)
         if self.inside_begin_end():
@@ -297,13 +301,13 @@ class State:
             return E_OP
         self.stack.items[-1] = t
 
-    def load_identity(self):
+    def load_identity(self) -> Optional[int]:
         return self._set_top(_fm.IDENTITY)
 
-    def load_matrix(self, m):
+    def load_matrix(self, m: np.ndarray) -> Optional[int]:
         return self._set_top(_fm.from_array(np.asarray(m, dtype=np.float32)))
 
-    def mult_matrix(self, m, general=True):
+    def mult_matrix(self, m: np.ndarray, general: bool = True) -> Optional[int]:
         """glMultMatrix: Mesa flags the product general and takes matmul4, whose bottom
         row turns NaN when m holds a NaN or infinity; glOrtho and glFrustum (general
         False) take matmul34 where both matrices are affine."""
@@ -312,13 +316,13 @@ class State:
             return self._set_top(mul(self.stack.items[-1], m))
         return self._set_top(mul(self.stack.items[-1], _fm.from_array(np.asarray(m, dtype=np.float32))))
 
-    def translate(self, x, y, z):
+    def translate(self, x: float, y: float, z: float) -> Optional[int]:
         return self._set_top(_fm.translated(self.stack.items[-1], x, y, z))
 
-    def scale(self, x, y, z):
+    def scale(self, x: float, y: float, z: float) -> Optional[int]:
         return self._set_top(_fm.scaled(self.stack.items[-1], x, y, z))
 
-    def rotate(self, angle, x, y, z):
+    def rotate(self, angle: float, x: float, y: float, z: float) -> Optional[int]:
         if self.inside_begin_end():
             return E_OP
         t = self.stack.items[-1]
@@ -326,7 +330,7 @@ class State:
         if r is not t:
             return self._set_top(r)
 
-    def frustum(self, l, r, b, t, n, f):
+    def frustum(self, l: float, r: float, b: float, t: float, n: float, f: float) -> Optional[int]:
         if self.inside_begin_end():
             return E_OP
         l, r, b, t, n, f = (np.float32(v) for v in (l, r, b, t, n, f))   # Mesa checks floats
@@ -334,7 +338,7 @@ class State:
             return self.fail(E_VALUE)
         return self.mult_matrix(mx.frustum(l, r, b, t, n, f), general=False)
 
-    def ortho(self, l, r, b, t, n, f):
+    def ortho(self, l: float, r: float, b: float, t: float, n: float, f: float) -> Optional[int]:
         if self.inside_begin_end():
             return E_OP
         l, r, b, t, n, f = (np.float32(v) for v in (l, r, b, t, n, f))
@@ -342,13 +346,13 @@ class State:
             return self.fail(E_VALUE)
         return self.mult_matrix(mx.ortho(l, r, b, t, n, f), general=False)
 
-    def push_matrix(self):
+    def push_matrix(self) -> Optional[int]:
         if self.inside_begin_end():
             return E_OP
         if not self.stack.push():
             return self.fail(E_OVER)
 
-    def pop_matrix(self):
+    def pop_matrix(self) -> Optional[int]:
         if self.inside_begin_end():
             return E_OP
         if len(self.stack.items) <= 1:
@@ -360,11 +364,11 @@ class State:
         self.stack.pop()
 
     @property
-    def modelview(self):
+    def modelview(self) -> np.ndarray:
         return self.stacks[MODELVIEW].top
 
     @property
-    def projection(self):
+    def projection(self) -> np.ndarray:
         return self.stacks[PROJECTION].top
 
     # ---- raster state ------------------------------------------------------
@@ -377,22 +381,22 @@ class State:
         elif self.inside_begin_end():
             return E_OP
 
-    def set_shade_model(self, mode):
+    def set_shade_model(self, mode: int) -> Optional[int]:
         if mode not in (GL["GL_FLAT"], GL["GL_SMOOTH"]):
             return self.fail(E_ENUM)
         return self._set("shade_model", mode)
 
-    def set_point_size(self, size):
+    def set_point_size(self, size: float) -> Optional[int]:
         if size <= 0:       # NaN passes, as in Mesa
             return self.fail(E_VALUE)
         return self._set("point_size", float(size))
 
-    def set_line_width(self, width):
+    def set_line_width(self, width: float) -> Optional[int]:
         if width <= 0:
             return self.fail(E_VALUE)
         return self._set("line_width", float(width))
 
-    def set_polygon_mode(self, face, mode):
+    def set_polygon_mode(self, face: int, mode: int) -> Optional[int]:
         if face not in FACES or mode not in POLY_MODES:
             return self.fail(E_ENUM)
         pm = list(self.polygon_mode)
@@ -402,44 +406,44 @@ class State:
             pm[1] = mode
         return self._set("polygon_mode", pm)
 
-    def set_cull_face(self, face):
+    def set_cull_face(self, face: int) -> Optional[int]:
         if face not in FACES:
             return self.fail(E_ENUM)
         return self._set("cull_face", face)
 
-    def set_front_face(self, mode):
+    def set_front_face(self, mode: int) -> Optional[int]:
         if mode not in (GL["GL_CW"], GL["GL_CCW"]):
             return self.fail(E_ENUM)
         return self._set("front_face", mode)
 
-    def set_depth_func(self, func):
+    def set_depth_func(self, func: int) -> Optional[int]:
         if func not in DEPTH_FUNCS:
             return self.fail(E_ENUM)
         return self._set("depth_func", func)
 
-    def set_depth_mask(self, flag):
+    def set_depth_mask(self, flag: bool) -> Optional[int]:
         return self._set("depth_mask", int(flag) & 0xFF)    # a GLboolean, kept as given
 
-    def set_color_mask(self, r, g, b, a):
+    def set_color_mask(self, r: bool, g: bool, b: bool, a: bool) -> Optional[int]:
         return self._set("color_mask", (bool(r), bool(g), bool(b), bool(a)))
 
-    def set_clear_color(self, r, g, b, a):
+    def set_clear_color(self, r: float, g: float, b: float, a: float) -> Optional[int]:
         return self._set("clear_color", tuple(clamp01(v) for v in (r, g, b, a)))
 
-    def set_clear_depth(self, d):
+    def set_clear_depth(self, d: float) -> Optional[int]:
         return self._set("clear_depth", clamp01(d))
 
-    def set_clear_stencil(self, s):
+    def set_clear_stencil(self, s: int) -> Optional[int]:
         return self._set("clear_stencil", int(s))
 
-    def set_viewport(self, x, y, w, h):
+    def set_viewport(self, x: int, y: int, w: int, h: int) -> Optional[int]:
         if w < 0 or h < 0:
             return self.fail(E_VALUE)
         # Mesa clamps to GL_MAX_VIEWPORT_DIMS and llvmpipe's viewport bounds
         x, y = (min(max(int(v), -2 * MAX_VIEWPORT), 2 * MAX_VIEWPORT - 1) for v in (x, y))
         return self._set("viewport", (x, y, min(int(w), MAX_VIEWPORT), min(int(h), MAX_VIEWPORT)))
 
-    def set_scissor(self, x, y, w, h):
+    def set_scissor(self, x: int, y: int, w: int, h: int) -> Optional[int]:
         if w < 0 or h < 0:
             return self.fail(E_VALUE)
         box = (int(x), int(y), int(w), int(h))
@@ -447,14 +451,14 @@ class State:
             rp.flush_bitmaps(self)
         return self._set("scissor", box)
 
-    def set_hint(self, target, mode):
+    def set_hint(self, target: int, mode: int) -> Optional[int]:
         if target not in self.hints or mode not in HINT_MODES:
             return self.fail(E_ENUM)
         if self.inside_begin_end():
             return E_OP
         self.hints[target] = mode       # hints change no pixels in llvmpipe
 
-    def set_edge_flag(self, flag):
+    def set_edge_flag(self, flag: bool) -> Optional[int]:
         """glEdgeFlag: a per-vertex stream of the recorder, as colour (allowed between glBegin
         and glEnd); GL_LINE / GL_POINT polygons draw only the edges whose flag is set."""
         flag = bool(flag)
@@ -462,7 +466,7 @@ class State:
             self.rec.E.append((self.rec.count(), 1.0 if flag else 0.0))
             self.edge_flag = flag
 
-    def set_draw_buffer(self, which, read=False):
+    def set_draw_buffer(self, which: int, read: bool = False) -> Optional[int]:
         """glDrawBuffer / glReadBuffer on the window: one colour buffer holds front and back."""
         if which not in (READ_BUFFERS if read else DRAW_BUFFERS):
             return self.fail(E_ENUM if which not in ALL_BUFFERS else E_OP)
@@ -479,25 +483,26 @@ class State:
 
     # ---- the raster position and pixel rectangles (rasterpos.py) ---------------
 
-    def raster_pos(self, x, y, z, w):
+    def raster_pos(self, x: float, y: float, z: float, w: float) -> Optional[int]:
         return rp.raster_pos(self, x, y, z, w)
 
-    def window_pos(self, x, y, z):
+    def window_pos(self, x: float, y: float, z: float) -> Optional[int]:
         return rp.window_pos(self, x, y, z)
 
-    def bitmap(self, width, height, xorig, yorig, xmove, ymove, data):
+    def bitmap(self, width: int, height: int, xorig: float, yorig: float, xmove: float, ymove: float,
+               data) -> Optional[int]:
         return rp.bitmap(self, width, height, xorig, yorig, xmove, ymove, data)
 
-    def draw_pixels(self, width, height, format, type, data):
+    def draw_pixels(self, width: int, height: int, format: int, type: int, data) -> Optional[int]:
         return rp.draw_pixels(self, width, height, format, type, data)
 
-    def copy_pixels(self, x, y, width, height, type):
+    def copy_pixels(self, x: int, y: int, width: int, height: int, type: int) -> Optional[int]:
         return rp.copy_pixels(self, x, y, width, height, type)
 
-    def set_pixel_zoom(self, zx, zy):
+    def set_pixel_zoom(self, zx: float, zy: float) -> Optional[int]:
         return rp.pixel_zoom(self, zx, zy)
 
-    def set_provoking_vertex(self, mode):
+    def set_provoking_vertex(self, mode: int) -> Optional[int]:
         """glProvokingVertex (GL_ARB/EXT_provoking_vertex). The first-vertex convention is
         drawn for smooth shading (where it changes no pixel); flat-shaded primitives under
         it raise fixedgl.NotSupported when drawn (Renderer.draw)."""
@@ -507,21 +512,21 @@ class State:
 
     # ---- saved state (attrib.py) -----------------------------------------------
 
-    def push_attrib(self, mask):
+    def push_attrib(self, mask: int) -> Optional[int]:
         return attrib.push_attrib(self, mask)
 
-    def pop_attrib(self):
+    def pop_attrib(self) -> Optional[int]:
         return attrib.pop_attrib(self)
 
-    def client_push_attrib(self, mask):      # client_*: run at once even in a display list
+    def client_push_attrib(self, mask: int) -> Optional[int]:      # client_*: run at once even in a display list
         return attrib.push_client_attrib(self, mask)
 
-    def client_pop_attrib(self):
+    def client_pop_attrib(self) -> Optional[int]:
         return attrib.pop_client_attrib(self)
 
     # ---- framebuffer --------------------------------------------------------
 
-    def clear(self, mask):
+    def clear(self, mask: int) -> Optional[int]:
         if mask & ~CLEAR_BITS:
             return self.fail(E_VALUE)
         if not self.changing():
@@ -530,7 +535,7 @@ class State:
         if self.renderer is not None and self.selection.mode == sl.RENDER:
             self.renderer.clear(self, mask)
 
-    def draw_mesh(self, key, build):
+    def draw_mesh(self, key, build) -> Optional[int]:
         """Draw a cached mesh (GLUT shapes, GLU quadrics) with the current state."""
         if self.inside_begin_end():
             return E_OP
@@ -541,14 +546,14 @@ class State:
         elif self.renderer is not None:
             self.renderer.draw_mesh(self, key, build)
 
-    def finish(self):
+    def finish(self) -> Optional[int]:
         if self.inside_begin_end():
             return E_OP
         self.flush()
 
     # ---- queries --------------------------------------------------------------
 
-    def get(self, pname):
+    def get(self, pname: int) -> Optional[tuple]:
         """The value of a state variable as a flat tuple of floats, or None for a bad pname.
 
         Between glBegin and glEnd: zeros of the value's size (Mesa writes nothing)."""
