@@ -509,12 +509,20 @@ class Textures:
             attr, val = "generate_mipmap", bool(v)
         else:
             return s.fail(E_ENUM)
-        if getattr(tex, attr) == val:
+        return self._store(tex, attr, val, dirty=True)
+
+    def _store(self, obj, attr, val, dirty=False):
+        """Set obj.attr (a texture's parameter, a unit's env) as GL does: nothing when it is
+        the value already (GL_INVALID_OPERATION still inside glBegin/glEnd); else flush,
+        store and bump `serial` (dirty: the GL texture's parameters are to be sent)."""
+        s = self.state
+        if getattr(obj, attr) == val:
             return s.inside_begin_end() and E_OP or None
         if not s.changing():
             return E_OP
-        setattr(tex, attr, val)
-        tex.dirty = True
+        setattr(obj, attr, val)
+        if dirty:
+            obj.dirty = True
         self.serial += 1
 
     def get_parameter(self, target, pname):
@@ -612,12 +620,7 @@ class Textures:
             attr, val = "env_color", _clamp4(values[:4])
         else:
             return s.fail(E_ENUM)
-        if getattr(u, attr) == val:
-            return s.inside_begin_end() and E_OP or None
-        if not s.changing():
-            return E_OP
-        setattr(u, attr, val)
-        self.serial += 1
+        return self._store(u, attr, val)
 
     def get_env(self, target, pname):
         s = self.state

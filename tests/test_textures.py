@@ -1,12 +1,12 @@
 """Textures against Mesa: objects and uploads, parameters, filters, wraps, the texture
 environment for every base format, texgen, the texture matrix, lighting with
 textures, queries and errors."""
-import math
 
 import numpy as np
 import pytest
 
 from tests.harness import compare, perspective_view
+from tests.test_lighting import sphere
 
 ENV_MODES = ("GL_REPLACE", "GL_MODULATE", "GL_DECAL", "GL_BLEND", "GL_ADD")
 FORMATS = {  # internal format: (client format, components)
@@ -201,20 +201,6 @@ def test_clamp_with_mipmaps(reference):
 
 # ---- texgen and the texture matrix ---------------------------------------------------------
 
-def ball(gl, r=1.0, slices=24, stacks=16):
-    for j in range(stacks):
-        t0 = math.pi * j / stacks - math.pi / 2
-        t1 = math.pi * (j + 1) / stacks - math.pi / 2
-        gl.glBegin(gl.GL_QUAD_STRIP)
-        for i in range(slices + 1):
-            p = 2 * math.pi * i / slices
-            for t in (t1, t0):
-                x, y, z = math.cos(t) * math.cos(p), math.sin(t), math.cos(t) * math.sin(p)
-                gl.glNormal3f(x, y, z)
-                gl.glVertex3f(r * x, r * y, r * z)
-        gl.glEnd()
-
-
 def texgen_scene(gl, mode):
     perspective_view(gl, (0.5, 1.0, 3.5), 50.0, 20.0, (0.1, 0.2, 0.3))
     make_texture(gl, 8, 8, "GL_RGB", "GL_RGB", 3, filt="GL_LINEAR")
@@ -232,7 +218,7 @@ def texgen_scene(gl, mode):
     gl.glEnable(gl.GL_TEXTURE_2D)
     gl.glColor3f(1.0, 1.0, 1.0)
     gl.glRotatef(20.0, 1.0, 0.0, 0.0)
-    ball(gl)
+    sphere(gl)
     gl.glGetTexGenfv(gl.GL_S, gl.GL_EYE_PLANE)
     gl.glGetTexGenfv(gl.GL_T, gl.GL_OBJECT_PLANE)
     gl.glGetTexGeniv(gl.GL_S, gl.GL_TEXTURE_GEN_MODE)
