@@ -67,11 +67,3 @@ GLvoid = None
 GLfloat_2, GLfloat_3, GLfloat_4 = GLfloat * 2, GLfloat * 3, GLfloat * 4
 GLdouble_2, GLdouble_3, GLdouble_4 = GLdouble * 2, GLdouble * 3, GLdouble * 4
 GLubyte_3 = GLubyte * 3
-
-TYPES = ["GLfloat", "GLdouble", "GLint", "GLuint", "GLbyte", "GLubyte", "GLshort", "GLushort",
-         "GLulong", "GLboolean", "GLenum", "GLbitfield", "GLsizei", "GLhandle", "GLhandleARB",
-         "GLclampf", "GLclampd", "GLclampx", "GLfixed", "GLhalfARB", "GLhalfNV", "GLint64",
-         "GLint64EXT", "GLintptr", "GLintptrARB", "GLvdpauSurfaceNV", "GLuint64", "GLuint64EXT",
-         "GLsizeiptr", "GLsizeiptrARB", "GLchar", "GLcharARB", "GLvoidp", "GLeglImageOES", "GLvoid",
-         "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3", "GLdouble_4", "GLubyte_3"]
-GLU_TYPES = ["GLboolean", "GLdouble", "GLenum", "GLfloat", "GLint", "GLsizei", "GLubyte", "GLvoid"]
