@@ -10,3 +10,4 @@ from .GL import *  # noqa: E402,F401,F403
 from .GLU import *  # noqa: E402,F401,F403
 from .GLUT import *  # noqa: E402,F401,F403
 from .freeglut.frames import show as show  # noqa: E402
+from .options import hint as hint  # noqa: E402
