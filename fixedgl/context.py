@@ -37,6 +37,7 @@ class Context:
         self.double = double
         self.width = self.height = 0
         self.fbo = None
+        self.tiles = None           # [(x, y, w, h) as stored] of a framebuffer over the GL's limit
         self.state = self._new_state(width, height)
         self.state.renderer = Renderer(mgl, self.gl)
         self.resize(width, height)
@@ -83,18 +84,28 @@ class Context:
         width, height = max(int(width), 1), max(int(height), 1)
         if (width, height) == (self.width, self.height):
             return
-        m = self.mgl
-        limit = m.info.get("GL_MAX_RENDERBUFFER_SIZE", 16384)
-        if width > limit or height > limit:     # Mesa's EGL pbuffer takes it, clamping the viewport
-            raise Error(f"a {width} x {height} framebuffer is larger than the driver's "
-                        f"GL_MAX_RENDERBUFFER_SIZE of {limit}: fixedgl draws into renderbuffers, so "
-                        f"each side must be at most {limit} pixels")
+        limit = self.mgl.info.get("GL_MAX_RENDERBUFFER_SIZE", 16384)
+        big = width > limit or height > limit
+        if big and self.samples:
+            raise Error(f"a multisampled {width} x {height} framebuffer is larger than the driver's "
+                        f"GL_MAX_RENDERBUFFER_SIZE of {limit}: fixedgl draws larger ones in tiles, "
+                        "single-sampled only")
         self._release_buffers()
-        self.fbo, self._color, self._depth, self._stencil_rb = self._buffers(width, height, self.samples)
+        self.tiles = None
+        if big:     # Mesa's EGL pbuffer takes it (the viewport clamped): tiles of at most limit
+            self.tiles = [(ox, oy, min(limit, width - ox), min(limit, height - oy))
+                          for oy in range(0, height, limit) for ox in range(0, width, limit)]
+            self._tile_sets = [self._buffers(w, h, 0) for _, _, w, h in self.tiles]
+            self.fbo, self._color, self._depth, self._stencil_rb = self._tile_sets[0]
+        else:
+            self.fbo, self._color, self._depth, self._stencil_rb = self._buffers(width, height, self.samples)
         if self.samples:        # the single-sampled copy reads and blits come from
             self._resolve = self._buffers(width, height, 0)
         self.width, self.height = width, height
-        self.state.renderer.height = height
+        r = self.state.renderer
+        r.height = height
+        r.tiles = None if not big else [(b[0].glo, ox, oy, w, h)
+                                        for (ox, oy, w, h), b in zip(self.tiles, self._tile_sets)]
         self.rebind()
 
     def _buffers(self, width, height, samples):
@@ -114,7 +125,7 @@ class Context:
     def _release_buffers(self):
         if self.fbo is None:
             return
-        sets = [(self.fbo, self._color, self._depth, self._stencil_rb)]
+        sets = self._tile_sets if self.tiles else [(self.fbo, self._color, self._depth, self._stencil_rb)]
         if self.samples:
             sets.append(self._resolve)
         for fbo, color, depth, stencil in sets:
@@ -156,23 +167,46 @@ class Context:
         """RGBA pixels of the window rectangle, bottom row first as glReadPixels gives them."""
         self.state.flush()
         rect = self.state.renderer.flipped((x, y, w, h))
-        data = self.resolved().read(viewport=rect, components=4, alignment=1)
-        if self.samples:
-            self.rebind()
-        px = np.frombuffer(data, dtype=np.uint8).reshape(h, w, 4)
+        if self.tiles:
+            px = self._read_tiles(rect, np.zeros((h, w, 4), np.uint8),
+                                  lambda r: np.frombuffer(self.fbo.read(viewport=r, components=4, alignment=1),
+                                                          np.uint8).reshape(r[3], r[2], 4))
+        else:
+            data = self.resolved().read(viewport=rect, components=4, alignment=1)
+            if self.samples:
+                self.rebind()
+            px = np.frombuffer(data, dtype=np.uint8).reshape(h, w, 4)
         return px[::-1] if self.top_first else px
 
     def read_raw(self, x, y, w, h, fmt, typ, dtype):
         """One component (depth or stencil) of the window rectangle, converted by the GL
         to `typ`, bottom row first: (h, w) of dtype."""
         self.state.flush()
-        out = np.zeros((h, w), dtype)
-        self.gl.BindFramebuffer(GL["GL_READ_FRAMEBUFFER"], self._read_name(fmt))
         self.gl.PixelStorei(GL["GL_PACK_ALIGNMENT"], 1)
-        rx, ry, _, _ = self.state.renderer.flipped((x, y, w, h))
-        self.gl.ReadPixels(rx, ry, w, h, fmt, typ, out.ctypes.data)
+        rect = self.state.renderer.flipped((x, y, w, h))
+
+        def read(r):
+            out = np.zeros((r[3], r[2]), dtype)
+            self.gl.BindFramebuffer(GL["GL_READ_FRAMEBUFFER"], self._read_name(fmt))
+            self.gl.ReadPixels(*r, fmt, typ, out.ctypes.data)
+            return out
+        out = self._read_tiles(rect, np.zeros((h, w), dtype), read) if self.tiles else read(rect)
         self.rebind()
         return out[::-1] if self.top_first else out
+
+    def _read_tiles(self, rect, out, read):
+        """Fill out (rows as stored) with the rectangle (as stored) read from each tile it
+        meets: read((x, y, w, h) of the tile, the tile's framebuffer bound as self.fbo)."""
+        x, y, w, h = rect
+        first = self.fbo
+        for (ox, oy, tw, th), tile in zip(self.tiles, self._tile_sets):
+            x0, y0 = max(x, ox), max(y, oy)
+            x1, y1 = min(x + w, ox + tw), min(y + h, oy + th)
+            if x1 > x0 and y1 > y0:
+                self.fbo = tile[0]
+                out[y0 - y:y1 - y, x0 - x:x1 - x] = read((x0 - ox, y0 - oy, x1 - x0, y1 - y0))
+        self.fbo = first
+        return out
 
     def _read_name(self, fmt):
         if self.samples:

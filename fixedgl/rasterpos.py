@@ -630,7 +630,16 @@ class PixelRects:
             gl.Disable(GL["GL_CLIP_PLANE0"] + i)
         gl.DepthRange(0.0, 1.0)
         try:
-            vao.render(GL["GL_TRIANGLE_FAN"])
+            if ren.tiles is not None:       # the quad in each tile's own window
+                def tile(t):
+                    ox, oy, tw, th = t
+                    wy = H - oy - th if ren.top_first else oy
+                    vbo.write(quad(x - ox, y - wy, w, h, zoom, z, tw, th, inverted).tobytes())
+                    gl.Viewport(0, 0, tw, th)
+                    vao.render(GL["GL_TRIANGLE_FAN"])
+                ren.in_tiles(tile, everywhere=True)
+            else:
+                vao.render(GL["GL_TRIANGLE_FAN"])
             ren.draws += 1
         finally:
             for o in objs:

@@ -85,6 +85,7 @@ def raster_size(v, rounded=True):
     return float(max(1, math.ceil(v - 0.5))) if rounded else v
 
 
+TILE_REACH = 256        # pixels: how far beyond its viewport a draw can reach (wide lines)
 MESH_CACHE = 512                # shapes kept in GPU buffers
 _ATTRS = (("a_pos", 16), ("a_color", 16), ("a_normal", 12), ("a_tex", 16))
 _COLUMNS = {"a_color": slice(0, 4), "a_normal": slice(4, 7), "a_tex": slice(7, 11)}   # of batch's attributes
@@ -230,6 +231,7 @@ class Renderer:
         # (glClipControl(GL_UPPER_LEFT)), as Mesa stores a window: the rasterizer
         # then breaks ties on edges exactly as it does for a window.
         self.top_first = gl.ClipControl is not None
+        self.tiles = None         # [(framebuffer name, x, y, w, h as stored)]: see in_tiles
         self.draws = 0            # draw calls issued (tests and benchmarks read it)
         self.meshes = OrderedDict()   # cached Geometry of shapes, by the caller's key, LRU
         self.last_batch = None        # (Recorder.snapshot(), Geometry) of the last big batch
@@ -246,8 +248,9 @@ class Renderer:
         gl, c = self.gl, state.caps
         if self.top_first:
             gl.ClipControl(GL["GL_UPPER_LEFT"], GL["GL_NEGATIVE_ONE_TO_ONE"])
-        gl.Viewport(*self.flipped(state.viewport))
-        gl.Scissor(*self.flipped(state.scissor))
+        self._viewport, self._scissor = self.flipped(state.viewport), self.flipped(state.scissor)
+        gl.Viewport(*self._viewport)
+        gl.Scissor(*self._scissor)
         self._cap(GL["GL_SCISSOR_TEST"], c[GL["GL_SCISSOR_TEST"]])
         self._cap(GL["GL_DEPTH_TEST"], c[GL["GL_DEPTH_TEST"]])
         gl.DepthFunc(state.depth_func)
@@ -261,6 +264,26 @@ class Renderer:
         gl.PointSize(raster_size(state.point_size))
         state.frag.apply(gl, c)
         self.applied = state.version
+
+    def in_tiles(self, run, viewport=None, everywhere=False):
+        """run(tile) in each tile of a framebuffer larger than the GL's renderbuffers (as Mesa's
+        EGL pbuffer can be) that the draw can reach: the viewport (as stored; default the
+        state's) grown by TILE_REACH, or everywhere (a clear); viewport and scissor moved
+        to the tile. Tile offsets are multiples of 16384, so polygon stipple is unchanged."""
+        gl = self.gl
+        vx, vy, vw, vh = viewport or self._viewport
+        sx, sy, sw, sh = self._scissor
+        m = TILE_REACH
+        for glo, ox, oy, tw, th in self.tiles:
+            if not everywhere and (vx - m >= ox + tw or vx + vw + m <= ox or vy - m >= oy + th or vy + vh + m <= oy):
+                continue
+            gl.BindFramebuffer(GL["GL_FRAMEBUFFER"], glo)
+            gl.Viewport(vx - ox, vy - oy, vw, vh)
+            gl.Scissor(sx - ox, sy - oy, sw, sh)
+            run((ox, oy, tw, th))
+        gl.BindFramebuffer(GL["GL_FRAMEBUFFER"], self.tiles[0][0])
+        gl.Viewport(*self._viewport)
+        gl.Scissor(*self._scissor)
 
     def flipped(self, rect):
         """A window rectangle (x, y from the bottom, w, h) as stored in the framebuffer."""
@@ -276,7 +299,10 @@ class Renderer:
         gl.ClearColor(*state.clear_color)
         gl.ClearDepth(state.clear_depth)
         gl.ClearStencil(state.clear_stencil)
-        gl.Clear(mask)
+        if self.tiles is not None:
+            self.in_tiles(lambda _: gl.Clear(mask), everywhere=True)
+        else:
+            gl.Clear(mask)
 
     # -- drawing -------------------------------------------------------------
 
@@ -453,7 +479,9 @@ class Renderer:
                 geo.vaos[(key, slot)] = vao
         if "u_back" in prog:
             prog["u_back"].value = back
-        if key.points:      # the viewport grown by POINT_MARGIN (see ff.vert), then back
+        if self.tiles is not None:
+            self.in_tiles(lambda _: vao.render(self._MODES[cls]), self._viewports[0] if key.points else None)
+        elif key.points:    # the viewport grown by POINT_MARGIN (see ff.vert), then back
             self.gl.Viewport(*self._viewports[0])
             vao.render(self._MODES[cls])
             self.gl.Viewport(*self._viewports[1])
@@ -607,9 +635,13 @@ class Renderer:
         gl.Disable(GL["GL_CULL_FACE"])
         gl.Disable(GL["GL_POLYGON_OFFSET_FILL"])
         try:
-            if key is not None and key.points:      # the viewport grown by POINT_MARGIN, then back
-                gl.Viewport(*self._viewports[0])
-            vao.render(self._MODES[cls])
+            points = key is not None and key.points
+            if self.tiles is not None:
+                self.in_tiles(lambda _: vao.render(self._MODES[cls]), self._viewports[0] if points else None)
+            else:
+                if points:      # the viewport grown by POINT_MARGIN, then back
+                    gl.Viewport(*self._viewports[0])
+                vao.render(self._MODES[cls])
             self.draws += 1
         finally:
             if key is not None and key.points:

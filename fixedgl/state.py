@@ -133,7 +133,7 @@ class State:
         self.clear_color = (0.0, 0.0, 0.0, 0.0)
         self.clear_depth = 1.0
         self.clear_stencil = 0
-        self.viewport = (0, 0, width, height)
+        self.viewport = (0, 0, min(width, MAX_VIEWPORT), min(height, MAX_VIEWPORT))
         self.scissor = (0, 0, width, height)
         self.version = 0                # bumped by each change to the raster state
         self.bits = {"depth": 24, "stencil": 0, "double": False}   # the framebuffer's, set by the context

@@ -168,9 +168,12 @@ def draw(renderer, state):
             ibo = ctx.buffer(np.ascontiguousarray(idx, np.uint32).tobytes())
             vao = ctx.vertex_array(prog, [(vbo, fmt, *names)], index_buffer=ibo, index_element_size=4)
             try:
-                if points:
-                    mg = POINT_MARGIN
-                    x, y, w, h = state.viewport
+                mg = POINT_MARGIN
+                x, y, w, h = state.viewport
+                if renderer.tiles is not None:
+                    renderer.in_tiles(lambda _: vao.render(_MODES[cls]),
+                                      renderer.flipped((x - mg, y - mg, w + 2 * mg, h + 2 * mg)) if points else None)
+                elif points:
                     renderer.gl.Viewport(*renderer.flipped((x - mg, y - mg, w + 2 * mg, h + 2 * mg)))
                     vao.render(_MODES[cls])
                     renderer.gl.Viewport(*renderer.flipped(state.viewport))

@@ -67,8 +67,9 @@ def screen():
     return (mode.size.width, mode.size.height), tuple(glfw.get_monitor_physical_size(mon))
 
 
-# Context hints tried in order: macOS needs forward-compatible core.
-_CONTEXTS = [("3.3 core, forward-compatible", True), ("3.3 core", False)]
+# Context hints tried in order: a forward-compatible context refuses wide lines
+# (glLineWidth > 1 is INVALID_VALUE there); macOS needs one.
+_CONTEXTS = [("3.3 core", False), ("3.3 core, forward-compatible", True)]
 
 
 def _open(title, x, y, width, height):
@@ -160,7 +161,13 @@ class WindowContext(Context):
         gl.BindFramebuffer(GL_READ_FRAMEBUFFER, source.glo)
         gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0)
         top, bottom = (fh, 0) if self.top_first else (0, fh)
-        self._blit(0, 0, self.width, self.height, 0, top, fw, bottom, GL_COLOR_BUFFER_BIT, GL_NEAREST)
+        if self.tiles:      # larger than the GL's renderbuffers: tile by tile, unscaled
+            for (x, y, w, h), tile in zip(self.tiles, self._tile_sets):
+                gl.BindFramebuffer(GL_READ_FRAMEBUFFER, tile[0].glo)
+                y0, y1 = (fh - y, fh - y - h) if self.top_first else (y, y + h)
+                self._blit(0, 0, w, h, x, y0, x + w, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST)
+        else:
+            self._blit(0, 0, self.width, self.height, 0, top, fw, bottom, GL_COLOR_BUFFER_BIT, GL_NEAREST)
         self._draw_overlay()
         self.rebind()
 

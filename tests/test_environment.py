@@ -58,13 +58,11 @@ def test_init_window_size_zero_or_negative_is_freeglut_default():
     assert ours == freeglut_sizes()
 
 
-def test_framebuffer_beyond_max_renderbuffer_size_names_the_limit():
-    """Mesa's EGL pbuffer of 20000 x 100 works with its viewport clamped to 16384; fixedgl
-    draws into renderbuffers and refuses it with the limit named (README: differences)."""
-    with pytest.raises(Error, match="GL_MAX_RENDERBUFFER_SIZE of 16384"):
-        context.create_headless(20000, 100)
-    c = context.create_headless(16, 16)
-    with pytest.raises(Error, match="20000 x 10 framebuffer"):
+def test_multisampled_framebuffer_beyond_max_renderbuffer_size_names_the_limit():
+    """Framebuffers over GL_MAX_RENDERBUFFER_SIZE are drawn in tiles (test_big_framebuffer.py),
+    single-sampled only: a multisampled one is refused with the limit named."""
+    c = context.create_headless(16, 16, samples=4)
+    with pytest.raises(Error, match="multisampled 20000 x 10 framebuffer .* GL_MAX_RENDERBUFFER_SIZE of 16384"):
         c.reset(20000, 10)
     assert (c.width, c.height) == (16, 16)      # the old framebuffer is kept
     F.glClearColor(1, 0, 0, 1)
@@ -73,11 +71,15 @@ def test_framebuffer_beyond_max_renderbuffer_size_names_the_limit():
     c.release()
 
 
-def test_glut_window_beyond_the_limit_names_it():
+def test_glut_window_beyond_the_limit():
     F.glutInit()
     F.glutInitWindowSize(20000, 100)
-    with pytest.raises(Error, match="GL_MAX_RENDERBUFFER_SIZE"):
-        F.glutCreateWindow("big")
+    F.glutCreateWindow("big")
+    assert (F.glutGet(F.GLUT_WINDOW_WIDTH), F.glutGet(F.GLUT_WINDOW_HEIGHT)) == (20000, 100)
+    assert F.glGetIntegerv(F.GL_VIEWPORT).tolist() == [0, 0, 16384, 100]
+    F.glClearColor(0, 1, 0, 1)
+    F.glClear(F.GL_COLOR_BUFFER_BIT)
+    assert F.glReadPixels(19999, 99, 1, 1, F.GL_RGB, F.GL_UNSIGNED_BYTE) == b"\x00\xff\x00"
 
 
 @pytest.mark.parametrize("kind", ["under a file", "unknown extension", "a folder", "read-only folder"])

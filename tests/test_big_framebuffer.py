@@ -1,0 +1,154 @@
+"""Framebuffers larger than GL_MAX_RENDERBUFFER_SIZE (16384 on llvmpipe), against Mesa's
+EGL pbuffer of the same size: the viewport clamped to 16384, clears, draws through an
+offset viewport, pixel rectangles and reads over the whole width (fixedgl draws them
+in tiles of at most 16384)."""
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from tests.harness import assert_images_match, compare, run_fixedgl
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+WIDE = (20000, 100)
+TALL = (48, 17000)
+
+
+def limits(gl):
+    gl.glGetIntegerv(gl.GL_VIEWPORT)
+    gl.glGetIntegerv(gl.GL_SCISSOR_BOX)
+    gl.glGetIntegerv(gl.GL_MAX_VIEWPORT_DIMS)
+    gl.glViewport(0, 0, 30000, 30000)
+    gl.glGetIntegerv(gl.GL_VIEWPORT)
+    gl.glClearColor(1.0, 0.0, 0.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+
+
+def across_the_seam(gl):
+    """Depth-tested triangles, wide lines and points through a viewport that straddles
+    x = 16384, a scissored clear beyond it."""
+    gl.glClearColor(0.1, 0.2, 0.3, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glViewport(10000, -20, 9000, 140)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(1.0, 0.5, 0.0)
+    gl.glVertex3f(-0.9, -0.8, 0.5)
+    gl.glVertex3f(0.95, -0.2, -0.5)
+    gl.glVertex3f(0.1, 0.9, 0.0)
+    gl.glColor3f(0.0, 0.8, 0.4)
+    gl.glVertex3f(0.0, -0.9, -0.2)
+    gl.glVertex3f(0.9, 0.9, 0.3)
+    gl.glVertex3f(0.3, 0.8, -0.9)
+    gl.glEnd()
+    gl.glLineWidth(5.0)
+    gl.glBegin(gl.GL_LINES)
+    gl.glColor3f(1.0, 1.0, 1.0)
+    gl.glVertex2f(0.3, -0.5)
+    gl.glVertex2f(0.6, 0.7)
+    gl.glEnd()
+    gl.glPointSize(7.0)
+    gl.glBegin(gl.GL_POINTS)
+    gl.glColor3f(1.0, 0.0, 1.0)
+    for x in np.linspace(0.45, 0.55, 7):
+        gl.glVertex2f(float(x), 0.1 * float(x))
+    gl.glEnd()
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(16300, 10, 3000, 30)
+    gl.glClearColor(0.0, 0.0, 1.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    gl.glReadPixels(16380, 50, 8, 2, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT)
+
+
+def pixel_rectangles(gl):
+    """glDrawPixels, glBitmap and glCopyPixels beyond 16384 and across it."""
+    gl.glClearColor(0.5, 0.0, 0.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    img = np.zeros((9, 11, 4), np.uint8)
+    img[..., 0] = np.arange(11) * 20
+    img[..., 1] = np.arange(9)[:, None] * 25
+    img[..., 2:] = 255
+    gl.glWindowPos2i(18000, 5)
+    gl.glDrawPixels(11, 9, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+    gl.glWindowPos2i(16378, 40)
+    gl.glPixelZoom(2.0, 3.0)
+    gl.glDrawPixels(11, 9, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+    gl.glPixelZoom(1.0, 1.0)
+    gl.glColor3f(1.0, 1.0, 0.0)
+    gl.glWindowPos2i(19990, 80)
+    gl.glBitmap(16, 2, 0.0, 0.0, 0.0, 0.0, bytes([0xA5, 0x3C, 0, 0] * 2))
+    gl.glWindowPos2i(100, 0)
+    gl.glCopyPixels(17995, 3, 20, 14, gl.GL_COLOR)
+    gl.glWindowPos2i(16370, 60)
+    gl.glCopyPixels(16375, 38, 30, 30, gl.GL_COLOR)
+
+
+def tall(gl):
+    """A framebuffer taller than the limit: triangles above it through an offset viewport."""
+    gl.glClearColor(0.0, 0.3, 0.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glViewport(-10, 16300, 60, 200)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(1.0, 1.0, 1.0)
+    gl.glVertex2f(-0.8, -0.9)
+    gl.glVertex2f(0.9, 0.2)
+    gl.glVertex2f(-0.3, 0.95)
+    gl.glEnd()
+    gl.glEnable(gl.GL_POLYGON_STIPPLE)
+    gl.glPolygonStipple(bytes((0x55 if i % 8 < 4 else 0xF0) for i in range(128)))
+    gl.glRectf(0.2, -0.95, 0.95, 0.95)
+    gl.glWindowPos2i(3, 16380)
+    gl.glCopyPixels(5, 16370, 20, 20, gl.GL_COLOR)
+
+
+@pytest.mark.parametrize("scene", [limits, across_the_seam, pixel_rectangles])
+def test_wide_framebuffer_as_mesa(reference, scene):
+    ours, ref = compare(reference, scene, WIDE)
+    assert (ref[:, 16384:] != ref[:, :1]).any() or scene is limits     # something beyond the seam
+
+
+def test_tall_framebuffer_as_mesa(reference):
+    compare(reference, tall, TALL)
+
+
+def test_wide_clear_reaches_every_column(reference):
+    img, _ = run_fixedgl(limits, WIDE)
+    assert (img[..., :3] == [255, 0, 0]).all()
+
+
+WINDOW = '''
+import sys, types
+import numpy as np
+from fixedgl import GL, GLUT, current
+from tests.test_big_framebuffer import across_the_seam
+GLUT.glutInit()
+GLUT.glutInitDisplayMode(GLUT.GLUT_DOUBLE | GLUT.GLUT_RGBA | GLUT.GLUT_DEPTH)
+GLUT.glutInitWindowSize(*WIDE)
+GLUT.glutCreateWindow("wide")
+ctx = current.context()
+GL.glViewport(0, 0, *WIDE)
+across_the_seam(types.SimpleNamespace(**vars(GL)))
+ctx.blit()
+np.save(sys.argv[1], np.stack([ctx.screen_image(), ctx.image()]))
+print(type(ctx).__name__)
+'''.replace("WIDE", repr(WIDE))
+
+
+@pytest.mark.skipif(not os.environ.get("DISPLAY"), reason="needs an X display (Xvfb)")
+def test_wide_window_as_freeglut(glut_reference, tmp_path):
+    """A glfw window of 20000 x 100 under Xvfb shows what Mesa's freeglut window draws."""
+    env = {k: v for k, v in os.environ.items() if not k.startswith("FIXEDGL_")}
+    env.update(PYTHONPATH=ROOT, FIXEDGL_HEADLESS="0")
+    out = tmp_path / "shots.npy"
+    r = subprocess.run([sys.executable, "-c", WINDOW, str(out)], cwd=ROOT, env=env,
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split() == ["WindowContext"]
+    screen, image = np.load(out)
+    ref, _ = glut_reference.run(across_the_seam, WIDE)
+    assert (screen == image).all()
+    assert_images_match(screen[::-1], ref)
