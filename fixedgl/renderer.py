@@ -11,6 +11,7 @@ import math
 import numpy as np
 
 from . import batch
+from . import clip as _clip
 from . import fastmat as _fm
 from . import fragment
 from . import stream
@@ -195,6 +196,7 @@ def _window_xy(pos, mvp, viewport):
 
 
 _PROJECTION, _MODELVIEW = GL["GL_PROJECTION"], GL["GL_MODELVIEW"]
+_IDENTITY = tuple(float(i % 5 == 0) for i in range(16))
 _LAST_VERTEX = GL["GL_LAST_VERTEX_CONVENTION"]
 _POLYGON_STIPPLE = GL["GL_POLYGON_STIPPLE"]
 
@@ -526,16 +528,25 @@ class Renderer:
             mode = pm[face]
             progs.append((mode,) + self.program(state, mvp, uniform_color, mode == GL["GL_POINT"], geo.vm,
                                                 fill=mode == GL["GL_FILL"]))
+        cut, polys = self._clip_unfilled(state, geo, tris, flags, faces, pm, progs, mvp)
+        if cut is not None and polys is None:       # dropped, as Mesa drops them
+            tris, flags, faces, back = tris[~cut], flags[~cut], faces[~cut], back[~cut]
+            cut = None
+        if not len(tris):
+            return
         # Mesa draws triangle by triangle: keep that order, one draw per run of triangles
         # sharing a mode (and colour side, where two-sided lighting makes it matter;
-        # zero-area triangles take the front colours).
+        # zero-area triangles take the front colours) and whether clip.py cut them.
         sided = any("u_back" in p for _, p, _ in progs)
-        run_key = np.array(pm)[faces] * 2 + (back if sided else 0)
+        run_key = np.array(pm)[faces] * 4 + (back if sided else 0) + (0 if cut is None else 2 * cut)
         cuts = np.flatnonzero(np.diff(run_key)) + 1
         flat = state.shade_model == GL["GL_FLAT"]
         for lo, hi in zip(np.r_[0, cuts], np.r_[cuts, len(tris)]):
             mode, prog, key = progs[faces[lo]]
             t, f, side = tris[lo:hi], flags[lo:hi], bool(back[lo])
+            if cut is not None and cut[lo]:
+                self._draw_clipped(state, polys[lo:hi], mode, side, mvp, uniform_color)
+                continue
             if mode == GL["GL_FILL"]:
                 self._draw_indices(geo, prog, key, None, t, 2)
                 continue
@@ -569,6 +580,63 @@ class Renderer:
             finally:
                 copy.release()
         self._cap(GL["GL_CULL_FACE"], state.caps[GL["GL_CULL_FACE"]])
+
+    def _clip_unfilled(self, state, geo, tris, flags, faces, pm, progs, mvp):
+        """GL_LINE / GL_POINT triangles that cross the view volume, clipped on the CPU as
+        Mesa's clip stage does before its unfilled stage (clip.py). A vertex stage not
+        linear in its inputs (lighting, fog, texgen) keeps the GPU's clipping: only the
+        triangles Mesa drops (a NaN or infinite plane distance) are taken, with polygons
+        None. Returns (which triangles, [clipped polygon or None per triangle]), or Nones."""
+        sel = np.flatnonzero(np.array(pm)[faces] != GL["GL_FILL"])
+        if not len(sel) or fragment.enabled_planes(state) or geo.vm or \
+                any(_offset.wanted(state, m) or _smooth.kind(state, int(m == GL["GL_LINE"])) for m in pm):
+            return None, None
+        clip = clip_coordinates(geo.pos, mvp.array).astype(np.float32)
+        mask = _clip.outcodes(clip)[tris[sel]]
+        sel = sel[(mask[:, 0] | mask[:, 1] | mask[:, 2]) != 0]
+        if not len(sel):
+            return None, None
+        cut = np.zeros(len(tris), bool)
+        if not all(_stipple.linear(progs[f][2]) for f in (0, 1) if pm[f] != GL["GL_FILL"]):
+            cut[sel] = ~np.isfinite(clip[tris[sel]]).all((1, 2))
+            return (cut, None) if cut.any() else (None, None)
+        cut[sel] = True
+        attrs = geo.attrs.astype(np.float32)
+        c = attrs[:, 0:4]
+        attrs[:, 0:4] = np.where(np.isnan(c), 1, np.clip(c, 0, 1))     # the vertex stage clamps colours
+        polys = [None] * len(tris)
+        for k, poly in zip(sel, _clip.clip_polygons(clip, attrs, tris[sel], flags[sel],
+                                                    state.shade_model == GL["GL_FLAT"])):
+            polys[k] = poly
+        return cut, polys
+
+    def _draw_clipped(self, state, polys, mode, back, mvp, uniform_color):
+        """Clipped polygons' drawn edges (in emit_poly's fan order) or points, in clip
+        space under an identity MVP."""
+        points = mode == GL["GL_POINT"]
+        prog, key = self.program(state, MVP(_IDENTITY, _IDENTITY), uniform_color, points, 0)
+        rows, idx = [], []
+        n0 = 0
+        for poly in polys:
+            if poly is None:
+                continue
+            r, drawn = poly
+            n = len(r)
+            if points:
+                idx += [n0 + i for i in _clip.point_order(n) if drawn[i]]
+            else:
+                idx += [(n0 + i, n0 + (i + 1) % n) for i in range(n) if drawn[i]]
+            rows.append(r)
+            n0 += n
+        if not idx:
+            return
+        rows = np.concatenate(rows)
+        w = rows[:, 3:4]
+        rows[:, 0:3] = np.clip(rows[:, 0:3], -w, w)     # on a plane, not a rounding beyond it
+        self._draw_copies(state, prog, back, {"a_pos": rows[:, :4]}, rows[:, 4:], np.array(idx, np.int64),
+                          0 if points else 1, key=key)
+        prog["u_mvp"].write(mvp.data)           # the program is the batch's own: its MVP back
+        self._written[id(prog)] = mvp
 
     def _draw_smooth(self, state, geo, idx, mvp, uniform_color, sm, back=False, prov=None):
         """Smooth lines or points as Mesa's draw module draws them: quads (smooth.py).

@@ -87,3 +87,121 @@ NAN_CALLS = [("glOrtho", (NAN, 1, -1, 1, -1, 1)), ("glOrtho", (-1, 1, -1, 1, NAN
 @pytest.mark.parametrize("call,args", NAN_CALLS, ids=[f"{c}-{i}" for i, (c, _) in enumerate(NAN_CALLS)])
 def test_nan_matrices_read_back_as_mesa(reference, call, args):
     compare(reference, nan_matrix_scene, call=call, args=args)
+
+
+def polygon_mode_scene(gl, bad, which=0, mode="GL_LINE", prim="GL_TRIANGLES", lit=False):
+    """GL_LINE / GL_POINT polygons with vertex `which` at x = `bad` (NaN, infinite, huge
+    or just outside the view volume): Mesa clips the triangle before its unfilled stage,
+    so its edges are cut where they leave, a point marks where an edge comes back in,
+    and a triangle with a NaN or infinite plane distance is dropped whole."""
+    gl.glClearColor(0.1, 0.1, 0.1, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, mode))
+    gl.glPointSize(3.0)
+    if lit:
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+    pts = [(-0.9, -0.9), (0.7, -0.8), (0.6, 0.7), (-0.8, 0.6)]
+    if prim == "GL_TRIANGLES":
+        pts = pts[:3] + [(0.1, 0.1), (0.9, 0.2), (0.5, 0.9)]
+    gl.glBegin(getattr(gl, prim))
+    gl.glNormal3f(0.0, 0.0, 1.0)
+    for i, (x, y) in enumerate(pts):
+        gl.glColor3f(0.2 + 0.1 * i, 0.8 - 0.1 * i, 0.5)
+        gl.glVertex2f(bad if i == which else x, y)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("prim", ["GL_TRIANGLES", "GL_QUADS"])
+@pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT"])
+@pytest.mark.parametrize("which", [0, 2])
+@pytest.mark.parametrize("bad", [NAN, INF, -1e8, 3e7, 3.0], ids=["nan", "inf", "-1e8", "3e7", "3"])
+def test_polygon_mode_vertex_outside(reference, bad, which, mode, prim):
+    compare(reference, polygon_mode_scene, bad=bad, which=which, mode=mode, prim=prim)
+
+
+@pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT"])
+@pytest.mark.parametrize("bad", [NAN, INF], ids=["nan", "inf"])
+def test_lit_polygon_mode_drops_a_non_finite_triangle(reference, bad, mode):
+    """Lit: the GPU clips (not clip.py), but the triangles Mesa drops go."""
+    compare(reference, polygon_mode_scene, bad=bad, which=1, mode=mode, lit=True)
+
+
+def wire_floor(gl, mode="GL_LINE", lit=False, flat=False):
+    """A floor of GL_QUADS in GL_LINE / GL_POINT mode, seen from just above it: the
+    quads cross the near, left and bottom planes."""
+    gl.glClearColor(0.1, 0.1, 0.1, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.gluPerspective(70.0, 1.0, 0.5, 50.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.gluLookAt(0.3, 0.2, 0.0, 3.0, 0.5, -4.0, 0.0, 1.0, 0.0)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, mode))
+    gl.glPointSize(2.0)
+    if flat:
+        gl.glShadeModel(gl.GL_FLAT)
+    if lit:
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.3, 1.0, 0.5, 0.0))
+    gl.glBegin(gl.GL_QUADS)
+    for i in range(-4, 4):
+        for j in range(-4, 4):
+            gl.glColor3f(0.5 + 0.06 * i, 0.5 + 0.06 * j, 0.8)
+            gl.glNormal3f(0.0, 1.0, 0.0)
+            for dx, dz in ((0, 0), (0, 1), (1, 1), (1, 0)):
+                gl.glVertex3f(float(i + dx), -1.0, float(j + dz))
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("flat", [False, True], ids=["smooth", "flat"])
+@pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT"])
+def test_wire_floor_through_the_near_plane(reference, mode, flat):
+    compare(reference, wire_floor, mode=mode, flat=flat)
+
+
+def test_lit_wire_floor_lines(reference):
+    compare(reference, wire_floor, mode="GL_LINE", lit=True)
+
+
+@pytest.mark.xfail(strict=True, reason="lit GL_POINT polygons that Mesa clips: Mesa draws a point at each "
+                   "vertex its clipper makes, with the lit colour interpolated; fixedgl lights in the vertex "
+                   "shader and leaves lit polygons to the GPU's clipper (README: Bad input)")
+def test_lit_wire_floor_points(reference):
+    compare(reference, wire_floor, mode="GL_POINT", lit=True)
+
+
+def infinite_normal_scene(gl, scaled_first):
+    """glNormal3f(0, 0, inf), GL_NORMALIZE off, a directional light on the normal's axis.
+    Mesa lights in object space while it has only seen length-preserving modelviews
+    with lighting on (full diffuse); once a scaling one was drawn, in eye space, where
+    the normal matrix makes the normal NaN (ambient only), as fixedgl always does."""
+    gl.glClearColor(0.0, 0.0, 0.0, 1.0)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.0, 0.0, 1.0, 0.0))
+    for scale in ([2.0, 1.0] if scaled_first else [1.0]):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glLoadIdentity()
+        if scale != 1.0:
+            gl.glScalef(scale, scale, scale)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glNormal3f(0.0, 0.0, INF)
+        gl.glVertex2f(-0.5, -0.5)
+        gl.glVertex2f(0.5, -0.5)
+        gl.glVertex2f(0.0, 0.5)
+        gl.glEnd()
+
+
+def test_infinite_normal_after_a_scaling_modelview(reference):
+    compare(reference, infinite_normal_scene, scaled_first=True)
+
+
+@pytest.mark.xfail(strict=True, reason="Mesa's lighting space (_NeedEyeCoords) depends on the modelviews drawn "
+                   "before: object space, where an infinite normal meets the light unchanged, until a "
+                   "non-length-preserving modelview is drawn lit; fixedgl lights in eye space (README: Bad input)")
+def test_infinite_normal_in_a_fresh_context(reference):
+    compare(reference, infinite_normal_scene, scaled_first=False)
