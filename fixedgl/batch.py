@@ -43,9 +43,9 @@ class Recorder:
 
     def __init__(self, attrs):
         self.V = []            # x, y, z, w of each vertex, flat (no tuple per vertex to free)
-        self.C = [(0,) + tuple(attrs[0:4])]   # (first vertex, r, g, b, a) per glColor
-        self.N = [(0,) + tuple(attrs[4:7])]   # (first vertex, x, y, z) per glNormal
-        self.T = [(0,) + tuple(attrs[7:11])]  # (first vertex, s, t, r, q) per glTexCoord
+        self.C = [(0,) + _fresh(attrs[0:4])]   # (first vertex, r, g, b, a) per glColor
+        self.N = [(0,) + _fresh(attrs[4:7])]   # (first vertex, x, y, z) per glNormal
+        self.T = [(0,) + _fresh(attrs[7:11])]  # (first vertex, s, t, r, q) per glTexCoord
         self.E = [(0, 1.0)]    # (first vertex, 1.0 or 0.0) per glEdgeFlag that changed it
         self.edges = None      # after take(): per-vertex edge flags (bool), None when all set
         self.attrs = [attrs]   # attribute tuples, in the order they were set (their
@@ -58,6 +58,11 @@ class Recorder:
         self.problem = None    # the first value no number seen while packing (State.flush raises it)
         self.M = []            # (first vertex, projection, modelview) per block when the matrices
         #                        changed within the batch (stream.py); empty otherwise
+        # Mesa's vbo vertex format (see _format_flush): bit k for the C, N, T, E streams
+        # given inside a block since its last flush; their lengths at the last glEnd, glBegin
+        self.fmt, self.fmt_from, self.at_end, self.at_begin = 0, 0, (1, 1, 1, 1), (1, 1, 1, 1)
+        self.breaks = []       # vertices where Mesa's vbo starts a new draw within a run
+        self.taken_breaks = []  # the breaks of the batch take() packed
 
     def __bool__(self):
         return bool(self.runs)
@@ -92,12 +97,76 @@ class Recorder:
             self._truncate(self.n)
         self.mode = mode
         self.start = self.n
+        lens = self.at_begin = (len(self.C), len(self.N), len(self.T), len(self.E))
+        if lens != self.at_end:     # attributes given since the last glEnd
+            self._between(lens)
+
+    def _between(self, lens):
+        """glBegin after attribute calls: one not in the vertex format, given while Mesa
+        holds vertices, makes it draw them (a break); none given outside a block stays in
+        the format (vbo_exec_Begin flushes a format without positions)."""
+        if self.n > self.fmt_from:
+            ends, fmt = self.at_end, self.fmt
+            for k in range(4):
+                if lens[k] > ends[k] and not fmt >> k & 1:
+                    self.fmt, self.fmt_from = 0, self.n
+                    self.breaks.append(self.n)
+                    break
+
+    def _refresh(self):
+        """Let the next glColor, glNormal, glTexCoord not in the vertex format be recorded
+        even when it repeats the current value (it still grows Mesa's format)."""
+        n, fmt = self.count(), self.fmt
+        for k, stream in enumerate((self.C, self.N, self.T)):
+            last = stream[-1]
+            if fmt >> k & 1 or type(last[1]) is _Fresh:
+                continue
+            try:        # GL.py compares the first value first: that one is enough
+                fresh = (n, _Fresh(last[1])) + last[2:]
+            except (TypeError, ValueError, OverflowError):     # a value no number: left as it is
+                continue
+            if last[0] == n:
+                stream[-1] = fresh
+            else:
+                stream.append(fresh)
+
+    def _lengths(self):
+        return len(self.C), len(self.N), len(self.T), len(self.E)
+
+    def _format_flush(self, start):
+        """The vertex where Mesa flushed inside the block from `start`, or None: where an
+        attribute not in its vertex format is first given after vertices it holds, vbo
+        grows the format and draws them first (vbo_exec_wrap_upgrade_vertex), so runs
+        on either side do not merge (vbo_merge_draws needs them in one buffer)."""
+        cut = None
+        lens = self.at_end = self._lengths()
+        if lens == self.at_begin:       # nothing given inside the block
+            return None
+        for k, stream in enumerate((self.C, self.N, self.T, self.E)):
+            if lens[k] > self.at_begin[k] and not self.fmt >> k & 1:
+                v = stream[self.at_begin[k]][0]     # the first vertex it applies to
+                if v > self.fmt_from and (cut is None or v < cut):
+                    cut = v
+                self.fmt |= 1 << k
+        self._refresh()
+        self.at_end = self._lengths()
+        return cut
 
     def end(self):
         mode, start = self.mode, self.start
         self.mode = None
+        new_matrices = bool(self.M and self.M[-1][0] == start)
+        if new_matrices and self.fmt_from != start:     # Mesa flushed before this block
+            self.fmt, self.fmt_from = 0, start
+        cut = self._format_flush(start)
+        if cut is not None:         # the whole elements before it were drawn first
+            per = _INDEPENDENT.get(mode)
+            if per:
+                cut = start + (cut - start) // per * per
+            self.fmt_from = cut
+            self.breaks.append(cut)
         count = add_run(self.runs, mode, start, self.count() - start,
-                        not (self.M and self.M[-1][0] == start))     # a block under new matrices stays apart
+                        not new_matrices)     # a block under new matrices stays apart
         if count < self.count() - start:
             self._truncate(start + count)
         self.n = start + count
@@ -129,13 +198,15 @@ class Recorder:
         self.V.clear()
         self.attrs[:] = self.attrs[-1:]
         self.marks[:] = [0]
-        self.C[:] = [(0,) + _numbers(self.C[-1][1:])]
-        self.N[:] = [(0,) + _numbers(self.N[-1][1:])]
-        self.T[:] = [(0,) + _numbers(self.T[-1][1:])]
+        self.C[:] = [(0,) + _fresh(_numbers(self.C[-1][1:]))]
+        self.N[:] = [(0,) + _fresh(_numbers(self.N[-1][1:]))]
+        self.T[:] = [(0,) + _fresh(_numbers(self.T[-1][1:]))]
         self.E[:] = [(0, self.E[-1][1])]
         self.runs = []
         self.M = []
+        self.breaks = []
         self.n = self.start = 0
+        self.fmt, self.fmt_from, self.at_end, self.at_begin = 0, 0, (1, 1, 1, 1), (1, 1, 1, 1)
 
     def take(self):
         """Pack and clear: (positions (n,4), attributes (n,11), runs)."""
@@ -157,6 +228,7 @@ class Recorder:
             e = np.broadcast_to(e, (n, 1))[:, 0] != 0
             self.edges = None if e.all() else e
         runs = self.runs
+        self.taken_breaks = self.breaks
         self.discard()
         return pos, attrs, runs
 
@@ -208,6 +280,24 @@ def as_number(c, bad=0.0):
         return float(c)
     except (TypeError, ValueError, OverflowError):
         return bad
+
+
+class _Fresh(float):
+    """A current value carried past a point where Mesa's vertex format starts over:
+    unequal to everything, so that GL.py's glColor3f etc., which skip a value equal to
+    the last, record the next call (Recorder._refresh)."""
+    __slots__ = ()
+
+    def __ne__(self, other):
+        return True
+
+
+def _fresh(values):
+    """The values as _Fresh floats, or themselves where one is no float."""
+    try:
+        return tuple(map(_Fresh, values))
+    except (TypeError, ValueError, OverflowError):
+        return values
 
 
 def _numbers(values):

@@ -50,15 +50,17 @@ REUSE_MAX = 1 << 19
 CLIP_SEGMENT = 4096     # vertices: Mesa's draw module cuts a primitive into pieces of this size
 
 
-def clipped_quads(outside, groups):
+def clipped_quads(outside, groups, breaks=()):
     """Per group of a segment, per quad: whether it goes through Mesa's draw pipeline,
     which decomposes smooth GL_QUADS along v1-v3 as flat ones (else v0-v2). That is
-    when a vertex of its piece of the primitive needs clipping: a primitive is cut
-    into pieces of CLIP_SEGMENT vertices, and consecutive GL_QUADS blocks are one
-    primitive there as they are one run here."""
+    when a vertex of its piece of the draw needs clipping: a draw is cut into pieces
+    of CLIP_SEGMENT vertices, and consecutive GL_QUADS blocks are one draw there as
+    they are one run here, but at `breaks` (vertices where Mesa's vbo drew what it held,
+    batch.Recorder.breaks) another draw starts."""
     if not outside.any():
         return False
     prefix = np.concatenate([[0], np.cumsum(outside)])
+    brk = np.asarray(breaks, np.int64)
     flags = []
     for mode, starts, counts in groups:
         if mode != batch.QUADS:
@@ -66,8 +68,15 @@ def clipped_quads(outside, groups):
             continue
         st, ct = np.asarray(starts, np.int64), np.asarray(counts, np.int64)
         run, j = batch.spans(ct // 4)
-        lo = st[run] + (4 * j // CLIP_SEGMENT) * CLIP_SEGMENT
-        hi = np.minimum(lo + CLIP_SEGMENT, st[run] + ct[run])
+        first, end = st[run], st[run] + ct[run]         # each quad's draw: its run ...
+        if len(brk):                                    # ... cut at the breaks within it
+            q = first + 4 * j
+            k = np.searchsorted(brk, q, side="right")
+            first = np.maximum(first, np.where(k > 0, brk[np.maximum(k - 1, 0)], 0))
+            end = np.minimum(end, np.where(k < len(brk), brk[np.minimum(k, len(brk) - 1)], end))
+            j = (q - first) // 4
+        lo = first + (4 * j // CLIP_SEGMENT) * CLIP_SEGMENT
+        hi = np.minimum(lo + CLIP_SEGMENT, end)
         flags.append(prefix[hi] - prefix[lo] > 0)
     return flags
 
@@ -135,6 +144,7 @@ class Geometry:
         self.vaos = {}
         self._indices = {}
         self.edges = None       # per-vertex edge flags (glEdgeFlag), None when all set
+        self.breaks = ()        # vertices where Mesa starts another draw (Recorder.breaks)
         # Mesa splits the quads of a glDrawElements along v1-v3 whatever the shading (arrays.py)
         self.split13 = False
         self.clipped = None     # (MVP tuple, per-vertex outside_clip_volume) (Renderer._clipped)
@@ -324,7 +334,7 @@ class Renderer:
             snap = rec.snapshot() if materials is None and REUSE_MIN <= rec.n <= REUSE_MAX else None
             pos, attrs, runs = rec.take()
             geo = Geometry(self, pos, attrs, runs, materials)
-            geo.edges = rec.edges
+            geo.edges, geo.breaks = rec.edges, rec.taken_breaks
             if snap is not None:
                 if last is not None:
                     last[1].release()
@@ -387,7 +397,7 @@ class Renderer:
                 if not v13:
                     if clipped is None:
                         clipped = self._clipped(state, geo, mvp)
-                    v13 = clipped_quads(clipped, groups)
+                    v13 = clipped_quads(clipped, groups, geo.breaks)
                 split = split_key(v13)
             else:
                 split = False

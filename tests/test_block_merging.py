@@ -1,0 +1,158 @@
+"""Consecutive glBegin/glEnd blocks of one mode, as Mesa's vbo merges them into one draw
+(vbo_merge_draws: same mode, vertices in one buffer). A merged GL_QUADS draw that needs
+clipping anywhere goes whole through Mesa's draw pipeline, which splits every smooth
+quad along v1-v3 instead of v0-v2: so whether a quad inside the view is merged with a
+clipped one changes its pixels. vbo draws what it holds (no merge) when a colour,
+normal or texcoord not in its vertex format is given after vertices: the format holds
+the attributes given inside blocks since its last flush (batch.Recorder)."""
+import pytest
+
+from tests.harness import compare
+
+INSIDE = [(-1.0, -1.0, -3.0), (1.0, -0.8, -3.0), (0.9, 1.0, -3.0), (-1.0, 0.8, -3.0)]    # the far wall
+CROSSING = [(-3.0, -1.0, 1.0), (-3.0, -1.0, -6.0), (-3.0, 1.0, -6.0), (-3.0, 1.0, 1.0)]  # a side wall
+CORNERS = [(1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (1.0, 1.0, 1.0)]
+
+
+def _view(gl, lit):
+    gl.glClearColor(0.1, 0.1, 0.1, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.gluPerspective(60.0, 1.0, 0.5, 30.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    if lit:
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.0, 0.0, -1.0, 1.0))
+
+
+def _quad(gl, verts, colors=None):
+    gl.glBegin(gl.GL_QUADS)
+    for i, v in enumerate(verts):
+        if colors:
+            gl.glColor3f(*colors[i])
+        gl.glVertex3f(*v)
+    gl.glEnd()
+
+
+def room(gl, pre=True, between=True, side_first=True):
+    """The lit walls of a room seen from inside: a side wall through the near plane and
+    the far wall, each a GL_QUADS block under its own glNormal3f."""
+    _view(gl, True)
+    walls = [((1.0, 0.0, 0.0), CROSSING), ((0.0, 0.0, 1.0), INSIDE)]
+    if not side_first:
+        walls.reverse()
+    for k, (normal, verts) in enumerate(walls):
+        if (pre if k == 0 else between):
+            gl.glNormal3f(*normal)
+        _quad(gl, verts)
+
+
+@pytest.mark.parametrize("side_first", [True, False], ids=["side-first", "far-first"])
+@pytest.mark.parametrize("between", [True, False], ids=["normal-between", "one-normal"])
+@pytest.mark.parametrize("pre", [True, False], ids=["normal-first", "default-normal"])
+def test_lit_room_walls(reference, pre, between, side_first):
+    compare(reference, room, pre=pre, between=between, side_first=side_first)
+
+
+def between_blocks(gl, call):
+    """An unlit quad with corner colours inside the view, `call` between it and a
+    second GL_QUADS block that needs clipping."""
+    _view(gl, False)
+    _quad(gl, INSIDE, CORNERS)
+    if call == "normal":
+        gl.glNormal3f(0.0, 1.0, 0.0)
+    elif call == "color":
+        gl.glColor3f(0.5, 0.5, 0.5)
+    elif call == "texcoord":
+        gl.glTexCoord2f(0.5, 0.5)
+    elif call == "enable":
+        gl.glEnable(gl.GL_CULL_FACE)
+    gl.glColor3f(0.3, 0.6, 0.9)
+    _quad(gl, [(-0.2, -1.5, -2.0), (0.2, -1.5, -2.0), (0.2, -1.5, 0.0), (-0.2, -1.5, 0.0)])
+
+
+@pytest.mark.parametrize("call", ["none", "normal", "color", "texcoord", "enable"])
+def test_calls_between_blocks(reference, call):
+    compare(reference, between_blocks, call=call)
+
+
+def one_block(gl, order, normals):
+    """Both walls in one glBegin/glEnd: a normal first given after the side wall's
+    vertices makes vbo draw them apart; given before them, it does not."""
+    _view(gl, True)
+    gl.glNormal3f(0.0, 0.0, 1.0)
+    gl.glBegin(gl.GL_QUADS)
+    for wall in order:
+        if normals == "each":
+            gl.glNormal3f(*((1.0, 0.0, 0.0) if wall == "side" else (0.0, 0.0, 1.0)))
+        for v in (CROSSING if wall == "side" else INSIDE):
+            gl.glVertex3f(*v)
+    gl.glEnd()
+
+
+REPEATED = pytest.mark.xfail(strict=True, reason="a glColor / glNormal inside a block repeating the value just "
+                             "given before glBegin: it puts the attribute in Mesa's vertex format, but GL.py's "
+                             "setters skip a repeated value, so the recorder does not see it (README: How it "
+                             "works)")
+
+
+@pytest.mark.parametrize("order,normals", [(("side", "far"), "each"), (("side", "far"), "current"),
+                                           (("far", "side"), "current"),
+                                           pytest.param(("far", "side"), "each", marks=REPEATED)],
+                         ids=["side-far-each", "side-far-current", "far-side-current", "far-side-each"])
+def test_walls_in_one_block(reference, order, normals):
+    compare(reference, one_block, order=order, normals=normals)
+
+
+def split_in_block(gl):
+    """The current normal, the side wall, then a first glNormal3f inside the block."""
+    _view(gl, True)
+    gl.glNormal3f(1.0, 0.0, 0.0)
+    gl.glBegin(gl.GL_QUADS)
+    for v in CROSSING:
+        gl.glVertex3f(*v)
+    gl.glNormal3f(0.0, 0.0, 1.0)
+    for v in INSIDE:
+        gl.glVertex3f(*v)
+    gl.glEnd()
+
+
+def test_first_normal_inside_a_block_splits_it(reference):
+    compare(reference, split_in_block)
+
+
+def outside_colour(gl, inside):
+    """glColor3f before each block, and (inside) the same again inside the first."""
+    _view(gl, True)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glColor3f(0.9, 0.5, 0.2)
+    gl.glBegin(gl.GL_QUADS)
+    if inside:
+        gl.glColor3f(0.9, 0.5, 0.2)
+    for v in INSIDE:
+        gl.glVertex3f(*v)
+    gl.glEnd()
+    gl.glColor3f(0.2, 0.5, 0.9)
+    _quad(gl, CROSSING)
+
+
+@pytest.mark.parametrize("inside", [False, pytest.param(True, marks=REPEATED)], ids=["outside-only", "repeated-inside"])
+def test_colour_before_each_block(reference, inside):
+    compare(reference, outside_colour, inside=inside)
+
+
+def wider_colour(gl):
+    _view(gl, False)
+    _quad(gl, INSIDE, CORNERS)
+    gl.glColor4f(0.5, 0.5, 0.5, 1.0)
+    _quad(gl, [(-0.2, -1.5, -2.0), (0.2, -1.5, -2.0), (0.2, -1.5, 0.0), (-0.2, -1.5, 0.0)])
+
+
+@pytest.mark.xfail(strict=True, reason="glColor4f after glColor3f grows the colour in Mesa's vertex format "
+                   "(3 to 4 components), so vbo draws the first block apart; fixedgl's recorder keeps no "
+                   "component counts and merges the blocks (README: How it works)")
+def test_wider_colour_between_blocks(reference):
+    compare(reference, wider_colour)
