@@ -62,6 +62,7 @@ class Recorder:
         # given inside a block since its last flush; their lengths at the last glEnd, glBegin
         self.fmt, self.fmt_from, self.at_end, self.at_begin = 0, 0, (1, 1, 1, 1), (1, 1, 1, 1)
         self.breaks = []       # vertices where Mesa's vbo starts a new draw within a run
+        self.prev = self.dropping = None    # (draw start, mode) of the last block; of the blocks Mesa drops
         self.taken_breaks = []  # the breaks of the batch take() packed
 
     def __bool__(self):
@@ -165,6 +166,19 @@ class Recorder:
                 cut = start + (cut - start) // per * per
             self.fmt_from = cut
             self.breaks.append(cut)
+        draw = self.fmt_from        # the vertex Mesa's current draw starts at
+        prev, self.prev = self.prev, (draw, mode)
+        if self.dropping == (draw, mode):       # not drawn by Mesa (below)
+            self._truncate(start)
+            self.n = start
+            return
+        self.dropping = None
+        if self.count() == start and mode not in _INDEPENDENT and prev is not None and prev == (draw, prev[1]) \
+                and prev[1] != mode:
+            # An empty strip, loop, fan or polygon after a block of another mode in one
+            # draw: Mesa draws none of the blocks of its mode that follow it there (its
+            # multi-draw of that mode starts with the empty one, and draws nothing)
+            self.dropping = (draw, mode)
         count = add_run(self.runs, mode, start, self.count() - start,
                         not new_matrices)     # a block under new matrices stays apart
         if count < self.count() - start:
@@ -205,6 +219,7 @@ class Recorder:
         self.runs = []
         self.M = []
         self.breaks = []
+        self.prev = self.dropping = None
         self.n = self.start = 0
         self.fmt, self.fmt_from, self.at_end, self.at_begin = 0, 0, (1, 1, 1, 1), (1, 1, 1, 1)
 
@@ -439,7 +454,12 @@ def element_indices(mode, starts, counts, flat=False):
             v02 = np.stack([np.stack([v0, v1, v2], 1), np.stack([v0, v2, v3], 1)], 1)
             t = np.where(np.asarray(flat)[:, None, None], v13, v02) if np.ndim(flat) else (v13 if flat else v02)
         else:
-            t = np.stack([np.stack([v0, v1, v2], 1), np.stack([v3, v0, v2], 1)], 1)
+            # (0 1 3), (2 0 3) of a strip's quad 0 1 3 2; Mesa's draw pipeline (a quad that
+            # needs clipping, `flat` true) gives (2 0 3) first: where a self-intersecting
+            # quad overlaps itself, the other triangle shows
+            drawn = np.stack([np.stack([v0, v1, v2], 1), np.stack([v3, v0, v2], 1)], 1)
+            piped = drawn[:, ::-1]
+            t = np.where(np.asarray(flat)[:, None, None], piped, drawn) if np.ndim(flat) else (piped if flat else drawn)
         return t.reshape(-1, 3)
     raise ValueError(mode)
 

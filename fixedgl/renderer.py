@@ -63,20 +63,21 @@ def clipped_quads(outside, groups, breaks=()):
     brk = np.asarray(breaks, np.int64)
     flags = []
     for mode, starts, counts in groups:
-        if mode != batch.QUADS:
+        if mode not in (batch.QUADS, batch.QUAD_STRIP):
             flags.append(False)
             continue
         st, ct = np.asarray(starts, np.int64), np.asarray(counts, np.int64)
-        run, j = batch.spans(ct // 4)
+        step = 4 if mode == batch.QUADS else 2          # a strip's quad j: vertices 2j .. 2j + 3
+        run, j = batch.spans(ct // 4 if mode == batch.QUADS else np.maximum(ct // 2 - 1, 0))
         first, end = st[run], st[run] + ct[run]         # each quad's draw: its run ...
-        if len(brk):                                    # ... cut at the breaks within it
+        if len(brk) and mode == batch.QUADS:            # ... cut at the breaks within it
             q = first + 4 * j
             k = np.searchsorted(brk, q, side="right")
             first = np.maximum(first, np.where(k > 0, brk[np.maximum(k - 1, 0)], 0))
             end = np.minimum(end, np.where(k < len(brk), brk[np.minimum(k, len(brk) - 1)], end))
             j = (q - first) // 4
-        lo = first + (4 * j // CLIP_SEGMENT) * CLIP_SEGMENT
-        hi = np.minimum(lo + CLIP_SEGMENT, end)
+        lo = first + (step * j // CLIP_SEGMENT) * CLIP_SEGMENT
+        hi = np.minimum(lo + CLIP_SEGMENT + 4 - step, end)
         flags.append(prefix[hi] - prefix[lo] > 0)
     return flags
 
@@ -159,7 +160,7 @@ class Geometry:
         return idx
 
     def _has_quads(self, i):
-        return any(g[0] == batch.QUADS for g in self.segments[i][1])
+        return any(g[0] in (batch.QUADS, batch.QUAD_STRIP) for g in self.segments[i][1])
 
     def buffer(self, names):
         """A vertex buffer of just the attributes `names` (in _ATTRS' order), packed the
@@ -394,10 +395,16 @@ class Renderer:
                 continue
             v13 = flat or geo.split13
             if geo._has_quads(i):
-                if not v13:
+                strips = any(g[0] == batch.QUAD_STRIP for g in groups)
+                if not v13 or strips:
                     if clipped is None:
                         clipped = self._clipped(state, geo, mvp)
-                    v13 = clipped_quads(clipped, groups, geo.breaks)
+                    cq = clipped_quads(clipped, groups, geo.breaks)
+                    if v13 and cq is not False:         # quads split v1-v3 anyway; strips as clipped
+                        cq = [True if g[0] == batch.QUADS else f for g, f in zip(groups, cq)]
+                    v13 = v13 if cq is False else cq
+                    if v13 is True:                     # no strip needs clipping: strips as drawn
+                        v13 = [g[0] == batch.QUADS for g in groups]
                 split = split_key(v13)
             else:
                 split = False

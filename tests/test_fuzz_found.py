@@ -34,10 +34,8 @@ def bowtie_quad_strip_scene(gl):
     gl.glEnd()
 
 
-@pytest.mark.xfail(strict=True, reason="a self-intersecting GL_QUAD_STRIP quad that needs clipping: Mesa's "
-                   "draw pipeline splits it into other triangles than fixedgl's (0,1,2) (3,0,2); "
-                   "renderer.clipped_quads mirrors that split for GL_QUADS only")
 def test_clipped_bowtie_quad_strip(reference):
+    """A self-intersecting GL_QUAD_STRIP quad that needs clipping: Mesa's (2 0 3), (0 1 3)."""
     compare(reference, bowtie_quad_strip_scene)
 
 

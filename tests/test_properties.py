@@ -4,7 +4,7 @@ fixedgl. Bounded and derandomized so CI runs the same examples every time."""
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from tests.harness import SIZE, _bound, assert_images_match, assert_logs_match, compare, run_fixedgl
@@ -59,35 +59,9 @@ inner_call = st.sampled_from([None, None, None, ("glLoadIdentity",), ("glShadeMo
                               ("glPointSize", 0.0), ("glEnable", "GL_DEPTH_TEST")])
 cap = st.sampled_from(["GL_DEPTH_TEST", "GL_CULL_FACE", "GL_SCISSOR_TEST", BAD])
 
-def _no_flat_quad(prim):
-    """False for a quad-strip quad with three collinear corners, or one that is not convex
-    (GL leaves those undefined): fixedgl's pixels differ from Mesa's there when it is
-    clipped (test_degenerate_quad_strip and test_nonconvex_clipped_quad_strip below);
-    and for a line strip with a zero-length segment, which can differ from Mesa's when
-    drawn over a wide point (test_point_then_degenerate_line_strip)."""
-    _, mode, verts, _ = prim
-    if mode in ("GL_LINE_STRIP", "GL_LINE_LOOP") and any(a == b for a, b in zip(verts, verts[1:])):
-        return False        # a zero-length segment: test_point_then_degenerate_line_strip below
-    if mode != "GL_QUAD_STRIP":
-        return True
-    for q in (verts[i:i + 4] for i in range(0, len(verts) - 3, 2)):
-        turns = []
-        for a, b, c in ((0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)):
-            (x0, y0, _), (x1, y1, _), (x2, y2, _) = q[a], q[b], q[c]
-            if (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0) == 0:
-                return False
-        outline = [q[0], q[1], q[3], q[2]]          # a strip's quad is v0 v1 v3 v2
-        for k in range(4):
-            (x0, y0, _), (x1, y1, _), (x2, y2, _) = outline[k], outline[(k + 1) % 4], outline[(k + 2) % 4]
-            turns.append((x1 - x0) * (y2 - y1) - (y1 - y0) * (x2 - x1) > 0)
-        if len(set(turns)) > 1:
-            return False
-    return True
-
-
 def prims(max_vertices):
     return st.tuples(st.just("prim"), prim_mode, st.lists(vertex, min_size=0, max_size=max_vertices),
-                     inner_call).filter(_no_flat_quad)
+                     inner_call)
 
 
 STATE_OPS = st.one_of(
@@ -202,10 +176,6 @@ def test_mixed_sequences(reference, ops):
 @given(ops=st.lists(prims(12), min_size=1, max_size=8),
        shade=st.sampled_from(["GL_FLAT", "GL_SMOOTH"]))
 def test_primitive_sequences(reference, ops, shade):
-    # an empty line strip before another one can differ from Mesa over a wide point
-    # (test_point_then_empty_and_folded_line_strip below)
-    strips = [len(op[2]) for op in ops if op[0] == "prim" and op[1] in ("GL_LINE_STRIP", "GL_LINE_LOOP")]
-    assume(not any(n < 2 for n in strips[:-1]))
     check(reference, [("glShadeModel", shade), ("glPointSize", 3.0)] + ops)
 
 
@@ -245,10 +215,9 @@ def test_clipped_quads_split_as_mesa(reference):
     compare(reference, degenerate_quad_scene, mode="GL_QUADS")
 
 
-@pytest.mark.xfail(reason="a self-intersecting quad-strip quad with three collinear corners "
-                          "that needs clipping: neither diagonal reproduces Mesa's pixels "
-                          "(608 or 1216 differ); not understood yet", strict=True)
 def test_degenerate_quad_strip(reference):
+    """Found by test_primitive_sequences: a clipped quad-strip quad with three collinear
+    corners; Mesa's draw pipeline gives a strip's quad 0 1 3 2 as (2 0 3) then (0 1 3)."""
     compare(reference, degenerate_quad_scene, mode="GL_QUAD_STRIP")
 
 
@@ -263,29 +232,63 @@ def nonconvex_quad_strip_scene(gl):
     gl.glEnd()
 
 
-@pytest.mark.xfail(reason="found by test_primitive_sequences: a self-intersecting quad-strip quad "
-                          "that needs clipping is split along v1-v2 by fixedgl and along v0-v3 "
-                          "by Mesa (320 pixels differ); convex clipped strips match", strict=True)
 def test_nonconvex_clipped_quad_strip(reference):
+    """Found by test_primitive_sequences: a self-intersecting quad-strip quad that needs
+    clipping; its two triangles overlap, the second, (0 1 3), drawn over the first."""
     compare(reference, nonconvex_quad_strip_scene)
 
 
-@pytest.mark.xfail(reason="found by test_primitive_sequences: a wide point, an empty line strip, "
-                          "then a line strip starting with a zero-length segment at the point "
-                          "(5 pixels differ by up to 229); not understood yet", strict=True)
 def test_point_then_degenerate_line_strip(reference):
+    """Found by test_primitive_sequences: a wide point, an empty line strip, then a line
+    strip. Mesa draws nothing of the strips after an empty one that follows another
+    mode in one draw (batch.Recorder.end); fixedgl drew the last strip."""
     check(reference, [("glShadeModel", "GL_FLAT"), ("glPointSize", 3.0),
                       ("prim", "GL_POINTS", [(0.0, 0.0, 0.0)], None), ("prim", "GL_LINE_STRIP", [], None),
                       ("prim", "GL_LINE_STRIP", [(0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.875, 0.0)], None)])
 
 
-@pytest.mark.xfail(reason="found by test_primitive_sequences: a wide point, an empty line strip, "
-                          "then a line strip that folds back over itself through the point "
-                          "(13 pixels differ by up to 229); each pair of the three matches", strict=True)
 def test_point_then_empty_and_folded_line_strip(reference):
+    """As test_point_then_degenerate_line_strip, the last strip folding back over itself."""
     check(reference, [("glShadeModel", "GL_FLAT"), ("glPointSize", 3.0),
                       ("prim", "GL_POINTS", [(0.0, 0.0, 0.0)], None), ("prim", "GL_LINE_STRIP", [], None),
                       ("prim", "GL_LINE_STRIP", [(0.0, 0.0, 0.0), (0.0, 1.25, 0.0), (0.0, 0.0, 0.0)], None)])
+
+
+_STRIP = [(-0.5, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.5, 0.0), (0.5, 0.5, 0.0)]
+_EMPTY_CASES = {    # (blocks: mode and vertex count of _STRIP, or a call), as Mesa draws them
+    "point-empty-strip": [("GL_POINTS", 1), ("GL_LINE_STRIP", 0), ("GL_LINE_STRIP", 4), ("GL_LINE_STRIP", 3)],
+    "point-empty-point-strip": [("GL_POINTS", 1), ("GL_LINE_STRIP", 0), ("GL_POINTS", 1), ("GL_LINE_STRIP", 4)],
+    "strip-empty-strip": [("GL_LINE_STRIP", 3), ("GL_LINE_STRIP", 0), ("GL_LINE_STRIP", 4)],
+    "empty-strip-first": [("GL_LINE_STRIP", 0), ("GL_LINE_STRIP", 4)],
+    "point-one-vertex-strip": [("GL_POINTS", 1), ("GL_LINE_STRIP", 1), ("GL_LINE_STRIP", 4)],
+    "point-empty-lines": [("GL_POINTS", 1), ("GL_LINES", 0), ("GL_LINE_STRIP", 4)],
+    "point-empty-loop": [("GL_POINTS", 1), ("GL_LINE_LOOP", 0), ("GL_LINE_LOOP", 4)],
+    "point-empty-tristrip": [("GL_POINTS", 1), ("GL_TRIANGLE_STRIP", 0), ("GL_TRIANGLE_STRIP", 4)],
+    "point-empty-fan": [("GL_POINTS", 1), ("GL_TRIANGLE_FAN", 0), ("GL_TRIANGLE_FAN", 4)],
+    "point-empty-quadstrip": [("GL_POINTS", 1), ("GL_QUAD_STRIP", 0), ("GL_QUAD_STRIP", 4)],
+    "point-empty-polygon": [("GL_POINTS", 1), ("GL_POLYGON", 0), ("GL_POLYGON", 4)],
+    "point-empty-other-strip": [("GL_POINTS", 1), ("GL_LINE_STRIP", 0), ("GL_TRIANGLE_STRIP", 4),
+                                ("GL_LINE_STRIP", 4)],
+    "point-empty-colour-strip": [("GL_POINTS", 1), ("GL_LINE_STRIP", 0), ("glColor3f", 1.0, 0.5, 0.5),
+                                 ("GL_LINE_STRIP", 4)],
+    "point-empty-normal-strip": [("GL_POINTS", 1), ("GL_LINE_STRIP", 0), ("glNormal3f", 0.0, 1.0, 0.0),
+                                 ("GL_LINE_STRIP", 4)],
+}
+
+
+@pytest.mark.parametrize("case", list(_EMPTY_CASES))
+def test_empty_block_before_blocks_of_its_mode(reference, case):
+    """An empty strip, loop, fan or polygon after a block of another mode: Mesa draws
+    none of the blocks of its mode that follow in the same draw (a block of another
+    mode, or a normal that makes vbo draw what it holds, ends that)."""
+    ops = [("glShadeModel", "GL_FLAT"), ("glPointSize", 3.0)]
+    for block in _EMPTY_CASES[case]:
+        if block[0].startswith("gl"):
+            ops.append(block)
+        else:
+            verts = [(0.5, -0.5, 0.0)] if block[0] == "GL_POINTS" else _STRIP[:block[1]]
+            ops.append(("prim", block[0], verts[:block[1]], None))
+    check(reference, ops)
 
 
 
