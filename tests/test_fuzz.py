@@ -105,27 +105,9 @@ LIST_OPS = st.one_of(
     st.tuples(st.just("glDeleteLists"), st.sampled_from([1, 2]), st.sampled_from([1, 0, -1])),
     st.tuples(st.just("glEndList")),
 )
-def _convex_strip_quads(op):
-    """False for a GL_QUAD_STRIP with a non-convex quad (a known difference when it is
-    clipped: tests/test_fuzz_found.py::test_clipped_bowtie_quad_strip)."""
-    if op[0] != "prim" or op[1] != "GL_QUAD_STRIP":
-        return True
-    v = op[2]
-    for q in (v[i:i + 4] for i in range(0, len(v) - 3, 2)):
-        outline = [q[0], q[1], q[3], q[2]]
-        signs = set()
-        for k in range(4):
-            (x0, y0, _), (x1, y1, _), (x2, y2, _) = outline[k], outline[(k + 1) % 4], outline[(k + 2) % 4]
-            c = (x1 - x0) * (y2 - y1) - (y1 - y0) * (x2 - x1)
-            signs.add(c > 0 if c else None)
-        if len(signs - {None}) > 1:
-            return False
-    return True
-
-
 OPS = st.one_of(MATRIX_OPS, STATE_OPS, LIGHT_OPS, LIGHT_OPS, FRAGMENT_OPS, TEXTURE_OPS, EVAL_OPS, LIST_OPS,
                 _prim(), _prim(), BAD_TYPE_OPS,
-                st.tuples(st.sampled_from(["glEnable", "glDisable"]), st.sampled_from(CAPS))).filter(_convex_strip_quads)
+                st.tuples(st.sampled_from(["glEnable", "glDisable"]), st.sampled_from(CAPS)))
 
 QUERIED = ["GL_MODELVIEW_MATRIX", "GL_PROJECTION_MATRIX", "GL_TEXTURE_MATRIX", "GL_MODELVIEW_STACK_DEPTH",
            "GL_PROJECTION_STACK_DEPTH", "GL_MATRIX_MODE", "GL_VIEWPORT", "GL_CURRENT_COLOR", "GL_CURRENT_NORMAL",
