@@ -6,22 +6,14 @@ import math
 
 import pytest
 
-from tests.harness import compare
+from tests.harness import compare, perspective_view
 from tests.test_lighting import shadow_matrix
 
 
 def grid_and_shadow(gl, eye=(4.0, 5.0, 8.0), extent=5, func="GL_LESS", shadow_first=False,
                     light=(2.0, 6.0, 1.0, 1.0), teapot=False, lit=False):
-    gl.glClearColor(0.2, 0.3, 0.4, 1.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-    gl.glEnable(gl.GL_DEPTH_TEST)
+    perspective_view(gl, eye, 50.0, 50.0, (0.2, 0.3, 0.4))
     gl.glDepthFunc(getattr(gl, func))
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.gluPerspective(50.0, 1.0, 1.0, 50.0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
-    gl.gluLookAt(*eye, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
 
     def grid():
         if lit:

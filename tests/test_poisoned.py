@@ -3,7 +3,7 @@ import math
 
 import pytest
 
-from tests.harness import compare
+from tests.harness import compare, perspective_view
 
 NAN, INF = math.nan, math.inf
 
@@ -131,29 +131,20 @@ def test_lit_polygon_mode_drops_a_non_finite_triangle(reference, bad, mode):
 def wire_floor(gl, mode="GL_LINE", lit=False, flat=False):
     """A floor of GL_QUADS in GL_LINE / GL_POINT mode, seen from just above it: the
     quads cross the near, left and bottom planes."""
-    gl.glClearColor(0.1, 0.1, 0.1, 1.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.gluPerspective(70.0, 1.0, 0.5, 50.0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
-    gl.gluLookAt(0.3, 0.2, 0.0, 3.0, 0.5, -4.0, 0.0, 1.0, 0.0)
+    perspective_view(gl, (-2.7, -0.3, 4.0), 70.0, 50.0, (0.1, 0.1, 0.1))
     gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, mode))
     gl.glPointSize(2.0)
-    if flat:
-        gl.glShadeModel(gl.GL_FLAT)
-    if lit:
-        gl.glEnable(gl.GL_LIGHTING)
-        gl.glEnable(gl.GL_LIGHT0)
-        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.3, 1.0, 0.5, 0.0))
+    gl.glShadeModel(gl.GL_FLAT if flat else gl.GL_SMOOTH)
+    for cap in (gl.GL_LIGHTING, gl.GL_LIGHT0) if lit else ():
+        gl.glEnable(cap)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.3, 1.0, 0.5, 0.0))
     gl.glBegin(gl.GL_QUADS)
     for i in range(-4, 4):
         for j in range(-4, 4):
             gl.glColor3f(0.5 + 0.06 * i, 0.5 + 0.06 * j, 0.8)
             gl.glNormal3f(0.0, 1.0, 0.0)
-            for dx, dz in ((0, 0), (0, 1), (1, 1), (1, 0)):
-                gl.glVertex3f(float(i + dx), -1.0, float(j + dz))
+            for dx, dz in ((0, 0), (0, 1), (1, 1), (1, 0)):     # the floor 1.2 below the eye
+                gl.glVertex3f(float(i + dx) - 3.0, -1.5, float(j + dz) + 4.0)
     gl.glEnd()
 
 
