@@ -6,6 +6,7 @@ A triangle with a NaN or infinite distance to a plane it crosses is dropped whol
 import numpy as np
 
 f32 = np.float32
+FAR = 1e6       # |x|, |y| or |z| beyond FAR * |w|: a vertex the GPU's line clipping loses
 
 
 def outcodes(clip):

@@ -610,7 +610,13 @@ class Renderer:
             return None, None
         clip = clip_coordinates(geo.pos, mvp.array).astype(np.float32)
         mask = _clip.outcodes(clip)[tris[sel]]
-        sel = sel[(mask[:, 0] | mask[:, 1] | mask[:, 2]) != 0]
+        sel = sel[((mask[:, 0] | mask[:, 1] | mask[:, 2]) != 0) & ((mask[:, 0] & mask[:, 1] & mask[:, 2]) == 0)]
+        # The GPU cuts GL_LINE edges where Mesa's clipper does, but for far or non-finite
+        # vertices (beyond about 1e7 w it loses them); points where edges come back in
+        # it cannot make: those polygons are clipped here
+        with np.errstate(invalid="ignore"):
+            far = ~(np.abs(clip[:, :3]) <= _clip.FAR * np.abs(clip[:, 3:4])).all(1)
+        sel = sel[(np.array(pm)[faces[sel]] == GL["GL_POINT"]) | far[tris[sel]].any(1)]
         if not len(sel):
             return None, None
         cut = np.zeros(len(tris), bool)
