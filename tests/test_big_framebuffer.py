@@ -152,3 +152,72 @@ def test_wide_window_as_freeglut(glut_reference, tmp_path):
     ref, _ = glut_reference.run(across_the_seam, WIDE)
     assert (screen == image).all()
     assert_images_match(screen[::-1], ref)
+
+
+def seam_effects(gl):
+    """Smooth and stippled lines, smooth points, polygon stipple, GL_LINE polygons and
+    polygon offset through a viewport across x = 16384; depth read across it."""
+    gl.glClearColor(0.0, 0.0, 0.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glViewport(16000, 0, 800, 100)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glEnable(gl.GL_LINE_SMOOTH)
+    gl.glLineWidth(3.0)
+    gl.glBegin(gl.GL_LINES)
+    gl.glColor3f(1.0, 1.0, 0.0)
+    gl.glVertex2f(-0.9, 0.8)
+    gl.glVertex2f(0.9, 0.6)
+    gl.glEnd()
+    gl.glDisable(gl.GL_LINE_SMOOTH)
+    gl.glEnable(gl.GL_POINT_SMOOTH)
+    gl.glPointSize(6.0)
+    gl.glBegin(gl.GL_POINTS)
+    for x in (-0.05, -0.02, 0.01, 0.04):
+        gl.glVertex2f(x, 0.3)
+    gl.glEnd()
+    gl.glDisable(gl.GL_POINT_SMOOTH)
+    gl.glDisable(gl.GL_BLEND)
+    gl.glLineWidth(1.0)
+    gl.glEnable(gl.GL_LINE_STIPPLE)
+    gl.glLineStipple(2, 0x33F1)
+    gl.glBegin(gl.GL_LINE_STRIP)
+    gl.glColor3f(0.0, 1.0, 1.0)
+    gl.glVertex2f(-0.8, 0.1)
+    gl.glVertex2f(0.8, 0.0)
+    gl.glVertex2f(0.7, -0.2)
+    gl.glEnd()
+    gl.glDisable(gl.GL_LINE_STIPPLE)
+    gl.glEnable(gl.GL_POLYGON_STIPPLE)
+    gl.glPolygonStipple(bytes((0x0F if i % 8 < 4 else 0xA5) for i in range(128)))
+    gl.glColor3f(1.0, 0.0, 1.0)
+    gl.glRectf(-0.3, -0.9, 0.3, -0.3)
+    gl.glDisable(gl.GL_POLYGON_STIPPLE)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    gl.glEnable(gl.GL_POLYGON_OFFSET_LINE)
+    gl.glPolygonOffset(1.0, 1.0)
+    gl.glColor3f(0.5, 1.0, 0.5)
+    gl.glRectf(-0.6, -0.8, 0.6, 0.9)
+    gl.glReadPixels(16390, 20, 4, 60, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT)
+
+
+def test_effects_across_the_seam(reference):
+    ours, ref = compare(reference, seam_effects, WIDE)
+    assert (ref[:, 16384:16800] != 0).any() and (ref[:, 16000:16384] != 0).any()
+
+
+def test_resize_over_and_under_the_limit():
+    """reset() to a tiled size, back to a small one and to a tiled one again: each works."""
+    from fixedgl import GL, context
+    c = context.create_headless(16, 16)
+    try:
+        for size in [(20000, 10), (16, 16), (10, 17000)]:
+            c.reset(*size)
+            assert (c.tiles is None) == (max(size) <= 16384)
+            GL.glClearColor(0.0, 0.0, 1.0, 1.0)
+            GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+            w, h = size
+            assert GL.glReadPixels(w - 1, h - 1, 1, 1, GL.GL_RGB, GL.GL_UNSIGNED_BYTE) == b"\x00\x00\xff"
+    finally:
+        c.release()
