@@ -156,3 +156,25 @@ def wider_colour(gl):
                    "component counts and merges the blocks (README: How it works)")
 def test_wider_colour_between_blocks(reference):
     compare(reference, wider_colour)
+
+
+def material_walls(gl, inside, side_first):
+    """Each wall under its own glMaterialfv (before its glBegin, or inside it)."""
+    _view(gl, True)
+    walls = [((1.0, 0.0, 0.0), CROSSING, (0.8, 0.3, 0.3, 1.0)), ((0.0, 0.0, 1.0), INSIDE, (0.3, 0.8, 0.3, 1.0))]
+    for normal, verts, diffuse in (walls if side_first else walls[::-1]):
+        if not inside:
+            gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, diffuse)
+        gl.glNormal3f(*normal)
+        gl.glBegin(gl.GL_QUADS)
+        if inside:
+            gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, diffuse)
+        for v in verts:
+            gl.glVertex3f(*v)
+        gl.glEnd()
+
+
+@pytest.mark.parametrize("side_first", [True, False], ids=["side-first", "far-first"])
+@pytest.mark.parametrize("inside", [False, True], ids=["before-glBegin", "inside"])
+def test_material_per_wall(reference, inside, side_first):
+    compare(reference, material_walls, inside=inside, side_first=side_first)
