@@ -435,10 +435,13 @@ class Renderer:
         return clipped
 
     def program(self, state, mvp, uniform_color, points, vertex_material=0, smooth=0, stipple=False,
-                fill=False, zwin=False):
+                fill=False, zwin=False, unlit=False):
         """The program for the state, with its uniforms set (smooth: the smooth.py
-        term, for lines or points drawn as quads)."""
+        term, for lines or points drawn as quads; unlit: without its lighting, for
+        colours lit already)."""
         key = make_key(state, uniform_color, points, vertex_material)
+        if unlit:
+            key = key._replace(lighting=None)
         if smooth:
             frag = key.fragment or fragment.FragmentKey()
             key = key._replace(points=False, fragment=frag._replace(smooth=smooth))
@@ -545,7 +548,7 @@ class Renderer:
             mode = pm[face]
             progs.append((mode,) + self.program(state, mvp, uniform_color, mode == GL["GL_POINT"], geo.vm,
                                                 fill=mode == GL["GL_FILL"]))
-        cut, polys = self._clip_unfilled(state, geo, tris, flags, faces, pm, progs, mvp)
+        cut, polys = self._clip_unfilled(state, geo, tris, flags, faces, back, pm, progs, mvp, uniform_color)
         if cut is not None and polys is None:       # dropped, as Mesa drops them
             tris, flags, faces, back = tris[~cut], flags[~cut], faces[~cut], back[~cut]
             cut = None
@@ -598,12 +601,14 @@ class Renderer:
                 copy.release()
         self._cap(GL["GL_CULL_FACE"], state.caps[GL["GL_CULL_FACE"]])
 
-    def _clip_unfilled(self, state, geo, tris, flags, faces, pm, progs, mvp):
+    def _clip_unfilled(self, state, geo, tris, flags, faces, back, pm, progs, mvp, uniform_color):
         """GL_LINE / GL_POINT triangles that cross the view volume, clipped on the CPU as
-        Mesa's clip stage does before its unfilled stage (clip.py). A vertex stage not
-        linear in its inputs (lighting, fog, texgen) keeps the GPU's clipping: only the
-        triangles Mesa drops (a NaN or infinite plane distance) are taken, with polygons
-        None. Returns (which triangles, [clipped polygon or None per triangle]), or Nones."""
+        Mesa's clip stage does before its unfilled stage (clip.py), their attributes
+        interpolated: the inputs where the vertex stage is linear in them, the lit
+        colours (_lit_colours) where lighting is all that is not. With fog, texgen or
+        separate specular the GPU clips: only the triangles Mesa drops (a NaN or
+        infinite plane distance) are taken, with polygons None.
+        Returns (which triangles, [clipped polygon or None per triangle]), or Nones."""
         sel = np.flatnonzero(np.array(pm)[faces] != GL["GL_FILL"])
         if not len(sel) or fragment.enabled_planes(state) or geo.vm or \
                 any(_offset.wanted(state, m) or _smooth.kind(state, int(m == GL["GL_LINE"])) for m in pm):
@@ -620,24 +625,67 @@ class Renderer:
         if not len(sel):
             return None, None
         cut = np.zeros(len(tris), bool)
-        if not all(_stipple.linear(progs[f][2]) for f in (0, 1) if pm[f] != GL["GL_FILL"]):
-            cut[sel] = ~np.isfinite(clip[tris[sel]]).all((1, 2))
-            return (cut, None) if cut.any() else (None, None)
+        keys = [progs[f][2] for f in (0, 1) if pm[f] != GL["GL_FILL"]]
+        lit = None
+        if not all(_stipple.linear(k) for k in keys):
+            if all(_stipple.linear(k._replace(lighting=None)) and not k.lighting.separate_specular for k in keys):
+                lit = self._lit_colours(state, geo, keys[0], mvp, uniform_color)
+            else:
+                cut[sel] = ~np.isfinite(clip[tris[sel]]).all((1, 2))
+                return (cut, None) if cut.any() else (None, None)
         cut[sel] = True
         attrs = geo.attrs.astype(np.float32)
         c = attrs[:, 0:4]
         attrs[:, 0:4] = np.where(np.isnan(c), 1, np.clip(c, 0, 1))     # the vertex stage clamps colours
         polys = [None] * len(tris)
-        for k, poly in zip(sel, _clip.clip_polygons(clip, attrs, tris[sel], flags[sel],
-                                                    state.shade_model == GL["GL_FLAT"])):
-            polys[k] = poly
+        sides = [(sel, None)] if lit is None else [(sel[~back[sel]], lit[0]), (sel[back[sel]], lit[1])]
+        for part, colours in sides:
+            if colours is not None:         # lit: the colours the vertex stage gave that side
+                attrs[:, 0:4] = colours
+            for k, poly in zip(part, _clip.clip_polygons(clip, attrs, tris[part], flags[part],
+                                                         state.shade_model == GL["GL_FLAT"])):
+                polys[k] = poly
         return cut, polys
+
+    def _lit_colours(self, state, geo, key, mvp, uniform_color):
+        """(front, back) colours of geo's vertices as the vertex stage lights them, read back
+        by transform feedback: what Mesa's clipper interpolates (back: front's without
+        two-sided lighting)."""
+        from .programs import generate
+        key = key._replace(points=False, fragment=None, texture=None)
+        cache = self.__dict__.setdefault("_feedback", {})
+        prog = cache.get(key)
+        if prog is None:
+            names = ["v_front", "v_back"] if key.lighting.two_side else ["v_front"]
+            prog = cache[key] = self.ctx.program(vertex_shader=generate(key)[0], varyings=names)
+        if "u_mvp" in prog:
+            prog["u_mvp"].write(mvp.data)
+        if uniform_color and "u_color" in prog:
+            prog["u_color"].value = tuple(state.color)
+        state.light.uniforms(prog)
+        names = tuple(name for name, _ in _ATTRS if name in prog)
+        fmt = " ".join(f"{size // 4}f" for name, size in _ATTRS if name in names)
+        n = len(geo.gpu[0])
+        k = 2 if key.lighting.two_side else 1
+        out = self.ctx.buffer(reserve=n * 16 * k)
+        vao = self.ctx.vertex_array(prog, [(geo.buffer(names), fmt, *names)])
+        try:
+            vao.transform(out, mode=self._MODES[0], vertices=n)
+            col = np.frombuffer(out.read(), np.float32).reshape(n, 4 * k)
+        finally:
+            vao.release()
+            out.release()
+        if geo.remap is not None:
+            col = col[geo.remap]
+        return col[:, 0:4], col[:, 4 * (k - 1):4 * k]
 
     def _draw_clipped(self, state, polys, mode, back, mvp, uniform_color):
         """Clipped polygons' drawn edges (in emit_poly's fan order) or points, in clip
-        space under an identity MVP."""
+        space under an identity MVP (lit: their colours lit already)."""
         points = mode == GL["GL_POINT"]
-        prog, key = self.program(state, MVP(_IDENTITY, _IDENTITY), uniform_color, points, 0)
+        lit = state.caps[GL["GL_LIGHTING"]]
+        prog, key = self.program(state, MVP(_IDENTITY, _IDENTITY), uniform_color and not lit, points, 0,
+                                 unlit=lit)
         rows, idx = [], []
         n0 = 0
         for poly in polys:

@@ -367,11 +367,10 @@ def cards_scene(gl, polygon_mode="GL_LINE"):
         gl.glPopMatrix()
 
 
-@pytest.mark.parametrize("polygon_mode", ["GL_LINE", pytest.param("GL_POINT", marks=pytest.mark.xfail(
-    reason="polygon mode GL_POINT: Mesa clips the polygon first and draws the vertices the "
-           "clipper adds as points too (one here, at x = 0, in the interpolated lit colour); "
-           "fixedgl draws the polygon's own vertices only: 1 pixel differs"))])
+@pytest.mark.parametrize("polygon_mode", ["GL_LINE", "GL_POINT"])
 def test_two_sided_polygon_modes(reference, polygon_mode):
+    """GL_POINT: Mesa clips the polygon first and draws the vertex its clipper adds (at
+    x = 0) as a point too, in the interpolated lit colour (renderer._clip_unfilled)."""
     compare(reference, cards_scene, polygon_mode=polygon_mode)
 
 

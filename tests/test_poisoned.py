@@ -122,10 +122,52 @@ def test_polygon_mode_vertex_outside(reference, bad, which, mode, prim):
 
 
 @pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT"])
-@pytest.mark.parametrize("bad", [NAN, INF], ids=["nan", "inf"])
-def test_lit_polygon_mode_drops_a_non_finite_triangle(reference, bad, mode):
-    """Lit: the GPU clips (not clip.py), but the triangles Mesa drops go."""
+@pytest.mark.parametrize("bad", [NAN, -1e8, 3.0], ids=["nan", "-1e8", "3"])
+def test_lit_polygon_mode_vertex_outside(reference, bad, mode):
+    """Lit: clip.py interpolates the colours the vertex stage lit (transform feedback)."""
     compare(reference, polygon_mode_scene, bad=bad, which=1, mode=mode, lit=True)
+
+
+def two_sided_scene(gl, mode, color_material):
+    """Two-sided lighting, a front and a back triangle, each crossing the view volume."""
+    gl.glClearColor(0.1, 0.1, 0.1, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, mode))
+    gl.glPointSize(3.0)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+    gl.glMaterialfv(gl.GL_BACK, gl.GL_DIFFUSE, (0.2, 0.9, 0.3, 1.0))
+    if color_material:
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glNormal3f(0.0, 0.3, 1.0)
+    for i, (x, y) in enumerate([(-0.9, -0.9), (3.0, -0.8), (0.6, 0.7), (0.1, 0.1), (0.5, 0.9), (-3.0, 0.2)]):
+        gl.glColor3f(0.2 + 0.1 * i, 0.8 - 0.1 * i, 0.5)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("color_material", [False, True], ids=["material", "colour-material"])
+@pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT"])
+def test_two_sided_polygon_mode_clipped(reference, mode, color_material):
+    compare(reference, two_sided_scene, mode=mode, color_material=color_material)
+
+
+def sphere_points_scene(gl):
+    """glutSolidSphere (a mesh of the current colour) in GL_POINT mode, half out of view."""
+    perspective_view(gl, (-0.4, 0.3, 2.2), 60.0, 20.0, (0.1, 0.1, 0.1))
+    gl.glTranslatef(-1.2, 0.0, 0.0)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_POINT)
+    gl.glPointSize(2.0)
+    gl.glColor3f(0.8, 0.5, 0.2)
+    gl.glutSolidSphere(1.0, 16, 12)
+
+
+def test_lit_sphere_points_half_out_of_view(glut_reference):
+    compare(glut_reference, sphere_points_scene)
 
 
 def wire_floor(gl, mode="GL_LINE", lit=False, flat=False):
@@ -154,15 +196,9 @@ def test_wire_floor_through_the_near_plane(reference, mode, flat):
     compare(reference, wire_floor, mode=mode, flat=flat)
 
 
-def test_lit_wire_floor_lines(reference):
-    compare(reference, wire_floor, mode="GL_LINE", lit=True)
-
-
-@pytest.mark.xfail(strict=True, reason="lit GL_POINT polygons that Mesa clips: Mesa draws a point at each "
-                   "vertex its clipper makes, with the lit colour interpolated; fixedgl lights in the vertex "
-                   "shader and leaves lit polygons to the GPU's clipper (README: Bad input)")
-def test_lit_wire_floor_points(reference):
-    compare(reference, wire_floor, mode="GL_POINT", lit=True)
+@pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT"])
+def test_lit_wire_floor(reference, mode):
+    compare(reference, wire_floor, mode=mode, lit=True)
 
 
 def infinite_normal_scene(gl, scaled_first):
