@@ -104,15 +104,16 @@ class Recorder:
 
     def _between(self, lens):
         """glBegin after attribute calls: one not in the vertex format, given while Mesa
-        holds vertices, makes it draw them (a break); none given outside a block stays in
-        the format (vbo_exec_Begin flushes a format without positions)."""
+        holds vertices, grows the format, which draws them first (a break). Given with
+        none held, it does not stay (vbo_exec_Begin flushes a format without positions)."""
         if self.n > self.fmt_from:
-            ends, fmt = self.at_end, self.fmt
+            ends, grown = self.at_end, 0
             for k in range(4):
-                if lens[k] > ends[k] and not fmt >> k & 1:
-                    self.fmt, self.fmt_from = 0, self.n
-                    self.breaks.append(self.n)
-                    break
+                if lens[k] > ends[k] and not self.fmt >> k & 1:
+                    grown |= 1 << k
+            if grown:
+                self.fmt, self.fmt_from = self.fmt | grown, self.n
+                self.breaks.append(self.n)
 
     def _refresh(self):
         """Let the next glColor, glNormal, glTexCoord not in the vertex format be recorded
@@ -173,7 +174,7 @@ class Recorder:
             self.n = start
             return
         self.dropping = None
-        if self.count() == start and mode not in _INDEPENDENT and prev is not None and prev == (draw, prev[1]) \
+        if self.count() == start and mode not in _INDEPENDENT and prev is not None and prev[0] == draw \
                 and prev[1] != mode:
             # An empty strip, loop, fan or polygon after a block of another mode in one
             # draw: Mesa draws none of the blocks of its mode that follow it there (its

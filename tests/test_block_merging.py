@@ -178,3 +178,21 @@ def material_walls(gl, inside, side_first):
 @pytest.mark.parametrize("inside", [False, True], ids=["before-glBegin", "inside"])
 def test_material_per_wall(reference, inside, side_first):
     compare(reference, material_walls, inside=inside, side_first=side_first)
+
+
+def three_blocks(gl, again):
+    """A normal between the first two blocks grows vbo's format (a break); one between
+    the last two (again) finds it there: those two merge."""
+    _view(gl, False)
+    _quad(gl, [(-1.5, -1.4, -4.0), (-0.5, -1.3, -4.0), (-0.6, -0.4, -4.0), (-1.5, -0.5, -4.0)], CORNERS)
+    gl.glNormal3f(0.0, 1.0, 0.0)
+    _quad(gl, INSIDE, CORNERS)
+    if again:
+        gl.glNormal3f(1.0, 0.0, 0.0)
+    gl.glColor3f(0.3, 0.6, 0.9)
+    _quad(gl, [(-0.2, -1.5, -2.0), (0.2, -1.5, -2.0), (0.2, -1.5, 0.0), (-0.2, -1.5, 0.0)])
+
+
+@pytest.mark.parametrize("again", [True, False], ids=["normal-again", "once"])
+def test_format_grown_between_blocks_stays(reference, again):
+    compare(reference, three_blocks, again=again)
