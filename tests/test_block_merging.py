@@ -196,3 +196,44 @@ def three_blocks(gl, again):
 @pytest.mark.parametrize("again", [True, False], ids=["normal-again", "once"])
 def test_format_grown_between_blocks_stays(reference, again):
     compare(reference, three_blocks, again=again)
+
+
+# ---- generated sequences: GL_QUADS blocks and the calls between them -----------------
+
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+_QUADS = {"in1": [(-1.5, -1.4, -4.0), (-0.5, -1.3, -4.0), (-0.6, -0.4, -4.0), (-1.5, -0.5, -4.0)],
+          "in2": INSIDE, "cross": [(-0.2, -1.5, -2.0), (0.2, -1.5, -2.0), (0.2, -1.5, 0.0), (-0.2, -1.5, 0.0)],
+          "side": CROSSING}
+_BLOCK = st.tuples(st.just("quad"), st.sampled_from(sorted(_QUADS)), st.sampled_from(["none", "color", "normal", "tex"]))
+_CALL = st.one_of(st.tuples(st.just("color"), st.sampled_from([(0.2, 0.5, 0.3), (0.7, 0.5, 0.3)])),
+                  st.tuples(st.just("normal"), st.sampled_from([(0.0, 0.5, 1.0), (0.0, 1.0, 1.0)])),
+                  st.tuples(st.just("tex"), st.sampled_from([(0.3, 0.1), (0.3, 0.9)])))
+
+
+def blocks_scene(gl, seq, lit):
+    _view(gl, lit)
+    if lit:
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+    for op in seq:
+        if op[0] != "quad":
+            {"color": gl.glColor3f, "normal": gl.glNormal3f, "tex": gl.glTexCoord2f}[op[0]](*op[1])
+            continue
+        gl.glBegin(gl.GL_QUADS)
+        for i, v in enumerate(_QUADS[op[1]]):
+            if op[2] == "color":
+                gl.glColor3f(*CORNERS[i])
+            elif op[2] == "normal":
+                gl.glNormal3f(0.1 * i, 0.5, 1.0)
+            elif op[2] == "tex":
+                gl.glTexCoord2f(0.1 * i, 0.2)
+            gl.glVertex3f(*v)
+        gl.glEnd()
+
+
+@settings(max_examples=120, deadline=None, derandomize=True, database=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@given(seq=st.lists(st.one_of(_BLOCK, _CALL), min_size=3, max_size=7), lit=st.booleans())
+def test_block_sequences(reference, seq, lit):
+    compare(reference, blocks_scene, seq=seq, lit=lit)
