@@ -6,6 +6,8 @@ clipped one changes its pixels. vbo draws what it holds (no merge) when a colour
 normal or texcoord not in its vertex format is given after vertices: the format holds
 the attributes given inside blocks since its last flush (batch.Recorder)."""
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from tests.harness import compare
 
@@ -199,9 +201,6 @@ def test_format_grown_between_blocks_stays(reference, again):
 
 
 # ---- generated sequences: GL_QUADS blocks and the calls between them -----------------
-
-from hypothesis import HealthCheck, given, settings  # noqa: E402
-from hypothesis import strategies as st  # noqa: E402
 
 _QUADS = {"in1": [(-1.5, -1.4, -4.0), (-0.5, -1.3, -4.0), (-0.6, -0.4, -4.0), (-1.5, -0.5, -4.0)],
           "in2": INSIDE, "cross": [(-0.2, -1.5, -2.0), (0.2, -1.5, -2.0), (0.2, -1.5, 0.0), (-0.2, -1.5, 0.0)],
