@@ -41,7 +41,7 @@ ERROR_STRINGS = {
 _CALLBACKS = (TESS_BEGIN, TESS_VERTEX, TESS_END, TESS_ERROR, TESS_EDGE_FLAG, TESS_COMBINE,
               TESS_BEGIN_DATA, TESS_VERTEX_DATA, TESS_END_DATA, TESS_ERROR_DATA,
               TESS_EDGE_FLAG_DATA, TESS_COMBINE_DATA)
-_NULL = object()        # a C NULL vertex or polygon pointer (None is a client's value)
+NULL = object()        # a C NULL vertex or polygon pointer (None is a client's value)
 _CACHE_SIZE = 100       # a single contour this long or shorter may take the fan fast path
 
 
@@ -57,7 +57,7 @@ class _Vertex:
     def __init__(self):
         self.next = self.prev = self
         self.edge = None
-        self.data = _NULL
+        self.data = NULL
         self.coords = [0.0, 0.0, 0.0]
         self.s = self.t = 0.0
         self.handle = 0
@@ -762,9 +762,9 @@ class _Sweep:
     # -- new vertex data through the combine callback
     def combine(self, v, data, weights, needed):
         coords = np.array(v.coords, dtype=np.float64)
-        v.data = _NULL
+        v.data = NULL
         out = self.tess.call_combine(coords, data, weights)
-        if out is not _NULL:
+        if out is not NULL:
             v.data = out
         elif not needed:
             v.data = data[0]
@@ -774,7 +774,7 @@ class _Sweep:
 
     def merge_vertices(self, e1, e2):
         """Two vertices at the same place become e1.org."""
-        data = [e1.org.data, e2.org.data, _NULL, _NULL]
+        data = [e1.org.data, e2.org.data, NULL, NULL]
         self.combine(e1.org, data, [0.5, 0.5, 0.0, 0.0], False)
         _splice(e1, e2)
 
@@ -1452,7 +1452,7 @@ _RENDER_CALLBACKS = (TESS_BEGIN, TESS_END, TESS_VERTEX, TESS_EDGE_FLAG,
 
 
 def _client(x):
-    return None if x is _NULL else x
+    return None if x is NULL else x
 
 
 class Tessellator:
@@ -1467,7 +1467,7 @@ class Tessellator:
         self.boundary_only = False
         self.flag_boundary = False
         self.callbacks = {}
-        self.polygon_data = _NULL
+        self.polygon_data = NULL
         self.mesh = None
         self.last_edge = None
         self.cache = []
@@ -1498,7 +1498,7 @@ class Tessellator:
 
     def vertex(self, data):
         fn = self.callbacks.get(TESS_VERTEX_DATA)
-        if fn is not None and self.polygon_data is not _NULL:
+        if fn is not None and self.polygon_data is not NULL:
             fn(_client(data), self.polygon_data)
         elif fn is not None:
             fn(_client(data))       # PyOpenGL drops a NULL polygon pointer here
@@ -1506,9 +1506,9 @@ class Tessellator:
             self.callbacks[TESS_VERTEX](_client(data))
 
     def call_combine(self, coords, data, weights):
-        """The client's new vertex data, or _NULL with no combine callback."""
+        """The client's new vertex data, or NULL with no combine callback."""
         if TESS_COMBINE not in self.callbacks and TESS_COMBINE_DATA not in self.callbacks:
-            return _NULL
+            return NULL
         w = np.array(weights, dtype=np.float32)
         return self._call(TESS_COMBINE, TESS_COMBINE_DATA, coords, [_client(d) for d in data], w)
 
@@ -1518,7 +1518,7 @@ class Tessellator:
             if self.state < state:
                 if self.state == _DORMANT:
                     self.error(MISSING_BEGIN_POLYGON)
-                    self.begin_polygon(_NULL)
+                    self.begin_polygon(NULL)
                 else:
                     self.error(MISSING_BEGIN_CONTOUR)
                     self.begin_contour()
@@ -1668,4 +1668,4 @@ class Tessellator:
                     _Renderer(self).mesh(mesh)
         finally:
             self.mesh = None
-            self.polygon_data = _NULL
+            self.polygon_data = NULL

@@ -322,10 +322,6 @@ NOT_SUPPORTED = {
     ],
     "GLU.py": [
         ("GLU 3D and 1D-level mipmaps", "gluBuild3DMipmaps gluBuild1DMipmapLevels gluBuild3DMipmapLevels"),
-        ("the GLU tessellator", "gluNewTess gluDeleteTess gluTessBeginPolygon gluTessEndPolygon "
-                                "gluTessBeginContour gluTessEndContour gluTessVertex gluTessCallback "
-                                "gluTessProperty gluGetTessProperty gluTessNormal gluBeginPolygon "
-                                "gluEndPolygon gluNextContour"),
         ("GLU NURBS", "gluNewNurbsRenderer gluDeleteNurbsRenderer gluBeginCurve gluEndCurve gluBeginSurface "
                       "gluEndSurface gluBeginTrim gluEndTrim gluNurbsCurve gluNurbsSurface gluPwlCurve "
                       "gluNurbsProperty gluGetNurbsProperty gluNurbsCallback gluNurbsCallbackData "

@@ -1,0 +1,320 @@
+"""The GLU tessellator against libGLU's (through PyOpenGL): every callback, value for value,
+and the pixels of polygons drawn from the callbacks against Mesa + libGLU."""
+import math
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from OpenGL import GLU as REF
+from fixedgl import GLU as OURS
+from tests.harness import compare
+
+RULES = (100130, 100131, 100132, 100133, 100134)    # ODD NONZERO POSITIVE NEGATIVE ABS_GEQ_TWO
+
+
+def _circle(n, r, cx=0.0, cy=0.0, z=0.0, cw=False):
+    a = [2 * math.pi * i / n for i in range(n)]
+    return [(cx + r * math.cos(t), cy + (-1 if cw else 1) * r * math.sin(t), z) for t in a]
+
+
+def _star(n, r):
+    return [(r * math.cos(4 * math.pi * i / n), r * math.sin(4 * math.pi * i / n), 0.0) for i in range(n)]
+
+
+SQUARE = [(0, 0, 0), (4, 0, 0), (4, 4, 0), (0, 4, 0)]
+POLYGONS = {
+    "triangle": [[(0, 0, 0), (3, 0, 0), (0, 2, 0)]],
+    "convex": [SQUARE],
+    "clockwise": [SQUARE[::-1]],
+    "concave": [[(0, 0, 0), (6, 0, 0), (6, 6, 0), (3, 2, 0), (0, 6, 0)]],
+    "comb": [[(0, 0, 0), (9, 0, 0), (9, 5, 0), (8, 5, 0), (7, 1, 0), (6, 5, 0), (5, 1, 0), (4, 5, 0),
+              (3, 1, 0), (2, 5, 0), (1, 1, 0), (0, 5, 0)]],
+    "star": [_star(5, 5.0)],
+    "star7": [_star(7, 3.0)],
+    "bowtie": [[(0, 0, 0), (4, 4, 0), (4, 0, 0), (0, 4, 0)]],
+    "hole": [SQUARE, [(1, 1, 0), (1, 3, 0), (3, 3, 0), (3, 1, 0)]],
+    "hole same turn": [SQUARE, [(1, 1, 0), (3, 1, 0), (3, 3, 0), (1, 3, 0)]],
+    "concave two holes": [[(0, 0, 0), (10, 0, 0), (10, 8, 0), (5, 4, 0), (0, 8, 0)],
+                          [(1, 1, 0), (1, 3, 0), (3, 3, 0), (3, 1, 0)],
+                          [(6, 1, 0), (6, 2, 0), (9, 2, 0), (9, 1, 0)]],
+    "nested": [_circle(12, 5), _circle(12, 3), _circle(8, 1)],
+    "overlapping": [SQUARE, [(2, 2, 0), (6, 2, 0), (6, 6, 0), (2, 6, 0)], [(1, -1, 0), (3, -1, 0), (3, 5, 0)]],
+    "shared edge": [[(0, 0, 0), (2, 0, 0), (2, 2, 0), (0, 2, 0)], [(2, 0, 0), (4, 0, 0), (4, 2, 0), (2, 2, 0)]],
+    "collinear": [[(0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0), (3, 3, 0), (0, 3, 0)]],
+    "all collinear": [[(0, 0, 0), (1, 1, 0), (2, 2, 0), (3, 3, 0)]],
+    "duplicates": [[(0, 0, 0), (0, 0, 0), (4, 0, 0), (4, 0, 0), (4, 4, 0), (2, 2, 0), (2, 2, 0), (0, 4, 0)]],
+    "one point": [[(1, 1, 0), (1, 1, 0), (1, 1, 0)]],
+    "two vertices": [[(0, 0, 0), (1, 0, 0)], [(0, 0, 0), (3, 0, 0), (0, 3, 0)]],
+    "spike": [[(0, 0, 0), (4, 0, 0), (4, 4, 0), (2, 4, 0), (2, 8, 0), (2, 4, 0), (0, 4, 0)]],
+    "tilted 3d": [[(x, y, 0.5 * x - 0.25 * y + 1) for x, y, _ in _circle(9, 3)]],
+    "vertical plane": [[(0, x, y) for x, y, _ in [(0, 0, 0), (5, 0, 0), (5, 5, 0), (2, 1, 0), (0, 5, 0)]]],
+    "long circle": [_circle(140, 4)],                    # past libtess's 100-vertex cache
+    "long with hole": [_circle(60, 4), _circle(50, 2, cw=True)],
+}
+
+
+class Log:
+    """Records every callback a tessellator makes; vertex data are ints, combined
+    vertices get new tagged tuples."""
+
+    def __init__(self, glu, data_forms=False, edge_flag=False, combine=True):
+        self.glu, self.events = glu, []
+        t = self.tess = glu.gluNewTess()
+        ev = self.events
+        if data_forms:
+            glu.gluTessCallback(t, glu.GLU_TESS_BEGIN_DATA, lambda k, p: ev.append(("begin", k, p)))
+            glu.gluTessCallback(t, glu.GLU_TESS_VERTEX_DATA, lambda *a: ev.append(("vertex",) + a))
+            glu.gluTessCallback(t, glu.GLU_TESS_END_DATA, lambda p: ev.append(("end", p)))
+            glu.gluTessCallback(t, glu.GLU_TESS_ERROR_DATA, lambda e, p: ev.append(("error", e, p)))
+            if edge_flag:
+                glu.gluTessCallback(t, glu.GLU_TESS_EDGE_FLAG_DATA, lambda f, p: ev.append(("flag", f, p)))
+            if combine:
+                glu.gluTessCallback(t, glu.GLU_TESS_COMBINE_DATA, lambda c, d, w, p: self._combine(c, d, w, p))
+        else:
+            glu.gluTessCallback(t, glu.GLU_TESS_BEGIN, lambda k: ev.append(("begin", k)))
+            glu.gluTessCallback(t, glu.GLU_TESS_VERTEX, lambda v: ev.append(("vertex", v)))
+            glu.gluTessCallback(t, glu.GLU_TESS_END, lambda: ev.append(("end",)))
+            glu.gluTessCallback(t, glu.GLU_TESS_ERROR, lambda e: ev.append(("error", e)))
+            if edge_flag:
+                glu.gluTessCallback(t, glu.GLU_TESS_EDGE_FLAG, lambda f: ev.append(("flag", f)))
+            if combine:
+                glu.gluTessCallback(t, glu.GLU_TESS_COMBINE, lambda c, d, w: self._combine(c, d, w))
+
+    def _combine(self, coords, data, weights, *poly):
+        assert coords.dtype == np.float64 and weights.dtype == np.float32
+        self.events.append(("combine", tuple(coords.tolist()), tuple(data), tuple(weights.tolist())) + poly)
+        return ("new", len(self.events))
+
+
+def tessellate(glu, contours, rule=None, boundary=False, normal=None, poly="polygon", old_api=False, **kw):
+    log = Log(glu, **kw)
+    t = log.tess
+    if rule is not None:
+        glu.gluTessProperty(t, glu.GLU_TESS_WINDING_RULE, rule)
+    if boundary:
+        glu.gluTessProperty(t, glu.GLU_TESS_BOUNDARY_ONLY, True)
+    if normal is not None:
+        glu.gluTessNormal(t, *normal)
+    k = 0
+    if old_api:
+        glu.gluBeginPolygon(t)
+    else:
+        glu.gluTessBeginPolygon(t, poly)
+    for i, contour in enumerate(contours):
+        if old_api:
+            if i:
+                glu.gluNextContour(t, glu.GLU_UNKNOWN)
+        else:
+            glu.gluTessBeginContour(t)
+        for p in contour:
+            glu.gluTessVertex(t, p, k)
+            k += 1
+        if not old_api:
+            glu.gluTessEndContour(t)
+    if old_api:
+        glu.gluEndPolygon(t)
+    else:
+        glu.gluTessEndPolygon(t)
+    glu.gluDeleteTess(t)
+    return log.events
+
+
+def same(contours, **kw):
+    ours = tessellate(OURS, contours, **kw)
+    ref = tessellate(REF, contours, **kw)
+    assert ours == ref
+    return ours
+
+
+@pytest.mark.parametrize("name", sorted(POLYGONS))
+@pytest.mark.parametrize("rule", RULES)
+def test_callbacks_match_libglu(name, rule):
+    for boundary in (False, True):
+        for edge_flag in (False, True):
+            same(POLYGONS[name], rule=rule, boundary=boundary, edge_flag=edge_flag)
+
+
+@pytest.mark.parametrize("name", sorted(POLYGONS))
+def test_callbacks_with_normal_and_data_forms(name):
+    for normal in ((0, 0, 1), (0, 0, -1), (1, 1, 1), (0, 0, 0)):
+        for rule in (100130, 100132, 100133):
+            same(POLYGONS[name], rule=rule, normal=normal, data_forms=True, edge_flag=(rule == 100132))
+
+
+def test_output_is_not_trivial():
+    """The comparisons above see fans, strips, lone triangles, line loops and combines."""
+    kinds = set()
+    for contours in POLYGONS.values():
+        for kw in ({}, {"edge_flag": True}, {"boundary": True}):
+            kinds |= {e[0] if e[0] != "begin" else e[1] for e in tessellate(OURS, contours, **kw)}
+    assert {2, 4, 5, 6, "combine", "flag", "vertex"} <= kinds
+
+
+def test_star_combines_intersections():
+    events = same(POLYGONS["star"], rule=100131)
+    combines = [e for e in events if e[0] == "combine"]
+    assert len(combines) == 5
+    assert all(abs(sum(e[3]) - 1) < 1e-6 for e in combines)
+    assert any(isinstance(e[1], tuple) and e[1][0] == "new" for e in events if e[0] == "vertex")
+
+
+def test_no_combine_callback_reports_need_combine():
+    events = same(POLYGONS["star"], combine=False)
+    assert events == [("error", 100156)]
+    # merging duplicate vertices needs no combine callback
+    assert ("error", 100156) not in same(POLYGONS["duplicates"], combine=False)
+
+
+def test_old_polygon_api():
+    """gluBeginPolygon passes a NULL polygon pointer: PyOpenGL then calls a
+    VERTEX_DATA callback with the vertex alone."""
+    for name in ("concave", "hole", "star", "long with hole"):
+        for data_forms in (False, True):
+            events = same(POLYGONS[name], old_api=True, data_forms=data_forms)
+            assert events
+    assert ("vertex", 0) in same(POLYGONS["triangle"], old_api=True, data_forms=True)
+
+
+def test_polygon_data_reaches_callbacks():
+    poly = {"any": "object"}
+    events = same(POLYGONS["hole"], data_forms=True, edge_flag=True, poly=poly)
+    assert all(e[-1] is poly for e in events)
+
+
+def _calls(glu, script):
+    events = []
+    t = glu.gluNewTess()
+    glu.gluTessCallback(t, glu.GLU_TESS_ERROR, lambda e: events.append(("error", e)))
+    glu.gluTessCallback(t, glu.GLU_TESS_BEGIN, lambda k: events.append(("begin", k)))
+    glu.gluTessCallback(t, glu.GLU_TESS_VERTEX, lambda v: events.append(("vertex", v)))
+    glu.gluTessCallback(t, glu.GLU_TESS_END, lambda: events.append(("end",)))
+    script(glu, t, events)
+    return events
+
+
+def _misuse(glu, t, ev):
+    tri = [(0, 0, 0), (1, 0, 0), (0, 1, 0)]
+    for i, p in enumerate(tri):         # no begin at all
+        glu.gluTessVertex(t, p, i)
+    glu.gluTessEndPolygon(t)
+    glu.gluTessBeginPolygon(t, None)    # no contour
+    glu.gluTessEndContour(t)
+    glu.gluTessBeginContour(t)
+    glu.gluTessBeginPolygon(t, None)    # polygon inside a contour
+    glu.gluTessEndContour(t)
+    glu.gluTessBeginContour(t)
+    for i, p in enumerate(tri):
+        glu.gluTessVertex(t, p, 10 + i)
+    glu.gluTessEndPolygon(t)
+    glu.gluTessBeginPolygon(t, None)
+    glu.gluTessBeginContour(t)
+    glu.gluTessVertex(t, (1e200, 0, 0), 20)
+    glu.gluTessVertex(t, (0, -1e151, 0), 21)
+    glu.gluTessVertex(t, (0, 1, 0), 22)
+    glu.gluTessEndContour(t)
+    glu.gluTessEndPolygon(t)
+    glu.gluTessBeginPolygon(t, None)
+    glu.gluDeleteTess(t)                # inside a polygon
+
+
+def _properties(glu, t, ev):
+    get = lambda: ev.append(tuple(glu.gluGetTessProperty(t, w) for w in (
+        glu.GLU_TESS_WINDING_RULE, glu.GLU_TESS_BOUNDARY_ONLY, glu.GLU_TESS_TOLERANCE)))
+    get()
+    for which, value in ((glu.GLU_TESS_WINDING_RULE, glu.GLU_TESS_WINDING_POSITIVE),
+                         (glu.GLU_TESS_WINDING_RULE, 100130.5), (glu.GLU_TESS_WINDING_RULE, -1),
+                         (glu.GLU_TESS_WINDING_RULE, 7),        # libGLU falls into BOUNDARY_ONLY
+                         (glu.GLU_TESS_WINDING_RULE, 0),
+                         (glu.GLU_TESS_BOUNDARY_ONLY, 2), (glu.GLU_TESS_TOLERANCE, 0.25),
+                         (glu.GLU_TESS_TOLERANCE, 1.5), (glu.GLU_TESS_TOLERANCE, -0.1), (12345, 1)):
+        glu.gluTessProperty(t, which, value)
+        get()
+    ev.append(glu.gluGetTessProperty(t, 12345))
+
+
+@pytest.mark.parametrize("script", [_misuse, _properties])
+def test_errors_match_libglu(script):
+    ours = _calls(OURS, script)
+    assert ours == _calls(REF, script)
+    assert any(e[0] == "error" for e in ours if isinstance(e[0], str))
+
+
+def test_error_strings_and_bad_calls():
+    for code in range(100151, 100158):
+        assert OURS.gluErrorString(code) == REF.gluErrorString(code)
+    t = OURS.gluNewTess()
+    for glu in (OURS, REF):
+        with pytest.raises(ValueError):
+            glu.gluTessCallback(glu.gluNewTess(), 100112, None)    # GLU_TESS_MESH: not in PyOpenGL
+        with pytest.raises(ValueError):
+            glu.gluTessVertex(t if glu is OURS else glu.gluNewTess(), (1, 2), 0)
+
+
+def test_removing_a_callback():
+    log = Log(OURS, edge_flag=True)
+    OURS.gluTessCallback(log.tess, OURS.GLU_TESS_EDGE_FLAG, None)   # back to fans and strips
+    OURS.gluTessBeginPolygon(log.tess, None)
+    OURS.gluTessBeginContour(log.tess)
+    for i, p in enumerate(POLYGONS["convex"][0]):
+        OURS.gluTessVertex(log.tess, p, i)
+    OURS.gluTessEndContour(log.tess)
+    OURS.gluTessEndPolygon(log.tess)
+    assert log.events == [("begin", 6), ("vertex", 0), ("vertex", 1), ("vertex", 2), ("vertex", 3), ("end",)]
+
+
+_coord = st.one_of(st.integers(-4, 4).map(float), st.floats(-5, 5, allow_nan=False, width=32))
+_contour = st.lists(st.tuples(_coord, _coord, st.just(0.0)), min_size=1, max_size=12)
+
+
+@settings(max_examples=250, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(contours=st.lists(_contour, min_size=1, max_size=4), rule=st.sampled_from(RULES),
+       boundary=st.booleans(), edge_flag=st.booleans(),
+       normal=st.sampled_from([None, (0, 0, 1), (0, 0, -1), (0.2, -0.3, 1)]))
+def test_random_polygons_match_libglu(contours, rule, boundary, edge_flag, normal):
+    same(contours, rule=rule, boundary=boundary, edge_flag=edge_flag, normal=normal)
+
+
+# ---- pixels: a concave polygon with holes and a star, drawn from the callbacks ----------------
+
+def tess_scene(gl, rule):
+    gl.glClearColor(0.1, 0.1, 0.2, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.gluOrtho2D(-1.0, 11.0, -1.0, 11.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    t = gl.gluNewTess()
+    gl.gluTessCallback(t, gl.GLU_TESS_BEGIN, gl.glBegin)
+    gl.gluTessCallback(t, gl.GLU_TESS_VERTEX, lambda v: (gl.glColor3f(*v[3:]), gl.glVertex3d(*v[:3])))
+    gl.gluTessCallback(t, gl.GLU_TESS_END, gl.glEnd)
+    gl.gluTessCallback(t, gl.GLU_TESS_COMBINE, lambda c, d, w: (c[0], c[1], c[2], 1.0, 1.0, 1.0))
+    gl.gluTessProperty(t, gl.GLU_TESS_WINDING_RULE, rule)
+    gl.gluTessNormal(t, 0.0, 0.0, 1.0)      # keeps the clockwise star's windings negative
+    contours = [
+        [(0, 0), (10, 0), (10, 10), (7, 4), (5, 9), (3, 4), (0, 10)],      # concave
+        [(1, 1), (1, 3), (4, 3), (4, 1)],                                   # holes
+        [(6, 1), (9, 1), (9, 3), (6, 3)],
+        [(2, 0.5), (8, 0.5), (8, 2), (2, 2)],                               # overlapping both
+    ]
+    star = [(5 + 3 * math.cos(4 * math.pi * i / 5 + 0.3), 6 + 3 * math.sin(4 * math.pi * i / 5 + 0.3))
+            for i in range(5)]
+    for poly in (contours, [star[::-1]]):             # the star clockwise: negative windings
+        gl.gluTessBeginPolygon(t, None)
+        for c in poly:
+            gl.gluTessBeginContour(t)
+            for x, y in c:
+                v = (x, y, 0.0, x / 10, y / 10, 0.5)
+                gl.gluTessVertex(t, v[:3], v)
+            gl.gluTessEndContour(t)
+        gl.gluTessEndPolygon(t)
+    gl.gluDeleteTess(t)
+
+
+@pytest.mark.parametrize("rule", RULES)
+def test_tessellated_pixels_match_mesa(reference, rule):
+    ours, ref = compare(reference, tess_scene, rule=rule)
+    background = np.array([26, 26, 51, 255])
+    assert (np.abs(ours.astype(int) - background).max(axis=2) > 2).mean() > 0.05
