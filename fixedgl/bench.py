@@ -289,6 +289,45 @@ def stripfan(gl, frame, n=2000):
         gl.glEnd()
 
 
+def _tess_contours(teeth=64, holes=6):
+    gear = []
+    for k in range(4 * teeth):
+        r = 9.0 if (k // 2) % 2 else 7.5
+        a = 2 * math.pi * k / (4 * teeth)
+        gear.append((r * math.cos(a), r * math.sin(a), 0.0))
+    out = [gear]
+    for h in range(holes):      # clockwise holes
+        cx, cy = 4.5 * math.cos(2 * math.pi * h / holes), 4.5 * math.sin(2 * math.pi * h / holes)
+        out.append([(cx + math.cos(-2 * math.pi * i / 16), cy + math.sin(-2 * math.pi * i / 16), 0.0)
+                    for i in range(16)])
+    star = [(2.5 * math.cos(4 * math.pi * i / 9), 2.5 * math.sin(4 * math.pi * i / 9), 0.0) for i in range(9)]
+    return out, [star]
+
+
+def tess(gl, frame):
+    """The GLU tessellator each frame: a 64-tooth gear (256 vertices) with six 16-vertex
+    holes, and a self-intersecting 9-point star (COMBINE callbacks), drawn with glBegin /
+    glVertex3d from its callbacks."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    _camera(gl, (0.0, 0.0, 30.0))
+    t = gl.gluNewTess()
+    vertex = gl.glVertex3d
+    gl.gluTessCallback(t, gl.GLU_TESS_BEGIN, gl.glBegin)
+    gl.gluTessCallback(t, gl.GLU_TESS_VERTEX, lambda v: vertex(*v))
+    gl.gluTessCallback(t, gl.GLU_TESS_END, gl.glEnd)
+    gl.gluTessCallback(t, gl.GLU_TESS_COMBINE, lambda c, d, w: (c[0], c[1], c[2]))
+    gl.gluTessProperty(t, gl.GLU_TESS_WINDING_RULE, gl.GLU_TESS_WINDING_NONZERO)
+    for polygon in _tess_contours():
+        gl.gluTessBeginPolygon(t, None)
+        for contour in polygon:
+            gl.gluTessBeginContour(t)
+            for p in contour:
+                gl.gluTessVertex(t, p, p)
+            gl.gluTessEndContour(t)
+        gl.gluTessEndPolygon(t)
+    gl.gluDeleteTess(t)
+
+
 _floor_textures = {}     # id(gl) -> texture name of the texfloor checker
 
 
@@ -383,6 +422,7 @@ SCENES = {
     "smallbatches": (smallbatches, False, False),
     "smallbatches100k": (smallbatches100k, False, False),
     "stripfan": (stripfan, False, False),
+    "tess": (tess, False, False),
     "animated": (animated, True, True),
 }
 
