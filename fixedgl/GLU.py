@@ -314,7 +314,15 @@ def gluTessProperty(tess, which, data):
 
 
 def gluGetTessProperty(tess, which, data=None):
-    return tess.get_property(int(which))
+    """The value; given `data` (an array or ctypes double), written there instead, as PyOpenGL's."""
+    value = tess.get_property(int(which))
+    if data is None:
+        return value
+    if hasattr(data, "value"):
+        data.value = value
+    else:
+        data[0] = value
+    return None
 
 
 def gluTessNormal(tess, valueX, valueY, valueZ):

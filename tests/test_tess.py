@@ -252,6 +252,16 @@ def test_error_strings_and_bad_calls():
             glu.gluTessVertex(t if glu is OURS else glu.gluNewTess(), (1, 2), 0)
 
 
+def test_get_property_into_an_array():
+    import ctypes
+    t = OURS.gluNewTess()
+    OURS.gluTessProperty(t, OURS.GLU_TESS_TOLERANCE, 0.5)
+    out, cd = np.zeros(1), ctypes.c_double()
+    assert OURS.gluGetTessProperty(t, OURS.GLU_TESS_TOLERANCE, out) is None
+    assert OURS.gluGetTessProperty(t, OURS.GLU_TESS_WINDING_RULE, cd) is None
+    assert out[0] == 0.5 and cd.value == OURS.GLU_TESS_WINDING_ODD
+
+
 def test_removing_a_callback():
     log = Log(OURS, edge_flag=True)
     OURS.gluTessCallback(log.tess, OURS.GLU_TESS_EDGE_FLAG, None)   # back to fans and strips
