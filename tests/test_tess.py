@@ -288,7 +288,8 @@ def test_random_polygons_match_libglu(contours, rule, boundary, edge_flag, norma
 
 # ---- pixels: a concave polygon with holes and a star, drawn from the callbacks ----------------
 
-def tess_scene(gl, rule):
+def tess_scene(gl, rule, use_list=False, outline=False):
+    """outline: GL_LINE polygons with the EDGE_FLAG callback on glEdgeFlag (the boundary only)."""
     gl.glClearColor(0.1, 0.1, 0.2, 1.0)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT)
     gl.glMatrixMode(gl.GL_PROJECTION)
@@ -303,6 +304,11 @@ def tess_scene(gl, rule):
     gl.gluTessCallback(t, gl.GLU_TESS_COMBINE, lambda c, d, w: (c[0], c[1], c[2], 1.0, 1.0, 1.0))
     gl.gluTessProperty(t, gl.GLU_TESS_WINDING_RULE, rule)
     gl.gluTessNormal(t, 0.0, 0.0, 1.0)      # keeps the clockwise star's windings negative
+    if outline:
+        gl.gluTessCallback(t, gl.GLU_TESS_EDGE_FLAG, gl.glEdgeFlag)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    if use_list:
+        gl.glNewList(1, gl.GL_COMPILE)
     contours = [
         [(0, 0), (10, 0), (10, 10), (7, 4), (5, 9), (3, 4), (0, 10)],      # concave
         [(1, 1), (1, 3), (4, 3), (4, 1)],                                   # holes
@@ -321,10 +327,21 @@ def tess_scene(gl, rule):
             gl.gluTessEndContour(t)
         gl.gluTessEndPolygon(t)
     gl.gluDeleteTess(t)
+    if use_list:
+        gl.glEndList()
+        gl.glTranslatef(0.25, 0.0, 0.0)
+        gl.glCallList(1)
 
 
 @pytest.mark.parametrize("rule", RULES)
 def test_tessellated_pixels_match_mesa(reference, rule):
     ours, ref = compare(reference, tess_scene, rule=rule)
+    background = np.array([26, 26, 51, 255])
+    assert (np.abs(ours.astype(int) - background).max(axis=2) > 2).mean() > 0.05
+
+
+@pytest.mark.parametrize("use_list, outline", [(True, False), (False, True)])
+def test_tessellated_list_and_outline_match_mesa(reference, use_list, outline):
+    ours, ref = compare(reference, tess_scene, rule=100131, use_list=use_list, outline=outline)
     background = np.array([26, 26, 51, 255])
     assert (np.abs(ours.astype(int) - background).max(axis=2) > 2).mean() > 0.05
