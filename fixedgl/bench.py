@@ -549,10 +549,9 @@ def run_pyopengl(kind, names, frames, size, checking=True):
 
 def run_fixedgl(names, frames, size, checking=True, all_lights=False):
     import fixedgl
-    from fixedgl import GL, GLU, GLUT, context, current, lighting
-    saved = fixedgl.ERROR_CHECKING, lighting.ALL_LIGHTS
+    from fixedgl import GL, GLU, GLUT, context, current
+    saved = fixedgl.ERROR_CHECKING, fixedgl.hint(specialize=not all_lights)
     fixedgl.ERROR_CHECKING = checking
-    lighting.ALL_LIGHTS = all_lights
     try:
         ctx = current.context() or context.create_headless(*size)
         gl = _namespace(GL, GLU, GLUT)
@@ -568,7 +567,8 @@ def run_fixedgl(names, frames, size, checking=True, all_lights=False):
         result["_renderer"] = ctx.mgl.info.get("GL_RENDERER", "?")
         return result
     finally:
-        fixedgl.ERROR_CHECKING, lighting.ALL_LIGHTS = saved
+        fixedgl.ERROR_CHECKING = saved[0]
+        fixedgl.hint(**saved[1])
 
 
 # ---- command line -------------------------------------------------------------------------------

@@ -22,8 +22,6 @@ from .matrices import f32
 
 MODELVIEW = GL["GL_MODELVIEW"]
 
-ALL_LIGHTS = False      # benchmarks: evaluate all 8 lights always (disabled ones contribute 0)
-
 E_ENUM, E_VALUE, E_OP = GL["GL_INVALID_ENUM"], GL["GL_INVALID_VALUE"], GL["GL_INVALID_OPERATION"]
 LIGHT0, NLIGHTS = GL["GL_LIGHT0"], 8
 MAX_EXPONENT = MAX_SHININESS = 128.0
@@ -333,7 +331,7 @@ class Lighting:
         lt = np.zeros((NLIGHTS, PER_LIGHT, 4), f32)
         for i in range(NLIGHTS):
             if not enabled[i]:
-                continue        # all zero: a disabled light adds nothing (ALL_LIGHTS)
+                continue        # all zero: a disabled light adds nothing (specialize off)
             p = self.position[i].copy()
             if p[3] != 0:       # positional: divided by w (times its reciprocal, as Mesa)
                 p[:3] = p[:3] * (f32(1) / p[3])

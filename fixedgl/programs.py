@@ -10,6 +10,7 @@ import weakref
 
 from . import fragment as fr
 from . import lighting as lt
+from . import options
 from . import textures as tx
 from .enums import GL
 
@@ -65,11 +66,14 @@ class Key(NamedTuple):
     texture: Optional[Tuple[UnitKey, ...]] = None    # the enabled texture units; None when none is
     fragment: Optional[fr.FragmentKey] = None  # alpha test, clip planes, fog; None when all off
     vertex_mvp: bool = False        # each vertex carries its own P x MV (stream.py)
+    pixel_lighting: bool = False    # options "lighting": "pixel": lit per fragment (smooth, not points)
 
 
 def make_key(state, uniform_color: bool = False, points: bool = False, vertex_material: int = 0) -> Key:
-    return Key(state.shade_model == _FLAT, uniform_color, points, lighting_key(state, vertex_material),
-               texture_key(state), state.frag.key())
+    flat, lighting = state.shade_model == _FLAT, lighting_key(state, vertex_material)
+    # flat shading and points keep the provoking vertex's (per-vertex) lighting
+    pixel = lighting is not None and not flat and not points and options.current["lighting"] == "pixel"
+    return Key(flat, uniform_color, points, lighting, texture_key(state), state.frag.key(), pixel_lighting=pixel)
 
 
 _lighting_keys = weakref.WeakKeyDictionary()    # Lighting -> (what its key depends on, the key)
@@ -82,7 +86,8 @@ def lighting_key(state, vertex_material: int = 0) -> Optional[LightingKey]:
     if not caps[_CAP_LIGHTING]:
         return None
     light = state.light
-    sig = (light.serial, vertex_material, lt.ALL_LIGHTS, caps[_CAP_CM], caps[_CAP_NORMALIZE],
+    all_lights = not options.current["specialize"]     # one program for every set of enabled lights
+    sig = (light.serial, vertex_material, all_lights, caps[_CAP_CM], caps[_CAP_NORMALIZE],
            caps[_CAP_RESCALE], *[caps[_LIGHT0 + i] for i in range(lt.NLIGHTS)])
     kept = _lighting_keys.get(light)
     if kept is not None and kept[0] == sig:
@@ -93,7 +98,7 @@ def lighting_key(state, vertex_material: int = 0) -> Optional[LightingKey]:
             positional = bool(light.position[i, 3] != 0)
             attenuated = positional and bool((light.atten[i] != lt.f32([1, 0, 0])).any())
             lights.append(LightKey(i, positional, light.cutoff[i] != 180.0, attenuated))
-        elif lt.ALL_LIGHTS:
+        elif all_lights:
             lights.append(LightKey(i, False, False, False))
     vm = vertex_material
     # Mesa's check_active_shininess: shininess 0 on every face that is lit
@@ -152,13 +157,15 @@ def generate(key: Key) -> Tuple[str, str]:
         defines.append("#define UNIFORM_COLOR")
     if key.points:
         defines += ["#define LEGACY_POINTS", f"#define POINT_MARGIN {POINT_MARGIN:.1f}"]
-    decl, body, extra = lighting_glsl(key.lighting)
+    decl, body, extra = lighting_glsl(key.lighting, key.pixel_lighting)
     defines += extra
+    pixel_decl, pixel_body = lighting_glsl(key.lighting, key.pixel_lighting, fragment=True)[:2]
     frag_defines, sections = fragment_glsl(key.fragment)
     defines += frag_defines
     head = "\n".join(defines) + "\n"
     vert = head + shader_source("ff.vert").replace("//@DECLARATIONS", decl).replace("//@LIGHTING", body)
-    frag = head + shader_source("ff.frag")
+    frag = head + shader_source("ff.frag").replace("//@PIXEL_LIGHTING_DECLARATIONS\n", pixel_decl) \
+        .replace("//@PIXEL_LIGHTING\n", pixel_body)
     if key.fragment is not None and key.fragment.fog:
         # Mesa fogs the unclamped colour sum (the framebuffer clamps after)
         frag = frag.replace(_COLOR_SUM_CLAMP, "")
@@ -356,17 +363,24 @@ def _lighting_sections():
     return _glsl_sections("lighting.glsl")
 
 
-def lighting_glsl(key: Optional[LightingKey]):
-    """(declarations, vertex-stage body, #defines) for a lighting key."""
-    if key is None:
+_PIXEL_VARYINGS = ("vec4 v_eye", "vec3 v_n", "float v_nlen")
+
+
+def lighting_glsl(key: Optional[LightingKey], pixel: bool = False, fragment: bool = False):
+    """(declarations, body, #defines) of the vertex stage for a lighting key; with
+    fragment, the fragment stage's (its code only for per-pixel lighting). Per pixel,
+    the vertex stage passes the eye position, the normal and the material sources
+    (colour, per-vertex materials) the fragment stage lights with."""
+    if key is None or (fragment and not pixel):
         return "", "", []
     sec = _lighting_sections()
-    extra = ["#define LIGHTING"]
+    extra = ["#define LIGHTING"] + (["#define PIXEL_LIGHTING"] if pixel else [])
     if key.two_side:
         extra.append("#define TWO_SIDE")
     if key.separate_specular:
         extra.append("#define SEPARATE_SPECULAR")
     vm, cm = key.vertex_material, key.color_material
+    color, mat = ("v_color", "v_m[{}]") if pixel else ("color", "a_m{}")
     d = []
     for flag, name in ((key.local_viewer, "LOCAL_VIEWER"), (key.normalize, "NORMALIZE"),
                        (key.rescale_normal, "RESCALE"), (key.shininess_zero, "SHININESS_ZERO"),
@@ -381,9 +395,9 @@ def lighting_glsl(key: Optional[LightingKey]):
         for t, term in enumerate(("AMB", "DIF", "SPE", "EMI")):
             uniform = f"u_lm[{lt.LM_MAT + 4 * f + t}]"
             if (f, t) in cm:
-                src = "color"
+                src = color
             elif vm:
-                src = f"a_m{4 * f + t}"
+                src = mat.format(4 * f + t)
             else:
                 src = uniform
             per_vertex = src != uniform
@@ -392,16 +406,23 @@ def lighting_glsl(key: Optional[LightingKey]):
             prod = f"(L({10 + t}).xyz * {src}.xyz)" if per_vertex else f"L({4 + 3 * f + t}).xyz"
             if t != lt.EMI:
                 d.append(f"#define P_{term}_{side} {prod}")
-        d.append(f"#define M_SHI_{side} " + (f"a_m8.{'xy'[f]}" if vm else f"u_lm[{lt.LM_SHININESS}].{'xy'[f]}"))
+        d.append(f"#define M_SHI_{side} " + (f"{mat.format(8)}.{'xy'[f]}" if vm else f"u_lm[{lt.LM_SHININESS}].{'xy'[f]}"))
         d.append(f"#define SCENE_VAR_{side} {int(varying)}")
-    body = [sec["begin"]]
+    decl = "\n".join(d) + "\n" + sec["declarations"]
+    if pixel:
+        varyings = list(_PIXEL_VARYINGS) + ["vec4 v_color"] * bool(cm) + ["vec4 v_m[9]"] * bool(vm)
+        decl += "".join(f"{'in' if fragment else 'out'} {v};\n" for v in varyings)
+        if not fragment:
+            copies = ["    v_color = color;\n"] * bool(cm) + [f"    v_m[{i}] = a_m{i};\n" for i in range(9) if vm]
+            return decl + sec["vertex_inputs"], sec["transform"] + sec["pixel_out"] + "".join(copies), extra
+    body = [sec["pixel_in"] if pixel else sec["transform"], sec["begin"]]
     for light in key.lights:
         body.append(f"#undef LI\n#undef LP\n#undef LS\n#undef LA\n#define LI {light.index}\n"
                     f"#define LP {int(light.positional)}\n#define LS {int(light.spot)}\n"
                     f"#define LA {int(light.attenuated)}\n")
         body.append(sec["light"])
     body.append(sec["end"])
-    return "\n".join(d) + "\n" + sec["declarations"], "".join(body), extra
+    return decl + ("" if pixel else sec["vertex_inputs"]), "".join(body), extra
 
 
 class Programs:

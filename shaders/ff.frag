@@ -1,4 +1,6 @@
-// Fixed-function fragment stage: picks the face's colour.
+// Fixed-function fragment stage: picks the face's colour (computed here for
+// per-pixel lighting, at the PIXEL_LIGHTING marker).
+#ifndef PIXEL_LIGHTING
 SHADE in vec4 v_front;
 #ifdef TWO_SIDE
 SHADE in vec4 v_back;
@@ -9,13 +11,16 @@ SHADE in vec4 v_front2;
 SHADE in vec4 v_back2;
 #endif
 #endif
+#endif
 uniform bool u_back;        // lines and points drawn for back-facing polygons
 
 //@TEXTURE_DECLARATIONS
 out vec4 frag;
 //@FRAGMENT_DECLARATIONS
+//@PIXEL_LIGHTING_DECLARATIONS
 
 void main() {
+//@PIXEL_LIGHTING
 #ifdef TWO_SIDE
     bool back = u_back || !gl_FrontFacing;
     vec4 c = back ? v_back : v_front;

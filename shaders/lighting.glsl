@@ -1,7 +1,9 @@
 // Per-vertex lighting, as Mesa's ffvertex_prog.c builds it (OpenGL 2.1, 2.14.1).
-// fixedgl/lighting.py assembles the sections below: "declarations" once, then
-// "begin", one "light" per light in the key (with LI, LP, LS, LA defined for
-// it), and "end". Every operation mirrors the ARB instruction Mesa emits, in
+// fixedgl/programs.py assembles the sections below: "declarations" and
+// "vertex_inputs" once, then "transform", "begin", one "light" per light in the
+// key (with LI, LP, LS, LA defined for it), and "end". Per-pixel lighting (an
+// option) runs "transform" then "pixel_out" per vertex, and "pixel_in", "begin",
+// the lights and "end" per fragment. Every operation mirrors the ARB instruction Mesa emits, in
 // the same order, so llvmpipe rounds the same way (MAD is a*b + c, RSQ takes
 // |x|, LIT as prog_to_nir). Material and product sources are macros:
 //   M_<term>_<side>  the material colour (uniform, vertex colour or per-vertex material)
@@ -17,17 +19,6 @@ uniform float u_nscale;     // GL_RESCALE_NORMAL factor
 #ifdef EYE_POSITION
 uniform vec4 u_mv[4];       // modelview columns
 #endif
-#ifdef VERTEX_MATERIAL      // glMaterial between glBegin and glEnd
-layout(location = 4) in vec4 a_m0;
-layout(location = 5) in vec4 a_m1;
-layout(location = 6) in vec4 a_m2;
-layout(location = 7) in vec4 a_m3;
-layout(location = 8) in vec4 a_m4;
-layout(location = 9) in vec4 a_m5;
-layout(location = 10) in vec4 a_m6;
-layout(location = 11) in vec4 a_m7;
-layout(location = 12) in vec4 a_m8;
-#endif
 #define L(k) u_lt[LI * 13 + (k)]
 
 // ARB LIT: (1, max(d.x, 0), d.x > 0 ? max(d.y, 0)^clamp(d.w, -128, 128) : 0).
@@ -41,18 +32,49 @@ vec3 lit0(float d) {
     return vec3(max(0.0, d), max(0.0, d), 0.0 < d ? 1.0 : 0.0);
 }
 
-//--- begin
+//--- vertex_inputs
+#ifdef VERTEX_MATERIAL      // glMaterial between glBegin and glEnd
+layout(location = 4) in vec4 a_m0;
+layout(location = 5) in vec4 a_m1;
+layout(location = 6) in vec4 a_m2;
+layout(location = 7) in vec4 a_m3;
+layout(location = 8) in vec4 a_m4;
+layout(location = 9) in vec4 a_m5;
+layout(location = 10) in vec4 a_m6;
+layout(location = 11) in vec4 a_m7;
+layout(location = 12) in vec4 a_m8;
+#endif
+
+//--- transform
 #ifdef EYE_POSITION
     vec4 eye = u_mv[0] * a_pos.x + u_mv[1] * a_pos.y + u_mv[2] * a_pos.z + u_mv[3] * a_pos.w;
-#endif
-#ifdef LOCAL_VIEWER
-    vec3 eye_hat = eye.xyz * inversesqrt(abs(dot(eye.xyz, eye.xyz)));
 #endif
     vec3 n = vec3(dot(a_normal, u_nm[0]), dot(a_normal, u_nm[1]), dot(a_normal, u_nm[2]));
 #if defined(NORMALIZE)
     n = n * inversesqrt(abs(dot(n, n)));
 #elif defined(RESCALE)
     n = n * u_nscale;
+#endif
+
+//--- pixel_out
+#ifdef EYE_POSITION
+    v_eye = eye;
+#endif
+    v_n = n;
+    v_nlen = length(n);
+
+//--- pixel_in
+    // the interpolated normal, at the interpolated length of the vertices' normals
+    vec4 v_front, v_back, v_front2, v_back2;
+#ifdef EYE_POSITION
+    vec4 eye = v_eye;
+#endif
+    float n_len2 = dot(v_n, v_n);
+    vec3 n = n_len2 > 0.0 ? v_n * (v_nlen * inversesqrt(n_len2)) : v_n;
+
+//--- begin
+#ifdef LOCAL_VIEWER
+    vec3 eye_hat = eye.xyz * inversesqrt(abs(dot(eye.xyz, eye.xyz)));
 #endif
 #if SCENE_VAR_F
     vec3 cf = u_lm[2].xyz * M_AMB_F.xyz + M_EMI_F.xyz;

@@ -754,9 +754,8 @@ def test_key_names_only_what_the_scene_needs():
     assert lighting_key(state).lights == ((3, True, True, True),)
     assert lighting_key(state).lights[0].spot
     assert lighting_key(state).color_material == ((0, 0), (0, 1), (1, 0), (1, 1))
-    old = lighting.ALL_LIGHTS
+    old = fixedgl.hint(specialize=False)
     try:
-        lighting.ALL_LIGHTS = True
         assert len(lighting_key(state).lights) == 8
     finally:
-        lighting.ALL_LIGHTS = old
+        fixedgl.hint(**old)
