@@ -173,7 +173,7 @@ def lit8(gl, frame):
     _lit_mesh(gl, frame, 8)
 
 
-def _lit_spheres(gl, frame, lights):
+def _lit_spheres(gl, frame, lights, slices=64, stacks=48):
     """16 finely tessellated spheres (gluSphere 64 x 48) under `lights` positional lights
     with attenuation and a local viewer: the vertex stage's lighting dominates."""
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
@@ -192,7 +192,7 @@ def _lit_spheres(gl, frame, lights):
         gl.glPushMatrix()
         gl.glTranslatef(-4.5 + 3.0 * (k % 4), -3.0 + 2.0 * (k // 4), 0.0)
         gl.glColor3f(0.3 + 0.04 * k, 0.5, 0.9 - 0.04 * k)
-        gl.gluSphere(q, 0.9, 64, 48)
+        gl.gluSphere(q, 0.9, slices, stacks)
         gl.glPopMatrix()
     gl.gluDeleteQuadric(q)
 
@@ -203,6 +203,40 @@ def lights1(gl, frame):
 
 def lights8(gl, frame):
     _lit_spheres(gl, frame, 8)
+
+
+def spotquad(gl, frame, n=1):
+    """demos/spotlight.py's floor as one quad (n x n quads): per-vertex lighting misses
+    the spot, which lights none of the corners; per-pixel lighting shows it."""
+    gl.glClearColor(0.0, 0.0, 0.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
+    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.1, 0.1, 0.1, 1.0))
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.gluPerspective(60.0, 1.0, 1.0, 100.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.gluLookAt(0.0, 12.0, 18.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+    a = 0.05 * frame
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (2.0 * math.cos(a), 10.0, 2.0 * math.sin(a), 1.0))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPOT_DIRECTION, (0.0, -1.0, 0.0))
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 15.0)
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_EXPONENT, 2.0)
+    gl.glColor3f(0.8, 0.8, 0.8)
+    gl.glNormal3f(0.0, 1.0, 0.0)
+    s = 40.0 / n
+    gl.glBegin(gl.GL_QUADS)
+    for i in range(n):
+        for j in range(n):
+            x, z = -20.0 + i * s, -20.0 + j * s
+            for dx, dz in ((0, 0), (0, 1), (1, 1), (1, 0)):
+                gl.glVertex3f(x + dx * s, 0.0, z + dz * s)
+    gl.glEnd()
 
 
 def teapots(gl, frame):
@@ -384,6 +418,15 @@ SCENES = {
     "smallbatches100k": (smallbatches100k, False, False),
     "stripfan": (stripfan, False, False),
     "animated": (animated, True, True),
+    "spotquad": (spotquad, False, True),
+}
+
+# The scenes whose meshes refine: the same frame finely tessellated, per-vertex lighting
+# sampled at about every pixel (the "true" image the report measures per-pixel lighting by).
+FINE = {
+    "lights1": lambda gl, frame: _lit_spheres(gl, frame, 1, 256, 192),
+    "lights8": lambda gl, frame: _lit_spheres(gl, frame, 8, 256, 192),
+    "spotquad": lambda gl, frame: spotquad(gl, frame, 200),
 }
 
 _IDENT = (1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0)

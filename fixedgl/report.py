@@ -9,7 +9,11 @@ Per scene, in one run on one machine:
                 (instancing for repeated shapes): as fast as this stack goes;
   error         fixedgl's frame against PyOpenGL's (Mesa) at the same frame: the worst
                 channel difference in levels of 255, and the share of pixels within 1.
-Options: the specialised lighting programs against the one all-8-lights program.
+Options (fixedgl.hint), each a point and a row: per-pixel lighting, specialize off (the one
+all-8-lights program), batching off, instancing off; their frame time and error against
+Mesa, and where a scene refines (bench.FINE) against the "true" image too: the same frame
+finely tessellated, per-vertex (fixedgl's default, Mesa's pixels), which per-pixel
+lighting approaches and the exact default does not.
 Scaling: frame time against vertices per frame (the immediate floor) and draw calls per
 frame (one quad per glBegin/glEnd), for fixedgl, PyOpenGL and the floor. Jobs: frames
 per second of fixedgl.render on demos/animated.py with 1, 2 and 4 processes.
@@ -35,8 +39,12 @@ import numpy as np
 from . import bench
 from .freeglut.frames import Progress
 
-SCENES = ["floor", "humanoids", "teapots", "lights1", "lights8", "texfloor", "floorlist", "animated"]
+SCENES = ["floor", "humanoids", "teapots", "lights1", "lights8", "texfloor", "floorlist", "animated", "spotquad"]
+# option name -> fixedgl.hint arguments, and whether it applies to lit scenes only
+OPTIONS = {"per-pixel lighting": (dict(lighting="pixel"), True), "specialize off": (dict(specialize=False), True),
+           "batching off": (dict(batching=False), False), "instancing off": (dict(instancing=False), False)}
 IMAGE_FRAME = 7            # the frame whose pixels are compared
+FLOOR_SCENES = {"floor", "humanoids", "teapots", "lights1", "lights8", "texfloor", "floorlist", "animated"}
 ANIMATED_FRAMES = 100      # the course-style program's headless run (quick: 10)
 
 
@@ -83,6 +91,8 @@ def _ref_worker(kind, jobs, size, out):
 def _scene_fn(what, arg):
     if what == "scene":
         return bench.SCENES[arg][0]
+    if what == "fine":
+        return bench.FINE[arg]
     if what == "vertices":
         n = max(1, int(round(math.sqrt(arg / 4))))
         return lambda gl, frame: bench.floor(gl, frame, n)
@@ -95,7 +105,7 @@ def _run_jobs(gl, jobs, size):
         fn = _scene_fn(what, arg)
         t = bench._time_frames(fn, gl, frames)
         image = None
-        if what == "scene":
+        if what in ("scene", "fine"):
             fn(gl, IMAGE_FRAME)
             gl.glFinish()
             image = _read_image(gl, size)
@@ -108,12 +118,11 @@ def run_reference(kind, jobs, size):
     return r["result"], r["_renderer"]
 
 
-def run_ours(jobs, size, all_lights=False):
-    """fixedgl in this process: each job on a fresh state."""
+def run_ours(jobs, size, **hints):
+    """fixedgl in this process: each job on a fresh state, under the options hinted."""
     import fixedgl
-    from fixedgl import GL, GLU, GLUT, context, current, lighting
-    saved = lighting.ALL_LIGHTS
-    lighting.ALL_LIGHTS = all_lights
+    from fixedgl import GL, GLU, GLUT, context, current
+    saved = fixedgl.hint(**hints)
     try:
         ctx = current.context() or context.create_headless(*size)
         gl = bench._namespace(GL, GLU, GLUT)
@@ -123,7 +132,7 @@ def run_ours(jobs, size, all_lights=False):
             result.update(_run_jobs(gl, [job], size))
         return result, ctx.mgl.info.get("GL_RENDERER", "?"), fixedgl
     finally:
-        lighting.ALL_LIGHTS = saved
+        fixedgl.hint(**saved)
 
 
 # ---- the floor: raw moderngl ------------------------------------------------------------------
@@ -420,8 +429,11 @@ def jobs_fps(frames, jobs=(1, 2, 4)):
 
 # ---- charts (pillow) -------------------------------------------------------------------------
 
-COLORS = {"fixedgl": (31, 119, 180), "fixedgl, all-8-lights program": (255, 127, 14),
-          "PyOpenGL": (44, 160, 44), "floor": (148, 103, 189)}
+COLORS = {"fixedgl": (31, 119, 180), "fixedgl, specialize off": (255, 127, 14),
+          "PyOpenGL": (44, 160, 44), "floor": (148, 103, 189), "fixedgl, per-pixel lighting": (214, 39, 40),
+          "fixedgl, batching off": (140, 86, 75), "fixedgl, instancing off": (227, 119, 194),
+          "fixedgl vs fine mesh": (23, 190, 207), "per-pixel vs fine mesh": (188, 189, 34)}
+_FINE_SERIES = {"default": "fixedgl vs fine mesh", "per-pixel lighting": "per-pixel vs fine mesh"}
 
 
 def chart(path, title, xlabel, ylabel, series, logx=True, logy=False, lines=False, size=(900, 600)):
@@ -489,6 +501,10 @@ def _ms(v):
     return "-" if v is None else f"{v * 1e3:.2f}"
 
 
+def _pct(share):
+    return "-" if share is None else f"{100 * share:.3f}%"
+
+
 def _ratio(a, b):
     return "-" if a is None or b is None else f"{a / b:.2f}x"
 
@@ -515,6 +531,7 @@ def main_report(a) -> int:
     progress = Progress(after=0.0, every=0.0)
     step = [0]
     total = len(names) * 3 + 3
+    lit = {n: bench.SCENES[n][2] for n in names}
 
     def say(text):
         step[0] += 1
@@ -531,14 +548,18 @@ def main_report(a) -> int:
         r, renderers["PyOpenGL"] = run_reference("glut" if needs_glut else "egl", [scene_jobs[n]], size)
         ref.update(r)
     say("floor (raw moderngl)")
-    floor = run_floor(list(scene_jobs.values()), size)
-    ours, alll = {}, {}
+    floor = run_floor([j for n, j in scene_jobs.items() if n in FLOOR_SCENES], size)
+    ours, fine = {}, {}
+    optional = {o: {} for o in OPTIONS}     # option -> {job key: (seconds, image)}
     for n in names:
-        say(f"{n} on fixedgl")
+        say(f"{n} on fixedgl, {sum(lit[n] or not lit_only for _, lit_only in OPTIONS.values())} options")
         r, renderers["fixedgl"], _ = run_ours([scene_jobs[n]], size)
         ours.update(r)
-        if bench.SCENES[n][2]:
-            alll.update(run_ours([scene_jobs[n]], size, all_lights=True)[0])
+        for o, (hints, lit_only) in OPTIONS.items():
+            if lit[n] or not lit_only:
+                optional[o].update(run_ours([scene_jobs[n]], size, **hints)[0])
+        if n in bench.FINE:
+            fine[n] = run_ours([("fine", n, 1)], size)[0][("fine", n)][1]
     say("scaling")
     vjobs = [("vertices", v, scale_frames(v)) for v in vert_sizes]
     cjobs = [("calls", c, scale_frames(4 * c)) for c in call_sizes]
@@ -550,31 +571,46 @@ def main_report(a) -> int:
     progress.close()
 
     rows = []          # the CSV: long format
-    table = []
-    points = {"fixedgl": [], "fixedgl, all-8-lights program": [], "PyOpenGL": []}
+    table, option_table = [], []
+    points = {"fixedgl": [], "PyOpenGL": [], **{f"fixedgl, {o}": [] for o in OPTIONS},
+              **{label: [] for label in _FINE_SERIES.values()}}
+
+    def fixedgl_row(n, option, t, image):
+        """The CSV row and chart points of one fixedgl run: its errors against Mesa and
+        against the fine mesh, where the scene has one."""
+        worst, within = pixel_error(image, ref.get(("scene", n), (None, None))[1])
+        tworst, twithin = pixel_error(image, fine.get(n))
+        rows.append(dict(section="scene", name=n, option=option, backend="fixedgl", x="", frame_ms=t * 1e3,
+                         worst_level=worst, within_1_share=within, true_worst_level=tworst,
+                         true_within_1_share=twithin))
+        label = "fixedgl" if option == "default" else f"fixedgl, {option}"
+        if within is not None:
+            points[label].append((t * 1e3, 100.0 * (1 - within), n))
+        if twithin is not None and option in _FINE_SERIES:
+            points[_FINE_SERIES[option]].append((t * 1e3, 100.0 * (1 - twithin), n))
+        return worst, within, tworst, twithin
+
     for n in names:
         key = ("scene", n)
         t_ours = ours[key][0]
         t_ref, img_ref = ref.get(key, (None, None))
-        t_floor = floor[key][0]
-        worst, within = pixel_error(ours[key][1], img_ref)
-        table.append((n, t_ours, t_ref, t_floor, worst, within, alll.get(key)))
-        rows.append(dict(section="scene", name=n, option="default", backend="fixedgl", x="", frame_ms=t_ours * 1e3,
-                         worst_level=worst, within_1_share=within))
+        t_floor = floor.get(key, (None, None))[0]
+        worst, within, tworst, twithin = fixedgl_row(n, "default", t_ours, ours[key][1])
+        generic = optional["specialize off"].get(key)
+        table.append((n, t_ours, t_ref, t_floor, worst, within, generic))
+        option_table.append((n, "default", t_ours, t_ours, worst, within, tworst, twithin))
         rows.append(dict(section="scene", name=n, option="error checking off", backend="PyOpenGL", x="",
                          frame_ms=None if t_ref is None else t_ref * 1e3, worst_level=0 if t_ref else None,
                          within_1_share=1.0 if t_ref else None))
-        rows.append(dict(section="scene", name=n, option="buffers once, one shader", backend="floor", x="",
-                         frame_ms=t_floor * 1e3, worst_level=None, within_1_share=None))
+        if t_floor is not None:
+            rows.append(dict(section="scene", name=n, option="buffers once, one shader", backend="floor", x="",
+                             frame_ms=t_floor * 1e3, worst_level=None, within_1_share=None))
         if within is not None:
-            points["fixedgl"].append((t_ours * 1e3, 100.0 * (1 - within), n))
             points["PyOpenGL"].append((t_ref * 1e3, 0.0, n))
-        if key in alll:
-            w2, s2 = pixel_error(alll[key][1], img_ref)
-            rows.append(dict(section="scene", name=n, option="all-8-lights program", backend="fixedgl", x="",
-                             frame_ms=alll[key][0] * 1e3, worst_level=w2, within_1_share=s2))
-            if s2 is not None:
-                points["fixedgl, all-8-lights program"].append((alll[key][0] * 1e3, 100.0 * (1 - s2), n))
+        for o in OPTIONS:
+            if key in optional[o]:
+                t, image = optional[o][key]
+                option_table.append((n, o, t, t_ours, *fixedgl_row(n, o, t, image)))
     scaling = {"vertices": {}, "calls": {}}
     for what, sizes in (("vertices", vert_sizes), ("calls", call_sizes)):
         for s in sizes:
@@ -590,13 +626,13 @@ def main_report(a) -> int:
 
     with open(out_dir / "report.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, ["section", "name", "option", "backend", "x", "frame_ms", "worst_level",
-                                "within_1_share"])
+                                "within_1_share", "true_worst_level", "true_within_1_share"])
         w.writeheader()
         for r in rows:
             w.writerow({k: ("" if v is None else f"{v:.4g}" if isinstance(v, float) else v) for k, v in r.items()})
 
-    chart(out_dir / "speed_vs_error.png", "frame time against pixel error (vs Mesa's fixed function)",
-          "frame time, ms (log)", "pixels off by more than 1 level, %", points)
+    chart(out_dir / "speed_vs_error.png", "frame time against pixel error (vs Mesa's fixed function, or vs the fine mesh)",
+          "frame time, ms (log)", "pixels off by more than 1 level, %", {k: v for k, v in points.items() if v})
     sc = {f"{b} ({w})": pts for w in ("vertices", "calls") for b, pts in scaling[w].items()}
     chart(out_dir / "scaling.png", "frame time against vertices per frame and draw calls per frame",
           "vertices per frame / draw calls per frame (log)", "frame time, ms (log)", sc, logy=True, lines=True)
@@ -618,10 +654,19 @@ def main_report(a) -> int:
     for n, t_ours, t_ref, t_floor, worst, within, al in table:
         md.append(f"| {n} | {_ms(t_ours)} | {_ms(t_ref)} | {_ratio(t_ref, t_ours)} | {_ms(t_floor)} | "
                   f"{_ratio(t_ours, t_floor)} | {'-' if worst is None else worst} | "
-                  f"{'-' if within is None else f'{100 * within:.3f}%'} | {_ms(al[0]) if al else '-'} |")
+                  f"{_pct(within)} | {_ms(al[0]) if al else '-'} |")
     md += ["", "The floor draws the same geometry through raw moderngl (buffers uploaded once, one hand-written "
            "shader with its own approximate lighting, instanced draws); its pixels are not Mesa's, so it has no "
-           "error column.", "", "![speed against error](speed_vs_error.png)", "", "## Scaling", "",
+           "error column.", "", "![speed against error](speed_vs_error.png)", "", "## Options", "",
+           "Each option set with `fixedgl.hint` (or its FIXEDGL_* variable) on its own; per-pixel lighting and "
+           "specialize off on the lit scenes. Against the fine mesh: the same frame finely tessellated with "
+           "per-vertex lighting (bench.FINE), the image both lightings tend to as triangles shrink.", "",
+           "| scene | option | fixedgl ms | / default | worst level | within 1 level | worst vs fine mesh | "
+           "within 1 vs fine mesh |", "|---|---|---:|---:|---:|---:|---:|---:|"]
+    for n, o, t, t0, worst, within, tworst, twithin in option_table:
+        md.append(f"| {n} | {o} | {_ms(t)} | {_ratio(t, t0)} | {'-' if worst is None else worst} | "
+                  f"{_pct(within)} | {'-' if tworst is None else tworst} | {_pct(twithin)} |")
+    md += ["", "## Scaling", "",
            "| per frame | count | fixedgl ms | PyOpenGL ms | floor ms |", "|---|---:|---:|---:|---:|"]
     for what, sizes in (("vertices", vert_sizes), ("calls", call_sizes)):
         for i, s in enumerate(sizes):

@@ -305,20 +305,36 @@ def test_report_quick_writes_the_fields(tmp_path):
     out = tmp_path / "rep"
     cmd = [sys.executable, "-m", "fixedgl.bench", "--report", str(out), "--quick", "--frames", "1",
            "--size", "64x64", "--max-vertices", "1e3", "--max-calls", "10",
-           "--scene", "floor", "--scene", "lights1", "--scene", "animated"]
+           "--scene", "floor", "--scene", "lights1", "--scene", "animated", "--scene", "spotquad"]
     r = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, timeout=600)
     assert r.returncode == 0, r.stderr
     md = (out / "report.md").read_text()
     for field in ("machine:", "renderer:", "versions:", "PyOpenGL", "floor ms", "fixedgl / floor",
-                  "worst level", "within 1 level", "## Scaling", "draw calls", "jobs"):
+                  "worst level", "within 1 level", "## Options", "within 1 vs fine mesh", "## Scaling",
+                  "draw calls", "jobs"):
         assert field in md
     import csv
     rows = list(csv.DictReader(open(out / "report.csv")))
-    assert set(rows[0]) == {"section", "name", "option", "backend", "x", "frame_ms", "worst_level", "within_1_share"}
+    assert set(rows[0]) == {"section", "name", "option", "backend", "x", "frame_ms", "worst_level", "within_1_share",
+                            "true_worst_level", "true_within_1_share"}
     scenes = {(r["name"], r["backend"]) for r in rows if r["section"] == "scene"}
     assert {("floor", "fixedgl"), ("floor", "PyOpenGL"), ("floor", "floor"), ("lights1", "fixedgl")} <= scenes
     fl = next(r for r in rows if r["section"] == "scene" and r["name"] == "floor" and r["backend"] == "fixedgl")
     assert fl["worst_level"] != "" and 0.0 <= float(fl["within_1_share"]) <= 1.0
+    # every option a row: the lighting options on the lit scenes, batching and instancing on all
+    options = {(r["name"], r["option"]): r for r in rows if r["section"] == "scene" and r["backend"] == "fixedgl"}
+    for name in ("floor", "lights1", "animated", "spotquad"):
+        assert {(name, o) for o in ("default", "batching off", "instancing off")} <= set(options)
+    for name in ("lights1", "animated", "spotquad"):
+        assert {(name, "per-pixel lighting"), (name, "specialize off")} <= set(options)
+    assert ("floor", "per-pixel lighting") not in options
+    assert options[("spotquad", "specialize off")]["worst_level"] in ("0", "1")
+    # the one-quad spot: per-vertex (exact) misses it, per-pixel lighting shows it (far from
+    # Mesa, closer to the finely tessellated floor)
+    exact, pixel = options[("spotquad", "default")], options[("spotquad", "per-pixel lighting")]
+    assert exact["worst_level"] in ("0", "1") and int(pixel["worst_level"]) > 100
+    assert float(pixel["true_within_1_share"]) > float(exact["true_within_1_share"])
+    assert exact["true_worst_level"] != "" and options[("floor", "default")]["true_worst_level"] == ""
     assert {r["backend"] for r in rows if r["section"] == "scaling vertices"} == {"fixedgl", "PyOpenGL", "floor"}
     assert {r["x"] for r in rows if r["section"] == "scaling calls"} == {"1", "10"}
     assert {r["option"] for r in rows if r["section"] == "jobs"} == {"1 jobs", "2 jobs", "4 jobs"}
