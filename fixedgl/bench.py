@@ -29,10 +29,10 @@ LIGHT_COLORS = [(1.0, 1.0, 1.0), (1.0, 0.3, 0.3), (0.3, 1.0, 0.3), (0.3, 0.3, 1.
 
 # ---- scenes ------------------------------------------------------------------------------
 
-def _camera(gl, eye=(0.0, 6.0, 14.0)):
+def _camera(gl, eye=(0.0, 6.0, 14.0), fovy=45.0, near=0.5, far=100.0):
     gl.glMatrixMode(gl.GL_PROJECTION)
     gl.glLoadIdentity()
-    gl.gluPerspective(45.0, 1.0, 0.5, 100.0)
+    gl.gluPerspective(fovy, 1.0, near, far)
     gl.glMatrixMode(gl.GL_MODELVIEW)
     gl.glLoadIdentity()
     gl.gluLookAt(*eye, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
@@ -178,12 +178,7 @@ def _lit_spheres(gl, frame, lights, slices=64, stacks=48):
     with attenuation and a local viewer: the vertex stage's lighting dominates."""
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
     gl.glEnable(gl.GL_DEPTH_TEST)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.gluPerspective(45.0, 1.0, 1.0, 50.0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
-    gl.gluLookAt(0.0, 2.0, 12.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+    _camera(gl, (0.0, 2.0, 12.0), near=1.0, far=50.0)
     gl.glLightModeli(gl.GL_LIGHT_MODEL_LOCAL_VIEWER, 1)
     _lights(gl, frame, lights)
     gl.glEnable(gl.GL_COLOR_MATERIAL)
@@ -216,12 +211,7 @@ def spotquad(gl, frame, n=1):
     gl.glEnable(gl.GL_COLOR_MATERIAL)
     gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
     gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.1, 0.1, 0.1, 1.0))
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.gluPerspective(60.0, 1.0, 1.0, 100.0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
-    gl.gluLookAt(0.0, 12.0, 18.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+    _camera(gl, (0.0, 12.0, 18.0), 60.0, 1.0)
     a = 0.05 * frame
     gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (2.0 * math.cos(a), 10.0, 2.0 * math.sin(a), 1.0))
     gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPOT_DIRECTION, (0.0, -1.0, 0.0))

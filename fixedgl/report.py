@@ -13,7 +13,9 @@ Options (fixedgl.hint), each a point and a row: per-pixel lighting, specialize o
 all-8-lights program), batching off, instancing off; their frame time and error against
 Mesa, and where a scene refines (bench.FINE) against the "true" image too: the same frame
 finely tessellated, per-vertex (fixedgl's default, Mesa's pixels), which per-pixel
-lighting approaches and the exact default does not.
+lighting approaches and the exact default does not. The options and the default run
+OPTION_ROUNDS times interleaved, and the chart and the options table take the best time
+of each (the scene table and the CSV's default row: the default's first run).
 Scaling: frame time against vertices per frame (the immediate floor) and draw calls per
 frame (one quad per glBegin/glEnd), for fixedgl, PyOpenGL and the floor. Jobs: frames
 per second of fixedgl.render on demos/animated.py with 1, 2 and 4 processes.
@@ -45,7 +47,8 @@ OPTIONS = {"per-pixel lighting": (dict(lighting="pixel"), True), "specialize off
            "batching off": (dict(batching=False), False), "instancing off": (dict(instancing=False), False)}
 IMAGE_FRAME = 7            # the frame whose pixels are compared
 FLOOR_SCENES = {"floor", "humanoids", "teapots", "lights1", "lights8", "texfloor", "floorlist", "animated"}
-ANIMATED_FRAMES = 100      # the course-style program's headless run (quick: 10)
+ANIMATED_FRAMES = 100
+OPTION_ROUNDS = 3          # the options' runs, interleaved with the default's (quick: 1)      # the course-style program's headless run (quick: 10)
 
 
 # ---- one scene in a worker process (PyOpenGL or the floor) -----------------------------------
@@ -521,6 +524,7 @@ def main_report(a) -> int:
     size = a.size if a.size != (512, 512) or not quick else (256, 256)
     frames = a.frames if a.frames != 20 or not quick else 3
     anim_frames = 10 if quick else ANIMATED_FRAMES
+    rounds = 1 if quick else OPTION_ROUNDS
     max_v = a.max_vertices or (1e6 if quick else 1e7)
     max_c = a.max_calls or (1e4 if quick else 1e5)
     vert_sizes = [v for v in (1e3, 1e4, 1e5, 1e6, 1e7) if v <= max_v]
@@ -550,14 +554,19 @@ def main_report(a) -> int:
     say("floor (raw moderngl)")
     floor = run_floor([j for n, j in scene_jobs.items() if n in FLOOR_SCENES], size)
     ours, fine = {}, {}
-    optional = {o: {} for o in OPTIONS}     # option -> {job key: (seconds, image)}
+    optional = {o: {} for o in OPTIONS}     # option -> {job key: (best seconds, image)}
     for n in names:
-        say(f"{n} on fixedgl, {sum(lit[n] or not lit_only for _, lit_only in OPTIONS.values())} options")
-        r, renderers["fixedgl"], _ = run_ours([scene_jobs[n]], size)
-        ours.update(r)
-        for o, (hints, lit_only) in OPTIONS.items():
-            if lit[n] or not lit_only:
-                optional[o].update(run_ours([scene_jobs[n]], size, **hints)[0])
+        runs = [(o, hints) for o, (hints, lit_only) in OPTIONS.items() if lit[n] or not lit_only]
+        say(f"{n} on fixedgl, {len(runs)} options, best of {rounds}")
+        key = scene_jobs[n][:2]
+        for r in range(rounds):         # the options interleaved with the default, the best time of each
+            for o, hints in [("default", {})] + runs:
+                result, renderers["fixedgl"], _ = run_ours([scene_jobs[n]], size, **hints)
+                if o == "default" and r == 0:
+                    ours.update(result)     # the scene table: one run, as PyOpenGL's
+                best = optional.setdefault(o, {}).get(key)
+                if best is None or result[key][0] < best[0]:
+                    optional[o][key] = (result[key][0], (best or result[key])[1])
         if n in bench.FINE:
             fine[n] = run_ours([("fine", n, 1)], size)[0][("fine", n)][1]
     say("scaling")
@@ -575,9 +584,9 @@ def main_report(a) -> int:
     points = {"fixedgl": [], "PyOpenGL": [], **{f"fixedgl, {o}": [] for o in OPTIONS},
               **{label: [] for label in _FINE_SERIES.values()}}
 
-    def fixedgl_row(n, option, t, image):
-        """The CSV row and chart points of one fixedgl run: its errors against Mesa and
-        against the fine mesh, where the scene has one."""
+    def fixedgl_row(n, option, t, image, t_best):
+        """The CSV row (time t) and chart points (time t_best, as the other options') of one
+        fixedgl run: its errors against Mesa and against the fine mesh, where there is one."""
         worst, within = pixel_error(image, ref.get(("scene", n), (None, None))[1])
         tworst, twithin = pixel_error(image, fine.get(n))
         rows.append(dict(section="scene", name=n, option=option, backend="fixedgl", x="", frame_ms=t * 1e3,
@@ -585,9 +594,9 @@ def main_report(a) -> int:
                          true_within_1_share=twithin))
         label = "fixedgl" if option == "default" else f"fixedgl, {option}"
         if within is not None:
-            points[label].append((t * 1e3, 100.0 * (1 - within), n))
+            points[label].append((t_best * 1e3, 100.0 * (1 - within), n))
         if twithin is not None and option in _FINE_SERIES:
-            points[_FINE_SERIES[option]].append((t * 1e3, 100.0 * (1 - twithin), n))
+            points[_FINE_SERIES[option]].append((t_best * 1e3, 100.0 * (1 - twithin), n))
         return worst, within, tworst, twithin
 
     for n in names:
@@ -595,10 +604,11 @@ def main_report(a) -> int:
         t_ours = ours[key][0]
         t_ref, img_ref = ref.get(key, (None, None))
         t_floor = floor.get(key, (None, None))[0]
-        worst, within, tworst, twithin = fixedgl_row(n, "default", t_ours, ours[key][1])
+        t_best = optional["default"][key][0]
+        worst, within, tworst, twithin = fixedgl_row(n, "default", t_ours, ours[key][1], t_best)
         generic = optional["specialize off"].get(key)
         table.append((n, t_ours, t_ref, t_floor, worst, within, generic))
-        option_table.append((n, "default", t_ours, t_ours, worst, within, tworst, twithin))
+        option_table.append((n, "default", t_best, t_best, worst, within, tworst, twithin))
         rows.append(dict(section="scene", name=n, option="error checking off", backend="PyOpenGL", x="",
                          frame_ms=None if t_ref is None else t_ref * 1e3, worst_level=0 if t_ref else None,
                          within_1_share=1.0 if t_ref else None))
@@ -610,7 +620,7 @@ def main_report(a) -> int:
         for o in OPTIONS:
             if key in optional[o]:
                 t, image = optional[o][key]
-                option_table.append((n, o, t, t_ours, *fixedgl_row(n, o, t, image)))
+                option_table.append((n, o, t, t_best, *fixedgl_row(n, o, t, image, t)))
     scaling = {"vertices": {}, "calls": {}}
     for what, sizes in (("vertices", vert_sizes), ("calls", call_sizes)):
         for s in sizes:
@@ -658,8 +668,9 @@ def main_report(a) -> int:
     md += ["", "The floor draws the same geometry through raw moderngl (buffers uploaded once, one hand-written "
            "shader with its own approximate lighting, instanced draws); its pixels are not Mesa's, so it has no "
            "error column.", "", "![speed against error](speed_vs_error.png)", "", "## Options", "",
-           "Each option set with `fixedgl.hint` (or its FIXEDGL_* variable) on its own; per-pixel lighting and "
-           "specialize off on the lit scenes. Against the fine mesh: the same frame finely tessellated with "
+           f"Each option set with `fixedgl.hint` (or its FIXEDGL_* variable) on its own; per-pixel lighting and "
+           f"specialize off on the lit scenes; each run {rounds} times interleaved with the default, the best "
+           "frame time of each (the scene table above: the default's first run). Against the fine mesh: the same frame finely tessellated with "
            "per-vertex lighting (bench.FINE), the image both lightings tend to as triangles shrink.", "",
            "| scene | option | fixedgl ms | / default | worst level | within 1 level | worst vs fine mesh | "
            "within 1 vs fine mesh |", "|---|---|---:|---:|---:|---:|---:|---:|"]

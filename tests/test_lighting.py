@@ -20,8 +20,10 @@ WHITE = (1.0, 1.0, 1.0, 1.0)
 
 # ---- meshes ------------------------------------------------------------------
 
-def sphere(gl, r=1.0, slices=24, stacks=16, normals=1.0):
-    """Quad strips from the south pole up; `normals` scales the normals."""
+def sphere(gl, r=1.0, slices=24, stacks=16, normals=1.0, colors=None):
+    """Quad strips from the south pole up; `normals` scales the normals; colors: None,
+    "color" (a glColor per vertex, from its normal) or "material" (glMaterial's front
+    ambient and diffuse, the same colour)."""
     for j in range(stacks):
         t0 = math.pi * j / stacks - math.pi / 2
         t1 = math.pi * (j + 1) / stacks - math.pi / 2
@@ -30,6 +32,11 @@ def sphere(gl, r=1.0, slices=24, stacks=16, normals=1.0):
             p = 2 * math.pi * i / slices
             for t in (t1, t0):
                 x, y, z = math.cos(t) * math.cos(p), math.sin(t), math.cos(t) * math.sin(p)
+                rgb = (0.5 + 0.5 * x, 0.5 + 0.5 * y, 0.5 + 0.5 * z)
+                if colors == "color":
+                    gl.glColor3f(*rgb)
+                elif colors == "material":
+                    gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE, rgb + (1.0,))
                 gl.glNormal3f(x * normals, y * normals, z * normals)
                 gl.glVertex3f(r * x, r * y, r * z)
         gl.glEnd()

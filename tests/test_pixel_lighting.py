@@ -1,8 +1,6 @@
 """The speed/accuracy options of the lighting programs: per-pixel lighting
 (fixedgl.hint(lighting="pixel")) and one program for every set of lights
 (fixedgl.hint(specialize=False))."""
-import math
-
 import numpy as np
 import pytest
 
@@ -10,7 +8,7 @@ import fixedgl
 from fixedgl import programs
 from tests import harness
 from tests.harness import compare, pixel_report
-from tests.test_lighting import camera, flat_scene, lights8_scene, spot_scene, two_side_scene
+from tests.test_lighting import camera, flat_scene, lights8_scene, sphere, spot_scene, two_side_scene
 
 
 @pytest.fixture
@@ -23,27 +21,6 @@ def hint():
 
 def ours(scene, size=harness.SIZE, **kwargs):
     return harness.run_fixedgl(lambda gl: scene(gl, **kwargs), size)[0]
-
-
-def fine_sphere(gl, r, slices, stacks, colors=None):
-    """A sphere of quad strips, front faces outside; colors: None, "color" (glColor per
-    vertex, from its normal) or "material" (glMaterial's front ambient and diffuse)."""
-    for j in range(stacks):
-        t0 = math.pi * j / stacks - math.pi / 2
-        t1 = math.pi * (j + 1) / stacks - math.pi / 2
-        gl.glBegin(gl.GL_QUAD_STRIP)
-        for i in range(slices + 1):
-            p = 2 * math.pi * i / slices
-            for t in (t0, t1):
-                x, y, z = math.cos(t) * math.cos(p), math.sin(t), math.cos(t) * math.sin(p)
-                rgb = (0.5 + 0.5 * x, 0.5 + 0.5 * y, 0.5 + 0.5 * z)
-                if colors == "color":
-                    gl.glColor3f(*rgb)
-                elif colors == "material":
-                    gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE, rgb + (1.0,))
-                gl.glNormal3f(x, y, z)
-                gl.glVertex3f(r * x, r * y, r * z)
-        gl.glEnd()
 
 
 def features_scene(gl, n=96, colors="color"):
@@ -73,7 +50,7 @@ def features_scene(gl, n=96, colors="color"):
         gl.glColorMaterial(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE)
         gl.glEnable(gl.GL_COLOR_MATERIAL)
     gl.glRotatef(25.0, 1.0, 0.3, 0.0)
-    fine_sphere(gl, 1.6, n, n * 2 // 3, colors)
+    sphere(gl, 1.6, n, n * 2 // 3, colors=colors)
 
 
 # ---- per-pixel lighting --------------------------------------------------------------------
@@ -152,7 +129,7 @@ def one_light_scene(gl, light=0):
     gl.glLightfv(gl.GL_LIGHT0 + light, gl.GL_POSITION, (1.0, 2.0, 3.0, 0.0))
     gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (0.8, 0.8, 0.8, 1.0))
     gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 30.0)
-    fine_sphere(gl, 2.0, 24, 16)
+    sphere(gl, 2.0, 24, 16)
 
 
 def test_specialize_off_is_mesa_equal(reference, hint):
