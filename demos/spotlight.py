@@ -2,7 +2,8 @@
 
 Per-vertex lighting: a spotlight on one large quad stays invisible; the floor is
 subdivided so the cone shows. Key 's' cycles through cutoff 8 and 15 degrees with
-exponents 2, 50 and 100; key 'f' toggles the subdivided floor and one large quad.
+exponents 2, 50 and 100; key 'f' toggles the subdivided floor and one large quad;
+key 'p' toggles fixedgl's per-pixel lighting, which shows the spot on the one quad too.
 """
 from fixedgl import *
 
@@ -63,6 +64,9 @@ def keyboard(key, x, y):
         variant = (variant + 1) % len(VARIANTS)
     elif key == b"f":
         subdivided = not subdivided
+    elif key == b"p":       # a fixedgl option (fixedgl.hint), not GL
+        import fixedgl
+        fixedgl.hint(lighting="vertex" if fixedgl.options.current["lighting"] == "pixel" else "pixel")
     glutPostRedisplay()
 
 

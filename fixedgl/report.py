@@ -608,7 +608,7 @@ def main_report(a) -> int:
         worst, within, tworst, twithin = fixedgl_row(n, "default", t_ours, ours[key][1], t_best)
         generic = optional["specialize off"].get(key)
         table.append((n, t_ours, t_ref, t_floor, worst, within, generic))
-        option_table.append((n, "default", t_best, t_best, worst, within, tworst, twithin))
+        option_table.append((n, "exact (default)", t_best, t_best, worst, within, tworst, twithin))
         rows.append(dict(section="scene", name=n, option="error checking off", backend="PyOpenGL", x="",
                          frame_ms=None if t_ref is None else t_ref * 1e3, worst_level=0 if t_ref else None,
                          within_1_share=1.0 if t_ref else None))
@@ -642,7 +642,8 @@ def main_report(a) -> int:
             w.writerow({k: ("" if v is None else f"{v:.4g}" if isinstance(v, float) else v) for k, v in r.items()})
 
     chart(out_dir / "speed_vs_error.png", "frame time against pixel error (vs Mesa's fixed function, or vs the fine mesh)",
-          "frame time, ms (log)", "pixels off by more than 1 level, %", {k: v for k, v in points.items() if v})
+          "frame time, ms (log)", "pixels off by more than 1 level, %",
+          {("fixedgl (exact, the default)" if k == "fixedgl" else k): v for k, v in points.items() if v})
     sc = {f"{b} ({w})": pts for w in ("vertices", "calls") for b, pts in scaling[w].items()}
     chart(out_dir / "scaling.png", "frame time against vertices per frame and draw calls per frame",
           "vertices per frame / draw calls per frame (log)", "frame time, ms (log)", sc, logy=True, lines=True)
