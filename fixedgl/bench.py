@@ -580,10 +580,10 @@ def run_pyopengl(kind, names, frames, size, checking=True):
 
 # ---- fixedgl ----------------------------------------------------------------------------------
 
-def run_fixedgl(names, frames, size, checking=True, all_lights=False):
+def run_fixedgl(names, frames, size, checking=True, specialize=True):
     import fixedgl
     from fixedgl import GL, GLU, GLUT, context, current
-    saved = fixedgl.ERROR_CHECKING, fixedgl.hint(specialize=not all_lights)
+    saved = fixedgl.ERROR_CHECKING, fixedgl.hint(specialize=specialize)
     fixedgl.ERROR_CHECKING = checking
     try:
         ctx = current.context() or context.create_headless(*size)
@@ -661,10 +661,10 @@ def main(argv=None):
     ours = run_fixedgl(names, a.frames, a.size, checking)
     lit = [n for n in names if SCENES[n][2]]
     generic = {}
-    if lit:     # specialized and all-8-lights programs in turn, twice: the best of each
-        generic = run_fixedgl(lit, a.frames, a.size, checking, all_lights=True)
+    if lit:     # specialized and generic (all 8 lights) programs in turn, twice: the best of each
+        generic = run_fixedgl(lit, a.frames, a.size, checking, specialize=False)
         again = run_fixedgl(lit, a.frames, a.size, checking)
-        more = run_fixedgl(lit, a.frames, a.size, checking, all_lights=True)
+        more = run_fixedgl(lit, a.frames, a.size, checking, specialize=False)
         for n in lit:
             ours[n] = min(ours[n], again[n])
             generic[n] = min(generic[n], more[n])
@@ -682,7 +682,7 @@ def main(argv=None):
         for who, r in (("fixedgl", ours), ("PyOpenGL", ref)):
             v, e = r["_vertex"]
             print(f"glVertex3f ({who}): {v * 1e9:.0f} ns, {v / e:.2f} x an empty Python call ({e * 1e9:.0f} ns)")
-    print("speed-up = PyOpenGL's frame time / fixedgl's; gain = the all-8-lights program's time / "
+    print("speed-up = PyOpenGL's frame time / fixedgl's; gain = the all-8-lights program's (specialize off) time / "
           "the specialized one's")
     return 0
 

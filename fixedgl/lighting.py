@@ -317,6 +317,11 @@ class Lighting:
                 u_mv.write(d[3])
         entry[1] = (c, d)
 
+    def kind(self, i):
+        """(positional, spot, attenuated) of light i: what its code in the program needs."""
+        positional = bool(self.position[i, 3] != 0)
+        return positional, bool(self.cutoff[i] != 180.0), positional and bool((self.atten[i] != f32([1, 0, 0])).any())
+
     def _pack(self, enabled):
         """The uniform arrays u_lm and u_lt as bytes, derived as Mesa derives them."""
         mat = self.mat
@@ -341,7 +346,8 @@ class Lighting:
                 h = lt[i, 0, :3].copy()         # the infinite half vector
                 h[2] = h[2] + f32(1)
                 lt[i, 3, :3] = normalized3(h)
-                lt[i, 3, 3] = 1
+            positional, spot, attenuated = self.kind(i)
+            lt[i, 3, 3] = positional + 2 * spot + 4 * attenuated     # for the one program of all lights
             d = normalized3(normalized3(self.spot_dir[i]))
             lt[i, 1] = (d[0], d[1], d[2], cos_cutoff(self.cutoff[i]))
             lt[i, 2] = (*self.atten[i], self.exponent[i])

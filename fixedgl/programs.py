@@ -44,6 +44,7 @@ class LightingKey(NamedTuple):
     rescale_normal: bool
     shininess_zero: bool            # Mesa's check_active_shininess found 0 on every lit face
     vertex_material: int            # bit 5 * face + term: glMaterial between glBegin/glEnd
+    light_flags: bool = False       # specialize off: all 8 lights, each one's kind from its uniforms
 
 
 class UnitKey(NamedTuple):
@@ -86,20 +87,16 @@ def lighting_key(state, vertex_material: int = 0) -> Optional[LightingKey]:
     if not caps[_CAP_LIGHTING]:
         return None
     light = state.light
-    all_lights = not options.current["specialize"]     # one program for every set of enabled lights
-    sig = (light.serial, vertex_material, all_lights, caps[_CAP_CM], caps[_CAP_NORMALIZE],
+    generic = not options.current["specialize"]     # one program for every set of lights
+    sig = (light.serial, vertex_material, generic, caps[_CAP_CM], caps[_CAP_NORMALIZE],
            caps[_CAP_RESCALE], *[caps[_LIGHT0 + i] for i in range(lt.NLIGHTS)])
     kept = _lighting_keys.get(light)
     if kept is not None and kept[0] == sig:
         return kept[1]
-    lights = []
-    for i in range(lt.NLIGHTS):
-        if caps[_LIGHT0 + i]:
-            positional = bool(light.position[i, 3] != 0)
-            attenuated = positional and bool((light.atten[i] != lt.f32([1, 0, 0])).any())
-            lights.append(LightKey(i, positional, light.cutoff[i] != 180.0, attenuated))
-        elif all_lights:
-            lights.append(LightKey(i, False, False, False))
+    if generic:     # every light with all its code, disabled ones adding 0
+        lights = [LightKey(i, True, True, True) for i in range(lt.NLIGHTS)]
+    else:
+        lights = [LightKey(i, *light.kind(i)) for i in range(lt.NLIGHTS) if caps[_LIGHT0 + i]]
     vm = vertex_material
     # Mesa's check_active_shininess: shininess 0 on every face that is lit
     front = not vm & (1 << lt.SHI) and light.mat[0, lt.SHI, 0] == 0
@@ -109,7 +106,7 @@ def lighting_key(state, vertex_material: int = 0) -> Optional[LightingKey]:
         separate_specular=light.color_control == lt.SEPARATE,
         color_material=light.cm_terms if caps[_CAP_CM] else (),
         normalize=caps[_CAP_NORMALIZE], rescale_normal=caps[_CAP_RESCALE] and not caps[_CAP_NORMALIZE],
-        shininess_zero=bool(front and (back or not light.two_side)), vertex_material=vm)
+        shininess_zero=bool(front and (back or not light.two_side)), vertex_material=vm, light_flags=generic)
     _lighting_keys[light] = (sig, key)
     return key
 
@@ -379,6 +376,8 @@ def lighting_glsl(key: Optional[LightingKey], pixel: bool = False, fragment: boo
         extra.append("#define TWO_SIDE")
     if key.separate_specular:
         extra.append("#define SEPARATE_SPECULAR")
+    if key.light_flags:
+        extra.append("#define LIGHT_FLAGS")
     vm, cm = key.vertex_material, key.color_material
     color, mat = ("v_color", "v_m[{}]") if pixel else ("color", "a_m{}")
     d = []

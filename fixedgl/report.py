@@ -9,8 +9,8 @@ Per scene, in one run on one machine:
                 (instancing for repeated shapes): as fast as this stack goes;
   error         fixedgl's frame against PyOpenGL's (Mesa) at the same frame: the worst
                 channel difference in levels of 255, and the share of pixels within 1.
-Options (fixedgl.hint), each a point and a row: per-pixel lighting, specialize off (the one
-all-8-lights program), batching off, instancing off; their frame time and error against
+Options (fixedgl.hint), each a point and a row: per-pixel lighting, specialize off (one
+program for all lights, all 8 evaluated), batching off, instancing off; their frame time and error against
 Mesa, and where a scene refines (bench.FINE) against the "true" image too: the same frame
 finely tessellated, per-vertex (fixedgl's default, Mesa's pixels), which per-pixel
 lighting approaches and the exact default does not. The options and the default run

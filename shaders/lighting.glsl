@@ -107,10 +107,19 @@ layout(location = 12) in vec4 a_m8;
 
 //--- light
     {
+#ifdef LIGHT_FLAGS
+        // One program for all lights (specialize off): LP, LS and LA are 1, and the
+        // light's kind (L(3).w: 1 positional, 2 spot, 4 attenuated) selects the
+        // specialised code's values: exactly those, as att = 1 and lt.x = 1 change nothing.
+        bool lpos = mod(L(3).w, 2.0) == 1.0, lspot = mod(L(3).w, 4.0) >= 2.0, latt = L(3).w >= 4.0;
+#endif
 #if LP
         vec3 VP = L(0).xyz - eye.xyz;
         float dist = inversesqrt(abs(dot(VP, VP)));
         VP = VP * dist;
+#ifdef LIGHT_FLAGS
+        VP = lpos ? VP : L(0).xyz;
+#endif
 #else
         vec3 VP = L(0).xyz;
 #endif
@@ -120,10 +129,16 @@ layout(location = 12) in vec4 a_m8;
 #if LS
         float spot = dot(-VP, L(1).xyz);
         att = (L(1).w < spot ? 1.0 : 0.0) * pow(abs(spot), L(2).w);
+#ifdef LIGHT_FLAGS
+        att = lspot ? att : 1.0;
+#endif
 #endif
 #if LA
         float d = 1.0 / dist;
         float k = 1.0 / dot(L(2).xyz, vec3(dist * d, d, d * d));
+#ifdef LIGHT_FLAGS
+        k = latt ? k : 1.0;
+#endif
 #if LS
         att = k * att;
 #else
@@ -138,6 +153,9 @@ layout(location = 12) in vec4 a_m8;
 #elif LP
         vec3 H = VP + vec3(0.0, 0.0, 1.0);
         H = H * inversesqrt(abs(dot(H, H)));
+#ifdef LIGHT_FLAGS
+        H = lpos ? H : L(3).xyz;
+#endif
 #else
         vec3 H = L(3).xyz;
 #endif
@@ -146,6 +164,9 @@ layout(location = 12) in vec4 a_m8;
 #if LS || LA
 #ifdef SHININESS_ZERO
         vec3 lt = lit(vec4(nl)) * att;
+#ifdef LIGHT_FLAGS
+        lt = lspot || latt ? lt : vec3(1.0, lit0(nl).yz);
+#endif
 #else
         vec3 lt = lit(vec4(nl, nh, 0.0, M_SHI_F)) * att;
 #endif
@@ -165,6 +186,9 @@ layout(location = 12) in vec4 a_m8;
 #if LS || LA
 #ifdef SHININESS_ZERO
         lt = lit(vec4(-nl)) * att;
+#ifdef LIGHT_FLAGS
+        lt = lspot || latt ? lt : vec3(1.0, lit0(-nl).yz);
+#endif
 #else
         lt = lit(vec4(-nl, -nh, 0.0, M_SHI_B)) * att;
 #endif

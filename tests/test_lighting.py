@@ -763,6 +763,7 @@ def test_key_names_only_what_the_scene_needs():
     assert lighting_key(state).color_material == ((0, 0), (0, 1), (1, 0), (1, 1))
     old = fixedgl.hint(specialize=False)
     try:
-        assert len(lighting_key(state).lights) == 8
+        k = lighting_key(state)
+        assert k.lights == tuple((i, True, True, True) for i in range(8)) and k.light_flags
     finally:
         fixedgl.hint(**old)

@@ -122,32 +122,42 @@ def test_per_pixel_two_sided_faces(hint):
 
 # ---- one program for every set of lights ----------------------------------------------------
 
-def one_light_scene(gl, light=0):
+def one_light_scene(gl, light=0, spot=False):
+    """A sphere under one light: directional, or a positional attenuated spot."""
     gl.glEnable(gl.GL_LIGHTING)
     gl.glEnable(gl.GL_LIGHT0 + light)
     camera(gl)
-    gl.glLightfv(gl.GL_LIGHT0 + light, gl.GL_POSITION, (1.0, 2.0, 3.0, 0.0))
+    gl.glLightfv(gl.GL_LIGHT0 + light, gl.GL_POSITION, (1.0, 2.0, 3.0, 1.0 if spot else 0.0))
+    if spot:
+        gl.glLightfv(gl.GL_LIGHT0 + light, gl.GL_SPOT_DIRECTION, (-1.0, -2.0, -3.0))
+        gl.glLightf(gl.GL_LIGHT0 + light, gl.GL_SPOT_CUTOFF, 30.0)
+        gl.glLightf(gl.GL_LIGHT0 + light, gl.GL_SPOT_EXPONENT, 10.0)
+        gl.glLightf(gl.GL_LIGHT0 + light, gl.GL_LINEAR_ATTENUATION, 0.1)
     gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (0.8, 0.8, 0.8, 1.0))
     gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 30.0)
     sphere(gl, 2.0, 24, 16)
 
 
 def test_specialize_off_is_mesa_equal(reference, hint):
+    """One program for all lights: each light's kind from its uniforms, Mesa's pixels."""
     hint(specialize=False)
     compare(reference, lights8_scene, separate=True, spots=True, count=3)
     compare(reference, lights8_scene, local_viewer=False, count=8)
+    compare(reference, one_light_scene, light=2, spot=True)
+    compare(reference, two_side_scene, separate=True)
 
 
 def test_specialize_off_shares_one_program_between_lights(reference, hint):
-    """Specialised, LIGHT0 and LIGHT5 each get their program; not specialised, one program
-    (all 8 lights, the disabled ones adding 0) draws both."""
+    """Specialised, a directional LIGHT0 and a spot LIGHT5 each get their program; not
+    specialised, one program draws both."""
     compiled = lambda: harness._ctx.state.renderer.programs.compiled
+    hint(specialize=True)
     compare(reference, one_light_scene, light=0)
     before = compiled()
-    compare(reference, one_light_scene, light=5)
+    compare(reference, one_light_scene, light=5, spot=True)
     assert compiled() == before + 1
     hint(specialize=False)
     compare(reference, one_light_scene, light=1)
     before = compiled()
-    compare(reference, one_light_scene, light=6)
+    compare(reference, one_light_scene, light=6, spot=True)
     assert compiled() == before
