@@ -10,6 +10,7 @@ from . import current as _current
 from . import fastmat as _fm
 from . import errors as _errors
 from . import matrices as _mx
+from . import nurbs as _nurbs
 from . import renderer as _renderer
 from . import shapes as _shapes
 
@@ -290,6 +291,146 @@ def gluCheckExtension(extName, extString):
     return as_bytes(extName) in as_bytes(extString).split()
 
 
+# ---- NURBS (fixedgl/nurbs.py): PyOpenGL's call forms, or C's with counts and strides
+
+def _pyopengl_check(order, knots, what):
+    """PyOpenGL's own checks before libGLU (its GLUError is a ValueError here)."""
+    import fixedgl
+    if not fixedgl.ERROR_CHECKING:
+        return
+    if order < 1 or order > 8 or len(knots) < 2 * order:
+        raise ValueError(f"{what}: order {order} with {len(knots)} knots (PyOpenGL takes orders 1..8, "
+                         "at least 2 x order knots)")
+    if any(b < a for a, b in zip(knots[:-1], knots[1:])):
+        raise ValueError(f"{what}: decreasing knots")
+
+
+def _strided(control, count, strides, k):
+    """Control points (count..., k) from a flat C array and strides in floats."""
+    flat = np.asarray(control, np.float32).reshape(-1)
+    idx = np.zeros(count, int)
+    for axis, (n, st) in enumerate(zip(count, strides)):
+        shape = [1] * len(count)
+        shape[axis] = n
+        idx = idx + (np.arange(n) * st).reshape(shape)
+    return flat[idx[..., None] + np.arange(k)]
+
+
+def gluNewNurbsRenderer():
+    return _nurbs.Nurbs()
+
+
+def gluDeleteNurbsRenderer(nurb):
+    pass
+
+
+def gluNurbsProperty(nurb, property, value):
+    nurb.set_property(int(property), value)
+
+
+def gluGetNurbsProperty(nurb, property, data=None):
+    """The value (PyOpenGL: written into data[0] when an array is given)."""
+    v = nurb.get_property(int(property))
+    if data is None or v is None:
+        return v
+    data[0] = v
+
+
+def gluLoadSamplingMatrices(nurb, model, perspective, view):
+    nurb.load_matrices(np.asarray(model, np.float32).reshape(-1), np.asarray(perspective, np.float32).reshape(-1),
+                       np.asarray(view).reshape(-1))
+
+
+def gluNurbsCallback(nurb, which, CallBackFunc):
+    """GLU_NURBS_ERROR's function is called with libGLU's error code; the tessellator
+    callbacks are kept (libGLU calls them only in GLU_NURBS_TESSELLATOR mode)."""
+    which = int(which)
+    if which == GLU_NURBS_ERROR:
+        nurb.error_callback = CallBackFunc
+    elif which in (GLU_NURBS_BEGIN, GLU_NURBS_END, GLU_NURBS_VERTEX, GLU_NURBS_NORMAL, GLU_NURBS_TEXTURE_COORD,
+                   GLU_NURBS_COLOR, GLU_NURBS_BEGIN_DATA, GLU_NURBS_END_DATA, GLU_NURBS_VERTEX_DATA,
+                   GLU_NURBS_NORMAL_DATA, GLU_NURBS_TEXTURE_COORD_DATA, GLU_NURBS_COLOR_DATA):
+        nurb.callbacks[which] = CallBackFunc
+    else:
+        nurb.error(GLU_INVALID_ENUM)
+
+
+def gluNurbsCallbackData(nurb, userData):
+    nurb.user_data = userData
+
+
+gluNurbsCallbackDataEXT = gluNurbsCallbackData
+
+
+def gluBeginSurface(nurb):
+    nurb.begin_surface()
+
+
+def gluEndSurface(nurb):
+    nurb.end_surface()
+
+
+def gluBeginCurve(nurb):
+    nurb.begin_curve()
+
+
+def gluEndCurve(nurb):
+    nurb.end_curve()
+
+
+def gluNurbsSurface(nurb, *args):
+    """gluNurbsSurface(nurb, sKnots, tKnots, control[s][t][k], type) as PyOpenGL, or C's
+    (nurb, sKnotCount, sKnots, tKnotCount, tKnots, sStride, tStride, control, sOrder, tOrder, type)."""
+    if len(args) == 4:
+        sknots, tknots, control, type = args
+        sknots, tknots = (np.asarray(k, np.float32).reshape(-1) for k in (sknots, tknots))
+        control = np.asarray(control, np.float32)
+        if control.ndim != 3:
+            raise ValueError("gluNurbsSurface: need a 3-dimensional control array")
+        sorder, torder = len(sknots) - control.shape[0], len(tknots) - control.shape[1]
+        _pyopengl_check(sorder, sknots, "gluNurbsSurface (s)")
+        _pyopengl_check(torder, tknots, "gluNurbsSurface (t)")
+    else:
+        scount, sknots, tcount, tknots, sstride, tstride, control, sorder, torder, type = args
+        sknots = np.asarray(sknots, np.float32).reshape(-1)[:int(scount)]
+        tknots = np.asarray(tknots, np.float32).reshape(-1)[:int(tcount)]
+        sorder, torder = int(sorder), int(torder)
+        k = _nurbs.coordinates(int(type))
+        control = _strided(control, (len(sknots) - sorder, len(tknots) - torder), (int(sstride), int(tstride)), k)
+    nurb.surface(sknots, tknots, control, sorder, torder, int(type))
+
+
+def gluNurbsCurve(nurb, *args):
+    """gluNurbsCurve(nurb, knots, control[n][k], type) as PyOpenGL, or C's
+    (nurb, knotCount, knots, stride, control, order, type)."""
+    if len(args) == 3:
+        knots, control, type = args
+        knots = np.asarray(knots, np.float32).reshape(-1)
+        control = np.asarray(control, np.float32)
+        if control.ndim != 2:
+            raise ValueError("gluNurbsCurve: need a 2-dimensional control array")
+        order = len(knots) - control.shape[0]
+        _pyopengl_check(order, knots, "gluNurbsCurve")
+    else:
+        count, knots, stride, control, order, type = args
+        knots = np.asarray(knots, np.float32).reshape(-1)[:int(count)]
+        order = int(order)
+        control = _strided(control, (len(knots) - order,), (int(stride),), _nurbs.coordinates(int(type)))
+    nurb.curve(knots, control, order, int(type))
+
+
+def gluBeginTrim(nurb):
+    _errors.not_supported("gluBeginTrim", "trimmed GLU NURBS surfaces")
+
+
+def gluEndTrim(nurb):
+    _errors.not_supported("gluEndTrim", "trimmed GLU NURBS surfaces")
+
+
+def gluPwlCurve(nurb, *args):
+    _errors.not_supported("gluPwlCurve", "trimmed GLU NURBS surfaces")
+
+
 # ---- shapes: GLU quadrics, built as libGLU builds them and cached in GPU buffers
 
 
@@ -458,74 +599,6 @@ def gluEndPolygon(*args):
 
 def gluNextContour(*args):
     _errors.not_supported('gluNextContour', 'the GLU tessellator')
-
-
-def gluNewNurbsRenderer(*args):
-    _errors.not_supported('gluNewNurbsRenderer', 'GLU NURBS')
-
-
-def gluDeleteNurbsRenderer(*args):
-    _errors.not_supported('gluDeleteNurbsRenderer', 'GLU NURBS')
-
-
-def gluBeginCurve(*args):
-    _errors.not_supported('gluBeginCurve', 'GLU NURBS')
-
-
-def gluEndCurve(*args):
-    _errors.not_supported('gluEndCurve', 'GLU NURBS')
-
-
-def gluBeginSurface(*args):
-    _errors.not_supported('gluBeginSurface', 'GLU NURBS')
-
-
-def gluEndSurface(*args):
-    _errors.not_supported('gluEndSurface', 'GLU NURBS')
-
-
-def gluBeginTrim(*args):
-    _errors.not_supported('gluBeginTrim', 'GLU NURBS')
-
-
-def gluEndTrim(*args):
-    _errors.not_supported('gluEndTrim', 'GLU NURBS')
-
-
-def gluNurbsCurve(*args):
-    _errors.not_supported('gluNurbsCurve', 'GLU NURBS')
-
-
-def gluNurbsSurface(*args):
-    _errors.not_supported('gluNurbsSurface', 'GLU NURBS')
-
-
-def gluPwlCurve(*args):
-    _errors.not_supported('gluPwlCurve', 'GLU NURBS')
-
-
-def gluNurbsProperty(*args):
-    _errors.not_supported('gluNurbsProperty', 'GLU NURBS')
-
-
-def gluGetNurbsProperty(*args):
-    _errors.not_supported('gluGetNurbsProperty', 'GLU NURBS')
-
-
-def gluNurbsCallback(*args):
-    _errors.not_supported('gluNurbsCallback', 'GLU NURBS')
-
-
-def gluNurbsCallbackData(*args):
-    _errors.not_supported('gluNurbsCallbackData', 'GLU NURBS')
-
-
-def gluNurbsCallbackDataEXT(*args):
-    _errors.not_supported('gluNurbsCallbackDataEXT', 'GLU NURBS')
-
-
-def gluLoadSamplingMatrices(*args):
-    _errors.not_supported('gluLoadSamplingMatrices', 'GLU NURBS')
 # ---- end of generated region (not supported) ----
 
 
@@ -575,18 +648,18 @@ __all__ = [
     "GLU_VERSION", "GLU_VERSION_1_1", "GLU_VERSION_1_2", "GLU_VERSION_1_3", "GLU_VERTEX",
     "GLU_V_STEP", "gluLookAt", "gluPerspective", "gluPickMatrix", "gluOrtho2D",
     "gluProject", "gluUnProject", "gluUnProject4", "gluErrorString", "gluGetString",
-    "gluCheckExtension", "gluNewQuadric", "gluQuadricCallback", "gluDeleteQuadric",
-    "gluQuadricDrawStyle", "gluQuadricNormals", "gluQuadricOrientation",
-    "gluQuadricTexture", "gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk",
-    "gluBuild3DMipmaps", "gluBuild1DMipmapLevels", "gluBuild3DMipmapLevels", "gluNewTess",
-    "gluDeleteTess", "gluTessBeginPolygon", "gluTessEndPolygon", "gluTessBeginContour",
-    "gluTessEndContour", "gluTessVertex", "gluTessCallback", "gluTessProperty",
-    "gluGetTessProperty", "gluTessNormal", "gluBeginPolygon", "gluEndPolygon",
-    "gluNextContour", "gluNewNurbsRenderer", "gluDeleteNurbsRenderer", "gluBeginCurve",
-    "gluEndCurve", "gluBeginSurface", "gluEndSurface", "gluBeginTrim", "gluEndTrim",
-    "gluNurbsCurve", "gluNurbsSurface", "gluPwlCurve", "gluNurbsProperty",
-    "gluGetNurbsProperty", "gluNurbsCallback", "gluNurbsCallbackData",
-    "gluNurbsCallbackDataEXT", "gluLoadSamplingMatrices", "gluBuild2DMipmaps",
+    "gluCheckExtension", "gluNewNurbsRenderer", "gluDeleteNurbsRenderer",
+    "gluNurbsProperty", "gluGetNurbsProperty", "gluLoadSamplingMatrices",
+    "gluNurbsCallback", "gluNurbsCallbackData", "gluNurbsCallbackDataEXT",
+    "gluBeginSurface", "gluEndSurface", "gluBeginCurve", "gluEndCurve", "gluNurbsSurface",
+    "gluNurbsCurve", "gluBeginTrim", "gluEndTrim", "gluPwlCurve", "gluNewQuadric",
+    "gluQuadricCallback", "gluDeleteQuadric", "gluQuadricDrawStyle", "gluQuadricNormals",
+    "gluQuadricOrientation", "gluQuadricTexture", "gluSphere", "gluCylinder", "gluDisk",
+    "gluPartialDisk", "gluBuild3DMipmaps", "gluBuild1DMipmapLevels",
+    "gluBuild3DMipmapLevels", "gluNewTess", "gluDeleteTess", "gluTessBeginPolygon",
+    "gluTessEndPolygon", "gluTessBeginContour", "gluTessEndContour", "gluTessVertex",
+    "gluTessCallback", "gluTessProperty", "gluGetTessProperty", "gluTessNormal",
+    "gluBeginPolygon", "gluEndPolygon", "gluNextContour", "gluBuild2DMipmaps",
     "gluBuild1DMipmaps", "gluBuild2DMipmapLevels", "gluScaleImage", "GLboolean", "GLdouble",
     "GLenum", "GLfloat", "GLint", "GLsizei", "GLubyte", "GLvoid",
 ]

@@ -326,10 +326,6 @@ NOT_SUPPORTED = {
                                 "gluTessBeginContour gluTessEndContour gluTessVertex gluTessCallback "
                                 "gluTessProperty gluGetTessProperty gluTessNormal gluBeginPolygon "
                                 "gluEndPolygon gluNextContour"),
-        ("GLU NURBS", "gluNewNurbsRenderer gluDeleteNurbsRenderer gluBeginCurve gluEndCurve gluBeginSurface "
-                      "gluEndSurface gluBeginTrim gluEndTrim gluNurbsCurve gluNurbsSurface gluPwlCurve "
-                      "gluNurbsProperty gluGetNurbsProperty gluNurbsCallback gluNurbsCallbackData "
-                      "gluNurbsCallbackDataEXT gluLoadSamplingMatrices"),
     ],
     "GLUT.py": [
         ("GLUT game mode", "glutGameModeString glutEnterGameMode glutLeaveGameMode glutGameModeGet"),

@@ -1,0 +1,896 @@
+"""GLU NURBS curves and surfaces, sampled and drawn as libGLU's libnurbs does.
+
+libGLU (SGI's sample implementation, mesa-glu 9.0) converts each B-spline to Bezier
+spans and, in its default renderer mode, draws them through GL evaluators; so does
+this module, with libGLU's float (REAL) arithmetic step by step, and fixedgl's
+evaluators (evaluators.py, Mesa's arithmetic) do the rest. Facts from libGLU:
+
+- gluEndSurface / gluEndCurve draw. With GLU_AUTO_LOAD_MATRIX on they first read the
+  modelview, projection and viewport: vmat = modelview x projection (float, row
+  vectors), the culling matrix is vmat, the sampling matrix vmat with its x column
+  scaled by width / 2, y by height / 2 and z zeroed.
+- A surface: glPushAttrib(GL_EVAL_BIT), glPolygonMode(GL_FRONT_AND_BACK, GL_FILL or,
+  for GLU_OUTLINE_POLYGON / GLU_OUTLINE_PATCH, GL_LINE); per Bezier patch glMap2f and
+  glEnable of each map; at the end glPopAttrib and the front and back polygon modes
+  read at the start put back.
+- Sampling (GLU_PATH_LENGTH, the default): the patch's control points through the
+  sampling matrix, divided by w; ms = the largest first s-difference length times
+  (order - 1) / range (mt likewise in t), the step tolerance / (2 ms), at most the
+  range; each border's step from its own row or column: tolerance / velocity. A step
+  below range / GLU_U_STEP (100) halves the patch, in t and s alternately, 6 times at
+  most. GLU_PARAMETRIC_ERROR uses the second differences (patch.cc's formulas).
+- The patch's border is cut in 1 + (int)(length / step) pieces; inside, a grid of
+  1 + (int)(range / du) u lines and (int)(range / dv) v lines, evenly spaced (float
+  sums) strictly inside. The grid is glMapGrid2d + glEvalMesh2; the band between the
+  grid and each border is triangle fans of glEvalCoord2f (libGLU's evalUStrip /
+  evalVStrip); a coarse patch (at most 2 lines) is fans and a quad strip of its
+  border points alone (slicer.cc's triangulateRect).
+- GLU_OUTLINE_PATCH draws each border as a GL_LINE_STRIP of glEvalCoord2f.
+- A curve: glPushAttrib(GL_EVAL_BIT), per span glMap1f + glEnable, then
+  glMapGrid1f(n, u0, u1) and glEvalMesh1(GL_LINE, 0, n), n = 1 + (int)(range / step).
+- GL errors libGLU's calls set are recorded, not raised (glGetError reads them); bad
+  GLU use calls the GLU_NURBS_ERROR callback with the GLU code, nothing is raised.
+
+Not drawn here (fixedgl.NotSupported): trimming (gluBeginTrim, gluPwlCurve) and the
+GLU_NURBS_TESSELLATOR mode (libGLU's internal evaluator and its vertex callbacks).
+"""
+import numpy as np
+
+from . import current as _current
+from . import errors as _errors
+from . import evaluators as _ev
+from .enums import GL, GLU
+
+F = np.float32
+MAXORDER = 24                   # libnurbs' MAXORDER
+MAX_SUBDIVISIONS = 6            # Renderhints::subdivisions
+
+# libnurbs' sampling methods (nurbsconsts.h)
+N_NOSAMPLING, N_DOMAIN, N_PARAM, N_PATH, N_OBJ_PARA, N_OBJ_PATH = 0.0, 2.0, 5.0, 6.0, 8.0, 9.0
+_METHODS = {GLU["GLU_PATH_LENGTH"]: N_PATH, GLU["GLU_PARAMETRIC_ERROR"]: N_PARAM,
+            GLU["GLU_DOMAIN_DISTANCE"]: N_DOMAIN, GLU["GLU_OBJECT_PARAMETRIC_ERROR"]: N_OBJ_PARA,
+            GLU["GLU_OBJECT_PATH_LENGTH"]: N_OBJ_PATH}
+FILL, OUTLINE_POLYGON, OUTLINE_PATCH = GLU["GLU_FILL"], GLU["GLU_OUTLINE_POLYGON"], GLU["GLU_OUTLINE_PATCH"]
+INVALID_ENUM, INVALID_VALUE = GLU["GLU_INVALID_ENUM"], GLU["GLU_INVALID_VALUE"]
+NURBS_ERROR1 = GLU["GLU_NURBS_ERROR1"]
+
+# maps libGLU defines: name -> (rational, coordinates)
+_MAPS = {}
+for _n in (1, 2):
+    for _kind, _rat, _k in (("VERTEX_3", 0, 3), ("VERTEX_4", 1, 4), ("NORMAL", 0, 3), ("COLOR_4", 0, 4),
+                            ("INDEX", 0, 1), ("TEXTURE_COORD_1", 0, 1), ("TEXTURE_COORD_2", 0, 2),
+                            ("TEXTURE_COORD_3", 0, 3), ("TEXTURE_COORD_4", 1, 4)):
+        _MAPS[GL[f"GL_MAP{_n}_{_kind}"]] = (_n, _rat, _k, _kind.startswith("VERTEX"))
+TRIM_TYPES = (GLU["GLU_MAP1_TRIM_2"], GLU["GLU_MAP1_TRIM_3"])
+
+E_BIT = GL["GL_EVAL_BIT"]
+FRONT, BACK, FRONT_AND_BACK = GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"]
+GL_FILL, GL_LINE = GL["GL_FILL"], GL["GL_LINE"]
+TRIANGLE_FAN, QUAD_STRIP, LINE_STRIP = GL["GL_TRIANGLE_FAN"], GL["GL_QUAD_STRIP"], GL["GL_LINE_STRIP"]
+
+
+# ---- the renderer object -------------------------------------------------------------
+
+class Nurbs:
+    """A gluNewNurbsRenderer object: its properties, callbacks and the surface or curve
+    being described."""
+
+    def __init__(self):
+        self.pixel_tolerance = F(50.0)
+        self.error_tolerance = F(0.5)
+        self.s_steps = self.t_steps = F(100.0)
+        self.method = N_PATH
+        self.domain_rates = (F(100.0), F(100.0))
+        self.domain_optimized = False       # libGLU sets it for GLU_DOMAIN_DISTANCE and never clears it
+        self.culling = False
+        self.display = FILL
+        self.autoload = True
+        self.smat = np.eye(4, dtype=F)
+        self.cmat = np.eye(4, dtype=F)
+        self.error_callback = None
+        self.callbacks = {}                 # tessellator-mode callbacks, kept as libGLU keeps them
+        self.user_data = None
+        self.in_surface = self.in_curve = 0
+        self.surface_pieces, self.curve_pieces = [], []
+        self.valid = True
+
+    # ---- properties
+
+    def set_property(self, prop, value):
+        value = F(value)
+        if prop == GLU["GLU_AUTO_LOAD_MATRIX"]:
+            self.autoload = bool(value)
+        elif prop == GLU["GLU_CULLING"]:
+            self.culling = value != 0
+        elif prop == GLU["GLU_SAMPLING_METHOD"]:
+            method = _METHODS.get(int(value)) if value == int(value) else None
+            if method is None:
+                return self.error(INVALID_VALUE)
+            if method == N_DOMAIN:
+                self.domain_optimized = True
+            elif method in (N_OBJ_PARA, N_OBJ_PATH):
+                self.autoload = False
+                self.smat = np.eye(4, dtype=F)
+            self.method = method
+        elif prop == GLU["GLU_SAMPLING_TOLERANCE"]:
+            self.pixel_tolerance = value
+        elif prop == GLU["GLU_PARAMETRIC_TOLERANCE"]:
+            self.error_tolerance = value
+        elif prop == GLU["GLU_DISPLAY_MODE"]:
+            if value not in (FILL, OUTLINE_POLYGON, OUTLINE_PATCH):
+                return self.error(INVALID_VALUE)
+            self.display = int(value)
+        elif prop in (GLU["GLU_U_STEP"], GLU["GLU_V_STEP"]):
+            steps = max(value, F(0))
+            if prop == GLU["GLU_U_STEP"]:
+                self.s_steps, self.domain_rates = steps, (value, self.domain_rates[1])
+            else:
+                self.t_steps, self.domain_rates = steps, (self.domain_rates[0], value)
+        elif prop == GLU["GLU_NURBS_MODE"]:
+            if value == GLU["GLU_NURBS_TESSELLATOR"]:
+                _errors.not_supported("gluNurbsProperty", "the GLU_NURBS_TESSELLATOR mode of GLU NURBS")
+            if value != GLU["GLU_NURBS_RENDERER"]:
+                return self.error(INVALID_ENUM)
+        else:
+            return self.error(INVALID_ENUM)
+
+    def get_property(self, prop):
+        """The value libGLU's gluGetNurbsProperty writes, or None (GLU_INVALID_ENUM)."""
+        if prop == GLU["GLU_AUTO_LOAD_MATRIX"]:
+            return float(self.autoload)
+        if prop == GLU["GLU_CULLING"]:
+            return float(self.culling)
+        if prop == GLU["GLU_SAMPLING_METHOD"]:
+            return float({v: k for k, v in _METHODS.items()}[self.method])
+        values = {GLU["GLU_SAMPLING_TOLERANCE"]: self.pixel_tolerance,
+                  GLU["GLU_PARAMETRIC_TOLERANCE"]: self.error_tolerance,
+                  GLU["GLU_U_STEP"]: self.s_steps, GLU["GLU_V_STEP"]: self.t_steps,
+                  GLU["GLU_DISPLAY_MODE"]: self.display, GLU["GLU_NURBS_MODE"]: GLU["GLU_NURBS_RENDERER"]}
+        if prop in values:
+            return float(values[prop])
+        self.error(INVALID_ENUM)
+        return None
+
+    def error(self, code):
+        if self.error_callback is not None:
+            self.error_callback(code)
+
+    def nurbs_error(self, n):
+        self.error(NURBS_ERROR1 + n - 1)
+
+    def load_matrices(self, model, proj, viewport):
+        """libGLU's useGLMatrices: model, proj column-major (16 floats each)."""
+        vmat = _mult(np.asarray(model, F).reshape(4, 4), np.asarray(proj, F).reshape(4, 4))
+        self.cmat = vmat
+        xsize, ysize = F(0.5 * float(viewport[2])), F(0.5 * float(viewport[3]))
+        smat = vmat.copy()
+        smat[:, 0] = vmat[:, 0] * xsize
+        smat[:, 1] = vmat[:, 1] * ysize
+        smat[:, 2] = 0
+        self.smat = smat
+
+    def _autoload(self, s):
+        if self.autoload:
+            g = lambda p: s.get(GL[p])
+            self.load_matrices(g("GL_MODELVIEW_MATRIX"), g("GL_PROJECTION_MATRIX"), g("GL_VIEWPORT"))
+
+    # ---- begin / end
+
+    def begin_surface(self):
+        if self.in_surface:
+            self.nurbs_error(27)
+            self.end_surface()
+        self.in_surface, self.surface_pieces, self.valid = 1, [], True
+        self._autoload(_current.state())
+
+    def end_surface(self):
+        if not self.in_surface:
+            return self.nurbs_error(13)
+        self.in_surface = 0
+        pieces, self.surface_pieces = self.surface_pieces, []
+        if self.valid and pieces:
+            _draw_surface(self, _current.state(), pieces)
+
+    def begin_curve(self):
+        if self.in_curve:
+            self.nurbs_error(6)
+            self.end_curve()
+        self.in_curve, self.curve_pieces, self.valid = 1, [], True
+        self._autoload(_current.state())
+
+    def end_curve(self):
+        if not self.in_curve:
+            return self.nurbs_error(7)
+        self.in_curve = 0
+        pieces, self.curve_pieces = self.curve_pieces, []
+        if self.valid and pieces:
+            _draw_curve(self, _current.state(), pieces)
+
+    def surface(self, sknots, tknots, control, sorder, torder, type):
+        """gluNurbsSurface: control (s count, t count, coordinates)."""
+        if type not in _MAPS or _MAPS[type][0] != 2:
+            self.nurbs_error(35)
+            self.valid = False
+            return
+        for knots, order in ((sknots, sorder), (tknots, torder)):
+            e = _check_knots(knots, order)
+            if e:
+                return self.nurbs_error(e)
+        implicit = not self.in_surface
+        if implicit:
+            self.begin_surface()
+        self.surface_pieces.append(_Quilt(type, (sknots, tknots), control, (sorder, torder)))
+        if implicit:
+            self.end_surface()
+
+    def curve(self, knots, control, order, type):
+        if type in TRIM_TYPES:
+            _errors.not_supported("gluNurbsCurve", "trimmed GLU NURBS surfaces (trim curves)")
+        if type not in _MAPS or _MAPS[type][0] != 1:
+            self.nurbs_error(35)
+            self.valid = False
+            return
+        e = _check_knots(knots, order)
+        if e:
+            return self.nurbs_error(e)
+        implicit = not self.in_curve
+        if implicit:
+            self.begin_curve()
+        self.curve_pieces.append(_Quilt(type, (knots,), control, (order,)))
+        if implicit:
+            self.end_curve()
+
+
+def _mult(a, b):
+    """libGLU's multmatrix4d: row i of a times b, float, summed left to right."""
+    out = np.zeros((4, 4), F)
+    for i in range(4):
+        for j in range(4):
+            out[i, j] = a[i, 0] * b[0, j] + a[i, 1] * b[1, j] + a[i, 2] * b[2, j] + a[i, 3] * b[3, j]
+    return out
+
+
+def _check_knots(knots, order):
+    """Knotvector::validate's error number (0: valid)."""
+    n = len(knots)
+    if order < 1 or order > MAXORDER:
+        return 1
+    if n < 2 * order:
+        return 2
+    if knots[n - order] == knots[order - 1]:
+        return 3
+    if any(knots[i] > knots[i + 1] for i in range(n - 1)):
+        return 4
+    multi = 1
+    for k in range(n - 1, 0, -1):
+        if knots[k] - knots[k - 1] < 1e-5:
+            multi += 1
+            continue
+        if multi > order:
+            return 5
+        multi = 1
+    return 5 if multi > order else 0
+
+
+# ---- B-spline to Bezier ----------------------------------------------------------------
+
+def _bezier_spans(knots, cps, order):
+    """Breakpoints and the Bezier control points (order, ...) of each span along axis 0,
+    each point the blossom f(a..a, b..b) evaluated by de Boor's scheme in float."""
+    p = order - 1
+    bps, spans = [], []
+    for j in range(p, cps.shape[0]):
+        a, b = knots[j], knots[j + 1]
+        if not a < b:
+            continue
+        bez = []
+        for i in range(order):
+            us = [a] * (p - i) + [b] * i
+            d = [cps[j - p + r].copy() for r in range(order)]
+            for r in range(1, p + 1):
+                for ii in range(p, r - 1, -1):
+                    t0 = knots[j - p + ii]
+                    alpha = (us[r - 1] - t0) / (knots[j + 1 + ii - r] - t0)
+                    d[ii] = d[ii - 1] * (F(1) - alpha) + d[ii] * alpha
+            bez.append(d[p])
+        if not bps:
+            bps.append(a)
+        bps.append(b)
+        spans.append(np.stack(bez).astype(F))
+    return bps, spans
+
+
+class _Quilt:
+    """One map of a surface or curve as Bezier spans (libGLU's Quilt)."""
+
+    def __init__(self, type, knots, control, orders):
+        self.type = type
+        _, self.rational, self.k, self.vertex = _MAPS[type]
+        self.orders = orders
+        knots = [np.asarray(kn, F).reshape(-1) for kn in knots]
+        cps = np.asarray(control, F)
+        if len(knots) == 1:
+            self.breaks = [_bezier_spans(knots[0], cps, orders[0])[0]]
+            self.spans = _bezier_spans(knots[0], cps, orders[0])[1]
+        else:
+            sb, srows = _bezier_spans(knots[0], cps, orders[0])
+            self.breaks = [sb, None]
+            self.spans = []
+            for rows in srows:          # (sorder, tcount, k) -> along t
+                tb, tcols = _bezier_spans(knots[1], rows.transpose(1, 0, 2), orders[1])
+                self.breaks[1] = tb
+                self.spans.append([c.transpose(1, 0, 2).copy() for c in tcols])
+
+    def span_of(self, dim, lo):
+        b = self.breaks[dim]
+        for i in range(len(b) - 1):
+            if b[i] <= lo < b[i + 1]:
+                return i
+        return len(b) - 2
+
+
+def _union(quilts, dim):
+    vals = sorted({float(v) for q in quilts for v in q.breaks[dim]})
+    return [F(v) for v in vals]
+
+
+# ---- GL output (libGLU's GL calls: errors recorded, not raised) ------------------------
+
+class _Out:
+    def __init__(self, s):
+        self.s = s
+
+    def fail(self, e):
+        if e:
+            self.s.fail(e)
+
+    def map(self, q, idx, lo, hi):
+        """glMap1f / glMap2f of span idx of quilt q over [lo, hi], and glEnable."""
+        ev = self.s.evaluators
+        if len(q.orders) == 1:
+            pts = q.spans[idx]
+            e = ev.set_map(False, q.type, (lo[0], hi[0]), q.k, q.orders[0], None, 0, 0, pts.reshape(-1))
+        else:
+            pts = q.spans[idx[0]][idx[1]]
+            e = ev.set_map(True, q.type, (lo[0], hi[0]), q.orders[1] * q.k, q.orders[0],
+                           (lo[1], hi[1]), q.k, q.orders[1], pts.reshape(-1))
+        self.fail(e)
+        self.fail(self.s.enable(q.type, True))
+
+    def coords(self, mode, uv):
+        """glBegin(mode), glEvalCoord2f of each (u, v), glEnd."""
+        s = self.s
+        self.fail(s.begin(mode))
+        u = np.array([p[0] for p in uv], F)
+        v = np.array([p[1] for p in uv], F)
+        vals = s.evaluators.eval2(s.caps, u, v)
+        if vals is not None:
+            _ev.emit(s, vals)
+        self.fail(s.end())
+
+    def grid2(self, nu, u0, u1, nv, v0, v1, mode):
+        self.fail(self.s.evaluators.set_grid2(nu, u0, u1, nv, v0, v1) and GL["GL_INVALID_VALUE"])
+        self.fail(_ev.eval_mesh2(self.s, mode, 0, nu, 0, nv))
+
+
+# ---- surfaces ------------------------------------------------------------------------
+
+def _draw_surface(nurb, s, quilts):
+    verts = [q for q in quilts if q.vertex]
+    if not verts:
+        return
+    vq = verts[0]
+    if nurb.culling and _culled(nurb, vq):
+        return
+    out = _Out(s)
+    saved = tuple(int(m) for m in s.get(GL["GL_POLYGON_MODE"]))
+    out.fail(s.push_attrib(E_BIT))
+    wire = nurb.display != FILL
+    out.fail(s.set_polygon_mode(FRONT_AND_BACK, GL_LINE if wire else GL_FILL))
+    sb, tb = _union(quilts, 0), _union(quilts, 1)
+    optimize = nurb.domain_optimized and nurb.display != OUTLINE_PATCH
+    for i in range(len(sb) - 1):
+        for j in range(len(tb) - 1):
+            lo, hi = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
+            for q in quilts:
+                si, ti = q.span_of(0, lo[0]), q.span_of(1, lo[1])
+                out.map(q, (si, ti), (q.breaks[0][si], q.breaks[1][ti]), (q.breaks[0][si + 1], q.breaks[1][ti + 1]))
+            if optimize:
+                nu = max(int(nurb.domain_rates[0] * (hi[0] - lo[0])), 1)
+                nv = max(int(nurb.domain_rates[1] * (hi[1] - lo[1])), 1)
+                out.grid2(nu, lo[0], hi[0], nv, hi[1], lo[1], GL_LINE if wire else GL_FILL)
+                continue
+            patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
+            _sampling_split(nurb, out, _Rect(lo, hi), patch, MAX_SUBDIVISIONS, 0)
+    out.fail(s.pop_attrib())
+    out.fail(s.set_polygon_mode(FRONT, saved[0]))
+    out.fail(s.set_polygon_mode(BACK, saved[1]))
+
+
+def _xform(mat, pts, rational):
+    """Mapdesc::xformRational / xformNonrational of points (..., k): (..., 4) float."""
+    x, y, z = pts[..., 0], pts[..., 1], pts[..., 2]
+    last = pts[..., 3] if rational else None
+    cols = []
+    for j in range(4):
+        d = x * mat[0, j] + y * mat[1, j] + z * mat[2, j]
+        d = d + (last * mat[3, j] if rational else mat[3, j])
+        cols.append(d.astype(F))
+    return np.stack(cols, -1)
+
+
+def _culled(nurb, q):
+    """Mapdesc::xformAndCullCheck: every control point outside one clip plane."""
+    pts = np.concatenate([p.reshape(-1, q.k) for row in q.spans for p in row])
+    c = _xform(nurb.cmat, pts, q.rational)
+    w = c[:, 3:4]
+    pos = w > 0
+    below = np.where(pos, c[:, :3] <= w, c[:, :3] <= -w)       # libGLU's bits per plane
+    above = np.where(pos, c[:, :3] >= -w, c[:, :3] >= w)
+    zero = (w == 0)[:, 0]
+    below[zero] = above[zero] = True
+    return bool(not below.any(axis=0).all() or not above.any(axis=0).all())
+
+
+def _sqrtf(x):
+    return F(np.sqrt(F(x)))
+
+
+class _Spec:
+    """One parameter's range, steps and subdivision flag (libGLU's Patchspec)."""
+
+    def __init__(self, lo, hi):
+        self.lo, self.hi, self.range = F(lo), F(hi), F(F(hi) - F(lo))
+        self.step = self.side0 = self.side1 = self.range
+        self.minstep = F(0)
+        self.needs = False
+
+    def single(self):
+        self.step = self.side0 = self.side1 = abs(self.range)
+
+    def rate(self, steps):
+        self.step = abs(self.range / steps) if steps >= 1 else abs(self.range)
+        self.side0 = self.side1 = self.minstep = self.step
+
+
+class _Patch:
+    """The vertex map of a patch in sampling space (libGLU's Patch), with its step sizes."""
+
+    def __init__(self, nurb, q, idx, lo, hi, spts=None):
+        self.nurb, self.q, self.lo, self.hi = nurb, q, lo, hi
+        self.specs = [_Spec(lo[0], hi[0]), _Spec(lo[1], hi[1])]
+        self.orders = q.orders
+        if spts is None:
+            spts = _xform(nurb.smat, q.spans[idx[0]][idx[1]], q.rational)
+            qlo = (q.breaks[0][idx[0]], q.breaks[1][idx[1]])
+            qhi = (q.breaks[0][idx[0] + 1], q.breaks[1][idx[1] + 1])
+            for dim in (0, 1):         # a map whose span is wider than the patch's (other maps' knots)
+                if qlo[dim] != lo[dim]:
+                    spts = _subdivide(spts, dim, (lo[dim] - qlo[dim]) / (qhi[dim] - qlo[dim]))[1]
+                    qlo = qlo[:dim] + (lo[dim],) + qlo[dim + 1:]
+                if qhi[dim] != hi[dim]:
+                    spts = _subdivide(spts, dim, (hi[dim] - qlo[dim]) / (qhi[dim] - qlo[dim]))[0]
+        self.spts = spts
+
+    def split(self, dim, value):
+        """(lower, upper) halves at value (libGLU's Patch(upper, param, value))."""
+        sp = self.specs[dim]
+        lower, upper = _subdivide(self.spts, dim, (value - sp.lo) / sp.range)
+        lo_hi = list(self.hi)
+        lo_hi[dim] = value
+        up_lo = list(self.lo)
+        up_lo[dim] = value
+        return (_Patch(self.nurb, self.q, None, self.lo, tuple(lo_hi), lower),
+                _Patch(self.nurb, self.q, None, tuple(up_lo), self.hi, upper))
+
+    def getstepsize(self):
+        nurb, (s, t) = self.nurb, self.specs
+        method = nurb.method
+        if method == N_DOMAIN:
+            s.rate(nurb.s_steps * s.range)
+            t.rate(nurb.t_steps * t.range)
+            return
+        w = self.spts[..., 3]
+        if not ((np.sign(w) == np.sign(w.flat[0])).all()):
+            s.rate(nurb.s_steps)
+            t.rate(nurb.t_steps)
+            return
+        tmp = (self.spts[..., :3] / w[..., None]).astype(F)
+        s.minstep = s.range / nurb.s_steps if nurb.s_steps > 0 else F(0)
+        t.minstep = t.range / nurb.t_steps if nurb.t_steps > 0 else F(0)
+        if method in (N_PARAM, N_OBJ_PARA):
+            self._parametric(tmp)
+        else:
+            self._path_length(tmp)
+        s.needs = s.step < s.minstep
+        t.needs = t.step < t.minstep
+
+    def _path_length(self, tmp):
+        t1 = self.nurb.pixel_tolerance
+        s, t = self.specs
+        ms, msv = _velocity(tmp, 1, 0, s.range, t.range, 0)
+        mt, mtv = _velocity(tmp, 0, 1, s.range, t.range, 1)
+        for sp, m, mv, other in ((s, ms, msv, t), (t, mt, mtv, s)):
+            if m == 0:
+                sp.single()
+                continue
+            if (mt if sp is s else ms) != 0:
+                d = F(float(t1) / (2.0 * float(m)))
+                sp.step = d if d < sp.range else sp.range
+            else:
+                sp.step = t1 / m if t1 < m * sp.range else sp.range
+            sp.side0 = (F(1) * t1) / mv[0] if mv[0] * sp.range > t1 else sp.range
+            sp.side1 = (F(1) * t1) / mv[1] if mv[1] * sp.range > t1 else sp.range
+
+    def _parametric(self, tmp):
+        t2 = self.nurb.error_tolerance
+        s, t = self.specs
+        ss, ssv = _velocity(tmp, 2, 0, s.range, t.range, 0)
+        st, _ = _velocity(tmp, 1, 1, s.range, t.range, -1)
+        tt, ttv = _velocity(tmp, 0, 2, s.range, t.range, 1)
+        ss, st, tt = abs(ss), abs(st), abs(tt)
+
+        def sides(sp, v):
+            cut = F(2.0 * float(t2) / float(sp.range * sp.range))
+            sp.side0 = _sqrtf(2.0 * float(t2) / float(v[0])) if v[0] > cut else sp.range
+            sp.side1 = _sqrtf(2.0 * float(t2) / float(v[1])) if v[1] > cut else sp.range
+        if ss != 0 and tt != 0:
+            ttq, ssq = _sqrtf(ss), _sqrtf(tt)
+            ds = _sqrtf(F(4) * t2 * ttq / (ss * ttq + st * ssq))
+            dt = _sqrtf(F(4) * t2 * ssq / (tt * ssq + st * ttq))
+            s.step = ds if ds < s.range else s.range
+            t.step = dt if dt < t.range else t.range
+            sides(s, ssv)
+            sides(t, ttv)
+        elif ss != 0 or tt != 0:
+            sp, other, m, v = (s, t, ss, ssv) if ss != 0 else (t, s, tt, ttv)
+            x = other.range * st
+            d = F((float(_sqrtf(float(x) * float(x) + 8.0 * float(t2) * float(m))) - float(x)) / float(m))
+            sp.step = d if d < sp.range else sp.range
+            sides(sp, v)
+            other.single()
+        elif F(4.0 * float(t2)) > st * s.range * t.range:
+            s.single()
+            t.single()
+        else:
+            area = F(4.0 * float(t2) / float(st))
+            ds, dt = _sqrtf(area * s.range / t.range), _sqrtf(area * t.range / s.range)
+            s.step = ds if ds < s.range else s.range
+            t.step = dt if dt < t.range else t.range
+            s.side0 = s.side1 = s.range
+            t.side0 = t.side1 = t.range
+
+
+def _velocity(tmp, sp, tp, srange, trange, side):
+    """Mapdesc::calcPartialVelocity: the largest length of the (sp, tp) partial's
+    control points, scaled, and the largest on the first and last column (side 0) or
+    row (side 1)."""
+    d = tmp.astype(F)
+    for _ in range(sp):
+        d = d[1:] - d[:-1]
+    for _ in range(tp):
+        d = d[:, 1:] - d[:, :-1]
+    mag = np.zeros(d.shape[:2], F)
+    for k in range(3):
+        mag = mag + d[..., k] * d[..., k]
+    fac = F(1)
+    invs, invt = F(1.0 / float(srange)), F(1.0 / float(trange))
+    nrows, ncols = tmp.shape[:2]
+    for n in range(nrows - 1, nrows - 1 - sp, -1):
+        fac = fac * (F(n) * invs)
+    for n in range(ncols - 1, ncols - 1 - tp, -1):
+        fac = fac * (F(n) * invt)
+    dist = None
+    if side == 0:
+        dist = (fac * _sqrtf(mag[:, 0].max()), fac * _sqrtf(mag[:, -1].max()))
+    elif side == 1:
+        dist = (fac * _sqrtf(mag[0].max()), fac * _sqrtf(mag[-1].max()))
+    return fac * _sqrtf(max(F(0), mag.max())), dist
+
+
+def _subdivide(pts, dim, v):
+    """Mapdesc::subdivide along dim at fraction v: (lower, upper) control points."""
+    v = F(v)
+    mv = F(1) - v
+    src = np.moveaxis(pts, dim, 0).astype(F)
+    lower = []
+    for n in range(src.shape[0], 0, -1):
+        lower.append(src[0].copy())
+        for q in range(n - 1):
+            src[q] = src[q] * mv + src[q + 1] * v
+    return np.moveaxis(np.stack(lower), 0, dim), np.moveaxis(src, 0, dim)
+
+
+# ---- the trimming region of an untrimmed patch: its border --------------------------
+
+class _Rect:
+    """A patch's border as four sides in loop order (bottom, right, top, left): None
+    until tessellated, then the points of libGLU's pwl arc."""
+
+    def __init__(self, lo, hi, sides=None):
+        self.lo, self.hi = lo, hi
+        self.sides = sides or {"bottom": None, "right": None, "top": None, "left": None}
+
+    def tessellate(self, s, t):
+        (s0, t0), (s1, t1) = self.lo, self.hi
+        for name, rate, a, b, fixed, along_u in (("bottom", s.side0, s0, s1, t0, True),
+                                                 ("right", t.side1, t0, t1, s1, False),
+                                                 ("top", s.side1, s1, s0, t1, True),
+                                                 ("left", t.side0, t1, t0, s0, False)):
+            if self.sides[name] is None:
+                vals = _pwl(a, b, rate)
+                self.sides[name] = [(x, fixed) if along_u else (fixed, x) for x in vals]
+
+    def split(self, dim, value):
+        """Two rectangles at value (s: left then right; t: below then above); the new
+        sides along the cut untessellated."""
+        (s0, t0), (s1, t1) = self.lo, self.hi
+        sd = self.sides
+        if dim == 0:
+            a = _Rect(self.lo, (value, t1), {"bottom": _cut(sd["bottom"], 0, value, True),
+                                             "right": None, "top": _cut(sd["top"], 0, value, True),
+                                             "left": sd["left"]})
+            b = _Rect((value, t0), self.hi, {"bottom": _cut(sd["bottom"], 0, value, False),
+                                             "right": sd["right"], "top": _cut(sd["top"], 0, value, False),
+                                             "left": None})
+        else:
+            a = _Rect(self.lo, (s1, value), {"bottom": sd["bottom"], "top": None, "left": _cut(sd["left"], 1, value, True),
+                                             "right": _cut(sd["right"], 1, value, True)})
+            b = _Rect((s0, value), self.hi, {"bottom": None, "top": sd["top"], "left": _cut(sd["left"], 1, value, False),
+                                             "right": _cut(sd["right"], 1, value, False)})
+        return a, b
+
+
+def _pwl(a, b, rate):
+    """ArcTessellator::pwl_*: 1 + (int)(length / rate) pieces (at least 1), the points
+    summed in float from the low end, the far end exact; in the arc's direction a -> b."""
+    a, b = F(a), F(b)
+    lo, hi = min(a, b), max(a, b)
+    n = max(1, 1 + int((hi - lo) / F(rate))) if rate > 0 else 1
+    step = (hi - lo) / F(n)
+    vals = [lo]
+    for _ in range(n - 1):
+        vals.append(F(vals[-1] + step))
+    vals.append(hi)
+    return vals if a < b else vals[::-1]
+
+
+def _cut(pts, dim, value, low):
+    """The part of a tessellated side on the low (or high) side of value, the cut point
+    added where it falls between two points."""
+    if pts is None:
+        return None
+    other = 1 - dim
+    keep = [p for p in pts if (p[dim] <= value if low else p[dim] >= value)]
+    if not any(p[dim] == value for p in pts):
+        cut = [None, None]
+        cut[dim], cut[other] = value, pts[0][other]
+        inc = pts[0][dim] < pts[-1][dim]
+        if inc == low:
+            keep.append(tuple(cut))
+        else:
+            keep.insert(0, tuple(cut))
+    return keep
+
+
+def _sampling_split(nurb, out, rect, patch, subdivisions, param):
+    """Subdivider::samplingSplit for an untrimmed patch."""
+    patch.getstepsize()
+    s, t = patch.specs
+    rect.tessellate(s, t)
+    if nurb.display == OUTLINE_PATCH:
+        for name in ("left", "top", "right", "bottom"):
+            out.coords(LINE_STRIP, rect.sides[name][::-1])
+        return
+    if (s.needs or t.needs) and subdivisions > 0:
+        param = 1 - param               # libGLU's Patchlist ORs the s flag into both
+        sp = patch.specs[param]
+        mid = F((sp.lo + sp.hi) * F(0.5))
+        (ra, rb), (pa, pb) = rect.split(param, mid), patch.split(param, mid)
+        _sampling_split(nurb, out, ra, pa, subdivisions - 1, param)
+        _sampling_split(nurb, out, rb, pb, subdivisions - 1, param)
+        return
+    _slice(out, rect, s.step, t.step, patch.orders[0] == 2, patch.orders[1] == 2,
+           GL_LINE if nurb.display != FILL else GL_FILL)
+
+
+def _slice(out, rect, du, dv, ulinear, vlinear, mode):
+    """Slicer::slice_new for a rectangle."""
+    (s0, t0), (s1, t1) = rect.lo, rect.hi
+    du, dv = abs(du), abs(dv)
+    if s1 == s0:
+        return
+    nu = 2 if du > s1 - s0 else 3 + int((s1 - s0) / du)
+    nv = 2 if dv >= t1 - t0 else 2 + int((t1 - t0) / dv)
+    sd = rect.sides
+    top, left, bot, right = sd["top"], sd["left"], sd["bottom"], sd["right"]
+    if nu <= 2 or nv <= 2:
+        if vlinear:
+            tb = True
+        elif ulinear:
+            tb = False
+        else:
+            tb = len(top) + len(bot) >= len(left) + len(right)
+        _rect_aux(out, *((top, bot, left, right) if tb else (left, right, bot, top)))
+        return
+    _rect_gen(out, rect, nu - 2, nv - 2, mode)
+
+
+def _rect_gen(out, rect, nu, nv, mode):
+    """triangulateRectGen: fans between each side and the grid of nu x nv lines inside."""
+    (s0, t0), (s1, t1) = rect.lo, rect.hi
+    sd = rect.sides
+    ustep = (s1 - s0) / (F(nu) + F(1))
+    vstep = (t1 - t0) / (F(nv) + F(1))
+    us, vs = [], []
+    x = F(s0 + ustep)
+    for _ in range(nu):
+        us.append(x)
+        x = F(x + ustep)
+    x = F(t0 + vstep)
+    for _ in range(nv):
+        vs.append(x)
+        x = F(x + vstep)
+    top = [p[0] for p in sd["top"]][::-1]
+    _strip(out, top, t1, us, vs[-1], False)
+    _strip(out, us, vs[0], [p[0] for p in sd["bottom"]], t0, False)
+    left = [p[1] for p in sd["left"]][::-1]
+    _strip(out, left, s0, vs, us[0], True)
+    _strip(out, vs, us[-1], [p[1] for p in sd["right"]], s1, True)
+    if nu > 1 and nv > 1:
+        out.grid2(nu - 1, us[0], us[-1], nv - 1, vs[-1], vs[0], mode)
+
+
+def _strip(out, upper, a_up, lower, a_low, swap):
+    """libGLU's evalUStrip (swap: evalVStrip): triangle fans between two increasing
+    rows of parameters, upper at a_up, lower at a_low, scanned from the low end."""
+    pt = (lambda x, a: (a, x)) if swap else (lambda x, a: (x, a))
+    fan = lambda pts: out.coords(TRIANGLE_FAN, pts)
+    nu, nl = len(upper), len(lower)
+    if upper[0] <= lower[0]:
+        i, j, left = 1, 0, pt(upper[0], a_up)
+    else:
+        i, j, left = 0, 1, pt(lower[0], a_low)
+    while True:
+        if i >= nu:
+            if j < nl - 1:
+                fan([left] + [pt(x, a_low) for x in lower[j:]])
+            return
+        if j >= nl:
+            if i < nu - 1:
+                fan([left] + [pt(x, a_up) for x in upper[i:][::-1]])
+            return
+        if upper[i] <= lower[j]:
+            k = i
+            while k < nu and not upper[k] > lower[j]:
+                k += 1
+            k -= 1
+            fan([pt(lower[j], a_low)] + [pt(x, a_up) for x in upper[i:k + 1][::-1]] + [left])
+            i, left = k + 1, pt(upper[k], a_up)
+        else:
+            k = j
+            while k < nl and not lower[k] >= upper[i]:
+                k += 1
+            fan([pt(upper[i], a_up), left] + [pt(x, a_low) for x in lower[j:k]])
+            j, left = k, pt(lower[k - 1], a_low)
+
+
+def _rect_aux(out, top, bot, left, right):
+    """triangulateRectAux: a coarse rectangle from its border points alone."""
+    fan = lambda pts: out.coords(TRIANGLE_FAN, pts)
+    if len(top) == 2:
+        fan([top[0]] + left + bot[1:-1])
+        fan([bot[-2]] + right)
+        return
+    if len(bot) == 2:
+        fan([bot[0]] + right + top[1:-1])
+        fan([top[-2]] + left)
+        return
+    d = len(left) // 2
+    fan([top[-2]] + left[:d + 1])
+    fan([bot[1], top[-2]] + left[d:])
+    d = len(right) // 2
+    if d < len(right) - 1:
+        fan([top[1]] + right[d:])
+    fan([bot[-2]] + right[:d + 1] + [top[1]])
+    tl, tr, bl, br = len(top) - 2, 1, 1, len(bot) - 2
+    if len(top) < len(bot):
+        delta = len(bot) - len(top)
+        bl, br = 1 + delta // 2, len(bot) - 2 - (delta - delta // 2)
+        if bl > 1:
+            fan([top[-2]] + bot[1:bl + 1])
+        if br < len(bot) - 2:
+            fan([top[1]] + bot[br:-1])
+    elif len(top) > len(bot):
+        delta = len(top) - len(bot)
+        tl, tr = len(top) - 2 - delta // 2, 1 + delta - delta // 2
+        if tl < len(top) - 2:
+            fan([bot[1]] + top[tl:-1])
+        if tr > 1:
+            fan([bot[-2]] + top[1:tr + 1])
+    if tl <= tr:
+        return
+    pts = []
+    for n, i in enumerate(range(tl, tr - 1, -1)):
+        pts += [top[i], bot[bl + n]]
+    out.coords(QUAD_STRIP, pts)
+
+
+# ---- curves --------------------------------------------------------------------------
+
+def _draw_curve(nurb, s, quilts):
+    verts = [q for q in quilts if q.vertex]
+    out = _Out(s)
+    out.fail(s.push_attrib(E_BIT))
+    bps = _union(quilts, 0)
+    for i in range(len(bps) - 1):
+        lo, hi = bps[i], bps[i + 1]
+        for q in quilts:
+            k = q.span_of(0, lo)
+            out.map(q, k, (q.breaks[0][k],), (q.breaks[0][k + 1],))
+        curves = []
+        for q in verts:
+            k = q.span_of(0, lo)
+            curves.append(_xform(nurb.smat, q.spans[k], q.rational))
+        _curve_split(nurb, out, curves, lo, hi, MAX_SUBDIVISIONS)
+    out.fail(s.pop_attrib())
+
+
+def _curve_split(nurb, out, curves, lo, hi, subdivisions):
+    """Subdivider::samplingSplit for curves: step, halving, glMapGrid1f + glEvalMesh1."""
+    rng = F(hi - lo)
+    step, needs = rng, False
+    for spts in curves:
+        st, minst = _curve_step(nurb, spts, rng)
+        if st < minst:
+            st = F(0)                       # Curve::clamp with libGLU's clamp factor 0
+        step = min(step, st)
+        if st < minst:
+            needs = True
+            break
+    if needs and subdivisions > 0:
+        mid = F((lo + hi) * F(0.5))
+        halves = [_subdivide(c, 0, (mid - lo) / rng) for c in curves]
+        _curve_split(nurb, out, [h[0] for h in halves], lo, mid, subdivisions - 1)
+        _curve_split(nurb, out, [h[1] for h in halves], mid, hi, subdivisions - 1)
+        return
+    # 1 + (long)(range / 0) is 1 + LONG_MIN in C: GLint 1
+    n = 1 if step == 0 else 1 + int(rng / step)
+    s = out.s
+    out.fail(s.evaluators.set_grid1(n, lo, hi) and GL["GL_INVALID_VALUE"])
+    out.fail(_ev.eval_mesh1(s, GL_LINE, 0, n))
+
+
+def _curve_step(nurb, spts, rng):
+    """Curve::getstepsize: (step, minimum step)."""
+    if nurb.method == N_DOMAIN:
+        st = rng / (nurb.s_steps * rng) if nurb.s_steps * rng >= 1 else rng
+        return st, st
+    w = spts[:, 3]
+    if not (np.sign(w) == np.sign(w[0])).all() or nurb.method not in (N_PARAM, N_PATH):
+        st = rng / nurb.s_steps if nurb.s_steps >= 1 else rng
+        return st, st
+    tmp = (spts[:, :3] / w[:, None]).astype(F)
+    partial = 2 if nurb.method == N_PARAM else 1
+    d = tmp
+    for _ in range(partial):
+        d = d[1:] - d[:-1]
+    mag = np.zeros(len(d), F)
+    for k in range(3):
+        mag = mag + d[:, k] * d[:, k]
+    fac, invt = F(1), F(1.0 / float(rng))
+    for n in range(len(tmp) - 1, len(tmp) - 1 - partial, -1):
+        fac = fac * (F(n) * invt)
+    vel = fac * _sqrtf(mag.max())
+    t = nurb.pixel_tolerance
+    minst = rng / nurb.s_steps if nurb.s_steps > 0 else F(0)
+    if partial == 2:
+        return (_sqrtf(8.0 * float(t) / float(vel)) if vel > 0 else rng), minst
+    return (t / vel if vel > 0 else rng), minst
+
+
+def coordinates(type):
+    """The number of floats of a control point of map type (C call forms)."""
+    if type in TRIM_TYPES:
+        return 2 if type == TRIM_TYPES[0] else 3
+    return _MAPS[type][2] if type in _MAPS else 3
