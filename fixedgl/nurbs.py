@@ -205,6 +205,8 @@ class Nurbs:
         pieces, self.curve_pieces = self.curve_pieces, []
         if self.valid and pieces:
             _draw_curve(self, _current.state(), pieces)
+        elif self.valid:
+            self.nurbs_error(9)         # libGLU: a curve of no NURBS curve
 
     def surface(self, sknots, tknots, control, sorder, torder, type):
         """gluNurbsSurface: control (s count, t count, coordinates)."""
@@ -257,7 +259,7 @@ def _check_knots(knots, order):
         return 1
     if n < 2 * order:
         return 2
-    if knots[n - order] == knots[order - 1]:
+    if knots[n - order] - knots[order - 1] < 1e-5:
         return 3
     if any(knots[i] > knots[i + 1] for i in range(n - 1)):
         return 4
@@ -336,9 +338,30 @@ def _union(quilts, dim):
 
 # ---- GL output (libGLU's GL calls: errors recorded, not raised) ------------------------
 
+class _Caps:
+    """The state's enables with the maps libGLU enabled on: in a display list glEnable
+    is recorded, not run, and the evaluation happens now."""
+
+    def __init__(self, caps):
+        self.caps, self.on = caps, set()
+
+    def __getitem__(self, cap):
+        return cap in self.on or self.caps[cap]
+
+
+class _View:
+    """The state as the evaluators see it (with _Caps)."""
+
+    def __init__(self, s):
+        self._s, self.caps = s, _Caps(s.caps)
+
+    def __getattr__(self, name):
+        return getattr(self._s, name)
+
+
 class _Out:
     def __init__(self, s):
-        self.s = s
+        self.s, self.view = s, _View(s)
 
     def fail(self, e):
         if e:
@@ -356,6 +379,7 @@ class _Out:
                            (lo[1], hi[1]), q.k, q.orders[1], pts.reshape(-1))
         self.fail(e)
         self.fail(self.s.enable(q.type, True))
+        self.view.caps.on.add(q.type)
 
     def coords(self, mode, uv):
         """glBegin(mode), glEvalCoord2f of each (u, v), glEnd."""
@@ -363,14 +387,18 @@ class _Out:
         self.fail(s.begin(mode))
         u = np.array([p[0] for p in uv], F)
         v = np.array([p[1] for p in uv], F)
-        vals = s.evaluators.eval2(s.caps, u, v)
+        vals = s.evaluators.eval2(self.view.caps, u, v)
         if vals is not None:
             _ev.emit(s, vals)
         self.fail(s.end())
 
     def grid2(self, nu, u0, u1, nv, v0, v1, mode):
-        self.fail(self.s.evaluators.set_grid2(nu, u0, u1, nv, v0, v1) and GL["GL_INVALID_VALUE"])
-        self.fail(_ev.eval_mesh2(self.s, mode, 0, nu, 0, nv))
+        self.fail(self.s.evaluators.set_grid2(nu, u0, u1, nv, v0, v1))
+        self.fail(_ev.eval_mesh2(self.view, mode, 0, nu, 0, nv))
+
+    def grid1(self, n, u0, u1):
+        self.fail(self.s.evaluators.set_grid1(n, u0, u1))
+        self.fail(_ev.eval_mesh1(self.view, GL_LINE, 0, n))
 
 
 # ---- surfaces ------------------------------------------------------------------------
@@ -856,9 +884,7 @@ def _curve_split(nurb, out, curves, lo, hi, subdivisions):
         return
     # 1 + (long)(range / 0) is 1 + LONG_MIN in C: GLint 1
     n = 1 if step == 0 else 1 + int(rng / step)
-    s = out.s
-    out.fail(s.evaluators.set_grid1(n, lo, hi) and GL["GL_INVALID_VALUE"])
-    out.fail(_ev.eval_mesh1(s, GL_LINE, 0, n))
+    out.grid1(n, lo, hi)
 
 
 def _curve_step(nurb, spts, rng):
