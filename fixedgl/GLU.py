@@ -268,7 +268,12 @@ _ERROR_STRINGS = {
     0: "no error", 0x0500: "invalid enumerant", 0x0501: "invalid value", 0x0502: "invalid operation",
     0x0503: "stack overflow", 0x0504: "stack underflow", 0x0505: "out of memory",
     100900: "invalid enumerant", 100901: "invalid value", 100902: "out of memory",
-    100903: "incompatible gl version", 100904: "invalid operation",
+    100903: "incompatible gl version", 100904: "invalid operation", 0x0506: "invalid framebuffer operation",
+    100151: "gluTessBeginPolygon() must precede a gluTessEndPolygon()",
+    100152: "gluTessBeginContour() must precede a gluTessEndContour()",
+    100153: "gluTessEndPolygon() must follow a gluTessBeginPolygon()",
+    100154: "gluTessEndContour() must follow a gluTessBeginContour()",
+    100155: "a coordinate is too large", 100156: "need combine callback",
 }
 
 
@@ -281,7 +286,7 @@ _STRINGS = {100800: b"1.3", 100801: b"GLU_EXT_nurbs_tessellator GLU_EXT_object_s
 
 
 def gluGetString(name):
-    """GLU_VERSION and GLU_EXTENSIONS as libGLU's (its tessellator and NURBS raise NotSupported)."""
+    """GLU_VERSION and GLU_EXTENSIONS as libGLU's (fixedgl's NURBS have no tessellator mode)."""
     return _STRINGS.get(int(name))
 
 
@@ -314,6 +319,9 @@ def _strided(control, count, strides, k):
         shape[axis] = n
         idx = idx + (np.arange(n) * st).reshape(shape)
     return flat[idx[..., None] + np.arange(k)]
+
+
+_ERROR_STRINGS.update(_nurbs.ERROR_STRINGS)
 
 
 def gluNewNurbsRenderer():

@@ -69,6 +69,47 @@ GL_FILL, GL_LINE = GL["GL_FILL"], GL["GL_LINE"]
 TRIANGLE_FAN, QUAD_STRIP, LINE_STRIP = GL["GL_TRIANGLE_FAN"], GL["GL_QUAD_STRIP"], GL["GL_LINE_STRIP"]
 
 
+# gluErrorString's text for GLU_NURBS_ERROR1..37, as libGLU's
+ERROR_STRINGS = dict(zip(range(NURBS_ERROR1, NURBS_ERROR1 + 37), (
+    'spline order un-supported',
+    'too few knots',
+    'valid knot range is empty',
+    'decreasing knot sequence knot',
+    'knot multiplicity greater than order of spline',
+    'gluEndCurve() must follow gluBeginCurve()',
+    'gluBeginCurve() must precede gluEndCurve()',
+    'missing or extra geometric data',
+    "can't draw piecewise linear trimming curves",
+    'missing or extra domain data',
+    'missing or extra domain data',
+    'gluEndTrim() must precede gluEndSurface()',
+    'gluBeginSurface() must precede gluEndSurface()',
+    'curve of improper type passed as trim curve',
+    'gluBeginSurface() must precede gluBeginTrim()',
+    'gluEndTrim() must follow gluBeginTrim()',
+    'gluBeginTrim() must precede gluEndTrim()',
+    'invalid or missing trim curve',
+    'gluBeginTrim() must precede gluPwlCurve()',
+    'piecewise linear trimming curve referenced twice',
+    'piecewise linear trimming curve and nurbs curve mixed',
+    'improper usage of trim data type',
+    'nurbs curve referenced twice',
+    'nurbs curve and piecewise linear trimming curve mixed',
+    'nurbs surface referenced twice',
+    'invalid property',
+    'gluEndSurface() must follow gluBeginSurface()',
+    'intersecting or misoriented trim curves',
+    'intersecting trim curves',
+    'UNUSED',
+    'unconnected trim curves',
+    'unknown knot error',
+    'negative vertex count encountered',
+    'negative byte-stride encounteed',
+    'unknown type descriptor',
+    'null control point reference',
+    'duplicate point on piecewise linear trimming curve',
+)))
+
 # ---- the renderer object -------------------------------------------------------------
 
 class Nurbs:

@@ -391,3 +391,22 @@ def test_not_supported():
             call()
     with pytest.raises(fixedgl.NotSupported, match="GLU_NURBS_TESSELLATOR"):
         fglu.gluNurbsProperty(nurb, fglu.GLU_NURBS_MODE, fglu.GLU_NURBS_TESSELLATOR)
+
+
+def test_glu_strings_as_libglu():
+    """gluErrorString for every GL, GLU, NURBS and tessellator code (and codes around
+    them), gluGetString and gluCheckExtension, against libGLU's."""
+    import os
+    os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
+    from OpenGL import GLU as PGLU
+    codes = list(range(0, 0x510)) + list(range(100890, 100910)) + list(range(100140, 100170)) + \
+        list(range(100240, 100300))
+    for code in codes:
+        assert fglu.gluErrorString(code) == PGLU.gluErrorString(code), code
+    for name in (fglu.GLU_VERSION, fglu.GLU_EXTENSIONS, 0, 5):
+        assert fglu.gluGetString(name) == PGLU.gluGetString(name)
+    ext = PGLU.gluGetString(fglu.GLU_EXTENSIONS)
+    for name in (b"GLU_EXT_nurbs_tessellator", b"GLU_EXT_object_space_tess", b"GLU_EXT", b"", b"nurbs"):
+        for string in (ext, b"", b"a b", name):
+            assert bool(fglu.gluCheckExtension(name, string)) == bool(PGLU.gluCheckExtension(name, string)), \
+                (name, string)
