@@ -13,7 +13,7 @@ import pytest
 from tests.harness import _bound, assert_images_match, assert_logs_match, run_fixedgl
 
 REDBOOK = Path(__file__).resolve().parent.parent / "demos" / "redbook"
-PROGRAMS = ["bezcurve", "bezsurf", "bezmesh", "surface"]
+PROGRAMS = ["bezcurve", "bezsurf", "bezmesh", "surface", "teapot_evaluators"]
 SIZE = (200, 200)
 
 
@@ -59,6 +59,12 @@ def test_program_reshaped(glut_reference, program, size):
 @pytest.mark.parametrize("variables", [{"showPoints": True}, {"outline": True}], ids=["points", "outline"])
 def test_surface_keys(glut_reference, variables):
     compare_rgb(glut_reference, program_scene, size=SIZE, program="surface", w=SIZE[0], h=SIZE[1], **variables)
+
+
+@pytest.mark.parametrize("variables", [{"wire": True}, {"grid": 4, "angle": -70.0}], ids=["wire", "coarse"])
+def test_teapot_variants(glut_reference, variables):
+    compare_rgb(glut_reference, program_scene, size=SIZE, program="teapot_evaluators", w=SIZE[0], h=SIZE[1],
+                **variables)
 
 
 @pytest.mark.parametrize("program", PROGRAMS)
