@@ -328,7 +328,6 @@ NOT_SUPPORTED = {
                                 "gluEndPolygon gluNextContour"),
     ],
     "GLUT.py": [
-        ("GLUT game mode", "glutGameModeString glutEnterGameMode glutLeaveGameMode glutGameModeGet"),
         ("GLUT overlays and layers", "glutEstablishOverlay glutRemoveOverlay glutUseLayer glutShowOverlay "
                                      "glutHideOverlay glutPostOverlayRedisplay glutPostWindowOverlayRedisplay "
                                      "glutOverlayDisplayFunc glutLayerGet"),

@@ -141,9 +141,13 @@ class GlutState:
         self.samples = 4                # GLUT_MULTISAMPLE's samples (glutInitDisplayString)
         self.menus = None               # the loop's menus.Menus (glutGet(GLUT_MENU_NUM_ITEMS))
         self.init_pos = (-1, -1)
+        self.init_pos_used = False      # fgState.Position.Use: glutGet answers -1 without it
         self.init_size = (300, 300)
         self.init_size_used = True      # freeglut's fgState.Size.Use: false after a size <= 0
-        self.key_repeat = K.KEY_REPEAT_DEFAULT
+        self.key_repeat = K.KEY_REPEAT_ON
+        self.game_mode = (-1, -1, -1, -1)   # glutGameModeString: width, height, depth, refresh
+        self.aux_buffers = 1                # glutSetOption values glutGet reads back
+        self.stroke_join_dots = self.allow_negative_position = 0
         self.action_on_close = K.ACTION_EXIT
 
     def init(self, args=()) -> list[bytes]:
@@ -197,7 +201,7 @@ class GlutState:
                     if m and m.group(1):
                         self.set_init_size(int(m.group(1)), int(m.group(2)))
                     if m and m.group(3):
-                        self.init_pos = (int(m.group(3)), int(m.group(4)))
+                        self.init_pos, self.init_pos_used = (int(m.group(3)), int(m.group(4))), True
                 i += 2
                 continue
             if a not in (b"-direct", b"-indirect", b"-iconic", b"-gldebug", b"-sync") or i == 0:

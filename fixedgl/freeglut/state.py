@@ -24,7 +24,8 @@ def screen(headless: bool) -> tuple[tuple[int, int], tuple[int, int]]:
 _GET = {
     K.ELAPSED_TIME: lambda st: int(st.clock.now()),
     K.INIT_STATE: lambda st: int(st.initialized),
-    K.INIT_WINDOW_X: lambda st: st.init_pos[0], K.INIT_WINDOW_Y: lambda st: st.init_pos[1],
+    K.INIT_WINDOW_X: lambda st: st.init_pos[0] if st.init_pos_used else -1,
+    K.INIT_WINDOW_Y: lambda st: st.init_pos[1] if st.init_pos_used else -1,
     K.INIT_WINDOW_WIDTH: lambda st: st.init_size[0] if st.init_size_used else -1,
     K.INIT_WINDOW_HEIGHT: lambda st: st.init_size[1] if st.init_size_used else -1,
     K.INIT_DISPLAY_MODE: lambda st: st.display_mode,
@@ -41,6 +42,9 @@ _GET = {
     K.SKIP_STALE_MOTION_EVENTS: lambda st: 0, K.GEOMETRY_VISUALIZE_NORMALS: lambda st: 0,
     K.INIT_MAJOR_VERSION: lambda st: 1, K.INIT_MINOR_VERSION: lambda st: 0,
     K.INIT_FLAGS: lambda st: 0, K.INIT_PROFILE: lambda st: 0,
+    K.AUX: lambda st: st.aux_buffers, K.MULTISAMPLE: lambda st: st.samples,
+    K.STROKE_FONT_DRAW_JOIN_DOTS: lambda st: st.stroke_join_dots,
+    K.ALLOW_NEGATIVE_WINDOW_POSITION: lambda st: st.allow_negative_position,
 }
 _GET_WINDOW = {
     K.WINDOW_X: lambda w: w.position()[0], K.WINDOW_Y: lambda w: w.position()[1],
@@ -76,12 +80,23 @@ def get(state, win, what: int) -> int:
     return -1
 
 
+_NO_DEVICE = (K.HAS_SPACEBALL, K.HAS_DIAL_AND_BUTTON_BOX, K.HAS_TABLET, K.NUM_SPACEBALL_BUTTONS,
+              K.NUM_BUTTON_BOX_BUTTONS, K.NUM_DIALS, K.NUM_TABLET_BUTTONS, K.HAS_JOYSTICK, K.OWNS_JOYSTICK,
+              K.JOYSTICK_BUTTONS, K.JOYSTICK_AXES, K.JOYSTICK_POLL_RATE)
+
+
 def device_get(state, win, what: int) -> int:
-    """glutDeviceGet: a keyboard and a three-button mouse."""
+    """glutDeviceGet: a keyboard and a three-button mouse, no other device; another
+    enum warns and answers -1, as freeglut's."""
     values = {K.HAS_KEYBOARD: 1, K.HAS_MOUSE: 1, K.NUM_MOUSE_BUTTONS: 3,
               K.DEVICE_KEY_REPEAT: state.key_repeat,
               K.DEVICE_IGNORE_KEY_REPEAT: int(bool(win and win.ignore_repeat))}
-    return values.get(what, 0)
+    if what in values:
+        return values[what]
+    if what in _NO_DEVICE:
+        return 0
+    notice(f"glutDeviceGet(): missing enum handle {what}")
+    return -1
 
 
 def get_modifiers(modifiers: int | None) -> int:
@@ -104,4 +119,12 @@ def set_option(state, what: int, value: int) -> None:
         state.set_init_size(state.init_size[0], value)
     elif what == K.INIT_DISPLAY_MODE:
         state.display_mode = value
+    elif what == K.MULTISAMPLE:
+        state.samples = value
+    elif what == K.AUX:
+        state.aux_buffers = value
+    elif what == K.STROKE_FONT_DRAW_JOIN_DOTS:
+        state.stroke_join_dots = value
+    elif what == K.ALLOW_NEGATIVE_WINDOW_POSITION:
+        state.allow_negative_position = value
     # other options (context version, multisampling, ...) do not apply here
