@@ -369,6 +369,31 @@ def animated(gl, frame):
 
 
 # name -> (scene, needs GLUT, lit)
+def nurbs(gl, frame):
+    """16 lit NURBS surfaces (the Red Book's surface.c hill, GLU_SAMPLING_TOLERANCE 10),
+    each sampled and drawn by GLU at every frame."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_AUTO_NORMAL)
+    gl.glEnable(gl.GL_NORMALIZE)
+    _camera(gl, (0.0, 9.0, 16.0))
+    _lights(gl, frame, 1)
+    nurb = gl.gluNewNurbsRenderer()
+    gl.gluNurbsProperty(nurb, gl.GLU_SAMPLING_TOLERANCE, 10.0)
+    knots = [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]
+    net = [[[0.5 * (u - 1.5), 0.5 * (v - 1.5), 0.75 if u in (1, 2) and v in (1, 2) else -0.75]
+            for v in range(4)] for u in range(4)]
+    for k in range(16):
+        gl.glPushMatrix()
+        gl.glTranslatef(-6.0 + 4.0 * (k % 4), 0.0, -6.0 + 4.0 * (k // 4))
+        gl.glRotatef(-90.0 + 2.0 * frame, 1.0, 0.0, 0.0)
+        gl.gluBeginSurface(nurb)
+        gl.gluNurbsSurface(nurb, knots, knots, net, gl.GL_MAP2_VERTEX_3)
+        gl.gluEndSurface(nurb)
+        gl.glPopMatrix()
+    gl.gluDeleteNurbsRenderer(nurb)
+
+
 SCENES = {
     "floor": (floor, False, False),
     "texfloor": (texfloor, False, False),
@@ -384,6 +409,7 @@ SCENES = {
     "smallbatches100k": (smallbatches100k, False, False),
     "stripfan": (stripfan, False, False),
     "animated": (animated, True, True),
+    "nurbs": (nurbs, False, True),
 }
 
 _IDENT = (1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0)

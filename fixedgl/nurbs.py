@@ -422,16 +422,21 @@ class _Out:
         self.fail(self.s.enable(q.type, True))
         self.view.caps.on.add(q.type)
 
-    def coords(self, mode, uv):
-        """glBegin(mode), glEvalCoord2f of each (u, v), glEnd."""
+    def prims(self, prims):
+        """Primitives [(mode, [(u, v), ...])], each glBegin, glEvalCoord2f..., glEnd
+        (evaluated together: the same float32 values as one by one)."""
         s = self.s
-        self.fail(s.begin(mode))
-        u = np.array([p[0] for p in uv], F)
-        v = np.array([p[1] for p in uv], F)
-        vals = s.evaluators.eval2(self.view.caps, u, v)
-        if vals is not None:
-            _ev.emit(s, vals)
-        self.fail(s.end())
+        if not prims:
+            return
+        uv = np.array([p for _, pts in prims for p in pts], F).reshape(-1, 2)
+        vals = s.evaluators.eval2(self.view.caps, uv[:, 0].copy(), uv[:, 1].copy())
+        start = 0
+        for mode, pts in prims:
+            self.fail(s.begin(mode))
+            if vals is not None:
+                _ev.emit(s, vals, np.arange(start, start + len(pts)))
+            start += len(pts)
+            self.fail(s.end())
 
     def grid2(self, nu, u0, u1, nv, v0, v1, mode):
         self.fail(self.s.evaluators.set_grid2(nu, u0, u1, nv, v0, v1))
@@ -748,8 +753,7 @@ def _sampling_split(nurb, out, rect, patch, subdivisions, param):
     s, t = patch.specs
     rect.tessellate(s, t)
     if nurb.display == OUTLINE_PATCH:
-        for name in ("left", "top", "right", "bottom"):
-            out.coords(LINE_STRIP, rect.sides[name][::-1])
+        out.prims([(LINE_STRIP, rect.sides[name][::-1]) for name in ("left", "top", "right", "bottom")])
         return
     if (s.needs or t.needs) and subdivisions > 0:
         param = 1 - param               # libGLU's Patchlist ORs the s flag into both
@@ -801,20 +805,19 @@ def _rect_gen(out, rect, nu, nv, mode):
         vs.append(x)
         x = F(x + vstep)
     top = [p[0] for p in sd["top"]][::-1]
-    _strip(out, top, t1, us, vs[-1], False)
-    _strip(out, us, vs[0], [p[0] for p in sd["bottom"]], t0, False)
     left = [p[1] for p in sd["left"]][::-1]
-    _strip(out, left, s0, vs, us[0], True)
-    _strip(out, vs, us[-1], [p[1] for p in sd["right"]], s1, True)
+    out.prims(_strip(top, t1, us, vs[-1], False) + _strip(us, vs[0], [p[0] for p in sd["bottom"]], t0, False)
+              + _strip(left, s0, vs, us[0], True) + _strip(vs, us[-1], [p[1] for p in sd["right"]], s1, True))
     if nu > 1 and nv > 1:
         out.grid2(nu - 1, us[0], us[-1], nv - 1, vs[-1], vs[0], mode)
 
 
-def _strip(out, upper, a_up, lower, a_low, swap):
-    """libGLU's evalUStrip (swap: evalVStrip): triangle fans between two increasing
+def _strip(upper, a_up, lower, a_low, swap):
+    """libGLU's evalUStrip (swap: evalVStrip): the triangle fans between two increasing
     rows of parameters, upper at a_up, lower at a_low, scanned from the low end."""
     pt = (lambda x, a: (a, x)) if swap else (lambda x, a: (x, a))
-    fan = lambda pts: out.coords(TRIANGLE_FAN, pts)
+    fans = []
+    fan = lambda pts: fans.append((TRIANGLE_FAN, pts))
     nu, nl = len(upper), len(lower)
     if upper[0] <= lower[0]:
         i, j, left = 1, 0, pt(upper[0], a_up)
@@ -824,11 +827,11 @@ def _strip(out, upper, a_up, lower, a_low, swap):
         if i >= nu:
             if j < nl - 1:
                 fan([left] + [pt(x, a_low) for x in lower[j:]])
-            return
+            return fans
         if j >= nl:
             if i < nu - 1:
                 fan([left] + [pt(x, a_up) for x in upper[i:][::-1]])
-            return
+            return fans
         if upper[i] <= lower[j]:
             k = i
             while k < nu and not upper[k] > lower[j]:
@@ -846,15 +849,16 @@ def _strip(out, upper, a_up, lower, a_low, swap):
 
 def _rect_aux(out, top, bot, left, right):
     """triangulateRectAux: a coarse rectangle from its border points alone."""
-    fan = lambda pts: out.coords(TRIANGLE_FAN, pts)
+    prims = []
+    fan = lambda pts: prims.append((TRIANGLE_FAN, pts))
     if len(top) == 2:
         fan([top[0]] + left + bot[1:-1])
         fan([bot[-2]] + right)
-        return
+        return out.prims(prims)
     if len(bot) == 2:
         fan([bot[0]] + right + top[1:-1])
         fan([top[-2]] + left)
-        return
+        return out.prims(prims)
     d = len(left) // 2
     fan([top[-2]] + left[:d + 1])
     fan([bot[1], top[-2]] + left[d:])
@@ -877,12 +881,12 @@ def _rect_aux(out, top, bot, left, right):
             fan([bot[1]] + top[tl:-1])
         if tr > 1:
             fan([bot[-2]] + top[1:tr + 1])
-    if tl <= tr:
-        return
-    pts = []
-    for n, i in enumerate(range(tl, tr - 1, -1)):
-        pts += [top[i], bot[bl + n]]
-    out.coords(QUAD_STRIP, pts)
+    if tl > tr:
+        pts = []
+        for n, i in enumerate(range(tl, tr - 1, -1)):
+            pts += [top[i], bot[bl + n]]
+        prims.append((QUAD_STRIP, pts))
+    out.prims(prims)
 
 
 # ---- curves --------------------------------------------------------------------------
