@@ -286,7 +286,7 @@ _STRINGS = {100800: b"1.3", 100801: b"GLU_EXT_nurbs_tessellator GLU_EXT_object_s
 
 
 def gluGetString(name):
-    """GLU_VERSION and GLU_EXTENSIONS as libGLU's (fixedgl's NURBS have no tessellator mode)."""
+    """GLU_VERSION and GLU_EXTENSIONS as libGLU's."""
     return _STRINGS.get(int(name))
 
 
@@ -350,8 +350,9 @@ def gluLoadSamplingMatrices(nurb, model, perspective, view):
 
 
 def gluNurbsCallback(nurb, which, CallBackFunc):
-    """GLU_NURBS_ERROR's function is called with libGLU's error code; the tessellator
-    callbacks are kept (libGLU calls them only in GLU_NURBS_TESSELLATOR mode)."""
+    """GLU_NURBS_ERROR's function is called with libGLU's error code; the others in
+    GLU_NURBS_TESSELLATOR mode, with numpy float32 arrays (vertex and normal 3 values,
+    colour 4, as PyOpenGL's wrappers give; a texture coordinate its map's count)."""
     which = int(which)
     if which == GLU_NURBS_ERROR:
         nurb.error_callback = CallBackFunc

@@ -31,8 +31,12 @@ evaluators (evaluators.py, Mesa's arithmetic) do the rest. Facts from libGLU:
 - GL errors libGLU's calls set are recorded, not raised (glGetError reads them); bad
   GLU use calls the GLU_NURBS_ERROR callback with the GLU code, nothing is raised.
 
-Not drawn here (fixedgl.NotSupported): trimming (gluBeginTrim, gluPwlCurve) and the
-GLU_NURBS_TESSELLATOR mode (libGLU's internal evaluator and its vertex callbacks).
+- GLU_NURBS_TESSELLATOR mode: the same sampling, no GL evaluator: libGLU's own float
+  evaluator gives each vertex (and normal, with a GLU_NURBS_NORMAL callback: auto
+  normals) to the callbacks; a surface's grid is quad strips, its patches evaluated at
+  gluEndSurface newest first; glPushAttrib(GL_EVAL_BIT) and glPopAttrib still happen.
+
+Not drawn here (fixedgl.NotSupported): trimming (gluBeginTrim, gluPwlCurve, trim curves).
 """
 import numpy as np
 
@@ -54,13 +58,16 @@ FILL, OUTLINE_POLYGON, OUTLINE_PATCH = GLU["GLU_FILL"], GLU["GLU_OUTLINE_POLYGON
 INVALID_ENUM, INVALID_VALUE = GLU["GLU_INVALID_ENUM"], GLU["GLU_INVALID_VALUE"]
 NURBS_ERROR1 = GLU["GLU_NURBS_ERROR1"]
 
-# maps libGLU defines: name -> (rational, coordinates)
-_MAPS = {}
+# maps libGLU defines: type -> (dimensions, rational, coordinates, vertex map), and the
+# tessellator's evaluator machine (slot) of each
+_MAPS, _SLOTS = {}, {}
 for _n in (1, 2):
-    for _kind, _rat, _k in (("VERTEX_3", 0, 3), ("VERTEX_4", 1, 4), ("NORMAL", 0, 3), ("COLOR_4", 0, 4),
-                            ("INDEX", 0, 1), ("TEXTURE_COORD_1", 0, 1), ("TEXTURE_COORD_2", 0, 2),
-                            ("TEXTURE_COORD_3", 0, 3), ("TEXTURE_COORD_4", 1, 4)):
-        _MAPS[GL[f"GL_MAP{_n}_{_kind}"]] = (_n, _rat, _k, _kind.startswith("VERTEX"))
+    for _kind, _rat, _k, _slot in (("VERTEX_3", 0, 3, "vertex"), ("VERTEX_4", 1, 4, "vertex"),
+                                   ("NORMAL", 0, 3, "normal"), ("COLOR_4", 0, 4, "color"), ("INDEX", 0, 1, "color"),
+                                   ("TEXTURE_COORD_1", 0, 1, "tex"), ("TEXTURE_COORD_2", 0, 2, "tex"),
+                                   ("TEXTURE_COORD_3", 0, 3, "tex"), ("TEXTURE_COORD_4", 1, 4, "tex")):
+        _MAPS[GL[f"GL_MAP{_n}_{_kind}"]] = (_n, _rat, _k, _slot == "vertex")
+        _SLOTS[GL[f"GL_MAP{_n}_{_kind}"]] = _slot
 TRIM_TYPES = (GLU["GLU_MAP1_TRIM_2"], GLU["GLU_MAP1_TRIM_3"])
 
 E_BIT = GL["GL_EVAL_BIT"]
@@ -129,8 +136,9 @@ class Nurbs:
         self.smat = np.eye(4, dtype=F)
         self.cmat = np.eye(4, dtype=F)
         self.error_callback = None
-        self.callbacks = {}                 # tessellator-mode callbacks, kept as libGLU keeps them
+        self.callbacks = {}                 # GLU_NURBS_BEGIN... -> function (tessellator mode)
         self.user_data = None
+        self.tessellator = False            # GLU_NURBS_MODE
         self.in_surface = self.in_curve = 0
         self.surface_pieces, self.curve_pieces = [], []
         self.valid = True
@@ -168,10 +176,9 @@ class Nurbs:
             else:
                 self.t_steps, self.domain_rates = steps, (self.domain_rates[0], value)
         elif prop == GLU["GLU_NURBS_MODE"]:
-            if value == GLU["GLU_NURBS_TESSELLATOR"]:
-                _errors.not_supported("gluNurbsProperty", "the GLU_NURBS_TESSELLATOR mode of GLU NURBS")
-            if value != GLU["GLU_NURBS_RENDERER"]:
+            if value not in (GLU["GLU_NURBS_RENDERER"], GLU["GLU_NURBS_TESSELLATOR"]):
                 return self.error(INVALID_ENUM)
+            self.tessellator = value == GLU["GLU_NURBS_TESSELLATOR"]
         else:
             return self.error(INVALID_ENUM)
 
@@ -186,11 +193,21 @@ class Nurbs:
         values = {GLU["GLU_SAMPLING_TOLERANCE"]: self.pixel_tolerance,
                   GLU["GLU_PARAMETRIC_TOLERANCE"]: self.error_tolerance,
                   GLU["GLU_U_STEP"]: self.s_steps, GLU["GLU_V_STEP"]: self.t_steps,
-                  GLU["GLU_DISPLAY_MODE"]: self.display, GLU["GLU_NURBS_MODE"]: GLU["GLU_NURBS_RENDERER"]}
+                  GLU["GLU_DISPLAY_MODE"]: self.display,
+                  GLU["GLU_NURBS_MODE"]: GLU["GLU_NURBS_TESSELLATOR" if self.tessellator else "GLU_NURBS_RENDERER"]}
         if prop in values:
             return float(values[prop])
         self.error(INVALID_ENUM)
         return None
+
+    def callback(self, name, *args):
+        """libGLU's dispatch: the _DATA form (with the user data) first, else the plain one."""
+        f = self.callbacks.get(GLU[f"GLU_NURBS_{name}_DATA"])
+        if f is not None:
+            return f(*args, self.user_data)
+        f = self.callbacks.get(GLU[f"GLU_NURBS_{name}"])
+        if f is not None:
+            f(*args)
 
     def error(self, code):
         if self.error_callback is not None:
@@ -446,6 +463,107 @@ class _Out:
         self.fail(self.s.evaluators.set_grid1(n, u0, u1))
         self.fail(_ev.eval_mesh1(self.view, GL_LINE, 0, n))
 
+    def begin_surface(self, wire):
+        s = self.s
+        self.saved = tuple(int(m) for m in s.get(GL["GL_POLYGON_MODE"]))
+        self.fail(s.push_attrib(E_BIT))
+        self.fail(s.set_polygon_mode(FRONT_AND_BACK, GL_LINE if wire else GL_FILL))
+
+    def end_surface(self):
+        s = self.s
+        self.fail(s.pop_attrib())
+        self.fail(s.set_polygon_mode(FRONT, self.saved[0]))
+        self.fail(s.set_polygon_mode(BACK, self.saved[1]))
+
+    def begin_curve(self):
+        self.fail(self.s.push_attrib(E_BIT))
+
+    def end_curve(self):
+        self.fail(self.s.pop_attrib())
+
+
+class _Tess(_Out):
+    """GLU_NURBS_TESSELLATOR mode: libGLU's internal evaluator (insurfeval.cc,
+    incurveeval.cc) and the GLU_NURBS_BEGIN / VERTEX / NORMAL / COLOR /
+    TEXTURE_COORD / END callbacks instead of GL evaluators. A surface's strips are kept
+    per patch (the newest patch first) and evaluated at its end, as libGLU does."""
+
+
+    def __init__(self, s, nurb):
+        super().__init__(s)
+        self.nurb = nurb
+        self.meshes = []                # [(maps {slot: (pts, lo, hi)}, strips [(mode, uv)])], newest first
+        self.maps = {}                  # the evaluator machines: slot -> (control points, lo, hi)
+        self.grid = None
+
+    def map(self, q, idx, lo, hi):
+        slot = _SLOTS[q.type]
+        pts = q.spans[idx] if len(q.orders) == 1 else q.spans[idx[0]][idx[1]]
+        if len(q.orders) == 1:
+            self.maps[slot] = (pts, lo, hi)
+            return
+        if not self.meshes or slot in self.meshes[0][0]:
+            self.meshes.insert(0, ({}, []))
+        self.meshes[0][0][slot] = (pts, lo, hi)
+
+    def prims(self, prims):
+        if not self.meshes:
+            self.meshes.insert(0, ({}, []))
+        self.meshes[0][1].extend((mode, list(pts)) for mode, pts in prims if pts)
+
+    def grid2(self, nu, u0, u1, nv, v0, v1, mode):
+        """mapmesh2f's strips of the whole grid: quad strips along the longer side."""
+        u0, u1, v0, v1 = F(u0), F(u1), F(v0), F(v1)
+        du, dv = (u1 - u0) / F(nu), (v1 - v0) / F(nv)
+        at = lambda i, n, a0, a1, d: a1 if i == n else F(a0 + F(i) * d)
+        strips = []
+        if nu >= nv:
+            for i in range(nu):
+                a, b = at(i, nu, u0, u1, du), at(i + 1, nu, u0, u1, du)
+                strips.append((QUAD_STRIP, [p for j in range(nv, -1, -1)
+                                            for p in ((a, at(j, nv, v0, v1, dv)), (b, at(j, nv, v0, v1, dv)))]))
+        else:
+            for i in range(nv):
+                a, b = at(i, nv, v0, v1, dv), at(i + 1, nv, v0, v1, dv)
+                strips.append((QUAD_STRIP, [p for j in range(nu, -1, -1)
+                                            for p in ((at(j, nu, u0, u1, du), b), (at(j, nu, u0, u1, du), a))]))
+        self.prims(strips)
+
+    def grid1(self, n, u0, u1):
+        u0, u1 = F(u0), F(u1)
+        du = (u1 - u0) / F(n)
+        us = np.array([u1 if i == n else F(u0 + F(i) * du) for i in range(n + 1)], F)
+        self.nurb.callback("BEGIN", LINE_STRIP)
+        values = {slot: _curve_eval(pts, lo[0], hi[0], us) for slot, (pts, lo, hi) in self.maps.items()}
+        for i in range(len(us)):
+            for slot, name in (("tex", "TEXTURE_COORD"), ("color", "COLOR"), ("normal", "NORMAL"),
+                               ("vertex", "VERTEX")):
+                if slot in values:
+                    self.nurb.callback(name, values[slot][i])
+        self.nurb.callback("END")
+
+    def begin_surface(self, wire):
+        self.fail(self.s.push_attrib(E_BIT))
+
+    def end_surface(self):
+        nurb, maps = self.nurb, {}
+        auto = any(GLU[n] in nurb.callbacks for n in ("GLU_NURBS_NORMAL", "GLU_NURBS_NORMAL_DATA"))
+        for mesh_maps, strips in self.meshes:
+            maps.update(mesh_maps)          # libGLU's machines keep a map a later patch lacks
+            for mode, uv in strips:
+                nurb.callback("BEGIN", mode)
+                for values in _surface_eval(maps, np.array(uv, F).reshape(-1, 2), auto):
+                    for name, v in values:
+                        nurb.callback(name, v)
+                nurb.callback("END")
+        self.fail(self.s.pop_attrib())
+
+    def begin_curve(self):
+        pass
+
+    def end_curve(self):
+        pass
+
 
 # ---- surfaces ------------------------------------------------------------------------
 
@@ -456,11 +574,9 @@ def _draw_surface(nurb, s, quilts):
     vq = verts[0]
     if nurb.culling and _culled(nurb, vq):
         return
-    out = _Out(s)
-    saved = tuple(int(m) for m in s.get(GL["GL_POLYGON_MODE"]))
-    out.fail(s.push_attrib(E_BIT))
+    out = _Tess(s, nurb) if nurb.tessellator else _Out(s)
     wire = nurb.display != FILL
-    out.fail(s.set_polygon_mode(FRONT_AND_BACK, GL_LINE if wire else GL_FILL))
+    out.begin_surface(wire)
     sb, tb = _union(quilts, 0), _union(quilts, 1)
     optimize = nurb.domain_optimized and nurb.display != OUTLINE_PATCH
     for i in range(len(sb) - 1):
@@ -476,9 +592,7 @@ def _draw_surface(nurb, s, quilts):
                 continue
             patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
             _sampling_split(nurb, out, _Rect(lo, hi), patch, MAX_SUBDIVISIONS, 0)
-    out.fail(s.pop_attrib())
-    out.fail(s.set_polygon_mode(FRONT, saved[0]))
-    out.fail(s.set_polygon_mode(BACK, saved[1]))
+    out.end_surface()
 
 
 def _xform(mat, pts, rational):
@@ -893,8 +1007,8 @@ def _rect_aux(out, top, bot, left, right):
 
 def _draw_curve(nurb, s, quilts):
     verts = [q for q in quilts if q.vertex]
-    out = _Out(s)
-    out.fail(s.push_attrib(E_BIT))
+    out = _Tess(s, nurb) if nurb.tessellator else _Out(s)
+    out.begin_curve()
     bps = _union(quilts, 0)
     for i in range(len(bps) - 1):
         lo, hi = bps[i], bps[i + 1]
@@ -906,7 +1020,7 @@ def _draw_curve(nurb, s, quilts):
             k = q.span_of(0, lo)
             curves.append(_xform(nurb.smat, q.spans[k], q.rational))
         _curve_split(nurb, out, curves, lo, hi, MAX_SUBDIVISIONS)
-    out.fail(s.pop_attrib())
+    out.end_curve()
 
 
 def _curve_split(nurb, out, curves, lo, hi, subdivisions):
@@ -965,3 +1079,135 @@ def coordinates(type):
     if type in TRIM_TYPES:
         return 2 if type == TRIM_TYPES[0] else 3
     return _MAPS[type][2] if type in _MAPS else 3
+
+
+# ---- the tessellator mode's evaluator (libGLU's own, float) --------------------------
+
+def _bernstein(order, t):
+    """inPreEvaluate: the Bernstein values of order at t (arrays), raised degree by degree."""
+    if order == 1:
+        return [np.ones_like(t)]
+    mt = F(1) - t
+    c = [mt, t]
+    for i in range(2, order):
+        c = _raise(c, t, mt, i)
+    return c
+
+
+def _raise(c, t, mt, i):
+    old = c[0] * t
+    c = [mt * c[0]] + c[1:]
+    for j in range(1, i):
+        old, c[j] = c[j] * t, old + mt * c[j]
+    return c + [old]
+
+
+def _bernstein_deriv(order, t):
+    """inPreEvaluateWithDeriv: (values, derivatives) at t."""
+    mt = F(1) - t
+    if order == 1:
+        return [np.ones_like(t)], [np.zeros_like(t)]
+    if order == 2:
+        return [mt, t], [np.full_like(t, -1), np.ones_like(t)]
+    c = [mt, t]
+    for i in range(2, order - 1):
+        c = _raise(c, t, mt, i)
+    d = [-c[0]] + [c[j - 1] - c[j] for j in range(1, order - 1)] + [c[-1]]
+    return _raise(c, t, mt, max(2, order - 1)), d
+
+
+def _curve_eval(pts, u1, u2, us):
+    """inDoDomain1 at each u: (n, k)."""
+    t = (us - F(u1)) / (F(u2) - F(u1))
+    c = _bernstein(len(pts), t)
+    out = np.zeros((len(us), pts.shape[-1]), F)
+    for row in range(len(pts)):
+        out = out + c[row][:, None] * pts[row][None, :]
+    return out
+
+
+def _patch_eval(m, u, v, derivs):
+    """inDoDomain2(WithDerivs)EM: the point (and its u, v derivatives) at (u, v), (n, k)."""
+    pts, lo, hi = m
+    tu = (u - F(lo[0])) / (F(hi[0]) - F(lo[0]))
+    tv = (v - F(lo[1])) / (F(hi[1]) - F(lo[1]))
+    (uc, ucd), (vc, vcd) = _bernstein_deriv(pts.shape[0], tu), _bernstein_deriv(pts.shape[1], tv)
+    zero = np.zeros((len(u), pts.shape[2]), F)
+    point, du, dv = zero, zero.copy(), zero.copy()
+    for row in range(pts.shape[0]):
+        p = vc[0][:, None] * pts[row, 0][None, :]
+        pdv = vcd[0][:, None] * pts[row, 0][None, :]
+        for col in range(1, pts.shape[1]):
+            p = p + vc[col][:, None] * pts[row, col][None, :]
+            pdv = pdv + vcd[col][:, None] * pts[row, col][None, :]
+        point = point + uc[row][:, None] * p
+        if derivs:
+            du = du + ucd[row][:, None] * p
+            dv = dv + uc[row][:, None] * pdv
+    return point, du, dv
+
+
+def _partials(p, du, dv):
+    """inComputeFirstPartials: the derivatives of p / w (times w squared)."""
+    w = p[:, 3:4]
+    du = np.concatenate([du[:, :3] * w - du[:, 3:4] * p[:, :3], du[:, 3:]], 1)
+    dv = np.concatenate([dv[:, :3] * w - dv[:, 3:4] * p[:, :3], dv[:, 3:]], 1)
+    return du, dv
+
+
+def _surface_eval(maps, uv, auto):
+    """inDoEvalCoord2EM at each (u, v): per point [(callback name, value)...]."""
+    u, v = uv[:, 0].copy(), uv[:, 1].copy()
+    calls = []
+    for slot, name in (("tex", "TEXTURE_COORD"), ("color", "COLOR")):
+        if slot in maps:
+            calls.append((name, _patch_eval(maps[slot], u, v, False)[0]))
+    vertex = maps.get("vertex")
+    if "normal" in maps:
+        calls.append(("NORMAL", _patch_eval(maps["normal"], u, v, False)[0]))
+        auto = False
+    if vertex is not None:
+        p, du, dv = _patch_eval(vertex, u, v, auto)
+        rational = p.shape[1] == 4
+        if auto:
+            if rational:
+                du, dv = _partials(p, du, dv)
+            du, dv = _avoid_zero(vertex, u, v, p, du, dv, rational)
+            n = np.stack([du[:, 1] * dv[:, 2] - du[:, 2] * dv[:, 1], du[:, 2] * dv[:, 0] - du[:, 0] * dv[:, 2],
+                          du[:, 0] * dv[:, 1] - du[:, 1] * dv[:, 0]], 1)
+            mag = np.sqrt((n[:, 0] * n[:, 0] + n[:, 1] * n[:, 1] + n[:, 2] * n[:, 2]).astype(np.float64)).astype(F)
+            with np.errstate(invalid="ignore", divide="ignore"):
+                n = np.where(mag[:, None] > 0, n / mag[:, None], n)
+            calls.append(("NORMAL", n))
+        if rational:
+            p = np.concatenate([p[:, :3] / p[:, 3:4], p[:, 3:]], 1)
+        calls.append(("VERTEX", p))
+    for i in range(len(u)):
+        yield [(name, np.array(vals[i, :4 if name == "COLOR" else 3], F)) for name, vals in calls]
+
+
+def _avoid_zero(m, u, v, p, du, dv, rational):
+    """libGLU's AVOID_ZERO_NORMAL: where dv (else du) is about 0, that derivative again
+    from a point moved by 0.001 of the range (its rational partials taken twice, as
+    libGLU's code does)."""
+    (_, lo, hi), tiny = m, lambda d: (np.abs(d[:, :3]) <= 1e-6).all(1)
+    zv = tiny(dv)
+    zu = tiny(du) & ~zv
+    for mask, dim, keep in ((zv, 0, "dv"), (zu, 1, "du")):
+        if not mask.any():
+            continue
+        a = (u if dim == 0 else v)[mask].astype(np.float64)
+        step = 0.001 * (float(hi[dim]) - float(lo[dim]))
+        moved = np.where(a - step < float(lo[dim]), a + step, a - step).astype(F)
+        uu, vv = (moved, v[mask]) if dim == 0 else (u[mask], moved)
+        _, ndu, ndv = _patch_eval(m, uu, vv, True)
+        du2, dv2 = du[mask], dv[mask]
+        if keep == "dv":
+            dv2 = ndv
+        else:
+            du2 = ndu
+        if rational:
+            du2, dv2 = _partials(p[mask], du2, dv2)
+        du, dv = du.copy(), dv.copy()
+        du[mask], dv[mask] = du2, dv2
+    return du, dv

@@ -380,8 +380,75 @@ def test_c_call_forms():
     assert np.array_equal(a, b)
 
 
+# ---- GLU_NURBS_TESSELLATOR: the callbacks' values ------------------------------------
+
+def tessellator_scene(gl, kind="surface", callbacks=("BEGIN", "VERTEX", "NORMAL", "END"), data=False,
+                      props=(("GLU_SAMPLING_TOLERANCE", 40.0),), net=None, rational=False, color=False):
+    """The callbacks' calls, logged through the current texture coordinate as
+    (code, values...): BEGIN 1, VERTEX 2, NORMAL 3, COLOR 4, END 5."""
+    view(gl)
+    nurb = new_nurb(gl, props + (("GLU_NURBS_MODE", "GLU_NURBS_TESSELLATOR"),))
+    calls = []
+    codes = {"BEGIN": 1, "VERTEX": 2, "NORMAL": 3, "COLOR": 4, "END": 5}
+
+    def recorder(name):
+        def call(*args):
+            if data:
+                assert args[-1] == "user data"
+                args = args[:-1]
+            calls.append([float(codes[name])] + [float(a) for a in (args[0] if args and name != "BEGIN" else args)])
+        return call
+    if data:
+        gl.gluNurbsCallbackData(nurb, "user data")
+    for name in callbacks:
+        gl.gluNurbsCallback(nurb, getattr(gl, f"GLU_NURBS_{name}" + ("_DATA" if data else "")), recorder(name))
+    if kind == "surface":
+        gl.gluBeginSurface(nurb)
+        gl.gluNurbsSurface(nurb, BEZIER, BEZIER, net or redbook_net(),
+                           gl.GL_MAP2_VERTEX_4 if rational else gl.GL_MAP2_VERTEX_3)
+        if color:
+            cols = [[[1.0, 0.2, 0.2, 1.0], [0.2, 1.0, 0.2, 1.0]], [[0.2, 0.2, 1.0, 1.0], [1.0, 1.0, 0.2, 1.0]]]
+            gl.gluNurbsSurface(nurb, [0.0, 0.0, 1.0, 1.0], [0.0, 0.0, 1.0, 1.0], cols, gl.GL_MAP2_COLOR_4)
+        gl.gluEndSurface(nurb)
+    else:
+        gl.gluBeginCurve(nurb)
+        gl.gluNurbsCurve(nurb, clamped(7, 4), CURVE7, gl.GL_MAP1_VERTEX_3)
+        gl.gluEndCurve(nurb)
+    data_out = np.zeros(1, np.float32)
+    gl.gluGetNurbsProperty(nurb, gl.GLU_NURBS_MODE, data_out)
+    log_values(gl, [float(data_out[0]), float(len(calls))])
+    for c in calls:
+        log_values(gl, (c + [0.0] * 4)[:4])
+        if len(c) > 4:
+            log_values(gl, c[4:])
+    gl.glGetIntegerv(gl.GL_MAP2_GRID_SEGMENTS)
+
+
+@pytest.mark.parametrize("variant", [
+    {},
+    {"callbacks": ("BEGIN", "VERTEX", "END")},
+    {"rational": True, "net": wavy_net(4, 4, seed=5, w=True)},
+    {"color": True, "callbacks": ("BEGIN", "VERTEX", "NORMAL", "COLOR", "END")},
+    {"props": (("GLU_SAMPLING_TOLERANCE", 300.0),)},
+    {"props": (("GLU_SAMPLING_METHOD", "GLU_DOMAIN_DISTANCE"), ("GLU_U_STEP", 5.0), ("GLU_V_STEP", 3.0))},
+    {"props": (("GLU_SAMPLING_METHOD", "GLU_DOMAIN_DISTANCE"), ("GLU_U_STEP", 3.0), ("GLU_V_STEP", 6.0))},
+    {"kind": "curve"},
+], ids=["surface", "no-normals", "rational", "color", "coarse", "grid-u", "grid-v", "curve"])
+def test_tessellator_callbacks(reference, variant):
+    compare(reference, tessellator_scene, **variant)
+
+
+def test_tessellator_data_callbacks():
+    """The _DATA callbacks get gluNurbsCallbackData's object and the same values
+    (PyOpenGL's gluNurbsCallbackData fails to pass a Python object to libGLU)."""
+    plain = run_fixedgl(tessellator_scene)[1]
+    with_data = run_fixedgl(lambda gl: tessellator_scene(gl, data=True))[1]
+    assert len(plain) > 20 and len(plain) == len(with_data)
+    assert all(a[0] == b[0] and np.array_equal(a[1], b[1]) for a, b in zip(plain, with_data))
+
+
 def test_not_supported():
-    """Trimming and the tessellator mode raise NotSupported naming them."""
+    """Trimming raises NotSupported naming it."""
     nurb = fglu.gluNewNurbsRenderer()
     for call in (lambda: fglu.gluBeginTrim(nurb), lambda: fglu.gluEndTrim(nurb),
                  lambda: fglu.gluPwlCurve(nurb, [[0.0, 0.0], [1.0, 1.0]], fglu.GLU_MAP1_TRIM_2),
@@ -389,8 +456,6 @@ def test_not_supported():
                                             fglu.GLU_MAP1_TRIM_2)):
         with pytest.raises(fixedgl.NotSupported, match="trimmed GLU NURBS"):
             call()
-    with pytest.raises(fixedgl.NotSupported, match="GLU_NURBS_TESSELLATOR"):
-        fglu.gluNurbsProperty(nurb, fglu.GLU_NURBS_MODE, fglu.GLU_NURBS_TESSELLATOR)
 
 
 def test_glu_strings_as_libglu():
