@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from fixedgl import NotSupported
 from tests.harness import _bound, assert_images_match, assert_logs_match, run_fixedgl
 
 REDBOOK = Path(__file__).resolve().parent.parent / "demos" / "redbook"
@@ -87,3 +88,13 @@ def test_import_swap_runs_whole_program(glut_reference, tmp_path, program):
     assert ours.shape == (500, 500, 3)
     assert (ours > 0).any()
     assert_images_match(ours, ref[..., :3])
+
+
+@pytest.mark.xfail(strict=True, raises=NotSupported, reason="trimmed GLU NURBS surfaces are not drawn by fixedgl "
+                   "(libGLU's nurbtess trim region tessellation is not ported): gluBeginTrim raises NotSupported")
+def test_trim(glut_reference):
+    """The Red Book's trim.c: it runs on PyOpenGL + libGLU; fixedgl raises NotSupported
+    naming trimming (strict: this fails once trimming is drawn, to be compared then)."""
+    ref, _ = glut_reference.run(program_scene, SIZE, program="trim", w=SIZE[0], h=SIZE[1])
+    assert (ref[..., :3] > 0).any()
+    compare_rgb(glut_reference, program_scene, size=SIZE, program="trim", w=SIZE[0], h=SIZE[1])
