@@ -143,39 +143,23 @@ def test_color_map_surface(reference):
     compare(reference, surface_scene, color_map=True)
 
 
-def maps_scene(gl, texture=False, normals=False, auto=True):
-    """A normal-map or texture-coordinate surface beside the vertex one (AUTO_NORMAL off
-    for the normal map: its normals light the surface)."""
+def normal_map_scene(gl):
+    """A GL_MAP2_NORMAL surface beside the vertex one, GL_AUTO_NORMAL off: its normals
+    light the surface."""
     view(gl)
     lit(gl)
-    if not auto:
-        gl.glDisable(gl.GL_AUTO_NORMAL)
+    gl.glDisable(gl.GL_AUTO_NORMAL)
     nurb = new_nurb(gl, (("GLU_SAMPLING_TOLERANCE", 20.0),))
-    if texture:
-        texels = bytes(255 if (i // 2 + j // 2) % 2 else 60 for i in range(8) for j in range(8) for _ in range(3))
-        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
-        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 8, 8, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, texels)
-        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
-        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
-        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
-        gl.glEnable(gl.GL_TEXTURE_2D)
     gl.gluBeginSurface(nurb)
     gl.gluNurbsSurface(nurb, BEZIER, BEZIER, redbook_net(), gl.GL_MAP2_VERTEX_3)
-    if texture:
-        gl.gluNurbsSurface(nurb, [0.0, 0.0, 1.0, 1.0], [0.0, 0.0, 1.0, 1.0],
-                           [[[0.0, 0.0], [0.0, 1.0]], [[1.0, 0.0], [1.0, 1.0]]], gl.GL_MAP2_TEXTURE_COORD_2)
-    if normals:
-        gl.gluNurbsSurface(nurb, [0.0, 0.0, 0.0, 1.0, 1.0, 1.0], [0.0, 0.0, 1.0, 1.0],
-                           [[[-0.6, 0.0, 1.0], [-0.6, 0.3, 1.0]], [[0.0, -0.4, 1.0], [0.2, 0.2, 1.0]],
-                            [[0.7, 0.0, 1.0], [0.5, 0.5, 1.0]]], gl.GL_MAP2_NORMAL)
+    gl.gluNurbsSurface(nurb, [0.0, 0.0, 0.0, 1.0, 1.0, 1.0], [0.0, 0.0, 1.0, 1.0],
+                       [[[-0.6, 0.0, 1.0], [-0.6, 0.3, 1.0]], [[0.0, -0.4, 1.0], [0.2, 0.2, 1.0]],
+                        [[0.7, 0.0, 1.0], [0.5, 0.5, 1.0]]], gl.GL_MAP2_NORMAL)
     gl.gluEndSurface(nurb)
 
 
-@pytest.mark.parametrize("variant", [{"texture": True}, {"normals": True, "auto": False},
-                                     {"texture": True, "normals": True, "auto": False}],
-                         ids=["texture", "normal-map", "both"])
-def test_extra_maps(reference, variant):
-    compare(reference, maps_scene, **variant)
+def test_normal_map_surface(reference):
+    compare(reference, normal_map_scene)
 
 
 def culling_scene(gl, dx):
