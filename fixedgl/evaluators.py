@@ -410,20 +410,14 @@ def emit(state, values, index=None):
         pad = np.zeros((n, 4), np.float32)
         pad[:, 3] = 1
         pad[:, :t.shape[1]] = t
-        head = (0.0,) * 7
-        for i, row in enumerate(pad.tolist()):
-            if i:
-                rec.attrs.append(head + tuple(row))
-                rec.marks.append(first + i)
-            else:
-                rec.set_attrs(head + tuple(row))
+        saved = rec.T[-1][1:]
+        rec.T.extend((first + i,) + tuple(r) for i, r in enumerate(pad.tolist()))
+        rec.T.append((first + n,) + tuple(saved))
     if pos.shape[1] == 3:
         p = np.ones((n, 4), np.float32)
         p[:, :3] = pos
         pos = p
     rec.V.extend(pos.reshape(-1).tolist())
-    if "tex" in values:
-        rec.set_attrs((0.0,) * 7 + tuple(state.tex))
 
 
 def eval_coord1(state, u):

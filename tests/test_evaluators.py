@@ -434,3 +434,33 @@ def error_scene(gl):
 
 def test_errors(reference):
     compare(reference, error_scene)
+
+
+def texture_map_scene(gl, normal_map=False):
+    """A GL_MAP2_TEXTURE_COORD_2 map over a lit surface (the texture coordinates go
+    through the batch's texture coordinate stream)."""
+    gl.glClearColor(0.0, 0.0, 0.0, 0.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    ortho(gl)
+    texels = bytes(255 if (i // 2 + j // 2) % 2 else 60 for i in range(8) for j in range(8) for _ in range(3))
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 8, 8, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, texels)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    lights(gl)
+    gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, BEZMESH)
+    gl.glEnable(gl.GL_MAP2_VERTEX_3)
+    gl.glMap2f(gl.GL_MAP2_TEXTURE_COORD_2, 0, 1, 0, 1, [[[0.0, 0.0], [0.0, 1.0]], [[1.0, 0.0], [1.0, 1.0]]])
+    gl.glEnable(gl.GL_MAP2_TEXTURE_COORD_2)
+    if normal_map:
+        gl.glMap2f(gl.GL_MAP2_NORMAL, 0, 1, 0, 1, [[[-0.6, 0.0, 1.0], [-0.6, 0.3, 1.0]], [[0.7, 0.0, 1.0], [0.5, 0.5, 1.0]]])
+        gl.glEnable(gl.GL_MAP2_NORMAL)
+    gl.glMapGrid2f(8, 0.0, 1.0, 8, 0.0, 1.0)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 8, 0, 8)
+    gl.glGetFloatv(gl.GL_CURRENT_TEXTURE_COORDS)
+
+
+@pytest.mark.parametrize("normal_map", [False, True])
+def test_texture_coordinate_map(reference, normal_map):
+    compare(reference, texture_map_scene, normal_map=normal_map)

@@ -162,6 +162,36 @@ def test_normal_map_surface(reference):
     compare(reference, normal_map_scene)
 
 
+def texture_scene(gl, first_untextured=False):
+    """A GL_MAP2_TEXTURE_COORD_2 surface (order 2) beside the vertex one: a checker
+    texture, GL_MODULATE."""
+    view(gl)
+    lit(gl)
+    nurb = new_nurb(gl, (("GLU_SAMPLING_TOLERANCE", 20.0),))
+    if first_untextured:       # a texture coordinate already set in this batch
+        gl.glTexCoord2f(0.3, 0.6)
+        gl.gluNurbsSurface(nurb, BEZIER, BEZIER, redbook_net(), gl.GL_MAP2_VERTEX_3)
+    texels = bytes(255 if (i // 2 + j // 2) % 2 else 60 for i in range(8) for j in range(8) for _ in range(3))
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 8, 8, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, texels)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glRotatef(25.0, 0.0, 0.0, 1.0)
+    gl.gluBeginSurface(nurb)
+    gl.gluNurbsSurface(nurb, BEZIER, BEZIER, redbook_net(), gl.GL_MAP2_VERTEX_3)
+    gl.gluNurbsSurface(nurb, [0.0, 0.0, 1.0, 1.0], [0.0, 0.0, 1.0, 1.0],
+                       [[[0.0, 0.0], [0.0, 1.0]], [[1.0, 0.0], [1.0, 1.0]]], gl.GL_MAP2_TEXTURE_COORD_2)
+    gl.gluEndSurface(nurb)
+
+
+@pytest.mark.parametrize("first_untextured", [False, True])
+def test_texture_coordinate_surface(reference, first_untextured):
+    """The evaluated texture coordinates reach their vertices, whatever the batch held."""
+    compare(reference, texture_scene, first_untextured=first_untextured)
+
+
 def culling_scene(gl, dx):
     view(gl)
     lit(gl)
