@@ -5,8 +5,8 @@ spans and, in its default renderer mode, draws them through GL evaluators; so do
 this module, with libGLU's float (REAL) arithmetic step by step, and fixedgl's
 evaluators (evaluators.py, Mesa's arithmetic) do the rest. Facts from libGLU:
 
-- gluEndSurface / gluEndCurve draw. With GLU_AUTO_LOAD_MATRIX on they first read the
-  modelview, projection and viewport: vmat = modelview x projection (float, row
+- gluEndSurface / gluEndCurve draw. With GLU_AUTO_LOAD_MATRIX on, gluBeginSurface /
+  gluBeginCurve read the modelview, projection and viewport: vmat = modelview x projection (float, row
   vectors), the culling matrix is vmat, the sampling matrix vmat with its x column
   scaled by width / 2, y by height / 2 and z zeroed.
 - A surface: glPushAttrib(GL_EVAL_BIT), glPolygonMode(GL_FRONT_AND_BACK, GL_FILL or,
@@ -30,7 +30,8 @@ evaluators (evaluators.py, Mesa's arithmetic) do the rest. Facts from libGLU:
   glMapGrid1f(n, u0, u1) and glEvalMesh1(GL_LINE, 0, n), n = 1 + (int)(range / step).
 - GL errors libGLU's calls set are recorded, not raised (glGetError reads them); bad
   GLU use calls the GLU_NURBS_ERROR callback with the GLU code, nothing is raised.
-
+- In a display list libGLU's GL calls are compiled: the sampling is the one of compile
+  time; here the vertices are evaluated then, into the list.
 - GLU_NURBS_TESSELLATOR mode: the same sampling, no GL evaluator: libGLU's own float
   evaluator gives each vertex (and normal, with a GLU_NURBS_NORMAL callback: auto
   normals) to the callbacks; a surface's grid is quad strips, its patches evaluated at
@@ -370,8 +371,8 @@ class _Quilt:
         knots = [np.asarray(kn, F).reshape(-1) for kn in knots]
         cps = np.asarray(control, F)
         if len(knots) == 1:
-            self.breaks = [_bezier_spans(knots[0], cps, orders[0])[0]]
-            self.spans = _bezier_spans(knots[0], cps, orders[0])[1]
+            breaks, self.spans = _bezier_spans(knots[0], cps, orders[0])
+            self.breaks = [breaks]
         else:
             sb, srows = _bezier_spans(knots[0], cps, orders[0])
             self.breaks = [sb, None]
@@ -698,11 +699,11 @@ class _Patch:
         s, t = self.specs
         ms, msv = _velocity(tmp, 1, 0, s.range, t.range, 0)
         mt, mtv = _velocity(tmp, 0, 1, s.range, t.range, 1)
-        for sp, m, mv, other in ((s, ms, msv, t), (t, mt, mtv, s)):
+        for sp, m, mv, m_other in ((s, ms, msv, mt), (t, mt, mtv, ms)):
             if m == 0:
                 sp.single()
                 continue
-            if (mt if sp is s else ms) != 0:
+            if m_other != 0:
                 d = F(float(t1) / (2.0 * float(m)))
                 sp.step = d if d < sp.range else sp.range
             else:
