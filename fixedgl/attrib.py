@@ -301,11 +301,14 @@ register(B["GL_TEXTURE_BIT"], *_caps(*_TEX_CAPS))
 
 
 def _save_eval(state):
-    return copy.deepcopy(state.evaluators.__dict__)
+    """The grids (the enables are below); not the maps' control points, which Mesa keeps
+    outside its eval attribute group (ctx->EvalMap)."""
+    ev = state.evaluators
+    return ev.grid1, ev.grid2
 
 
 def _restore_eval(state, snap):
-    state.evaluators.__dict__.update(copy.deepcopy(snap))
+    state.evaluators.grid1, state.evaluators.grid2 = snap
 
 
 def _eval_caps():

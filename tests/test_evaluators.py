@@ -464,3 +464,33 @@ def texture_map_scene(gl, normal_map=False):
 @pytest.mark.parametrize("normal_map", [False, True])
 def test_texture_coordinate_map(reference, normal_map):
     compare(reference, texture_map_scene, normal_map=normal_map)
+
+
+def eval_bit_scene(gl):
+    """glPushAttrib(GL_EVAL_BIT) saves the enables and grids, not the maps: a map set
+    before glPopAttrib stays (as after libGLU's NURBS)."""
+    gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, BEZMESH)
+    gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0, 1, BEZCURVE)
+    gl.glMapGrid2f(5, 0.0, 1.0, 6, 0.0, 1.0)
+    gl.glPushAttrib(gl.GL_EVAL_BIT)
+    gl.glMap2f(gl.GL_MAP2_VERTEX_3, -1, 2, 0, 3, net(3, 2, seed=4))
+    gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0, 2, BEZCURVE[:2])
+    gl.glEnable(gl.GL_MAP2_VERTEX_3)
+    gl.glEnable(gl.GL_AUTO_NORMAL)
+    gl.glMapGrid2f(9, 0.5, 1.0, 3, 0.0, 0.5)
+    gl.glPopAttrib()
+    out = []
+    for query in (gl.GL_ORDER, gl.GL_DOMAIN, gl.GL_COEFF):
+        for target in (gl.GL_MAP2_VERTEX_3, gl.GL_MAP1_VERTEX_3):
+            v = np.zeros(64, np.float32)
+            gl.glGetMapfv(target, query, v)
+            out.append(v.astype(np.float64))
+    gl.log.append(("maps", np.concatenate(out)))
+    gl.glGetFloatv(gl.GL_MAP2_GRID_DOMAIN)
+    gl.glGetIntegerv(gl.GL_MAP2_GRID_SEGMENTS)
+    gl.glIsEnabled(gl.GL_MAP2_VERTEX_3)
+    gl.glIsEnabled(gl.GL_AUTO_NORMAL)
+
+
+def test_eval_bit_keeps_maps(reference):
+    compare(reference, eval_bit_scene)
