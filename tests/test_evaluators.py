@@ -469,6 +469,7 @@ def test_texture_coordinate_map(reference, normal_map):
 def eval_bit_scene(gl):
     """glPushAttrib(GL_EVAL_BIT) saves the enables and grids, not the maps: a map set
     before glPopAttrib stays (as after libGLU's NURBS)."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
     gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, BEZMESH)
     gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0, 1, BEZCURVE)
     gl.glMapGrid2f(5, 0.0, 1.0, 6, 0.0, 1.0)
