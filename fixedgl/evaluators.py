@@ -398,12 +398,12 @@ def emit(state, values, index=None):
     if "color" in values:
         c = values["color"] if index is None else values["color"][index]
         saved = rec.C[-1][1:]
-        rec.C.extend((first + i,) + tuple(r) for i, r in enumerate(c.tolist()))
+        rec.C.extend(zip(range(first, first + n), *c.T.tolist()))
         rec.C.append((first + n,) + tuple(saved))
     if "normal" in values:
         nm = values["normal"] if index is None else values["normal"][index]
         saved = rec.N[-1][1:]
-        rec.N.extend((first + i,) + tuple(r) for i, r in enumerate(nm.tolist()))
+        rec.N.extend(zip(range(first, first + n), *nm.T.tolist()))
         rec.N.append((first + n,) + tuple(saved))
     if "tex" in values:
         t = values["tex"] if index is None else values["tex"][index]
@@ -411,7 +411,7 @@ def emit(state, values, index=None):
         pad[:, 3] = 1
         pad[:, :t.shape[1]] = t
         saved = rec.T[-1][1:]
-        rec.T.extend((first + i,) + tuple(r) for i, r in enumerate(pad.tolist()))
+        rec.T.extend(zip(range(first, first + n), *pad.T.tolist()))
         rec.T.append((first + n,) + tuple(saved))
     if pos.shape[1] == 3:
         p = np.ones((n, 4), np.float32)
