@@ -322,13 +322,8 @@ NOT_SUPPORTED = {
     ],
     "GLU.py": [
         ("GLU 3D and 1D-level mipmaps", "gluBuild3DMipmaps gluBuild1DMipmapLevels gluBuild3DMipmapLevels"),
-        ("GLU NURBS", "gluNewNurbsRenderer gluDeleteNurbsRenderer gluBeginCurve gluEndCurve gluBeginSurface "
-                      "gluEndSurface gluBeginTrim gluEndTrim gluNurbsCurve gluNurbsSurface gluPwlCurve "
-                      "gluNurbsProperty gluGetNurbsProperty gluNurbsCallback gluNurbsCallbackData "
-                      "gluNurbsCallbackDataEXT gluLoadSamplingMatrices"),
     ],
     "GLUT.py": [
-        ("GLUT game mode", "glutGameModeString glutEnterGameMode glutLeaveGameMode glutGameModeGet"),
         ("GLUT overlays and layers", "glutEstablishOverlay glutRemoveOverlay glutUseLayer glutShowOverlay "
                                      "glutHideOverlay glutPostOverlayRedisplay glutPostWindowOverlayRedisplay "
                                      "glutOverlayDisplayFunc glutLayerGet"),
