@@ -29,10 +29,10 @@ LIGHT_COLORS = [(1.0, 1.0, 1.0), (1.0, 0.3, 0.3), (0.3, 1.0, 0.3), (0.3, 0.3, 1.
 
 # ---- scenes ------------------------------------------------------------------------------
 
-def _camera(gl, eye=(0.0, 6.0, 14.0)):
+def _camera(gl, eye=(0.0, 6.0, 14.0), fovy=45.0, near=0.5, far=100.0):
     gl.glMatrixMode(gl.GL_PROJECTION)
     gl.glLoadIdentity()
-    gl.gluPerspective(45.0, 1.0, 0.5, 100.0)
+    gl.gluPerspective(fovy, 1.0, near, far)
     gl.glMatrixMode(gl.GL_MODELVIEW)
     gl.glLoadIdentity()
     gl.gluLookAt(*eye, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
@@ -173,17 +173,12 @@ def lit8(gl, frame):
     _lit_mesh(gl, frame, 8)
 
 
-def _lit_spheres(gl, frame, lights):
+def _lit_spheres(gl, frame, lights, slices=64, stacks=48):
     """16 finely tessellated spheres (gluSphere 64 x 48) under `lights` positional lights
     with attenuation and a local viewer: the vertex stage's lighting dominates."""
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
     gl.glEnable(gl.GL_DEPTH_TEST)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.gluPerspective(45.0, 1.0, 1.0, 50.0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
-    gl.gluLookAt(0.0, 2.0, 12.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+    _camera(gl, (0.0, 2.0, 12.0), near=1.0, far=50.0)
     gl.glLightModeli(gl.GL_LIGHT_MODEL_LOCAL_VIEWER, 1)
     _lights(gl, frame, lights)
     gl.glEnable(gl.GL_COLOR_MATERIAL)
@@ -192,7 +187,7 @@ def _lit_spheres(gl, frame, lights):
         gl.glPushMatrix()
         gl.glTranslatef(-4.5 + 3.0 * (k % 4), -3.0 + 2.0 * (k // 4), 0.0)
         gl.glColor3f(0.3 + 0.04 * k, 0.5, 0.9 - 0.04 * k)
-        gl.gluSphere(q, 0.9, 64, 48)
+        gl.gluSphere(q, 0.9, slices, stacks)
         gl.glPopMatrix()
     gl.gluDeleteQuadric(q)
 
@@ -203,6 +198,35 @@ def lights1(gl, frame):
 
 def lights8(gl, frame):
     _lit_spheres(gl, frame, 8)
+
+
+def spotquad(gl, frame, n=1):
+    """demos/spotlight.py's floor as one quad (n x n quads): per-vertex lighting misses
+    the spot, which lights none of the corners; per-pixel lighting shows it."""
+    gl.glClearColor(0.0, 0.0, 0.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
+    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.1, 0.1, 0.1, 1.0))
+    _camera(gl, (0.0, 12.0, 18.0), 60.0, 1.0)
+    a = 0.05 * frame
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (2.0 * math.cos(a), 10.0, 2.0 * math.sin(a), 1.0))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPOT_DIRECTION, (0.0, -1.0, 0.0))
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 15.0)
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_EXPONENT, 2.0)
+    gl.glColor3f(0.8, 0.8, 0.8)
+    gl.glNormal3f(0.0, 1.0, 0.0)
+    s = 40.0 / n
+    gl.glBegin(gl.GL_QUADS)
+    for i in range(n):
+        for j in range(n):
+            x, z = -20.0 + i * s, -20.0 + j * s
+            for dx, dz in ((0, 0), (0, 1), (1, 1), (1, 0)):
+                gl.glVertex3f(x + dx * s, 0.0, z + dz * s)
+    gl.glEnd()
 
 
 def teapots(gl, frame):
@@ -289,6 +313,45 @@ def stripfan(gl, frame, n=2000):
         gl.glEnd()
 
 
+def _tess_contours(teeth=64, holes=6):
+    gear = []
+    for k in range(4 * teeth):
+        r = 9.0 if (k // 2) % 2 else 7.5
+        a = 2 * math.pi * k / (4 * teeth)
+        gear.append((r * math.cos(a), r * math.sin(a), 0.0))
+    out = [gear]
+    for h in range(holes):      # clockwise holes
+        cx, cy = 4.5 * math.cos(2 * math.pi * h / holes), 4.5 * math.sin(2 * math.pi * h / holes)
+        out.append([(cx + math.cos(-2 * math.pi * i / 16), cy + math.sin(-2 * math.pi * i / 16), 0.0)
+                    for i in range(16)])
+    star = [(2.5 * math.cos(4 * math.pi * i / 9), 2.5 * math.sin(4 * math.pi * i / 9), 0.0) for i in range(9)]
+    return out, [star]
+
+
+def tess(gl, frame):
+    """The GLU tessellator each frame: a 64-tooth gear (256 vertices) with six 16-vertex
+    holes, and a self-intersecting 9-point star (COMBINE callbacks), drawn with glBegin /
+    glVertex3d from its callbacks."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    _camera(gl, (0.0, 0.0, 30.0))
+    t = gl.gluNewTess()
+    vertex = gl.glVertex3d
+    gl.gluTessCallback(t, gl.GLU_TESS_BEGIN, gl.glBegin)
+    gl.gluTessCallback(t, gl.GLU_TESS_VERTEX, lambda v: vertex(*v))
+    gl.gluTessCallback(t, gl.GLU_TESS_END, gl.glEnd)
+    gl.gluTessCallback(t, gl.GLU_TESS_COMBINE, lambda c, d, w: (c[0], c[1], c[2]))
+    gl.gluTessProperty(t, gl.GLU_TESS_WINDING_RULE, gl.GLU_TESS_WINDING_NONZERO)
+    for polygon in _tess_contours():
+        gl.gluTessBeginPolygon(t, None)
+        for contour in polygon:
+            gl.gluTessBeginContour(t)
+            for p in contour:
+                gl.gluTessVertex(t, p, p)
+            gl.gluTessEndContour(t)
+        gl.gluTessEndPolygon(t)
+    gl.gluDeleteTess(t)
+
+
 _floor_textures = {}     # id(gl) -> texture name of the texfloor checker
 
 
@@ -369,6 +432,31 @@ def animated(gl, frame):
 
 
 # name -> (scene, needs GLUT, lit)
+def nurbs(gl, frame):
+    """16 lit NURBS surfaces (the Red Book's surface.c hill, GLU_SAMPLING_TOLERANCE 10),
+    each sampled and drawn by GLU at every frame."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_AUTO_NORMAL)
+    gl.glEnable(gl.GL_NORMALIZE)
+    _camera(gl, (0.0, 9.0, 16.0))
+    _lights(gl, frame, 1)
+    nurb = gl.gluNewNurbsRenderer()
+    gl.gluNurbsProperty(nurb, gl.GLU_SAMPLING_TOLERANCE, 10.0)
+    knots = [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]
+    net = [[[0.5 * (u - 1.5), 0.5 * (v - 1.5), 0.75 if u in (1, 2) and v in (1, 2) else -0.75]
+            for v in range(4)] for u in range(4)]
+    for k in range(16):
+        gl.glPushMatrix()
+        gl.glTranslatef(-6.0 + 4.0 * (k % 4), 0.0, -6.0 + 4.0 * (k // 4))
+        gl.glRotatef(-90.0 + 2.0 * frame, 1.0, 0.0, 0.0)
+        gl.gluBeginSurface(nurb)
+        gl.gluNurbsSurface(nurb, knots, knots, net, gl.GL_MAP2_VERTEX_3)
+        gl.gluEndSurface(nurb)
+        gl.glPopMatrix()
+    gl.gluDeleteNurbsRenderer(nurb)
+
+
 SCENES = {
     "floor": (floor, False, False),
     "texfloor": (texfloor, False, False),
@@ -383,7 +471,18 @@ SCENES = {
     "smallbatches": (smallbatches, False, False),
     "smallbatches100k": (smallbatches100k, False, False),
     "stripfan": (stripfan, False, False),
+    "tess": (tess, False, False),
     "animated": (animated, True, True),
+    "spotquad": (spotquad, False, True),
+    "nurbs": (nurbs, False, True),
+}
+
+# The scenes whose meshes refine: the same frame finely tessellated, per-vertex lighting
+# sampled at about every pixel (the "true" image the report measures per-pixel lighting by).
+FINE = {
+    "lights1": lambda gl, frame: _lit_spheres(gl, frame, 1, 256, 192),
+    "lights8": lambda gl, frame: _lit_spheres(gl, frame, 8, 256, 192),
+    "spotquad": lambda gl, frame: spotquad(gl, frame, 200),
 }
 
 _IDENT = (1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0)
@@ -547,12 +646,11 @@ def run_pyopengl(kind, names, frames, size, checking=True):
 
 # ---- fixedgl ----------------------------------------------------------------------------------
 
-def run_fixedgl(names, frames, size, checking=True, all_lights=False):
+def run_fixedgl(names, frames, size, checking=True, specialize=True):
     import fixedgl
-    from fixedgl import GL, GLU, GLUT, context, current, lighting
-    saved = fixedgl.ERROR_CHECKING, lighting.ALL_LIGHTS
+    from fixedgl import GL, GLU, GLUT, context, current
+    saved = fixedgl.ERROR_CHECKING, fixedgl.hint(specialize=specialize)
     fixedgl.ERROR_CHECKING = checking
-    lighting.ALL_LIGHTS = all_lights
     try:
         ctx = current.context() or context.create_headless(*size)
         gl = _namespace(GL, GLU, GLUT)
@@ -568,7 +666,8 @@ def run_fixedgl(names, frames, size, checking=True, all_lights=False):
         result["_renderer"] = ctx.mgl.info.get("GL_RENDERER", "?")
         return result
     finally:
-        fixedgl.ERROR_CHECKING, lighting.ALL_LIGHTS = saved
+        fixedgl.ERROR_CHECKING = saved[0]
+        fixedgl.hint(**saved[1])
 
 
 # ---- command line -------------------------------------------------------------------------------
@@ -628,10 +727,10 @@ def main(argv=None):
     ours = run_fixedgl(names, a.frames, a.size, checking)
     lit = [n for n in names if SCENES[n][2]]
     generic = {}
-    if lit:     # specialized and all-8-lights programs in turn, twice: the best of each
-        generic = run_fixedgl(lit, a.frames, a.size, checking, all_lights=True)
+    if lit:     # specialized and generic (all 8 lights) programs in turn, twice: the best of each
+        generic = run_fixedgl(lit, a.frames, a.size, checking, specialize=False)
         again = run_fixedgl(lit, a.frames, a.size, checking)
-        more = run_fixedgl(lit, a.frames, a.size, checking, all_lights=True)
+        more = run_fixedgl(lit, a.frames, a.size, checking, specialize=False)
         for n in lit:
             ours[n] = min(ours[n], again[n])
             generic[n] = min(generic[n], more[n])
@@ -649,7 +748,7 @@ def main(argv=None):
         for who, r in (("fixedgl", ours), ("PyOpenGL", ref)):
             v, e = r["_vertex"]
             print(f"glVertex3f ({who}): {v * 1e9:.0f} ns, {v / e:.2f} x an empty Python call ({e * 1e9:.0f} ns)")
-    print("speed-up = PyOpenGL's frame time / fixedgl's; gain = the all-8-lights program's time / "
+    print("speed-up = PyOpenGL's frame time / fixedgl's; gain = the all-8-lights program's (specialize off) time / "
           "the specialized one's")
     return 0
 

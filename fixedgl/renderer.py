@@ -605,9 +605,9 @@ class Renderer:
         """GL_LINE / GL_POINT triangles that cross the view volume, clipped on the CPU as
         Mesa's clip stage does before its unfilled stage (clip.py), their attributes
         interpolated: the inputs where the vertex stage is linear in them, the lit
-        colours (_lit_colours) where lighting is all that is not. With fog, texgen or
-        separate specular the GPU clips: only the triangles Mesa drops (a NaN or
-        infinite plane distance) are taken, with polygons None.
+        colours (_lit_colours) where lighting is all that is not. With fog, texgen,
+        separate specular or per-pixel lighting the GPU clips: only the triangles Mesa
+        drops (a NaN or infinite plane distance) are taken, with polygons None.
         Returns (which triangles, [clipped polygon or None per triangle]), or Nones."""
         sel = np.flatnonzero(np.array(pm)[faces] != GL["GL_FILL"])
         if not len(sel) or fragment.enabled_planes(state) or geo.vm or \
@@ -628,7 +628,8 @@ class Renderer:
         keys = [progs[f][2] for f in (0, 1) if pm[f] != GL["GL_FILL"]]
         lit = None
         if not all(_stipple.linear(k) for k in keys):
-            if all(_stipple.linear(k._replace(lighting=None)) and not k.lighting.separate_specular for k in keys):
+            if all(_stipple.linear(k._replace(lighting=None)) and not k.lighting.separate_specular
+                   and not k.pixel_lighting for k in keys):
                 lit = self._lit_colours(state, geo, keys[0], mvp, uniform_color)
             else:
                 cut[sel] = ~np.isfinite(clip[tris[sel]]).all((1, 2))
