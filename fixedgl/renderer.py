@@ -69,7 +69,7 @@ def clipped_quads(outside, groups, breaks=()):
         st, ct = np.asarray(starts, np.int64), np.asarray(counts, np.int64)
         step = 4 if mode == batch.QUADS else 2          # a strip's quad j: vertices 2j .. 2j + 3
         run, j = batch.spans(ct // 4 if mode == batch.QUADS else np.maximum(ct // 2 - 1, 0))
-        first, end = st[run], st[run] + ct[run]         # each quad's draw: its run ...
+        first, end = st[run], st[run] + ct[run] - ct[run] % step   # each quad's draw: its run (whole quads) ...
         if len(brk) and mode == batch.QUADS:            # ... cut at the breaks within it
             q = first + 4 * j
             k = np.searchsorted(brk, q, side="right")
