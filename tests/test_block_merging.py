@@ -9,7 +9,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from tests.harness import compare
+from tests.harness import compare, perspective_view
 
 INSIDE = [(-1.0, -1.0, -3.0), (1.0, -0.8, -3.0), (0.9, 1.0, -3.0), (-1.0, 0.8, -3.0)]    # the far wall
 CROSSING = [(-3.0, -1.0, 1.0), (-3.0, -1.0, -6.0), (-3.0, 1.0, -6.0), (-3.0, 1.0, 1.0)]  # a side wall
@@ -17,13 +17,8 @@ CORNERS = [(1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (1.0, 1.0, 1.0)]
 
 
 def _view(gl, lit):
-    gl.glClearColor(0.1, 0.1, 0.1, 1.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.gluPerspective(60.0, 1.0, 0.5, 30.0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
+    """From just before the origin, looking down -z; lit: a light at (0, 0, -1)."""
+    perspective_view(gl, (0.0, 0.0, 0.001), 60.0, 30.0, (0.1, 0.1, 0.1))
     if lit:
         gl.glEnable(gl.GL_LIGHTING)
         gl.glEnable(gl.GL_LIGHT0)
