@@ -199,6 +199,10 @@ def gluPerspective(fovy, aspect, zNear, zFar):
         _current.state().mult_matrix(m)
 
 
+gluLookAt = _gl._accelerated("gluLookAt", gluLookAt)
+gluPerspective = _gl._accelerated("gluPerspective", gluPerspective)
+
+
 def gluPickMatrix(x, y, delX, delY, viewport=None):
     """libGLU's: nothing for a non-positive region; else glTranslatef and glScalef of
     values computed in double (viewport: the current one when not given)."""

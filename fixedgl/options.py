@@ -14,6 +14,7 @@ OPTIONS = {
     "specialize": (True, (True, False), "FIXEDGL_SPECIALIZE"),            # programs generated per state key
     "batching": (True, (True, False), "FIXEDGL_BATCHING"),                # merge draws that share state
     "instancing": (True, (True, False), "FIXEDGL_INSTANCING"),            # repeated meshes as one draw
+    "accel": (True, (True, False), "FIXEDGL_ACCEL"),                      # the compiled entry points (_accel.c)
 }
 
 current = {name: default for name, (default, _, _) in OPTIONS.items()}

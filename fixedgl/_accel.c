@@ -1,0 +1,675 @@
+/* fixedgl's compiled accelerator: the hot matrix calls and glVertex in one C call each.
+
+   Each entry point takes a fast path only when it can do exactly what its Python form
+   (GL.py, GLU.py) does: plain float or small int arguments, a plain State bound (bind),
+   outside glBegin/glEnd, no GL error pending, the matrix a tuple of 16 floats. Anything
+   else calls the Python form (the fallback given to `entry`), which checks arguments,
+   sets errors and records display lists.
+
+   Arithmetic is float32 as Mesa's m_matrix.c and libGLU do it (gluPerspective in
+   double): every C float operation rounds once, as fastmat.py rounds each double result
+   to float32, so both give the same bits. Built with -ffp-contract=off (no fused
+   multiply-add) and without -ffast-math; sin and cos are called through pointers so the
+   compiler cannot merge them into sincos. */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#include <float.h>
+#include <math.h>
+#include <string.h>
+
+#if !defined(FLT_EVAL_METHOD) || FLT_EVAL_METHOD != 0
+#error "float expressions must be evaluated in float (SSE or NEON, not x87)"
+#endif
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+static float (*volatile p_sinf)(float) = sinf;
+static float (*volatile p_cosf)(float) = cosf;
+static double (*volatile p_sin)(double) = sin;      /* math.sin and math.cos, not sincos */
+static double (*volatile p_cos)(double) = cos;
+
+/* ---- float32 matrix arithmetic (M[row, col] at 4 row + col, as fastmat) ---------------- */
+
+static int affine(const float *m)
+{
+    return m[12] == 0.0f && m[13] == 0.0f && m[14] == 0.0f && m[15] == 1.0f;
+}
+
+static void mul4(const float *a, const float *b, float *r)
+{
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++)
+            r[4 * i + j] = a[4 * i] * b[j] + a[4 * i + 1] * b[4 + j] + a[4 * i + 2] * b[8 + j]
+                + a[4 * i + 3] * b[12 + j];
+}
+
+/* Mesa's matmul34 where both are affine, else matmul4 (fastmat.mul). */
+static void mul(const float *a, const float *b, float *r)
+{
+    if (!(affine(a) && affine(b))) {
+        mul4(a, b, r);
+        return;
+    }
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 4; j++)
+            r[4 * i + j] = a[4 * i] * b[j] + a[4 * i + 1] * b[4 + j] + a[4 * i + 2] * b[8 + j];
+        r[4 * i + 3] = r[4 * i + 3] + a[4 * i + 3];
+    }
+    r[12] = r[13] = r[14] = 0.0f;
+    r[15] = 1.0f;
+}
+
+static void translated(const float *m, float x, float y, float z, float *r)
+{
+    memcpy(r, m, 16 * sizeof(float));
+    for (int i = 0; i < 4; i++)
+        r[4 * i + 3] = m[4 * i] * x + m[4 * i + 1] * y + m[4 * i + 2] * z + m[4 * i + 3];
+}
+
+static void scaled(const float *m, float x, float y, float z, float *r)
+{
+    for (int i = 0; i < 4; i++) {
+        r[4 * i] = m[4 * i] * x;
+        r[4 * i + 1] = m[4 * i + 1] * y;
+        r[4 * i + 2] = m[4 * i + 2] * z;
+        r[4 * i + 3] = m[4 * i + 3];
+    }
+}
+
+static const float IDENT[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+
+/* m times Mesa's rotation; 0 where Mesa leaves m unchanged (fastmat.rotated). */
+static int rotated(const float *m, float angle, float x, float y, float z, float *r)
+{
+    float s, c, R[16];
+    if (angle == 0.0f)
+        return 0;
+    float a = (float)((double)angle * M_PI / 180.0);
+    if (isfinite(a)) {
+        s = p_sinf(a);
+        c = p_cosf(a);
+    } else {
+        s = c = NAN;
+    }
+    memcpy(R, IDENT, sizeof R);
+    if (x == 0.0f && y == 0.0f && z != 0.0f) {
+        if (z < 0.0f)
+            s = -s;
+        R[0] = c; R[1] = -s; R[4] = s; R[5] = c;
+    } else if (x == 0.0f && z == 0.0f && y != 0.0f) {
+        if (y < 0.0f)
+            s = -s;
+        R[0] = c; R[2] = s; R[8] = -s; R[10] = c;
+    } else if (y == 0.0f && z == 0.0f && x != 0.0f) {
+        if (x < 0.0f)
+            s = -s;
+        R[5] = c; R[6] = -s; R[9] = s; R[10] = c;
+    } else {
+        float mag = (float)sqrt((double)(x * x + y * y + z * z));
+        if (mag <= 1.0e-4)      /* NaN goes on, as in Mesa */
+            return 0;
+        x /= mag; y /= mag; z /= mag;
+        float one_c = 1.0f - c;
+        float xs = x * s, ys = y * s, zs = z * s;
+        float xx = x * x, yy = y * y, zz = z * z, xy = x * y, yz = y * z, zx = z * x;
+        R[0] = one_c * xx + c;  R[1] = one_c * xy - zs; R[2] = one_c * zx + ys;
+        R[4] = one_c * xy + zs; R[5] = one_c * yy + c;  R[6] = one_c * yz - xs;
+        R[8] = one_c * zx - ys; R[9] = one_c * yz + xs; R[10] = one_c * zz + c;
+    }
+    mul(m, R, r);
+    return 1;
+}
+
+static void normalize3(float *v)
+{
+    float r = (float)sqrt((double)(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+    if (r == 0.0f)
+        return;
+    v[0] /= r; v[1] /= r; v[2] /= r;
+}
+
+static void cross3(const float *a, const float *b, float *r)
+{
+    r[0] = a[1] * b[2] - a[2] * b[1];
+    r[1] = a[2] * b[0] - a[0] * b[2];
+    r[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/* libGLU's gluLookAt matrix (float arithmetic), before its translation. */
+static void look_at(const double *v, float *m)
+{
+    float f[3], up[3], s[3], u[3];
+    for (int i = 0; i < 3; i++) {
+        f[i] = (float)v[3 + i] - (float)v[i];
+        up[i] = (float)v[6 + i];
+    }
+    normalize3(f);
+    cross3(f, up, s);
+    normalize3(s);
+    cross3(s, f, u);
+    float out[16] = {s[0], s[1], s[2], 0, u[0], u[1], u[2], 0, -f[0], -f[1], -f[2], 0, 0, 0, 0, 1};
+    memcpy(m, out, sizeof out);
+}
+
+/* libGLU's gluPerspective matrix (double arithmetic); 0 where it returns early. */
+static int perspective(double fovy, double aspect, double znear, double zfar, float *m)
+{
+    double radians = fovy / 2 * M_PI / 180;
+    double dz = zfar - znear;
+    double sine = p_sin(radians);
+    if (dz == 0 || sine == 0 || aspect == 0)
+        return 0;
+    double cot = p_cos(radians) / sine;
+    memset(m, 0, 16 * sizeof(float));
+    m[0] = (float)(cot / aspect);
+    m[5] = (float)cot;
+    m[10] = (float)(-(zfar + znear) / dz);
+    m[11] = (float)(-2 * znear * zfar / dz);
+    m[14] = -1.0f;
+    return 1;
+}
+
+/* ---- Python values -------------------------------------------------------------------- */
+
+/* A plain float, or an int small enough that every product fastmat forms stays exact. */
+static int number(PyObject *o, double *out)
+{
+    if (PyFloat_CheckExact(o)) {
+        *out = PyFloat_AS_DOUBLE(o);
+        return 1;
+    }
+    if (PyLong_CheckExact(o)) {
+        int overflow;
+        long v = PyLong_AsLongAndOverflow(o, &overflow);
+        if (overflow || v > (1L << 24) || v < -(1L << 24))
+            return 0;
+        *out = (double)v;
+        return 1;
+    }
+    return 0;
+}
+
+static int numbers(PyObject *const *args, Py_ssize_t n, double *out)
+{
+    for (Py_ssize_t i = 0; i < n; i++)
+        if (!number(args[i], &out[i]))
+            return 0;
+    return 1;
+}
+
+/* A tuple of 16 floats (a matrix of fastmat). */
+static int matrix_of(PyObject *t, float *m)
+{
+    if (!PyTuple_CheckExact(t) || PyTuple_GET_SIZE(t) != 16)
+        return 0;
+    for (int i = 0; i < 16; i++) {
+        PyObject *v = PyTuple_GET_ITEM(t, i);
+        if (!PyFloat_CheckExact(v))
+            return 0;
+        m[i] = (float)PyFloat_AS_DOUBLE(v);
+    }
+    return 1;
+}
+
+/* 16 numbers in column-major order (glLoadMatrixf's list or tuple), as a matrix. */
+static int column_major(PyObject *seq, float *m)
+{
+    if (!(PyList_CheckExact(seq) || PyTuple_CheckExact(seq)) || PySequence_Fast_GET_SIZE(seq) != 16)
+        return 0;
+    PyObject **items = PySequence_Fast_ITEMS(seq);
+    for (int i = 0; i < 16; i++) {
+        double v;
+        if (!number(items[i], &v))
+            return 0;
+        m[4 * (i & 3) + (i >> 2)] = (float)v;
+    }
+    return 1;
+}
+
+static PyObject *zero_f, *one_f;
+
+/* The matrix as a tuple, reusing old's float objects where the value is the same. */
+static PyObject *tuple_of(const float *m, PyObject *old)
+{
+    PyObject *t = PyTuple_New(16);
+    if (!t)
+        return NULL;
+    for (int i = 0; i < 16; i++) {
+        PyObject *v = NULL;
+        if (old) {
+            PyObject *o = PyTuple_GET_ITEM(old, i);
+            float f = (float)PyFloat_AS_DOUBLE(o);
+            if (memcmp(&f, &m[i], sizeof f) == 0)
+                v = o;
+        }
+        if (!v) {
+            static const float pz = 0.0f, one = 1.0f;
+            if (memcmp(&m[i], &pz, sizeof pz) == 0)
+                v = zero_f;
+            else if (memcmp(&m[i], &one, sizeof one) == 0)
+                v = one_f;
+        }
+        if (v) {
+            Py_INCREF(v);
+        } else if (!(v = PyFloat_FromDouble(m[i]))) {
+            Py_DECREF(t);
+            return NULL;
+        }
+        PyTuple_SET_ITEM(t, i, v);
+    }
+    return t;
+}
+
+/* ---- the bound State ------------------------------------------------------------------ */
+
+static PyObject *g_state;       /* the State the fast paths may change, or NULL */
+static PyObject *g_sdict;       /* its __dict__ */
+static PyObject *g_rdict;       /* its recorder's __dict__ */
+static PyObject *g_vertices;    /* the recorder's vertex list (x, y, z, w flat), or NULL */
+static PyObject *g_identity;    /* fastmat.IDENTITY */
+static PyObject *s_rec, *s_mode, *s_runs, *s_error, *s_stack, *s_items, *s_depth, *s_set_top;
+
+/* What a fast path works on: the current stack's items and top. */
+typedef struct {
+    PyObject *items;            /* new reference */
+    PyObject *top;              /* borrowed from items */
+    Py_ssize_t n;               /* len(items) */
+    int batch;                  /* the recorder holds closed runs (State._set_top may keep the batch) */
+    float m[16];
+} Cur;
+
+/* 1 where the fast path may run (c filled), 0 where the Python form must. */
+static int current(Cur *c)
+{
+    if (!g_state)
+        return 0;
+    PyObject *mode = PyDict_GetItemWithError(g_rdict, s_mode);
+    if (mode != Py_None)
+        return 0;
+    PyObject *err = PyDict_GetItemWithError(g_sdict, s_error);
+    if (!err || !PyLong_CheckExact(err) || PyLong_AsLong(err) != 0)
+        return 0;
+    PyObject *runs = PyDict_GetItemWithError(g_rdict, s_runs);
+    PyObject *stack = PyDict_GetItemWithError(g_sdict, s_stack);
+    if (!runs || !PyList_CheckExact(runs) || !stack)
+        return 0;
+    PyObject *items = PyObject_GetAttr(stack, s_items);
+    if (!items) {
+        PyErr_Clear();
+        return 0;
+    }
+    if (!PyList_CheckExact(items) || PyList_GET_SIZE(items) < 1 ||
+            !matrix_of(PyList_GET_ITEM(items, PyList_GET_SIZE(items) - 1), c->m)) {
+        Py_DECREF(items);
+        return 0;
+    }
+    c->items = items;
+    c->n = PyList_GET_SIZE(items);
+    c->top = PyList_GET_ITEM(items, c->n - 1);
+    c->batch = PyList_GET_SIZE(runs) > 0;
+    return 1;
+}
+
+/* Replace the top by t (stolen): directly, or through State._set_top while a batch is
+   recorded (it keeps the batch or draws it first). */
+static PyObject *set_top(Cur *c, PyObject *t)
+{
+    PyObject *items = c->items;
+    if (!t) {
+        Py_DECREF(items);
+        return NULL;
+    }
+    if (!c->batch) {
+        PyList_SET_ITEM(items, c->n - 1, t);
+        Py_DECREF(c->top);
+        Py_DECREF(items);
+        Py_RETURN_NONE;
+    }
+    Py_DECREF(items);
+    PyObject *r = PyObject_CallMethodOneArg(g_state, s_set_top, t);
+    Py_DECREF(t);
+    if (!r)
+        return NULL;
+    Py_DECREF(r);
+    Py_RETURN_NONE;     /* outside glBegin, _set_top sets no error */
+}
+
+static PyObject *set_matrix(Cur *c, const float *m)
+{
+    return set_top(c, tuple_of(m, c->top));
+}
+
+#define FALLBACK() PyObject_Vectorcall(self, args, nargs, kwnames)
+#define ENTRY_ARGS PyObject *self, PyObject *const *args, Py_ssize_t nargs, PyObject *kwnames
+
+/* ---- entry points (self: the Python form) --------------------------------------------- */
+
+static PyObject *e_translate(ENTRY_ARGS)
+{
+    double v[3];
+    float r[16];
+    Cur c;
+    if (kwnames || nargs != 3 || !numbers(args, 3, v) || !current(&c))
+        return FALLBACK();
+    translated(c.m, (float)v[0], (float)v[1], (float)v[2], r);
+    return set_matrix(&c, r);
+}
+
+static PyObject *e_scale(ENTRY_ARGS)
+{
+    double v[3];
+    float r[16];
+    Cur c;
+    if (kwnames || nargs != 3 || !numbers(args, 3, v) || !current(&c))
+        return FALLBACK();
+    scaled(c.m, (float)v[0], (float)v[1], (float)v[2], r);
+    return set_matrix(&c, r);
+}
+
+static PyObject *e_rotate(ENTRY_ARGS)
+{
+    double v[4];
+    float r[16];
+    Cur c;
+    if (kwnames || nargs != 4 || !numbers(args, 4, v) || !current(&c))
+        return FALLBACK();
+    if (!rotated(c.m, (float)v[0], (float)v[1], (float)v[2], (float)v[3], r)) {
+        Py_DECREF(c.items);
+        Py_RETURN_NONE;
+    }
+    return set_matrix(&c, r);
+}
+
+static PyObject *e_load_identity(ENTRY_ARGS)
+{
+    Cur c;
+    if (kwnames || nargs != 0 || !g_identity || !current(&c))
+        return FALLBACK();
+    Py_INCREF(g_identity);
+    return set_top(&c, g_identity);
+}
+
+static PyObject *e_load_matrix(ENTRY_ARGS)
+{
+    float m[16];
+    Cur c;
+    if (kwnames || nargs != 1 || !column_major(args[0], m) || !current(&c))
+        return FALLBACK();
+    return set_top(&c, tuple_of(m, NULL));
+}
+
+static PyObject *e_mult_matrix(ENTRY_ARGS)
+{
+    float m[16], r[16];
+    Cur c;
+    if (kwnames || nargs != 1 || !column_major(args[0], m) || !current(&c))
+        return FALLBACK();
+    mul4(c.m, m, r);
+    return set_matrix(&c, r);
+}
+
+static PyObject *e_push_matrix(ENTRY_ARGS)
+{
+    Cur c;
+    if (kwnames || nargs != 0 || !current(&c))
+        return FALLBACK();
+    PyObject *stack = PyDict_GetItemWithError(g_sdict, s_stack);
+    PyObject *depth = stack ? PyObject_GetAttr(stack, s_depth) : NULL;
+    long d = depth && PyLong_CheckExact(depth) ? PyLong_AsLong(depth) : -1;
+    Py_XDECREF(depth);
+    PyErr_Clear();
+    if (c.n >= d) {         /* overflow (or no depth): the Python form sets the error */
+        Py_DECREF(c.items);
+        return FALLBACK();
+    }
+    int e = PyList_Append(c.items, c.top);
+    Py_DECREF(c.items);
+    if (e < 0)
+        return NULL;
+    Py_RETURN_NONE;
+}
+
+static PyObject *e_pop_matrix(ENTRY_ARGS)
+{
+    Cur c;
+    if (kwnames || nargs != 0 || !current(&c))
+        return FALLBACK();
+    if (c.n <= 1 || (c.batch && PyList_GET_ITEM(c.items, c.n - 2) != c.top)) {
+        Py_DECREF(c.items);     /* underflow, or the batch may go on: the Python form */
+        return FALLBACK();
+    }
+    int e = PyList_SetSlice(c.items, c.n - 1, c.n, NULL);
+    Py_DECREF(c.items);
+    if (e < 0)
+        return NULL;
+    Py_RETURN_NONE;
+}
+
+static PyObject *e_look_at(ENTRY_ARGS)
+{
+    double v[9];
+    float m[16], r[16], t[16];
+    Cur c;
+    if (kwnames || nargs != 9 || !numbers(args, 9, v) || !current(&c))
+        return FALLBACK();
+    if (c.batch) {          /* two changes of the top in one batch: the Python form */
+        Py_DECREF(c.items);
+        return FALLBACK();
+    }
+    look_at(v, m);
+    mul4(c.m, m, r);
+    translated(r, (float)-v[0], (float)-v[1], (float)-v[2], t);
+    return set_matrix(&c, t);
+}
+
+static PyObject *e_perspective(ENTRY_ARGS)
+{
+    double v[4];
+    float m[16], r[16];
+    Cur c;
+    /* math.sin raises for an infinite angle: the Python form */
+    if (kwnames || nargs != 4 || !numbers(args, 4, v) || !isfinite(v[0]) || !current(&c))
+        return FALLBACK();
+    if (!perspective(v[0], v[1], v[2], v[3], m)) {
+        Py_DECREF(c.items);
+        Py_RETURN_NONE;
+    }
+    mul4(c.m, m, r);
+    return set_matrix(&c, r);
+}
+
+/* glVertex: the values appended as given, as GL.py's `_vertex_extend((x, y, z, 1.0))`. */
+static PyObject *vertex(ENTRY_ARGS, Py_ssize_t n)
+{
+    PyObject *V = g_vertices;
+    if (!V || kwnames || nargs != n)
+        return FALLBACK();
+    for (Py_ssize_t i = 0; i < 4; i++) {
+        PyObject *v = i < n ? args[i] : (i < 3 ? zero_f : one_f);
+        if (PyList_Append(V, v) < 0)
+            return NULL;
+    }
+    Py_RETURN_NONE;
+}
+
+static PyObject *e_vertex2(ENTRY_ARGS) { return vertex(self, args, nargs, kwnames, 2); }
+static PyObject *e_vertex3(ENTRY_ARGS) { return vertex(self, args, nargs, kwnames, 3); }
+static PyObject *e_vertex4(ENTRY_ARGS) { return vertex(self, args, nargs, kwnames, 4); }
+
+#define E(name, fn, sig) {name, (PyCFunction)(void (*)(void))fn, METH_FASTCALL | METH_KEYWORDS, \
+                          name sig "\n--\n\n" name " (compiled; falls back to the Python form)"}
+#define VERTEX(n, sig) E("glVertex" #n "d", e_vertex##n, sig), E("glVertex" #n "f", e_vertex##n, sig), \
+                       E("glVertex" #n "i", e_vertex##n, sig), E("glVertex" #n "s", e_vertex##n, sig)
+
+static PyMethodDef ENTRIES[] = {
+    E("glTranslatef", e_translate, "(x, y, z)"), E("glTranslated", e_translate, "(x, y, z)"),
+    E("glScalef", e_scale, "(x, y, z)"), E("glScaled", e_scale, "(x, y, z)"),
+    E("glRotatef", e_rotate, "(angle, x, y, z)"), E("glRotated", e_rotate, "(angle, x, y, z)"),
+    E("glLoadIdentity", e_load_identity, "()"),
+    E("glLoadMatrixf", e_load_matrix, "(m)"), E("glMultMatrixf", e_mult_matrix, "(m)"),
+    E("glPushMatrix", e_push_matrix, "()"), E("glPopMatrix", e_pop_matrix, "()"),
+    E("gluLookAt", e_look_at, "(eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ)"),
+    E("gluPerspective", e_perspective, "(fovy, aspect, zNear, zFar)"),
+    VERTEX(2, "(x, y)"), VERTEX(3, "(x, y, z)"), VERTEX(4, "(x, y, z, w)"),
+    {NULL, NULL, 0, NULL}
+};
+
+/* ---- module functions ----------------------------------------------------------------- */
+
+static PyObject *m_entry(PyObject *mod, PyObject *args)
+{
+    const char *name;
+    PyObject *fallback;
+    if (!PyArg_ParseTuple(args, "sO:entry", &name, &fallback))
+        return NULL;
+    for (PyMethodDef *d = ENTRIES; d->ml_name; d++)
+        if (strcmp(d->ml_name, name) == 0) {
+            PyObject *modname = PyModule_GetNameObject(mod);
+            PyObject *fn = modname ? PyCFunction_NewEx(d, fallback, modname) : NULL;
+            Py_XDECREF(modname);
+            return fn;
+        }
+    PyErr_Format(PyExc_KeyError, "no compiled entry point %s", name);
+    return NULL;
+}
+
+static PyObject *m_names(PyObject *mod, PyObject *unused)
+{
+    PyObject *out = PyList_New(0);
+    for (PyMethodDef *d = ENTRIES; out && d->ml_name; d++) {
+        PyObject *s = PyUnicode_FromString(d->ml_name);
+        if (!s || PyList_Append(out, s) < 0) {
+            Py_XDECREF(s);
+            Py_CLEAR(out);
+            break;
+        }
+        Py_DECREF(s);
+    }
+    return out;
+}
+
+static PyObject *instance_dict(PyObject *o)
+{
+    PyObject *d = PyObject_GetAttrString(o, "__dict__");
+    if (d && !PyDict_CheckExact(d)) {
+        Py_DECREF(d);
+        PyErr_SetString(PyExc_TypeError, "bind: an object without a plain __dict__");
+        return NULL;
+    }
+    return d;
+}
+
+static PyObject *m_bind(PyObject *mod, PyObject *args)
+{
+    PyObject *state, *vertices, *identity, *sdict = NULL, *rdict = NULL;
+    if (!PyArg_ParseTuple(args, "OOO:bind", &state, &vertices, &identity))
+        return NULL;
+    if (state != Py_None) {
+        PyObject *rec;
+        if (!(sdict = instance_dict(state)))
+            return NULL;
+        if (!(rec = PyObject_GetAttr(state, s_rec))) {
+            Py_DECREF(sdict);
+            return NULL;
+        }
+        rdict = instance_dict(rec);
+        Py_DECREF(rec);
+        if (!rdict) {
+            Py_DECREF(sdict);
+            return NULL;
+        }
+        Py_INCREF(state);
+    }
+    Py_XSETREF(g_state, state == Py_None ? NULL : state);
+    Py_XSETREF(g_sdict, sdict);
+    Py_XSETREF(g_rdict, rdict);
+    PyObject *V = PyList_CheckExact(vertices) ? vertices : NULL;
+    Py_XINCREF(V);
+    Py_XSETREF(g_vertices, V);
+    Py_INCREF(identity);
+    Py_XSETREF(g_identity, identity);
+    Py_RETURN_NONE;
+}
+
+/* The arithmetic on its own, for tests/test_accel.py (fastmat's names and arguments). */
+static int matrix_arg(PyObject *o, float *m)
+{
+    if (!matrix_of(o, m)) {
+        PyErr_SetString(PyExc_TypeError, "a matrix is a tuple of 16 floats");
+        return 0;
+    }
+    return 1;
+}
+
+static PyObject *m_mul(PyObject *mod, PyObject *args)
+{
+    PyObject *a, *b;
+    int general = 0;
+    float x[16], y[16], r[16];
+    if (!PyArg_ParseTuple(args, "OO|p:mul", &a, &b, &general) || !matrix_arg(a, x) || !matrix_arg(b, y))
+        return NULL;
+    (general ? mul4 : mul)(x, y, r);
+    return tuple_of(r, NULL);
+}
+
+static PyObject *m_transform(PyObject *mod, PyObject *args)
+{
+    const char *what;
+    PyObject *mo;
+    double a = 0, x, y, z;
+    float m[16], r[16];
+    if (!PyArg_ParseTuple(args, "sOddd|d:transform", &what, &mo, &x, &y, &z, &a) || !matrix_arg(mo, m))
+        return NULL;
+    if (what[0] == 't')
+        translated(m, (float)x, (float)y, (float)z, r);
+    else if (what[0] == 's')
+        scaled(m, (float)x, (float)y, (float)z, r);
+    else if (!rotated(m, (float)a, (float)x, (float)y, (float)z, r))
+        memcpy(r, m, sizeof r);
+    return tuple_of(r, NULL);
+}
+
+static PyObject *m_glu(PyObject *mod, PyObject *args)
+{
+    const char *what;
+    double v[9] = {0};
+    float m[16];
+    if (!PyArg_ParseTuple(args, "sdddd|ddddd:glu", &what, &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6],
+                          &v[7], &v[8]))
+        return NULL;
+    if (what[0] == 'l')
+        look_at(v, m);
+    else if (!perspective(v[0], v[1], v[2], v[3], m))
+        Py_RETURN_NONE;
+    return tuple_of(m, NULL);
+}
+
+static PyMethodDef METHODS[] = {
+    {"entry", m_entry, METH_VARARGS, "entry(name, fallback): the compiled entry point, calling fallback "
+                                     "(its Python form) where it cannot take the fast path"},
+    {"names", m_names, METH_NOARGS, "names(): the entry points compiled here"},
+    {"bind", m_bind, METH_VARARGS, "bind(state or None, vertex list or None, identity): what the entry "
+                                   "points work on (None: every call takes the Python form)"},
+    {"mul", m_mul, METH_VARARGS, "mul(a, b, general=False): fastmat.mul (general: mul4)"},
+    {"transform", m_transform, METH_VARARGS, "transform(kind, m, x, y, z[, angle]): 'translate', 'scale', "
+                                             "'rotate' as fastmat's"},
+    {"glu", m_glu, METH_VARARGS, "glu('look_at', 9 values) or glu('perspective', 4): fastmat's matrices"},
+    {NULL, NULL, 0, NULL}
+};
+
+static struct PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, "_accel", "fixedgl's compiled accelerator", -1,
+                                    METHODS, NULL, NULL, NULL, NULL};
+
+PyMODINIT_FUNC PyInit__accel(void)
+{
+    const char *names[] = {"rec", "mode", "runs", "error", "stack", "items", "depth", "_set_top"};
+    PyObject **slots[] = {&s_rec, &s_mode, &s_runs, &s_error, &s_stack, &s_items, &s_depth, &s_set_top};
+    for (int i = 0; i < 8; i++)
+        if (!(*slots[i] = PyUnicode_InternFromString(names[i])))
+            return NULL;
+    if (!(zero_f = PyFloat_FromDouble(0.0)) || !(one_f = PyFloat_FromDouble(1.0)))
+        return NULL;
+    return PyModule_Create(&MODULE);
+}

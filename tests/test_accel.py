@@ -1,0 +1,236 @@
+"""The compiled accelerator (fixedgl/_accel.c) gives the same bits as the pure-Python
+forms: its arithmetic against fastmat's for any float32 matrix and arguments, and whole
+call sequences (errors, stacks, batches, display lists, wrong types) against the same
+sequences with every call sent to the Python forms (fixedgl.hint(accel=False)), down to
+glGetFloatv's matrices and the image."""
+import random
+import struct
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+import fixedgl
+from fixedgl import GL, GLU, GLUT, context, fastmat as fm
+from tests.test_fastmat import angles, matrices, nice
+
+accel = pytest.importorskip("fixedgl._accel", reason="built without the accelerator (no C compiler)")
+
+
+def bits(t):
+    return struct.pack("16f", *t)
+
+
+def tup(m):
+    return fm.from_array(m)
+
+
+@settings(max_examples=300, deadline=None)
+@given(matrices(), nice, nice, nice)
+def test_translate_scale(m, x, y, z):
+    m = tup(m)
+    assert bits(accel.transform("translate", m, x, y, z)) == bits(fm.translated(m, x, y, z))
+    assert bits(accel.transform("scale", m, x, y, z)) == bits(fm.scaled(m, x, y, z))
+
+
+@settings(max_examples=400, deadline=None)
+@given(matrices(), angles, st.sampled_from([(0.0, 0.0, 1.0), (0.0, -1.0, 0.0), (2.0, 0.0, 0.0), (0.0, 0.0, 0.0),
+                                            (1e-5, 0.0, 0.0)]) | st.tuples(nice, nice, nice))
+def test_rotate(m, angle, axis):
+    m = tup(m)
+    assert bits(accel.transform("rotate", m, *axis, angle)) == bits(fm.rotated(m, angle, *axis))
+
+
+@settings(max_examples=300, deadline=None)
+@given(matrices(), matrices())
+def test_mul(a, b):
+    a, b = tup(a), tup(b)
+    assert bits(accel.mul(a, b)) == bits(fm.mul(a, b))
+    assert bits(accel.mul(a, b, True)) == bits(fm.mul4(a, b))
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(nice, min_size=9, max_size=9), st.lists(nice, min_size=4, max_size=4))
+def test_glu(look, persp):
+    assert bits(accel.glu("look_at", *look)) == bits(fm.glu_look_at(look[0:3], look[3:6], look[6:9]))
+    if not np.isfinite(persp[0]):       # math.sin refuses infinities: the C entry point calls Python
+        return
+    ours, ref = accel.glu("perspective", *persp), fm.glu_perspective(*persp)
+    assert (ours is None) == (ref is None) and (ref is None or bits(ours) == bits(ref))
+
+
+# ---- whole call sequences, accelerated and not -------------------------------------------
+
+VALUES = [0.0, -0.0, 1.0, -1.0, 0.5, 2, -3, 30.0, 90.0, 1e-3, 1e30, 1e39, float("inf"), float("nan"),
+          np.float32(0.25), True, 2 ** 30]
+BAD = ["1", None, [1.0]]
+MODES = [GL.GL_MODELVIEW, GL.GL_PROJECTION, GL.GL_TEXTURE]
+
+
+def _value(r):
+    return r.choice(BAD) if r.random() < 0.02 else r.choice(VALUES) if r.random() < 0.3 else r.uniform(-5, 5)
+
+
+def _matrix(r):
+    vals = [_value(r) if r.random() < 0.2 else r.uniform(-2, 2) for _ in range(16)]
+    return vals if r.random() < 0.5 else tuple(vals)
+
+
+def _step(r):
+    """One call (name, function, args)."""
+    k = r.randrange(18)
+    if k < 3:
+        name = r.choice(["glTranslatef", "glTranslated", "glScalef", "glScaled"])
+        return name, getattr(GL, name), [_value(r) for _ in range(3)]
+    if k < 6:
+        name = r.choice(["glRotatef", "glRotated"])
+        axis = r.choice([[0.0, 0.0, 1.0], [0, -1, 0], [1.0, 0.0, 0.0], [0.0, 0.0, 0.0]]) if r.random() < 0.5 \
+            else [_value(r) for _ in range(3)]
+        return name, getattr(GL, name), [r.choice([30.0, 45, -90.0, r.uniform(-400, 400), _value(r)])] + axis
+    if k < 8:
+        return r.choice([("glPushMatrix", GL.glPushMatrix, []), ("glPopMatrix", GL.glPopMatrix, [])])
+    if k == 8:
+        return "glLoadIdentity", GL.glLoadIdentity, []
+    if k == 9:
+        name = r.choice(["glLoadMatrixf", "glMultMatrixf"])
+        return name, getattr(GL, name), [_matrix(r)]
+    if k == 10:
+        return "glMatrixMode", GL.glMatrixMode, [r.choice(MODES)]
+    if k == 11:
+        eye = [r.uniform(-10, 10) for _ in range(3)]
+        args = eye + [r.choice([0.0, 1, _value(r)]) for _ in range(3)] + r.choice([[0.0, 1.0, 0.0], eye])
+        return "gluLookAt", GLU.gluLookAt, args
+    if k == 12:
+        return "gluPerspective", GLU.gluPerspective, [r.choice([45.0, 60, 0.0, _value(r)]), r.choice([1.0, 1.5, 0]),
+                                                      r.choice([0.5, 1, 0.0]), r.choice([100.0, 0.5, _value(r)])]
+    if k in (13, 14):
+        return "glBegin", GL.glBegin, [r.choice([GL.GL_TRIANGLES, GL.GL_QUADS, GL.GL_POINTS])]
+    if k == 15:
+        return "glEnd", GL.glEnd, []
+    if k == 16:
+        name = r.choice(["glVertex2f", "glVertex3f", "glVertex3d", "glVertex4f"])
+        n = int(name[8])
+        return name, getattr(GL, name), [r.uniform(-1, 1) if r.random() < 0.95 else _value(r) for _ in range(n)]
+    return r.choice([("glEnable", GL.glEnable, [GL.GL_LIGHTING]), ("glDisable", GL.glDisable, [GL.GL_LIGHTING]),
+                     ("glNewList", GL.glNewList, [1, GL.GL_COMPILE]), ("glEndList", GL.glEndList, []),
+                     ("glCallList", GL.glCallList, [1])])
+
+
+def _matrices():
+    return [GL.glGetFloatv(q).tobytes() for q in (GL.GL_MODELVIEW_MATRIX, GL.GL_PROJECTION_MATRIX,
+                                                    GL.GL_TEXTURE_MATRIX)] + \
+        [int(GL.glGetIntegerv(q)) for q in (GL.GL_MODELVIEW_STACK_DEPTH, GL.GL_PROJECTION_STACK_DEPTH)]
+
+
+def _run(seed, n, on):
+    """What a random sequence of n calls gives: each call's outcome (None, an exception's
+    type, the GL error), the matrices after it, and the image."""
+    old = fixedgl.hint(accel=on)
+    checking, fixedgl.ERROR_CHECKING = fixedgl.ERROR_CHECKING, seed % 2 == 0
+    ctx = context.create_headless(48, 48)
+    try:
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glEnable(GL.GL_LIGHT0)
+        r = random.Random(seed)
+        out = []
+        for _ in range(n):
+            name, fn, args = _step(r)
+            try:
+                fn(*args)
+                what = None
+            except Exception as e:      # noqa: BLE001 (compared between the two runs)
+                what = (type(e).__name__, getattr(e, "err", None))
+            inside = GL._s.rec.mode is not None
+            out.append((name, what, GL.glGetError()))
+            if not inside:
+                out.append(_matrices())
+        fixedgl.ERROR_CHECKING = False
+        if GL._s.rec.mode is not None:
+            GL.glEnd()
+        GL.glEndList()
+        GL.glGetError()
+        GL.glFinish()
+        return out, GL.glReadPixels(0, 0, 48, 48, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+    finally:
+        ctx.release()
+        fixedgl.ERROR_CHECKING = checking
+        fixedgl.hint(**old)
+
+
+needs_accel = pytest.mark.skipif(GL._accel is None, reason="FIXEDGL_ACCEL=0: the Python forms only")
+
+
+@needs_accel
+@pytest.mark.parametrize("seed", range(12))
+def test_sequences_match_python(seed):
+    fast, fast_image = _run(seed, 300, True)
+    slow, slow_image = _run(seed, 300, False)
+    assert len(fast) == len(slow)
+    for i, (a, b) in enumerate(zip(fast, slow)):
+        assert a == b, (i, a, b)
+    assert fast_image == slow_image
+
+
+def _scene():
+    """Transforms of every compiled kind around lit shapes and a batch."""
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glEnable(GL.GL_LIGHTING)
+    GL.glEnable(GL.GL_LIGHT0)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GLU.gluPerspective(40.0, 1.0, 1.0, 30.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GLU.gluLookAt(0.0, 3.0, 9.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+    for i in range(6):
+        GL.glPushMatrix()
+        GL.glRotatef(60.0 * i, 0.0, 1.0, 0.0)
+        GL.glTranslatef(2.5, 0.0, 0.0)
+        GL.glRotated(17.0 * i, 1.0, 1.0, 0.5)
+        GL.glScalef(0.8, 1.2, 0.8)
+        GLUT.glutSolidCube(1.0) if i % 2 else GLUT.glutSolidTorus(0.2, 0.6, 12, 16)
+        GL.glPopMatrix()
+    GL.glDisable(GL.GL_LIGHTING)
+    for i in range(5):                  # small batches under their own matrices (stream.py)
+        GL.glPushMatrix()
+        GL.glTranslated(-2.0 + i, -1.5, 0.0)
+        GL.glMultMatrixf([1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.1, 0.2, 0.0, 1.0])
+        GL.glBegin(GL.GL_TRIANGLES)
+        GL.glColor3f(1.0, 0.2 * i, 0.0)
+        GL.glVertex3f(0.0, 0.0, 0.0)
+        GL.glVertex2f(0.4, 0.0)
+        GL.glVertex3d(0.2, 0.4, 0.0)
+        GL.glEnd()
+        GL.glPopMatrix()
+
+
+@needs_accel
+def test_image_matches_python():
+    images = []
+    for on in (True, False):
+        old = fixedgl.hint(accel=on)
+        ctx = context.create_headless(96, 96)
+        try:
+            GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+            _scene()
+            images.append((GL.glReadPixels(0, 0, 96, 96, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE), _matrices()))
+        finally:
+            ctx.release()
+            fixedgl.hint(**old)
+    assert images[0] == images[1]
+    assert len(set(images[0][0])) > 3       # something was drawn
+
+
+@needs_accel
+def test_entry_points_are_compiled():
+    for name in accel.names():
+        fn = getattr(GLU if name.startswith("glu") else GL, name)
+        assert type(fn).__name__ == "builtin_function_or_method", name
+    assert GL.glRotate is GL.glRotated       # the aliases too
+
+
+def test_fallback_is_python():
+    """FIXEDGL_ACCEL=0 keeps the Python forms (scripts/test.sh runs the suite both ways)."""
+    if fixedgl.options.current["accel"]:
+        pytest.skip("accelerated run")
+    assert GL._accel is None and type(GL.glRotatef).__name__ == "function"
