@@ -270,6 +270,7 @@ static PyObject *g_rdict;       /* its recorder's __dict__ */
 static PyObject *g_vertices;    /* the recorder's vertex list (x, y, z, w flat), or NULL */
 static PyObject *g_identity;    /* fastmat.IDENTITY */
 static PyObject *s_rec, *s_mode, *s_runs, *s_error, *s_stack, *s_items, *s_depth, *s_set_top;
+static PyObject *s_stacks, *s_light, *s_position, *s_mat, *s_change;
 
 /* What a fast path works on: the current stack's items and top. */
 typedef struct {
@@ -280,8 +281,8 @@ typedef struct {
     float m[16];
 } Cur;
 
-/* 1 where the fast path may run (c filled), 0 where the Python form must. */
-static int current(Cur *c)
+/* 1 where a plain State is bound, outside glBegin/glEnd, with no error pending. */
+static int plain(void)
 {
     if (!g_state)
         return 0;
@@ -289,7 +290,13 @@ static int current(Cur *c)
     if (mode != Py_None)
         return 0;
     PyObject *err = PyDict_GetItemWithError(g_sdict, s_error);
-    if (!err || !PyLong_CheckExact(err) || PyLong_AsLong(err) != 0)
+    return err && PyLong_CheckExact(err) && PyLong_AsLong(err) == 0;
+}
+
+/* 1 where the fast path may run (c filled), 0 where the Python form must. */
+static int current(Cur *c)
+{
+    if (!plain())
         return 0;
     PyObject *runs = PyDict_GetItemWithError(g_rdict, s_runs);
     PyObject *stack = PyDict_GetItemWithError(g_sdict, s_stack);
@@ -480,6 +487,126 @@ static PyObject *e_perspective(ENTRY_ARGS)
     return set_matrix(&c, r);
 }
 
+/* ---- lighting: where the call changes nothing (lighting.py's Lighting) ----------------- */
+
+#define LIGHT0 0x4000
+#define NLIGHTS 8
+#define GL_POSITION 0x1203
+#define GL_SHININESS 0x1601
+#define GL_FRONT 0x0404
+#define GL_BACK 0x0405
+#define GL_FRONT_AND_BACK 0x0408
+#define GL_MODELVIEW 0x1700
+
+/* state.light's float32 array `name` of the given shape, C-contiguous, or 0. */
+static int light_array(PyObject *light, PyObject *name, Py_buffer *b, int ndim, const Py_ssize_t *shape)
+{
+    PyObject *a = PyObject_GetAttr(light, name);
+    if (!a) {
+        PyErr_Clear();
+        return 0;
+    }
+    int ok = PyObject_GetBuffer(a, b, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) == 0;
+    Py_DECREF(a);
+    if (!ok) {
+        PyErr_Clear();
+        return 0;
+    }
+    ok = b->ndim == ndim && b->itemsize == 4 && b->format && strcmp(b->format, "f") == 0;
+    for (int i = 0; ok && i < ndim; i++)
+        ok = b->shape[i] == shape[i];
+    if (!ok)
+        PyBuffer_Release(b);
+    return ok;
+}
+
+static int small_int(PyObject *o, long *v)
+{
+    int overflow;
+    if (!PyLong_CheckExact(o))
+        return 0;
+    *v = PyLong_AsLongAndOverflow(o, &overflow);
+    return !overflow;
+}
+
+/* glLightfv(light, GL_POSITION, 4 numbers): the eye-space position computed here as
+   Lighting.set_light computes it (TRANSFORM_POINT in float32); Lighting._change stores it. */
+static PyObject *e_light_fv(ENTRY_ARGS)
+{
+    long light, pname;
+    double v[4];
+    float m[16], p[4];
+    Py_buffer b;
+    static const Py_ssize_t shape[2] = {NLIGHTS, 4};
+    if (kwnames || nargs != 3 || !small_int(args[0], &light) || !small_int(args[1], &pname) ||
+            pname != GL_POSITION || light < LIGHT0 || light >= LIGHT0 + NLIGHTS ||
+            !(PyList_CheckExact(args[2]) || PyTuple_CheckExact(args[2])) ||
+            PySequence_Fast_GET_SIZE(args[2]) != 4 || !numbers(PySequence_Fast_ITEMS(args[2]), 4, v) || !plain())
+        return FALLBACK();
+    PyObject *stacks = PyDict_GetItemWithError(g_sdict, s_stacks);
+    PyObject *light_obj = PyDict_GetItemWithError(g_sdict, s_light);
+    PyObject *key = PyLong_FromLong(GL_MODELVIEW);
+    PyObject *stack = stacks && key && PyDict_CheckExact(stacks) ? PyDict_GetItemWithError(stacks, key) : NULL;
+    Py_XDECREF(key);
+    PyObject *items = stack ? PyObject_GetAttr(stack, s_items) : NULL;
+    int ok = items && PyList_CheckExact(items) && PyList_GET_SIZE(items) >= 1 &&
+        matrix_of(PyList_GET_ITEM(items, PyList_GET_SIZE(items) - 1), m) && light_obj;
+    Py_XDECREF(items);
+    PyErr_Clear();
+    if (!ok || !light_array(light_obj, s_position, &b, 2, shape))
+        return FALLBACK();
+    float x = (float)v[0], y = (float)v[1], z = (float)v[2], w = (float)v[3];
+    for (int r = 0; r < 4; r++)
+        p[r] = m[4 * r] * x + m[4 * r + 1] * y + m[4 * r + 2] * z + m[4 * r + 3] * w;
+    const float *t = (const float *)b.buf + 4 * (light - LIGHT0);
+    int same = t[0] == p[0] && t[1] == p[1] && t[2] == p[2] && t[3] == p[3];
+    PyBuffer_Release(&b);
+    if (same)
+        Py_RETURN_NONE;
+    PyObject *target = NULL, *value = NULL, *r = NULL, *pos = PyObject_GetAttr(light_obj, s_position);
+    if (pos)
+        target = PySequence_GetItem(pos, light - LIGHT0);
+    if (target)
+        value = Py_BuildValue("(dddd)", (double)p[0], (double)p[1], (double)p[2], (double)p[3]);
+    if (value)
+        r = PyObject_CallMethodObjArgs(light_obj, s_change, target, value, NULL);
+    Py_XDECREF(pos);
+    Py_XDECREF(target);
+    Py_XDECREF(value);
+    if (!r)
+        return NULL;
+    Py_DECREF(r);       /* outside glBegin, _change sets no error */
+    Py_RETURN_NONE;
+}
+
+/* glMaterialf(face, GL_SHININESS, x) with x what the faces hold: nothing to do (as
+   Lighting.set_material's first test); any other call is the Python form's. */
+static PyObject *e_material_f(ENTRY_ARGS)
+{
+    long face, pname;
+    double x;
+    Py_buffer b;
+    static const Py_ssize_t shape[3] = {2, 5, 4};
+    if (kwnames || nargs != 3 || !small_int(args[0], &face) || !small_int(args[1], &pname) ||
+            pname != GL_SHININESS || !number(args[2], &x) || !plain())
+        return FALLBACK();
+    float f = (float)x;
+    int first = face == GL_BACK ? 1 : 0, last = face == GL_FRONT ? 0 : 1;
+    PyObject *light_obj = PyDict_GetItemWithError(g_sdict, s_light);
+    if (!(face == GL_FRONT || face == GL_BACK || face == GL_FRONT_AND_BACK) || !(f >= 0.0f && f <= 128.0f) ||
+            !light_obj || !light_array(light_obj, s_mat, &b, 3, shape))
+        return FALLBACK();
+    int same = 1;
+    for (int i = first; i <= last; i++) {
+        const float *t = (const float *)b.buf + 20 * i + 16;      /* mat[face, SHI] */
+        same = same && t[0] == f && t[1] == 0.0f && t[2] == 0.0f && t[3] == 0.0f;
+    }
+    PyBuffer_Release(&b);
+    if (same)
+        Py_RETURN_NONE;
+    return FALLBACK();
+}
+
 /* glVertex: the values appended as given, as GL.py's `_vertex_extend((x, y, z, 1.0))`. */
 static PyObject *vertex(ENTRY_ARGS, Py_ssize_t n)
 {
@@ -512,6 +639,7 @@ static PyMethodDef ENTRIES[] = {
     E("glPushMatrix", e_push_matrix, "()"), E("glPopMatrix", e_pop_matrix, "()"),
     E("gluLookAt", e_look_at, "(eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ)"),
     E("gluPerspective", e_perspective, "(fovy, aspect, zNear, zFar)"),
+    E("glLightfv", e_light_fv, "(light, pname, params)"), E("glMaterialf", e_material_f, "(face, pname, param)"),
     VERTEX(2, "(x, y)"), VERTEX(3, "(x, y, z)"), VERTEX(4, "(x, y, z, w)"),
     {NULL, NULL, 0, NULL}
 };
@@ -664,9 +792,11 @@ static struct PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, "_accel", "fixedgl's 
 
 PyMODINIT_FUNC PyInit__accel(void)
 {
-    const char *names[] = {"rec", "mode", "runs", "error", "stack", "items", "depth", "_set_top"};
-    PyObject **slots[] = {&s_rec, &s_mode, &s_runs, &s_error, &s_stack, &s_items, &s_depth, &s_set_top};
-    for (int i = 0; i < 8; i++)
+    const char *names[] = {"rec", "mode", "runs", "error", "stack", "items", "depth", "_set_top", "stacks",
+                           "light", "position", "mat", "_change"};
+    PyObject **slots[] = {&s_rec, &s_mode, &s_runs, &s_error, &s_stack, &s_items, &s_depth, &s_set_top,
+                          &s_stacks, &s_light, &s_position, &s_mat, &s_change};
+    for (int i = 0; i < 13; i++)
         if (!(*slots[i] = PyUnicode_InternFromString(names[i])))
             return NULL;
     if (!(zero_f = PyFloat_FromDouble(0.0)) || !(one_f = PyFloat_FromDouble(1.0)))

@@ -8,6 +8,10 @@ test_deps=false
 [ "${1:-}" = "--test" ] && test_deps=true
 
 pkgs="libegl1 libegl-mesa0 libgl1-mesa-dri libgl1 python3-venv"
+# gcc and the Python headers build the optional accelerator (fixedgl/_accel.c)
+command -v gcc >/dev/null || pkgs="$pkgs gcc"
+py_inc=$(python3 -c 'import sysconfig; print(sysconfig.get_paths()["include"])' 2>/dev/null || true)
+[ -f "$py_inc/Python.h" ] || pkgs="$pkgs python3-dev"
 $test_deps && pkgs="$pkgs xvfb xauth freeglut3-dev libglu1-mesa"
 missing=""
 for p in $pkgs; do

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs the whole test suite: installs what it needs, starts Xvfb when there is no display.
+# Runs the whole test suite, accelerated and then with FIXEDGL_ACCEL=0: installs what it
+# needs, starts Xvfb when there is no display.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh --test
@@ -14,4 +15,7 @@ if [ -z "${DISPLAY:-}" ]; then
         sleep 0.1
     done
 fi
+# twice: the compiled accelerator (fixedgl/_accel.c), then its pure-Python fallback
+.venv/bin/python -c "import fixedgl._accel" 2>/dev/null || echo "note: fixedgl._accel not built (no C compiler?): both runs use the Python forms" >&2
 .venv/bin/python -m pytest -q "$@"
+FIXEDGL_ACCEL=0 .venv/bin/python -m pytest -q "$@"

@@ -1,5 +1,5 @@
 """The compiled accelerator (fixedgl/_accel.c) gives the same bits as the pure-Python
-forms: its arithmetic against fastmat's for any float32 matrix and arguments, and whole
+forms (NaN as NaN, whatever its sign): its arithmetic against fastmat's for any float32 matrix and arguments, and whole
 call sequences (errors, stacks, batches, display lists, wrong types) against the same
 sequences with every call sent to the Python forms (fixedgl.hint(accel=False)), down to
 glGetFloatv's matrices and the image."""
@@ -18,7 +18,15 @@ accel = pytest.importorskip("fixedgl._accel", reason="built without the accelera
 
 
 def bits(t):
-    return struct.pack("16f", *t)
+    """The float32 bits, any NaN as one NaN: where two NaNs meet, which one an addition
+    returns (and so its sign) is the compiler's choice, in CPython's own float ops too."""
+    return canon(struct.pack(f"{len(t)}f", *t))
+
+
+def canon(b):
+    a = np.frombuffer(b, np.float32).copy()
+    a[np.isnan(a)] = np.nan
+    return a.tobytes()
 
 
 def tup(m):
@@ -78,7 +86,16 @@ def _matrix(r):
 
 def _step(r):
     """One call (name, function, args)."""
-    k = r.randrange(18)
+    k = r.randrange(20)
+    if k == 18:
+        light = r.choice([GL.GL_LIGHT0, GL.GL_LIGHT1, GL.GL_LIGHT0 + 8])
+        pname = GL.GL_POSITION if r.random() < 0.9 else GL.GL_DIFFUSE
+        v = r.choice([[1.0, 2.0, 3.0, 1.0], (0, 0, 1, 0), [_value(r) for _ in range(4)], [1.0, 2.0, 3.0]])
+        return "glLightfv", GL.glLightfv, [light, pname, v]
+    if k == 19:
+        face = r.choice([GL.GL_FRONT, GL.GL_BACK, GL.GL_FRONT_AND_BACK, GL.GL_LIGHT0])
+        pname = GL.GL_SHININESS if r.random() < 0.9 else GL.GL_AMBIENT
+        return "glMaterialf", GL.glMaterialf, [face, pname, r.choice([40.0, 0, 20, 128.0, 200.0, _value(r)])]
     if k < 3:
         name = r.choice(["glTranslatef", "glTranslated", "glScalef", "glScaled"])
         return name, getattr(GL, name), [_value(r) for _ in range(3)]
@@ -117,9 +134,11 @@ def _step(r):
 
 
 def _matrices():
-    return [GL.glGetFloatv(q).tobytes() for q in (GL.GL_MODELVIEW_MATRIX, GL.GL_PROJECTION_MATRIX,
+    return [canon(GL.glGetFloatv(q).tobytes()) for q in (GL.GL_MODELVIEW_MATRIX, GL.GL_PROJECTION_MATRIX,
                                                     GL.GL_TEXTURE_MATRIX)] + \
-        [int(GL.glGetIntegerv(q)) for q in (GL.GL_MODELVIEW_STACK_DEPTH, GL.GL_PROJECTION_STACK_DEPTH)]
+        [int(GL.glGetIntegerv(q)) for q in (GL.GL_MODELVIEW_STACK_DEPTH, GL.GL_PROJECTION_STACK_DEPTH)] + \
+        [canon(GL.glGetLightfv(GL.GL_LIGHT0 + i, GL.GL_POSITION).tobytes()) for i in range(2)] + \
+        [GL.glGetMaterialfv(f, GL.GL_SHININESS).tobytes() for f in (GL.GL_FRONT, GL.GL_BACK)]
 
 
 def _run(seed, n, on):
@@ -174,6 +193,7 @@ def test_sequences_match_python(seed):
 def _scene():
     """Transforms of every compiled kind around lit shapes and a batch."""
     GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, [1.0, 1.0, 1.0, 0.0])
     GL.glEnable(GL.GL_LIGHTING)
     GL.glEnable(GL.GL_LIGHT0)
     GL.glMatrixMode(GL.GL_PROJECTION)
@@ -182,7 +202,10 @@ def _scene():
     GL.glMatrixMode(GL.GL_MODELVIEW)
     GL.glLoadIdentity()
     GLU.gluLookAt(0.0, 3.0, 9.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+    GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, (2.0, 5.0, 3.0, 1.0))
+    GL.glMaterialfv(GL.GL_FRONT, GL.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
     for i in range(6):
+        GL.glMaterialf(GL.GL_FRONT, GL.GL_SHININESS, 20.0 * (i % 3))
         GL.glPushMatrix()
         GL.glRotatef(60.0 * i, 0.0, 1.0, 0.0)
         GL.glTranslatef(2.5, 0.0, 0.0)
