@@ -353,27 +353,20 @@ static PyObject *set_matrix(Cur *c, const float *m)
 
 /* ---- entry points (self: the Python form) --------------------------------------------- */
 
-static PyObject *e_translate(ENTRY_ARGS)
+/* glTranslate and glScale: the top replaced by op(top, x, y, z). */
+static PyObject *xyz(ENTRY_ARGS, void (*op)(const float *, float, float, float, float *))
 {
     double v[3];
     float r[16];
     Cur c;
     if (kwnames || nargs != 3 || !numbers(args, 3, v) || !current(&c))
         return FALLBACK();
-    translated(c.m, (float)v[0], (float)v[1], (float)v[2], r);
+    op(c.m, (float)v[0], (float)v[1], (float)v[2], r);
     return set_matrix(&c, r);
 }
 
-static PyObject *e_scale(ENTRY_ARGS)
-{
-    double v[3];
-    float r[16];
-    Cur c;
-    if (kwnames || nargs != 3 || !numbers(args, 3, v) || !current(&c))
-        return FALLBACK();
-    scaled(c.m, (float)v[0], (float)v[1], (float)v[2], r);
-    return set_matrix(&c, r);
-}
+static PyObject *e_translate(ENTRY_ARGS) { return xyz(self, args, nargs, kwnames, translated); }
+static PyObject *e_scale(ENTRY_ARGS) { return xyz(self, args, nargs, kwnames, scaled); }
 
 static PyObject *e_rotate(ENTRY_ARGS)
 {

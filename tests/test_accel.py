@@ -11,7 +11,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 import fixedgl
-from fixedgl import GL, GLU, GLUT, context, fastmat as fm
+from fixedgl import GL, GLU, GLUT, bench, context, fastmat as fm
 from tests.test_fastmat import angles, matrices, nice
 
 accel = pytest.importorskip("fixedgl._accel", reason="built without the accelerator (no C compiler)")
@@ -190,52 +190,18 @@ def test_sequences_match_python(seed):
     assert fast_image == slow_image
 
 
-def _scene():
-    """Transforms of every compiled kind around lit shapes and a batch."""
-    GL.glEnable(GL.GL_DEPTH_TEST)
-    GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, [1.0, 1.0, 1.0, 0.0])
-    GL.glEnable(GL.GL_LIGHTING)
-    GL.glEnable(GL.GL_LIGHT0)
-    GL.glMatrixMode(GL.GL_PROJECTION)
-    GL.glLoadIdentity()
-    GLU.gluPerspective(40.0, 1.0, 1.0, 30.0)
-    GL.glMatrixMode(GL.GL_MODELVIEW)
-    GL.glLoadIdentity()
-    GLU.gluLookAt(0.0, 3.0, 9.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
-    GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, (2.0, 5.0, 3.0, 1.0))
-    GL.glMaterialfv(GL.GL_FRONT, GL.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
-    for i in range(6):
-        GL.glMaterialf(GL.GL_FRONT, GL.GL_SHININESS, 20.0 * (i % 3))
-        GL.glPushMatrix()
-        GL.glRotatef(60.0 * i, 0.0, 1.0, 0.0)
-        GL.glTranslatef(2.5, 0.0, 0.0)
-        GL.glRotated(17.0 * i, 1.0, 1.0, 0.5)
-        GL.glScalef(0.8, 1.2, 0.8)
-        GLUT.glutSolidCube(1.0) if i % 2 else GLUT.glutSolidTorus(0.2, 0.6, 12, 16)
-        GL.glPopMatrix()
-    GL.glDisable(GL.GL_LIGHTING)
-    for i in range(5):                  # small batches under their own matrices (stream.py)
-        GL.glPushMatrix()
-        GL.glTranslated(-2.0 + i, -1.5, 0.0)
-        GL.glMultMatrixf([1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.1, 0.2, 0.0, 1.0])
-        GL.glBegin(GL.GL_TRIANGLES)
-        GL.glColor3f(1.0, 0.2 * i, 0.0)
-        GL.glVertex3f(0.0, 0.0, 0.0)
-        GL.glVertex2f(0.4, 0.0)
-        GL.glVertex3d(0.2, 0.4, 0.0)
-        GL.glEnd()
-        GL.glPopMatrix()
-
-
 @needs_accel
-def test_image_matches_python():
+@pytest.mark.parametrize("scene", ["humanoids", "animated", "smallbatches", "lights8"])
+def test_image_matches_python(scene):
+    """bench.py's scenes (push, translate, rotate, scale, GLU's camera, light positions,
+    materials, small batches under their own matrices), accelerated and not."""
+    gl = bench._namespace(GL, GLU, GLUT)
     images = []
     for on in (True, False):
         old = fixedgl.hint(accel=on)
         ctx = context.create_headless(96, 96)
         try:
-            GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
-            _scene()
+            bench.SCENES[scene][0](gl, 3)
             images.append((GL.glReadPixels(0, 0, 96, 96, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE), _matrices()))
         finally:
             ctx.release()
