@@ -293,8 +293,9 @@ static int plain(void)
     return err && PyLong_CheckExact(err) && PyLong_AsLong(err) == 0;
 }
 
-/* 1 where the fast path may run (c filled), 0 where the Python form must. */
-static int current(Cur *c)
+/* 1 where the fast path may run (c filled, c->m only where parse is set), 0 where the
+   Python form must. */
+static int stack_top(Cur *c, int parse)
 {
     if (!plain())
         return 0;
@@ -308,7 +309,7 @@ static int current(Cur *c)
         return 0;
     }
     if (!PyList_CheckExact(items) || PyList_GET_SIZE(items) < 1 ||
-            !matrix_of(PyList_GET_ITEM(items, PyList_GET_SIZE(items) - 1), c->m)) {
+            (parse && !matrix_of(PyList_GET_ITEM(items, PyList_GET_SIZE(items) - 1), c->m))) {
         Py_DECREF(items);
         return 0;
     }
@@ -317,6 +318,11 @@ static int current(Cur *c)
     c->top = PyList_GET_ITEM(items, c->n - 1);
     c->batch = PyList_GET_SIZE(runs) > 0;
     return 1;
+}
+
+static int current(Cur *c)
+{
+    return stack_top(c, 1);
 }
 
 /* Replace the top by t (stolen): directly, or through State._set_top while a batch is
@@ -385,7 +391,7 @@ static PyObject *e_rotate(ENTRY_ARGS)
 static PyObject *e_load_identity(ENTRY_ARGS)
 {
     Cur c;
-    if (kwnames || nargs != 0 || !g_identity || !current(&c))
+    if (kwnames || nargs != 0 || !g_identity || !stack_top(&c, 0))
         return FALLBACK();
     Py_INCREF(g_identity);
     return set_top(&c, g_identity);
@@ -395,7 +401,7 @@ static PyObject *e_load_matrix(ENTRY_ARGS)
 {
     float m[16];
     Cur c;
-    if (kwnames || nargs != 1 || !column_major(args[0], m) || !current(&c))
+    if (kwnames || nargs != 1 || !column_major(args[0], m) || !stack_top(&c, 0))
         return FALLBACK();
     return set_top(&c, tuple_of(m, NULL));
 }
@@ -413,7 +419,7 @@ static PyObject *e_mult_matrix(ENTRY_ARGS)
 static PyObject *e_push_matrix(ENTRY_ARGS)
 {
     Cur c;
-    if (kwnames || nargs != 0 || !current(&c))
+    if (kwnames || nargs != 0 || !stack_top(&c, 0))
         return FALLBACK();
     PyObject *stack = PyDict_GetItemWithError(g_sdict, s_stack);
     PyObject *depth = stack ? PyObject_GetAttr(stack, s_depth) : NULL;
@@ -434,7 +440,7 @@ static PyObject *e_push_matrix(ENTRY_ARGS)
 static PyObject *e_pop_matrix(ENTRY_ARGS)
 {
     Cur c;
-    if (kwnames || nargs != 0 || !current(&c))
+    if (kwnames || nargs != 0 || !stack_top(&c, 0))
         return FALLBACK();
     if (c.n <= 1 || (c.batch && PyList_GET_ITEM(c.items, c.n - 2) != c.top)) {
         Py_DECREF(c.items);     /* underflow, or the batch may go on: the Python form */
