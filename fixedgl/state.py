@@ -294,7 +294,9 @@ class State:
         self.stack = self.stacks[mode]
 
     def _set_top(self, t):
-        """Replace the current stack's top by the matrix tuple t (fastmat)."""
+        """Replace the current stack's top by the matrix tuple t (fastmat). With no batch
+        recorded, the compiled entry points (_accel.c) replace it themselves: what this
+        must do besides, they must do too."""
         if self.rec and self.rec.mode is None and stream.mergeable(self):
             return stream.set_top(self, t)      # the batch goes on (stream.py)
         if not self.changing():
