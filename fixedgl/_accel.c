@@ -269,6 +269,7 @@ static PyObject *g_sdict;       /* its __dict__ */
 static PyObject *g_rdict;       /* its recorder's __dict__ */
 static PyObject *g_vertices;    /* the recorder's vertex list (x, y, z, w flat), or NULL */
 static PyObject *g_identity;    /* fastmat.IDENTITY */
+static unsigned long long g_hits;   /* calls that took a fast path (tests read it: hits()) */
 static PyObject *s_rec, *s_mode, *s_runs, *s_error, *s_stack, *s_items, *s_depth, *s_set_top;
 static PyObject *s_stacks, *s_light, *s_position, *s_mat, *s_change;
 
@@ -317,6 +318,7 @@ static int stack_top(Cur *c, int parse)
     c->n = PyList_GET_SIZE(items);
     c->top = PyList_GET_ITEM(items, c->n - 1);
     c->batch = PyList_GET_SIZE(runs) > 0;
+    g_hits++;
     return 1;
 }
 
@@ -560,6 +562,7 @@ static PyObject *e_light_fv(ENTRY_ARGS)
     const float *t = (const float *)b.buf + 4 * (light - LIGHT0);
     int same = t[0] == p[0] && t[1] == p[1] && t[2] == p[2] && t[3] == p[3];
     PyBuffer_Release(&b);
+    g_hits++;
     if (same)
         Py_RETURN_NONE;
     PyObject *target = NULL, *value = NULL, *r = NULL, *pos = PyObject_GetAttr(light_obj, s_position);
@@ -601,9 +604,10 @@ static PyObject *e_material_f(ENTRY_ARGS)
         same = same && t[0] == f && t[1] == 0.0f && t[2] == 0.0f && t[3] == 0.0f;
     }
     PyBuffer_Release(&b);
-    if (same)
-        Py_RETURN_NONE;
-    return FALLBACK();
+    if (!same)
+        return FALLBACK();
+    g_hits++;
+    Py_RETURN_NONE;
 }
 
 /* glVertex: the values appended as given, as GL.py's `_vertex_extend((x, y, z, 1.0))`. */
@@ -675,6 +679,18 @@ static PyObject *m_names(PyObject *mod, PyObject *unused)
         Py_DECREF(s);
     }
     return out;
+}
+
+static PyObject *m_hits(PyObject *mod, PyObject *unused)
+{
+    return PyLong_FromUnsignedLongLong(g_hits);
+}
+
+static PyObject *m_bound(PyObject *mod, PyObject *unused)
+{
+    PyObject *s = g_state ? g_state : Py_None;
+    Py_INCREF(s);
+    return s;
 }
 
 static PyObject *instance_dict(PyObject *o)
@@ -777,6 +793,8 @@ static PyMethodDef METHODS[] = {
     {"entry", m_entry, METH_VARARGS, "entry(name, fallback): the compiled entry point, calling fallback "
                                      "(its Python form) where it cannot take the fast path"},
     {"names", m_names, METH_NOARGS, "names(): the entry points compiled here"},
+    {"hits", m_hits, METH_NOARGS, "hits(): how many calls took a fast path (glVertex not counted)"},
+    {"bound", m_bound, METH_NOARGS, "bound(): the State the fast paths change, or None"},
     {"bind", m_bind, METH_VARARGS, "bind(state or None, vertex list or None, identity): what the entry "
                                    "points work on (None: every call takes the Python form)"},
     {"mul", m_mul, METH_VARARGS, "mul(a, b, general=False): fastmat.mul (general: mul4)"},

@@ -211,6 +211,39 @@ def test_image_matches_python(scene):
 
 
 @needs_accel
+def test_fast_paths_are_taken():
+    """The comparisons above would pass if every call fell back: plain calls must not."""
+    ctx = context.create_headless(16, 16)
+    try:
+        assert accel.bound() is GL._s
+        before = accel.hits()
+        GL.glPushMatrix()
+        GL.glTranslatef(1.0, 2, 3.0)
+        GL.glRotated(30, 0.0, 1.0, 0.0)
+        GL.glScalef(2.0, 2.0, 2.0)
+        GL.glMultMatrixf([1.0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1])
+        GL.glLoadMatrixf((1.0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1))
+        GLU.gluLookAt(0.0, 1.0, 5.0, 0, 0, 0, 0, 1, 0)
+        GLU.gluPerspective(45.0, 1.0, 1.0, 10.0)
+        GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, (1.0, 2.0, 3.0, 1.0))
+        GL.glMaterialf(GL.GL_FRONT, GL.GL_SHININESS, 0.0)
+        GL.glPopMatrix()
+        GL.glLoadIdentity()
+        assert accel.hits() - before == 12
+        GL.glTranslatef(np.float32(1.0), 0.0, 0.0)      # numpy: the Python form
+        GL.glNewList(1, GL.GL_COMPILE)
+        assert accel.bound() is None                    # compiling: every call records
+        GL.glTranslatef(1.0, 0.0, 0.0)
+        GL.glEndList()
+        assert accel.bound() is GL._s and accel.hits() - before == 12
+        fixedgl.hint(accel=False)
+        assert accel.bound() is None
+    finally:
+        fixedgl.hint(accel=True)
+        ctx.release()
+
+
+@needs_accel
 def test_entry_points_are_compiled():
     for name in accel.names():
         fn = getattr(GLU if name.startswith("glu") else GL, name)
