@@ -25,8 +25,10 @@ def matrices(draw):
 def same(t, ref):
     a = np.array(t, f32).reshape(4, 4)
     ref = np.asarray(ref, f32)
-    assert a.tobytes() == ref.tobytes() or np.array_equal(a, ref, equal_nan=True) and \
-        (np.signbit(a) == np.signbit(ref)).all(), (a, ref)
+    # A NaN's sign bit is whichever operand's NaN the arithmetic kept (the compiler's choice,
+    # as in CPython's own float ops): NaN matches NaN; every other value matches bit for bit.
+    nan = np.isnan(a)
+    assert (nan == np.isnan(ref)).all() and a[~nan].tobytes() == ref[~nan].tobytes(), (a, ref)
 
 
 def _ref_translate(m, x, y, z):
