@@ -54,6 +54,7 @@ class AttachedState(State):
     own swap cannot flush it), and glClear follows the window's size."""
 
     ctx = None
+    holds = False       # the program's own swap could not draw held mesh draws
 
     def end(self):
         e = super().end()

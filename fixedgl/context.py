@@ -53,6 +53,9 @@ class Context:
 
     def make_current(self) -> None:
         if current.context() is not self:
+            left = current.context()
+            if left is not None and left.state.held is not None:    # drawn in its own context
+                left.state.renderer.draw_held(left.state)
             self._activate()
         current.make_current(self)
 

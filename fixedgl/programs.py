@@ -65,6 +65,7 @@ class Key(NamedTuple):
     texture: Optional[Tuple[UnitKey, ...]] = None    # the enabled texture units; None when none is
     fragment: Optional[fr.FragmentKey] = None  # alpha test, clip planes, fog; None when all off
     vertex_mvp: bool = False        # each vertex carries its own P x MV (stream.py)
+    instanced: bool = False         # per-instance P x MV, colour, normal matrix (instancing.py)
 
 
 def make_key(state, uniform_color: bool = False, points: bool = False, vertex_material: int = 0) -> Key:
@@ -166,8 +167,10 @@ def generate(key: Key) -> Tuple[str, str]:
         vcode, fcode = code if isinstance(code, tuple) else (code, code)
         vert = vert.replace(f"//@{marker}\n", vcode)
         frag = frag.replace(f"//@{marker}\n", fcode)
-    if key.vertex_mvp:
+    if key.vertex_mvp or key.instanced:
         vert = _vertex_mvp(vert)
+    if key.instanced:
+        vert = _instanced(vert)
     return _splice_texture(key.texture, vert, frag)
 
 
@@ -180,6 +183,21 @@ def _vertex_mvp(vert):
     assert _MVP_SUM in vert
     vert = vert.replace("uniform mat4 u_mvp;", "in vec4 a_mvp0, a_mvp1, a_mvp2, a_mvp3;")
     return vert.replace(_MVP_SUM, _MVP_SUM.replace("u_mvp[", "a_mvp").replace("]", ""))
+
+
+# uniform -> per-instance attribute (instancing.py): declarations, then uses
+_INSTANCED = (("uniform vec4 u_color;", "in vec4 i_color;"), ("uniform vec3 u_nm[3];", "in vec3 i_nm0, i_nm1, i_nm2;"),
+              ("uniform float u_nscale;", "in float i_nscale;"),
+              ("uniform vec4 u_mv[4];", "in vec4 i_mv0, i_mv1, i_mv2, i_mv3;"),
+              ("u_color", "i_color"), ("u_nscale", "i_nscale"),
+              *((f"u_nm[{k}]", f"i_nm{k}") for k in range(3)), *((f"u_mv[{k}]", f"i_mv{k}") for k in range(4)))
+
+
+def _instanced(vert):
+    """ff.vert with the colour, normal matrix and modelview from per-instance attributes."""
+    for old, new in _INSTANCED:
+        vert = vert.replace(old, new)
+    return vert
 
 
 def _splice_texture(units, vert, frag):

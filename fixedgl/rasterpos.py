@@ -92,6 +92,8 @@ def flush_bitmaps(state, snapshot=None):
     c = state.raster.cache
     if c is None:
         return
+    if state.held is not None:      # mesh draws held before these bitmaps (instancing.py)
+        state.renderer.draw_held(state)
     state.raster.cache = None
     _check_drawable(state, "glBitmap")      # (what Mesa's bitmap shader would do then: not drawn)
     if state.renderer is not None and c.mask.any():

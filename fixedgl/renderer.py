@@ -13,6 +13,7 @@ import numpy as np
 from . import batch
 from . import fastmat as _fm
 from . import fragment
+from . import instancing
 from . import stream
 from . import offset as _offset
 from . import smooth as _smooth
@@ -236,6 +237,7 @@ class Renderer:
         self.last_batch_used = False  # whether a batch drew from it since the last frame_done
         self._mvp = None              # the last MVP (Renderer.mvp)
         self._written = {}            # id(program) -> the MVP its u_mvp holds
+        self._instances = None        # the instance buffer of held draws (instancing.py)
 
     # -- state ---------------------------------------------------------------
 
@@ -315,16 +317,41 @@ class Renderer:
         self.last_batch_used = False
 
     def draw_mesh(self, state, key, build):
-        """Draw a cached mesh; build() gives its primitives the first time."""
+        """Draw a cached mesh, or hold the draw (instancing.py); build() gives its
+        primitives the first time."""
         geo = self.meshes.get(key)
         if geo is None:
+            if state.held is not None:      # it may hold a mesh this one pushes out
+                state.flush()
             pos, attrs, runs = batch.pack_primitives(build(), state.normal, state.tex)
             geo = self.meshes[key] = Geometry(self, pos, attrs, runs, shared=True)
             if len(self.meshes) > MESH_CACHE:
                 self.meshes.popitem(last=False)[1].release()
         else:
             self.meshes.move_to_end(key)
-        self.draw(state, geo, uniform_color=True)
+        held = state.held
+        if held is not None and held.geo is geo:    # nothing but matrices and colour changed since
+            instancing.hold(state, geo)
+        elif instancing.holdable(state, geo):
+            instancing.hold(state, geo)
+        else:
+            if held is not None:
+                state.flush()
+            self.draw(state, geo, uniform_color=True)
+
+    def draw_held(self, state):
+        """Draw the held draws as one (State.flush)."""
+        instancing.draw(self, state)
+
+    def instance_buffer(self, data):
+        """The instance buffer, holding data (the same buffer each time, new storage)."""
+        buf = self._instances
+        if buf is None:
+            buf = self._instances = self.ctx.buffer(data)
+        else:
+            buf.orphan(len(data))
+            buf.write(data)
+        return buf
 
     def mvp(self, state):
         """The projection times the modelview (an MVP), kept while both stay the same."""
@@ -390,10 +417,12 @@ class Renderer:
         return clipped
 
     def program(self, state, mvp, uniform_color, points, vertex_material=0, smooth=0, stipple=False,
-                fill=False, zwin=False):
+                fill=False, zwin=False, instanced=False):
         """The program for the state, with its uniforms set (smooth: the smooth.py
-        term, for lines or points drawn as quads)."""
+        term, for lines or points drawn as quads; instanced: instancing.py's)."""
         key = make_key(state, uniform_color, points, vertex_material)
+        if instanced:
+            key = key._replace(instanced=True)
         if smooth:
             frag = key.fragment or fragment.FragmentKey()
             key = key._replace(points=False, fragment=frag._replace(smooth=smooth))
@@ -430,8 +459,9 @@ class Renderer:
 
     _MODES = {0: GL["GL_POINTS"], 1: GL["GL_LINES"], 2: GL["GL_TRIANGLES"]}   # by drawing class
 
-    def _draw_indices(self, geo, prog, key, slot, idx, cls, back=False):
-        """Draw indices of one class; slot None draws them once without caching."""
+    def _draw_indices(self, geo, prog, key, slot, idx, cls, back=False, instances=0):
+        """Draw indices of one class; slot None draws them once without caching;
+        instances: that many of the instance buffer's (instancing.py)."""
         if not len(idx):
             return
         ibo = geo.ibos.get(slot)
@@ -448,6 +478,8 @@ class Renderer:
             content = [(geo.buffer(names), fmt, *names)]
             if geo.mvbo is not None and any(f"a_m{k}" in prog for k in range(9)):
                 content.append(_material_content(geo.mvbo, prog))
+            if instances:
+                content.append(instancing.instance_content(self._instances, prog))
             vao = self.ctx.vertex_array(prog, content, index_buffer=ibo, index_element_size=4)
             if slot is not None:
                 geo.vaos[(key, slot)] = vao
@@ -457,6 +489,8 @@ class Renderer:
             self.gl.Viewport(*self._viewports[0])
             vao.render(self._MODES[cls])
             self.gl.Viewport(*self._viewports[1])
+        elif instances:
+            vao.render(self._MODES[cls], instances=instances)
         else:
             vao.render(self._MODES[cls])
         self.draws += 1

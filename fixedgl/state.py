@@ -107,8 +107,11 @@ def clamp01(v):
 class State:
     """One context's GL state. The renderer draws what the recorder holds."""
 
+    holds = True        # whether mesh draws may wait to be drawn as one (instancing.py)
+
     def __init__(self, width=0, height=0):
         self.renderer = None            # set by the context; draws batches
+        self.held = None                # mesh draws waiting to be drawn as one (instancing.Held)
         self.error = 0
         self.unchecked = False          # between glBegin and glEnd as PyOpenGL counts them: no GLError
         self.rec = Recorder((1.0, 1.0, 1.0, 1.0) + (0.0, 0.0, 1.0) + (0.0, 0.0, 0.0, 1.0))
@@ -165,13 +168,14 @@ class State:
             return True
         return False
 
-    def changing(self, raster: bool = False) -> bool:
+    def changing(self, raster: bool = False, matrix: bool = False) -> bool:
         """Call before a change that affects drawing; False inside glBegin/glEnd.
-        raster: the change is to state the renderer sets on the GL (Renderer.apply)."""
+        raster: the change is to state the renderer sets on the GL (Renderer.apply);
+        matrix: to a current matrix, which held mesh draws keep their own of."""
         if self.rec.mode is not None:
             self.fail(E_OP)
             return False
-        if self.rec:
+        if self.rec or (self.held is not None and not matrix):
             self.flush()
         if raster:
             self.version += 1
@@ -180,6 +184,8 @@ class State:
     def flush(self) -> None:
         """Draw the recorded batch. A value that was no number raises once it is drawn
         (the batch is gone by then, so later frames are clean)."""
+        if self.held is not None:       # held mesh draws are older than all else here
+            self.renderer.draw_held(self)
         if self.raster.cache is not None:      # glBitmaps not drawn yet draw first
             rp.flush_bitmaps(self)
         rec = self.rec
@@ -297,7 +303,7 @@ class State:
         """Replace the current stack's top by the matrix tuple t (fastmat)."""
         if self.rec and self.rec.mode is None and stream.mergeable(self):
             return stream.set_top(self, t)      # the batch goes on (stream.py)
-        if not self.changing():
+        if not self.changing(matrix=True):
             return E_OP
         self.stack.items[-1] = t
 
@@ -360,7 +366,7 @@ class State:
         if self.stack.items[-1] is not self.stack.items[-2]:
             if self.rec and stream.mergeable(self):
                 return stream.pop(self)     # the batch goes on (stream.py)
-            self.changing()
+            self.changing(matrix=True)
         self.stack.pop()
 
     @property
@@ -539,7 +545,8 @@ class State:
         """Draw a cached mesh (GLUT shapes, GLU quadrics) with the current state."""
         if self.inside_begin_end():
             return E_OP
-        self.flush()
+        if self.rec or self.raster.cache is not None or self.rec.problem is not None:
+            self.flush()        # (held draws stay held: Renderer.draw_mesh decides)
         if self.selection.mode != sl.RENDER:
             from .batch import pack_primitives
             self.selection.consume(self, *pack_primitives(build(), self.normal, self.tex), color=self.color)

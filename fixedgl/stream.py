@@ -16,12 +16,14 @@ as fastmat.mul (Mesa's matmul4 / matmul34) does, vectorized (mvps); each block s
 primitive of its own for Mesa's quad split at clipping (runs do not merge across a
 mark). tests/test_stream.py compares these draws with Mesa's and with separate draws.
 
-ENABLED = False draws every block by itself again, as before.
+ENABLED = False (or the option "batching" off: fixedgl.hint(batching=False)) draws every
+block by itself again, as before.
 """
 import numpy as np
 
 from . import batch
 from . import fragment
+from . import options
 from . import select as sl
 from .enums import GL
 from .programs import POINT_MARGIN, make_key
@@ -39,7 +41,7 @@ _BLOCKING = tuple(GL[n] for n in ("GL_LIGHTING", "GL_TEXTURE_1D", "GL_TEXTURE_2D
 
 def mergeable(state):
     """Whether the batch recorded so far may go on across a change of the current matrix."""
-    if not ENABLED or state.matrix_mode == _TEXTURE or state.renderer is None:
+    if not ENABLED or not options.current["batching"] or state.matrix_mode == _TEXTURE or state.renderer is None:
         return False
     caps = state.caps
     for c in _BLOCKING:

@@ -69,11 +69,13 @@ SHAPES = [
 def test_built_once_drawn_in_one_call(renderer, builds, draw, args):
     meshes, draws = len(renderer.meshes), renderer.draws
     draw(*args)
+    glFlush()                                    # (a held draw is drawn here: instancing.py)
     assert (builds[0], len(renderer.meshes)) == (1, meshes + 1)
     assert renderer.draws == draws + 1          # one primitive class: one draw call
     glColor3f(0.2, 0.9, 0.4)                     # colour is a uniform: same mesh
     glTranslatef(0.1, 0, 0)
     draw(*args)
+    glFlush()
     assert (builds[0], len(renderer.meshes)) == (1, meshes + 1)
     assert renderer.draws == draws + 2
 

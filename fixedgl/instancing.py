@@ -1,0 +1,168 @@
+"""Repeated draws of one cached mesh as one instanced draw.
+
+Course code draws the same GLUT solid or GLU quadric many times, each under its own
+modelview and colour (glPushMatrix; glTranslatef; glColor3f; glutSolidCube;
+glPopMatrix). A mesh drawn where nothing but the matrices and the current colour
+changed since the last one joins a held group (State.held) instead of drawing: the
+group notes each draw's projection, modelview and colour, and is drawn as one
+instanced draw when anything else happens (State.flush: any state change, another
+draw, a read, a swap). Every change that could reorder a draw against the group
+flushes it first, so the draw order is the program's.
+
+Bits: the instanced program (Key.instanced) is ff.vert with u_mvp, u_color, u_nm,
+u_nscale and u_mv taken from per-instance attributes: the same sums of the same
+float32 products. Each instance's P x MV is stream.mvps (fastmat.mul vectorized), its
+normal matrix and rescale factor normal_matrices (fastmat.normal_matrix vectorized:
+the same double operations rounded to float32 at the same steps).
+tests/test_instancing.py compares images with instancing on and off, and with Mesa.
+
+Held: lit or unlit filled triangles and plain lines (no points, smooth or stippled
+lines, polygon modes, quads, texturing, fog or clip planes) in GL_RENDER mode, with
+options "instancing" and "batching" on; other draws go through Renderer.draw as before.
+"""
+import numpy as np
+
+from . import fragment
+from . import options
+from . import stream
+from .enums import GL
+from .lighting import _normal_matrix
+from .state import _as_floats
+
+_PROJECTION, _MODELVIEW = GL["GL_PROJECTION"], GL["GL_MODELVIEW"]
+_FILL, _FLAT = GL["GL_FILL"], GL["GL_FLAT"]
+_LAST_VERTEX = GL["GL_LAST_VERTEX_CONVENTION"]
+_POLYGON_STIPPLE = GL["GL_POLYGON_STIPPLE"]
+_BLOCKING = tuple(GL[n] for n in ("GL_TEXTURE_1D", "GL_TEXTURE_2D", "GL_FOG", "GL_LINE_SMOOTH",
+                                  "GL_LINE_STIPPLE")) + \
+    tuple(fragment.CLIP_PLANE0 + i for i in range(fragment.NPLANES))
+_FLT_MAX = float(np.finfo(np.float32).max)
+
+# per-instance attributes: (name, floats), in the instance buffer's order
+_INSTANCE = (("a_mvp0", 4), ("a_mvp1", 4), ("a_mvp2", 4), ("a_mvp3", 4), ("i_color", 4),
+             ("i_nm0", 3), ("i_nm1", 3), ("i_nm2", 3), ("i_nscale", 1),
+             ("i_mv0", 4), ("i_mv1", 4), ("i_mv2", 4), ("i_mv3", 4))
+STRIDE = sum(n for _, n in _INSTANCE)
+
+
+class Held:
+    """A mesh's draws waiting to be drawn as one: per draw, the projection and
+    modelview tuples and the current colour as recorded."""
+
+    __slots__ = ("geo", "ps", "ms", "cs")
+
+    def __init__(self, geo):
+        self.geo = geo
+        self.ps, self.ms, self.cs = [], [], []
+
+
+def holdable(state, geo):
+    """Whether draws of geo under the current state may be held (see the docstring)."""
+    cur = options.current
+    if not (cur["instancing"] and cur["batching"]) or not state.holds:
+        return False
+    caps = state.caps
+    for c in _BLOCKING:
+        if caps[c]:
+            return False
+    pm = state.polygon_mode
+    if pm[0] != _FILL or pm[1] != _FILL or (state.provoking != _LAST_VERTEX and state.shade_model == _FLAT):
+        return False
+    if geo.vm or not len(geo.pos):
+        return False
+    for i, (cls, _) in enumerate(geo.segments):
+        if cls == 0 or (cls == 2 and geo._has_quads(i) and state.shade_model != _FLAT):
+            return False
+    return True
+
+
+def hold(state, geo):
+    """Add this draw of geo to the held group (a new one when geo differs)."""
+    h = state.held
+    if h is None or h.geo is not geo:
+        if h is not None:
+            state.flush()
+        fragment.check_drawable(state, {cls for cls, _ in geo.segments}, tuple(state.polygon_mode))
+        h = state.held = Held(geo)
+    h.ps.append(state.stacks[_PROJECTION].items[-1])
+    h.ms.append(state.stacks[_MODELVIEW].items[-1])
+    h.cs.append(state.rec.C[-1])
+
+
+def _colors(cs):
+    """The recorded colours (k, 4) as State.color reads each."""
+    try:
+        return np.array([c[1:] for c in cs], np.float64)
+    except (TypeError, ValueError):
+        return np.array([_as_floats(c[1:]) for c in cs], np.float64)
+
+
+def normal_matrices(ms):
+    """fastmat.normal_matrix of each modelview (k, 16) float64: (rows (k, 9), rescale
+    factors (k,)) as float32. Projective modelviews take lighting._normal_matrix."""
+    a, b, c, d, e, f, g, h, i = (ms[:, j] for j in (0, 1, 2, 4, 5, 6, 8, 9, 10))
+    with np.errstate(all="ignore"):
+        A, B, C = e * i - f * h, f * g - d * i, d * h - e * g
+        det = a * A + b * B + c * C
+        r = 1.0 / det
+        inv = np.stack([A * r, (c * h - b * i) * r, (b * f - c * e) * r,
+                        B * r, (a * i - c * g) * r, (c * d - a * f) * r,
+                        C * r, (b * g - a * h) * r, (a * e - b * d) * r], 1)
+        bad = ~(np.abs(det) >= 1e-25) | ~np.isfinite(det) | ~np.isfinite(inv).all(1)
+        inv[bad] = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
+        rows = inv[:, [0, 3, 6, 1, 4, 7, 2, 5, 8]].astype(np.float32)
+        rows = np.clip(rows, -_FLT_MAX, _FLT_MAX)
+        inv32 = inv.astype(np.float32).astype(np.float64)
+        sq = (inv32[:, 6:9] * inv32[:, 6:9]).astype(np.float32).astype(np.float64)
+        s = ((sq[:, 0] + sq[:, 1]).astype(np.float32).astype(np.float64) + sq[:, 2]).astype(np.float32)
+        root = np.sqrt(s.astype(np.float64)).astype(np.float32).astype(np.float64)
+        scale = (1.0 / root).astype(np.float32)
+        scale = np.where((s >= 1e-12) & np.isfinite(scale), scale, np.float32(1.0))
+    affine = (ms[:, 12] == 0) & (ms[:, 13] == 0) & (ms[:, 14] == 0) & (ms[:, 15] == 1)
+    for k in np.flatnonzero(~affine).tolist():
+        nm, sc = _normal_matrix(np.array(ms[k], np.float32).reshape(4, 4))
+        rows[k] = np.frombuffer(nm, np.float32)
+        scale[k] = sc
+    return rows, scale
+
+
+def instance_data(h):
+    """The instance buffer's bytes for a held group: _INSTANCE per draw."""
+    p = np.array(h.ps, np.float32).reshape(-1, 4, 4)
+    m64 = np.array(h.ms, np.float64)
+    m = m64.astype(np.float32).reshape(-1, 4, 4)
+    k = len(p)
+    mvp = stream.mvps(p, m).transpose(0, 2, 1).reshape(k, 16)     # columns
+    rows, scale = normal_matrices(m64)
+    data = np.hstack([mvp, _colors(h.cs).astype(np.float32), rows, scale[:, None],
+                      m.transpose(0, 2, 1).reshape(k, 16)])
+    return np.ascontiguousarray(data, np.float32).tobytes()
+
+
+def instance_content(buf, prog):
+    """VAO content for the instance buffer: the attributes the program uses."""
+    fmt, names = [], []
+    for name, n in _INSTANCE:
+        if name in prog:
+            fmt.append(f"{n}f")
+            names.append(name)
+        else:
+            fmt.append(f"{4 * n}x")
+    return (buf, " ".join(fmt) + "/i", *names)
+
+
+def draw(renderer, state):
+    """Draw the held group (State.flush calls it first)."""
+    h, state.held = state.held, None
+    geo, k = h.geo, len(h.ms)
+    renderer.apply(state)
+    renderer.instance_buffer(instance_data(h))
+    flat = state.shade_model == _FLAT
+    mvp = renderer.mvp(state)
+    programs = {}
+    for i, (cls, groups) in enumerate(geo.segments):
+        if cls not in programs:
+            programs[cls] = renderer.program(state, mvp, True, False, fill=cls == 2, instanced=True)
+        prog, key = programs[cls]
+        split = flat if geo._has_quads(i) else False        # holdable: quads only when flat
+        renderer._draw_indices(geo, prog, key, ("s", i, split), geo.indices(i, flat, split), cls, instances=k)

@@ -1,0 +1,286 @@
+"""Repeated mesh draws held and drawn as one instanced draw (instancing.py): the same
+pixels and queries as drawing each by itself, and as Mesa."""
+import math
+import random
+
+import numpy as np
+import pytest
+
+import fixedgl
+from fixedgl import current, fastmat, instancing, options
+from tests.harness import compare, run_fixedgl
+
+SIZE = (96, 96)
+
+
+def _view(gl, eye=(0.0, 5.0, 12.0)):
+    gl.glClearColor(0.1, 0.1, 0.2, 1.0)
+    gl.glColorMask(True, True, True, True)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.gluPerspective(45.0, 1.0, 1.0, 60.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.gluLookAt(*eye, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+
+
+def _lit(gl, positional=True):
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (3.0, 6.0, 4.0, 1.0 if positional else 0.0))
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+
+
+def humanoids(gl, frame=3):
+    """bench.humanoids, smaller: parts scaled, rotated and coloured each."""
+    _view(gl, (0.0, 6.0, 13.0))
+    _lit(gl)
+    parts = [(0.0, 1.5, 0.0, 1.0, 1.4, 0.6), (0.0, 2.6, 0.0, 0.6, 0.6, 0.6), (-0.7, 1.6, 0.0, 0.3, 1.2, 0.3),
+             (0.7, 1.6, 0.0, 0.3, 1.2, 0.3), (0.0, 0.4, 0.0, 0.7, 1.2, 0.35)]
+    for k in range(9):
+        gl.glPushMatrix()
+        gl.glTranslatef(-4.0 + 4.0 * (k % 3), -1.5, -4.0 + 4.0 * (k // 3))
+        for j, (x, y, z, sx, sy, sz) in enumerate(parts):
+            gl.glPushMatrix()
+            gl.glTranslatef(x, y, z)
+            gl.glRotatef(5.0 * frame + 17.0 * j + 3.0 * k, 0.0, 1.0, 0.0)
+            gl.glColor3f(0.3 + 0.1 * j, 0.5, 0.9 - 0.05 * k)
+            gl.glScalef(sx, sy, sz)
+            gl.glutSolidCube(1.0)
+            gl.glPopMatrix()
+        gl.glPopMatrix()
+    gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX)
+
+
+def lit_variants(gl, normalize="GL_RESCALE_NORMAL", two_side=False, local=True, flat=False):
+    """Scaled spheres and tori under a local viewer: the eye position, the normal
+    matrix and its rescale factor per instance; the projection changes midway."""
+    _view(gl)
+    _lit(gl)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_LOCAL_VIEWER, int(local))
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, int(two_side))
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_SPECULAR, (0.8, 0.8, 0.8, 1.0))
+    gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 30.0)
+    if normalize:
+        gl.glEnable(getattr(gl, normalize))
+    if flat:
+        gl.glShadeModel(gl.GL_FLAT)
+    for k in range(8):
+        if k == 4:
+            gl.glMatrixMode(gl.GL_PROJECTION)
+            gl.glLoadIdentity()
+            gl.gluPerspective(50.0, 1.0, 1.0, 60.0)
+            gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glPushMatrix()
+        gl.glTranslatef(-4.5 + 3.0 * (k % 4), 1.5 - 3.0 * (k // 4), 0.0)
+        gl.glRotatef(20.0 * k, 1.0, 0.3, 0.0)
+        s = 0.6 + 0.15 * k
+        gl.glScalef(s, s, s)
+        gl.glColor3f(0.2 + 0.1 * k, 0.7, 0.4)
+        gl.glutSolidSphere(1.0, 12, 8)
+        gl.glutSolidTorus(0.2, 0.9, 8, 12)
+        gl.glPopMatrix()
+
+
+def projective(gl):
+    """A modelview with a projective bottom row: the normal matrix by elimination."""
+    _view(gl)
+    _lit(gl, positional=False)
+    for k in range(4):
+        gl.glPushMatrix()
+        gl.glTranslatef(-3.0 + 2.0 * k, 0.0, 0.0)
+        gl.glMultMatrixf((1, 0, 0, 0.02 * k, 0, 1, 0, 0.01, 0, 0, 1, 0, 0, 0, 0, 1))
+        gl.glColor3f(0.9, 0.3 + 0.2 * k, 0.2)
+        gl.glutSolidTeapot(0.8)
+        gl.glPopMatrix()
+
+
+def unlit_and_wire(gl):
+    """Unlit solids and wire shapes (lines), and two meshes in turn."""
+    _view(gl)
+    for k in range(6):
+        gl.glPushMatrix()
+        gl.glTranslatef(-4.0 + 1.6 * k, 0.3 * k - 1.0, 0.0)
+        gl.glColor3f(0.1 * k, 1.0 - 0.1 * k, 0.5)
+        gl.glutSolidOctahedron()
+        gl.glTranslatef(0.0, 2.0, 0.0)
+        gl.glutWireCube(1.0)
+        gl.glutWireCube(1.0)
+        gl.glPopMatrix()
+
+
+def interleaved(gl, read=True):
+    """Order: held cubes, then immediate-mode quads at the same depth (GL_LEQUAL, blended),
+    a read back (read: logged, so not against Mesa's GLUT window, which has no alpha),
+    a state change, more cubes, a bitmap."""
+    _view(gl, (0.0, 0.0, 10.0))
+    gl.glDepthFunc(gl.GL_LEQUAL)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    for k in range(5):
+        gl.glPushMatrix()
+        gl.glTranslatef(-3.0 + 1.5 * k, 0.0, 0.0)
+        gl.glColor4f(1.0, 0.2 * k, 0.0, 0.6)
+        gl.glutSolidCube(1.0)
+        gl.glColor4f(0.0, 0.3, 1.0, 0.5)
+        gl.glBegin(gl.GL_QUADS)         # in front of the cube: the next cube blends behind it
+        for x, y in ((-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)):
+            gl.glVertex3f(x, y, 0.6)
+        gl.glEnd()
+        gl.glutSolidCube(1.0)
+        gl.glPopMatrix()
+    if read:
+        gl.glReadPixels(40, 48, 4, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    else:
+        gl.glFinish()
+    gl.glColor3f(0.2, 1.0, 0.2)
+    for k in range(3):
+        gl.glPushMatrix()
+        gl.glTranslatef(-2.0 + 2.0 * k, 2.0, 0.0)
+        gl.glutSolidCube(0.8)
+        gl.glPopMatrix()
+    gl.glDisable(gl.GL_BLEND)
+    gl.glRasterPos3f(0.0, 2.0, 0.5)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glBitmap(8, 8, 0.0, 0.0, 0.0, 0.0, bytes([0xAA, 0x55] * 4))
+    gl.glutSolidCube(0.8)
+    gl.glColorMask(False, False, False, True)      # opaque, as Mesa's GLUT window (no alpha)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+
+
+SCENES = {       # name: (scene, its arguments)
+    "humanoids": (humanoids, {}),
+    "rescale": (lit_variants, {}),
+    "normalize_two_side": (lit_variants, dict(normalize="GL_NORMALIZE", two_side=True)),
+    "flat_infinite_viewer": (lit_variants, dict(normalize=None, local=False, flat=True)),
+    "projective": (projective, {}),
+    "unlit_and_wire": (unlit_and_wire, {}),
+    "interleaved": (interleaved, {}),
+}
+
+
+def _run(scene, **opts):
+    old = options.hint(**opts)
+    try:
+        img, log = run_fixedgl(scene, SIZE)
+        r = current.context().state.renderer
+        return img, log, r.draws
+    finally:
+        options.hint(**old)
+
+
+def _draws(scene, **opts):
+    old = options.hint(**opts)
+    try:
+        run_fixedgl(lambda gl: None, SIZE)
+        r = current.context().state.renderer
+        before = r.draws
+        run_fixedgl(scene, SIZE)
+        return r.draws - before
+    finally:
+        options.hint(**old)
+
+
+def _same(a, b):
+    (img, log, _), (img2, log2, _) = a, b
+    assert np.array_equal(img, img2)
+    assert [(n, np.asarray(v).tobytes()) for n, v in log] == [(n, np.asarray(v).tobytes()) for n, v in log2]
+
+
+@pytest.mark.parametrize("name", SCENES)
+def test_bit_identical_to_separate_draws(name):
+    fn, kw = SCENES[name]
+    scene = lambda gl: fn(gl, **kw)
+    _same(_run(scene, instancing=True), _run(scene, instancing=False))
+
+
+@pytest.mark.parametrize("name", SCENES)
+def test_against_mesa(glut_reference, name):
+    fn, kw = SCENES[name]
+    compare(glut_reference, fn, SIZE, **(dict(read=False) if fn is interleaved else kw))
+
+
+def test_fewer_draws():
+    on, off = _draws(humanoids, instancing=True), _draws(humanoids, instancing=False)
+    assert off == 45 and on == 1
+    assert _draws(humanoids, batching=False) == 45      # batching off: every shape by itself
+
+
+def test_batching_off_draws_each_block():
+    def blocks(gl):
+        _view(gl)
+        for k in range(10):
+            gl.glPushMatrix()
+            gl.glTranslatef(0.3 * k, 0.0, 0.0)
+            gl.glBegin(gl.GL_TRIANGLES)
+            gl.glVertex3f(0, 0, 0)
+            gl.glVertex3f(1, 0, 0)
+            gl.glVertex3f(0, 1, 0)
+            gl.glEnd()
+            gl.glPopMatrix()
+    assert _draws(blocks) == 1
+    assert _draws(blocks, batching=False) == 10
+    _same(_run(blocks), _run(blocks, batching=False))
+
+
+def test_state_change_draws_the_held_group():
+    """A change of anything but the matrices and the colour draws what is held first."""
+    def scene(gl):
+        _view(gl)
+        _lit(gl)
+        gl.glutSolidCube(1.0)
+        gl.glTranslatef(1.0, 0.0, 0.0)
+        gl.glutSolidCube(1.0)
+        gl.glDisable(gl.GL_LIGHTING)
+        gl.glTranslatef(1.0, 0.0, 0.0)
+        gl.glutSolidCube(1.0)
+    assert _draws(scene) == 2
+    _same(_run(scene), _run(scene, instancing=False))
+
+
+def test_held_until_drawn():
+    run_fixedgl(lambda gl: None, SIZE)
+    from fixedgl.GL import glFlush
+    from fixedgl.GLUT import glutSolidCube
+    s = current.context().state
+    glutSolidCube(1.0)
+    glutSolidCube(1.0)
+    assert s.held is not None and len(s.held.ms) == 2
+    glFlush()
+    assert s.held is None
+
+
+def _matrices():
+    rnd = random.Random(7)
+    out = [fastmat.IDENTITY, (0.0,) * 16, (1e-9, 0, 0, 0, 0, 1e-9, 0, 0, 0, 0, 1e-9, 0, 0, 0, 0, 1),
+           (1e30, 0, 0, 0, 0, 1e30, 0, 0, 0, 0, 1e-30, 0, 0, 0, 0, 1), (math.nan,) + fastmat.IDENTITY[1:],
+           (math.inf,) + fastmat.IDENTITY[1:]]
+    for _ in range(300):
+        m = [rnd.uniform(-3, 3) * 10.0 ** rnd.randint(-6, 6) for _ in range(12)] + [0.0, 0.0, 0.0, 1.0]
+        out.append(fastmat.r32(*m))
+    return out
+
+
+def test_normal_matrices_bit_identical():
+    from fixedgl.lighting import _normal_matrix
+    ms = _matrices()
+    rows, scale = instancing.normal_matrices(np.array(ms, np.float64))
+    for m, r, sc in zip(ms, rows, scale):
+        want = fastmat.normal_matrix(m) or _normal_matrix(np.array(m, np.float32).reshape(4, 4))
+        assert r.tobytes() == want[0]
+        assert np.float32(sc) == np.float32(want[1])
+
+
+def test_option_from_hint_and_environment():
+    assert options.current["instancing"] is True
+    env = {"FIXEDGL_INSTANCING": "0"}
+    saved = dict(options.current)
+    try:
+        options.from_environment(env)
+        assert options.current["instancing"] is False
+    finally:
+        options.current.update(saved)
+    with pytest.raises(fixedgl.Error):
+        options.hint(instancing="maybe")
