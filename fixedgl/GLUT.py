@@ -554,10 +554,23 @@ def _param(p):
     return float(p) if not hasattr(p, "__len__") else tuple(float(x) for x in p)
 
 
+_shape_keys = {}     # (function, parameters) -> mesh key: course code repeats a few
+
+
 def _draw_shape(fn, build, params):
-    key = (fn.__name__,) + tuple(_param(p) for p in params)
+    try:
+        key = _shape_keys[fn, params]
+    except (KeyError, TypeError):       # new, or an unhashable offset
+        key = (fn.__name__,) + tuple(_param(p) for p in params)
+        if len(_shape_keys) < 1024:
+            try:
+                _shape_keys[fn, params] = key
+            except TypeError:
+                pass
     s = _current.state()
-    _errors.check(s, s.draw_mesh(key, lambda: build(*params)), fn)
+    e = s.draw_mesh(key, lambda: build(*params))
+    if e:
+        _errors.check(s, e, fn)
 
 
 _first_teapot = {}

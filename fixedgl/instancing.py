@@ -20,6 +20,8 @@ Held: lit or unlit filled triangles and plain lines (no points, smooth or stippl
 lines, polygon modes, quads, texturing, fog or clip planes) in GL_RENDER mode, with
 options "instancing" and "batching" on; other draws go through Renderer.draw as before.
 """
+import struct
+
 import numpy as np
 
 from . import fragment
@@ -49,11 +51,18 @@ class Held:
     """A mesh's draws waiting to be drawn as one: per draw, the projection and
     modelview tuples and the current colour as recorded."""
 
-    __slots__ = ("geo", "ps", "ms", "cs")
+    __slots__ = ("key", "geo", "ps", "ms", "cs")
 
-    def __init__(self, geo):
-        self.geo = geo
+    def __init__(self, key, geo):
+        self.key, self.geo = key, geo
         self.ps, self.ms, self.cs = [], [], []
+
+    def add(self, state):
+        """One more draw, under the state's current matrices and colour."""
+        stacks = state.stacks
+        self.ps.append(stacks[_PROJECTION].items[-1])
+        self.ms.append(stacks[_MODELVIEW].items[-1])
+        self.cs.append(state.rec.C[-1])
 
 
 def holdable(state, geo):
@@ -76,25 +85,33 @@ def holdable(state, geo):
     return True
 
 
-def hold(state, geo):
-    """Add this draw of geo to the held group (a new one when geo differs)."""
-    h = state.held
-    if h is None or h.geo is not geo:
-        if h is not None:
-            state.flush()
-        fragment.check_drawable(state, {cls for cls, _ in geo.segments}, tuple(state.polygon_mode))
-        h = state.held = Held(geo)
-    h.ps.append(state.stacks[_PROJECTION].items[-1])
-    h.ms.append(state.stacks[_MODELVIEW].items[-1])
-    h.cs.append(state.rec.C[-1])
+def hold(state, key, geo):
+    """Start a held group with this draw of geo (the mesh cached by key)."""
+    if state.held is not None:
+        state.flush()
+    fragment.check_drawable(state, {cls for cls, _ in geo.segments}, tuple(state.polygon_mode))
+    h = state.held = Held(key, geo)
+    h.add(state)
+
+
+def _option_changed():
+    """Draw what is held when an option changes (the next draws follow the new value)."""
+    from . import current
+    s = current.state()
+    if getattr(s, "held", None) is not None:
+        s.flush()
+
+
+options.listeners.append(_option_changed)
 
 
 def _colors(cs):
-    """The recorded colours (k, 4) as State.color reads each."""
+    """The recorded colours (k, 4) as State.color reads each, rounded to float32 as a
+    uniform's value is."""
     try:
-        return np.array([c[1:] for c in cs], np.float64)
-    except (TypeError, ValueError):
-        return np.array([_as_floats(c[1:]) for c in cs], np.float64)
+        return stream.float32_rows(cs, 5)[:, 1:]
+    except (TypeError, ValueError, OverflowError, struct.error):
+        return np.array([_as_floats(c[1:]) for c in cs], np.float64).astype(np.float32)
 
 
 def normal_matrices(ms):
@@ -128,14 +145,13 @@ def normal_matrices(ms):
 
 def instance_data(h):
     """The instance buffer's bytes for a held group: _INSTANCE per draw."""
-    p = np.array(h.ps, np.float32).reshape(-1, 4, 4)
-    m64 = np.array(h.ms, np.float64)
-    m = m64.astype(np.float32).reshape(-1, 4, 4)
-    k = len(p)
+    k = len(h.ms)
+    p = stream.float32_rows(h.ps, 16).reshape(k, 4, 4)
+    m16 = stream.float32_rows(h.ms, 16)
+    m = m16.reshape(k, 4, 4)
     mvp = stream.mvps(p, m).transpose(0, 2, 1).reshape(k, 16)     # columns
-    rows, scale = normal_matrices(m64)
-    data = np.hstack([mvp, _colors(h.cs).astype(np.float32), rows, scale[:, None],
-                      m.transpose(0, 2, 1).reshape(k, 16)])
+    rows, scale = normal_matrices(m16.astype(np.float64))
+    data = np.hstack([mvp, _colors(h.cs), rows, scale[:, None], m.transpose(0, 2, 1).reshape(k, 16)])
     return np.ascontiguousarray(data, np.float32).tobytes()
 
 
@@ -155,6 +171,8 @@ def draw(renderer, state):
     """Draw the held group (State.flush calls it first)."""
     h, state.held = state.held, None
     geo, k = h.geo, len(h.ms)
+    if renderer.meshes.get(h.key) is geo:       # in use: last in the cache's LRU order
+        renderer.meshes.move_to_end(h.key)
     renderer.apply(state)
     renderer.instance_buffer(instance_data(h))
     flat = state.shade_model == _FLAT

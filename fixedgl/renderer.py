@@ -329,13 +329,10 @@ class Renderer:
                 self.meshes.popitem(last=False)[1].release()
         else:
             self.meshes.move_to_end(key)
-        held = state.held
-        if held is not None and held.geo is geo:    # nothing but matrices and colour changed since
-            instancing.hold(state, geo)
-        elif instancing.holdable(state, geo):
-            instancing.hold(state, geo)
+        if instancing.holdable(state, geo):
+            instancing.hold(state, key, geo)
         else:
-            if held is not None:
+            if state.held is not None:
                 state.flush()
             self.draw(state, geo, uniform_color=True)
 

@@ -543,10 +543,15 @@ class State:
 
     def draw_mesh(self, key, build) -> Optional[int]:
         """Draw a cached mesh (GLUT shapes, GLU quadrics) with the current state."""
-        if self.inside_begin_end():
-            return E_OP
-        if self.rec or self.raster.cache is not None or self.rec.problem is not None:
-            self.flush()        # (held draws stay held: Renderer.draw_mesh decides)
+        rec = self.rec
+        if rec.mode is not None:
+            return self.fail(E_OP)
+        if rec or self.raster.cache is not None or rec.problem is not None:
+            self.flush()
+        else:
+            held = self.held
+            if held is not None and held.key == key:    # only matrices and colour changed since
+                return held.add(self)
         if self.selection.mode != sl.RENDER:
             from .batch import pack_primitives
             self.selection.consume(self, *pack_primitives(build(), self.normal, self.tex), color=self.color)

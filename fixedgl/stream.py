@@ -19,6 +19,10 @@ mark). tests/test_stream.py compares these draws with Mesa's and with separate d
 ENABLED = False (or the option "batching" off: fixedgl.hint(batching=False)) draws every
 block by itself again, as before.
 """
+from itertools import chain
+import struct
+import weakref
+
 import numpy as np
 
 from . import batch
@@ -40,15 +44,24 @@ _BLOCKING = tuple(GL[n] for n in ("GL_LIGHTING", "GL_TEXTURE_1D", "GL_TEXTURE_2D
 
 
 def mergeable(state):
-    """Whether the batch recorded so far may go on across a change of the current matrix."""
-    if not ENABLED or not options.current["batching"] or state.matrix_mode == _TEXTURE or state.renderer is None:
+    """Whether the batch recorded so far may go on across a change of the current matrix;
+    kept while state.version (bumped by each enable, polygon mode and render mode change)
+    and the switches stay the same."""
+    if state.matrix_mode == _TEXTURE:
         return False
-    caps = state.caps
-    for c in _BLOCKING:
-        if caps[c]:
-            return False
+    sig = (state.version, ENABLED, options.current["batching"], state.renderer is None)
+    kept = _kept.get(state)
+    if kept is not None and kept[0] == sig:
+        return kept[1]
+    ok = ENABLED and options.current["batching"] and sig[3] is False and \
+        not any(state.caps[c] for c in _BLOCKING)
     pm = state.polygon_mode
-    return pm[0] == _FILL and pm[1] == _FILL and state.selection.mode == sl.RENDER
+    ok = bool(ok and pm[0] == _FILL and pm[1] == _FILL and state.selection.mode == sl.RENDER)
+    _kept[state] = (sig, ok)
+    return ok
+
+
+_kept = weakref.WeakKeyDictionary()     # State -> (what mergeable's answer depends on, it)
 
 
 def _mark(state):
@@ -86,6 +99,15 @@ def pop(state):
 # ---- drawing -------------------------------------------------------------------------------
 
 _BOTTOM = np.array([0, 0, 0, 1], np.float32)
+
+
+def float32_rows(rows, n):
+    """Tuples of n numbers as a (k, n) float32 array (a view of one row when all are the
+    same tuple). Raises struct.error or OverflowError for what struct cannot pack."""
+    k, first = len(rows), rows[0]
+    if all(r is first for r in rows):
+        return np.broadcast_to(np.array(first, np.float32), (k, n))
+    return np.frombuffer(struct.pack(f"{n * k}f", *chain.from_iterable(rows)), np.float32).reshape(k, n)
 
 
 def mvps(p, m):
@@ -132,8 +154,8 @@ def draw(renderer, state):
     for e, w in zip(marks, which.tolist()):
         firsts.setdefault(w, e)
     order = [firsts[w] for w in range(len(uniq))]
-    p = np.array([e[1] for e in order], np.float32).reshape(-1, 4, 4)
-    m = np.array([e[2] for e in order], np.float32).reshape(-1, 4, 4)
+    p = float32_rows([e[1] for e in order], 16).reshape(-1, 4, 4)
+    m = float32_rows([e[2] for e in order], 16).reshape(-1, 4, 4)
     per = which[np.searchsorted(starts, np.arange(n), side="right") - 1]
     mv = mvps(p, m)[per]                                        # (n, 4, 4), M[row, col]
     segments = batch.assemble(runs)
