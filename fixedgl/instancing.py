@@ -34,7 +34,6 @@ from .state import _as_floats
 _PROJECTION, _MODELVIEW = GL["GL_PROJECTION"], GL["GL_MODELVIEW"]
 _FILL, _FLAT = GL["GL_FILL"], GL["GL_FLAT"]
 _LAST_VERTEX = GL["GL_LAST_VERTEX_CONVENTION"]
-_POLYGON_STIPPLE = GL["GL_POLYGON_STIPPLE"]
 _BLOCKING = tuple(GL[n] for n in ("GL_TEXTURE_1D", "GL_TEXTURE_2D", "GL_FOG", "GL_LINE_SMOOTH",
                                   "GL_LINE_STIPPLE")) + \
     tuple(fragment.CLIP_PLANE0 + i for i in range(fragment.NPLANES))
@@ -42,9 +41,9 @@ _FLT_MAX = float(np.finfo(np.float32).max)
 
 # per-instance attributes: (name, floats), in the instance buffer's order
 _INSTANCE = (("a_mvp0", 4), ("a_mvp1", 4), ("a_mvp2", 4), ("a_mvp3", 4), ("i_color", 4),
-             ("i_nm0", 3), ("i_nm1", 3), ("i_nm2", 3), ("i_nscale", 1),
+             ("i_nm0", 4), ("i_nm1", 3), ("i_nm2", 3),           # i_nm0.w: the rescale factor
              ("i_mv0", 4), ("i_mv1", 4), ("i_mv2", 4), ("i_mv3", 4))
-STRIDE = sum(n for _, n in _INSTANCE)
+LIMIT = 1 << 16         # draws held at most (the instance buffer: 184 bytes each)
 
 
 class Held:
@@ -52,6 +51,7 @@ class Held:
     modelview tuples and the current colour as recorded."""
 
     __slots__ = ("key", "geo", "ps", "ms", "cs")
+    LIMIT = LIMIT
 
     def __init__(self, key, geo):
         self.key, self.geo = key, geo
@@ -151,7 +151,7 @@ def instance_data(h):
     m = m16.reshape(k, 4, 4)
     mvp = stream.mvps(p, m).transpose(0, 2, 1).reshape(k, 16)     # columns
     rows, scale = normal_matrices(m16.astype(np.float64))
-    data = np.hstack([mvp, _colors(h.cs), rows, scale[:, None], m.transpose(0, 2, 1).reshape(k, 16)])
+    data = np.hstack([mvp, _colors(h.cs), rows[:, :3], scale[:, None], rows[:, 3:], m.transpose(0, 2, 1).reshape(k, 16)])
     return np.ascontiguousarray(data, np.float32).tobytes()
 
 

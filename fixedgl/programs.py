@@ -185,12 +185,12 @@ def _vertex_mvp(vert):
     return vert.replace(_MVP_SUM, _MVP_SUM.replace("u_mvp[", "a_mvp").replace("]", ""))
 
 
-# uniform -> per-instance attribute (instancing.py): declarations, then uses
-_INSTANCED = (("uniform vec4 u_color;", "in vec4 i_color;"), ("uniform vec3 u_nm[3];", "in vec3 i_nm0, i_nm1, i_nm2;"),
-              ("uniform float u_nscale;", "in float i_nscale;"),
-              ("uniform vec4 u_mv[4];", "in vec4 i_mv0, i_mv1, i_mv2, i_mv3;"),
-              ("u_color", "i_color"), ("u_nscale", "i_nscale"),
-              *((f"u_nm[{k}]", f"i_nm{k}") for k in range(3)), *((f"u_mv[{k}]", f"i_mv{k}") for k in range(4)))
+# uniform -> per-instance attribute (instancing.py): declarations, then uses; the rescale
+# factor rides in the first normal-matrix row's w (16 attributes in all, GL 3.3's least)
+_INSTANCED = (("uniform vec4 u_color;", "in vec4 i_color;"), ("uniform vec3 u_nm[3];", "in vec4 i_nm0;\nin vec3 i_nm1, i_nm2;"),
+              ("uniform float u_nscale;", ""), ("uniform vec4 u_mv[4];", "in vec4 i_mv0, i_mv1, i_mv2, i_mv3;"),
+              ("u_color", "i_color"), ("u_nscale", "i_nm0.w"), ("u_nm[0]", "i_nm0.xyz"), ("u_nm[1]", "i_nm1"),
+              ("u_nm[2]", "i_nm2"), *((f"u_mv[{k}]", f"i_mv{k}") for k in range(4)))
 
 
 def _instanced(vert):

@@ -550,7 +550,7 @@ class State:
             self.flush()
         else:
             held = self.held
-            if held is not None and held.key == key:    # only matrices and colour changed since
+            if held is not None and held.key == key and len(held.ms) < held.LIMIT:   # only matrices and colour changed since
                 return held.add(self)
         if self.selection.mode != sl.RENDER:
             from .batch import pack_primitives

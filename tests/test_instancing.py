@@ -284,3 +284,19 @@ def test_option_from_hint_and_environment():
         options.current.update(saved)
     with pytest.raises(fixedgl.Error):
         options.hint(instancing="maybe")
+
+
+def test_held_draws_limited(monkeypatch):
+    """Past Held.LIMIT draws a group is drawn and a new one begins."""
+    def scene(gl):
+        _view(gl)
+        _lit(gl)
+        for k in range(10):
+            gl.glPushMatrix()
+            gl.glTranslatef(-4.5 + k, 0.0, 0.0)
+            gl.glColor3f(0.1 * k, 0.5, 0.5)
+            gl.glutSolidCube(0.8)
+            gl.glPopMatrix()
+    monkeypatch.setattr(instancing.Held, "LIMIT", 3)
+    assert _draws(scene) == 4
+    _same(_run(scene), _run(scene, instancing=False))
