@@ -149,10 +149,13 @@ def instance_data(h):
     p = stream.float32_rows(h.ps, 16).reshape(k, 4, 4)
     m16 = stream.float32_rows(h.ms, 16)
     m = m16.reshape(k, 4, 4)
-    mvp = stream.mvps(p, m).transpose(0, 2, 1).reshape(k, 16)     # columns
-    rows, scale = normal_matrices(m16.astype(np.float64))
-    data = np.hstack([mvp, _colors(h.cs), rows[:, :3], scale[:, None], rows[:, 3:], m.transpose(0, 2, 1).reshape(k, 16)])
-    return np.ascontiguousarray(data, np.float32).tobytes()
+    out = np.empty((k, 48), np.float32)
+    out[:, 0:16].reshape(k, 4, 4)[:] = stream.mvps(p, m).transpose(0, 2, 1)     # columns
+    out[:, 16:20] = _colors(h.cs)
+    rows, out[:, 23] = normal_matrices(m16.astype(np.float64))
+    out[:, 20:23], out[:, 24:30] = rows[:, :3], rows[:, 3:]
+    out[:, 30:46].reshape(k, 4, 4)[:] = m.transpose(0, 2, 1)
+    return out[:, :46].tobytes()
 
 
 def instance_content(buf, prog):

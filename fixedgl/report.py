@@ -108,12 +108,18 @@ def run_reference(kind, jobs, size):
     return r["result"], r["_renderer"]
 
 
-def run_ours(jobs, size, all_lights=False):
-    """fixedgl in this process: each job on a fresh state."""
+# speed-ups switched off one at a time (fixedgl.hint), for the scenes they serve
+OPTION_RUNS = (("instancing off", dict(instancing=False), ("humanoids", "teapots", "lights1", "lights8")),
+               ("batching off", dict(batching=False), ("humanoids", "teapots")))
+
+
+def run_ours(jobs, size, all_lights=False, **hints):
+    """fixedgl in this process: each job on a fresh state (hints: fixedgl.hint options)."""
     import fixedgl
-    from fixedgl import GL, GLU, GLUT, context, current, lighting
+    from fixedgl import GL, GLU, GLUT, context, current, lighting, options
     saved = lighting.ALL_LIGHTS
     lighting.ALL_LIGHTS = all_lights
+    old = options.hint(**hints)
     try:
         ctx = current.context() or context.create_headless(*size)
         gl = bench._namespace(GL, GLU, GLUT)
@@ -124,6 +130,7 @@ def run_ours(jobs, size, all_lights=False):
         return result, ctx.mgl.info.get("GL_RENDERER", "?"), fixedgl
     finally:
         lighting.ALL_LIGHTS = saved
+        options.hint(**old)
 
 
 # ---- the floor: raw moderngl ------------------------------------------------------------------
@@ -532,13 +539,16 @@ def main_report(a) -> int:
         ref.update(r)
     say("floor (raw moderngl)")
     floor = run_floor(list(scene_jobs.values()), size)
-    ours, alll = {}, {}
+    ours, alll, switched = {}, {}, {}
     for n in names:
         say(f"{n} on fixedgl")
         r, renderers["fixedgl"], _ = run_ours([scene_jobs[n]], size)
         ours.update(r)
         if bench.SCENES[n][2]:
             alll.update(run_ours([scene_jobs[n]], size, all_lights=True)[0])
+        for label, hints, served in OPTION_RUNS:
+            if n in served:
+                switched[(n, label)] = run_ours([scene_jobs[n]], size, **hints)[0][("scene", n)]
     say("scaling")
     vjobs = [("vertices", v, scale_frames(v)) for v in vert_sizes]
     cjobs = [("calls", c, scale_frames(4 * c)) for c in call_sizes]
@@ -575,6 +585,12 @@ def main_report(a) -> int:
                              frame_ms=alll[key][0] * 1e3, worst_level=w2, within_1_share=s2))
             if s2 is not None:
                 points["fixedgl, all-8-lights program"].append((alll[key][0] * 1e3, 100.0 * (1 - s2), n))
+        for label, _, _ in OPTION_RUNS:
+            if (n, label) in switched:
+                t2, img2 = switched[(n, label)]
+                w2, s2 = pixel_error(img2, img_ref)
+                rows.append(dict(section="scene", name=n, option=label, backend="fixedgl", x="",
+                                 frame_ms=t2 * 1e3, worst_level=w2, within_1_share=s2))
     scaling = {"vertices": {}, "calls": {}}
     for what, sizes in (("vertices", vert_sizes), ("calls", call_sizes)):
         for s in sizes:
@@ -627,7 +643,14 @@ def main_report(a) -> int:
         for i, s in enumerate(sizes):
             cells = [_ms(scaling[what][b][i][1] / 1e3) for b in ("fixedgl", "PyOpenGL", "floor")]
             md.append(f"| {'vertices' if what == 'vertices' else 'draw calls'} | {s:g} | " + " | ".join(cells) + " |")
-    md += ["", "![scaling](scaling.png)", "", "## Frames per second against jobs (fixedgl.render)", ""]
+    md += ["", "![scaling](scaling.png)", ""]
+    if switched:
+        md += ["## Speed-ups switched off (fixedgl.hint)", "", "| scene | option | fixedgl ms | default ms | gain |",
+               "|---|---|---:|---:|---:|"]
+        md += [f"| {n} | {label} | {_ms(t[0])} | {_ms(ours[('scene', n)][0])} | "
+               f"{_ratio(t[0], ours[('scene', n)][0])} |" for (n, label), t in switched.items()]
+        md += [""]
+    md += ["## Frames per second against jobs (fixedgl.render)", ""]
     if fps:
         md += ["| jobs | frames/s |", "|---:|---:|"] + [f"| {n} | {f:.1f} |" for n, f in fps.items()]
         md += ["", "Each job runs the program from the start and saves only its slice, so more jobs spread the "
