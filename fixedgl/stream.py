@@ -147,16 +147,10 @@ def draw(renderer, state):
     n = len(pos)
     if not n:
         return
-    starts = np.array([e[0] for e in marks], np.int64)
-    uniq = {}
-    which = np.array([uniq.setdefault((id(e[1]), id(e[2])), len(uniq)) for e in marks], np.int64)
-    firsts = {}
-    for e, w in zip(marks, which.tolist()):
-        firsts.setdefault(w, e)
-    order = [firsts[w] for w in range(len(uniq))]
-    p = float32_rows([e[1] for e in order], 16).reshape(-1, 4, 4)
-    m = float32_rows([e[2] for e in order], 16).reshape(-1, 4, 4)
-    per = which[np.searchsorted(starts, np.arange(n), side="right") - 1]
+    starts = np.fromiter((e[0] for e in marks), np.int64, len(marks))
+    p = float32_rows([e[1] for e in marks], 16).reshape(-1, 4, 4)     # one a mark
+    m = float32_rows([e[2] for e in marks], 16).reshape(-1, 4, 4)
+    per = np.searchsorted(starts, np.arange(n), side="right") - 1
     mv = mvps(p, m)[per]                                        # (n, 4, 4), M[row, col]
     segments = batch.assemble(runs)
     front, back = state.polygon_mode
