@@ -151,23 +151,25 @@ def draw(renderer, state):
     p = float32_rows([e[1] for e in marks], 16).reshape(-1, 4, 4)     # one a mark
     m = float32_rows([e[2] for e in marks], 16).reshape(-1, 4, 4)
     per = np.searchsorted(starts, np.arange(n), side="right") - 1
-    mv = mvps(p, m)[per]                                        # (n, 4, 4), M[row, col]
+    mk = mvps(p, m)                                             # (marks, 4, 4), M[row, col]
     segments = batch.assemble(runs)
     front, back = state.polygon_mode
     fragment.check_drawable(state, {cls for cls, _ in segments}, (front, back))
     renderer.apply(state)
     flat = state.shade_model == _FLAT
-    cols = np.ascontiguousarray(mv.transpose(0, 2, 1).reshape(n, 16))      # a_mvp0..3: the columns
-    data = np.ascontiguousarray(np.hstack([pos, attrs[:, 0:4], cols]), np.float32)
+    data = np.empty((n, 24), np.float32)
+    data[:, 0:4] = pos
+    data[:, 4:8] = attrs[:, 0:4]
+    data[:, 8:24] = mk.transpose(0, 2, 1).reshape(-1, 16)[per]     # a_mvp0..3: the columns
     ctx = renderer.ctx
-    vbo = ctx.buffer(data.tobytes())
+    vbo = ctx.buffer(data)
     clipped = None
     try:
         for cls, groups in segments:
             v13 = flat
             if not flat and any(g[0] == batch.QUADS for g in groups):
                 if clipped is None:
-                    clipped = outside(pos, mv)
+                    clipped = outside(pos, mk[per])
                 v13 = clipped_quads(clipped, groups)
             idx = batch.indices(groups, v13)
             if not len(idx):
