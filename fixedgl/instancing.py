@@ -144,18 +144,18 @@ def normal_matrices(ms):
 
 
 def instance_data(h):
-    """The instance buffer's bytes for a held group: _INSTANCE per draw."""
+    """The instance buffer's data for a held group, (k, 46) float32: _INSTANCE per draw."""
     k = len(h.ms)
     p = stream.float32_rows(h.ps, 16).reshape(k, 4, 4)
     m16 = stream.float32_rows(h.ms, 16)
     m = m16.reshape(k, 4, 4)
-    out = np.empty((k, 48), np.float32)
-    out[:, 0:16].reshape(k, 4, 4)[:] = stream.mvps(p, m).transpose(0, 2, 1)     # columns
+    out = np.empty((k, 46), np.float32)
+    out[:, 0:16] = stream.mvps(p, m).transpose(0, 2, 1).reshape(k, 16)      # columns
     out[:, 16:20] = _colors(h.cs)
     rows, out[:, 23] = normal_matrices(m16.astype(np.float64))
     out[:, 20:23], out[:, 24:30] = rows[:, :3], rows[:, 3:]
-    out[:, 30:46].reshape(k, 4, 4)[:] = m.transpose(0, 2, 1)
-    return out[:, :46].tobytes()
+    out[:, 30:46] = m.transpose(0, 2, 1).reshape(k, 16)
+    return out
 
 
 def instance_content(buf, prog):

@@ -341,12 +341,13 @@ class Renderer:
         instancing.draw(self, state)
 
     def instance_buffer(self, data):
-        """The instance buffer, holding data (the same buffer each time, new storage)."""
+        """The instance buffer, holding data (bytes or an array; the same buffer each
+        time, new storage)."""
         buf = self._instances
         if buf is None:
             buf = self._instances = self.ctx.buffer(data)
         else:
-            buf.orphan(len(data))
+            buf.orphan(memoryview(data).nbytes)
             buf.write(data)
         return buf
 
