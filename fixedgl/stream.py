@@ -117,6 +117,8 @@ def mvps(p, m):
         r = (p[:, :, 0:1] * m[:, 0:1, :] + p[:, :, 1:2] * m[:, 1:2, :]) + p[:, :, 2:3] * m[:, 2:3, :]
         affine = (p[:, 3] == _BOTTOM).all(1) & (m[:, 3] == _BOTTOM).all(1)
         full = r + p[:, :, 3:4] * m[:, 3:4, :]
+        if not affine.any():        # (a perspective projection: all of them)
+            return full
         part = r.copy()
         part[:, :3, 3] += p[:, :3, 3]
         part[:, 3] = _BOTTOM
