@@ -21,7 +21,6 @@ block by itself again, as before.
 """
 from itertools import chain
 import struct
-import weakref
 
 import numpy as np
 
@@ -50,18 +49,15 @@ def mergeable(state):
     if state.matrix_mode == _TEXTURE:
         return False
     sig = (state.version, ENABLED, options.current["batching"], state.renderer is None)
-    kept = _kept.get(state)
+    kept = state.merge_kept
     if kept is not None and kept[0] == sig:
         return kept[1]
     ok = ENABLED and options.current["batching"] and sig[3] is False and \
         not any(state.caps[c] for c in _BLOCKING)
     pm = state.polygon_mode
     ok = bool(ok and pm[0] == _FILL and pm[1] == _FILL and state.selection.mode == sl.RENDER)
-    _kept[state] = (sig, ok)
+    state.merge_kept = (sig, ok)
     return ok
-
-
-_kept = weakref.WeakKeyDictionary()     # State -> (what mergeable's answer depends on, it)
 
 
 def _mark(state):
