@@ -684,7 +684,8 @@ def main_report(a) -> int:
         for i, s in enumerate(sizes):
             cells = [_ms(scaling[what][b][i][1] / 1e3) for b in ("fixedgl", "PyOpenGL", "floor")]
             md.append(f"| {'vertices' if what == 'vertices' else 'draw calls'} | {s:g} | " + " | ".join(cells) + " |")
-    md += ["", "![scaling](scaling.png)", "", "## Frames per second against jobs (fixedgl.render)", ""]
+    md += ["", "![scaling](scaling.png)", ""]
+    md += ["## Frames per second against jobs (fixedgl.render)", ""]
     if fps:
         md += ["| jobs | frames/s |", "|---:|---:|"] + [f"| {n} | {f:.1f} |" for n, f in fps.items()]
         md += ["", "Each job runs the program from the start and saves only its slice, so more jobs spread the "

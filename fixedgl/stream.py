@@ -16,12 +16,17 @@ as fastmat.mul (Mesa's matmul4 / matmul34) does, vectorized (mvps); each block s
 primitive of its own for Mesa's quad split at clipping (runs do not merge across a
 mark). tests/test_stream.py compares these draws with Mesa's and with separate draws.
 
-ENABLED = False draws every block by itself again, as before.
+ENABLED = False (or the option "batching" off: fixedgl.hint(batching=False)) draws every
+block by itself again, as before.
 """
+from itertools import chain
+import struct
+
 import numpy as np
 
 from . import batch
 from . import fragment
+from . import options
 from . import select as sl
 from .enums import GL
 from .programs import POINT_MARGIN, make_key
@@ -38,15 +43,21 @@ _BLOCKING = tuple(GL[n] for n in ("GL_LIGHTING", "GL_TEXTURE_1D", "GL_TEXTURE_2D
 
 
 def mergeable(state):
-    """Whether the batch recorded so far may go on across a change of the current matrix."""
-    if not ENABLED or state.matrix_mode == _TEXTURE or state.renderer is None:
+    """Whether the batch recorded so far may go on across a change of the current matrix;
+    kept while state.version (bumped by each enable, polygon mode and render mode change)
+    and the switches stay the same."""
+    if state.matrix_mode == _TEXTURE:
         return False
-    caps = state.caps
-    for c in _BLOCKING:
-        if caps[c]:
-            return False
+    sig = (state.version, ENABLED, options.current["batching"], state.renderer is None)
+    kept = state.merge_kept
+    if kept is not None and kept[0] == sig:
+        return kept[1]
+    ok = ENABLED and options.current["batching"] and sig[3] is False and \
+        not any(state.caps[c] for c in _BLOCKING)
     pm = state.polygon_mode
-    return pm[0] == _FILL and pm[1] == _FILL and state.selection.mode == sl.RENDER
+    ok = bool(ok and pm[0] == _FILL and pm[1] == _FILL and state.selection.mode == sl.RENDER)
+    state.merge_kept = (sig, ok)
+    return ok
 
 
 def _mark(state):
@@ -86,6 +97,15 @@ def pop(state):
 _BOTTOM = np.array([0, 0, 0, 1], np.float32)
 
 
+def float32_rows(rows, n):
+    """Tuples of n numbers as a (k, n) float32 array (a view of one row when all are the
+    same tuple). Raises struct.error or OverflowError for what struct cannot pack."""
+    k, first = len(rows), rows[0]
+    if all(r is first for r in rows):
+        return np.broadcast_to(np.array(first, np.float32), (k, n))
+    return np.frombuffer(struct.pack(f"{n * k}f", *chain.from_iterable(rows)), np.float32).reshape(k, n)
+
+
 def mvps(p, m):
     """Products p @ m of (k, 4, 4) float32 stacks, each as matrices.mul (and so
     fastmat.mul) computes it: Mesa's matmul4, or matmul34 where both are affine."""
@@ -93,6 +113,8 @@ def mvps(p, m):
         r = (p[:, :, 0:1] * m[:, 0:1, :] + p[:, :, 1:2] * m[:, 1:2, :]) + p[:, :, 2:3] * m[:, 2:3, :]
         affine = (p[:, 3] == _BOTTOM).all(1) & (m[:, 3] == _BOTTOM).all(1)
         full = r + p[:, :, 3:4] * m[:, 3:4, :]
+        if not affine.any():        # (a perspective projection: all of them)
+            return full
         part = r.copy()
         part[:, :3, 3] += p[:, :3, 3]
         part[:, 3] = _BOTTOM
@@ -123,33 +145,29 @@ def draw(renderer, state):
     n = len(pos)
     if not n:
         return
-    starts = np.array([e[0] for e in marks], np.int64)
-    uniq = {}
-    which = np.array([uniq.setdefault((id(e[1]), id(e[2])), len(uniq)) for e in marks], np.int64)
-    firsts = {}
-    for e, w in zip(marks, which.tolist()):
-        firsts.setdefault(w, e)
-    order = [firsts[w] for w in range(len(uniq))]
-    p = np.array([e[1] for e in order], np.float32).reshape(-1, 4, 4)
-    m = np.array([e[2] for e in order], np.float32).reshape(-1, 4, 4)
-    per = which[np.searchsorted(starts, np.arange(n), side="right") - 1]
-    mv = mvps(p, m)[per]                                        # (n, 4, 4), M[row, col]
+    starts = np.fromiter((e[0] for e in marks), np.int64, len(marks))
+    p = float32_rows([e[1] for e in marks], 16).reshape(-1, 4, 4)     # one a mark
+    m = float32_rows([e[2] for e in marks], 16).reshape(-1, 4, 4)
+    per = np.searchsorted(starts, np.arange(n), side="right") - 1
+    mk = mvps(p, m)                                             # (marks, 4, 4), M[row, col]
     segments = batch.assemble(runs)
     front, back = state.polygon_mode
     fragment.check_drawable(state, {cls for cls, _ in segments}, (front, back))
     renderer.apply(state)
     flat = state.shade_model == _FLAT
-    cols = np.ascontiguousarray(mv.transpose(0, 2, 1).reshape(n, 16))      # a_mvp0..3: the columns
-    data = np.ascontiguousarray(np.hstack([pos, attrs[:, 0:4], cols]), np.float32)
+    data = np.empty((n, 24), np.float32)
+    data[:, 0:4] = pos
+    data[:, 4:8] = attrs[:, 0:4]
+    data[:, 8:24] = mk.transpose(0, 2, 1).reshape(-1, 16)[per]     # a_mvp0..3: the columns
     ctx = renderer.ctx
-    vbo = ctx.buffer(data.tobytes())
+    vbo = ctx.buffer(data)
     clipped = None
     try:
         for cls, groups in segments:
             v13 = flat
             if not flat and any(g[0] == batch.QUADS for g in groups):
                 if clipped is None:
-                    clipped = outside(pos, mv)
+                    clipped = outside(pos, mk[per])
                 v13 = clipped_quads(clipped, groups)
             idx = batch.indices(groups, v13)
             if not len(idx):
