@@ -15,7 +15,6 @@ from . import errors as _errors
 from . import lists as _lists
 from . import arrays as _arrays
 from . import fragment as _fragment
-from . import evaluators as _ev
 from . import select as _select
 from . import rasterpos as _rasterpos
 from . import pixels as _pixels
@@ -2241,9 +2240,7 @@ def _map1(fn, target, u1, u2, args):
     else:                           # the C form: (target, u1, u2, stride, order, points)
         stride, order, pts = args
         pts = None if pts is None else np.asarray(pts, np.float32)
-    if not _inside():
-        e = _s.evaluators.set_map(False, target, (u1, u2), int(stride), int(order), None, 0, 0, pts)
-        e and _s.fail(e)
+    _inside() or _s.eval_map(False, target, (u1, u2), int(stride), int(order), None, 0, 0, pts)
     _check(_s.error, fn)
 
 
@@ -2256,10 +2253,8 @@ def _map2(fn, target, u1, u2, args):
     else:                           # (target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points)
         ustride, uorder, v1, v2, vstride, vorder, pts = args
         pts = None if pts is None else np.asarray(pts, np.float32)
-    if not _inside():
-        e = _s.evaluators.set_map(True, target, (u1, u2), int(ustride), int(uorder), (v1, v2),
-                                  int(vstride), int(vorder), pts)
-        e and _s.fail(e)
+    _inside() or _s.eval_map(True, target, (u1, u2), int(ustride), int(uorder), (v1, v2),
+                             int(vstride), int(vorder), pts)
     _check(_s.error, fn)
 
 
@@ -2284,63 +2279,59 @@ def glMap2d(target, u1, u2, *args):
 
 
 def glEvalCoord1f(u):
-    _ev.eval_coord1(_s, u)
+    _s.eval_coord1(u)
 
 
 def glEvalCoord1fv(u):
-    _ev.eval_coord1(_s, u[0])
+    _s.eval_coord1(u[0])
 
 
 def glEvalCoord2f(u, v):
-    _ev.eval_coord2(_s, u, v)
+    _s.eval_coord2(u, v)
 
 
 def glEvalCoord2fv(u):
-    _ev.eval_coord2(_s, u[0], u[1])
+    _s.eval_coord2(u[0], u[1])
 
 
 glEvalCoord1d, glEvalCoord1dv, glEvalCoord2d, glEvalCoord2dv = glEvalCoord1f, glEvalCoord1fv, glEvalCoord2f, glEvalCoord2fv
 
 
 def glEvalPoint1(i):
-    _ev.eval_point1(_s, int(i))
+    _s.eval_point1(int(i))
 
 
 def glEvalPoint2(i, j):
-    _ev.eval_point2(_s, int(i), int(j))
+    _s.eval_point2(int(i), int(j))
 
 
 def glMapGrid1f(un, u1, u2):
-    _inside() or (_s.evaluators.set_grid1(un, u1, u2) and _s.fail(GL_INVALID_VALUE))
+    _inside() or _s.map_grid1(un, u1, u2)
     _check(_s.error, glMapGrid1f)
 
 
 def glMapGrid1d(un, u1, u2):
-    _inside() or (_s.evaluators.set_grid1(un, u1, u2) and _s.fail(GL_INVALID_VALUE))
+    _inside() or _s.map_grid1(un, u1, u2)
     _check(_s.error, glMapGrid1d)
 
 
 def glMapGrid2f(un, u1, u2, vn, v1, v2):
-    _inside() or (_s.evaluators.set_grid2(un, u1, u2, vn, v1, v2) and _s.fail(GL_INVALID_VALUE))
+    _inside() or _s.map_grid2(un, u1, u2, vn, v1, v2)
     _check(_s.error, glMapGrid2f)
 
 
 def glMapGrid2d(un, u1, u2, vn, v1, v2):
-    _inside() or (_s.evaluators.set_grid2(un, u1, u2, vn, v1, v2) and _s.fail(GL_INVALID_VALUE))
+    _inside() or _s.map_grid2(un, u1, u2, vn, v1, v2)
     _check(_s.error, glMapGrid2d)
 
 
 def glEvalMesh1(mode, i1, i2):
-    if not _inside():
-        e = _ev.eval_mesh1(_s, mode, int(i1), int(i2))
-        e and _s.fail(e)
+    _inside() or _s.eval_mesh1(mode, int(i1), int(i2))
     _check(_s.error, glEvalMesh1)
 
 
 def glEvalMesh2(mode, i1, i2, j1, j2):
-    if not _inside():
-        e = _ev.eval_mesh2(_s, mode, int(i1), int(i2), int(j1), int(j2))
-        e and _s.fail(e)
+    _inside() or _s.eval_mesh2(mode, int(i1), int(i2), int(j1), int(j2))
     _check(_s.error, glEvalMesh2)
 
 

@@ -1,0 +1,174 @@
+"""Evaluators in display lists, against Mesa: glMap1/glMap2 are compiled with a copy of
+their control points, glMapGrid / glEvalCoord / glEvalPoint / glEvalMesh are commands
+evaluated at replay with the maps, grids and enables current then (Mesa's dlist.c)."""
+import numpy as np
+import pytest
+
+from tests.harness import compare
+from tests.test_evaluators import BEZCURVE, BEZMESH, lights, net, ortho
+
+
+def _map_coeff(gl, target, n):
+    v = np.zeros(n, np.float32)
+    gl.glGetMapfv(target, gl.GL_COEFF, v)
+    gl.glGetMapfv(target, gl.GL_DOMAIN, v[n - 4:])
+    gl.log.append(("coeff", v.astype(np.float64)))
+
+
+def surface_list_scene(gl, mode="GL_COMPILE", enable_inside=True, change=False, points=False):
+    gl.glClearColor(0.1, 0.1, 0.15, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    ortho(gl)
+    lights(gl)
+    gl.glEnable(gl.GL_AUTO_NORMAL)
+    gl.glRotatef(85.0, 1.0, 1.0, 1.0)
+    pts = np.array(BEZMESH, np.float32)
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, getattr(gl, mode))
+    gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, pts)
+    if enable_inside:
+        gl.glEnable(gl.GL_MAP2_VERTEX_3)
+    gl.glMapGrid2f(12, 0.0, 1.0, 10, 0.0, 1.0)
+    if points:
+        gl.glBegin(gl.GL_POINTS)
+        for i in range(13):
+            gl.glEvalPoint2(i, i % 11)
+            gl.glEvalCoord2f(i / 12.0, 0.5)
+        gl.glEnd()
+    else:
+        gl.glEvalMesh2(gl.GL_FILL, 0, 12, 0, 10)
+    gl.glEndList()
+    pts[0, 0, 2] = -3.0         # the list keeps its copy
+    if change:
+        # the list's own glMap replaces this one; the grid and the enables are the list's
+        gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, net(3, 3, seed=4))
+        gl.glDisable(gl.GL_AUTO_NORMAL)
+        # Mesa's current normal is stale vbo memory here (see test_evaluators' xfail)
+        gl.glNormal3f(0.3, 0.4, 0.8)
+    if not enable_inside:
+        gl.glEnable(gl.GL_MAP2_VERTEX_3)
+    gl.glPointSize(3.0)
+    gl.glCallList(lst)
+    gl.glTranslatef(0.3, 0.2, -0.5)
+    gl.glCallList(lst)
+    gl.glGetFloatv(gl.GL_MAP2_GRID_DOMAIN)
+    gl.glGetIntegerv(gl.GL_MAP2_GRID_SEGMENTS)
+    _map_coeff(gl, gl.GL_MAP2_VERTEX_3, 52)
+
+
+@pytest.mark.parametrize("mode", ["GL_COMPILE", "GL_COMPILE_AND_EXECUTE"])
+@pytest.mark.parametrize("enable_inside", [True, False])
+def test_surface_in_list(reference, mode, enable_inside):
+    compare(reference, surface_list_scene, mode=mode, enable_inside=enable_inside)
+
+
+@pytest.mark.parametrize("mode", ["GL_COMPILE", "GL_COMPILE_AND_EXECUTE"])
+def test_surface_in_list_state_changed(reference, mode):
+    compare(reference, surface_list_scene, mode=mode, change=True)
+
+
+def test_eval_points_in_list(reference):
+    compare(reference, surface_list_scene, points=True)
+
+
+def mesh_only_list_scene(gl, mode="GL_COMPILE"):
+    """A list with only glEvalMesh2: the maps, grid and enables are those current at
+    each replay."""
+    gl.glClearColor(0.0, 0.0, 0.0, 0.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    ortho(gl)
+    lights(gl)
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, getattr(gl, mode))
+    gl.glEvalMesh2(gl.GL_FILL, 0, 8, 0, 8)
+    gl.glEndList()
+    gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, BEZMESH)
+    gl.glEnable(gl.GL_MAP2_VERTEX_3)
+    gl.glEnable(gl.GL_AUTO_NORMAL)
+    gl.glMapGrid2f(8, 0.0, 1.0, 8, 0.0, 1.0)
+    gl.glPushMatrix()
+    gl.glTranslatef(-1.5, 0.0, 0.0)
+    gl.glRotatef(85.0, 1.0, 1.0, 1.0)
+    gl.glScalef(0.6, 0.6, 0.6)
+    gl.glCallList(lst)
+    gl.glPopMatrix()
+    gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, net(4, 3, seed=2))
+    gl.glMapGrid2f(8, 0.0, 1.0, 8, 0.0, 0.5)
+    gl.glTranslatef(1.5, 0.0, 0.0)
+    gl.glRotatef(-50.0, 1.0, 0.0, 0.0)
+    gl.glCallList(lst)
+    gl.glDisable(gl.GL_MAP2_VERTEX_3)
+    gl.glTranslatef(0.0, 2.0, 0.0)
+    gl.glCallList(lst)              # no vertex map on: nothing
+
+
+@pytest.mark.parametrize("mode", ["GL_COMPILE", "GL_COMPILE_AND_EXECUTE"])
+def test_mesh_only_list(reference, mode):
+    compare(reference, mesh_only_list_scene, mode=mode)
+
+
+def curve_list_scene(gl, mode="GL_COMPILE"):
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    ortho(gl, 5.0)
+    gl.glColor3f(1.0, 1.0, 0.0)
+    lst = gl.glGenLists(2)
+    gl.glNewList(lst, getattr(gl, mode))
+    gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, BEZCURVE)
+    gl.glEnable(gl.GL_MAP1_VERTEX_3)
+    gl.glBegin(gl.GL_LINE_STRIP)
+    for i in range(31):
+        gl.glEvalCoord1f(i / 30.0)
+    gl.glEnd()
+    gl.glEndList()
+    gl.glNewList(lst + 1, getattr(gl, mode))
+    gl.glMapGrid1f(20, 0.0, 1.0)
+    gl.glEvalMesh1(gl.GL_LINE, 0, 20)
+    gl.glEvalMesh1(gl.GL_POINT, 0, 20)
+    gl.glEndList()
+    gl.glDisable(gl.GL_MAP1_VERTEX_3)
+    gl.glCallList(lst)
+    gl.glColor3f(0.0, 1.0, 1.0)
+    gl.glPointSize(4.0)
+    gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, [[-4.0, 2.0, 0.0], [0.0, -4.0, 0.0], [4.0, 3.0, 0.0]])
+    gl.glCallList(lst + 1)
+    gl.glGetFloatv(gl.GL_MAP1_GRID_DOMAIN)
+    gl.glGetIntegerv(gl.GL_MAP1_GRID_SEGMENTS)
+
+
+def test_curve_in_list(reference):
+    compare(reference, curve_list_scene)
+
+
+@pytest.mark.xfail(reason="Mesa's replay of a glEvalMesh1 list compiled with GL_COMPILE_AND_EXECUTE "
+                          "draws a zigzag between points of the map current at compile time and of "
+                          "the one current at replay; fixedgl evaluates the replay's map only",
+                   strict=True)
+def test_curve_in_list_compile_and_execute(reference):
+    compare(reference, curve_list_scene, mode="GL_COMPILE_AND_EXECUTE")
+
+
+def get_map_scene(gl, mode="GL_COMPILE"):
+    """glGetMap after a list compiles a map: GL_COMPILE leaves the map alone until the
+    list runs; errors in the list come when it runs (or at once with COMPILE_AND_EXECUTE)."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, [[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]])
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, getattr(gl, mode))
+    gl.glMap1f(gl.GL_MAP1_VERTEX_3, -1.0, 2.0, [[7.0, 8.0, 9.0], [1.5, 2.5, 3.5]])
+    gl.glMapGrid1f(0, 0.0, 1.0)                 # GL_INVALID_VALUE
+    gl.glEvalMesh1(gl.GL_FILL, 0, 4)            # GL_INVALID_ENUM
+    gl.glEndList()
+    gl.log.append(("compile error", gl.glGetError()))
+    _map_coeff(gl, gl.GL_MAP1_VERTEX_3, 10)
+    gl.glGetFloatv(gl.GL_MAP1_GRID_SEGMENTS)
+    gl.glCallList(lst)
+    gl.log.append(("replay error", gl.glGetError()))
+    gl.log.append(("replay error 2", gl.glGetError()))
+    _map_coeff(gl, gl.GL_MAP1_VERTEX_3, 10)
+
+
+@pytest.mark.parametrize("mode", ["GL_COMPILE", "GL_COMPILE_AND_EXECUTE"])
+def test_get_map_after_list(reference, mode):
+    compare(reference, get_map_scene, mode=mode)
