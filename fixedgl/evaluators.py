@@ -23,6 +23,14 @@ Facts from Mesa (main/eval.c, main/draw.c, vbo/vbo_exec_eval.c):
 - GL_AUTO_NORMAL: the normal is cross(du, dv), normalized by 1/sqrtf of its squared
   length (left alone when that is 0); for vertex-4 maps du, dv are first made
   du * w - dw * p. It replaces a GL_MAP2_NORMAL result.
+
+glEvalMesh and the glEvalCoord fans GLU NURBS emits are drawn as cached meshes
+(State.draw_mesh, GPU buffers kept in the renderer's LRU) keyed on the exact map
+data, the grid, the enables, the mesh arguments and the current attributes the
+evaluation does not replace: unchanged ones are evaluated once. Not cached (evaluated
+into the batch): colour maps, vertex-4 and 3/4-component texture maps (draw_mesh
+takes a uniform colour, 3D positions and 2D texture coordinates), and display-list
+compiles.
 """
 import numpy as np
 
@@ -59,6 +67,8 @@ class Map:
         self.u1, self.u2 = f32(u[0]), f32(u[1])
         self.v1, self.v2 = f32(v[0]), f32(v[1])
         self.du, self.dv = f32(du), f32(dv)      # Mesa's initial maps leave them 0
+        # the exact map data, for the keys of cached meshes (equal maps, equal keys)
+        self.key = (kind, points.shape, self.u1, self.u2, self.v1, self.v2, points.tobytes())
 
 
 def _initial(kind):
@@ -447,6 +457,44 @@ def eval_point2(state, i, j):
     eval_coord2(state, f32(i) * du + u1, f32(j) * dv + v1)
 
 
+CACHE = True          # draw unchanged evaluated meshes from GPU buffers
+
+
+def cache_key(state, caps, two):
+    """The maps' and current attributes' part of a cached mesh's key, or None when the
+    evaluation is to go to the batch (see the module's docstring)."""
+    if not CACHE or getattr(state, "real", None) is not None:    # a list's Compiler
+        return None
+    act = state.evaluators.active(caps, two)
+    vertex, tex = act.get("vertex"), act.get("tex")
+    if vertex is None or vertex.kind[-1] == "4" or "color" in act or (tex is not None and tex.kind[-1] in "34"):
+        return None
+    auto = two and bool(caps[AUTO_NORMAL])
+    return (tuple((attr, m.key) for attr, m in act.items()), auto,
+            None if auto or "normal" in act else tuple(state.normal), None if tex else tuple(state.tex))
+
+
+def mesh_prims(values, pieces):
+    """draw_mesh's primitives for evaluated values and [(mode, index array)]."""
+    pos, nrm, tex = values["vertex"], values.get("normal"), values.get("tex")
+    if tex is not None and tex.shape[1] == 1:
+        tex = np.concatenate([tex, np.zeros_like(tex)], 1)
+    return [(mode, pos[i], None if nrm is None else nrm[i], None if tex is None else tex[i])
+            for mode, i in pieces]
+
+
+def draw(state, key, evaluate, pieces):
+    """Draw pieces [(mode, index array)] of the values evaluate() gives: as a cached mesh
+    when key is not None, else into the batch as glBegin / glEvalCoord... / glEnd."""
+    if key is not None:
+        if pieces:
+            state.draw_mesh(key, lambda: mesh_prims(evaluate(), pieces))
+        return
+    values = evaluate()
+    for mode, index in pieces:
+        _run(state, mode, values, index)
+
+
 def _run(state, mode, values, index):
     state.begin(mode)
     emit(state, values, index)
@@ -463,8 +511,10 @@ def eval_mesh1(state, mode, i1, i2):
         return None
     _, u1, _, du = ev.grid1
     us = grid_steps(u1, du, i1, i2)
-    vals = ev.eval1(state.caps, us)
-    _run(state, prim, vals, None)
+    key = cache_key(state, state.caps, False)
+    if key is not None:
+        key = ("evalmesh1", key, u1, du, prim, i1, i2)
+    draw(state, key, lambda: ev.eval1(state.caps, us), [(prim, np.arange(len(us)))])
 
 
 def eval_mesh2(state, mode, i1, i2, j1, j2):
@@ -478,15 +528,14 @@ def eval_mesh2(state, mode, i1, i2, j1, j2):
     vs = grid_steps(v1, dv, j1, j2)
     nu, nv = len(us), len(vs)
     # every grid point once, row (v) major: point (i, j) is j * nu + i
-    vals = ev.eval2(state.caps, np.tile(us, nv), np.repeat(vs, nu))
     grid = np.arange(nu * nv).reshape(nv, nu)
     if mode == POINT:
-        _run(state, POINTS, vals, grid.reshape(-1))
+        pieces = [(POINTS, grid.reshape(-1))]
     elif mode == LINE:
-        for j in range(nv):
-            _run(state, LINE_STRIP, vals, grid[j])
-        for i in range(nu):
-            _run(state, LINE_STRIP, vals, grid[:, i])
+        pieces = [(LINE_STRIP, grid[j]) for j in range(nv)] + [(LINE_STRIP, grid[:, i]) for i in range(nu)]
     else:
-        for j in range(nv - 1):
-            _run(state, TRIANGLE_STRIP, vals, np.stack([grid[j], grid[j + 1]], 1).reshape(-1))
+        pieces = [(TRIANGLE_STRIP, np.stack([grid[j], grid[j + 1]], 1).reshape(-1)) for j in range(nv - 1)]
+    key = cache_key(state, state.caps, True)
+    if key is not None:
+        key = ("evalmesh2", key, u1, du, v1, dv, mode, i1, i2, j1, j2)
+    draw(state, key, lambda: ev.eval2(state.caps, np.tile(us, nv), np.repeat(vs, nu)), pieces)

@@ -447,14 +447,24 @@ class _Out:
         if not prims:
             return
         uv = np.array([p for _, pts in prims for p in pts], F).reshape(-1, 2)
-        vals = s.evaluators.eval2(self.view.caps, uv[:, 0].copy(), uv[:, 1].copy())
-        start = 0
-        for mode, pts in prims:
-            self.fail(s.begin(mode))
-            if vals is not None:
-                _ev.emit(s, vals, np.arange(start, start + len(pts)))
-            start += len(pts)
-            self.fail(s.end())
+
+        def evaluate():
+            return s.evaluators.eval2(self.view.caps, uv[:, 0].copy(), uv[:, 1].copy())
+        key = _ev.cache_key(s, self.view.caps, True)
+        if key is None:             # into the batch (no vertex map on: empty primitives)
+            vals = evaluate()
+            start = 0
+            for mode, pts in prims:
+                self.fail(s.begin(mode))
+                if vals is not None:
+                    _ev.emit(s, vals, np.arange(start, start + len(pts)))
+                start += len(pts)
+                self.fail(s.end())
+            return
+        counts = [len(pts) for _, pts in prims]
+        ends = np.cumsum(counts)
+        pieces = [(mode, np.arange(e - c, e)) for (mode, _), c, e in zip(prims, counts, ends)]
+        _ev.draw(s, ("evalprims", key, uv.tobytes(), tuple(m for m, _ in prims), tuple(counts)), evaluate, pieces)
 
     def grid2(self, nu, u0, u1, nv, v0, v1, mode):
         self.fail(self.s.evaluators.set_grid2(nu, u0, u1, nv, v0, v1))

@@ -1,10 +1,12 @@
 """Evaluators in display lists, against Mesa: glMap1/glMap2 are compiled with a copy of
 their control points, glMapGrid / glEvalCoord / glEvalPoint / glEvalMesh are commands
-evaluated at replay with the maps, grids and enables current then (Mesa's dlist.c)."""
+evaluated at replay with the maps, grids and enables current then (Mesa's dlist.c).
+And evaluated meshes drawn from the cache: the same pixels and current attributes when
+the maps, grid, enables or current attributes change between draws."""
 import numpy as np
 import pytest
 
-from tests.harness import compare
+from tests.harness import compare, run_fixedgl
 from tests.test_evaluators import BEZCURVE, BEZMESH, lights, net, ortho
 
 
@@ -172,3 +174,112 @@ def get_map_scene(gl, mode="GL_COMPILE"):
 @pytest.mark.parametrize("mode", ["GL_COMPILE", "GL_COMPILE_AND_EXECUTE"])
 def test_get_map_after_list(reference, mode):
     compare(reference, get_map_scene, mode=mode)
+
+
+# ---- cached evaluated meshes -----------------------------------------------------------
+
+def cached_scene(gl, auto=True):
+    """The same mesh drawn again and again, with a map, the grid, an enable or the
+    current normal / texture coordinate changed in between; current values queried.
+    auto=False: without GL_AUTO_NORMAL from the start (after a GL_AUTO_NORMAL mesh,
+    Mesa's current normal is stale vbo memory, see test_evaluators' xfail)."""
+    gl.glClearColor(0.0, 0.0, 0.0, 0.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    ortho(gl, 6.0)
+    lights(gl)
+    texels = bytes(255 if (i // 2 + j // 2) % 2 else 60 for i in range(8) for j in range(8) for _ in range(3))
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 8, 8, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, texels)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, BEZMESH)
+    gl.glEnable(gl.GL_MAP2_VERTEX_3)
+    if auto:
+        gl.glEnable(gl.GL_AUTO_NORMAL)
+    gl.glMapGrid2f(8, 0.0, 1.0, 8, 0.0, 1.0)
+    gl.glColor3f(0.9, 0.8, 0.3)
+    gl.glNormal3f(0.0, 0.6, 0.8)
+    gl.glTexCoord2f(0.3, 0.6)
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 8, 0, 8)
+    gl.glEndList()
+
+    def at(x, y):
+        gl.glLoadIdentity()
+        gl.glTranslatef(x, y, 0.0)
+        gl.glRotatef(85.0, 1.0, 1.0, 1.0)
+        gl.glScalef(0.55, 0.55, 0.55)
+
+    def queries():
+        gl.glGetFloatv(gl.GL_CURRENT_COLOR)
+        if not auto:
+            gl.glGetFloatv(gl.GL_CURRENT_NORMAL)
+        gl.glGetFloatv(gl.GL_CURRENT_TEXTURE_COORDS)
+
+    at(-4.0, 4.0)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 8, 0, 8)
+    at(0.0, 4.0)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 8, 0, 8)          # the same mesh again
+    queries()
+    at(4.0, 4.0)
+    gl.glCallList(lst)
+    gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, net(4, 4, seed=3))
+    at(-4.0, 0.0)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 8, 0, 8)          # a new map
+    gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, BEZMESH)
+    gl.glMapGrid2f(8, 0.0, 1.0, 8, 0.0, 0.5)
+    at(0.0, 0.0)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 8, 0, 8)          # the old map, a new grid
+    gl.glMapGrid2f(8, 0.0, 1.0, 8, 0.0, 1.0)
+    gl.glMap2f(gl.GL_MAP2_TEXTURE_COORD_2, 0, 1, 0, 1, [[[0.0, 0.0], [0.0, 1.0]], [[1.0, 0.0], [1.0, 1.0]]])
+    gl.glEnable(gl.GL_MAP2_TEXTURE_COORD_2)
+    at(4.0, 0.0)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 8, 0, 8)          # a texture map on
+    queries()
+    gl.glDisable(gl.GL_MAP2_TEXTURE_COORD_2)
+    gl.glTexCoord2f(0.3, 0.6)       # Mesa draws with stale vbo memory otherwise
+    at(-4.0, -4.0)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 8, 0, 8)          # the current texcoord
+    if not auto:
+        gl.glNormal3f(0.8, 0.0, 0.6)
+    gl.glTexCoord2f(0.9, 0.1)
+    at(0.0, -4.0)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 8, 0, 8)          # other current ones
+    queries()
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    at(4.0, -4.0)
+    gl.glEvalMesh2(gl.GL_FILL, 2, 6, 0, 8)          # other mesh arguments
+    gl.glEvalMesh2(gl.GL_LINE, 2, 6, 0, 8)
+    queries()
+
+
+@pytest.mark.parametrize("auto", [True, False])
+def test_cached_meshes(reference, auto):
+    compare(reference, cached_scene, auto=auto)
+
+
+def test_cached_meshes_evaluated_once(monkeypatch):
+    """A frame drawn again evaluates nothing: its meshes are all in the renderer's cache."""
+    from fixedgl import evaluators as ev
+    calls = []
+    eval2 = ev.Evaluators.eval2
+
+    def counting(self, *args):
+        calls.append(1)
+        return eval2(self, *args)
+    monkeypatch.setattr(ev.Evaluators, "eval2", counting)
+    counts = []
+
+    def twice(gl):
+        from tests import harness
+        meshes = harness._ctx.state.renderer.meshes     # other tests' meshes out
+        while meshes:
+            meshes.popitem()[1].release()
+        for _ in range(2):
+            cached_scene(gl)
+            counts.append(len(calls))
+    run_fixedgl(twice)
+    assert counts[0] > 0 and counts[1] == counts[0]
