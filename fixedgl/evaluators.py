@@ -476,22 +476,26 @@ def cache_key(state, caps, two):
 
 def mesh_prims(values, pieces):
     """draw_mesh's primitives for evaluated values and [(mode, index array)]."""
-    pos, nrm, tex = values["vertex"], values.get("normal"), values.get("tex")
-    if tex is not None and tex.shape[1] == 1:
-        tex = np.concatenate([tex, np.zeros_like(tex)], 1)
-    return [(mode, pos[i], None if nrm is None else nrm[i], None if tex is None else tex[i])
-            for mode, i in pieces]
+    if not pieces:
+        return []
+    index = np.concatenate([i for _, i in pieces])      # one gather, then views
+    ends = np.cumsum([len(i) for _, i in pieces]).tolist()
+    pos, nrm, tex = values["vertex"][index], values.get("normal"), values.get("tex")
+    nrm = None if nrm is None else nrm[index]
+    if tex is not None:
+        tex = tex[index] if tex.shape[1] == 2 else np.concatenate([tex[index], np.zeros((len(index), 1), f32)], 1)
+    return [(mode, pos[e - len(i):e], None if nrm is None else nrm[e - len(i):e],
+             None if tex is None else tex[e - len(i):e]) for (mode, i), e in zip(pieces, ends)]
 
 
 def draw(state, key, evaluate, pieces):
-    """Draw pieces [(mode, index array)] of the values evaluate() gives: as a cached mesh
-    when key is not None, else into the batch as glBegin / glEvalCoord... / glEnd."""
+    """Draw pieces() [(mode, index array)] of the values evaluate() gives: as a cached
+    mesh when key is not None, else into the batch as glBegin / glEvalCoord... / glEnd."""
     if key is not None:
-        if pieces:
-            state.draw_mesh(key, lambda: mesh_prims(evaluate(), pieces))
+        state.draw_mesh(key, lambda: mesh_prims(evaluate(), pieces()))
         return
     values = evaluate()
-    for mode, index in pieces:
+    for mode, index in pieces():
         _run(state, mode, values, index)
 
 
@@ -514,7 +518,7 @@ def eval_mesh1(state, mode, i1, i2):
     key = cache_key(state, state.caps, False)
     if key is not None:
         key = ("evalmesh1", key, u1, du, prim, i1, i2)
-    draw(state, key, lambda: ev.eval1(state.caps, us), [(prim, np.arange(len(us)))])
+    draw(state, key, lambda: ev.eval1(state.caps, us), lambda: [(prim, np.arange(len(us)))])
 
 
 def eval_mesh2(state, mode, i1, i2, j1, j2):
@@ -527,14 +531,15 @@ def eval_mesh2(state, mode, i1, i2, j1, j2):
     us = grid_steps(u1, du, i1, i2)
     vs = grid_steps(v1, dv, j1, j2)
     nu, nv = len(us), len(vs)
-    # every grid point once, row (v) major: point (i, j) is j * nu + i
-    grid = np.arange(nu * nv).reshape(nv, nu)
-    if mode == POINT:
-        pieces = [(POINTS, grid.reshape(-1))]
-    elif mode == LINE:
-        pieces = [(LINE_STRIP, grid[j]) for j in range(nv)] + [(LINE_STRIP, grid[:, i]) for i in range(nu)]
-    else:
-        pieces = [(TRIANGLE_STRIP, np.stack([grid[j], grid[j + 1]], 1).reshape(-1)) for j in range(nv - 1)]
+
+    def pieces():
+        # every grid point once, row (v) major: point (i, j) is j * nu + i
+        grid = np.arange(nu * nv).reshape(nv, nu)
+        if mode == POINT:
+            return [(POINTS, grid.reshape(-1))]
+        if mode == LINE:
+            return [(LINE_STRIP, grid[j]) for j in range(nv)] + [(LINE_STRIP, grid[:, i]) for i in range(nu)]
+        return [(TRIANGLE_STRIP, np.stack([grid[j], grid[j + 1]], 1).reshape(-1)) for j in range(nv - 1)]
     key = cache_key(state, state.caps, True)
     if key is not None:
         key = ("evalmesh2", key, u1, du, v1, dv, mode, i1, i2, j1, j2)

@@ -409,13 +409,31 @@ class _Caps:
 
 
 class _View:
-    """The state as the evaluators see it (with _Caps)."""
+    """The state as the evaluators see it (with _Caps). Between group() and ungroup()
+    its cached meshes (a rectangle's fans and grid) are gathered into one."""
 
     def __init__(self, s):
         self._s, self.caps = s, _Caps(s.caps)
+        self.meshes = None
 
     def __getattr__(self, name):
         return getattr(self._s, name)
+
+    def draw_mesh(self, key, build):
+        if self.meshes is None:
+            return self._s.draw_mesh(key, build)
+        self.meshes.append((key, build))
+
+    def group(self):
+        self.meshes = []
+
+    def ungroup(self):
+        meshes, self.meshes = self.meshes, None
+        if len(meshes) == 1:
+            self._s.draw_mesh(*meshes[0])
+        elif meshes:
+            self._s.draw_mesh(("group",) + tuple(k for k, _ in meshes),
+                              lambda: [p for _, build in meshes for p in build()])
 
 
 class _Out:
@@ -462,9 +480,12 @@ class _Out:
                 self.fail(s.end())
             return
         counts = [len(pts) for _, pts in prims]
-        ends = np.cumsum(counts)
-        pieces = [(mode, np.arange(e - c, e)) for (mode, _), c, e in zip(prims, counts, ends)]
-        _ev.draw(s, ("evalprims", key, uv.tobytes(), tuple(m for m, _ in prims), tuple(counts)), evaluate, pieces)
+
+        def pieces():
+            ends = np.cumsum(counts)
+            return [(mode, np.arange(e - c, e)) for (mode, _), c, e in zip(prims, counts, ends)]
+        _ev.draw(self.view, ("evalprims", key, uv.tobytes(), tuple(m for m, _ in prims), tuple(counts)),
+                 evaluate, pieces)
 
     def grid2(self, nu, u0, u1, nv, v0, v1, mode):
         self.fail(self.s.evaluators.set_grid2(nu, u0, u1, nv, v0, v1))
@@ -931,10 +952,12 @@ def _rect_gen(out, rect, nu, nv, mode):
         x = F(x + vstep)
     top = [p[0] for p in sd["top"]][::-1]
     left = [p[1] for p in sd["left"]][::-1]
+    out.view.group()            # the fans and the grid: one cached mesh
     out.prims(_strip(top, t1, us, vs[-1], False) + _strip(us, vs[0], [p[0] for p in sd["bottom"]], t0, False)
               + _strip(left, s0, vs, us[0], True) + _strip(vs, us[-1], [p[1] for p in sd["right"]], s1, True))
     if nu > 1 and nv > 1:
         out.grid2(nu - 1, us[0], us[-1], nv - 1, vs[-1], vs[0], mode)
+    out.view.ungroup()
 
 
 def _strip(upper, a_up, lower, a_low, swap):

@@ -253,6 +253,9 @@ def cached_scene(gl, auto=True):
     at(4.0, -4.0)
     gl.glEvalMesh2(gl.GL_FILL, 2, 6, 0, 8)          # other mesh arguments
     gl.glEvalMesh2(gl.GL_LINE, 2, 6, 0, 8)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 8, 3, 3)          # one row: no strip
+    gl.glEvalMesh2(gl.GL_LINE, 5, 4, 0, 8)          # no columns
+    gl.glEvalMesh1(gl.GL_LINE, 3, 2)
     queries()
 
 
