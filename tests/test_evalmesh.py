@@ -286,3 +286,37 @@ def test_cached_meshes_evaluated_once(monkeypatch):
             counts.append(len(calls))
     run_fixedgl(twice)
     assert counts[0] > 0 and counts[1] == counts[0]
+
+
+def feedback_scene(gl, kind="GL_3D_COLOR_TEXTURE"):
+    """Evaluated meshes in GL_FEEDBACK and GL_SELECT: the values the cached path gives."""
+    from tests.test_select import _feedback, _records
+    ortho(gl, 2.0)
+    gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, net(3, 2, seed=5))
+    gl.glEnable(gl.GL_MAP2_VERTEX_3)
+    gl.glMap2f(gl.GL_MAP2_TEXTURE_COORD_2, 0, 1, 0, 1, [[[0.0, 0.0], [0.0, 1.0]], [[1.0, 0.0], [1.0, 1.0]]])
+    gl.glEnable(gl.GL_MAP2_TEXTURE_COORD_2)
+    gl.glMapGrid2f(2, 0.0, 1.0, 2, 0.0, 1.0)
+    gl.glColor3f(0.2, 0.7, 0.4)
+    buf = gl.glFeedbackBuffer(2048, getattr(gl, kind))
+    gl.glRenderMode(gl.GL_FEEDBACK)
+    for _ in range(2):
+        gl.glEvalMesh2(gl.GL_FILL, 0, 2, 0, 2)
+        gl.glEvalMesh2(gl.GL_LINE, 0, 2, 0, 1)
+    items = gl.glRenderMode(gl.GL_RENDER)
+    _feedback(gl, items)
+    del buf
+    sel = gl.glSelectBuffer(64)
+    gl.glRenderMode(gl.GL_SELECT)
+    gl.glInitNames()
+    gl.glPushName(3)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 2, 0, 2)
+    gl.glLoadName(4)
+    gl.glTranslatef(9.0, 0.0, 0.0)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 2, 0, 2)          # outside: no hit
+    _records(gl, gl.glRenderMode(gl.GL_RENDER))
+    gl.log.append(("buffer", np.array(sel, np.float64)))
+
+
+def test_feedback_and_select(reference):
+    compare(reference, feedback_scene)
