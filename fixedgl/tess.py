@@ -226,24 +226,24 @@ def _splice(e_org, e_dst):
 def _delete(e_del):
     """Remove an edge, joining its two loops or splitting one; lone vertices go too."""
     e_sym = e_del.sym
-    joined_loops = e_del.lface is not e_del.rface
+    joined_loops = e_del.lface is not e_del.sym.lface
     if joined_loops:
-        _kill_face(e_del.lface, e_del.rface)
+        _kill_face(e_del.lface, e_del.sym.lface)
     if e_del.onext is e_del:
         _kill_vertex(e_del.org, None)
     else:
-        e_del.rface.edge = e_del.oprev
+        e_del.sym.lface.edge = e_del.sym.lnext
         e_del.org.edge = e_del.onext
-        _swap_onext(e_del, e_del.oprev)
+        _swap_onext(e_del, e_del.sym.lnext)
         if not joined_loops:
             _new_face(e_del, e_del.lface)
     if e_sym.onext is e_sym:
         _kill_vertex(e_sym.org, None)
         _kill_face(e_sym.lface, None)
     else:
-        e_del.lface.edge = e_sym.oprev
+        e_del.lface.edge = e_sym.sym.lnext
         e_sym.org.edge = e_sym.onext
-        _swap_onext(e_sym, e_sym.oprev)
+        _swap_onext(e_sym, e_sym.sym.lnext)
     _kill_edge(e_del)
 
 
@@ -251,7 +251,7 @@ def _add_edge_vertex(e_org):
     """A new edge after e_org around its left face, ending at a new vertex."""
     e = _new_pair(e_org)
     _swap_onext(e, e_org.lnext)
-    e.org = e_org.dst
+    e.org = e_org.sym.org
     _new_vertex(e.sym, e.org)
     e.lface = e.sym.lface = e_org.lface
     return e
@@ -260,18 +260,18 @@ def _add_edge_vertex(e_org):
 def _split_edge(e_org):
     """Split e_org in two at a new vertex; returns the second half (e_org.lnext)."""
     e = _add_edge_vertex(e_org).sym
-    _swap_onext(e_org.sym, e_org.sym.oprev)
+    _swap_onext(e_org.sym, e_org.sym.sym.lnext)
     _swap_onext(e_org.sym, e)
     e_org.sym.org = e.org
-    e.dst.edge = e.sym
-    e.sym.lface = e_org.rface
+    e.sym.org.edge = e.sym
+    e.sym.lface = e_org.sym.lface
     e.winding = e_org.winding
     e.sym.winding = e_org.sym.winding
     return e
 
 
 def _connect(e_org, e_dst):
-    """A new edge from e_org.dst to e_dst.org, splitting a loop or joining two."""
+    """A new edge from e_org.sym.org to e_dst.org, splitting a loop or joining two."""
     e = _new_pair(e_org)
     es = e.sym
     joined_loops = e_dst.lface is not e_org.lface
@@ -279,7 +279,7 @@ def _connect(e_org, e_dst):
         _kill_face(e_dst.lface, e_org.lface)
     _swap_onext(e, e_org.lnext)
     _swap_onext(es, e_dst)
-    e.org = e_org.dst
+    e.org = e_org.sym.org
     es.org = e_dst.org
     e.lface = es.lface = e_org.lface
     e_org.lface.edge = es
@@ -336,11 +336,11 @@ def _trans_sign(u, v, w):
 
 
 def _goes_left(e):
-    return _leq(e.dst, e.org)
+    return _leq(e.sym.org, e.org)
 
 
 def _goes_right(e):
-    return _leq(e.org, e.dst)
+    return _leq(e.org, e.sym.org)
 
 
 def _interpolate(a, x, b, y):
@@ -623,16 +623,16 @@ class _Sweep:
     def edge_leq(self, r1, r2):
         ev = self.event
         e1, e2 = r1.up, r2.up
-        if e1.dst is ev:
-            if e2.dst is ev:
+        if e1.sym.org is ev:
+            if e2.sym.org is ev:
                 # both start at the event: order by slope
                 if _leq(e1.org, e2.org):
-                    return _edge_sign(e2.dst, e1.org, e2.org) <= 0
-                return _edge_sign(e1.dst, e2.org, e1.org) >= 0
-            return _edge_sign(e2.dst, ev, e2.org) <= 0
-        if e2.dst is ev:
-            return _edge_sign(e1.dst, ev, e1.org) >= 0
-        return _edge_eval(e1.dst, ev, e1.org) >= _edge_eval(e2.dst, ev, e2.org)
+                    return _edge_sign(e2.sym.org, e1.org, e2.org) <= 0
+                return _edge_sign(e1.sym.org, e2.org, e1.org) >= 0
+            return _edge_sign(e2.sym.org, ev, e2.org) <= 0
+        if e2.sym.org is ev:
+            return _edge_sign(e1.sym.org, ev, e1.org) >= 0
+        return _edge_eval(e1.sym.org, ev, e1.org) >= _edge_eval(e2.sym.org, ev, e2.org)
 
     def insert_before(self, node, reg):
         while True:
@@ -684,10 +684,10 @@ class _Sweep:
 
     @staticmethod
     def top_right_region(reg):
-        dst = reg.up.dst
+        dst = reg.up.sym.org
         while True:
             reg = reg.above
-            if reg.up.dst is not dst:
+            if reg.up.sym.org is not dst:
                 return reg
 
     def compute_winding(self, reg):
@@ -715,10 +715,10 @@ class _Sweep:
                 if not reg.fix:
                     self.finish_region(prev_reg)
                     break
-                e = _connect(e_prev.lprev, e.sym)
+                e = _connect(e_prev.onext.sym, e.sym)
                 self.fix_upper_edge(reg, e)
             if e_prev.onext is not e:
-                _splice(e.oprev, e)
+                _splice(e.sym.lnext, e)
                 _splice(e_prev, e)
             self.finish_region(prev_reg)
             e_prev = reg.up
@@ -735,7 +735,7 @@ class _Sweep:
             if e is e_last:
                 break
         if e_top_left is None:
-            e_top_left = reg_up.below.up.rprev
+            e_top_left = reg_up.below.up.sym.onext
         prev_reg, e_prev = reg_up, e_top_left
         first_time = True
         while True:
@@ -744,8 +744,8 @@ class _Sweep:
             if e.org is not e_prev.org:
                 break
             if e.onext is not e_prev:
-                _splice(e.oprev, e)
-                _splice(e_prev.oprev, e)
+                _splice(e.sym.lnext, e)
+                _splice(e_prev.sym.lnext, e)
             reg.winding = prev_reg.winding - e.winding
             reg.inside = _inside(self.rule, reg.winding)
             prev_reg.dirty = True
@@ -801,41 +801,41 @@ class _Sweep:
         reg_lo = reg_up.below
         e_up, e_lo = reg_up.up, reg_lo.up
         if _leq(e_up.org, e_lo.org):
-            if _edge_sign(e_lo.dst, e_up.org, e_lo.org) > 0:
+            if _edge_sign(e_lo.sym.org, e_up.org, e_lo.org) > 0:
                 return False
             if not _eq(e_up.org, e_lo.org):
                 _split_edge(e_lo.sym)
-                _splice(e_up, e_lo.oprev)
+                _splice(e_up, e_lo.sym.lnext)
                 reg_up.dirty = reg_lo.dirty = True
             elif e_up.org is not e_lo.org:
                 self.pq.delete(e_up.org.handle)
-                self.merge_vertices(e_lo.oprev, e_up)
+                self.merge_vertices(e_lo.sym.lnext, e_up)
         else:
-            if _edge_sign(e_up.dst, e_lo.org, e_up.org) < 0:
+            if _edge_sign(e_up.sym.org, e_lo.org, e_up.org) < 0:
                 return False
             reg_up.above.dirty = reg_up.dirty = True
             _split_edge(e_up.sym)
-            _splice(e_lo.oprev, e_up)
+            _splice(e_lo.sym.lnext, e_up)
         return True
 
     @staticmethod
     def check_left_splice(reg_up):
         reg_lo = reg_up.below
         e_up, e_lo = reg_up.up, reg_lo.up
-        if _leq(e_up.dst, e_lo.dst):
-            if _edge_sign(e_up.dst, e_lo.dst, e_up.org) < 0:
+        if _leq(e_up.sym.org, e_lo.sym.org):
+            if _edge_sign(e_up.sym.org, e_lo.sym.org, e_up.org) < 0:
                 return False
             reg_up.above.dirty = reg_up.dirty = True
             e = _split_edge(e_up)
             _splice(e_lo.sym, e)
             e.lface.inside = reg_up.inside
         else:
-            if _edge_sign(e_lo.dst, e_up.dst, e_lo.org) > 0:
+            if _edge_sign(e_lo.sym.org, e_up.sym.org, e_lo.org) > 0:
                 return False
             reg_up.dirty = reg_lo.dirty = True
             e = _split_edge(e_lo)
             _splice(e_up.lnext, e_lo.sym)
-            e.rface.inside = reg_up.inside
+            e.sym.lface.inside = reg_up.inside
         return True
 
     def check_intersect(self, reg_up):
@@ -844,7 +844,7 @@ class _Sweep:
         ev = self.event
         reg_lo = reg_up.below
         e_up, e_lo = reg_up.up, reg_lo.up
-        org_up, org_lo, dst_up, dst_lo = e_up.org, e_lo.org, e_up.dst, e_lo.dst
+        org_up, org_lo, dst_up, dst_lo = e_up.org, e_lo.org, e_up.sym.org, e_lo.sym.org
         if org_up is org_lo:
             return False
         t_min_up = org_up.t if org_up.t <= dst_up.t else dst_up.t
@@ -877,17 +877,17 @@ class _Sweep:
                 reg_up = self.top_left_region(reg_up)
                 e_up = reg_up.below.up
                 self.finish_left_regions(reg_up.below, reg_lo)
-                self.add_right_edges(reg_up, e_up.oprev, e_up, e_up, True)
+                self.add_right_edges(reg_up, e_up.sym.lnext, e_up, e_up, True)
                 return True
             if dst_up is ev:
                 _split_edge(e_lo.sym)
-                _splice(e_up.lnext, e_lo.oprev)
+                _splice(e_up.lnext, e_lo.sym.lnext)
                 reg_lo = reg_up
                 reg_up = self.top_right_region(reg_up)
-                e = reg_up.below.up.rprev
-                reg_lo.up = e_lo.oprev
+                e = reg_up.below.up.sym.onext
+                reg_lo.up = e_lo.sym.lnext
                 e_lo = self.finish_left_regions(reg_lo, None)
-                self.add_right_edges(reg_up, e_lo.onext, e_up.rprev, e, True)
+                self.add_right_edges(reg_up, e_lo.onext, e_up.sym.onext, e, True)
                 return True
             if _edge_sign(dst_up, ev, isect) >= 0:
                 reg_up.above.dirty = reg_up.dirty = True
@@ -901,7 +901,7 @@ class _Sweep:
 
         _split_edge(e_up.sym)
         _split_edge(e_lo.sym)
-        _splice(e_lo.oprev, e_up)
+        _splice(e_lo.sym.lnext, e_up)
         v = e_up.org
         v.s, v.t = isect.s, isect.t
         v.handle = self.pq.insert(v)
@@ -922,7 +922,7 @@ class _Sweep:
                     return
             reg_up.dirty = False
             e_up, e_lo = reg_up.up, reg_lo.up
-            if e_up.dst is not e_lo.dst and self.check_left_splice(reg_up):
+            if e_up.sym.org is not e_lo.sym.org and self.check_left_splice(reg_up):
                 if reg_lo.fix:
                     self.delete_region(reg_lo)
                     _delete(e_lo)
@@ -934,13 +934,13 @@ class _Sweep:
                     reg_up = reg_lo.above
                     e_up = reg_up.up
             if e_up.org is not e_lo.org:
-                if (e_up.dst is not e_lo.dst and not reg_up.fix and not reg_lo.fix
-                        and (e_up.dst is self.event or e_lo.dst is self.event)):
+                if (e_up.sym.org is not e_lo.sym.org and not reg_up.fix and not reg_lo.fix
+                        and (e_up.sym.org is self.event or e_lo.sym.org is self.event)):
                     if self.check_intersect(reg_up):
                         return
                 else:
                     self.check_right_splice(reg_up)
-            if e_up.org is e_lo.org and e_up.dst is e_lo.dst:
+            if e_up.org is e_lo.org and e_up.sym.org is e_lo.sym.org:
                 # a loop of two edges: drop one
                 _add_winding(e_lo, e_up)
                 self.delete_region(reg_up)
@@ -953,23 +953,23 @@ class _Sweep:
         reg_lo = reg_up.below
         e_up, e_lo = reg_up.up, reg_lo.up
         degenerate = False
-        if e_up.dst is not e_lo.dst:
+        if e_up.sym.org is not e_lo.sym.org:
             self.check_intersect(reg_up)
         if _eq(e_up.org, self.event):
-            _splice(e_top_left.oprev, e_up)
+            _splice(e_top_left.sym.lnext, e_up)
             reg_up = self.top_left_region(reg_up)
             e_top_left = reg_up.below.up
             self.finish_left_regions(reg_up.below, reg_lo)
             degenerate = True
         if _eq(e_lo.org, self.event):
-            _splice(e_bottom_left, e_lo.oprev)
+            _splice(e_bottom_left, e_lo.sym.lnext)
             e_bottom_left = self.finish_left_regions(reg_lo, None)
             degenerate = True
         if degenerate:
             self.add_right_edges(reg_up, e_bottom_left.onext, e_top_left, e_top_left, True)
             return
-        e_new = e_lo.oprev if _leq(e_lo.org, e_up.org) else e_up
-        e_new = _connect(e_bottom_left.lprev, e_new)
+        e_new = e_lo.sym.lnext if _leq(e_lo.org, e_up.org) else e_up
+        e_new = _connect(e_bottom_left.onext.sym, e_new)
         self.add_right_edges(reg_up, e_new, e_new.onext, e_new.onext, False)
         e_new.sym.region.fix = True
         self.walk_dirty_regions(reg_up)
@@ -980,7 +980,7 @@ class _Sweep:
         if _eq(e.org, v):
             self.merge_vertices(e, v.edge)
             return
-        if not _eq(e.dst, v):
+        if not _eq(e.sym.org, v):
             _split_edge(e.sym)
             if reg_up.fix:
                 _delete(e.onext)
@@ -995,7 +995,7 @@ class _Sweep:
         if reg.fix:
             self.delete_region(reg)
             _delete(e_top_right)
-            e_top_right = e_top_left.oprev
+            e_top_right = e_top_left.sym.lnext
         _splice(v.edge, e_top_right)
         if not _goes_left(e_top_left):
             e_top_left = None
@@ -1007,15 +1007,15 @@ class _Sweep:
         reg_up = self.search(probe).key
         reg_lo = reg_up.below
         e_up, e_lo = reg_up.up, reg_lo.up
-        if _edge_sign(e_up.dst, v, e_up.org) == 0:
+        if _edge_sign(e_up.sym.org, v, e_up.org) == 0:
             self.connect_left_degenerate(reg_up, v)
             return
-        reg = reg_up if _leq(e_lo.dst, e_up.dst) else reg_lo
+        reg = reg_up if _leq(e_lo.sym.org, e_up.sym.org) else reg_lo
         if reg_up.inside or reg.fix:
             if reg is reg_up:
                 e_new = _connect(v.edge.sym, e_up.lnext)
             else:
-                e_new = _connect(e_lo.dnext, v.edge).sym
+                e_new = _connect(e_lo.sym.onext.sym, v.edge).sym
             if reg.fix:
                 self.fix_upper_edge(reg, e_new)
             else:
@@ -1044,8 +1044,8 @@ class _Sweep:
     def add_sentinel(self, t):
         e = self.mesh.make_edge()
         e.org.s, e.org.t = _SENTINEL, t
-        e.dst.s, e.dst.t = -_SENTINEL, t
-        self.event = e.dst
+        e.sym.org.s, e.sym.org.t = -_SENTINEL, t
+        self.event = e.sym.org
         reg = _Region(e)
         reg.sentinel = True
         reg.node = self.insert_before(self.head, reg)
@@ -1057,7 +1057,7 @@ class _Sweep:
         while e is not head:
             e_next = e.next
             e_lnext = e.lnext
-            if _eq(e.org, e.dst) and e.lnext.lnext is not e:
+            if _eq(e.org, e.sym.org) and e.lnext.lnext is not e:
                 self.merge_vertices(e_lnext, e)
                 _delete(e)
                 e = e_lnext
@@ -1174,7 +1174,7 @@ def _project(tess, mesh):
             if e.winding <= 0:
                 continue
             while True:
-                area += (e.org.s - e.dst.s) * (e.org.t + e.dst.t)
+                area += (e.org.s - e.sym.org.s) * (e.org.t + e.sym.org.t)
                 e = e.lnext
                 if e is f.edge:
                     break
@@ -1187,21 +1187,21 @@ def _project(tess, mesh):
 
 def _tessellate_monotone(face):
     up = face.edge
-    while _leq(up.dst, up.org):
-        up = up.lprev
-    while _leq(up.org, up.dst):
+    while _leq(up.sym.org, up.org):
+        up = up.onext.sym
+    while _leq(up.org, up.sym.org):
         up = up.lnext
-    lo = up.lprev
+    lo = up.onext.sym
     while up.lnext is not lo:
-        if _leq(up.dst, lo.org):
+        if _leq(up.sym.org, lo.org):
             while lo.lnext is not up and (_goes_left(lo.lnext)
-                                          or _edge_sign(lo.org, lo.dst, lo.lnext.dst) <= 0):
+                                          or _edge_sign(lo.org, lo.sym.org, lo.lnext.sym.org) <= 0):
                 lo = _connect(lo.lnext, lo).sym
-            lo = lo.lprev
+            lo = lo.onext.sym
         else:
-            while lo.lnext is not up and (_goes_right(up.lprev)
-                                          or _edge_sign(up.dst, up.org, up.lprev.org) >= 0):
-                up = _connect(up, up.lprev).sym
+            while lo.lnext is not up and (_goes_right(up.onext.sym)
+                                          or _edge_sign(up.sym.org, up.org, up.onext.sym.org) >= 0):
+                up = _connect(up, up.onext.sym).sym
             up = up.lnext
     while lo.lnext.lnext is not up:     # a fan from the leftmost vertex
         lo = _connect(lo.lnext, lo).sym
@@ -1212,7 +1212,7 @@ def _keep_boundary(mesh):
     e = mesh.ehead.next
     while e is not mesh.ehead:
         nxt = e.next
-        if e.rface.inside != e.lface.inside:
+        if e.sym.lface.inside != e.lface.inside:
             e.winding = 1 if e.lface.inside else -1
         else:
             _delete(e)
@@ -1248,10 +1248,10 @@ def _max_fan(e_orig):
         size += 1
         e = e.onext
     e = e_orig
-    while not _marked(e.rface):
-        trail.add(e.rface)
+    while not _marked(e.sym.lface):
+        trail.add(e.sym.lface)
         size += 1
-        e = e.oprev
+        e = e.sym.lnext
     trail.free()
     return size, e, "fan"
 
@@ -1263,7 +1263,7 @@ def _max_strip(e_orig):
     while not _marked(e.lface):
         trail.add(e.lface)
         tail += 1
-        e = e.dprev
+        e = e.lnext.sym
         if _marked(e.lface):
             break
         trail.add(e.lface)
@@ -1271,15 +1271,15 @@ def _max_strip(e_orig):
         e = e.onext
     e_tail = e
     e = e_orig
-    while not _marked(e.rface):
-        trail.add(e.rface)
+    while not _marked(e.sym.lface):
+        trail.add(e.sym.lface)
         head += 1
-        e = e.oprev
-        if _marked(e.rface):
+        e = e.sym.lnext
+        if _marked(e.sym.lface):
             break
-        trail.add(e.rface)
+        trail.add(e.sym.lface)
         head += 1
-        e = e.dnext
+        e = e.sym.onext.sym
     e_head = e
     size = tail + head
     if tail % 2 == 0:
@@ -1312,8 +1312,8 @@ class _Renderer:
         e = f.edge
         best = (1, e, "triangle")
         if not self.tess.flag_boundary:
-            for cand in (_max_fan(e), _max_fan(e.lnext), _max_fan(e.lprev),
-                         _max_strip(e), _max_strip(e.lnext), _max_strip(e.lprev)):
+            for cand in (_max_fan(e), _max_fan(e.lnext), _max_fan(e.onext.sym),
+                         _max_strip(e), _max_strip(e.lnext), _max_strip(e.onext.sym)):
                 if cand[0] > best[0]:
                     best = cand
         size, start, kind = best
@@ -1333,7 +1333,7 @@ class _Renderer:
             e = f.edge
             while True:
                 if t.flag_boundary:
-                    new = 0 if e.rface.inside else 1
+                    new = 0 if e.sym.lface.inside else 1
                     if new != state:
                         state = new
                         t.edge_flag(state)
@@ -1348,27 +1348,27 @@ class _Renderer:
         t = self.tess
         t.begin(_TRIANGLE_FAN)
         t.vertex(e.org.data)
-        t.vertex(e.dst.data)
+        t.vertex(e.sym.org.data)
         while not _marked(e.lface):
             e.lface.marked = True
             e = e.onext
-            t.vertex(e.dst.data)
+            t.vertex(e.sym.org.data)
         t.end()
 
     def strip(self, e):
         t = self.tess
         t.begin(_TRIANGLE_STRIP)
         t.vertex(e.org.data)
-        t.vertex(e.dst.data)
+        t.vertex(e.sym.org.data)
         while not _marked(e.lface):
             e.lface.marked = True
-            e = e.dprev
+            e = e.lnext.sym
             t.vertex(e.org.data)
             if _marked(e.lface):
                 break
             e.lface.marked = True
             e = e.onext
-            t.vertex(e.dst.data)
+            t.vertex(e.sym.org.data)
         t.end()
 
     def boundary(self, mesh):
