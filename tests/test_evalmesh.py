@@ -291,6 +291,7 @@ def test_cached_meshes_evaluated_once(monkeypatch):
 def feedback_scene(gl, kind="GL_3D_COLOR_TEXTURE"):
     """Evaluated meshes in GL_FEEDBACK and GL_SELECT: the values the cached path gives."""
     from tests.test_select import _feedback, _records
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
     ortho(gl, 2.0)
     gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, net(3, 2, seed=5))
     gl.glEnable(gl.GL_MAP2_VERTEX_3)
