@@ -650,8 +650,11 @@ def _compile(s, mode, pos, attrs):
                                ("texcoord", rec.T, slice(7, 11))):
         if arrays[kind].enabled:
             vals = attrs[:, cols].astype(np.float64).tolist()
-            stream.extend(tuple([i] + v) for i, v in zip(at, vals))
-    rec.V.extend(pos.astype(np.float64).reshape(-1).tolist())
+            if stream is rec.T:
+                stream.extend(c for i, v in zip(at, vals) for c in [i] + v)
+            else:
+                stream.extend(tuple([i] + v) for i, v in zip(at, vals))
+    rec.add_vertices(pos)
     if not nested:
         s.end()
 
@@ -682,7 +685,7 @@ def array_element(s, i):
     a = arrays["vertex"]
     if a.enabled:
         v = as_float(a, fetch(a, idx, "glArrayElement"), True)[0].tolist()
-        s.rec.V.extend(v + [0.0, 1.0][len(v) - 2:])
+        s.rec.add_vertices([v + [0.0, 1.0][len(v) - 2:]])
     return None
 
 

@@ -1,6 +1,7 @@
 """Immediate-mode recording and primitive assembly.
 
-glVertex extends a flat list with x, y, z, w; nothing else happens per vertex.
+glVertex packs x, y, z, w as float32 onto a bytearray (16 bytes a vertex, no Python
+float kept); nothing else happens per vertex.
 glColor and glNormal append (first vertex, values) to a list of their own; other
 attribute calls record a whole attribute tuple and the vertex it starts at. At
 flush the lists are packed with
@@ -12,6 +13,7 @@ last-vertex convention gives flat shading as GL 1.x specifies it (GL_POLYGON
 takes its first vertex).
 """
 from itertools import chain
+import struct
 
 import numpy as np
 
@@ -36,16 +38,29 @@ _MINIMUM = {POINTS: 1, LINES: 2, LINE_LOOP: 2, LINE_STRIP: 2, TRIANGLES: 3, TRIA
             TRIANGLE_FAN: 3, QUADS: 4, QUAD_STRIP: 4, POLYGON: 3,
             LINES_ADJ: 4, LINE_STRIP_ADJ: 4, TRIANGLES_ADJ: 6, TRIANGLE_STRIP_ADJ: 6}
 ATTR_WIDTH = 11     # r g b a, nx ny nz, s t r q
+VERTEX = struct.Struct("=4f")       # a recorded vertex: x, y, z, w (Recorder.V)
+TEX = 5             # values of a Recorder.T entry
+# A batch drawn in parts (Recorder.parts) is cut within a run only at multiples of PIECE
+# vertices from its start: a multiple of every element's size (1, 2, 3, 4, 6) and of the
+# 4096-vertex pieces Mesa's draw module clips in (renderer.CLIP_SEGMENT).
+PIECE = 3 << 12
+PART = 2 * PIECE     # vertices of a part (24576), carried ones included: llvmpipe takes some
+#                     kilobytes a vertex while it draws a part
+# Modes a part boundary may cut: the vertices a continuation carries from before it
+# (a fan's and polygon's: its first vertex and the last one), as Mesa's vbo carries them on a wrap.
+_CARRY = {POINTS: 0, LINES: 0, TRIANGLES: 0, QUADS: 0, LINES_ADJ: 0, TRIANGLES_ADJ: 0,
+          LINE_STRIP: 1, LINE_LOOP: 1, TRIANGLE_STRIP: 2, QUAD_STRIP: 2, TRIANGLE_FAN: 2, POLYGON: 2}
 
 
 class Recorder:
     """The vertices of the glBegin/glEnd blocks not yet drawn."""
 
     def __init__(self, attrs):
-        self.V = []            # x, y, z, w of each vertex, flat (no tuple per vertex to free)
+        self.V = bytearray()   # x, y, z, w of each vertex, VERTEX-packed float32
         self.C = [(0,) + tuple(attrs[0:4])]   # (first vertex, r, g, b, a) per glColor
         self.N = [(0,) + tuple(attrs[4:7])]   # (first vertex, x, y, z) per glNormal
-        self.T = [(0,) + tuple(attrs[7:11])]  # (first vertex, s, t, r, q) per glTexCoord
+        # first vertex, s, t, r, q per glTexCoord, flat (TEX entries; most vertices have one)
+        self.T = [0, *attrs[7:11]]
         self.E = [(0, 1.0)]    # (first vertex, 1.0 or 0.0) per glEdgeFlag that changed it
         self.edges = None      # after take(): per-vertex edge flags (bool), None when all set
         self.attrs = [attrs]   # attribute tuples, in the order they were set (their
@@ -64,7 +79,25 @@ class Recorder:
 
     def count(self):
         """Vertices recorded, in closed runs or not."""
-        return len(self.V) >> 2
+        return len(self.V) >> 4
+
+    def add_vertices(self, pos):
+        """Append vertices given as an (n, 4) array of numbers."""
+        with np.errstate(over="ignore"):
+            self.V += np.ascontiguousarray(pos, np.float32).tobytes()
+
+    def bad_vertex(self, *xyzw):
+        """A glVertex whose values VERTEX could not pack: those no number become NaN (not
+        drawn) and the first is `problem`, raised by State.flush once the batch is drawn;
+        one beyond float32's range becomes infinite, as Mesa converts it."""
+        out = []
+        for c in xyzw:
+            v = as_number(c, np.nan)
+            if v != v and self.problem is None and not (isinstance(c, float) and c != c):
+                self.problem = _problem("glVertex", self.count(), c)
+            out.append(v)
+        with np.errstate(over="ignore"):
+            self.V += np.array(out, np.float32).tobytes()
 
     def set_attrs(self, attrs):
         """New current attributes, for the vertices from now on."""
@@ -75,17 +108,22 @@ class Recorder:
             self.marks.append(self.count())
 
     def _truncate(self, k):
-        del self.V[4 * k:]
+        del self.V[16 * k:]
         marks = self.marks
         for j in range(len(marks) - 1, -1, -1):
             if marks[j] <= k:
                 break
             marks[j] = k
-        for stream in (self.C, self.N, self.T, self.E):
+        for stream in (self.C, self.N, self.E):
             for j in range(len(stream) - 1, 0, -1):
                 if stream[j][0] <= k:
                     break
                 stream[j] = (k,) + stream[j][1:]
+        T = self.T
+        for j in range(len(T) - TEX, 0, -TEX):
+            if T[j] <= k:
+                break
+            T[j] = k
 
     def begin(self, mode):
         if self.count() > self.n:         # vertices given outside glBegin/glEnd
@@ -105,16 +143,20 @@ class Recorder:
     def recorded(self):
         """What the closed runs hold, as lists to compare with `==` (Renderer.draw_batch
         keeps the last batch's to reuse its GPU buffers when a frame repeats it).
-        The vertices come last: they are the costliest to compare."""
-        n = 4 * self.n
+        The vertices (bytes) come last."""
+        n = 16 * self.n
         V = self.V if len(self.V) == n else self.V[:n]
-        return (self.runs, self.marks, _used(self.C), _used(self.N), _used(self.T), _used(self.E), self.attrs,
-                self.M, V)
+        for stream in (self.C, self.N, self.E):
+            _settle(stream)
+        T = self.T
+        if len(T) > TEX and T[TEX] == 0:
+            T[1:TEX] = T[TEX + 1:2 * TEX]
+        return self.runs, self.marks, self.C, self.N, T, self.E, self.attrs, self.M, V
 
     def snapshot(self):
         """recorded(), copied (the tuples inside are shared: they never change)."""
-        runs, *rest = self.recorded()
-        return ([r[:] for r in runs], *(r[:] for r in rest))
+        runs, *rest, V = self.recorded()
+        return ([r[:] for r in runs], *(r[:] for r in rest), bytes(V))
 
     def same_as(self, snap):
         """Whether the closed runs hold exactly what `snap` (a snapshot) held."""
@@ -131,7 +173,7 @@ class Recorder:
         self.marks[:] = [0]
         self.C[:] = [(0,) + _numbers(self.C[-1][1:])]
         self.N[:] = [(0,) + _numbers(self.N[-1][1:])]
-        self.T[:] = [(0,) + _numbers(self.T[-1][1:])]
+        self.T[:] = [0, *_numbers(self.T[-4:])]
         self.E[:] = [(0, self.E[-1][1])]
         self.runs = []
         self.M = []
@@ -139,66 +181,132 @@ class Recorder:
 
     def take(self):
         """Pack and clear: (positions (n,4), attributes (n,11), runs)."""
-        n = self.n
-        try:
-            pos = np.array(self.V[:4 * n], np.float32).reshape(n, 4)
-        except (TypeError, ValueError, OverflowError):
-            pos = self._salvage(self.V[:4 * n]).reshape(n, 4)
-        if self.problem is None and np.isnan(pos).any():      # numpy takes None as NaN
-            self._salvage(self.V[:4 * n])
-        ids = np.searchsorted(np.array(self.marks), np.arange(n), side="right") - 1
-        attrs = np.array(self.attrs, dtype=np.float32).reshape(-1, ATTR_WIDTH)[ids]
-        attrs[:, 0:4] = self._stream(self.C, n, 4, "glColor")
-        attrs[:, 4:7] = self._stream(self.N, n, 3, "glNormal")
-        attrs[:, 7:11] = self._stream(self.T, n, 4, "glTexCoord")
-        self.edges = None
-        if len(self.E) > 1 or not self.E[0][1]:
-            e = self._stream(self.E, n, 1, "glEdgeFlag")
-            e = np.broadcast_to(e, (n, 1))[:, 0] != 0
-            self.edges = None if e.all() else e
+        pos, attrs, self.edges = self.pack()
         runs = self.runs
         self.discard()
         return pos, attrs, runs
 
-    def _salvage(self, values):
-        """Coordinates some of which are not numbers: those become NaN (not drawn), and
-        the first becomes `problem`, which State.flush raises once the batch is drawn."""
-        out = np.empty(len(values), np.float32)
-        for i, c in enumerate(values):
-            out[i] = v = as_number(c, np.nan) if c is not None else np.nan
-            if v != v and self.problem is None and not (isinstance(c, float) and c != c):
-                self.problem = _problem("glVertex", i // 4, c)
-        return out
+    def pack(self, at=None):
+        """(positions, attributes, edge flags or None) of the closed runs' vertices, or of
+        those at the indices `at`."""
+        n = self.n
+        view = np.frombuffer(self.V, np.float32, 4 * n).reshape(n, 4)
+        pos = view.copy() if at is None else view[at]
+        del view                # the bytearray may grow again once no array views it
+        k = n if at is None else len(at)
+        at = np.arange(n) if at is None else at
+        ids = np.searchsorted(np.array(self.marks), at, side="right") - 1
+        attrs = np.array(self.attrs, dtype=np.float32).reshape(-1, ATTR_WIDTH)[ids]
+        attrs[:, 0:4] = self._stream(self.C, at, 4, "glColor")
+        attrs[:, 4:7] = self._stream(self.N, at, 3, "glNormal")
+        attrs[:, 7:11] = self._stream(self.T, at, 4, "glTexCoord", flat=True)
+        edges = None
+        if len(self.E) > 1 or not self.E[0][1]:
+            e = self._stream(self.E, at, 1, "glEdgeFlag")
+            e = np.broadcast_to(e, (k, 1))[:, 0] != 0
+            edges = None if e.all() else e
+        return pos, attrs, edges
 
-    def _stream(self, entries, n, width, call):
-        """Per vertex, the values of the last (first vertex, values...) entry at or before it."""
-        k = len(entries)
+    def parts(self, whole=(), limit=None):
+        """The closed runs drawn in parts of at most `limit` vertices, each as pack() gives
+        it plus its runs: (positions, attributes, edge flags, runs). A run too long for
+        one part is cut, its continuation carrying the vertices its primitive needs (the
+        strip's last, the fan's first and last; a line loop closes to its first vertex),
+        so the elements drawn are exactly those of the whole run; runs of the modes in
+        `whole` (and the adjacency strips) are never cut, so they may make a larger part."""
+        limit = max(limit or PART, PIECE + 2)
+        plan, at, runs, size = [], [], [], 0
+
+        def close():
+            nonlocal at, runs, size
+            if runs:
+                plan.append((np.concatenate(at), runs))
+            at, runs, size = [], [], 0
+
+        for mode, start, count in self.runs:
+            carry = _CARRY.get(mode)
+            if size + count <= limit or carry is None or mode in whole:
+                if size + count > limit:
+                    close()
+                at.append(np.arange(start, start + count))
+                runs.append([mode, size, count])
+                size += count
+                if size > limit:
+                    close()
+                continue
+            done = 0                # vertices of the run given to parts so far
+            while done < count:
+                if not done:
+                    keep = np.arange(0)
+                elif mode in (TRIANGLE_FAN, POLYGON):
+                    keep = np.array([start, start + done - 1])
+                else:
+                    keep = np.arange(start + done - carry, start + done)
+                room = limit - size - len(keep)
+                take = count - done
+                if take > room:
+                    take = max(room, 0) // PIECE * PIECE
+                    if not take:
+                        close()
+                        continue
+                last = done + take == count
+                tail = np.array([start]) if last and mode == LINE_LOOP and done else keep[:0]
+                piece = np.concatenate([keep, np.arange(start + done, start + done + take), tail])
+                local = LINE_STRIP if mode == LINE_LOOP and (done or not last) else mode
+                if len(piece) >= _MINIMUM[local]:
+                    at.append(piece)
+                    runs.append([local, size, len(piece)])
+                    size += len(piece)
+                done += take
+                if not last:
+                    close()
+        close()
+        for idx, local in plan:
+            pos, attrs, edges = self.pack(idx)
+            yield pos, attrs, edges, local
+
+    def _stream(self, stream, at, width, call, flat=False):
+        """Per vertex of `at`, the values of the last (first vertex, values...) entry at or
+        before it (flat: the entries' values one after another, as Recorder.T)."""
+        k = len(stream) // (width + 1) if flat else len(stream)
         try:
-            a = np.fromiter(chain.from_iterable(entries), np.float64, k * (width + 1)).reshape(k, width + 1)
+            values = stream if flat else chain.from_iterable(stream)
+            a = np.fromiter(values, np.float64, k * (width + 1)).reshape(k, width + 1)
         except (TypeError, ValueError, OverflowError):     # a value that is no number counts as 0
-            for e in entries:
+            items = entries(stream, width + 1) if flat else stream
+            for e in items:
                 bad = [c for c in e[1:] if as_number(c, None) is None]
                 if bad and self.problem is None:
                     self.problem = _problem(call, e[0], bad[0])
-            a = np.array([[e[0]] + [as_number(c) for c in e[1:]] for e in entries], np.float64)
+            a = np.array([[e[0]] + [as_number(c) for c in e[1:]] for e in items], np.float64)
         else:
             if np.isnan(a).any():       # numpy takes None as NaN: it counts as 0, and raises
-                bad = [(e[0], c) for e in entries for c in e[1:] if c is None]
+                items = entries(stream, width + 1) if flat else stream
+                bad = [(e[0], c) for e in items for c in e[1:] if c is None]
                 if bad:
                     if self.problem is None:
                         self.problem = _problem(call, *bad[0])
-                    a = np.array([[e[0]] + [as_number(c) for c in e[1:]] for e in entries], np.float64)
+                    a = np.array([[e[0]] + [as_number(c) for c in e[1:]] for e in items], np.float64)
         if k == 1:
             return a[0, 1:]
-        if k == n + 1 and n > 1 and a[1, 0] == 0 and a[-1, 0] == n - 1 and (np.diff(a[1:, 0]) == 1).all():
+        n = len(at)
+        if (k == n + 1 and n > 1 and at[0] == 0 and at[-1] == n - 1 and a[1, 0] == 0 and a[-1, 0] == n - 1
+                and (np.diff(a[1:, 0]) == 1).all()):
             return a[1:, 1:]        # one entry per vertex (a texcoord each): no search
-        return a[np.searchsorted(a[:, 0], np.arange(n), side="right") - 1, 1:]
+        return a[np.searchsorted(a[:, 0], at, side="right") - 1, 1:]
 
 
-def _used(stream):
-    """A colour or normal stream without its first entry (the value current before the
-    batch) when another replaces it before the first vertex."""
-    return stream[1:] if len(stream) > 1 and stream[1][0] == 0 else stream
+def entries(flat, width):
+    """A flat stream as (first vertex, values...) tuples."""
+    return [tuple(flat[i:i + width]) for i in range(0, len(flat), width)]
+
+
+def _settle(stream):
+    """The value current before the batch (a stream's first entry) made the one that replaces
+    it at the first vertex, if one does: a batch then compares equal to one recorded after
+    another current value."""
+    if len(stream) > 1 and stream[1][0] == 0:
+        stream[0] = stream[1]
 
 
 def as_number(c, bad=0.0):

@@ -421,7 +421,7 @@ def emit(state, values, index=None):
         p = np.ones((n, 4), np.float32)
         p[:, :3] = pos
         pos = p
-    rec.V.extend(pos.reshape(-1).tolist())
+    rec.add_vertices(pos)
     if "tex" in values:
         rec.set_attrs((0.0,) * 7 + tuple(state.tex))
 

@@ -29,7 +29,7 @@ import math
 import numpy as np
 
 from . import current as _current
-from .batch import Recorder, add_run
+from .batch import TEX, Recorder, add_run, entries
 from .enums import GL
 from .state import _GETTERS, E_ENUM, E_OP, E_VALUE, State
 
@@ -160,8 +160,8 @@ class Compiler:
 
     @property
     def tex(self):
-        t = self.rec.T[-1]
-        return self.real.tex if _isnan(t[1]) else tuple(float(v) for v in t[1:])
+        t = self.rec.T[-4:]
+        return self.real.tex if _isnan(t[0]) else tuple(float(v) for v in t)
 
     # the attribute setters append to this compiler's recorder, as a State's to its own
     set_color, set_normal, set_texcoord = State.set_color, State.set_normal, State.set_texcoord
@@ -227,7 +227,7 @@ class Compiler:
         """Close the geometry recorded since the last command into a Chunk; what follows
         starts with no attributes of its own (a command may change the current ones)."""
         rec = self.rec
-        if rec.V or self.events or len(rec.C) > 1 or len(rec.N) > 1 or len(rec.T) > 1 or len(rec.attrs) > 1:
+        if rec.V or self.events or len(rec.C) > 1 or len(rec.N) > 1 or len(rec.T) > TEX or len(rec.attrs) > 1:
             chunk = Chunk(rec, self.events)
             self.items.append(chunk)
             if self.execute:
@@ -238,7 +238,7 @@ class Compiler:
         rec.mode = mode
         rec.C[:] = [(0,) + _UNSET[0:4]]
         rec.N[:] = [(0,) + _UNSET[4:7]]
-        rec.T[:] = [(0,) + _UNSET[7:11]]
+        rec.T[:] = [0, *_UNSET[7:11]]
         rec.attrs[:] = [_UNSET]
 
 
@@ -249,8 +249,8 @@ class Chunk:
     """Geometry recorded between two commands of a list."""
 
     def __init__(self, rec, events):
-        self.V = list(rec.V)
-        self.C, self.N, self.T = list(rec.C), list(rec.N), list(rec.T)
+        self.V = bytes(rec.V)
+        self.C, self.N, self.T = list(rec.C), list(rec.N), entries(rec.T, TEX)
         self.attrs, self.marks = list(rec.attrs), list(rec.marks)
         self.events = list(events)
         kinds = [e[2] for e in self.events]
@@ -268,8 +268,8 @@ class Chunk:
         if not runs:
             return
         r = Recorder(_UNSET)
-        n = len(self.V) >> 2
-        r.V, r.C, r.N, r.T = list(self.V), list(self.C), list(self.N), list(self.T)
+        n = len(self.V) >> 4
+        r.V, r.C, r.N, r.T = bytearray(self.V), list(self.C), list(self.N), [c for e in self.T for c in e]
         r.attrs, r.marks = list(self.attrs), list(self.marks)
         r.runs, r.n = runs, n
         pos, attrs, runs = r.take()
@@ -334,7 +334,7 @@ class Chunk:
         pos = 0
         for at, _, kind, e in changes:
             if at > pos:
-                ext(V[4 * pos:4 * at])
+                ext(V[16 * pos:16 * at])
                 pos = at
             if kind == 3:
                 if e[2] == "begin":
@@ -343,8 +343,8 @@ class Chunk:
                     state.end()
             elif not _isnan(e[1]):
                 (state.set_color, state.set_normal, state.set_texcoord)[kind](*e[1:])
-        if 4 * pos < len(V):
-            ext(V[4 * pos:])
+        if 16 * pos < len(V):
+            ext(V[16 * pos:])
 
     def release(self):
         if self.geo is not None:

@@ -28,18 +28,34 @@ def clip_coordinates(pos, mvp):
         return np.stack([x * mvp[r, 0] + y * mvp[r, 1] + z * mvp[r, 2] + w * mvp[r, 3] for r in range(4)], 1)
 
 
-def outside_clip_volume(pos, mvp):
+def outside_clip_volume(pos, mvp, columns=None):
     """Per vertex: clip coordinates with |x|, |y| or |z| > w, each summed from x to w in
-    float32 as ff.vert sums them (one row at a time: numpy is quickest so). A NaN
-    coordinate counts as outside (not |x| <= w), as in Mesa's clip test: its quad goes
-    through the draw pipeline, which drops only the triangles with that vertex."""
-    x, y, z, w = pos[:, 0], pos[:, 1], pos[:, 2], pos[:, 3]
+    float32 as ff.vert sums them (one row at a time, on contiguous columns: numpy is
+    quickest so). A NaN coordinate counts as outside (not |x| <= w), as in Mesa's clip
+    test: its quad goes through the draw pipeline, which drops only the triangles with
+    that vertex. columns: clip_columns(pos), when kept."""
+    x, y, z, w = columns if columns is not None else clip_columns(pos)
+
+    def row(r):
+        c = x * mvp[r, 0]
+        c += y * mvp[r, 1]
+        c += z * mvp[r, 2]
+        c += mvp[r, 3] if w is None else w * mvp[r, 3]
+        return c
     with np.errstate(all="ignore"):
-        cw = x * mvp[3, 0] + y * mvp[3, 1] + z * mvp[3, 2] + w * mvp[3, 3]
-        out = np.zeros(len(pos), bool)
+        cw = row(3)
+        out = np.zeros(len(x), bool)
         for r in range(3):
-            out |= ~(np.abs(x * mvp[r, 0] + y * mvp[r, 1] + z * mvp[r, 2] + w * mvp[r, 3]) <= cw)
+            c = row(r)
+            np.abs(c, out=c)
+            out |= ~(c <= cw)
     return out
+
+
+def clip_columns(pos):
+    """x, y, z, w of positions as contiguous arrays; w None when every w is 1 (w * m is m)."""
+    x, y, z, w = np.ascontiguousarray(pos.T)
+    return x, y, z, (None if (w == 1.0).all() else w)
 
 
 REUSE_MIN = 256         # vertices: smaller batches are packed again, not compared
@@ -57,17 +73,18 @@ def clipped_quads(outside, groups):
     primitive there as they are one run here."""
     if not outside.any():
         return False
-    prefix = np.concatenate([[0], np.cumsum(outside)])
+    padded = np.append(outside, False)      # reduceat's bounds stay within it
     flags = []
     for mode, starts, counts in groups:
         if mode != batch.QUADS:
             flags.append(False)
             continue
         st, ct = np.asarray(starts, np.int64), np.asarray(counts, np.int64)
-        run, j = batch.spans(ct // 4)
-        lo = st[run] + (4 * j // CLIP_SEGMENT) * CLIP_SEGMENT
+        run, p = batch.spans(-(-ct // CLIP_SEGMENT))        # the pieces of each run
+        lo = st[run] + p * CLIP_SEGMENT
         hi = np.minimum(lo + CLIP_SEGMENT, st[run] + ct[run])
-        flags.append(prefix[hi] - prefix[lo] > 0)
+        cut = np.logical_or.reduceat(padded, np.stack([lo, hi], 1).reshape(-1))[0::2]
+        flags.append(np.repeat(cut, (hi - lo) // 4))         # a flag per quad of its piece
     return flags
 
 
@@ -136,6 +153,7 @@ class Geometry:
         # Mesa splits the quads of a glDrawElements along v1-v3 whatever the shading (arrays.py)
         self.split13 = False
         self.clipped = None     # (MVP tuple, per-vertex outside_clip_volume) (Renderer._clipped)
+        self.columns = None     # clip_columns(pos), made at the first clip test
         self.from_list = False      # a display list's geometry (lists.py)
 
     def indices(self, i, flat, split):
@@ -287,6 +305,8 @@ class Renderer:
         if rec.M:           # blocks under matrices of their own, drawn as one (stream.py)
             return stream.draw(self, state)
         materials = state.light.take_vertex_materials(rec)
+        if materials is None and rec.n > REUSE_MAX:     # never kept: drawn in bounded parts
+            return self._draw_parts(state)
         last = self.last_batch
         if materials is None and last is not None and rec.same_as(last[0]):
             rec.discard()
@@ -306,6 +326,28 @@ class Renderer:
         finally:
             if self.last_batch is None or geo is not self.last_batch[1]:
                 geo.release()
+
+    def _draw_parts(self, state):
+        """A batch too large to keep, drawn in batch.PART-vertex parts (Recorder.parts);
+        runs whose cut would change what is drawn stay whole: stippled line strips (the
+        pattern runs on) and unfilled polygons (their outline edges)."""
+        whole = set()
+        if state.caps[_stipple.LINE_STIPPLE]:
+            whole |= {batch.LINE_STRIP, batch.LINE_LOOP}
+        if _polygon_modes(state) != (GL["GL_FILL"], GL["GL_FILL"]):
+            whole.add(batch.POLYGON)
+        rec = state.rec
+        try:
+            for pos, attrs, edges, runs in rec.parts(whole):
+                geo = Geometry(self, pos, attrs, runs)
+                geo.edges = edges
+                try:
+                    self.draw(state, geo)
+                finally:
+                    geo.release()
+                self.gl.Flush()     # llvmpipe holds a drawn part's data until flushed
+        finally:
+            rec.discard()
 
     def frame_done(self):
         """A frame was shown: the kept batch goes when no batch of that frame used it."""
@@ -385,7 +427,9 @@ class Renderer:
         kept = geo.clipped
         if kept is not None and kept[0] == mvp.t:
             return kept[1]
-        clipped = outside_clip_volume(geo.pos, mvp.array)
+        if geo.columns is None:
+            geo.columns = clip_columns(geo.pos)
+        clipped = outside_clip_volume(geo.pos, mvp.array, geo.columns)
         geo.clipped = (mvp.t, clipped)
         return clipped
 

@@ -218,7 +218,7 @@ class State:
     @property
     def tex(self) -> tuple:
         """The current texture coordinates (GL.py's glTexCoord2f appends them itself)."""
-        return _as_floats(self.rec.T[-1][1:])
+        return _as_floats(self.rec.T[-4:])
 
     def set_color(self, r: float, g: float, b: float, a: float) -> Optional[int]:
         self.rec.C.append((self.rec.count(), float(r), float(g), float(b), float(a)))
@@ -227,7 +227,7 @@ class State:
         self.rec.N.append((self.rec.count(), float(x), float(y), float(z)))
 
     def set_texcoord(self, s: float, t: float, r: float, q: float) -> Optional[int]:
-        self.rec.T.append((self.rec.count(), float(s), float(t), float(r), float(q)))
+        self.rec.T.extend((self.rec.count(), float(s), float(t), float(r), float(q)))
 
     def begin_error(self, mode: int) -> int:
         """The error glBegin(mode) sets, or 0."""

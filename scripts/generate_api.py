@@ -121,16 +121,20 @@ def gl_entry_points():
         for t in POSITION_TYPES:
             p = XYZW[:n]
             fill = ("0.0", "0.0", "1.0")[n - 1:]
-            out += _def(f"glVertex{n}{t}", p, [f"_vertex_extend(({', '.join(p + fill)}))"])
-            out += _def(f"glVertex{n}{t}v", ["v"],
-                        _unpacked(f"glVertex{n}{t}v", p) + [f"_vertex_extend(({', '.join(p + fill)}))"])
+            xyzw = ", ".join(p + fill)
+            # float32 packed onto the recorder's bytearray; a value it cannot pack takes the
+            # slow path (a try costs nothing when nothing is raised)
+            body = ["try:", f"    _vertex_extend(_pack_vertex({xyzw}))", "except Exception:",
+                    f"    _s.rec.bad_vertex({xyzw})"]
+            out += _def(f"glVertex{n}{t}", p, body)
+            out += _def(f"glVertex{n}{t}v", ["v"], _unpacked(f"glVertex{n}{t}v", p) + body)
     for t in NORMAL_TYPES:
         p = ("nx", "ny", "nz")
         if t in NORMALIZED:
             body = [f"_s.set_normal({', '.join(f'_NORM_{t.upper()}({c})' for c in p)})"]
         else:      # one append of (first vertex, values); nothing when it is the current normal
             body = ["n = _normals[-1]", "if n[1] != nx or n[2] != ny or n[3] != nz:",
-                    "    _normal_append((len(_vertices) >> 2, nx, ny, nz))"]
+                    "    _normal_append((len(_vertices) >> 4, nx, ny, nz))"]
         out += _def(f"glNormal3{t}", p, body)
         out += _def(f"glNormal3{t}v", ["v"], _unpacked(f"glNormal3{t}v", p) + [f"glNormal3{t}({', '.join(p)})"])
     for n in (3, 4):
@@ -143,16 +147,15 @@ def gl_entry_points():
                 a = "alpha" if n == 4 else "1.0"
                 body = ["c = _colors[-1]",
                         f"if c[1] != red or c[2] != green or c[3] != blue or c[4] != {a}:",
-                        f"    _color_append((len(_vertices) >> 2, red, green, blue, {a}))"]
+                        f"    _color_append((len(_vertices) >> 4, red, green, blue, {a}))"]
             out += _def(f"glColor{n}{t}", p, body)
             out += _def(f"glColor{n}{t}v", ["v"], _unpacked(f"glColor{n}{t}v", p) + [f"glColor{n}{t}({', '.join(p)})"])
     for n in (1, 2, 3, 4):
         for t in POSITION_TYPES:
             p = STRQ[:n]
             vals = list(p) + ["0.0", "0.0", "0.0", "1.0"][n:]
-            if t in ("d", "f"):     # one append of (first vertex, s, t, r, q); nothing when current
-                cond = " or ".join(f"c[{i + 1}] != {v}" for i, v in enumerate(vals))
-                body = ["c = _texcoords[-1]", f"if {cond}:", f"    _texcoord_append((len(_vertices) >> 2, {', '.join(vals)}))"]
+            if t in ("d", "f"):     # one extend of the flat stream by (first vertex, s, t, r, q)
+                body = [f"_texcoord_extend((len(_vertices) >> 4, {', '.join(vals)}))"]
             else:
                 body = [f"_s.set_texcoord({', '.join(vals)})"]
             out += _def(f"glTexCoord{n}{t}", p, body)

@@ -849,3 +849,60 @@ def feedback_scene(gl, indexed):
 @pytest.mark.parametrize("indexed", [False, True])
 def test_feedback_and_select(reference, indexed):
     compare(reference, feedback_scene, indexed=indexed)
+
+
+def _outside_reference(pos, mvp):
+    """The clip test summed plainly: x m0 + y m1 + z m2 + w m3 per row, float32."""
+    x, y, z, w = pos[:, 0], pos[:, 1], pos[:, 2], pos[:, 3]
+    with np.errstate(all="ignore"):
+        rows = [x * mvp[r, 0] + y * mvp[r, 1] + z * mvp[r, 2] + w * mvp[r, 3] for r in range(4)]
+        return ~(np.abs(rows[0]) <= rows[3]) | ~(np.abs(rows[1]) <= rows[3]) | ~(np.abs(rows[2]) <= rows[3])
+
+
+def test_clip_test_on_columns_is_the_plain_sum():
+    """renderer.outside_clip_volume (contiguous columns, w = 1 folded) decides every vertex
+    as the plain float32 sum does, on the boundary, with NaN, infinities and w != 1."""
+    from fixedgl import renderer
+    rng = np.random.default_rng(7)
+    for trial in range(60):
+        n = int(rng.integers(1, 2000))
+        pos = np.ones((n, 4), np.float32)
+        pos[:, :3] = rng.normal(size=(n, 3)) * rng.choice([0.5, 2.0, 50.0])
+        mvp = rng.normal(size=(4, 4)).astype(np.float32)
+        if trial % 3 == 0:
+            mvp = np.eye(4, dtype=np.float32)
+            pos[::3, 0] = pos[::3, 3]           # exactly on the plane x = w
+        if trial % 4 == 0:
+            pos[:, 3] = rng.uniform(-1, 2, n)
+        if trial % 5 == 0:
+            pos[rng.integers(0, n, 3), rng.integers(0, 4, 3)] = [np.nan, np.inf, -np.inf]
+        want = _outside_reference(pos, mvp)
+        assert np.array_equal(renderer.outside_clip_volume(pos, mvp), want)
+        assert np.array_equal(renderer.outside_clip_volume(pos, mvp, renderer.clip_columns(pos)), want)
+
+
+def test_clipped_quads_flags_each_quad_by_its_clip_piece():
+    """A quad goes through the draw pipeline when a vertex of its CLIP_SEGMENT piece of
+    the run is outside: checked against a prefix sum per quad, over runs with gaps."""
+    from fixedgl import batch, renderer
+    seg = renderer.CLIP_SEGMENT
+    rng = np.random.default_rng(3)
+    for trial in range(80):
+        runs, n = [], 0
+        for _ in range(int(rng.integers(1, 5))):
+            gap, c = int(rng.integers(0, 9)), 4 * int(rng.integers(1, 3 * seg // 4))
+            runs.append((n + gap, c))
+            n += gap + c
+        outside = rng.random(n) < rng.choice([0.0002, 0.002, 0.3])
+        groups = [(batch.QUADS, [s for s, _ in runs], [c for _, c in runs]), (batch.TRIANGLES, [0], [3])]
+        got = renderer.clipped_quads(outside, groups)
+        if not outside.any():
+            assert got is False
+            continue
+        prefix = np.concatenate([[0], np.cumsum(outside)])
+        want = []
+        for s, c in runs:
+            j = np.arange(c // 4)
+            lo = s + 4 * j // seg * seg
+            want.append(prefix[np.minimum(lo + seg, s + c)] - prefix[lo] > 0)
+        assert got[1] is False and np.array_equal(got[0], np.concatenate(want))

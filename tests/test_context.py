@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import fixedgl
-from fixedgl import context
+from fixedgl import batch, context
 from fixedgl.GL import *
 
 
@@ -148,7 +148,8 @@ def test_huge_batch_is_drawn_in_parts(ctx):
     for _ in range((1 << 20) + 10):
         glVertex2f(0.0, 0.0)
     glEnd()
-    assert ctx.state.renderer.draws == draws + 1    # drawn at glEnd, not held
+    n = (1 << 20) + 10                              # drawn at glEnd, not held, in parts
+    assert ctx.state.renderer.draws == draws + -(-n // batch.PART)
     glBegin(GL_POINTS)
     glVertex2f(0.5, 0.5)
     glEnd()
