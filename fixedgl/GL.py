@@ -1023,6 +1023,7 @@ _vertex_extend = _color_append = _normal_append = _vertex_count = _texcoord_exte
 _colors = _normals = None                   # the recorder's colour and normal lists
 _vertices = None                            # its vertex bytearray: len(_vertices) >> 4 is Recorder.count()
 _pack_vertex = _batch.VERTEX.pack
+_STREAM_MAX = _batch.STREAM_MAX             # colour or normal entries before Recorder.compact
 
 
 def _bind(state: _State) -> None:
@@ -2696,6 +2697,8 @@ def glNormal3d(nx, ny, nz):
     n = _normals[-1]
     if n[1] != nx or n[2] != ny or n[3] != nz:
         _normal_append((len(_vertices) >> 4, nx, ny, nz))
+        if len(_normals) > _STREAM_MAX:
+            _s.rec.compact()
 
 
 def glNormal3dv(v):
@@ -2710,6 +2713,8 @@ def glNormal3f(nx, ny, nz):
     n = _normals[-1]
     if n[1] != nx or n[2] != ny or n[3] != nz:
         _normal_append((len(_vertices) >> 4, nx, ny, nz))
+        if len(_normals) > _STREAM_MAX:
+            _s.rec.compact()
 
 
 def glNormal3fv(v):
@@ -2760,6 +2765,8 @@ def glColor3d(red, green, blue):
     c = _colors[-1]
     if c[1] != red or c[2] != green or c[3] != blue or c[4] != 1.0:
         _color_append((len(_vertices) >> 4, red, green, blue, 1.0))
+        if len(_colors) > _STREAM_MAX:
+            _s.rec.compact()
 
 
 def glColor3dv(v):
@@ -2774,6 +2781,8 @@ def glColor3f(red, green, blue):
     c = _colors[-1]
     if c[1] != red or c[2] != green or c[3] != blue or c[4] != 1.0:
         _color_append((len(_vertices) >> 4, red, green, blue, 1.0))
+        if len(_colors) > _STREAM_MAX:
+            _s.rec.compact()
 
 
 def glColor3fv(v):
@@ -2860,6 +2869,8 @@ def glColor4d(red, green, blue, alpha):
     c = _colors[-1]
     if c[1] != red or c[2] != green or c[3] != blue or c[4] != alpha:
         _color_append((len(_vertices) >> 4, red, green, blue, alpha))
+        if len(_colors) > _STREAM_MAX:
+            _s.rec.compact()
 
 
 def glColor4dv(v):
@@ -2874,6 +2885,8 @@ def glColor4f(red, green, blue, alpha):
     c = _colors[-1]
     if c[1] != red or c[2] != green or c[3] != blue or c[4] != alpha:
         _color_append((len(_vertices) >> 4, red, green, blue, alpha))
+        if len(_colors) > _STREAM_MAX:
+            _s.rec.compact()
 
 
 def glColor4fv(v):

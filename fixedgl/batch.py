@@ -40,6 +40,7 @@ _MINIMUM = {POINTS: 1, LINES: 2, LINE_LOOP: 2, LINE_STRIP: 2, TRIANGLES: 3, TRIA
 ATTR_WIDTH = 11     # r g b a, nx ny nz, s t r q
 VERTEX = struct.Struct("=4f")       # a recorded vertex: x, y, z, w (Recorder.V)
 TEX = 5             # values of a Recorder.T entry
+STREAM_MAX = 1 << 16    # glColor / glNormal entries kept as tuples; beyond, Recorder.compact packs them
 # A batch drawn in parts (Recorder.parts) is cut within a run only at multiples of PIECE
 # vertices from its start: a multiple of every element's size (1, 2, 3, 4, 6) and of the
 # 4096-vertex pieces Mesa's draw module clips in (renderer.CLIP_SEGMENT).
@@ -73,6 +74,8 @@ class Recorder:
         self.problem = None    # the first value no number seen while packing (State.flush raises it)
         self.M = []            # (first vertex, projection, modelview) per block when the matrices
         #                        changed within the batch (stream.py); empty otherwise
+        self.packed = ([], [])  # C's and N's entries packed by compact(): (k, 5) and (k, 4) arrays
+        self.compacts = True    # a display list's compiler keeps its entries as they are
 
     def __bool__(self):
         return bool(self.runs)
@@ -107,6 +110,18 @@ class Recorder:
             self.attrs.append(attrs)
             self.marks.append(self.count())
 
+    def compact(self):
+        """Pack the colour and normal entries but the last into float64 arrays (a value
+        no number becomes 0 and the batch's `problem`, as take() does): a batch with a
+        colour per quad then holds 40 bytes an entry, not a tuple and its floats."""
+        if not self.compacts:
+            return
+        for stream, packed, width, call in ((self.C, self.packed[0], 4, "glColor"),
+                                             (self.N, self.packed[1], 3, "glNormal")):
+            if len(stream) > 1:
+                packed.append(self._parse(stream[:-1], width, call))
+                del stream[:-1]
+
     def _truncate(self, k):
         del self.V[16 * k:]
         marks = self.marks
@@ -119,6 +134,9 @@ class Recorder:
                 if stream[j][0] <= k:
                     break
                 stream[j] = (k,) + stream[j][1:]
+        for packed in self.packed:
+            for a in packed:
+                np.minimum(a[:, 0], k, out=a[:, 0])
         T = self.T
         for j in range(len(T) - TEX, 0, -TEX):
             if T[j] <= k:
@@ -151,7 +169,8 @@ class Recorder:
         T = self.T
         if len(T) > TEX and T[TEX] == 0:
             T[1:TEX] = T[TEX + 1:2 * TEX]
-        return self.runs, self.marks, self.C, self.N, T, self.E, self.attrs, self.M, V
+        packed = [a.tobytes() for p in self.packed for a in p]
+        return self.runs, self.marks, packed, self.C, self.N, T, self.E, self.attrs, self.M, V
 
     def snapshot(self):
         """recorded(), copied (the tuples inside are shared: they never change)."""
@@ -177,6 +196,7 @@ class Recorder:
         self.E[:] = [(0, self.E[-1][1])]
         self.runs = []
         self.M = []
+        self.packed = ([], [])
         self.n = self.start = 0
 
     def take(self):
@@ -197,8 +217,8 @@ class Recorder:
         at = np.arange(n) if at is None else at
         ids = np.searchsorted(np.array(self.marks), at, side="right") - 1
         attrs = np.array(self.attrs, dtype=np.float32).reshape(-1, ATTR_WIDTH)[ids]
-        attrs[:, 0:4] = self._stream(self.C, at, 4, "glColor")
-        attrs[:, 4:7] = self._stream(self.N, at, 3, "glNormal")
+        attrs[:, 0:4] = self._stream(self.C, at, 4, "glColor", packed=self.packed[0])
+        attrs[:, 4:7] = self._stream(self.N, at, 3, "glNormal", packed=self.packed[1])
         attrs[:, 7:11] = self._stream(self.T, at, 4, "glTexCoord", flat=True)
         edges = None
         if len(self.E) > 1 or not self.E[0][1]:
@@ -215,12 +235,12 @@ class Recorder:
         so the elements drawn are exactly those of the whole run; runs of the modes in
         `whole` (and the adjacency strips) are never cut, so they may make a larger part."""
         limit = max(limit or PART, PIECE + 2)
-        plan, at, runs, size = [], [], [], 0
+        plan, at, runs, size = [], [], [], 0     # at: a part's pieces (carried, first, end, closing)
 
         def close():
             nonlocal at, runs, size
             if runs:
-                plan.append((np.concatenate(at), runs))
+                plan.append((at, runs))
             at, runs, size = [], [], 0
 
         for mode, start, count in self.runs:
@@ -228,7 +248,7 @@ class Recorder:
             if size + count <= limit or carry is None or mode in whole:
                 if size + count > limit:
                     close()
-                at.append(np.arange(start, start + count))
+                at.append(((), start, start + count, ()))
                 runs.append([mode, size, count])
                 size += count
                 if size > limit:
@@ -237,11 +257,11 @@ class Recorder:
             done = 0                # vertices of the run given to parts so far
             while done < count:
                 if not done:
-                    keep = np.arange(0)
+                    keep = ()
                 elif mode in (TRIANGLE_FAN, POLYGON):
-                    keep = np.array([start, start + done - 1])
+                    keep = (start, start + done - 1)
                 else:
-                    keep = np.arange(start + done - carry, start + done)
+                    keep = tuple(range(start + done - carry, start + done))
                 room = limit - size - len(keep)
                 take = count - done
                 if take > room:
@@ -250,24 +270,40 @@ class Recorder:
                         close()
                         continue
                 last = done + take == count
-                tail = np.array([start]) if last and mode == LINE_LOOP and done else keep[:0]
-                piece = np.concatenate([keep, np.arange(start + done, start + done + take), tail])
+                tail = (start,) if last and mode == LINE_LOOP and done else ()
+                k = len(keep) + take + len(tail)
                 local = LINE_STRIP if mode == LINE_LOOP and (done or not last) else mode
-                if len(piece) >= _MINIMUM[local]:
-                    at.append(piece)
-                    runs.append([local, size, len(piece)])
-                    size += len(piece)
+                if k >= _MINIMUM[local]:
+                    at.append((keep, start + done, start + done + take, tail))
+                    runs.append([local, size, k])
+                    size += k
                 done += take
                 if not last:
                     close()
         close()
-        for idx, local in plan:
-            pos, attrs, edges = self.pack(idx)
+        for pieces, local in plan:
+            idx = np.concatenate([np.r_[keep, np.arange(a, b), tail] for keep, a, b, tail in pieces])
+            pos, attrs, edges = self.pack(idx.astype(np.int64))
             yield pos, attrs, edges, local
 
-    def _stream(self, stream, at, width, call, flat=False):
+    def _stream(self, stream, at, width, call, flat=False, packed=()):
         """Per vertex of `at`, the values of the last (first vertex, values...) entry at or
-        before it (flat: the entries' values one after another, as Recorder.T)."""
+        before it (flat: the entries' values one after another, as Recorder.T; packed:
+        arrays of the entries before the stream's, from compact())."""
+        a = self._parse(stream, width, call, flat)
+        if packed:
+            a = np.concatenate([*packed, a])
+        k = len(a)
+        if k == 1:
+            return a[0, 1:]
+        n = len(at)
+        if (k == n + 1 and n > 1 and at[0] == 0 and at[-1] == n - 1 and a[1, 0] == 0 and a[-1, 0] == n - 1
+                and (np.diff(a[1:, 0]) == 1).all()):
+            return a[1:, 1:]        # one entry per vertex (a texcoord each): no search
+        return a[np.searchsorted(a[:, 0], at, side="right") - 1, 1:]
+
+    def _parse(self, stream, width, call, flat=False):
+        """A stream's entries as a (k, width + 1) float64 array."""
         k = len(stream) // (width + 1) if flat else len(stream)
         try:
             values = stream if flat else chain.from_iterable(stream)
@@ -287,13 +323,7 @@ class Recorder:
                     if self.problem is None:
                         self.problem = _problem(call, *bad[0])
                     a = np.array([[e[0]] + [as_number(c) for c in e[1:]] for e in items], np.float64)
-        if k == 1:
-            return a[0, 1:]
-        n = len(at)
-        if (k == n + 1 and n > 1 and at[0] == 0 and at[-1] == n - 1 and a[1, 0] == 0 and a[-1, 0] == n - 1
-                and (np.diff(a[1:, 0]) == 1).all()):
-            return a[1:, 1:]        # one entry per vertex (a texcoord each): no search
-        return a[np.searchsorted(a[:, 0], at, side="right") - 1, 1:]
+        return a
 
 
 def entries(flat, width):

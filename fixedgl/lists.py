@@ -116,6 +116,7 @@ class Compiler:
         self.mode = mode
         self.execute = mode == COMPILE_AND_EXECUTE
         self.rec = Recorder(_UNSET)
+        self.rec.compacts = False       # Chunk copies its entries as tuples
         self.unchecked = real.unchecked
         self.items = []
         self.events = []            # (vertex, 3, "begin" or "end", mode) of the current chunk

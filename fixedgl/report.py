@@ -11,8 +11,9 @@ Per scene, in one run on one machine:
                 channel difference in levels of 255, and the share of pixels within 1.
 Options: the specialised lighting programs against the one all-8-lights program.
 Scaling: frame time against vertices per frame (the immediate floor) and draw calls per
-frame (one quad per glBegin/glEnd), for fixedgl, PyOpenGL and the floor. Jobs: frames
-per second of fixedgl.render on demos/animated.py with 1, 2 and 4 processes.
+frame (one quad per glBegin/glEnd), for fixedgl, PyOpenGL and the floor; the peak memory
+of one frame of the largest floor (one glBegin/glEnd), each backend in a fresh process.
+Jobs: frames per second of fixedgl.render on demos/animated.py with 1, 2 and 4 processes.
 
 Writes DIR/report.md, DIR/report.csv, DIR/speed_vs_error.png and DIR/scaling.png.
 A frame's time includes glFinish and reading one pixel back, as bench.py times it.
@@ -89,9 +90,22 @@ def _scene_fn(what, arg):
     return lambda gl, frame: bench._small_batches(gl, frame, int(arg))
 
 
+def _max_rss():
+    import resource
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+
+
 def _run_jobs(gl, jobs, size):
     result = {}
     for what, arg, frames in jobs:
+        if what == "peak":      # (peak RSS, RSS peak before it) of one frame of the `arg`-vertex floor
+            _scene_fn("vertices", 1e3)(gl, 0)        # programs compiled, buffers made
+            gl.glFinish()
+            before = _max_rss()
+            _scene_fn("vertices", arg)(gl, 0)
+            gl.glFinish()
+            result[(what, arg)] = (_max_rss(), before)
+            continue
         fn = _scene_fn(what, arg)
         t = bench._time_frames(fn, gl, frames)
         image = None
@@ -106,6 +120,16 @@ def _run_jobs(gl, jobs, size):
 def run_reference(kind, jobs, size):
     r = _spawn(_ref_worker, kind, jobs, size)
     return r["result"], r["_renderer"]
+
+
+def _ours_worker(jobs, size, out):
+    """fixedgl in a fresh process (the memory job)."""
+    try:
+        from fixedgl import GL, GLU, GLUT, context
+        context.create_headless(*size)
+        out.put({"result": _run_jobs(bench._namespace(GL, GLU, GLUT), jobs, size)})
+    except Exception as e:      # reported by the parent
+        out.put({"_error": f"fixedgl: {type(e).__name__}: {e}"})
 
 
 def run_ours(jobs, size, all_lights=False):
@@ -545,6 +569,9 @@ def main_report(a) -> int:
     sref = run_reference("egl", vjobs + cjobs, size)[0]
     sours = run_ours(vjobs + cjobs, size)[0]
     sfloor = run_floor(vjobs + cjobs, size)
+    peak_job = [("peak", vert_sizes[-1], 1)]
+    peaks = {"fixedgl": _spawn(_ours_worker, peak_job, size)["result"][peak_job[0][:2]],
+             "PyOpenGL": run_reference("egl", peak_job, size)[0][peak_job[0][:2]]}
     say("frames per second against jobs")
     fps = jobs_fps(8 if quick else 100)
     progress.close()
@@ -584,6 +611,10 @@ def main_report(a) -> int:
                 scaling[what].setdefault(backend, []).append((s, t * 1e3, None))
                 rows.append(dict(section=f"scaling {what}", name=f"{s:g}", option="", backend=backend, x=s,
                                  frame_ms=t * 1e3, worst_level=None, within_1_share=None))
+    for backend, (peak, before) in peaks.items():
+        rows.append(dict(section="memory", name=f"{vert_sizes[-1]:g}", option=f"peak RSS {peak >> 20} MB "
+                         f"(before the frame {before >> 20} MB)", backend=backend, x=vert_sizes[-1], frame_ms=None,
+                         worst_level=None, within_1_share=None))
     for n, f in fps.items():
         rows.append(dict(section="jobs", name="demos/animated.py", option=f"{n} jobs", backend="fixedgl.render",
                          x=n, frame_ms=1e3 / f, worst_level=None, within_1_share=None))
@@ -627,7 +658,12 @@ def main_report(a) -> int:
         for i, s in enumerate(sizes):
             cells = [_ms(scaling[what][b][i][1] / 1e3) for b in ("fixedgl", "PyOpenGL", "floor")]
             md.append(f"| {'vertices' if what == 'vertices' else 'draw calls'} | {s:g} | " + " | ".join(cells) + " |")
-    md += ["", "![scaling](scaling.png)", "", "## Frames per second against jobs (fixedgl.render)", ""]
+    (ours_peak, ours_before), (ref_peak, ref_before) = peaks["fixedgl"], peaks["PyOpenGL"]
+    md += ["", f"Memory: one frame of the {vert_sizes[-1]:g}-vertex floor (one glBegin/glEnd) peaks at "
+           f"{ours_peak >> 20} MB of RSS on fixedgl and {ref_peak >> 20} MB on PyOpenGL "
+           f"({ours_peak / ref_peak:.2f}x; each a fresh process, {ours_before >> 20} and {ref_before >> 20} MB "
+           "before the frame): the batch is recorded as float32 and drawn in bounded parts.",
+           "", "![scaling](scaling.png)", "", "## Frames per second against jobs (fixedgl.render)", ""]
     if fps:
         md += ["| jobs | frames/s |", "|---:|---:|"] + [f"| {n} | {f:.1f} |" for n, f in fps.items()]
         md += ["", "Each job runs the program from the start and saves only its slice, so more jobs spread the "

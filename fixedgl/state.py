@@ -14,7 +14,7 @@ import numpy as np
 from . import fastmat as _fm
 from . import matrices as mx
 from . import fragment
-from .batch import CLASS, PATCHES, Recorder, as_number
+from .batch import CLASS, PATCHES, STREAM_MAX, Recorder, as_number
 from .enums import GL
 from . import evaluators as ev
 from . import select as sl
@@ -221,10 +221,16 @@ class State:
         return _as_floats(self.rec.T[-4:])
 
     def set_color(self, r: float, g: float, b: float, a: float) -> Optional[int]:
-        self.rec.C.append((self.rec.count(), float(r), float(g), float(b), float(a)))
+        rec = self.rec
+        rec.C.append((rec.count(), float(r), float(g), float(b), float(a)))
+        if len(rec.C) > STREAM_MAX:
+            rec.compact()
 
     def set_normal(self, x: float, y: float, z: float) -> Optional[int]:
-        self.rec.N.append((self.rec.count(), float(x), float(y), float(z)))
+        rec = self.rec
+        rec.N.append((rec.count(), float(x), float(y), float(z)))
+        if len(rec.N) > STREAM_MAX:
+            rec.compact()
 
     def set_texcoord(self, s: float, t: float, r: float, q: float) -> Optional[int]:
         self.rec.T.extend((self.rec.count(), float(s), float(t), float(r), float(q)))

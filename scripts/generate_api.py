@@ -134,7 +134,8 @@ def gl_entry_points():
             body = [f"_s.set_normal({', '.join(f'_NORM_{t.upper()}({c})' for c in p)})"]
         else:      # one append of (first vertex, values); nothing when it is the current normal
             body = ["n = _normals[-1]", "if n[1] != nx or n[2] != ny or n[3] != nz:",
-                    "    _normal_append((len(_vertices) >> 4, nx, ny, nz))"]
+                    "    _normal_append((len(_vertices) >> 4, nx, ny, nz))",
+                    "    if len(_normals) > _STREAM_MAX:", "        _s.rec.compact()"]
         out += _def(f"glNormal3{t}", p, body)
         out += _def(f"glNormal3{t}v", ["v"], _unpacked(f"glNormal3{t}v", p) + [f"glNormal3{t}({', '.join(p)})"])
     for n in (3, 4):
@@ -147,7 +148,8 @@ def gl_entry_points():
                 a = "alpha" if n == 4 else "1.0"
                 body = ["c = _colors[-1]",
                         f"if c[1] != red or c[2] != green or c[3] != blue or c[4] != {a}:",
-                        f"    _color_append((len(_vertices) >> 4, red, green, blue, {a}))"]
+                        f"    _color_append((len(_vertices) >> 4, red, green, blue, {a}))",
+                        "    if len(_colors) > _STREAM_MAX:", "        _s.rec.compact()"]
             out += _def(f"glColor{n}{t}", p, body)
             out += _def(f"glColor{n}{t}v", ["v"], _unpacked(f"glColor{n}{t}v", p) + [f"glColor{n}{t}({', '.join(p)})"])
     for n in (1, 2, 3, 4):

@@ -202,30 +202,71 @@ from fixedgl import context
 from fixedgl.GL import *
 context.create_headless(64, 64)
 
-def frame(n, mode):
+def frame(n, mode, colours):
     glClear(GL_COLOR_BUFFER_BIT)
     glBegin(mode)
     for k in range(n):
+        if colours and not k & 3:
+            glColor3f(0.25 * (k & 4), 0.5, 1.0)      # a colour entry each 4 vertices
         glVertex3f(k * 1e-7, -k * 1e-7, 0.5)
     glEnd()
     glFinish()
 
 peak = lambda: resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
-frame(1 << 16, GL_{mode})
+frame(1 << 16, GL_{mode}, {colours})
 first = peak()
-frame(1 << 21, GL_{mode})
+frame({n}, GL_{mode}, {colours})
 print(first, peak())
 """
 
 
-@pytest.mark.parametrize("mode", ["POINTS", "TRIANGLE_STRIP"])
-def test_one_block_of_2m_vertices_stays_bounded(mode):
+@pytest.mark.parametrize("mode, colours, n, bound", [("POINTS", False, 1 << 21, 96), ("TRIANGLE_STRIP", False, 1 << 21, 96),
+                                                     ("QUADS", True, 1 << 22, 208)])
+def test_one_block_of_millions_of_vertices_stays_bounded(mode, colours, n, bound):
     """2M glVertex3f in one glBegin/glEnd are recorded in 16 bytes each (float32) and
     drawn in parts: the peak grows by the 32 MB they take and a part's buffers, not by
-    the 2M x 130 bytes of Python floats (or the whole batch's packed arrays)."""
+    the 2M x 130 bytes of Python floats (or the whole batch's packed arrays). With a
+    colour each quad (4M vertices, 1M colours), the colours are packed as they come
+    (Recorder.compact): 40 bytes each, where tuples would take 108 (some 265 MB in all)."""
     env = dict(os.environ, PYTHONPATH=ROOT + os.pathsep + os.environ.get("PYTHONPATH", ""))
-    r = subprocess.run([sys.executable, "-c", PART_PEAK.replace("{mode}", mode)], env=env,
-                       capture_output=True, text=True, timeout=600)
+    code = PART_PEAK.replace("{mode}", mode).replace("{colours}", str(colours)).replace("{n}", str(n))
+    r = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr
     first, last = map(int, r.stdout.split())
-    assert last - first < 96 << 20, f"peak RSS grew by {(last - first) >> 20} MB"
+    assert last - first < bound << 20, f"peak RSS grew by {(last - first) >> 20} MB"
+
+def many_colours_scene(gl):
+    """A lit strip with its own colour (colour material) and normal at each vertex, and
+    points with a colour each (glColor4ub: State.set_color)."""
+    gl.glClearColor(0.1, 0.1, 0.1, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glBegin(gl.GL_TRIANGLE_STRIP)
+    for i in range(400):
+        x = -0.9 + 1.8 * (i // 2) / 199
+        gl.glColor3f((i % 7) / 7, (i % 5) / 5, (i % 3) / 3)
+        gl.glNormal3f(math.sin(i * 0.1), 0.3, math.cos(i * 0.1))
+        gl.glVertex2f(x, -0.2 + 0.5 * (i % 2))
+    gl.glEnd()
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glPointSize(2)
+    gl.glBegin(gl.GL_POINTS)
+    for i in range(300):
+        gl.glColor4ub(i % 256, (7 * i) % 256, 200, 255)
+        gl.glVertex2f(-0.9 + 1.8 * i / 300, -0.7)
+    gl.glEnd()
+
+
+def test_compacted_colours_and_normals_draw_as_mesa(reference, monkeypatch):
+    """Colours and normals packed by Recorder.compact (every 50 entries here) draw as the
+    tuples they were."""
+    from fixedgl import GL
+    monkeypatch.setattr(GL, "_STREAM_MAX", 50)
+    monkeypatch.setattr(state, "STREAM_MAX", 50)
+    calls = []
+    real = batch.Recorder.compact
+    monkeypatch.setattr(batch.Recorder, "compact", lambda self: calls.append(1) or real(self))
+    compare(reference, many_colours_scene)
+    assert len(calls) >= 14
