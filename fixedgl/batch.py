@@ -206,24 +206,32 @@ class Recorder:
         self.discard()
         return pos, attrs, runs
 
-    def pack(self, at=None):
+    def sources(self):
+        """The batch's attribute entries as arrays, for pack(): (marks, attribute tuples,
+        then colours, normals, texcoords and edge flags (None when all set) as (first
+        vertex, values...) rows)."""
+        e = self._parse(self.E, 1, "glEdgeFlag") if len(self.E) > 1 or not self.E[0][1] else None
+        return (np.array(self.marks), np.array(self.attrs, np.float32).reshape(-1, ATTR_WIDTH),
+                np.concatenate([*self.packed[0], self._parse(self.C, 4, "glColor")]),
+                np.concatenate([*self.packed[1], self._parse(self.N, 3, "glNormal")]),
+                self._parse(self.T, 4, "glTexCoord", flat=True), e)
+
+    def pack(self, at=None, sources=None):
         """(positions, attributes, edge flags or None) of the closed runs' vertices, or of
-        those at the indices `at`."""
+        those at the indices `at` (sources: the batch's, when already made)."""
+        marks, table, C, N, T, E = sources or self.sources()
         n = self.n
         view = np.frombuffer(self.V, np.float32, 4 * n).reshape(n, 4)
         pos = view.copy() if at is None else view[at]
         del view                # the bytearray may grow again once no array views it
-        k = n if at is None else len(at)
         at = np.arange(n) if at is None else at
-        ids = np.searchsorted(np.array(self.marks), at, side="right") - 1
-        attrs = np.array(self.attrs, dtype=np.float32).reshape(-1, ATTR_WIDTH)[ids]
-        attrs[:, 0:4] = self._stream(self.C, at, 4, "glColor", packed=self.packed[0])
-        attrs[:, 4:7] = self._stream(self.N, at, 3, "glNormal", packed=self.packed[1])
-        attrs[:, 7:11] = self._stream(self.T, at, 4, "glTexCoord", flat=True)
+        attrs = table[np.searchsorted(marks, at, side="right") - 1]
+        attrs[:, 0:4] = _lookup(C, at)
+        attrs[:, 4:7] = _lookup(N, at)
+        attrs[:, 7:11] = _lookup(T, at)
         edges = None
-        if len(self.E) > 1 or not self.E[0][1]:
-            e = self._stream(self.E, at, 1, "glEdgeFlag")
-            e = np.broadcast_to(e, (k, 1))[:, 0] != 0
+        if E is not None:
+            e = np.broadcast_to(_lookup(E, at), (len(at), 1))[:, 0] != 0
             edges = None if e.all() else e
         return pos, attrs, edges
 
@@ -281,26 +289,13 @@ class Recorder:
                 if not last:
                     close()
         close()
+        sources = self.sources()
+        for p in self.packed:       # joined into sources: not kept twice (discard follows)
+            p.clear()
         for pieces, local in plan:
             idx = np.concatenate([np.r_[keep, np.arange(a, b), tail] for keep, a, b, tail in pieces])
-            pos, attrs, edges = self.pack(idx.astype(np.int64))
+            pos, attrs, edges = self.pack(idx.astype(np.int64), sources)
             yield pos, attrs, edges, local
-
-    def _stream(self, stream, at, width, call, flat=False, packed=()):
-        """Per vertex of `at`, the values of the last (first vertex, values...) entry at or
-        before it (flat: the entries' values one after another, as Recorder.T; packed:
-        arrays of the entries before the stream's, from compact())."""
-        a = self._parse(stream, width, call, flat)
-        if packed:
-            a = np.concatenate([*packed, a])
-        k = len(a)
-        if k == 1:
-            return a[0, 1:]
-        n = len(at)
-        if (k == n + 1 and n > 1 and at[0] == 0 and at[-1] == n - 1 and a[1, 0] == 0 and a[-1, 0] == n - 1
-                and (np.diff(a[1:, 0]) == 1).all()):
-            return a[1:, 1:]        # one entry per vertex (a texcoord each): no search
-        return a[np.searchsorted(a[:, 0], at, side="right") - 1, 1:]
 
     def _parse(self, stream, width, call, flat=False):
         """A stream's entries as a (k, width + 1) float64 array."""
@@ -324,6 +319,18 @@ class Recorder:
                         self.problem = _problem(call, *bad[0])
                     a = np.array([[e[0]] + [as_number(c) for c in e[1:]] for e in items], np.float64)
         return a
+
+
+def _lookup(a, at):
+    """Per vertex of `at`, the values of the last (first vertex, values...) row of `a` at
+    or before it."""
+    k, n = len(a), len(at)
+    if k == 1:
+        return a[0, 1:]
+    if (k == n + 1 and n > 1 and at[0] == 0 and at[-1] == n - 1 and a[1, 0] == 0 and a[-1, 0] == n - 1
+            and (np.diff(a[1:, 0]) == 1).all()):
+        return a[1:, 1:]        # one entry per vertex (a texcoord each): no search
+    return a[np.searchsorted(a[:, 0], at, side="right") - 1, 1:]
 
 
 def entries(flat, width):
