@@ -2,7 +2,8 @@
 
 glVertex packs x, y, z, w as float32 onto a bytearray (16 bytes a vertex, no Python
 float kept); nothing else happens per vertex.
-glColor and glNormal append (first vertex, values) to a list of their own; other
+glColor and glNormal append (first vertex, values) to a list of their own (packed into
+arrays every STREAM_MAX entries), glTexCoord the same values onto one flat list; other
 attribute calls record a whole attribute tuple and the vertex it starts at. At
 flush the lists are packed with
 numpy once, and each run of glBegin/glEnd is assembled into indices, vectorized
@@ -224,14 +225,15 @@ class Recorder:
         view = np.frombuffer(self.V, np.float32, 4 * n).reshape(n, 4)
         pos = view.copy() if at is None else view[at]
         del view                # the bytearray may grow again once no array views it
-        at = np.arange(n) if at is None else at
+        every = at is None      # every vertex, in order
+        at = np.arange(n) if every else at
         attrs = table[np.searchsorted(marks, at, side="right") - 1]
-        attrs[:, 0:4] = _lookup(C, at)
-        attrs[:, 4:7] = _lookup(N, at)
-        attrs[:, 7:11] = _lookup(T, at)
+        attrs[:, 0:4] = _lookup(C, at, every)
+        attrs[:, 4:7] = _lookup(N, at, every)
+        attrs[:, 7:11] = _lookup(T, at, every)
         edges = None
         if E is not None:
-            e = np.broadcast_to(_lookup(E, at), (len(at), 1))[:, 0] != 0
+            e = np.broadcast_to(_lookup(E, at, every), (len(at), 1))[:, 0] != 0
             edges = None if e.all() else e
         return pos, attrs, edges
 
@@ -321,14 +323,13 @@ class Recorder:
         return a
 
 
-def _lookup(a, at):
+def _lookup(a, at, every=False):
     """Per vertex of `at`, the values of the last (first vertex, values...) row of `a` at
-    or before it."""
+    or before it (every: `at` is every vertex of the batch, in order)."""
     k, n = len(a), len(at)
     if k == 1:
         return a[0, 1:]
-    if (k == n + 1 and n > 1 and at[0] == 0 and at[-1] == n - 1 and a[1, 0] == 0 and a[-1, 0] == n - 1
-            and (np.diff(a[1:, 0]) == 1).all()):
+    if every and k == n + 1 and n > 1 and a[1, 0] == 0 and a[-1, 0] == n - 1 and (np.diff(a[1:, 0]) == 1).all():
         return a[1:, 1:]        # one entry per vertex (a texcoord each): no search
     return a[np.searchsorted(a[:, 0], at, side="right") - 1, 1:]
 

@@ -59,8 +59,9 @@ def clip_columns(pos):
 
 
 REUSE_MIN = 256         # vertices: smaller batches are packed again, not compared
-# A kept batch costs about 128 bytes a vertex (its snapshot's Python floats): batches
-# above this are not kept (64 MB), and a kept one no frame used is released (frame_done).
+# A kept batch costs about 128 bytes a vertex (its arrays, GPU buffers and snapshot):
+# batches above this are not kept (64 MB) but drawn in parts (Recorder.parts), and a
+# kept one no frame used is released (frame_done).
 REUSE_MAX = 1 << 19
 CLIP_SEGMENT = 4096     # vertices: Mesa's draw module cuts a primitive into pieces of this size
 

@@ -86,7 +86,7 @@ DRAW_BUFFERS = {_BUF[n] for n in ("GL_NONE", "GL_FRONT_LEFT", "GL_BACK_LEFT", "G
 READ_BUFFERS = DRAW_BUFFERS      # Mesa's compatibility profile takes GL_NONE and GL_FRONT_AND_BACK too
 FACES = {GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"]}
 POLY_MODES = {GL["GL_POINT"], GL["GL_LINE"], GL["GL_FILL"]}
-BATCH_LIMIT = 1 << 18      # vertices (about 60 MB recorded); a larger batch is drawn at the next glEnd
+BATCH_LIMIT = 1 << 18      # vertices (4 MB recorded, some 40 MB packed); a larger batch is drawn at the next glEnd
 CLEAR_BITS = GL["GL_COLOR_BUFFER_BIT"] | GL["GL_DEPTH_BUFFER_BIT"] | GL["GL_STENCIL_BUFFER_BIT"] | GL["GL_ACCUM_BUFFER_BIT"]
 
 
