@@ -91,6 +91,15 @@ def _scene_fn(what, arg):
 
 
 def _max_rss():
+    """This process's peak RSS: VmHWM where Linux gives it (getrusage's ru_maxrss keeps
+    the parent's peak across exec, so a spawned worker would start at the report's)."""
+    try:
+        with open("/proc/self/status") as f:
+            for line in f:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
     import resource
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
 

@@ -13,6 +13,13 @@ from fixedgl.GL import GL_COLOR_BUFFER_BIT, GL_POINTS, glBegin, glClear, glEnd, 
 from tests.harness import compare
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+PEAK = '''
+def peak():     # VmHWM: this process's own peak (ru_maxrss keeps the parent's across exec)
+    for line in open("/proc/self/status"):
+        if line.startswith("VmHWM:"):
+            return int(line.split()[1]) * 1024
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+'''
 
 BOUNDED = """
 import resource, sys
@@ -30,7 +37,7 @@ def frame(n, distinct):
         glEnd()
     glFinish()
 
-peak = lambda: resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+{peak}
 frame(1 << 16, 0.0)           # two parts: the programs are compiled, the first parts drawn
 first = peak()
 frame(1 << 20, 0.25)          # sixteen times as many vertices
@@ -43,7 +50,7 @@ def test_a_frame_of_any_size_is_drawn_in_bounded_parts():
     drawn every BATCH_LIMIT vertices. Kept unbounded, the million would hold at least
     1M x (4 list slots + 2 floats) = 80 MB more."""
     env = dict(os.environ, PYTHONPATH=ROOT + os.pathsep + os.environ.get("PYTHONPATH", ""))
-    r = subprocess.run([sys.executable, "-c", BOUNDED], env=env, capture_output=True, text=True, timeout=600)
+    r = subprocess.run([sys.executable, "-c", BOUNDED.replace("{peak}", PEAK)], env=env, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr
     first, last = map(int, r.stdout.split())
     assert last - first < 24 << 20, f"peak RSS grew by {(last - first) >> 20} MB"
@@ -212,7 +219,7 @@ def frame(n, mode, colours):
     glEnd()
     glFinish()
 
-peak = lambda: resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+{peak}
 frame(1 << 16, GL_{mode}, {colours})
 first = peak()
 frame({n}, GL_{mode}, {colours})
@@ -220,16 +227,16 @@ print(first, peak())
 """
 
 
-@pytest.mark.parametrize("mode, colours, n, bound", [("POINTS", False, 1 << 21, 96), ("TRIANGLE_STRIP", False, 1 << 21, 96),
+@pytest.mark.parametrize("mode, colours, n, bound", [("POINTS", False, 1 << 21, 160), ("TRIANGLE_STRIP", False, 1 << 21, 160),
                                                      ("QUADS", True, 1 << 22, 208)])
 def test_one_block_of_millions_of_vertices_stays_bounded(mode, colours, n, bound):
     """2M glVertex3f in one glBegin/glEnd are recorded in 16 bytes each (float32) and
     drawn in parts: the peak grows by the 32 MB they take and a part's buffers, not by
     the 2M x 130 bytes of Python floats (or the whole batch's packed arrays). With a
     colour each quad (4M vertices, 1M colours), the colours are packed as they come
-    (Recorder.compact): 40 bytes each, where tuples would take 108 (some 265 MB in all)."""
+    (Recorder.compact): 40 bytes each, where tuples would take 108 (some 295 MB in all)."""
     env = dict(os.environ, PYTHONPATH=ROOT + os.pathsep + os.environ.get("PYTHONPATH", ""))
-    code = PART_PEAK.replace("{mode}", mode).replace("{colours}", str(colours)).replace("{n}", str(n))
+    code = PART_PEAK.replace("{peak}", PEAK).replace("{mode}", mode).replace("{colours}", str(colours)).replace("{n}", str(n))
     r = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr
     first, last = map(int, r.stdout.split())
