@@ -398,32 +398,26 @@ def emit(state, values, index=None):
     if "color" in values:
         c = values["color"] if index is None else values["color"][index]
         saved = rec.C[-1][1:]
-        rec.C.extend((first + i,) + tuple(r) for i, r in enumerate(c.tolist()))
+        rec.C.extend(zip(range(first, first + n), *c.T.tolist()))
         rec.C.append((first + n,) + tuple(saved))
     if "normal" in values:
         nm = values["normal"] if index is None else values["normal"][index]
         saved = rec.N[-1][1:]
-        rec.N.extend((first + i,) + tuple(r) for i, r in enumerate(nm.tolist()))
+        rec.N.extend(zip(range(first, first + n), *nm.T.tolist()))
         rec.N.append((first + n,) + tuple(saved))
     if "tex" in values:
         t = values["tex"] if index is None else values["tex"][index]
         pad = np.zeros((n, 4), np.float32)
         pad[:, 3] = 1
         pad[:, :t.shape[1]] = t
-        head = (0.0,) * 7
-        for i, row in enumerate(pad.tolist()):
-            if i:
-                rec.attrs.append(head + tuple(row))
-                rec.marks.append(first + i)
-            else:
-                rec.set_attrs(head + tuple(row))
+        saved = rec.T[-4:]          # the flat stream: first vertex, s, t, r, q per entry
+        rec.T.extend(v for e in zip(range(first, first + n), *pad.T.tolist()) for v in e)
+        rec.T.extend((first + n, *saved))
     if pos.shape[1] == 3:
         p = np.ones((n, 4), np.float32)
         p[:, :3] = pos
         pos = p
     rec.add_vertices(pos)
-    if "tex" in values:
-        rec.set_attrs((0.0,) * 7 + tuple(state.tex))
 
 
 def eval_coord1(state, u):

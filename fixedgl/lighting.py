@@ -22,8 +22,6 @@ from .matrices import f32
 
 MODELVIEW = GL["GL_MODELVIEW"]
 
-ALL_LIGHTS = False      # benchmarks: evaluate all 8 lights always (disabled ones contribute 0)
-
 E_ENUM, E_VALUE, E_OP = GL["GL_INVALID_ENUM"], GL["GL_INVALID_VALUE"], GL["GL_INVALID_OPERATION"]
 LIGHT0, NLIGHTS = GL["GL_LIGHT0"], 8
 MAX_EXPONENT = MAX_SHININESS = 128.0
@@ -319,6 +317,11 @@ class Lighting:
                 u_mv.write(d[3])
         entry[1] = (c, d)
 
+    def kind(self, i):
+        """(positional, spot, attenuated) of light i: what its code in the program needs."""
+        positional = bool(self.position[i, 3] != 0)
+        return positional, bool(self.cutoff[i] != 180.0), positional and bool((self.atten[i] != f32([1, 0, 0])).any())
+
     def _pack(self, enabled):
         """The uniform arrays u_lm and u_lt as bytes, derived as Mesa derives them."""
         mat = self.mat
@@ -333,7 +336,7 @@ class Lighting:
         lt = np.zeros((NLIGHTS, PER_LIGHT, 4), f32)
         for i in range(NLIGHTS):
             if not enabled[i]:
-                continue        # all zero: a disabled light adds nothing (ALL_LIGHTS)
+                continue        # all zero: a disabled light adds nothing (specialize off)
             p = self.position[i].copy()
             if p[3] != 0:       # positional: divided by w (times its reciprocal, as Mesa)
                 p[:3] = p[:3] * (f32(1) / p[3])
@@ -343,7 +346,8 @@ class Lighting:
                 h = lt[i, 0, :3].copy()         # the infinite half vector
                 h[2] = h[2] + f32(1)
                 lt[i, 3, :3] = normalized3(h)
-                lt[i, 3, 3] = 1
+            positional, spot, attenuated = self.kind(i)
+            lt[i, 3, 3] = positional + 2 * spot + 4 * attenuated     # for the one program of all lights
             d = normalized3(normalized3(self.spot_dir[i]))
             lt[i, 1] = (d[0], d[1], d[2], cos_cutoff(self.cutoff[i]))
             lt[i, 2] = (*self.atten[i], self.exponent[i])
