@@ -210,11 +210,12 @@ class Recorder:
     def sources(self):
         """The batch's attribute entries as arrays, for pack(): (marks, attribute tuples,
         then colours, normals, texcoords and edge flags (None when all set) as (first
-        vertex, values...) rows)."""
+        vertex, values...) rows; colours and normals as a list of blocks, compact()'s
+        arrays then the rest, joined only where a part needs them)."""
         e = self._parse(self.E, 1, "glEdgeFlag") if len(self.E) > 1 or not self.E[0][1] else None
         return (np.array(self.marks), np.array(self.attrs, np.float32).reshape(-1, ATTR_WIDTH),
-                np.concatenate([*self.packed[0], self._parse(self.C, 4, "glColor")]),
-                np.concatenate([*self.packed[1], self._parse(self.N, 3, "glNormal")]),
+                [*self.packed[0], self._parse(self.C, 4, "glColor")],
+                [*self.packed[1], self._parse(self.N, 3, "glNormal")],
                 self._parse(self.T, 4, "glTexCoord", flat=True), e)
 
     def pack(self, at=None, sources=None):
@@ -228,8 +229,8 @@ class Recorder:
         every = at is None      # every vertex, in order
         at = np.arange(n) if every else at
         attrs = table[np.searchsorted(marks, at, side="right") - 1]
-        attrs[:, 0:4] = _lookup(C, at, every)
-        attrs[:, 4:7] = _lookup(N, at, every)
+        attrs[:, 0:4] = _lookup_blocks(C, at, every)
+        attrs[:, 4:7] = _lookup_blocks(N, at, every)
         attrs[:, 7:11] = _lookup(T, at, every)
         edges = None
         if E is not None:
@@ -292,8 +293,6 @@ class Recorder:
                     close()
         close()
         sources = self.sources()
-        for p in self.packed:       # joined into sources: not kept twice (discard follows)
-            p.clear()
         for pieces, local in plan:
             idx = np.concatenate([np.r_[keep, np.arange(a, b), tail] for keep, a, b, tail in pieces])
             pos, attrs, edges = self.pack(idx.astype(np.int64), sources)
@@ -332,6 +331,17 @@ def _lookup(a, at, every=False):
     if every and k == n + 1 and n > 1 and a[1, 0] == 0 and a[-1, 0] == n - 1 and (np.diff(a[1:, 0]) == 1).all():
         return a[1:, 1:]        # one entry per vertex (a texcoord each): no search
     return a[np.searchsorted(a[:, 0], at, side="right") - 1, 1:]
+
+
+def _lookup_blocks(blocks, at, every=False):
+    """_lookup over a stream in blocks sorted by first vertex, joining only the blocks
+    from the one that holds the entry of at's first vertex to that of its last."""
+    if len(blocks) > 1 and len(at):
+        firsts = np.array([b[0, 0] for b in blocks])
+        lo, hi = np.maximum(np.searchsorted(firsts, [at.min(), at.max()], side="right") - 1, 0)
+        every = every and lo == 0 and hi == len(blocks) - 1
+        blocks = blocks[lo:hi + 1]
+    return _lookup(blocks[0] if len(blocks) == 1 else np.concatenate(blocks), at, every)
 
 
 def entries(flat, width):

@@ -277,3 +277,19 @@ def test_compacted_colours_and_normals_draw_as_mesa(reference, monkeypatch):
     monkeypatch.setattr(batch.Recorder, "compact", lambda self: calls.append(1) or real(self))
     compare(reference, many_colours_scene)
     assert len(calls) >= 14
+
+
+def test_block_lookup_is_the_lookup_of_the_joined_stream():
+    """Recorder.pack finds a part's colours in the blocks compact() made as in the whole
+    stream, also for a part's carried vertices from before it."""
+    rng = np.random.default_rng(5)
+    for _ in range(50):
+        firsts = np.sort(rng.integers(0, 5000, int(rng.integers(2, 400))))
+        firsts[0] = 0
+        rows = np.column_stack([firsts, rng.random((len(firsts), 4))])
+        cuts = np.sort(rng.choice(np.arange(1, len(rows)), int(rng.integers(1, min(6, len(rows)))), replace=False))
+        blocks = np.split(rows, cuts)
+        lo = int(rng.integers(0, 5000))
+        at = np.concatenate([[0, max(lo - 1, 0)], np.arange(lo, min(lo + int(rng.integers(1, 900)), 5200))])
+        got = np.broadcast_to(batch._lookup_blocks(blocks, at), (len(at), 4))     # one row: broadcast
+        assert np.array_equal(got, batch._lookup(rows, at))
