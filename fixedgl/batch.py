@@ -13,6 +13,7 @@ Every element is emitted with its provoking vertex last, so GL's default
 last-vertex convention gives flat shading as GL 1.x specifies it (GL_POLYGON
 takes its first vertex).
 """
+from bisect import bisect_left, bisect_right
 from itertools import chain
 import struct
 
@@ -59,8 +60,8 @@ class Recorder:
 
     def __init__(self, attrs):
         self.V = bytearray()   # x, y, z, w of each vertex, VERTEX-packed float32
-        self.C = [(0,) + tuple(attrs[0:4])]   # (first vertex, r, g, b, a) per glColor
-        self.N = [(0,) + tuple(attrs[4:7])]   # (first vertex, x, y, z) per glNormal
+        self.C = [(0,) + _fresh(attrs[0:4])]   # (first vertex, r, g, b, a) per glColor
+        self.N = [(0,) + _fresh(attrs[4:7])]   # (first vertex, x, y, z) per glNormal
         # first vertex, s, t, r, q per glTexCoord, flat (TEX entries; most vertices have one)
         self.T = [0, *attrs[7:11]]
         self.E = [(0, 1.0)]    # (first vertex, 1.0 or 0.0) per glEdgeFlag that changed it
@@ -76,7 +77,14 @@ class Recorder:
         self.M = []            # (first vertex, projection, modelview) per block when the matrices
         #                        changed within the batch (stream.py); empty otherwise
         self.packed = ([], [])  # C's and N's entries packed by compact(): (k, 5) and (k, 4) arrays
+        self.compacted = [0, 0]  # how many entries of C and N compact() packed
         self.compacts = True    # a display list's compiler keeps its entries as they are
+        # Mesa's vbo vertex format (see _format_flush): bit k for the C, N, T, E streams
+        # given inside a block since its last flush; their entry counts at the last glEnd, glBegin
+        self.fmt, self.fmt_from, self.at_end, self.at_begin = 0, 0, (1, 1, 1, 1), (1, 1, 1, 1)
+        self.breaks = []       # vertices where Mesa's vbo starts a new draw within a run
+        self.prev = self.dropping = None    # (draw start, mode) of the last block; of the blocks Mesa drops
+        self.taken_breaks = []  # the breaks of the batch take() packed
 
     def __bool__(self):
         return bool(self.runs)
@@ -117,10 +125,10 @@ class Recorder:
         colour per quad then holds 40 bytes an entry, not a tuple and its floats."""
         if not self.compacts:
             return
-        for stream, packed, width, call in ((self.C, self.packed[0], 4, "glColor"),
-                                             (self.N, self.packed[1], 3, "glNormal")):
+        for k, stream, width, call in ((0, self.C, 4, "glColor"), (1, self.N, 3, "glNormal")):
             if len(stream) > 1:
-                packed.append(self._parse(stream[:-1], width, call))
+                self.packed[k].append(self._parse(stream[:-1], width, call))
+                self.compacted[k] += len(stream) - 1
                 del stream[:-1]
 
     def _truncate(self, k):
@@ -149,12 +157,105 @@ class Recorder:
             self._truncate(self.n)
         self.mode = mode
         self.start = self.n
+        lens = self.at_begin = self._lengths()
+        if lens != self.at_end:     # attributes given since the last glEnd
+            self._between(lens)
+
+    def _between(self, lens):
+        """glBegin after attribute calls: one not in the vertex format, given while Mesa
+        holds vertices, grows the format, which draws them first (a break). Given with
+        none held, it does not stay (vbo_exec_Begin flushes a format without positions)."""
+        if self.n > self.fmt_from:
+            ends, grown = self.at_end, 0
+            for k in range(4):
+                if lens[k] > ends[k] and not self.fmt >> k & 1:
+                    grown |= 1 << k
+            if grown:
+                self.fmt, self.fmt_from = self.fmt | grown, self.n
+                self.breaks.append(self.n)
+
+    def _refresh(self):
+        """Let the next glColor, glNormal not in the vertex format be recorded even when it
+        repeats the current value (it still grows Mesa's format; GL.py records every
+        glTexCoord)."""
+        n, fmt = self.count(), self.fmt
+        for k, stream in enumerate((self.C, self.N)):
+            last = stream[-1]
+            if fmt >> k & 1 or type(last[1]) is _Fresh:
+                continue
+            try:        # GL.py compares the first value first: that one is enough
+                fresh = (n, _Fresh(last[1])) + last[2:]
+            except (TypeError, ValueError, OverflowError):     # a value no number: left as it is
+                continue
+            if last[0] == n:
+                stream[-1] = fresh
+            else:
+                stream.append(fresh)
+
+    def _lengths(self):
+        """The entries of C, N, T, E given in the batch (those compact() packed too)."""
+        c, n = self.compacted
+        return c + len(self.C), n + len(self.N), len(self.T) // TEX, len(self.E)
+
+    def _first(self, k, i):
+        """The first vertex of entry i (counted as _lengths counts) of C, N, T or E."""
+        if k >= 2:
+            return self.T[TEX * i] if k == 2 else self.E[i][0]
+        i -= self.compacted[k]
+        if i >= 0:
+            return (self.C, self.N)[k][i][0]
+        for a in reversed(self.packed[k]):
+            i += len(a)
+            if i >= 0:
+                return int(a[i, 0])
+
+    def _format_flush(self, start):
+        """The vertex where Mesa flushed inside the block from `start`, or None: where an
+        attribute not in its vertex format is first given after vertices it holds, vbo
+        grows the format and draws them first (vbo_exec_wrap_upgrade_vertex), so runs
+        on either side do not merge (vbo_merge_draws needs them in one buffer)."""
+        cut = None
+        lens = self.at_end = self._lengths()
+        if lens == self.at_begin:       # nothing given inside the block
+            return None
+        for k in range(4):
+            if lens[k] > self.at_begin[k] and not self.fmt >> k & 1:
+                v = self._first(k, self.at_begin[k])     # the first vertex it applies to
+                if v > self.fmt_from and (cut is None or v < cut):
+                    cut = v
+                self.fmt |= 1 << k
+        self._refresh()
+        self.at_end = self._lengths()
+        return cut
 
     def end(self):
         mode, start = self.mode, self.start
         self.mode = None
+        new_matrices = bool(self.M and self.M[-1][0] == start)
+        if new_matrices and self.fmt_from != start:     # Mesa flushed before this block
+            self.fmt, self.fmt_from = 0, start
+        cut = self._format_flush(start)
+        if cut is not None:         # the whole elements before it were drawn first
+            per = _INDEPENDENT.get(mode)
+            if per:
+                cut = start + (cut - start) // per * per
+            self.fmt_from = cut
+            self.breaks.append(cut)
+        draw = self.fmt_from        # the vertex Mesa's current draw starts at
+        prev, self.prev = self.prev, (draw, mode)
+        if self.dropping == (draw, mode):       # not drawn by Mesa (below)
+            self._truncate(start)
+            self.n = start
+            return
+        self.dropping = None
+        if self.count() == start and mode not in _INDEPENDENT and prev is not None and prev[0] == draw \
+                and prev[1] != mode:
+            # An empty strip, loop, fan or polygon after a block of another mode in one
+            # draw: Mesa draws none of the blocks of its mode that follow it there (its
+            # multi-draw of that mode starts with the empty one, and draws nothing)
+            self.dropping = (draw, mode)
         count = add_run(self.runs, mode, start, self.count() - start,
-                        not (self.M and self.M[-1][0] == start))     # a block under new matrices stays apart
+                        not new_matrices)     # a block under new matrices stays apart
         if count < self.count() - start:
             self._truncate(start + count)
         self.n = start + count
@@ -191,19 +292,24 @@ class Recorder:
         self.V.clear()
         self.attrs[:] = self.attrs[-1:]
         self.marks[:] = [0]
-        self.C[:] = [(0,) + _numbers(self.C[-1][1:])]
-        self.N[:] = [(0,) + _numbers(self.N[-1][1:])]
+        self.C[:] = [(0,) + _fresh(_numbers(self.C[-1][1:]))]
+        self.N[:] = [(0,) + _fresh(_numbers(self.N[-1][1:]))]
         self.T[:] = [0, *_numbers(self.T[-4:])]
         self.E[:] = [(0, self.E[-1][1])]
         self.runs = []
         self.M = []
         self.packed = ([], [])
+        self.compacted = [0, 0]
+        self.breaks = []
+        self.prev = self.dropping = None
         self.n = self.start = 0
+        self.fmt, self.fmt_from, self.at_end, self.at_begin = 0, 0, (1, 1, 1, 1), (1, 1, 1, 1)
 
     def take(self):
         """Pack and clear: (positions (n,4), attributes (n,11), runs)."""
         pos, attrs, self.edges = self.pack()
         runs = self.runs
+        self.taken_breaks = self.breaks
         self.discard()
         return pos, attrs, runs
 
@@ -244,7 +350,9 @@ class Recorder:
         one part is cut, its continuation carrying the vertices its primitive needs (the
         strip's last, the fan's first and last; a line loop closes to its first vertex),
         so the elements drawn are exactly those of the whole run; runs of the modes in
-        `whole` (and the adjacency strips) are never cut, so they may make a larger part."""
+        `whole` (and the adjacency strips) are never cut, so they may make a larger part.
+        A GL_QUADS run is first cut at its breaks: a part's runs start Mesa's draws, as
+        renderer.clipped_quads counts them."""
         limit = max(limit or PART, PIECE + 2)
         plan, at, runs, size = [], [], [], 0     # at: a part's pieces (carried, first, end, closing)
 
@@ -254,7 +362,7 @@ class Recorder:
                 plan.append((at, runs))
             at, runs, size = [], [], 0
 
-        for mode, start, count in self.runs:
+        for mode, start, count in _cut_quads(self.runs, self.breaks):
             carry = _CARRY.get(mode)
             if size + count <= limit or carry is None or mode in whole:
                 if size + count > limit:
@@ -322,6 +430,18 @@ class Recorder:
         return a
 
 
+def _cut_quads(runs, breaks):
+    """The runs with each GL_QUADS run cut at the breaks within it."""
+    cuts = sorted(set(breaks))
+    for mode, start, count in runs:
+        if mode == QUADS and cuts:
+            for b in cuts[bisect_right(cuts, start):bisect_left(cuts, start + count)]:
+                yield mode, start, b - start
+                count -= b - start
+                start = b
+        yield mode, start, count
+
+
 def _lookup(a, at, every=False):
     """Per vertex of `at`, the values of the last (first vertex, values...) row of `a` at
     or before it (every: `at` is every vertex of the batch, in order)."""
@@ -364,6 +484,24 @@ def as_number(c, bad=0.0):
         return float(c)
     except (TypeError, ValueError, OverflowError):
         return bad
+
+
+class _Fresh(float):
+    """A current value carried past a point where Mesa's vertex format starts over:
+    unequal to everything, so that GL.py's glColor3f etc., which skip a value equal to
+    the last, record the next call (Recorder._refresh)."""
+    __slots__ = ()
+
+    def __ne__(self, other):
+        return True
+
+
+def _fresh(values):
+    """The values as _Fresh floats, or themselves where one is no float."""
+    try:
+        return tuple(map(_Fresh, values))
+    except (TypeError, ValueError, OverflowError):
+        return values
 
 
 def _numbers(values):
@@ -505,7 +643,12 @@ def element_indices(mode, starts, counts, flat=False):
             v02 = np.stack([np.stack([v0, v1, v2], 1), np.stack([v0, v2, v3], 1)], 1)
             t = np.where(np.asarray(flat)[:, None, None], v13, v02) if np.ndim(flat) else (v13 if flat else v02)
         else:
-            t = np.stack([np.stack([v0, v1, v2], 1), np.stack([v3, v0, v2], 1)], 1)
+            # (0 1 3), (2 0 3) of a strip's quad 0 1 3 2; Mesa's draw pipeline (a quad that
+            # needs clipping, `flat` true) gives (2 0 3) first: where a self-intersecting
+            # quad overlaps itself, the other triangle shows
+            drawn = np.stack([np.stack([v0, v1, v2], 1), np.stack([v3, v0, v2], 1)], 1)
+            piped = drawn[:, ::-1]
+            t = np.where(np.asarray(flat)[:, None, None], piped, drawn) if np.ndim(flat) else (piped if flat else drawn)
         return t.reshape(-1, 3)
     raise ValueError(mode)
 

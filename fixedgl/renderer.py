@@ -11,6 +11,7 @@ import math
 import numpy as np
 
 from . import batch
+from . import clip as _clip
 from . import fastmat as _fm
 from . import fragment
 from . import stream
@@ -66,26 +67,38 @@ REUSE_MAX = 1 << 19
 CLIP_SEGMENT = 4096     # vertices: Mesa's draw module cuts a primitive into pieces of this size
 
 
-def clipped_quads(outside, groups):
+def clipped_quads(outside, groups, breaks=()):
     """Per group of a segment, per quad: whether it goes through Mesa's draw pipeline,
     which decomposes smooth GL_QUADS along v1-v3 as flat ones (else v0-v2). That is
-    when a vertex of its piece of the primitive needs clipping: a primitive is cut
-    into pieces of CLIP_SEGMENT vertices, and consecutive GL_QUADS blocks are one
-    primitive there as they are one run here."""
+    when a vertex of its piece of the draw needs clipping: a draw is cut into pieces
+    of CLIP_SEGMENT vertices, and consecutive GL_QUADS blocks are one draw there as
+    they are one run here, but at `breaks` (vertices where Mesa's vbo drew what it held,
+    batch.Recorder.breaks) another draw starts."""
     if not outside.any():
         return False
     padded = np.append(outside, False)      # reduceat's bounds stay within it
+    brk = np.asarray(breaks, np.int64)
     flags = []
     for mode, starts, counts in groups:
-        if mode != batch.QUADS:
+        if mode not in (batch.QUADS, batch.QUAD_STRIP):
             flags.append(False)
             continue
         st, ct = np.asarray(starts, np.int64), np.asarray(counts, np.int64)
-        run, p = batch.spans(-(-ct // CLIP_SEGMENT))        # the pieces of each run
+        if mode == batch.QUADS:
+            end = st + ct - ct % 4
+            if len(brk):                # the runs cut into draws at the breaks within them
+                i = np.maximum(np.searchsorted(st, brk, side="right") - 1, 0)
+                inside = np.unique(brk[(brk > st[i]) & (brk < end[i])])
+                st, end = np.sort(np.r_[st, inside]), np.sort(np.r_[inside, end])
+            quads, per, reach = (end - st) // 4, CLIP_SEGMENT // 4, CLIP_SEGMENT
+        else:                           # a strip's quad j: vertices 2j .. 2j + 3, in piece 2j // CLIP_SEGMENT
+            end = st + ct - ct % 2
+            quads, per, reach = np.maximum(ct // 2 - 1, 0), CLIP_SEGMENT // 2, CLIP_SEGMENT + 2
+        run, p = batch.spans(-(-quads // per))      # the pieces of each draw
         lo = st[run] + p * CLIP_SEGMENT
-        hi = np.minimum(lo + CLIP_SEGMENT, st[run] + ct[run])
-        cut = np.logical_or.reduceat(padded, np.stack([lo, hi], 1).reshape(-1))[0::2]
-        flags.append(np.repeat(cut, (hi - lo) // 4))         # a flag per quad of its piece
+        hi = np.minimum(lo + reach, end[run])
+        cut = np.logical_or.reduceat(padded, np.stack([lo, hi], 1).reshape(-1))[0::2] if len(lo) else lo > 0
+        flags.append(np.repeat(cut, np.minimum(quads[run] - p * per, per)))     # a flag per quad of its piece
     return flags
 
 
@@ -103,6 +116,7 @@ def raster_size(v, rounded=True):
     return float(max(1, math.ceil(v - 0.5))) if rounded else v
 
 
+TILE_REACH = 256        # pixels: how far beyond its viewport a draw can reach (wide lines)
 MESH_CACHE = 512                # shapes kept in GPU buffers
 _ATTRS = (("a_pos", 16), ("a_color", 16), ("a_normal", 12), ("a_tex", 16))
 _COLUMNS = {"a_color": slice(0, 4), "a_normal": slice(4, 7), "a_tex": slice(7, 11)}   # of batch's attributes
@@ -151,6 +165,7 @@ class Geometry:
         self.vaos = {}
         self._indices = {}
         self.edges = None       # per-vertex edge flags (glEdgeFlag), None when all set
+        self.breaks = ()        # vertices where Mesa starts another draw (Recorder.breaks)
         # Mesa splits the quads of a glDrawElements along v1-v3 whatever the shading (arrays.py)
         self.split13 = False
         self.clipped = None     # (MVP tuple, per-vertex outside_clip_volume) (Renderer._clipped)
@@ -166,7 +181,7 @@ class Geometry:
         return idx
 
     def _has_quads(self, i):
-        return any(g[0] == batch.QUADS for g in self.segments[i][1])
+        return any(g[0] in (batch.QUADS, batch.QUAD_STRIP) for g in self.segments[i][1])
 
     def buffer(self, names):
         """A vertex buffer of just the attributes `names` (in _ATTRS' order), packed the
@@ -213,6 +228,7 @@ def _window_xy(pos, mvp, viewport):
 
 
 _PROJECTION, _MODELVIEW = GL["GL_PROJECTION"], GL["GL_MODELVIEW"]
+_IDENTITY = tuple(float(i % 5 == 0) for i in range(16))
 _LAST_VERTEX = GL["GL_LAST_VERTEX_CONVENTION"]
 _POLYGON_STIPPLE = GL["GL_POLYGON_STIPPLE"]
 
@@ -249,6 +265,7 @@ class Renderer:
         # (glClipControl(GL_UPPER_LEFT)), as Mesa stores a window: the rasterizer
         # then breaks ties on edges exactly as it does for a window.
         self.top_first = gl.ClipControl is not None
+        self.tiles = None         # [(framebuffer name, x, y, w, h as stored)]: see in_tiles
         self.draws = 0            # draw calls issued (tests and benchmarks read it)
         self.meshes = OrderedDict()   # cached Geometry of shapes, by the caller's key, LRU
         self.last_batch = None        # (Recorder.snapshot(), Geometry) of the last big batch
@@ -265,8 +282,9 @@ class Renderer:
         gl, c = self.gl, state.caps
         if self.top_first:
             gl.ClipControl(GL["GL_UPPER_LEFT"], GL["GL_NEGATIVE_ONE_TO_ONE"])
-        gl.Viewport(*self.flipped(state.viewport))
-        gl.Scissor(*self.flipped(state.scissor))
+        self._viewport, self._scissor = self.flipped(state.viewport), self.flipped(state.scissor)
+        gl.Viewport(*self._viewport)
+        gl.Scissor(*self._scissor)
         self._cap(GL["GL_SCISSOR_TEST"], c[GL["GL_SCISSOR_TEST"]])
         self._cap(GL["GL_DEPTH_TEST"], c[GL["GL_DEPTH_TEST"]])
         gl.DepthFunc(state.depth_func)
@@ -280,6 +298,26 @@ class Renderer:
         gl.PointSize(raster_size(state.point_size))
         state.frag.apply(gl, c)
         self.applied = state.version
+
+    def in_tiles(self, run, viewport=None, everywhere=False):
+        """run(tile) in each tile of a framebuffer larger than the GL's renderbuffers (as Mesa's
+        EGL pbuffer can be) that the draw can reach: the viewport (as stored; default the
+        state's) grown by TILE_REACH, or everywhere (a clear); viewport and scissor moved
+        to the tile. Tile offsets are multiples of 16384, so polygon stipple is unchanged."""
+        gl = self.gl
+        vx, vy, vw, vh = viewport or self._viewport
+        sx, sy, sw, sh = self._scissor
+        m = TILE_REACH
+        for glo, ox, oy, tw, th in self.tiles:
+            if not everywhere and (vx - m >= ox + tw or vx + vw + m <= ox or vy - m >= oy + th or vy + vh + m <= oy):
+                continue
+            gl.BindFramebuffer(GL["GL_FRAMEBUFFER"], glo)
+            gl.Viewport(vx - ox, vy - oy, vw, vh)
+            gl.Scissor(sx - ox, sy - oy, sw, sh)
+            run((ox, oy, tw, th))
+        gl.BindFramebuffer(GL["GL_FRAMEBUFFER"], self.tiles[0][0])
+        gl.Viewport(*self._viewport)
+        gl.Scissor(*self._scissor)
 
     def flipped(self, rect):
         """A window rectangle (x, y from the bottom, w, h) as stored in the framebuffer."""
@@ -295,7 +333,10 @@ class Renderer:
         gl.ClearColor(*state.clear_color)
         gl.ClearDepth(state.clear_depth)
         gl.ClearStencil(state.clear_stencil)
-        gl.Clear(mask)
+        if self.tiles is not None:
+            self.in_tiles(lambda _: gl.Clear(mask), everywhere=True)
+        else:
+            gl.Clear(mask)
 
     # -- drawing -------------------------------------------------------------
 
@@ -317,7 +358,7 @@ class Renderer:
             snap = rec.snapshot() if materials is None and REUSE_MIN <= rec.n <= REUSE_MAX else None
             pos, attrs, runs = rec.take()
             geo = Geometry(self, pos, attrs, runs, materials)
-            geo.edges = rec.edges
+            geo.edges, geo.breaks = rec.edges, rec.taken_breaks
             if snap is not None:
                 if last is not None:
                     last[1].release()
@@ -399,10 +440,16 @@ class Renderer:
                 continue
             v13 = flat or geo.split13
             if geo._has_quads(i):
-                if not v13:
+                strips = any(g[0] == batch.QUAD_STRIP for g in groups)
+                if not v13 or strips:
                     if clipped is None:
                         clipped = self._clipped(state, geo, mvp)
-                    v13 = clipped_quads(clipped, groups)
+                    cq = clipped_quads(clipped, groups, geo.breaks)
+                    if v13 and cq is not False:         # quads split v1-v3 anyway; strips as clipped
+                        cq = [True if g[0] == batch.QUADS else f for g, f in zip(groups, cq)]
+                    v13 = v13 if cq is False else cq
+                    if v13 is True:                     # no strip needs clipping: strips as drawn
+                        v13 = [g[0] == batch.QUADS for g in groups]
                 split = split_key(v13)
             else:
                 split = False
@@ -435,10 +482,13 @@ class Renderer:
         return clipped
 
     def program(self, state, mvp, uniform_color, points, vertex_material=0, smooth=0, stipple=False,
-                fill=False, zwin=False):
+                fill=False, zwin=False, unlit=False):
         """The program for the state, with its uniforms set (smooth: the smooth.py
-        term, for lines or points drawn as quads)."""
+        term, for lines or points drawn as quads; unlit: without its lighting, for
+        colours lit already)."""
         key = make_key(state, uniform_color, points, vertex_material)
+        if unlit:
+            key = key._replace(lighting=None)
         if smooth:
             frag = key.fragment or fragment.FragmentKey()
             key = key._replace(points=False, fragment=frag._replace(smooth=smooth))
@@ -498,7 +548,9 @@ class Renderer:
                 geo.vaos[(key, slot)] = vao
         if "u_back" in prog:
             prog["u_back"].value = back
-        if key.points:      # the viewport grown by POINT_MARGIN (see ff.vert), then back
+        if self.tiles is not None:
+            self.in_tiles(lambda _: vao.render(self._MODES[cls]), self._viewports[0] if key.points else None)
+        elif key.points:    # the viewport grown by POINT_MARGIN (see ff.vert), then back
             self.gl.Viewport(*self._viewports[0])
             vao.render(self._MODES[cls])
             self.gl.Viewport(*self._viewports[1])
@@ -543,16 +595,25 @@ class Renderer:
             mode = pm[face]
             progs.append((mode,) + self.program(state, mvp, uniform_color, mode == GL["GL_POINT"], geo.vm,
                                                 fill=mode == GL["GL_FILL"]))
+        cut, polys = self._clip_unfilled(state, geo, tris, flags, faces, back, pm, progs, mvp, uniform_color)
+        if cut is not None and polys is None:       # dropped, as Mesa drops them
+            tris, flags, faces, back = tris[~cut], flags[~cut], faces[~cut], back[~cut]
+            cut = None
+        if not len(tris):
+            return
         # Mesa draws triangle by triangle: keep that order, one draw per run of triangles
         # sharing a mode (and colour side, where two-sided lighting makes it matter;
-        # zero-area triangles take the front colours).
+        # zero-area triangles take the front colours) and whether clip.py cut them.
         sided = any("u_back" in p for _, p, _ in progs)
-        run_key = np.array(pm)[faces] * 2 + (back if sided else 0)
+        run_key = np.array(pm)[faces] * 4 + (back if sided else 0) + (0 if cut is None else 2 * cut)
         cuts = np.flatnonzero(np.diff(run_key)) + 1
         flat = state.shade_model == GL["GL_FLAT"]
         for lo, hi in zip(np.r_[0, cuts], np.r_[cuts, len(tris)]):
             mode, prog, key = progs[faces[lo]]
             t, f, side = tris[lo:hi], flags[lo:hi], bool(back[lo])
+            if cut is not None and cut[lo]:
+                self._draw_clipped(state, polys[lo:hi], mode, side, mvp, uniform_color)
+                continue
             if mode == GL["GL_FILL"]:
                 self._draw_indices(geo, prog, key, None, t, 2)
                 continue
@@ -586,6 +647,115 @@ class Renderer:
             finally:
                 copy.release()
         self._cap(GL["GL_CULL_FACE"], state.caps[GL["GL_CULL_FACE"]])
+
+    def _clip_unfilled(self, state, geo, tris, flags, faces, back, pm, progs, mvp, uniform_color):
+        """GL_LINE / GL_POINT triangles that cross the view volume, clipped on the CPU as
+        Mesa's clip stage does before its unfilled stage (clip.py), their attributes
+        interpolated: the inputs where the vertex stage is linear in them, the lit
+        colours (_lit_colours) where lighting is all that is not. With fog, texgen,
+        separate specular or per-pixel lighting the GPU clips: only the triangles Mesa
+        drops (a NaN or infinite plane distance) are taken, with polygons None.
+        Returns (which triangles, [clipped polygon or None per triangle]), or Nones."""
+        sel = np.flatnonzero(np.array(pm)[faces] != GL["GL_FILL"])
+        if not len(sel) or fragment.enabled_planes(state) or geo.vm or \
+                any(_offset.wanted(state, m) or _smooth.kind(state, int(m == GL["GL_LINE"])) for m in pm):
+            return None, None
+        clip = clip_coordinates(geo.pos, mvp.array).astype(np.float32)
+        mask = _clip.outcodes(clip)[tris[sel]]
+        sel = sel[((mask[:, 0] | mask[:, 1] | mask[:, 2]) != 0) & ((mask[:, 0] & mask[:, 1] & mask[:, 2]) == 0)]
+        # The GPU cuts GL_LINE edges where Mesa's clipper does, but for far or non-finite
+        # vertices (beyond about 1e7 w it loses them); points where edges come back in
+        # it cannot make: those polygons are clipped here
+        with np.errstate(invalid="ignore"):
+            far = ~(np.abs(clip[:, :3]) <= _clip.FAR * np.abs(clip[:, 3:4])).all(1)
+        sel = sel[(np.array(pm)[faces[sel]] == GL["GL_POINT"]) | far[tris[sel]].any(1)]
+        if not len(sel):
+            return None, None
+        cut = np.zeros(len(tris), bool)
+        keys = [progs[f][2] for f in (0, 1) if pm[f] != GL["GL_FILL"]]
+        lit = None
+        if not all(_stipple.linear(k) for k in keys):
+            if all(_stipple.linear(k._replace(lighting=None)) and not k.lighting.separate_specular
+                   and not k.pixel_lighting for k in keys):
+                lit = self._lit_colours(state, geo, keys[0], mvp, uniform_color)
+            else:
+                cut[sel] = ~np.isfinite(clip[tris[sel]]).all((1, 2))
+                return (cut, None) if cut.any() else (None, None)
+        cut[sel] = True
+        attrs = geo.attrs.astype(np.float32)
+        c = attrs[:, 0:4]
+        attrs[:, 0:4] = np.where(np.isnan(c), 1, np.clip(c, 0, 1))     # the vertex stage clamps colours
+        polys = [None] * len(tris)
+        sides = [(sel, None)] if lit is None else [(sel[~back[sel]], lit[0]), (sel[back[sel]], lit[1])]
+        for part, colours in sides:
+            if colours is not None:         # lit: the colours the vertex stage gave that side
+                attrs[:, 0:4] = colours
+            for k, poly in zip(part, _clip.clip_polygons(clip, attrs, tris[part], flags[part],
+                                                         state.shade_model == GL["GL_FLAT"])):
+                polys[k] = poly
+        return cut, polys
+
+    def _lit_colours(self, state, geo, key, mvp, uniform_color):
+        """(front, back) colours of geo's vertices as the vertex stage lights them, read back
+        by transform feedback: what Mesa's clipper interpolates (back: front's without
+        two-sided lighting)."""
+        from .programs import generate
+        key = key._replace(points=False, fragment=None, texture=None)
+        cache = self.__dict__.setdefault("_feedback", {})
+        prog = cache.get(key)
+        if prog is None:
+            names = ["v_front", "v_back"] if key.lighting.two_side else ["v_front"]
+            prog = cache[key] = self.ctx.program(vertex_shader=generate(key)[0], varyings=names)
+        if "u_mvp" in prog:
+            prog["u_mvp"].write(mvp.data)
+        if uniform_color and "u_color" in prog:
+            prog["u_color"].value = tuple(state.color)
+        state.light.uniforms(prog)
+        names = tuple(name for name, _ in _ATTRS if name in prog)
+        fmt = " ".join(f"{size // 4}f" for name, size in _ATTRS if name in names)
+        n = len(geo.gpu[0])
+        k = 2 if key.lighting.two_side else 1
+        out = self.ctx.buffer(reserve=n * 16 * k)
+        vao = self.ctx.vertex_array(prog, [(geo.buffer(names), fmt, *names)])
+        try:
+            vao.transform(out, mode=self._MODES[0], vertices=n)
+            col = np.frombuffer(out.read(), np.float32).reshape(n, 4 * k)
+        finally:
+            vao.release()
+            out.release()
+        if geo.remap is not None:
+            col = col[geo.remap]
+        return col[:, 0:4], col[:, 4 * (k - 1):4 * k]
+
+    def _draw_clipped(self, state, polys, mode, back, mvp, uniform_color):
+        """Clipped polygons' drawn edges (in emit_poly's fan order) or points, in clip
+        space under an identity MVP (lit: their colours lit already)."""
+        points = mode == GL["GL_POINT"]
+        lit = state.caps[GL["GL_LIGHTING"]]
+        prog, key = self.program(state, MVP(_IDENTITY, _IDENTITY), uniform_color and not lit, points, 0,
+                                 unlit=lit)
+        rows, idx = [], []
+        n0 = 0
+        for poly in polys:
+            if poly is None:
+                continue
+            r, drawn = poly
+            n = len(r)
+            if points:
+                idx += [n0 + i for i in _clip.point_order(n) if drawn[i]]
+            else:
+                idx += [(n0 + i, n0 + (i + 1) % n) for i in range(n) if drawn[i]]
+            rows.append(r)
+            n0 += n
+        if not idx:
+            return
+        rows = np.concatenate(rows)
+        w = rows[:, 3:4]
+        rows[:, 0:3] = np.clip(rows[:, 0:3], -w, w)     # on a plane, not a rounding beyond it
+        self._draw_copies(state, prog, back, {"a_pos": rows[:, :4]}, rows[:, 4:], np.array(idx, np.int64),
+                          0 if points else 1, key=key)
+        prog["u_mvp"].write(mvp.data)           # the program is the batch's own: its MVP back
+        self._written[id(prog)] = mvp
 
     def _draw_smooth(self, state, geo, idx, mvp, uniform_color, sm, back=False, prov=None):
         """Smooth lines or points as Mesa's draw module draws them: quads (smooth.py).
@@ -652,9 +822,13 @@ class Renderer:
         gl.Disable(GL["GL_CULL_FACE"])
         gl.Disable(GL["GL_POLYGON_OFFSET_FILL"])
         try:
-            if key is not None and key.points:      # the viewport grown by POINT_MARGIN, then back
-                gl.Viewport(*self._viewports[0])
-            vao.render(self._MODES[cls])
+            points = key is not None and key.points
+            if self.tiles is not None:
+                self.in_tiles(lambda _: vao.render(self._MODES[cls]), self._viewports[0] if points else None)
+            else:
+                if points:      # the viewport grown by POINT_MARGIN, then back
+                    gl.Viewport(*self._viewports[0])
+                vao.render(self._MODES[cls])
             self.draws += 1
         finally:
             if key is not None and key.points:

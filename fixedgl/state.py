@@ -133,7 +133,7 @@ class State:
         self.clear_color = (0.0, 0.0, 0.0, 0.0)
         self.clear_depth = 1.0
         self.clear_stencil = 0
-        self.viewport = (0, 0, width, height)
+        self.viewport = (0, 0, min(width, MAX_VIEWPORT), min(height, MAX_VIEWPORT))
         self.scissor = (0, 0, width, height)
         self.version = 0                # bumped by each change to the raster state
         self.bits = {"depth": 24, "stencil": 0, "double": False}   # the framebuffer's, set by the context
@@ -300,7 +300,9 @@ class State:
         self.stack = self.stacks[mode]
 
     def _set_top(self, t):
-        """Replace the current stack's top by the matrix tuple t (fastmat)."""
+        """Replace the current stack's top by the matrix tuple t (fastmat). With no batch
+        recorded, the compiled entry points (_accel.c) replace it themselves: what this
+        must do besides, they must do too."""
         if self.rec and self.rec.mode is None and stream.mergeable(self):
             return stream.set_top(self, t)      # the batch goes on (stream.py)
         if not self.changing():

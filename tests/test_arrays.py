@@ -883,26 +883,40 @@ def test_clip_test_on_columns_is_the_plain_sum():
 
 def test_clipped_quads_flags_each_quad_by_its_clip_piece():
     """A quad goes through the draw pipeline when a vertex of its CLIP_SEGMENT piece of
-    the run is outside: checked against a prefix sum per quad, over runs with gaps."""
+    its draw is outside: checked quad by quad, over runs with gaps, GL_QUADS draws cut at
+    breaks (vertices at quad boundaries, and some outside every run), quad strips (a
+    piece of a strip reaches two vertices further; breaks do not cut strips)."""
     from fixedgl import batch, renderer
     seg = renderer.CLIP_SEGMENT
     rng = np.random.default_rng(3)
-    for trial in range(80):
-        runs, n = [], 0
+    for trial in range(120):
+        mode = batch.QUADS if trial % 3 else batch.QUAD_STRIP
+        runs, n, breaks = [], 0, []
         for _ in range(int(rng.integers(1, 5))):
-            gap, c = int(rng.integers(0, 9)), 4 * int(rng.integers(1, 3 * seg // 4))
+            gap = int(rng.integers(0, 9))
+            c = 4 * int(rng.integers(1, 3 * seg // 4)) if mode == batch.QUADS else int(rng.integers(4, 3 * seg))
             runs.append((n + gap, c))
+            if trial % 2:
+                breaks += sorted(n + gap + 4 * int(k) for k in rng.integers(0, c // 4 + 1, int(rng.integers(0, 4))))
             n += gap + c
+        if trial % 4 == 1:
+            breaks.append(n + 5)
         outside = rng.random(n) < rng.choice([0.0002, 0.002, 0.3])
-        groups = [(batch.QUADS, [s for s, _ in runs], [c for _, c in runs]), (batch.TRIANGLES, [0], [3])]
-        got = renderer.clipped_quads(outside, groups)
+        groups = [(mode, [s for s, _ in runs], [c for _, c in runs]), (batch.TRIANGLES, [0], [3])]
+        got = renderer.clipped_quads(outside, groups, breaks)
         if not outside.any():
             assert got is False
             continue
-        prefix = np.concatenate([[0], np.cumsum(outside)])
         want = []
         for s, c in runs:
-            j = np.arange(c // 4)
-            lo = s + 4 * j // seg * seg
-            want.append(prefix[np.minimum(lo + seg, s + c)] - prefix[lo] > 0)
-        assert got[1] is False and np.array_equal(got[0], np.concatenate(want))
+            if mode == batch.QUAD_STRIP:
+                for j in range(c // 2 - 1):
+                    lo = s + 2 * j // seg * seg
+                    want.append(outside[lo:min(lo + seg + 2, s + c - c % 2)].any())
+                continue
+            for q in range(s, s + c, 4):
+                first = max([s] + [b for b in breaks if s <= b <= q])
+                end = min([s + c] + [b for b in breaks if q < b <= s + c])
+                lo = first + (q - first) // seg * seg
+                want.append(outside[lo:min(lo + seg, end)].any())
+        assert got[1] is False and np.array_equal(got[0], np.array(want, bool))
