@@ -221,3 +221,14 @@ def test_resize_over_and_under_the_limit():
             assert GL.glReadPixels(w - 1, h - 1, 1, 1, GL.GL_RGB, GL.GL_UNSIGNED_BYTE) == b"\x00\x00\xff"
     finally:
         c.release()
+
+
+def test_batches_in_parts_across_the_seam(reference, monkeypatch):
+    """Batches drawn in parts (Renderer._draw_parts) reach every tile too."""
+    from fixedgl import batch, renderer
+    monkeypatch.setattr(renderer, "REUSE_MAX", 2)
+    calls = []
+    real = batch.Recorder.parts
+    monkeypatch.setattr(batch.Recorder, "parts", lambda *a, **k: calls.append(1) or real(*a, **k))
+    ours, ref = compare(reference, across_the_seam, WIDE)
+    assert calls and (ref[:, 16384:] != ref[:, :1]).any()
