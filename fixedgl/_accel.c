@@ -267,7 +267,7 @@ static PyObject *tuple_of(const float *m, PyObject *old)
 static PyObject *g_state;       /* the State the fast paths may change, or NULL */
 static PyObject *g_sdict;       /* its __dict__ */
 static PyObject *g_rdict;       /* its recorder's __dict__ */
-static PyObject *g_vertices;    /* the recorder's vertex list (x, y, z, w flat), or NULL */
+static PyObject *g_vertices;    /* the recorder's vertex bytearray (float32 x, y, z, w), or NULL */
 static PyObject *g_identity;    /* fastmat.IDENTITY */
 static unsigned long long g_hits;   /* calls that took a fast path (tests read it: hits()) */
 static PyObject *s_rec, *s_mode, *s_runs, *s_error, *s_stack, *s_items, *s_depth, *s_set_top;
@@ -610,17 +610,37 @@ static PyObject *e_material_f(ENTRY_ARGS)
     Py_RETURN_NONE;
 }
 
-/* glVertex: the values appended as given, as GL.py's `_vertex_extend((x, y, z, 1.0))`. */
+/* glVertex: x, y, z, w as float32 onto the recorder's bytearray, as GL.py's
+   `_vertex_extend(VERTEX.pack(x, y, z, w))` (struct's "=4f": the C cast of the double,
+   native order). Any argument not an exact float or int, an int beyond a double, or a
+   finite value beyond float32 (struct raises) takes the Python form: bad_vertex. */
 static PyObject *vertex(ENTRY_ARGS, Py_ssize_t n)
 {
     PyObject *V = g_vertices;
+    float f[4] = {0.0f, 0.0f, 0.0f, 1.0f};
     if (!V || kwnames || nargs != n)
         return FALLBACK();
-    for (Py_ssize_t i = 0; i < 4; i++) {
-        PyObject *v = i < n ? args[i] : (i < 3 ? zero_f : one_f);
-        if (PyList_Append(V, v) < 0)
-            return NULL;
+    for (Py_ssize_t i = 0; i < n; i++) {
+        PyObject *a = args[i];
+        double d;
+        if (PyFloat_CheckExact(a))
+            d = PyFloat_AS_DOUBLE(a);
+        else if (PyLong_CheckExact(a)) {
+            d = PyLong_AsDouble(a);
+            if (d == -1.0 && PyErr_Occurred()) {
+                PyErr_Clear();
+                return FALLBACK();
+            }
+        } else
+            return FALLBACK();
+        f[i] = (float)d;
+        if (isinf(f[i]) && !isinf(d))
+            return FALLBACK();
     }
+    Py_ssize_t len = PyByteArray_GET_SIZE(V);
+    if (PyByteArray_Resize(V, len + (Py_ssize_t)sizeof f) < 0)
+        return NULL;
+    memcpy(PyByteArray_AS_STRING(V) + len, f, sizeof f);
     Py_RETURN_NONE;
 }
 
@@ -728,7 +748,7 @@ static PyObject *m_bind(PyObject *mod, PyObject *args)
     Py_XSETREF(g_state, state == Py_None ? NULL : state);
     Py_XSETREF(g_sdict, sdict);
     Py_XSETREF(g_rdict, rdict);
-    PyObject *V = PyList_CheckExact(vertices) ? vertices : NULL;
+    PyObject *V = PyByteArray_CheckExact(vertices) ? vertices : NULL;
     Py_XINCREF(V);
     Py_XSETREF(g_vertices, V);
     Py_INCREF(identity);
@@ -795,7 +815,7 @@ static PyMethodDef METHODS[] = {
     {"names", m_names, METH_NOARGS, "names(): the entry points compiled here"},
     {"hits", m_hits, METH_NOARGS, "hits(): how many calls took a fast path (glVertex not counted)"},
     {"bound", m_bound, METH_NOARGS, "bound(): the State the fast paths change, or None"},
-    {"bind", m_bind, METH_VARARGS, "bind(state or None, vertex list or None, identity): what the entry "
+    {"bind", m_bind, METH_VARARGS, "bind(state or None, vertex bytearray or None, identity): what the entry "
                                    "points work on (None: every call takes the Python form)"},
     {"mul", m_mul, METH_VARARGS, "mul(a, b, general=False): fastmat.mul (general: mul4)"},
     {"transform", m_transform, METH_VARARGS, "transform(kind, m, x, y, z[, angle]): 'translate', 'scale', "

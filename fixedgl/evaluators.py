@@ -420,14 +420,14 @@ def emit(state, values, index=None):
         pad = np.zeros((n, 4), np.float32)
         pad[:, 3] = 1
         pad[:, :t.shape[1]] = t
-        saved = rec.T[-1][1:]
-        rec.T.extend(zip(range(first, first + n), *pad.T.tolist()))
-        rec.T.append((first + n,) + tuple(saved))
+        saved = rec.T[-4:]          # the flat stream: first vertex, s, t, r, q per entry
+        rec.T.extend(v for e in zip(range(first, first + n), *pad.T.tolist()) for v in e)
+        rec.T.extend((first + n, *saved))
     if pos.shape[1] == 3:
         p = np.ones((n, 4), np.float32)
         p[:, :3] = pos
         pos = p
-    rec.V.extend(pos.reshape(-1).tolist())
+    rec.add_vertices(pos)
 
 
 def eval_coord1(state, u):

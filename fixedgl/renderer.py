@@ -30,23 +30,40 @@ def clip_coordinates(pos, mvp):
         return np.stack([x * mvp[r, 0] + y * mvp[r, 1] + z * mvp[r, 2] + w * mvp[r, 3] for r in range(4)], 1)
 
 
-def outside_clip_volume(pos, mvp):
+def outside_clip_volume(pos, mvp, columns=None):
     """Per vertex: clip coordinates with |x|, |y| or |z| > w, each summed from x to w in
-    float32 as ff.vert sums them (one row at a time: numpy is quickest so). A NaN
-    coordinate counts as outside (not |x| <= w), as in Mesa's clip test: its quad goes
-    through the draw pipeline, which drops only the triangles with that vertex."""
-    x, y, z, w = pos[:, 0], pos[:, 1], pos[:, 2], pos[:, 3]
+    float32 as ff.vert sums them (one row at a time, on contiguous columns: numpy is
+    quickest so). A NaN coordinate counts as outside (not |x| <= w), as in Mesa's clip
+    test: its quad goes through the draw pipeline, which drops only the triangles with
+    that vertex. columns: clip_columns(pos), when kept."""
+    x, y, z, w = columns if columns is not None else clip_columns(pos)
+
+    def row(r):
+        c = x * mvp[r, 0]
+        c += y * mvp[r, 1]
+        c += z * mvp[r, 2]
+        c += mvp[r, 3] if w is None else w * mvp[r, 3]
+        return c
     with np.errstate(all="ignore"):
-        cw = x * mvp[3, 0] + y * mvp[3, 1] + z * mvp[3, 2] + w * mvp[3, 3]
-        out = np.zeros(len(pos), bool)
+        cw = row(3)
+        out = np.zeros(len(x), bool)
         for r in range(3):
-            out |= ~(np.abs(x * mvp[r, 0] + y * mvp[r, 1] + z * mvp[r, 2] + w * mvp[r, 3]) <= cw)
+            c = row(r)
+            np.abs(c, out=c)
+            out |= ~(c <= cw)
     return out
 
 
+def clip_columns(pos):
+    """x, y, z, w of positions as contiguous arrays; w None when every w is 1 (w * m is m)."""
+    x, y, z, w = np.ascontiguousarray(pos.T)
+    return x, y, z, (None if (w == 1.0).all() else w)
+
+
 REUSE_MIN = 256         # vertices: smaller batches are packed again, not compared
-# A kept batch costs about 128 bytes a vertex (its snapshot's Python floats): batches
-# above this are not kept (64 MB), and a kept one no frame used is released (frame_done).
+# A kept batch costs about 128 bytes a vertex (its arrays, GPU buffers and snapshot):
+# batches above this are not kept (64 MB) but drawn in parts (Recorder.parts), and a
+# kept one no frame used is released (frame_done).
 REUSE_MAX = 1 << 19
 CLIP_SEGMENT = 4096     # vertices: Mesa's draw module cuts a primitive into pieces of this size
 
@@ -60,7 +77,7 @@ def clipped_quads(outside, groups, breaks=()):
     batch.Recorder.breaks) another draw starts."""
     if not outside.any():
         return False
-    prefix = np.concatenate([[0], np.cumsum(outside)])
+    padded = np.append(outside, False)      # reduceat's bounds stay within it
     brk = np.asarray(breaks, np.int64)
     flags = []
     for mode, starts, counts in groups:
@@ -68,18 +85,21 @@ def clipped_quads(outside, groups, breaks=()):
             flags.append(False)
             continue
         st, ct = np.asarray(starts, np.int64), np.asarray(counts, np.int64)
-        step = 4 if mode == batch.QUADS else 2          # a strip's quad j: vertices 2j .. 2j + 3
-        run, j = batch.spans(ct // 4 if mode == batch.QUADS else np.maximum(ct // 2 - 1, 0))
-        first, end = st[run], st[run] + ct[run] - ct[run] % step   # each quad's draw: its run (whole quads) ...
-        if len(brk) and mode == batch.QUADS:            # ... cut at the breaks within it
-            q = first + 4 * j
-            k = np.searchsorted(brk, q, side="right")
-            first = np.maximum(first, np.where(k > 0, brk[np.maximum(k - 1, 0)], 0))
-            end = np.minimum(end, np.where(k < len(brk), brk[np.minimum(k, len(brk) - 1)], end))
-            j = (q - first) // 4
-        lo = first + (step * j // CLIP_SEGMENT) * CLIP_SEGMENT
-        hi = np.minimum(lo + CLIP_SEGMENT + 4 - step, end)
-        flags.append(prefix[hi] - prefix[lo] > 0)
+        if mode == batch.QUADS:
+            end = st + ct - ct % 4
+            if len(brk):                # the runs cut into draws at the breaks within them
+                i = np.maximum(np.searchsorted(st, brk, side="right") - 1, 0)
+                inside = np.unique(brk[(brk > st[i]) & (brk < end[i])])
+                st, end = np.sort(np.r_[st, inside]), np.sort(np.r_[inside, end])
+            quads, per, reach = (end - st) // 4, CLIP_SEGMENT // 4, CLIP_SEGMENT
+        else:                           # a strip's quad j: vertices 2j .. 2j + 3, in piece 2j // CLIP_SEGMENT
+            end = st + ct - ct % 2
+            quads, per, reach = np.maximum(ct // 2 - 1, 0), CLIP_SEGMENT // 2, CLIP_SEGMENT + 2
+        run, p = batch.spans(-(-quads // per))      # the pieces of each draw
+        lo = st[run] + p * CLIP_SEGMENT
+        hi = np.minimum(lo + reach, end[run])
+        cut = np.logical_or.reduceat(padded, np.stack([lo, hi], 1).reshape(-1))[0::2] if len(lo) else lo > 0
+        flags.append(np.repeat(cut, np.minimum(quads[run] - p * per, per)))     # a flag per quad of its piece
     return flags
 
 
@@ -150,6 +170,7 @@ class Geometry:
         # Mesa splits the quads of a glDrawElements along v1-v3 whatever the shading (arrays.py)
         self.split13 = False
         self.clipped = None     # (MVP tuple, per-vertex outside_clip_volume) (Renderer._clipped)
+        self.columns = None     # clip_columns(pos), made at the first clip test
         self.from_list = False      # a display list's geometry (lists.py)
 
     def indices(self, i, flat, split):
@@ -328,6 +349,8 @@ class Renderer:
         if rec.M:           # blocks under matrices of their own, drawn as one (stream.py)
             return stream.draw(self, state)
         materials = state.light.take_vertex_materials(rec)
+        if materials is None and rec.n > REUSE_MAX:     # never kept: drawn in bounded parts
+            return self._draw_parts(state)
         last = self.last_batch
         if materials is None and last is not None and rec.same_as(last[0]):
             rec.discard()
@@ -347,6 +370,28 @@ class Renderer:
         finally:
             if self.last_batch is None or geo is not self.last_batch[1]:
                 geo.release()
+
+    def _draw_parts(self, state):
+        """A batch too large to keep, drawn in batch.PART-vertex parts (Recorder.parts);
+        runs whose cut would change what is drawn stay whole: stippled line strips (the
+        pattern runs on) and unfilled polygons (their outline edges)."""
+        whole = set()
+        if state.caps[_stipple.LINE_STIPPLE]:
+            whole |= {batch.LINE_STRIP, batch.LINE_LOOP}
+        if _polygon_modes(state) != (GL["GL_FILL"], GL["GL_FILL"]):
+            whole.add(batch.POLYGON)
+        rec = state.rec
+        try:
+            for pos, attrs, edges, runs in rec.parts(whole):
+                geo = Geometry(self, pos, attrs, runs)
+                geo.edges = edges
+                try:
+                    self.draw(state, geo)
+                finally:
+                    geo.release()
+                self.gl.Flush()     # llvmpipe holds a drawn part's data until flushed
+        finally:
+            rec.discard()
 
     def frame_done(self):
         """A frame was shown: the kept batch goes when no batch of that frame used it."""
@@ -455,7 +500,9 @@ class Renderer:
         kept = geo.clipped
         if kept is not None and kept[0] == mvp.t:
             return kept[1]
-        clipped = outside_clip_volume(geo.pos, mvp.array)
+        if geo.columns is None:
+            geo.columns = clip_columns(geo.pos)
+        clipped = outside_clip_volume(geo.pos, mvp.array, geo.columns)
         geo.clipped = (mvp.t, clipped)
         return clipped
 

@@ -14,7 +14,7 @@ import numpy as np
 from . import fastmat as _fm
 from . import matrices as mx
 from . import fragment
-from .batch import CLASS, PATCHES, Recorder, as_number
+from .batch import CLASS, PATCHES, STREAM_MAX, Recorder, as_number
 from .enums import GL
 from . import evaluators as ev
 from . import select as sl
@@ -86,7 +86,7 @@ DRAW_BUFFERS = {_BUF[n] for n in ("GL_NONE", "GL_FRONT_LEFT", "GL_BACK_LEFT", "G
 READ_BUFFERS = DRAW_BUFFERS      # Mesa's compatibility profile takes GL_NONE and GL_FRONT_AND_BACK too
 FACES = {GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"]}
 POLY_MODES = {GL["GL_POINT"], GL["GL_LINE"], GL["GL_FILL"]}
-BATCH_LIMIT = 1 << 18      # vertices (about 60 MB recorded); a larger batch is drawn at the next glEnd
+BATCH_LIMIT = 1 << 18      # vertices (4 MB recorded, some 40 MB packed); a larger batch is drawn at the next glEnd
 CLEAR_BITS = GL["GL_COLOR_BUFFER_BIT"] | GL["GL_DEPTH_BUFFER_BIT"] | GL["GL_STENCIL_BUFFER_BIT"] | GL["GL_ACCUM_BUFFER_BIT"]
 
 
@@ -225,16 +225,22 @@ class State:
     @property
     def tex(self) -> tuple:
         """The current texture coordinates (GL.py's glTexCoord2f appends them itself)."""
-        return _as_floats(self.rec.T[-1][1:])
+        return _as_floats(self.rec.T[-4:])
 
     def set_color(self, r: float, g: float, b: float, a: float) -> Optional[int]:
-        self.rec.C.append((self.rec.count(), float(r), float(g), float(b), float(a)))
+        rec = self.rec
+        rec.C.append((rec.count(), float(r), float(g), float(b), float(a)))
+        if len(rec.C) > STREAM_MAX:
+            rec.compact()
 
     def set_normal(self, x: float, y: float, z: float) -> Optional[int]:
-        self.rec.N.append((self.rec.count(), float(x), float(y), float(z)))
+        rec = self.rec
+        rec.N.append((rec.count(), float(x), float(y), float(z)))
+        if len(rec.N) > STREAM_MAX:
+            rec.compact()
 
     def set_texcoord(self, s: float, t: float, r: float, q: float) -> Optional[int]:
-        self.rec.T.append((self.rec.count(), float(s), float(t), float(r), float(q)))
+        self.rec.T.extend((self.rec.count(), float(s), float(t), float(r), float(q)))
 
     def begin_error(self, mode: int) -> int:
         """The error glBegin(mode) sets, or 0."""

@@ -256,3 +256,65 @@ def test_fallback_is_python():
     if fixedgl.options.current["accel"]:
         pytest.skip("accelerated run")
     assert GL._accel is None and type(GL.glRotatef).__name__ == "function"
+
+
+_VERTEX_VALUES = [0.0, -0.0, 1.0, 0.1, 1 / 3, -2.5e-3, 3.4028234e38, 3.40282356e38, 3.5e38, -1e300,
+                  float("inf"), float("-inf"), float("nan"), 1e-46, 1.4e-45, 5e-324, 7, -3, 0, 2 ** 24 + 1,
+                  2 ** 60 + 1, -(10 ** 308), 10 ** 400, True, np.float32(0.1), np.float64(0.2), None, "1"]
+
+
+def _vertices(calls, on):
+    """The recorder's vertex bytes and first problem after the glVertex calls."""
+    old = fixedgl.hint(accel=on)
+    ctx = context.create_headless(8, 8)
+    try:
+        GL.glBegin(GL.GL_POINTS)
+        for name, args in calls:
+            getattr(GL, name)(*args)
+        rec = GL._s.rec
+        out = bytes(rec.V), repr(rec.problem)
+        rec.discard()
+        rec.problem = None
+        GL.glEnd()
+        return out
+    finally:
+        ctx.release()
+        fixedgl.hint(**old)
+
+
+@needs_accel
+@pytest.mark.parametrize("seed", range(4))
+def test_vertex_packs_as_python(seed):
+    """glVertex's compiled form packs float32 bit for bit as GL.py's struct pack (a
+    double's rounding, ints, infinities, NaN, float32's range) and gives every other
+    value to the Python form (bad_vertex: the same bytes and problem)."""
+    r = random.Random(seed)
+    calls = []
+    for _ in range(400):
+        name = r.choice(["glVertex2f", "glVertex3f", "glVertex3d", "glVertex4f", "glVertex2i", "glVertex4s"])
+        calls.append((name, [r.choice(_VERTEX_VALUES) if r.random() < 0.3 else r.uniform(-1e3, 1e3)
+                             for _ in range(int(name[8]))]))
+    fast, slow = _vertices(calls, True), _vertices(calls, False)
+    assert len(fast[0]) == 16 * len(calls)
+    assert fast == slow
+
+
+@needs_accel
+def test_vertex_fast_path():
+    """Exact floats and ints within float32's range take the fast path; anything else the fallback."""
+    calls = []
+    ctx = context.create_headless(8, 8)
+    try:
+        fast = accel.entry("glVertex3f", lambda *a: calls.append(a))
+        rec = GL._s.rec
+        fast(1.0, 2, -3.5)
+        fast(2 ** 60, 1e38, float("nan"))
+        assert not calls and len(rec.V) == 32
+        assert np.frombuffer(rec.V, np.float32)[:3].tolist() == [1.0, 2.0, -3.5]
+        odd = [(np.float32(1), 2.0, 3.0), (True, 0.0, 0.0), (1e39, 0.0, 0.0), (10 ** 400, 0, 0), (None, 0.0, 0.0)]
+        for args in odd:
+            fast(*args)
+        assert calls == odd and len(rec.V) == 32
+        rec.discard()
+    finally:
+        ctx.release()

@@ -231,3 +231,58 @@ def blocks_scene(gl, seq, lit):
 @given(seq=st.lists(st.one_of(_BLOCK, _CALL), min_size=3, max_size=7), lit=st.booleans())
 def test_block_sequences(reference, seq, lit):
     compare(reference, blocks_scene, seq=seq, lit=lit)
+
+
+# ---- breaks in batches compact() packs and in batches drawn in parts -----------------
+
+@settings(max_examples=120, deadline=None, derandomize=True, database=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@given(seq=st.lists(st.one_of(_BLOCK, _CALL), min_size=3, max_size=7), lit=st.booleans())
+def test_block_sequences_compacted(reference, monkeypatch, seq, lit):
+    """As test_block_sequences with every colour and normal but the last packed by
+    Recorder.compact as it is given: the breaks count entries across the packing."""
+    from fixedgl import GL, batch, state
+    monkeypatch.setattr(GL, "_STREAM_MAX", 1)
+    monkeypatch.setattr(state, "STREAM_MAX", 1)
+    calls = []
+    real = batch.Recorder.compact
+    monkeypatch.setattr(batch.Recorder, "compact", lambda self: calls.append(1) or real(self))
+    compare(reference, blocks_scene, seq=seq, lit=lit)
+    assert calls or not any(op[0] in ("color", "normal") or op[-1] in ("color", "normal") for op in seq)
+
+
+def long_then_coloured(gl, quads):
+    """`quads` small unlit quads in one block, then a block of corner-coloured quads that
+    starts with a glColor (a break: Mesa draws the first block apart) and ends with one
+    through the near plane: all the second block's quads are in the clip piece of that
+    one, counted from the break."""
+    _view(gl, False)
+    gl.glBegin(gl.GL_QUADS)
+    for i in range(quads):
+        x, y = -1.6 + (i % 100) * 0.03, -1.0 + (i // 100) * 0.002
+        for dx, dy in ((0, 0), (0.02, 0), (0.02, 0.01), (0, 0.01)):
+            gl.glVertex3f(x + dx, y + dy, -3.0)
+    gl.glEnd()
+    gl.glBegin(gl.GL_QUADS)
+    for i in range(40):
+        x = -1.6 + i * 0.08
+        for k, (dx, dy) in enumerate(((0, 0), (0.07, 0), (0.07, 0.9), (0, 0.9))):
+            gl.glColor3f(*CORNERS[k])
+            gl.glVertex3f(x + dx, 0.1 + dy, -3.0)
+    for k, v in enumerate(_QUADS["cross"]):
+        gl.glColor3f(*CORNERS[k])
+        gl.glVertex3f(*v)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("parts", [False, True], ids=["whole", "in-parts"])
+def test_break_starts_the_clip_pieces(reference, monkeypatch, parts):
+    from fixedgl import batch, renderer
+    calls = []
+    if parts:       # parts of 2 x PIECE: the first block is cut; its last piece (counted from the
+        #             part) would reach into the second block, which starts a run of its own
+        monkeypatch.setattr(renderer, "REUSE_MAX", 1000)
+        real = batch.Recorder.parts
+        monkeypatch.setattr(batch.Recorder, "parts", lambda *a, **k: calls.append(1) or real(*a, **k))
+    compare(reference, long_then_coloured, quads=7160 if parts else 1000)
+    assert bool(calls) == parts
