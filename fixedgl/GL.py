@@ -1038,7 +1038,8 @@ def _bind(state: _State) -> None:
     _texcoord_extend = rec.T.extend
     if _accel is not None:
         on = _options.current["accel"]
-        _accel.bind(state if on and _plain(state) else None, rec.V if on else None, _fm.IDENTITY)
+        _accel.bind(state if on and _plain(state) else None, rec.V if on else None, _fm.IDENTITY,
+                    rec.T if on else None)
 
 
 # ---- the compiled accelerator (fixedgl/_accel.c) --------------------------------------

@@ -268,6 +268,7 @@ static PyObject *g_state;       /* the State the fast paths may change, or NULL 
 static PyObject *g_sdict;       /* its __dict__ */
 static PyObject *g_rdict;       /* its recorder's __dict__ */
 static PyObject *g_vertices;    /* the recorder's vertex bytearray (float32 x, y, z, w), or NULL */
+static PyObject *g_texcoords;   /* its flat texcoord list (first vertex, s, t, r, q per entry), or NULL */
 static PyObject *g_identity;    /* fastmat.IDENTITY */
 static unsigned long long g_hits;   /* calls that took a fast path (tests read it: hits()) */
 static PyObject *s_rec, *s_mode, *s_runs, *s_error, *s_stack, *s_items, *s_depth, *s_set_top;
@@ -644,6 +645,30 @@ static PyObject *vertex(ENTRY_ARGS, Py_ssize_t n)
     Py_RETURN_NONE;
 }
 
+/* glTexCoord2f/2d: (first vertex, s, t, 0.0, 1.0) onto the recorder's flat list, as
+   GL.py's `_texcoord_extend((len(_vertices) >> 4, s, t, 0.0, 1.0))`, the same objects;
+   anything but two exact floats or ints takes the Python form. */
+static PyObject *e_texcoord2(ENTRY_ARGS)
+{
+    PyObject *T = g_texcoords, *V = g_vertices;
+    if (!T || !V || kwnames || nargs != 2)
+        return FALLBACK();
+    for (Py_ssize_t i = 0; i < 2; i++)
+        if (!PyFloat_CheckExact(args[i]) && !PyLong_CheckExact(args[i]))
+            return FALLBACK();
+    PyObject *first = PyLong_FromSsize_t(PyByteArray_GET_SIZE(V) >> 4);
+    if (!first)
+        return NULL;
+    PyObject *entry[5] = {first, args[0], args[1], zero_f, one_f};
+    for (int i = 0; i < 5; i++)
+        if (PyList_Append(T, entry[i]) < 0) {
+            Py_DECREF(first);
+            return NULL;
+        }
+    Py_DECREF(first);
+    Py_RETURN_NONE;
+}
+
 static PyObject *e_vertex2(ENTRY_ARGS) { return vertex(self, args, nargs, kwnames, 2); }
 static PyObject *e_vertex3(ENTRY_ARGS) { return vertex(self, args, nargs, kwnames, 3); }
 static PyObject *e_vertex4(ENTRY_ARGS) { return vertex(self, args, nargs, kwnames, 4); }
@@ -664,6 +689,7 @@ static PyMethodDef ENTRIES[] = {
     E("gluPerspective", e_perspective, "(fovy, aspect, zNear, zFar)"),
     E("glLightfv", e_light_fv, "(light, pname, params)"), E("glMaterialf", e_material_f, "(face, pname, param)"),
     VERTEX(2, "(x, y)"), VERTEX(3, "(x, y, z)"), VERTEX(4, "(x, y, z, w)"),
+    E("glTexCoord2f", e_texcoord2, "(s, t)"), E("glTexCoord2d", e_texcoord2, "(s, t)"),
     {NULL, NULL, 0, NULL}
 };
 
@@ -726,8 +752,8 @@ static PyObject *instance_dict(PyObject *o)
 
 static PyObject *m_bind(PyObject *mod, PyObject *args)
 {
-    PyObject *state, *vertices, *identity, *sdict = NULL, *rdict = NULL;
-    if (!PyArg_ParseTuple(args, "OOO:bind", &state, &vertices, &identity))
+    PyObject *state, *vertices, *identity, *texcoords = Py_None, *sdict = NULL, *rdict = NULL;
+    if (!PyArg_ParseTuple(args, "OOO|O:bind", &state, &vertices, &identity, &texcoords))
         return NULL;
     if (state != Py_None) {
         PyObject *rec;
@@ -751,6 +777,9 @@ static PyObject *m_bind(PyObject *mod, PyObject *args)
     PyObject *V = PyByteArray_CheckExact(vertices) ? vertices : NULL;
     Py_XINCREF(V);
     Py_XSETREF(g_vertices, V);
+    PyObject *T = V && PyList_CheckExact(texcoords) ? texcoords : NULL;
+    Py_XINCREF(T);
+    Py_XSETREF(g_texcoords, T);
     Py_INCREF(identity);
     Py_XSETREF(g_identity, identity);
     Py_RETURN_NONE;
@@ -815,8 +844,8 @@ static PyMethodDef METHODS[] = {
     {"names", m_names, METH_NOARGS, "names(): the entry points compiled here"},
     {"hits", m_hits, METH_NOARGS, "hits(): how many calls took a fast path (glVertex not counted)"},
     {"bound", m_bound, METH_NOARGS, "bound(): the State the fast paths change, or None"},
-    {"bind", m_bind, METH_VARARGS, "bind(state or None, vertex bytearray or None, identity): what the entry "
-                                   "points work on (None: every call takes the Python form)"},
+    {"bind", m_bind, METH_VARARGS, "bind(state or None, vertex bytearray or None, identity[, texcoord list]): what "
+                                   "the entry points work on (None: every call takes the Python form)"},
     {"mul", m_mul, METH_VARARGS, "mul(a, b, general=False): fastmat.mul (general: mul4)"},
     {"transform", m_transform, METH_VARARGS, "transform(kind, m, x, y, z[, angle]): 'translate', 'scale', "
                                              "'rotate' as fastmat's"},

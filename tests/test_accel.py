@@ -264,7 +264,7 @@ _VERTEX_VALUES = [0.0, -0.0, 1.0, 0.1, 1 / 3, -2.5e-3, 3.4028234e38, 3.40282356e
 
 
 def _vertices(calls, on):
-    """The recorder's vertex bytes and first problem after the glVertex calls."""
+    """The recorder's vertex bytes, texcoord entries and first problem after the calls."""
     old = fixedgl.hint(accel=on)
     ctx = context.create_headless(8, 8)
     try:
@@ -272,7 +272,7 @@ def _vertices(calls, on):
         for name, args in calls:
             getattr(GL, name)(*args)
         rec = GL._s.rec
-        out = bytes(rec.V), repr(rec.problem)
+        out = bytes(rec.V), [(type(x), repr(x)) for x in rec.T], repr(rec.problem)
         rec.discard()
         rec.problem = None
         GL.glEnd()
@@ -287,15 +287,19 @@ def _vertices(calls, on):
 def test_vertex_packs_as_python(seed):
     """glVertex's compiled form packs float32 bit for bit as GL.py's struct pack (a
     double's rounding, ints, infinities, NaN, float32's range) and gives every other
-    value to the Python form (bad_vertex: the same bytes and problem)."""
+    value to the Python form (bad_vertex: the same bytes and problem); glTexCoord2f/2d's
+    add the same entries (the same objects) as their Python form."""
     r = random.Random(seed)
     calls = []
     for _ in range(400):
-        name = r.choice(["glVertex2f", "glVertex3f", "glVertex3d", "glVertex4f", "glVertex2i", "glVertex4s"])
+        name = r.choice(["glVertex2f", "glVertex3f", "glVertex3d", "glVertex4f", "glVertex2i", "glVertex4s",
+                         "glTexCoord2f", "glTexCoord2d"])
+        n = 2 if name.startswith("glTexCoord") else int(name[8])
         calls.append((name, [r.choice(_VERTEX_VALUES) if r.random() < 0.3 else r.uniform(-1e3, 1e3)
-                             for _ in range(int(name[8]))]))
+                             for _ in range(n)]))
     fast, slow = _vertices(calls, True), _vertices(calls, False)
-    assert len(fast[0]) == 16 * len(calls)
+    assert len(fast[0]) == 16 * sum(name.startswith("glVertex") for name, _ in calls)
+    assert len(fast[1]) == 5 * (1 + sum(name.startswith("glTexCoord") for name, _ in calls))
     assert fast == slow
 
 
