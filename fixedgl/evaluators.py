@@ -263,7 +263,9 @@ def de_casteljau_surf(cn, u, v):
         if i < uorder and j < vorder:
             return np.broadcast_to(cn[i, j], (n, dim))
         return zero
-    D = _Scratch(zero)
+    # Mesa's dcn scratch net; an entry it never computed reads as 0 (Mesa reads stale
+    # memory there: rows past uorder - 2 when uorder > vorder >= 3)
+    D = np.zeros((max(uorder, 3), max(vorder, 3), n, dim), np.result_type(u, cn))
 
     minorder = min(uorder, vorder)
     if minorder < 3:
@@ -306,17 +308,10 @@ def de_casteljau_surf(cn, u, v):
         return out, du, dv
 
     # first bilinear step, then the remaining ones until the second last
-    for i in range(uorder - 1):
-        D[i, 0] = us * CN(i, 0) + u * CN(i + 1, 0)
-        for j in range(vorder - 1):
-            D[i, j + 1] = us * CN(i, j + 1) + u * CN(i + 1, j + 1)
-            D[i, j] = vs * D[i, j] + v * D[i, j + 1]
+    # (Mesa's loops over i, j: each entry reads only entries of the step before)
+    _bilinear_step(D, cn[:, :, None, :], us, u, vs, v, uorder - 1, vorder - 1)
     for h in range(2, minorder - 1):
-        for i in range(uorder - h):
-            D[i, 0] = us * D[i, 0] + u * D[i + 1, 0]
-            for j in range(vorder - h):
-                D[i, j + 1] = us * D[i, j + 1] + u * D[i + 1, j + 1]
-                D[i, j] = vs * D[i, j] + v * D[i, j + 1]
+        _bilinear_step(D, D, us, u, vs, v, uorder - h, vorder - h)
     if uorder == vorder:
         du = vs * (D[1, 0] - D[0, 0]) + v * (D[1, 1] - D[0, 1])
         dv = us * (D[0, 1] - D[0, 0]) + u * (D[1, 1] - D[1, 0])
@@ -356,16 +351,13 @@ def de_casteljau_surf(cn, u, v):
     return out, du, dv
 
 
-class _Scratch(dict):
-    """Mesa's dcn scratch net; an entry it never computed reads as 0 (Mesa reads stale
-    memory there: rows past uorder - 2 when uorder > vorder >= 3)."""
-
-    def __init__(self, zero):
-        super().__init__()
-        self.zero = zero
-
-    def __missing__(self, key):
-        return self.zero
+def _bilinear_step(D, S, us, u, vs, v, m, k):
+    """One de Casteljau step of the net S into D, rows < m, columns <= k: Mesa's
+    dcn[i][j] = us * S[i][j] + u * S[i+1][j], then dcn[i][j] = vs * dcn[i][j] + v *
+    dcn[i][j+1] for j < k, all (i, j) at once."""
+    U = us * S[:m, :k + 1] + u * S[1:m + 1, :k + 1]
+    D[:m, :k + 1] = U
+    D[:m, :k] = vs * U[:, :k] + v * U[:, 1:]
 
 
 def cross(a, b):
@@ -474,18 +466,37 @@ def cache_key(state, caps, two):
             None if auto or "normal" in act else tuple(state.normal), None if tex else tuple(state.tex))
 
 
+class Indexed(list):
+    """draw_mesh's primitives with .row_of: each vertex's row in the evaluated values
+    (.rows of them), so the renderer shares equal vertices without sorting them."""
+
+    def __init__(self, prims, index, rows):
+        super().__init__(prims)
+        self.row_of, self.rows = index, rows
+
+
+def join(lists):
+    """One primitive list of several (a group's meshes); Indexed when all are."""
+    prims = [p for ps in lists for p in ps]
+    if not all(isinstance(ps, Indexed) for ps in lists):
+        return prims
+    offsets = np.cumsum([0] + [ps.rows for ps in lists])
+    return Indexed(prims, np.concatenate([ps.row_of + o for ps, o in zip(lists, offsets)]), int(offsets[-1]))
+
+
 def mesh_prims(values, pieces):
-    """draw_mesh's primitives for evaluated values and [(mode, index array)]."""
+    """draw_mesh's primitives (Indexed) for evaluated values and [(mode, index array)]."""
     if not pieces:
-        return []
+        return Indexed([], np.zeros(0, np.int64), 0)
     index = np.concatenate([i for _, i in pieces])      # one gather, then views
     ends = np.cumsum([len(i) for _, i in pieces]).tolist()
     pos, nrm, tex = values["vertex"][index], values.get("normal"), values.get("tex")
     nrm = None if nrm is None else nrm[index]
     if tex is not None:
         tex = tex[index] if tex.shape[1] == 2 else np.concatenate([tex[index], np.zeros((len(index), 1), f32)], 1)
-    return [(mode, pos[e - len(i):e], None if nrm is None else nrm[e - len(i):e],
-             None if tex is None else tex[e - len(i):e]) for (mode, i), e in zip(pieces, ends)]
+    return Indexed([(mode, pos[e - len(i):e], None if nrm is None else nrm[e - len(i):e],
+                     None if tex is None else tex[e - len(i):e]) for (mode, i), e in zip(pieces, ends)],
+                   index, len(values["vertex"]))
 
 
 def draw(state, key, evaluate, pieces):

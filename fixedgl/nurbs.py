@@ -433,7 +433,7 @@ class _View:
             self._s.draw_mesh(*meshes[0])
         elif meshes:
             self._s.draw_mesh(("group",) + tuple(k for k, _ in meshes),
-                              lambda: [p for _, build in meshes for p in build()])
+                              lambda: _ev.join([build() for _, build in meshes]))
 
 
 class _Out:

@@ -118,7 +118,7 @@ def _material_content(buf, prog):
 class Geometry:
     """Vertices in GPU buffers plus their draws: a flushed batch, or a cached shape."""
 
-    def __init__(self, renderer, pos, attrs, runs, materials=None, shared=False):
+    def __init__(self, renderer, pos, attrs, runs, materials=None, shared=False, index=None):
         self.ctx = renderer.ctx
         self.pos = pos
         self.attrs = attrs
@@ -127,7 +127,18 @@ class Geometry:
         # them), so the vertex stage runs once per vertex as for freeglut's glDrawElements.
         self.remap = None
         self.gpu = (pos, attrs)
-        if shared and len(pos) and materials is None:
+        if shared and index is not None and len(index[0]) == len(pos) and materials is None:
+            # already indexed (index, rows: evaluators.Indexed): a vertex per row used
+            index, rows = index
+            first = np.full(rows, -1, np.int64)
+            first[index[::-1]] = np.arange(len(index) - 1, -1, -1)     # a row's first use
+            used = np.flatnonzero(first >= 0)
+            if len(used) < len(pos):
+                rank = np.empty(rows, np.int64)
+                rank[used] = np.arange(len(used))
+                self.remap = rank[index]
+                self.gpu = (pos[first[used]], attrs[first[used]])
+        elif shared and len(pos) and materials is None:
             _, first, inverse = np.unique(np.hstack([pos, attrs]), axis=0,
                                           return_index=True, return_inverse=True)
             if len(first) < len(pos):
@@ -362,8 +373,11 @@ class Renderer:
         if geo is None:
             if state.held is not None:      # it may hold a mesh this one pushes out
                 state.flush()
-            pos, attrs, runs = batch.pack_primitives(build(), state.normal, state.tex)
-            geo = self.meshes[key] = Geometry(self, pos, attrs, runs, shared=True)
+            prims = build()
+            pos, attrs, runs = batch.pack_primitives(prims, state.normal, state.tex)
+            index = getattr(prims, "row_of", None)      # evaluators.Indexed
+            geo = self.meshes[key] = Geometry(self, pos, attrs, runs, shared=True,
+                                              index=None if index is None else (index, prims.rows))
             if len(self.meshes) > MESH_CACHE:
                 self.meshes.popitem(last=False)[1].release()
         else:

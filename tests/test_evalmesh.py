@@ -288,6 +288,33 @@ def test_cached_meshes_evaluated_once(monkeypatch):
     assert counts[0] > 0 and counts[1] == counts[0]
 
 
+def test_cached_meshes_indexed(monkeypatch):
+    """Evaluated meshes come indexed (evaluators.Indexed): the renderer stores each grid
+    point once without np.unique, the same pixels as deduplicating them by value."""
+    from fixedgl import renderer
+    from tests import harness
+    geos = []
+    init = renderer.Geometry.__init__
+
+    def keeping(self, *args, **kw):
+        init(self, *args, **kw)
+        geos.append((self, kw.get("index")))
+    monkeypatch.setattr(renderer.Geometry, "__init__", keeping)
+
+    def fresh(gl):
+        meshes = harness._ctx.state.renderer.meshes     # other tests' meshes out
+        while meshes:
+            meshes.popitem()[1].release()
+        cached_scene(gl)
+    indexed = run_fixedgl(fresh)
+    meshes = [(g, i) for g, i in geos if i is not None]
+    assert meshes and all(len(g.gpu[0]) == len(np.unique(i[0])) for g, i in meshes)
+    mesh = next(g for g, i in meshes if len(g.gpu[0]) == 81)   # the 9 x 9 grid's strips
+    assert len(mesh.pos) == 8 * 18 and np.array_equal(mesh.gpu[0][mesh.remap], mesh.pos)
+    monkeypatch.setattr(renderer.Geometry, "__init__", lambda self, *a, index=None, **kw: init(self, *a, **kw))
+    assert np.array_equal(run_fixedgl(fresh)[0], indexed[0])       # np.unique's sharing
+
+
 def feedback_scene(gl, kind="GL_3D_COLOR_TEXTURE"):
     """Evaluated meshes in GL_FEEDBACK and GL_SELECT: the values the cached path gives."""
     from tests.test_select import _feedback, _records
