@@ -328,10 +328,14 @@ def _tess_contours(teeth=64, holes=6):
     return out, [star]
 
 
+_TESS = _tess_contours()
+
+
 def tess(gl, frame):
     """The GLU tessellator each frame: a 64-tooth gear (256 vertices) with six 16-vertex
     holes, and a self-intersecting 9-point star (COMBINE callbacks), drawn with glBegin /
-    glVertex3d from its callbacks."""
+    glVertex3d from its callbacks. The same vertex tuples every frame, as a program
+    keeps its polygon (fixedgl replays its trace: fixedgl.tess.TRACES)."""
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
     _camera(gl, (0.0, 0.0, 30.0))
     t = gl.gluNewTess()
@@ -341,7 +345,7 @@ def tess(gl, frame):
     gl.gluTessCallback(t, gl.GLU_TESS_END, gl.glEnd)
     gl.gluTessCallback(t, gl.GLU_TESS_COMBINE, lambda c, d, w: (c[0], c[1], c[2]))
     gl.gluTessProperty(t, gl.GLU_TESS_WINDING_RULE, gl.GLU_TESS_WINDING_NONZERO)
-    for polygon in _tess_contours():
+    for polygon in _TESS:
         gl.gluTessBeginPolygon(t, None)
         for contour in polygon:
             gl.gluTessBeginContour(t)

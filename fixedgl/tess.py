@@ -14,6 +14,7 @@ them (fixedgl/GLU.py holds the C-named entry points).
 
 import math
 import struct
+from collections import OrderedDict
 
 import numpy as np
 
@@ -1444,6 +1445,79 @@ def _render_cache(tess):
     return True
 
 
+# ---- the trace cache: a polygon tessellated again replays its callbacks -------------------
+
+TRACES = True               # replay the callbacks of a polygon tessellated before
+TRACE_ITEMS = 20000         # vertices plus callbacks kept, all traces together (a few MB)
+_traces = OrderedDict()     # key (_trace_key) -> _Trace, least recently used first
+_trace_items = [0]
+_BEGIN, _VERTEX, _END, _FLAG, _ERROR, _COMBINE = range(6)
+
+
+def _trace_key(tess, inputs):
+    """Everything end_polygon's callbacks depend on: each vertex's coordinates (their
+    bits) and data (by identity), the contours, the properties, which callbacks are set."""
+    coords = [x for e in inputs if e is not None for x in e[0]]
+    return (struct.pack(f"{len(coords)}d", *coords),
+            tuple(-1 if e is None else id(e[1]) for e in inputs),
+            tess.winding_rule, tess.boundary_only, tess.flag_boundary, tess.tolerance,
+            struct.pack("3d", *tess.normal), frozenset(tess.callbacks))
+
+
+class _Trace:
+    """The callbacks one end_polygon made. Vertex data is (0, input data) or (1, k):
+    what the k-th COMBINE returned, which a replay takes from its own k-th COMBINE."""
+
+    def __init__(self, inputs):
+        self.data = [e[1] for e in inputs if e is not None]     # keeps their ids taken
+        self.inputs = {id(d) for d in self.data}
+        self.events, self.results, self.combined = [], {}, []
+        self.ok, self.fatal = True, False
+
+    def ref(self, data):
+        k = self.results.get(id(data))
+        return (0, data) if k is None else (1, k)
+
+    def combined_data(self, out):
+        """A COMBINE's return value; one that is input data or returned before could
+        not be told apart at replay: such a polygon is not kept."""
+        if id(out) in self.inputs or id(out) in self.results:
+            self.ok = False
+        self.results[id(out)] = len(self.combined)
+        self.combined.append(out)
+
+    def replay(self, tess):
+        new = []
+        for ev in self.events:
+            kind = ev[0]
+            if kind == _VERTEX:
+                tess.vertex(new[ev[2]] if ev[1] else ev[2])
+            elif kind == _BEGIN:
+                tess.begin(ev[1])
+            elif kind == _END:
+                tess.end()
+            elif kind == _FLAG:
+                tess.edge_flag(ev[1])
+            elif kind == _ERROR:
+                tess.error(ev[1])
+            else:
+                data = [new[d] if r else d for r, d in ev[2]]
+                new.append(tess.call_combine(ev[1].copy(), data, ev[3]))
+        tess.fatal = self.fatal
+
+
+def _keep_trace(key, trace):
+    trace.inputs = trace.results = trace.combined = None     # only recording needs them
+    size = len(trace.data) + len(trace.events)
+    if size > TRACE_ITEMS:
+        return
+    _traces[key] = trace
+    _trace_items[0] += size
+    while _trace_items[0] > TRACE_ITEMS:
+        old = _traces.popitem(last=False)[1]
+        _trace_items[0] -= len(old.data) + len(old.events)
+
+
 # ---- the tessellator object and its API (tess.c) -------------------------------------------
 
 _DORMANT, _IN_POLYGON, _IN_CONTOUR = range(3)
@@ -1473,6 +1547,8 @@ class Tessellator:
         self.cache = []
         self.empty_cache = False
         self.fatal = False
+        self.inputs = None      # this polygon's contours and vertices, for _trace_key
+        self.trace = None       # the _Trace end_polygon is recording
 
     # -- calling the client, as PyOpenGL's wrappers call Python callbacks
     def _call(self, which, which_data, *args):
@@ -1485,18 +1561,28 @@ class Tessellator:
         return None
 
     def begin(self, kind):
+        if self.trace is not None:
+            self.trace.events.append((_BEGIN, kind))
         self._call(TESS_BEGIN, TESS_BEGIN_DATA, kind)
 
     def end(self):
+        if self.trace is not None:
+            self.trace.events.append((_END,))
         self._call(TESS_END, TESS_END_DATA)
 
     def edge_flag(self, flag):
+        if self.trace is not None:
+            self.trace.events.append((_FLAG, flag))
         self._call(TESS_EDGE_FLAG, TESS_EDGE_FLAG_DATA, flag)
 
     def error(self, code):
+        if self.trace is not None:
+            self.trace.events.append((_ERROR, code))
         self._call(TESS_ERROR, TESS_ERROR_DATA, code)
 
     def vertex(self, data):
+        if self.trace is not None:
+            self.trace.events.append((_VERTEX,) + self.trace.ref(data))
         fn = self.callbacks.get(TESS_VERTEX_DATA)
         if fn is not None and self.polygon_data is not NULL:
             fn(_client(data), self.polygon_data)
@@ -1509,8 +1595,14 @@ class Tessellator:
         """The client's new vertex data, or NULL with no combine callback."""
         if TESS_COMBINE not in self.callbacks and TESS_COMBINE_DATA not in self.callbacks:
             return NULL
+        trace = self.trace
+        if trace is not None:
+            trace.events.append((_COMBINE, coords.copy(), [trace.ref(d) for d in data], list(weights)))
         w = np.array(weights, dtype=np.float32)
-        return self._call(TESS_COMBINE, TESS_COMBINE_DATA, coords, [_client(d) for d in data], w)
+        out = self._call(TESS_COMBINE, TESS_COMBINE_DATA, coords, [_client(d) for d in data], w)
+        if trace is not None:
+            trace.combined_data(out)
+        return out
 
     # -- the begin/end state machine: a missing call is reported and made up
     def require(self, state):
@@ -1614,6 +1706,8 @@ class Tessellator:
             clamped.append(x)
         if too_large:
             self.error(COORD_TOO_LARGE)
+        if self.inputs is not None:
+            self.inputs.append((clamped, data))
         if self.mesh is None:
             if len(self.cache) < _CACHE_SIZE:
                 self.cache.append((clamped, data))
@@ -1628,11 +1722,14 @@ class Tessellator:
         self.empty_cache = False
         self.mesh = None
         self.polygon_data = data
+        self.inputs = [] if TRACES else None
 
     def begin_contour(self):
         self.require(_IN_POLYGON)
         self.state = _IN_CONTOUR
         self.last_edge = None
+        if self.inputs is not None:
+            self.inputs.append(None)
         if self.cache:
             # a later vertex moves the cached first contour into the mesh
             self.empty_cache = True
@@ -1644,28 +1741,46 @@ class Tessellator:
     def end_polygon(self):
         self.require(_IN_POLYGON)
         self.state = _DORMANT
+        inputs, self.inputs = self.inputs, None
+        key = None if inputs is None else _trace_key(self, inputs)
+        trace = _traces.get(key) if key is not None else None
         try:
-            if self.mesh is None:
-                if not self.flag_boundary and _render_cache(self):
-                    return
-                self._empty_cache()
-            mesh = self.mesh
-            _project(self, mesh)
-            self.fatal = False
-            _Sweep(self, mesh).run()
-            if self.fatal:
+            if trace is not None:
+                _traces.move_to_end(key)
+                trace.replay(self)
                 return
-            if self.boundary_only:
-                _keep_boundary(mesh)
-            else:
-                for f in mesh.faces():
-                    if f.inside:
-                        _tessellate_monotone(f)
-            if any(w in self.callbacks for w in _RENDER_CALLBACKS):
-                if self.boundary_only:
-                    _Renderer(self).boundary(mesh)
-                else:
-                    _Renderer(self).mesh(mesh)
+            if key is not None:
+                self.trace = _Trace(inputs)
+            self._tessellate()
+            trace, self.trace = self.trace, None
+            if trace is not None and trace.ok:
+                trace.fatal = self.fatal
+                _keep_trace(key, trace)
         finally:
+            self.trace = None
             self.mesh = None
             self.polygon_data = NULL
+
+    def _tessellate(self):
+        """end_polygon's work: the sweep, then the callbacks."""
+        if self.mesh is None:
+            if not self.flag_boundary and _render_cache(self):
+                return
+            self._empty_cache()
+        mesh = self.mesh
+        _project(self, mesh)
+        self.fatal = False
+        _Sweep(self, mesh).run()
+        if self.fatal:
+            return
+        if self.boundary_only:
+            _keep_boundary(mesh)
+        else:
+            for f in mesh.faces():
+                if f.inside:
+                    _tessellate_monotone(f)
+        if any(w in self.callbacks for w in _RENDER_CALLBACKS):
+            if self.boundary_only:
+                _Renderer(self).boundary(mesh)
+            else:
+                _Renderer(self).mesh(mesh)

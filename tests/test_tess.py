@@ -122,9 +122,12 @@ def tessellate(glu, contours, rule=None, boundary=False, normal=None, poly="poly
 
 
 def same(contours, **kw):
+    """Ours twice (the second may replay the first's trace, fixedgl.tess.TRACES) and libGLU."""
     ours = tessellate(OURS, contours, **kw)
+    again = tessellate(OURS, contours, **kw)
     ref = tessellate(REF, contours, **kw)
     assert ours == ref
+    assert again == ref
     return ours
 
 
@@ -165,6 +168,114 @@ def test_no_combine_callback_reports_need_combine():
     assert events == [("error", 100156)]
     # merging duplicate vertices needs no combine callback
     assert ("error", 100156) not in same(POLYGONS["duplicates"], combine=False)
+
+
+# ---- the trace cache: a polygon tessellated again replays its callbacks ------------------------
+
+@pytest.fixture
+def replays(monkeypatch):
+    """The traces replayed (fixedgl.tess._Trace.replay), from an empty cache."""
+    from fixedgl import tess
+    monkeypatch.setattr(tess, "_traces", type(tess._traces)())
+    monkeypatch.setattr(tess, "_trace_items", [0])
+    calls, replay = [], tess._Trace.replay
+    monkeypatch.setattr(tess._Trace, "replay", lambda self, t: (calls.append(self), replay(self, t)))
+    return calls
+
+
+@pytest.mark.parametrize("name", ["star", "concave two holes", "long with hole", "duplicates", "convex"])
+def test_trace_replayed_equals_libglu(replays, name):
+    ref = tessellate(REF, POLYGONS[name], rule=100131, edge_flag=(name == "star"))
+    for k in range(3):
+        assert tessellate(OURS, POLYGONS[name], rule=100131, edge_flag=(name == "star")) == ref
+        assert len(replays) == k
+
+
+def _tessellate_objects(contours, datas, combine=True):
+    """Our callbacks for contours whose vertices carry the objects datas; COMBINE returns
+    a new object each time. (vertex data seen, combine calls)"""
+    seen, combines = [], []
+    t = OURS.gluNewTess()
+    OURS.gluTessCallback(t, OURS.GLU_TESS_VERTEX, seen.append)
+    if combine:
+        OURS.gluTessCallback(t, OURS.GLU_TESS_COMBINE,
+                             lambda c, d, w: combines.append((c.tolist(), d, w.tolist(), object())) or combines[-1][3])
+    OURS.gluTessProperty(t, OURS.GLU_TESS_WINDING_RULE, OURS.GLU_TESS_WINDING_NONZERO)
+    OURS.gluTessBeginPolygon(t, None)
+    it = iter(datas)
+    for contour in contours:
+        OURS.gluTessBeginContour(t)
+        for p in contour:
+            OURS.gluTessVertex(t, p, next(it))
+        OURS.gluTessEndContour(t)
+    OURS.gluTessEndPolygon(t)
+    OURS.gluDeleteTess(t)
+    return seen, combines
+
+
+def test_trace_substitutes_combine_data(replays):
+    """The star's intersections: a replay hands out what its own COMBINE calls returned,
+    and passes those (not the first run's) to later COMBINE calls."""
+    datas = [object() for _ in range(7)]
+    contours = [_star(7, 3.0)]
+    seen1, comb1 = _tessellate_objects(contours, datas)
+    seen2, comb2 = _tessellate_objects(contours, datas)
+    assert len(replays) == 1 and len(comb1) == len(comb2) >= 7
+    new1, new2 = [c[3] for c in comb1], [c[3] for c in comb2]
+    assert [(c, w) for c, _, w, _ in comb1] == [(c, w) for c, _, w, _ in comb2]
+    assert any(n in new1 for _, d, _, _ in comb1 for n in d)     # a combine of a combined vertex
+    swap = dict(zip(map(id, new1), new2))
+    assert [[swap.get(id(x), x) for x in d] for _, d, _, _ in comb1] == [d for _, d, _, _ in comb2]
+    assert [swap.get(id(x), x) for x in seen1] == seen2 and not set(map(id, new1)) & set(map(id, seen2))
+
+
+def test_trace_keyed_on_inputs(replays):
+    """Other coordinates, other data objects, another rule: tessellated afresh."""
+    contours = [list(c) for c in POLYGONS["concave two holes"]]
+    datas = list(range(len(sum(contours, []))))
+    _tessellate_objects(contours, datas)
+    _tessellate_objects(contours, datas)
+    assert len(replays) == 1
+    moved = [list(c) for c in contours]
+    moved[0][3] = (5.0, 4.5, 0.0)
+    assert _tessellate_objects(moved, datas)[0] == _tessellate_objects(moved, datas)[0]
+    assert len(replays) == 2            # the moved polygon's own trace, once
+    seen, _ = _tessellate_objects(contours, [object() for _ in datas])
+    assert len(replays) == 2 and len(seen) > 0
+    ref = tessellate(REF, moved, rule=100130)
+    assert tessellate(OURS, moved, rule=100130) == ref and len(replays) == 2
+
+
+def test_trace_not_kept_when_combine_returns_input_data(replays):
+    datas = [object() for _ in range(5)]
+    t = OURS.gluNewTess()
+    seen = []
+    OURS.gluTessCallback(t, OURS.GLU_TESS_VERTEX, seen.append)
+    OURS.gluTessCallback(t, OURS.GLU_TESS_COMBINE, lambda c, d, w: datas[0])
+    for _ in range(2):
+        OURS.gluTessBeginPolygon(t, None)
+        OURS.gluTessBeginContour(t)
+        for p, d in zip(_star(5, 5.0), datas):
+            OURS.gluTessVertex(t, p, d)
+        OURS.gluTessEndContour(t)
+        OURS.gluTessEndPolygon(t)
+    assert not replays and seen[:len(seen) // 2] == seen[len(seen) // 2:]
+
+
+def test_trace_cache_bound(replays, monkeypatch):
+    from fixedgl import tess
+    monkeypatch.setattr(tess, "TRACE_ITEMS", 200)
+    for k in range(40):
+        _tessellate_objects([_circle(12, 1.0 + k)], list(range(12)))
+        assert tess._trace_items[0] <= 200
+        assert tess._trace_items[0] == sum(len(t.data) + len(t.events) for t in tess._traces.values())
+    assert 0 < len(tess._traces) < 40
+    _tessellate_objects([_circle(12, 40.0)], list(range(12)))       # the latest is kept
+    assert len(replays) == 1
+    _tessellate_objects([_circle(12, 1.0)], list(range(12)))        # the first is gone
+    assert len(replays) == 1
+    _tessellate_objects([_circle(200, 1.0)], list(range(200)))      # past the bound: not kept
+    assert all(len(t.data) < 200 for t in tess._traces.values())
 
 
 def test_old_polygon_api():
