@@ -1694,9 +1694,6 @@ class Tessellator:
 
     def add_vertex(self, coords, data):
         self.require(_IN_CONTOUR)
-        if self.empty_cache:
-            self._empty_cache()
-            self.last_edge = None
         clamped, too_large = [], False
         for x in coords:
             if x < -MAX_COORD:
@@ -1707,7 +1704,15 @@ class Tessellator:
         if too_large:
             self.error(COORD_TOO_LARGE)
         if self.inputs is not None:
-            self.inputs.append((clamped, data))
+            self.inputs.append((clamped, data))     # into the mesh at end_polygon, if at all
+        else:
+            self._place(clamped, data)
+
+    def _place(self, clamped, data):
+        """A vertex into the first contour's cache or the mesh."""
+        if self.empty_cache:
+            self._empty_cache()
+            self.last_edge = None
         if self.mesh is None:
             if len(self.cache) < _CACHE_SIZE:
                 self.cache.append((clamped, data))
@@ -1727,9 +1732,13 @@ class Tessellator:
     def begin_contour(self):
         self.require(_IN_POLYGON)
         self.state = _IN_CONTOUR
-        self.last_edge = None
         if self.inputs is not None:
             self.inputs.append(None)
+        else:
+            self._new_contour()
+
+    def _new_contour(self):
+        self.last_edge = None
         if self.cache:
             # a later vertex moves the cached first contour into the mesh
             self.empty_cache = True
@@ -1751,6 +1760,7 @@ class Tessellator:
                 return
             if key is not None:
                 self.trace = _Trace(inputs)
+                self._build(inputs)
             self._tessellate()
             trace, self.trace = self.trace, None
             if trace is not None and trace.ok:
@@ -1760,6 +1770,15 @@ class Tessellator:
             self.trace = None
             self.mesh = None
             self.polygon_data = NULL
+
+    def _build(self, inputs):
+        """The cache or mesh add_vertex and begin_contour would have built from inputs."""
+        self.cache, self.empty_cache, self.mesh, self.last_edge = [], False, None, None
+        for e in inputs:
+            if e is None:
+                self._new_contour()
+            else:
+                self._place(*e)
 
     def _tessellate(self):
         """end_polygon's work: the sweep, then the callbacks."""
