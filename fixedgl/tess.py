@@ -489,6 +489,10 @@ class _EventQueue:
         """Indices of keys in decreasing order, by libtess's randomized quicksort (its seed
         and its insertion sort of short runs), so equal vertices come out as they do there."""
         keys = self.keys
+        st = [(v.s, v.t) for v in keys]
+        if len(set(st)) == len(st) and not any(x != x or y != y for x, y in st):
+            # no two vertices equal (nor -0.0 and 0.0) and no NaN: one order sorts them
+            return sorted(range(len(st)), key=st.__getitem__, reverse=True)
         order = list(range(len(keys)))
         gt = lambda a, b: not _leq(keys[a], keys[b])
         lt = lambda a, b: not _leq(keys[b], keys[a])

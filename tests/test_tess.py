@@ -456,3 +456,25 @@ def test_tessellated_list_and_outline_match_mesa(reference, use_list, outline):
     ours, ref = compare(reference, tess_scene, rule=100131, use_list=use_list, outline=outline)
     background = np.array([26, 26, 51, 255])
     assert (np.abs(ours.astype(int) - background).max(axis=2) > 2).mean() > 0.05
+
+
+def test_event_queue_sort_without_ties():
+    """Distinct vertices are sorted by sorted(); the same order as libtess's quicksort
+    (which a duplicate vertex, left out afterwards, makes run)."""
+    import random
+    from types import SimpleNamespace
+    from fixedgl import tess
+    rng = random.Random(3)
+
+    def order(pts):
+        q = tess._EventQueue.__new__(tess._EventQueue)
+        q.keys = pts
+        return q._sorted()
+    for _ in range(500):
+        pts = [SimpleNamespace(s=rng.choice([rng.randint(-5, 5), rng.random()]), t=rng.random())
+               for _ in range(rng.randint(1, 60))]
+        if len({(p.s, p.t) for p in pts}) < len(pts):
+            continue
+        n = len(pts)
+        slow = [i for i in order(pts + [SimpleNamespace(s=pts[0].s, t=pts[0].t)]) if i != n]
+        assert order(pts) == slow
