@@ -39,6 +39,8 @@ evaluators (evaluators.py, Mesa's arithmetic) do the rest. Facts from libGLU:
 
 Not drawn here (fixedgl.NotSupported): trimming (gluBeginTrim, gluPwlCurve, trim curves).
 """
+from collections import OrderedDict
+
 import numpy as np
 
 from . import current as _current
@@ -361,6 +363,28 @@ def _bezier_spans(knots, cps, order):
     return bps, spans
 
 
+SPANS_KEPT = 256         # conversions kept: a program draws the same surfaces each frame
+_SPANS = OrderedDict()  # (knots, control points, orders) -> _convert's (breaks, spans)
+
+
+def _convert(knots, cps, orders):
+    """The Bezier spans of a curve or surface: (breaks per axis, spans), read-only
+    (_Quilt shares them between conversions of equal input)."""
+    if len(knots) == 1:
+        breaks, spans = _bezier_spans(knots[0], cps, orders[0])
+        breaks = [breaks]
+    else:
+        sb, srows = _bezier_spans(knots[0], cps, orders[0])
+        breaks, spans = [sb, None], []
+        for rows in srows:          # (sorder, tcount, k) -> along t
+            tb, tcols = _bezier_spans(knots[1], rows.transpose(1, 0, 2), orders[1])
+            breaks[1] = tb
+            spans.append([c.transpose(1, 0, 2).copy() for c in tcols])
+    for a in (spans if len(knots) == 1 else [c for row in spans for c in row]):
+        a.setflags(write=False)
+    return breaks, spans
+
+
 class _Quilt:
     """One map of a surface or curve as Bezier spans (libGLU's Quilt)."""
 
@@ -370,17 +394,17 @@ class _Quilt:
         self.orders = orders
         knots = [np.asarray(kn, F).reshape(-1) for kn in knots]
         cps = np.asarray(control, F)
-        if len(knots) == 1:
-            breaks, self.spans = _bezier_spans(knots[0], cps, orders[0])
-            self.breaks = [breaks]
+        key = (tuple(kn.tobytes() for kn in knots), cps.tobytes(), cps.shape, tuple(orders))
+        done = _SPANS.get(key)
+        if done is None:
+            done = _SPANS[key] = _convert(knots, cps, orders)
+            if len(_SPANS) > SPANS_KEPT:
+                _SPANS.popitem(last=False)
         else:
-            sb, srows = _bezier_spans(knots[0], cps, orders[0])
-            self.breaks = [sb, None]
-            self.spans = []
-            for rows in srows:          # (sorder, tcount, k) -> along t
-                tb, tcols = _bezier_spans(knots[1], rows.transpose(1, 0, 2), orders[1])
-                self.breaks[1] = tb
-                self.spans.append([c.transpose(1, 0, 2).copy() for c in tcols])
+            _SPANS.move_to_end(key)
+        breaks, spans = done
+        self.breaks = list(breaks)
+        self.spans = [s if isinstance(s, np.ndarray) else list(s) for s in spans]
 
     def span_of(self, dim, lo):
         b = self.breaks[dim]

@@ -524,3 +524,25 @@ def test_glu_strings_as_libglu():
         for string in (ext, b"", b"a b", name):
             assert bool(fglu.gluCheckExtension(name, string)) == bool(PGLU.gluCheckExtension(name, string)), \
                 (name, string)
+
+
+def test_bezier_conversion_kept():
+    """Equal knots, control points and orders share one (read-only) Bezier conversion;
+    another control point converts afresh, the same values as with nothing kept."""
+    from fixedgl import nurbs
+    from fixedgl.enums import GL
+    GL_MAP2_VERTEX_3 = GL["GL_MAP2_VERTEX_3"]
+    rng = np.random.default_rng(7)
+    knots = ([0.0, 0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0, 1.0],) * 2
+    net = rng.standard_normal((5, 5, 3)).astype(np.float32)
+    a = nurbs._Quilt(GL_MAP2_VERTEX_3, knots, net, (4, 4))
+    b = nurbs._Quilt(GL_MAP2_VERTEX_3, knots, net.copy(), (4, 4))
+    assert b.spans[0][0] is a.spans[0][0] and not a.spans[0][0].flags.writeable
+    moved = net.copy()
+    moved[2, 2, 2] += 1.0
+    c = nurbs._Quilt(GL_MAP2_VERTEX_3, knots, moved, (4, 4))
+    nurbs._SPANS.clear()
+    fresh = nurbs._Quilt(GL_MAP2_VERTEX_3, knots, moved, (4, 4))
+    assert c.spans[0][0] is not a.spans[0][0] and c.breaks == fresh.breaks
+    assert all(np.array_equal(x, y) for r, s in zip(c.spans, fresh.spans) for x, y in zip(r, s))
+    assert not all(np.array_equal(x, y) for r, s in zip(c.spans, a.spans) for x, y in zip(r, s))
