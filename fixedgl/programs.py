@@ -129,8 +129,8 @@ def texture_key(state) -> Optional[Tuple[UnitKey, ...]]:
     if kept is not None and kept[0] == sig:
         return kept[1]
     tex, dims = textures.current()
-    if tex.base_level not in tex.levels:    # no image: incomplete, and Mesa's fixed function
-        _texture_keys[textures] = (sig, None)   # then draws as if texturing were off
+    if not tex.complete(dims):      # incomplete (no image, missing mipmaps): Mesa's fixed
+        _texture_keys[textures] = (sig, None)   # function then draws as if texturing were off
         return None
     unit = textures.unit
     gen = tuple(unit.gen_mode[i] if caps[tx.GEN_CAPS[i]] else 0 for i in range(4))

@@ -147,6 +147,24 @@ class Texture:
         lv = self.levels.get(self.base_level)
         return lv.base if lv is not None else RGBA
 
+    def complete(self, dims):
+        """Mesa's completeness test (_mesa_test_texobj_completeness): a base image no
+        larger than max_level allows, and with a mipmap min filter every level below it
+        down to 1 x 1 (or max_level), each at its size and in the base's internal format."""
+        first = self.levels.get(self.base_level)
+        if first is None or first.width <= 0 or first.height <= 0 or self.base_level > self.max_level:
+            return False
+        if self.min_filter in (NEAREST, LINEAR):
+            return True
+        w, h = first.width, (first.height if dims == 2 else 1)
+        last = min(self.max_level, self.base_level + max(w, h).bit_length() - 1)
+        for k, level in enumerate(range(self.base_level + 1, last + 1), 1):
+            lv = self.levels.get(level)
+            if lv is None or lv.width != max(1, w >> k) or (dims == 2 and lv.height != max(1, h >> k)) \
+                    or lv.internal != first.internal:
+                return False
+        return True
+
 
 class Unit:
     """One texture unit's environment and texgen state."""

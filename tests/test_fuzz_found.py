@@ -24,6 +24,47 @@ def test_incomplete_texture_draws_as_mesa(reference):
     compare(reference, incomplete_texture_scene)
 
 
+def mipmap_completeness_scene(gl, levels, min_filter=None, base=None, max_level=None):
+    """A textured triangle whose texture has the given (level, size) images (RGB, a
+    pattern per level); texturing draws only where Mesa finds the texture complete."""
+    gl.glClearColor(0.1, 0.1, 0.1, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    for level, (w, h) in levels:
+        data = bytes((37 * i + 11 + 50 * level) % 256 for i in range(w * h * 3))
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, level, gl.GL_RGB, w, h, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, data)
+    if min_filter is not None:
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, getattr(gl, min_filter))
+    for pname, value in ((gl.GL_TEXTURE_BASE_LEVEL, base),
+                         (gl.GL_TEXTURE_MAX_LEVEL, max_level)):
+        if value is not None:
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, pname, value)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glColor3f(0.2, 0.9, 0.5)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for st, v in (((0, 0), (-0.8, -0.7)), ((1, 0), (0.7, -0.6)), ((0.5, 1), (0.0, 0.8))):
+        gl.glTexCoord2f(*st)
+        gl.glVertex2f(*v)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("case", [
+    dict(levels=[(0, (2, 2))]),                                     # the fuzzer's: no level 1
+    dict(levels=[(0, (4, 4)), (1, (2, 2))]),                        # no 1 x 1
+    dict(levels=[(0, (4, 4)), (1, (2, 2)), (2, (1, 1))]),           # complete
+    dict(levels=[(0, (4, 2)), (1, (2, 1)), (2, (1, 1))]),           # complete, not square
+    dict(levels=[(0, (4, 4)), (1, (2, 1)), (2, (1, 1))]),           # a level of the wrong size
+    dict(levels=[(0, (4, 4)), (1, (2, 2))], max_level=1),           # complete up to max_level
+    dict(levels=[(0, (2, 2))], min_filter="GL_LINEAR"),             # no mipmaps needed
+    dict(levels=[(0, (4, 4)), (1, (2, 2))], base=1),                # from level 1: no 1 x 1
+    dict(levels=[(0, (4, 4)), (1, (2, 2)), (2, (1, 1))], base=2, max_level=1),  # base beyond max
+], ids=lambda c: str(c))
+def test_texture_completeness_as_mesa(reference, case):
+    """A texture whose mipmaps are missing, or of the wrong size: Mesa's fixed function
+    draws as if texturing were off (fixedgl sampled black)."""
+    compare(reference, mipmap_completeness_scene, **case)
+
+
 def bowtie_quad_strip_scene(gl):
     gl.glClearColor(0.1, 0.1, 0.1, 1)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT)
