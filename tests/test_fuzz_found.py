@@ -99,3 +99,14 @@ def fragment_state_in_list_scene(gl, mode):
 @pytest.mark.parametrize("mode", ["GL_COMPILE", "GL_COMPILE_AND_EXECUTE"])
 def test_fragment_state_in_a_list(reference, mode):
     compare(reference, fragment_state_in_list_scene, mode=mode)
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="a clipped self-intersecting GL_QUAD_STRIP quad: fixedgl's triangles differ from "
+                          "Mesa's clip stage's on 3.5% of the pixels")
+def test_clipped_bowtie_quad_strip_on_the_axis(reference):
+    """Found by a 10,000-example fuzz run (FIXEDGL_FUZZ_EXAMPLES=10000), after 2,000 passed."""
+    from tests.test_fuzz import fuzz_scene
+    ops = [("prim", "GL_QUAD_STRIP", [(0.0, 1.25, 0.0), (1.25, 0.0, 0.0), (0.5, 0.0, 0.0), (0.0, 0.0, 0.0)], None),
+           ("glLoadIdentity",)]
+    compare(reference, fuzz_scene, ops=ops)
