@@ -1020,7 +1020,7 @@ _real, _index = _args.real, _args.index       # argument type checks of the gene
 
 # The current State and its recorder's hot-path methods, rebound by current.py.
 _s: _State = None
-_vertex_extend = _color_append = _normal_append = _vertex_count = _texcoord_extend = None
+_vertex_extend = _color_append = _normal_append = _texcoord_extend = None
 _colors = _normals = None                   # the recorder's colour and normal lists
 _vertices = None                            # its vertex bytearray: len(_vertices) >> 4 is Recorder.count()
 _pack_vertex = _batch.VERTEX.pack
@@ -1028,12 +1028,12 @@ _STREAM_MAX = _batch.STREAM_MAX             # colour or normal entries before Re
 
 
 def _bind(state: _State) -> None:
-    global _s, _vertex_extend, _color_append, _normal_append, _vertex_count, _colors, _normals
+    global _s, _vertex_extend, _color_append, _normal_append, _colors, _normals
     global _texcoord_extend, _vertices
     _s = state
     rec = state.rec
     _vertices = rec.V
-    _vertex_extend, _color_append, _normal_append, _vertex_count = rec.V.extend, rec.C.append, rec.N.append, rec.count
+    _vertex_extend, _color_append, _normal_append = rec.V.extend, rec.C.append, rec.N.append
     _colors, _normals = rec.C, rec.N
     _texcoord_extend = rec.T.extend
     if _accel is not None:

@@ -570,36 +570,29 @@ class State:
     # ---- evaluators (evaluators.py): display lists record these as commands, run
     # at replay with the maps, grids and enables current then (as Mesa's dlist.c)
 
+    def _evaluator_call(self, fn, *args) -> Optional[int]:
+        """fn(*args) outside glBegin/glEnd, the GL error it returns set."""
+        if self.inside_begin_end():
+            return E_OP
+        e = fn(*args)
+        return e and self.fail(e)
+
     def eval_map(self, two, target, u, ustride, uorder, v, vstride, vorder, points) -> Optional[int]:
         """glMap1 / glMap2 (points: flat float32 values the strides index)."""
-        if self.inside_begin_end():
-            return E_OP
-        e = self.evaluators.set_map(two, target, u, ustride, uorder, v, vstride, vorder, points)
-        return e and self.fail(e)
+        return self._evaluator_call(self.evaluators.set_map, two, target, u, ustride, uorder, v, vstride, vorder,
+                                    points)
 
     def map_grid1(self, un, u1, u2) -> Optional[int]:
-        if self.inside_begin_end():
-            return E_OP
-        e = self.evaluators.set_grid1(un, u1, u2)
-        return e and self.fail(e)
+        return self._evaluator_call(self.evaluators.set_grid1, un, u1, u2)
 
     def map_grid2(self, un, u1, u2, vn, v1, v2) -> Optional[int]:
-        if self.inside_begin_end():
-            return E_OP
-        e = self.evaluators.set_grid2(un, u1, u2, vn, v1, v2)
-        return e and self.fail(e)
+        return self._evaluator_call(self.evaluators.set_grid2, un, u1, u2, vn, v1, v2)
 
     def eval_mesh1(self, mode, i1, i2) -> Optional[int]:
-        if self.inside_begin_end():
-            return E_OP
-        e = ev.eval_mesh1(self, mode, i1, i2)
-        return e and self.fail(e)
+        return self._evaluator_call(ev.eval_mesh1, self, mode, i1, i2)
 
     def eval_mesh2(self, mode, i1, i2, j1, j2) -> Optional[int]:
-        if self.inside_begin_end():
-            return E_OP
-        e = ev.eval_mesh2(self, mode, i1, i2, j1, j2)
-        return e and self.fail(e)
+        return self._evaluator_call(ev.eval_mesh2, self, mode, i1, i2, j1, j2)
 
     def eval_coord1(self, u) -> None:
         ev.eval_coord1(self, u)
