@@ -1022,6 +1022,7 @@ _real, _index = _args.real, _args.index       # argument type checks of the gene
 _s: _State = None
 _vertex_extend = _color_append = _normal_append = _texcoord_extend = None
 _colors = _normals = None                   # the recorder's colour and normal lists
+_wide = None                                # its Recorder.wide
 _vertices = None                            # its vertex bytearray: len(_vertices) >> 4 is Recorder.count()
 _pack_vertex = _batch.VERTEX.pack
 _STREAM_MAX = _batch.STREAM_MAX             # colour or normal entries before Recorder.compact
@@ -1029,10 +1030,10 @@ _STREAM_MAX = _batch.STREAM_MAX             # colour or normal entries before Re
 
 def _bind(state: _State) -> None:
     global _s, _vertex_extend, _color_append, _normal_append, _colors, _normals
-    global _texcoord_extend, _vertices
+    global _texcoord_extend, _vertices, _wide
     _s = state
     rec = state.rec
-    _vertices = rec.V
+    _vertices, _wide = rec.V, rec.wide
     _vertex_extend, _color_append, _normal_append = rec.V.extend, rec.C.append, rec.N.append
     _colors, _normals = rec.C, rec.N
     _texcoord_extend = rec.T.extend
@@ -2797,6 +2798,8 @@ def glColor3bv(v):
 
 
 def glColor3d(red, green, blue):
+    if not _wide:
+        _wide.append(len(_vertices) >> 4)
     c = _colors[-1]
     if c[1] != red or c[2] != green or c[3] != blue or c[4] != 1.0:
         _color_append((len(_vertices) >> 4, red, green, blue, 1.0))
@@ -2901,6 +2904,8 @@ def glColor4bv(v):
 
 
 def glColor4d(red, green, blue, alpha):
+    if not _wide:
+        _wide.append(len(_vertices) >> 4)
     c = _colors[-1]
     if c[1] != red or c[2] != green or c[3] != blue or c[4] != alpha:
         _color_append((len(_vertices) >> 4, red, green, blue, alpha))
@@ -2917,6 +2922,8 @@ def glColor4dv(v):
 
 
 def glColor4f(red, green, blue, alpha):
+    if not _wide:
+        _wide.append(len(_vertices) >> 4)
     c = _colors[-1]
     if c[1] != red or c[2] != green or c[3] != blue or c[4] != alpha:
         _color_append((len(_vertices) >> 4, red, green, blue, alpha))

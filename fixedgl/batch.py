@@ -82,6 +82,9 @@ class Recorder:
         # Mesa's vbo vertex format (see _format_flush): bit k for the C, N, T, E streams
         # given inside a block since its last flush; their entry counts at the last glEnd, glBegin
         self.fmt, self.fmt_from, self.at_end, self.at_begin = 0, 0, (1, 1, 1, 1), (1, 1, 1, 1)
+        self.c4 = False         # the colour in that format has 4 components (else 3: glColor3f's)
+        self.wide = []          # the vertex of the first 4-component colour call (all but
+        #                         glColor3f) since the last glBegin or glEnd, which GL.py notes
         self.breaks = []       # vertices where Mesa's vbo starts a new draw within a run
         self.prev = self.dropping = None    # (draw start, mode) of the last block; of the blocks Mesa drops
         self.taken_breaks = []  # the breaks of the batch take() packed
@@ -156,23 +159,37 @@ class Recorder:
         if self.count() > self.n:         # vertices given outside glBegin/glEnd
             self._truncate(self.n)
         self.mode = mode
-        self.start = self.n
+        self.start = n = self.n
+        fresh = False
+        if self.M and self.M[-1][0] == n and self.fmt_from != n:
+            # new matrices (stream.py): Mesa drew what it held at the change, and its
+            # format starts over (attributes given since do not stay: see _between)
+            self.fmt, self.fmt_from, self.c4 = 0, n, False
+            fresh = True
         lens = self.at_begin = self._lengths()
-        if lens != self.at_end:     # attributes given since the last glEnd
+        if lens != self.at_end or self.wide:     # attributes given since the last glEnd
             self._between(lens)
+            fresh = True
+        if fresh:       # a value given again inside the block is recorded (see _refresh)
+            self._refresh()
+            self.at_begin = self._lengths()
 
     def _between(self, lens):
         """glBegin after attribute calls: one not in the vertex format, given while Mesa
         holds vertices, grows the format, which draws them first (a break). Given with
         none held, it does not stay (vbo_exec_Begin flushes a format without positions)."""
+        wide = self.wide
         if self.n > self.fmt_from:
             ends, grown = self.at_end, 0
             for k in range(4):
                 if lens[k] > ends[k] and not self.fmt >> k & 1:
                     grown |= 1 << k
-            if grown:
+            if grown or wide and self.fmt & 1 and not self.c4:     # or the colour grows to 4
                 self.fmt, self.fmt_from = self.fmt | grown, self.n
                 self.breaks.append(self.n)
+            if wide and self.fmt & 1:
+                self.c4 = True
+        wide.clear()
 
     def _refresh(self):
         """Let the next glColor, glNormal not in the vertex format be recorded even when it
@@ -209,38 +226,45 @@ class Recorder:
             if i >= 0:
                 return int(a[i, 0])
 
-    def _format_flush(self, start):
-        """The vertex where Mesa flushed inside the block from `start`, or None: where an
-        attribute not in its vertex format is first given after vertices it holds, vbo
-        grows the format and draws them first (vbo_exec_wrap_upgrade_vertex), so runs
-        on either side do not merge (vbo_merge_draws needs them in one buffer)."""
-        cut = None
+    def _format_flush(self):
+        """The vertices where Mesa may have flushed inside the block, in order: where an
+        attribute not in its vertex format, or a colour of 4 components where it has 3,
+        is first given, vbo grows the format and draws the vertices it holds first
+        (vbo_exec_wrap_upgrade_vertex), so runs on either side do not merge
+        (vbo_merge_draws needs them in one buffer)."""
+        cuts = []
         lens = self.at_end = self._lengths()
-        if lens == self.at_begin:       # nothing given inside the block
-            return None
+        wide = self.wide[0] if self.wide else None
+        self.wide.clear()
+        if lens == self.at_begin and wide is None:       # nothing given inside the block
+            return cuts
         for k in range(4):
             if lens[k] > self.at_begin[k] and not self.fmt >> k & 1:
                 v = self._first(k, self.at_begin[k])     # the first vertex it applies to
-                if v > self.fmt_from and (cut is None or v < cut):
-                    cut = v
+                if k == 0 and wide is not None and wide <= v:    # it came with 4 components
+                    v, wide, self.c4 = wide, None, True
+                cuts.append(v)
                 self.fmt |= 1 << k
+        if wide is not None and self.fmt & 1 and not self.c4:
+            cuts.append(wide)
+            self.c4 = True
         self._refresh()
         self.at_end = self._lengths()
-        return cut
+        return sorted(cuts)
 
     def end(self):
         mode, start = self.mode, self.start
         self.mode = None
         new_matrices = bool(self.M and self.M[-1][0] == start)
-        if new_matrices and self.fmt_from != start:     # Mesa flushed before this block
-            self.fmt, self.fmt_from = 0, start
-        cut = self._format_flush(start)
-        if cut is not None:         # the whole elements before it were drawn first
-            per = _INDEPENDENT.get(mode)
-            if per:
+        per = _INDEPENDENT.get(mode)
+        for cut in self._format_flush():
+            if cut <= self.fmt_from:        # Mesa held no vertex there
+                continue
+            if per:                 # the whole elements before it were drawn first
                 cut = start + (cut - start) // per * per
             self.fmt_from = cut
-            self.breaks.append(cut)
+            if not self.breaks or self.breaks[-1] != cut:
+                self.breaks.append(cut)
         draw = self.fmt_from        # the vertex Mesa's current draw starts at
         prev, self.prev = self.prev, (draw, mode)
         if self.dropping == (draw, mode):       # not drawn by Mesa (below)
@@ -304,6 +328,8 @@ class Recorder:
         self.prev = self.dropping = None
         self.n = self.start = 0
         self.fmt, self.fmt_from, self.at_end, self.at_begin = 0, 0, (1, 1, 1, 1), (1, 1, 1, 1)
+        self.c4 = False
+        self.wide.clear()
 
     def take(self):
         """Pack and clear: (positions (n,4), attributes (n,11), runs)."""

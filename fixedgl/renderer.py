@@ -103,6 +103,23 @@ def clipped_quads(outside, groups, breaks=()):
     return flags
 
 
+def quad_split(v13, groups, clipped, breaks=()):
+    """batch.indices' `flat` for a segment with quads: smooth quads split v1-v3 where
+    they need clipping (clipped: the vertices outside the clip volume, or None when no
+    quad can need it), strips as Mesa's draw pipeline gives them there, else as drawn;
+    v13: flat shading (or the geometry's split13), which splits every GL_QUADS quad v1-v3."""
+    strips = any(g[0] == batch.QUAD_STRIP for g in groups)
+    if v13 and not strips:
+        return v13
+    cq = clipped_quads(clipped, groups, breaks)
+    if v13 and cq is not False:         # quads split v1-v3 anyway; strips as clipped
+        cq = [True if g[0] == batch.QUADS else f for g, f in zip(groups, cq)]
+    v13 = v13 if cq is False else cq
+    if v13 is True:                     # no strip needs clipping: strips as drawn
+        v13 = [g[0] == batch.QUADS for g in groups]
+    return v13
+
+
 def split_key(flat):
     """A hashable key for a quad split (bool, or clipped_quads' list)."""
     if isinstance(flat, list):
@@ -479,16 +496,9 @@ class Renderer:
                 continue
             v13 = flat or geo.split13
             if geo._has_quads(i):
-                strips = any(g[0] == batch.QUAD_STRIP for g in groups)
-                if not v13 or strips:
-                    if clipped is None:
-                        clipped = self._clipped(state, geo, mvp)
-                    cq = clipped_quads(clipped, groups, geo.breaks)
-                    if v13 and cq is not False:         # quads split v1-v3 anyway; strips as clipped
-                        cq = [True if g[0] == batch.QUADS else f for g, f in zip(groups, cq)]
-                    v13 = v13 if cq is False else cq
-                    if v13 is True:                     # no strip needs clipping: strips as drawn
-                        v13 = [g[0] == batch.QUADS for g in groups]
+                if clipped is None and (not v13 or any(g[0] == batch.QUAD_STRIP for g in groups)):
+                    clipped = self._clipped(state, geo, mvp)
+                v13 = quad_split(v13, groups, clipped, geo.breaks)
                 split = split_key(v13)
             else:
                 split = False

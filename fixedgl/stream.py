@@ -137,11 +137,12 @@ _MODES = {0: GL["GL_POINTS"], 1: GL["GL_LINES"], 2: GL["GL_TRIANGLES"]}
 
 def draw(renderer, state):
     """Draw the recorded batch, whose Recorder.M names each block's matrices."""
-    from .renderer import clipped_quads, raster_size
+    from .renderer import quad_split, raster_size
     rec = state.rec
     marks = rec.M
     state.light.take_vertex_materials(rec)      # lighting is off: they change nothing drawn
     pos, attrs, runs = rec.take()
+    breaks = rec.taken_breaks
     n = len(pos)
     if not n:
         return
@@ -165,10 +166,10 @@ def draw(renderer, state):
     try:
         for cls, groups in segments:
             v13 = flat
-            if not flat and any(g[0] == batch.QUADS for g in groups):
+            if any(g[0] in (batch.QUADS, batch.QUAD_STRIP) for g in groups):
                 if clipped is None:
                     clipped = outside(pos, mk[per])
-                v13 = clipped_quads(clipped, groups)
+                v13 = quad_split(flat, groups, clipped, breaks)
             idx = batch.indices(groups, v13)
             if not len(idx):
                 continue

@@ -146,7 +146,10 @@ def gl_entry_points():
                 body = [f"_s.set_color({', '.join(vals)})"]
             else:
                 a = "alpha" if n == 4 else "1.0"
-                body = ["c = _colors[-1]",
+                # all but glColor3f give Mesa's vbo a 4-component colour: noted for its
+                # vertex format (batch.Recorder.wide), even when the value repeats
+                wide = [] if (n, t) == (3, "f") else ["if not _wide:", "    _wide.append(len(_vertices) >> 4)"]
+                body = wide + ["c = _colors[-1]",
                         f"if c[1] != red or c[2] != green or c[3] != blue or c[4] != {a}:",
                         f"    _color_append((len(_vertices) >> 4, red, green, blue, {a}))",
                         "    if len(_colors) > _STREAM_MAX:", "        _s.rec.compact()"]

@@ -90,15 +90,9 @@ def one_block(gl, order, normals):
     gl.glEnd()
 
 
-REPEATED = pytest.mark.xfail(strict=True, reason="a glColor / glNormal inside a block repeating the value just "
-                             "given before glBegin: it puts the attribute in Mesa's vertex format, but GL.py's "
-                             "setters skip a repeated value, so the recorder does not see it (README: How it "
-                             "works)")
-
-
 @pytest.mark.parametrize("order,normals", [(("side", "far"), "each"), (("side", "far"), "current"),
                                            (("far", "side"), "current"),
-                                           pytest.param(("far", "side"), "each", marks=REPEATED)],
+                                           (("far", "side"), "each")],
                          ids=["side-far-each", "side-far-current", "far-side-current", "far-side-each"])
 def test_walls_in_one_block(reference, order, normals):
     compare(reference, one_block, order=order, normals=normals)
@@ -136,7 +130,7 @@ def outside_colour(gl, inside):
     _quad(gl, CROSSING)
 
 
-@pytest.mark.parametrize("inside", [False, pytest.param(True, marks=REPEATED)], ids=["outside-only", "repeated-inside"])
+@pytest.mark.parametrize("inside", [False, True], ids=["outside-only", "repeated-inside"])
 def test_colour_before_each_block(reference, inside):
     compare(reference, outside_colour, inside=inside)
 
@@ -148,9 +142,6 @@ def wider_colour(gl):
     _quad(gl, [(-0.2, -1.5, -2.0), (0.2, -1.5, -2.0), (0.2, -1.5, 0.0), (-0.2, -1.5, 0.0)])
 
 
-@pytest.mark.xfail(strict=True, reason="glColor4f after glColor3f grows the colour in Mesa's vertex format "
-                   "(3 to 4 components), so vbo draws the first block apart; fixedgl's recorder keeps no "
-                   "component counts and merges the blocks (README: How it works)")
 def test_wider_colour_between_blocks(reference):
     compare(reference, wider_colour)
 
@@ -200,8 +191,10 @@ def test_format_grown_between_blocks_stays(reference, again):
 _QUADS = {"in1": [(-1.5, -1.4, -4.0), (-0.5, -1.3, -4.0), (-0.6, -0.4, -4.0), (-1.5, -0.5, -4.0)],
           "in2": INSIDE, "cross": [(-0.2, -1.5, -2.0), (0.2, -1.5, -2.0), (0.2, -1.5, 0.0), (-0.2, -1.5, 0.0)],
           "side": CROSSING}
-_BLOCK = st.tuples(st.just("quad"), st.sampled_from(sorted(_QUADS)), st.sampled_from(["none", "color", "normal", "tex"]))
-_CALL = st.one_of(st.tuples(st.just("color"), st.sampled_from([(0.2, 0.5, 0.3), (0.7, 0.5, 0.3)])),
+_BLOCK = st.tuples(st.just("quad"), st.sampled_from(sorted(_QUADS)),
+                   st.sampled_from(["none", "color", "normal", "tex", "color4", "mixed"]))
+_CALL = st.one_of(st.tuples(st.sampled_from(["color", "color4", "color3d"]),
+                            st.sampled_from([(0.2, 0.5, 0.3), (0.7, 0.5, 0.3)])),
                   st.tuples(st.just("normal"), st.sampled_from([(0.0, 0.5, 1.0), (0.0, 1.0, 1.0)])),
                   st.tuples(st.just("tex"), st.sampled_from([(0.3, 0.1), (0.3, 0.9)])))
 
@@ -211,13 +204,18 @@ def blocks_scene(gl, seq, lit):
     if lit:
         gl.glEnable(gl.GL_COLOR_MATERIAL)
     for op in seq:
+        if op[0] == "color4":
+            gl.glColor4f(*op[1], 1.0)
+        elif op[0] != "quad":
+            {"color": gl.glColor3f, "color3d": gl.glColor3d, "normal": gl.glNormal3f, "tex": gl.glTexCoord2f}[op[0]](*op[1])
         if op[0] != "quad":
-            {"color": gl.glColor3f, "normal": gl.glNormal3f, "tex": gl.glTexCoord2f}[op[0]](*op[1])
             continue
         gl.glBegin(gl.GL_QUADS)
         for i, v in enumerate(_QUADS[op[1]]):
-            if op[2] == "color":
+            if op[2] == "color" or op[2] == "mixed" and i != 2:
                 gl.glColor3f(*CORNERS[i])
+            elif op[2] in ("color4", "mixed"):       # mixed: a 4-component colour at the third vertex
+                gl.glColor4f(*CORNERS[i], 1.0)
             elif op[2] == "normal":
                 gl.glNormal3f(0.1 * i, 0.5, 1.0)
             elif op[2] == "tex":
@@ -248,7 +246,8 @@ def test_block_sequences_compacted(reference, monkeypatch, seq, lit):
     real = batch.Recorder.compact
     monkeypatch.setattr(batch.Recorder, "compact", lambda self: calls.append(1) or real(self))
     compare(reference, blocks_scene, seq=seq, lit=lit)
-    assert calls or not any(op[0] in ("color", "normal") or op[-1] in ("color", "normal") for op in seq)
+    assert calls or not any(op[0] in ("color", "color4", "color3d", "normal") or
+                            op[-1] in ("color", "normal", "color4", "mixed") for op in seq)
 
 
 def long_then_coloured(gl, quads):
@@ -286,3 +285,15 @@ def test_break_starts_the_clip_pieces(reference, monkeypatch, parts):
         monkeypatch.setattr(batch.Recorder, "parts", lambda *a, **k: calls.append(1) or real(*a, **k))
     compare(reference, long_then_coloured, quads=7160 if parts else 1000)
     assert bool(calls) == parts
+
+
+@pytest.mark.parametrize("seq", [
+    [("quad", "cross", "none"), ("quad", "cross", "color"), ("quad", "in1", "color4")],
+    [("quad", "in2", "color"), ("quad", "in1", "mixed"), ("quad", "cross", "none")],
+    [("quad", "in2", "color"), ("color3d", (0.2, 0.5, 0.3)), ("quad", "cross", "none")],
+    [("quad", "in2", "color4"), ("color", (0.2, 0.5, 0.3)), ("quad", "cross", "color")],
+], ids=["grows-inside", "mixed-inside", "color3d-between", "narrower-after"])
+def test_colour_components(reference, seq):
+    """glColor3f gives vbo a colour of 3 components, every other glColor (3d, 3ub, 4f...)
+    one of 4: a wider colour after vertices draws them first; a narrower one does not."""
+    compare(reference, blocks_scene, seq=seq, lit=False)

@@ -2,17 +2,19 @@
 state, lighting, textures, display lists, evaluators, enables, calls inside glBegin/glEnd
 and wrong argument types), valid and invalid, run on Mesa (PyOpenGL) and on fixedgl.
 After every call the GL errors and the queried state are compared, and the image at the
-end. Derandomized and bounded for CI; FIXEDGL_FUZZ_EXAMPLES=10000 runs a long one."""
+end. Derandomized and bounded for CI; FIXEDGL_FUZZ_EXAMPLES=10000 runs a long one, and
+FIXEDGL_FUZZ_SEED=N other sequences (hypothesis's seed N instead of the derandomized one)."""
 import os
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, given, seed, settings
 from hypothesis import strategies as st
 
 from tests.harness import SIZE, _bound, assert_images_match, assert_logs_match, run_fixedgl
 from tests.test_properties import BAD, MATRIX_OPS, STATE_OPS, _arg, _primitive
 
 EXAMPLES = int(os.environ.get("FIXEDGL_FUZZ_EXAMPLES", "30"))
-SETTINGS = dict(deadline=None, derandomize=True, database=None, max_examples=EXAMPLES,
+SEED = os.environ.get("FIXEDGL_FUZZ_SEED")
+SETTINGS = dict(deadline=None, derandomize=SEED is None, database=None, max_examples=EXAMPLES,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture,
                                        HealthCheck.data_too_large])
 
@@ -203,6 +205,7 @@ def check(reference, ops):
 
 
 @settings(**SETTINGS)
+@(seed(int(SEED)) if SEED else lambda f: f)
 @given(ops=st.lists(OPS, min_size=1, max_size=12))
 def test_fuzz_sequences(reference, ops):
     check(reference, ops)

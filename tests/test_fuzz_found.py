@@ -101,12 +101,35 @@ def test_fragment_state_in_a_list(reference, mode):
     compare(reference, fragment_state_in_list_scene, mode=mode)
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="a clipped self-intersecting GL_QUAD_STRIP quad: fixedgl's triangles differ from "
-                          "Mesa's clip stage's on 3.5% of the pixels")
 def test_clipped_bowtie_quad_strip_on_the_axis(reference):
-    """Found by a 10,000-example fuzz run (FIXEDGL_FUZZ_EXAMPLES=10000), after 2,000 passed."""
+    """Found by a 10,000-example fuzz run (FIXEDGL_FUZZ_EXAMPLES=10000), after 2,000 passed:
+    the glLoadIdentity after the strip kept the batch open (stream.py), whose draw split
+    the clipped strip quad as drawn, not as Mesa's draw pipeline gives it."""
     from tests.test_fuzz import fuzz_scene
     ops = [("prim", "GL_QUAD_STRIP", [(0.0, 1.25, 0.0), (1.25, 0.0, 0.0), (0.5, 0.0, 0.0), (0.0, 0.0, 0.0)], None),
            ("glLoadIdentity",)]
     compare(reference, fuzz_scene, ops=ops)
+
+
+def strips_across_a_matrix_change(gl, shade):
+    """Clipped and unclipped quad strips and quads, each block under its own modelview
+    (one batch drawn with a matrix per vertex, stream.py)."""
+    gl.glClearColor(0.1, 0.1, 0.1, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glShadeModel(getattr(gl, shade))
+    blocks = [("GL_QUAD_STRIP", [(0.0, 1.25, 0.0), (1.25, 0.0, 0.0), (0.5, 0.0, 0.0), (0.0, 0.0, 0.0)]),
+              ("GL_QUAD_STRIP", [(-0.9, -0.2, 0.0), (-0.2, -0.9, 0.0), (-0.3, -0.3, 0.0), (-0.8, -0.8, 0.0)]),
+              ("GL_QUADS", [(-1.3, 0.2, 0.0), (-0.2, 0.3, 0.0), (-0.3, 0.9, 0.0), (-0.9, 0.8, 0.0)])]
+    for k, (mode, verts) in enumerate(blocks):
+        gl.glLoadIdentity()
+        gl.glTranslatef(0.0, 0.05 * k, 0.0)
+        gl.glBegin(getattr(gl, mode))
+        for i, v in enumerate(verts):
+            gl.glColor3f(*[(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 0)][i])
+            gl.glVertex3f(*v)
+        gl.glEnd()
+
+
+@pytest.mark.parametrize("shade", ["GL_SMOOTH", "GL_FLAT"])
+def test_quad_strips_across_matrix_changes(reference, shade):
+    compare(reference, strips_across_a_matrix_change, shade=shade)
