@@ -1022,7 +1022,7 @@ _real, _index = _args.real, _args.index       # argument type checks of the gene
 _s: _State = None
 _vertex_extend = _color_append = _normal_append = _texcoord_extend = None
 _colors = _normals = None                   # the recorder's colour and normal lists
-_wide = None                                # its Recorder.wide
+_wide = _twide = None                       # its Recorder.wide: the colour's, the texcoord's
 _vertices = None                            # its vertex bytearray: len(_vertices) >> 4 is Recorder.count()
 _pack_vertex = _batch.VERTEX.pack
 _STREAM_MAX = _batch.STREAM_MAX             # colour or normal entries before Recorder.compact
@@ -1030,10 +1030,10 @@ _STREAM_MAX = _batch.STREAM_MAX             # colour or normal entries before Re
 
 def _bind(state: _State) -> None:
     global _s, _vertex_extend, _color_append, _normal_append, _colors, _normals
-    global _texcoord_extend, _vertices, _wide
+    global _texcoord_extend, _vertices, _wide, _twide
     _s = state
     rec = state.rec
-    _vertices, _wide = rec.V, rec.wide
+    _vertices, (_wide, _twide) = rec.V, rec.wide
     _vertex_extend, _color_append, _normal_append = rec.V.extend, rec.C.append, rec.N.append
     _colors, _normals = rec.C, rec.N
     _texcoord_extend = rec.T.extend
@@ -3096,6 +3096,8 @@ def glTexCoord2sv(v):
 
 
 def glTexCoord3d(s, t, r):
+    if not _twide:
+        _twide.append(len(_vertices) >> 4)
     _texcoord_extend((len(_vertices) >> 4, s, t, r, 1.0))
 
 
@@ -3108,6 +3110,8 @@ def glTexCoord3dv(v):
 
 
 def glTexCoord3f(s, t, r):
+    if not _twide:
+        _twide.append(len(_vertices) >> 4)
     _texcoord_extend((len(_vertices) >> 4, s, t, r, 1.0))
 
 
@@ -3120,6 +3124,8 @@ def glTexCoord3fv(v):
 
 
 def glTexCoord3i(s, t, r):
+    if not _twide:
+        _twide.append(len(_vertices) >> 4)
     _s.set_texcoord(s, t, r, 1.0)
 
 
@@ -3132,6 +3138,8 @@ def glTexCoord3iv(v):
 
 
 def glTexCoord3s(s, t, r):
+    if not _twide:
+        _twide.append(len(_vertices) >> 4)
     _s.set_texcoord(s, t, r, 1.0)
 
 
@@ -3144,6 +3152,8 @@ def glTexCoord3sv(v):
 
 
 def glTexCoord4d(s, t, r, q):
+    if not _twide:
+        _twide.append(len(_vertices) >> 4)
     _texcoord_extend((len(_vertices) >> 4, s, t, r, q))
 
 
@@ -3156,6 +3166,8 @@ def glTexCoord4dv(v):
 
 
 def glTexCoord4f(s, t, r, q):
+    if not _twide:
+        _twide.append(len(_vertices) >> 4)
     _texcoord_extend((len(_vertices) >> 4, s, t, r, q))
 
 
@@ -3168,6 +3180,8 @@ def glTexCoord4fv(v):
 
 
 def glTexCoord4i(s, t, r, q):
+    if not _twide:
+        _twide.append(len(_vertices) >> 4)
     _s.set_texcoord(s, t, r, q)
 
 
@@ -3180,6 +3194,8 @@ def glTexCoord4iv(v):
 
 
 def glTexCoord4s(s, t, r, q):
+    if not _twide:
+        _twide.append(len(_vertices) >> 4)
     _s.set_texcoord(s, t, r, q)
 
 

@@ -55,6 +55,9 @@ _CARRY = {POINTS: 0, LINES: 0, TRIANGLES: 0, QUADS: 0, LINES_ADJ: 0, TRIANGLES_A
           LINE_STRIP: 1, LINE_LOOP: 1, TRIANGLE_STRIP: 2, QUAD_STRIP: 2, TRIANGLE_FAN: 2, POLYGON: 2}
 
 
+_WIDE = (0, 2)      # the streams (C, T) with wider calls (Recorder.wide)
+
+
 class Recorder:
     """The vertices of the glBegin/glEnd blocks not yet drawn."""
 
@@ -82,9 +85,11 @@ class Recorder:
         # Mesa's vbo vertex format (see _format_flush): bit k for the C, N, T, E streams
         # given inside a block since its last flush; their entry counts at the last glEnd, glBegin
         self.fmt, self.fmt_from, self.at_end, self.at_begin = 0, 0, (1, 1, 1, 1), (1, 1, 1, 1)
-        self.c4 = False         # the colour in that format has 4 components (else 3: glColor3f's)
-        self.wide = []          # the vertex of the first 4-component colour call (all but
-        #                         glColor3f) since the last glBegin or glEnd, which GL.py notes
+        # the C and T streams' wider calls, which grow the format where they are in it
+        # with fewer components: a colour of 4 (every glColor but glColor3f), a texcoord of
+        # 3 or 4. GL.py notes the vertex of the first since the last glBegin or glEnd
+        # (even when it repeats the value); bit k of `big`: stream k is in the format that wide
+        self.wide, self.big = ([], []), 0
         self.breaks = []       # vertices where Mesa's vbo starts a new draw within a run
         self.prev = self.dropping = None    # (draw start, mode) of the last block; of the blocks Mesa drops
         self.taken_breaks = []  # the breaks of the batch take() packed
@@ -164,10 +169,10 @@ class Recorder:
         if self.M and self.M[-1][0] == n and self.fmt_from != n:
             # new matrices (stream.py): Mesa drew what it held at the change, and its
             # format starts over (attributes given since do not stay: see _between)
-            self.fmt, self.fmt_from, self.c4 = 0, n, False
+            self.fmt, self.fmt_from, self.big = 0, n, 0
             fresh = True
         lens = self.at_begin = self._lengths()
-        if lens != self.at_end or self.wide:     # attributes given since the last glEnd
+        if lens != self.at_end or self.wide[0] or self.wide[1]:     # attributes given since the last glEnd
             self._between(lens)
             fresh = True
         if fresh:       # a value given again inside the block is recorded (see _refresh)
@@ -178,18 +183,25 @@ class Recorder:
         """glBegin after attribute calls: one not in the vertex format, given while Mesa
         holds vertices, grows the format, which draws them first (a break). Given with
         none held, it does not stay (vbo_exec_Begin flushes a format without positions)."""
-        wide = self.wide
         if self.n > self.fmt_from:
             ends, grown = self.at_end, 0
             for k in range(4):
                 if lens[k] > ends[k] and not self.fmt >> k & 1:
                     grown |= 1 << k
-            if grown or wide and self.fmt & 1 and not self.c4:     # or the colour grows to 4
-                self.fmt, self.fmt_from = self.fmt | grown, self.n
+            wide = 0            # the streams in the format (or joining it) given wide
+            for k, note in zip(_WIDE, self.wide):
+                if note and (self.fmt | grown) >> k & 1:
+                    wide |= 1 << k
+            if grown or wide & self.fmt & ~self.big:    # joining, or growing wider
                 self.breaks.append(self.n)
-            if wide and self.fmt & 1:
-                self.c4 = True
-        wide.clear()
+                if grown and self.n - self.fmt_from > 8:
+                    # more than 8 held: vbo starts its format over with the attribute
+                    # alone (vbo_exec_wrap_upgrade_vertex), which glBegin then flushes
+                    self.fmt = self.big = wide = grown = 0
+                self.fmt, self.fmt_from = self.fmt | grown, self.n
+            self.big |= wide
+        for note in self.wide:
+            note.clear()
 
     def _refresh(self):
         """Let the next glColor, glNormal not in the vertex format be recorded even when it
@@ -234,20 +246,25 @@ class Recorder:
         (vbo_merge_draws needs them in one buffer)."""
         cuts = []
         lens = self.at_end = self._lengths()
-        wide = self.wide[0] if self.wide else None
-        self.wide.clear()
-        if lens == self.at_begin and wide is None:       # nothing given inside the block
+        wide = {}
+        for k, note in zip(_WIDE, self.wide):
+            if note:
+                wide[k] = note[0]
+                note.clear()
+        if lens == self.at_begin and not wide:       # nothing given inside the block
             return cuts
         for k in range(4):
             if lens[k] > self.at_begin[k] and not self.fmt >> k & 1:
                 v = self._first(k, self.at_begin[k])     # the first vertex it applies to
-                if k == 0 and wide is not None and wide <= v:    # it came with 4 components
-                    v, wide, self.c4 = wide, None, True
+                if wide.get(k, v + 1) <= v:     # it came wide
+                    v = wide.pop(k)
+                    self.big |= 1 << k
                 cuts.append(v)
                 self.fmt |= 1 << k
-        if wide is not None and self.fmt & 1 and not self.c4:
-            cuts.append(wide)
-            self.c4 = True
+        for k, v in wide.items():
+            if self.fmt >> k & 1 and not self.big >> k & 1:
+                cuts.append(v)
+                self.big |= 1 << k
         self._refresh()
         self.at_end = self._lengths()
         return sorted(cuts)
@@ -328,8 +345,9 @@ class Recorder:
         self.prev = self.dropping = None
         self.n = self.start = 0
         self.fmt, self.fmt_from, self.at_end, self.at_begin = 0, 0, (1, 1, 1, 1), (1, 1, 1, 1)
-        self.c4 = False
-        self.wide.clear()
+        self.big = 0
+        for note in self.wide:
+            note.clear()
 
     def take(self):
         """Pack and clear: (positions (n,4), attributes (n,11), runs)."""

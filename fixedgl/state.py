@@ -229,8 +229,8 @@ class State:
 
     def set_color(self, r: float, g: float, b: float, a: float) -> Optional[int]:
         rec = self.rec
-        if not rec.wide:        # a 4-component colour in Mesa's vbo (batch.Recorder.wide)
-            rec.wide.append(rec.count())
+        if not rec.wide[0]:     # a 4-component colour in Mesa's vbo (batch.Recorder.wide)
+            rec.wide[0].append(rec.count())
         rec.C.append((rec.count(), float(r), float(g), float(b), float(a)))
         if len(rec.C) > STREAM_MAX:
             rec.compact()

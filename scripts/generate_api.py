@@ -163,6 +163,8 @@ def gl_entry_points():
                 body = [f"_texcoord_extend((len(_vertices) >> 4, {', '.join(vals)}))"]
             else:
                 body = [f"_s.set_texcoord({', '.join(vals)})"]
+            if n > 2:               # wider than glTexCoord2's: noted for Mesa's vertex format
+                body = ["if not _twide:", "    _twide.append(len(_vertices) >> 4)"] + body
             out += _def(f"glTexCoord{n}{t}", p, body)
             out += _def(f"glTexCoord{n}{t}v", ["v"], _unpacked(f"glTexCoord{n}{t}v", p) + [f"glTexCoord{n}{t}({', '.join(p)})"])
     for n in (2, 3, 4):          # the raster position (rasterpos.py)

@@ -196,7 +196,7 @@ _BLOCK = st.tuples(st.just("quad"), st.sampled_from(sorted(_QUADS)),
 _CALL = st.one_of(st.tuples(st.sampled_from(["color", "color4", "color3d"]),
                             st.sampled_from([(0.2, 0.5, 0.3), (0.7, 0.5, 0.3)])),
                   st.tuples(st.just("normal"), st.sampled_from([(0.0, 0.5, 1.0), (0.0, 1.0, 1.0)])),
-                  st.tuples(st.just("tex"), st.sampled_from([(0.3, 0.1), (0.3, 0.9)])))
+                  st.tuples(st.sampled_from(["tex", "tex3"]), st.sampled_from([(0.3, 0.1), (0.3, 0.9)])))
 
 
 def blocks_scene(gl, seq, lit):
@@ -206,6 +206,8 @@ def blocks_scene(gl, seq, lit):
     for op in seq:
         if op[0] == "color4":
             gl.glColor4f(*op[1], 1.0)
+        elif op[0] == "tex3":
+            gl.glTexCoord3f(*op[1], 0.0)
         elif op[0] != "quad":
             {"color": gl.glColor3f, "color3d": gl.glColor3d, "normal": gl.glNormal3f, "tex": gl.glTexCoord2f}[op[0]](*op[1])
         if op[0] != "quad":
@@ -292,8 +294,22 @@ def test_break_starts_the_clip_pieces(reference, monkeypatch, parts):
     [("quad", "in2", "color"), ("quad", "in1", "mixed"), ("quad", "cross", "none")],
     [("quad", "in2", "color"), ("color3d", (0.2, 0.5, 0.3)), ("quad", "cross", "none")],
     [("quad", "in2", "color4"), ("color", (0.2, 0.5, 0.3)), ("quad", "cross", "color")],
-], ids=["grows-inside", "mixed-inside", "color3d-between", "narrower-after"])
-def test_colour_components(reference, seq):
+    [("quad", "in2", "tex"), ("tex3", (0.3, 0.1)), ("quad", "cross", "none")],
+    [("quad", "in2", "color"), ("tex3", (0.3, 0.1)), ("quad", "cross", "tex")],
+], ids=["grows-inside", "mixed-inside", "color3d-between", "narrower-after", "texcoord3-between",
+        "texcoord3-then-2"])
+def test_attribute_components(reference, seq):
     """glColor3f gives vbo a colour of 3 components, every other glColor (3d, 3ub, 4f...)
-    one of 4: a wider colour after vertices draws them first; a narrower one does not."""
+    one of 4; glTexCoord3 and 4 are wider than glTexCoord2: a wider attribute after
+    vertices draws them first; a narrower one does not."""
+    compare(reference, blocks_scene, seq=seq, lit=False)
+
+
+@pytest.mark.parametrize("blocks", [2, 3], ids=["8-held", "12-held"])
+def test_format_starts_over_after_more_than_8(reference, blocks):
+    """A colour first given between blocks, with more than 8 vertices held, starts vbo's
+    format over (then glBegin flushes it): the colour given inside the next block but
+    one, after a block without one, draws that block first."""
+    seq = [("quad", "cross", "none")] * blocks + [("color", (0.2, 0.5, 0.3)), ("quad", "cross", "none"),
+                                                   ("quad", "in1", "color")]
     compare(reference, blocks_scene, seq=seq, lit=False)
