@@ -26,7 +26,9 @@ vertex = st.tuples(xy, xy, st.sampled_from([-0.5, 0.0, 0.4]))
 normal = st.sampled_from([(0, 0, 1), (0, 1, 0), (0.6, 0, 0.8), (0, 0, 2)])
 texcoord = st.tuples(st.sampled_from([0.0, 0.5, 1.0, 2.0]), st.sampled_from([0.0, 1.0, -0.5]))
 CAPS = ["GL_LIGHTING", "GL_LIGHT0", "GL_LIGHT1", "GL_COLOR_MATERIAL", "GL_NORMALIZE", "GL_BLEND",
-        "GL_ALPHA_TEST", "GL_TEXTURE_2D", "GL_FOG", "GL_DEPTH_TEST", "GL_CULL_FACE", "GL_MAP1_VERTEX_3", BAD]
+        "GL_ALPHA_TEST", "GL_TEXTURE_2D", "GL_FOG", "GL_DEPTH_TEST", "GL_CULL_FACE", "GL_MAP1_VERTEX_3",
+        "GL_SCISSOR_TEST", "GL_POLYGON_OFFSET_FILL", "GL_COLOR_LOGIC_OP", "GL_CLIP_PLANE0", BAD]
+CLIENT_CAPS = ["GL_VERTEX_ARRAY", "GL_COLOR_ARRAY", "GL_NORMAL_ARRAY", "GL_TEXTURE_COORD_ARRAY"]
 
 LIGHT_OPS = st.one_of(
     st.tuples(st.just("glLightfv"), light, st.sampled_from(["GL_DIFFUSE", "GL_AMBIENT", "GL_SPECULAR", BAD]), rgba),
@@ -57,6 +59,21 @@ FRAGMENT_OPS = st.one_of(
               st.sampled_from([0.0, 0.5, 2.0, -1.0])),
     st.tuples(st.just("glFogfv"), st.just("GL_FOG_COLOR"), rgba),
     st.tuples(st.just("glDepthRange"), unit, unit),
+    # no stencil test, nor GL_STENCIL_REF (clamped to the stencil bits): the harness's fixedgl
+    # context has no stencil buffer
+    st.tuples(st.just("glStencilFunc"), st.sampled_from(["GL_EQUAL", "GL_ALWAYS", BAD]), st.sampled_from([0, 1, -1]),
+              st.sampled_from([255, 1])),
+    st.tuples(st.just("glStencilOp"), st.sampled_from(["GL_KEEP", "GL_INCR", BAD]), st.just("GL_KEEP"),
+              st.sampled_from(["GL_REPLACE", "GL_INVERT", BAD])),
+    st.tuples(st.just("glPolygonMode"), st.sampled_from(["GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK", BAD]),
+              st.sampled_from(["GL_LINE", "GL_POINT", "GL_FILL", BAD])),
+    st.tuples(st.just("glPolygonOffset"), st.sampled_from([0.0, 1.0, -2.0]), st.sampled_from([0.0, 1.0, 4.0])),
+    st.tuples(st.just("glLogicOp"), st.sampled_from(["GL_XOR", "GL_COPY", "GL_INVERT", "GL_AND_REVERSE", BAD])),
+    st.tuples(st.just("glColorMask"), *[st.sampled_from([0, 1])] * 4),
+    st.tuples(st.just("glClipPlane"), st.sampled_from(["GL_CLIP_PLANE0", BAD]),
+              st.sampled_from([(1.0, 0.0, 0.0, 0.2), (0.0, -1.0, 0.5, 0.0), (0.0, 0.0, 0.0, 0.0)])),
+    st.tuples(st.just("glScissor"), st.sampled_from([0, 20]), st.sampled_from([10, -1]), st.sampled_from([60, 128]),
+              st.sampled_from([128, 40, -2])),
 )
 
 TEXTURE_OPS = st.one_of(
@@ -67,6 +84,34 @@ TEXTURE_OPS = st.one_of(
               st.sampled_from(["GL_NEAREST", "GL_LINEAR", "GL_REPEAT", "GL_CLAMP_TO_EDGE", BAD])),
     st.tuples(st.just("glTexEnvi"), st.just("GL_TEXTURE_ENV"), st.just("GL_TEXTURE_ENV_MODE"),
               st.sampled_from(["GL_MODULATE", "GL_REPLACE", "GL_DECAL", "GL_BLEND", BAD])),
+)
+
+TEXTURE_OPS = st.one_of(TEXTURE_OPS, st.tuples(
+    st.just("glTexParameterf"), st.sampled_from(["GL_TEXTURE_2D", BAD]),
+    st.sampled_from(["GL_TEXTURE_WRAP_T", "GL_TEXTURE_MAX_LEVEL", "GL_TEXTURE_PRIORITY", BAD]),
+    st.sampled_from([0.0, 0.5, 2.0, -1.0, 10497.0])))      # 10497: GL_REPEAT
+
+# Client arrays: each op sets the pointers it draws with and leaves the client state as it
+# found it off (a pointer left enabled would outlive the array it names)
+ARRAY_OPS = st.one_of(
+    st.tuples(st.just("arrays"), st.sampled_from(["GL_TRIANGLES", "GL_QUADS", "GL_LINE_LOOP", "GL_POINTS",
+                                                  "GL_TRIANGLE_STRIP", BAD]),
+              st.sampled_from([(0, 4), (1, 3), (0, 0), (2, -1), (0, 6)]), st.sampled_from([None, "color", "normal"]),
+              st.sampled_from([None, "GL_UNSIGNED_INT", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_BYTE", "GL_FLOAT"])),
+    st.tuples(st.sampled_from(["glEnableClientState", "glDisableClientState"]),
+              st.sampled_from(["GL_NORMAL_ARRAY", BAD])),
+    # (PyOpenGL takes no bad type here; a negative stride is a deliberate difference: README, Bad input)
+    st.tuples(st.just("glVertexPointer"), st.sampled_from([1, 2, 3, 5]), st.just("GL_FLOAT"),
+              st.sampled_from([0, 8]), st.just(None)),
+)
+
+ATTRIB_OPS = st.one_of(
+    st.tuples(st.just("glPushAttrib"), st.sampled_from(["GL_ALL_ATTRIB_BITS", "GL_ENABLE_BIT", "GL_LIGHTING_BIT",
+                                                        "GL_CURRENT_BIT", "GL_POLYGON_BIT", "GL_TRANSFORM_BIT"])),
+    st.tuples(st.just("glPopAttrib")),
+    st.tuples(st.just("pushattrib_n"), st.sampled_from([3, 17, 20])),
+    st.tuples(st.just("glPushClientAttrib"), st.sampled_from(["GL_CLIENT_ALL_ATTRIB_BITS", "GL_CLIENT_VERTEX_ARRAY_BIT"])),
+    st.tuples(st.just("glPopClientAttrib")),
 )
 
 EVAL_OPS = st.one_of(
@@ -108,7 +153,7 @@ LIST_OPS = st.one_of(
     st.tuples(st.just("glEndList")),
 )
 OPS = st.one_of(MATRIX_OPS, STATE_OPS, LIGHT_OPS, LIGHT_OPS, FRAGMENT_OPS, TEXTURE_OPS, EVAL_OPS, LIST_OPS,
-                _prim(), _prim(), BAD_TYPE_OPS,
+                _prim(), _prim(), BAD_TYPE_OPS, ARRAY_OPS, ATTRIB_OPS,
                 st.tuples(st.sampled_from(["glEnable", "glDisable"]), st.sampled_from(CAPS)))
 
 QUERIED = ["GL_MODELVIEW_MATRIX", "GL_PROJECTION_MATRIX", "GL_TEXTURE_MATRIX", "GL_MODELVIEW_STACK_DEPTH",
@@ -116,8 +161,12 @@ QUERIED = ["GL_MODELVIEW_MATRIX", "GL_PROJECTION_MATRIX", "GL_TEXTURE_MATRIX", "
            "GL_CURRENT_TEXTURE_COORDS", "GL_TEXTURE_BINDING_2D", "GL_LIST_INDEX", "GL_LIST_MODE",
            "GL_BLEND_SRC", "GL_ALPHA_TEST_FUNC", "GL_ALPHA_TEST_REF", "GL_FOG_MODE", "GL_FOG_START",
            "GL_DEPTH_RANGE", "GL_LIGHT_MODEL_AMBIENT", "GL_COLOR_MATERIAL_PARAMETER", "GL_SHADE_MODEL",
-           "GL_MAP1_GRID_DOMAIN", "GL_MAP1_GRID_SEGMENTS"]
-QUERIED_CAPS = [c for c in CAPS if c != BAD]
+           "GL_MAP1_GRID_DOMAIN", "GL_MAP1_GRID_SEGMENTS", "GL_STENCIL_FUNC",
+           "GL_STENCIL_FAIL", "GL_STENCIL_PASS_DEPTH_PASS", "GL_POLYGON_MODE", "GL_POLYGON_OFFSET_FACTOR",
+           "GL_POLYGON_OFFSET_UNITS", "GL_LOGIC_OP_MODE", "GL_COLOR_WRITEMASK", "GL_SCISSOR_BOX",
+           "GL_ATTRIB_STACK_DEPTH", "GL_CLIENT_ATTRIB_STACK_DEPTH", "GL_VERTEX_ARRAY_SIZE",
+           "GL_VERTEX_ARRAY_STRIDE"]
+QUERIED_CAPS = [c for c in CAPS if c != BAD] + CLIENT_CAPS
 
 
 def _query(gl):
@@ -129,6 +178,9 @@ def _query(gl):
         gl.glGetLightfv(gl.GL_LIGHT0, getattr(gl, pname))
     for pname in ("GL_DIFFUSE", "GL_SHININESS", "GL_EMISSION"):
         gl.glGetMaterialfv(gl.GL_FRONT, getattr(gl, pname))
+    for pname in ("GL_TEXTURE_MIN_FILTER", "GL_TEXTURE_WRAP_T", "GL_TEXTURE_MAX_LEVEL"):
+        gl.glGetTexParameteriv(gl.GL_TEXTURE_2D, getattr(gl, pname))
+    gl.glGetClipPlane(gl.GL_CLIP_PLANE0)
 
 
 def _args(gl, args):
@@ -163,6 +215,11 @@ def _run(gl, op, inside=False):
     elif name == "map1":
         (pts,) = args
         gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, [list(p) for p in pts])
+    elif name == "arrays":
+        _arrays(gl, *args)
+    elif name == "pushattrib_n":
+        for _ in range(args[0]):
+            gl.glPushAttrib(gl.GL_ENABLE_BIT)
     elif name in ("push_n", "pop_n"):
         for _ in range(args[0]):
             (gl.glPushMatrix if name == "push_n" else gl.glPopMatrix)()
@@ -181,6 +238,36 @@ def _run(gl, op, inside=False):
             gl.log.append(("raised", None))
     else:
         getattr(gl, name)(*_args(gl, args))
+
+
+ARRAY_VERTS = [(-0.7, -0.6, 0.0), (0.6, -0.7, 0.2), (0.7, 0.5, -0.1), (-0.5, 0.7, 0.3), (0.0, 0.0, 0.5),
+               (0.3, -0.2, -0.4)]
+
+
+def _arrays(gl, mode, span, extra, index_type):
+    """glDrawArrays (index_type None) or glDrawElements of `span` (first, count) over six
+    vertices, with a colour or normal array."""
+    import numpy as np
+    first, count = span
+    verts = np.array(ARRAY_VERTS, np.float32)
+    colors = np.array([(0.2 * i, 1.0 - 0.15 * i, 0.5, 1.0) for i in range(6)], np.float32)
+    normals = np.array([(0.0, 0.6, 0.8)] * 3 + [(0.0, 0.0, 1.0)] * 3, np.float32)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, verts)
+    if extra == "color":
+        gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+        gl.glColorPointer(4, gl.GL_FLOAT, 0, colors)
+    elif extra == "normal":
+        gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+        gl.glNormalPointer(gl.GL_FLOAT, 0, normals)
+    if index_type is None:
+        gl.glDrawArrays(_arg(gl, mode), first, count)
+    else:
+        dt = {"GL_UNSIGNED_INT": np.uint32, "GL_UNSIGNED_SHORT": np.uint16}.get(index_type, np.uint8)
+        idx = (np.arange(max(count, 0)) * 5 + first) % 6
+        gl.glDrawElements(_arg(gl, mode), count, getattr(gl, index_type), idx.astype(dt))
+    for cap in CLIENT_CAPS:
+        gl.glDisableClientState(getattr(gl, cap))
 
 
 def fuzz_scene(gl, ops):

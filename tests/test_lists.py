@@ -282,8 +282,10 @@ def dangling_scene(gl):
 
 
 @pytest.mark.xfail(strict=True, reason="a list ending inside its own glBegin: fixedgl leaves the primitive "
-                   "open for the caller as GL 2.1 specifies; Mesa's vbo_save replays it otherwise and "
-                   "reports GL_INVALID_OPERATION at the caller's glEnd (not mirrored yet)")
+                   "open for the caller with all its vertices, as GL 2.1 specifies; Mesa's vbo_save leaves it "
+                   "open too but replays fewer vertices (observed: of a 3-vertex GL_TRIANGLE_STRIP only the "
+                   "first two reach the primitive the caller continues, of a 4-vertex one all four), a rule "
+                   "of its list compiler not mirrored")
 def test_list_ending_inside_begin_end(reference):
     compare(reference, dangling_scene)
 
