@@ -55,9 +55,6 @@ _CARRY = {POINTS: 0, LINES: 0, TRIANGLES: 0, QUADS: 0, LINES_ADJ: 0, TRIANGLES_A
           LINE_STRIP: 1, LINE_LOOP: 1, TRIANGLE_STRIP: 2, QUAD_STRIP: 2, TRIANGLE_FAN: 2, POLYGON: 2}
 
 
-_WIDE = (0, 2)      # the streams (C, T) with wider calls (Recorder.wide)
-
-
 class Recorder:
     """The vertices of the glBegin/glEnd blocks not yet drawn."""
 
@@ -165,33 +162,35 @@ class Recorder:
             self._truncate(self.n)
         self.mode = mode
         self.start = n = self.n
-        fresh = False
+        stale = 0       # C, N (bits 0, 1) whose value given again inside the block must be recorded
         if self.M and self.M[-1][0] == n and self.fmt_from != n:
             # new matrices (stream.py): Mesa drew what it held at the change, and its
             # format starts over (attributes given since do not stay: see _between)
             self.fmt, self.fmt_from, self.big = 0, n, 0
-            fresh = True
+            stale = 3
         lens = self.at_begin = self._lengths()
-        if lens != self.at_end or self.wide[0] or self.wide[1]:     # attributes given since the last glEnd
-            self._between(lens)
-            fresh = True
-        if fresh:       # a value given again inside the block is recorded (see _refresh)
-            self._refresh()
+        wide = self.wide
+        if lens != self.at_end or wide[0] or wide[1]:     # attributes given since the last glEnd
+            stale |= self._between(lens)
+        if stale & ~self.fmt:
+            self._refresh(stale)
             self.at_begin = self._lengths()
 
     def _between(self, lens):
         """glBegin after attribute calls: one not in the vertex format, given while Mesa
         holds vertices, grows the format, which draws them first (a break). Given with
-        none held, it does not stay (vbo_exec_Begin flushes a format without positions)."""
+        none held, it does not stay (vbo_exec_Begin flushes a format without positions).
+        Returns the streams given (bit k for C, N, T, E)."""
+        ends, given = self.at_end, 0
+        for k in range(4):
+            if lens[k] > ends[k]:
+                given |= 1 << k
+        w0, w2 = self.wide
         if self.n > self.fmt_from:
-            ends, grown = self.at_end, 0
-            for k in range(4):
-                if lens[k] > ends[k] and not self.fmt >> k & 1:
-                    grown |= 1 << k
+            grown = given & ~self.fmt
             wide = 0            # the streams in the format (or joining it) given wide
-            for k, note in zip(_WIDE, self.wide):
-                if note and (self.fmt | grown) >> k & 1:
-                    wide |= 1 << k
+            if w0 or w2:
+                wide = ((1 if w0 else 0) | (4 if w2 else 0)) & (self.fmt | grown)
             if grown or wide & self.fmt & ~self.big:    # joining, or growing wider
                 self.breaks.append(self.n)
                 if grown and self.n - self.fmt_from > 8:
@@ -200,17 +199,20 @@ class Recorder:
                     self.fmt = self.big = wide = grown = 0
                 self.fmt, self.fmt_from = self.fmt | grown, self.n
             self.big |= wide
-        for note in self.wide:
-            note.clear()
+        if w0:
+            w0.clear()
+        if w2:
+            w2.clear()
+        return given
 
-    def _refresh(self):
-        """Let the next glColor, glNormal not in the vertex format be recorded even when it
-        repeats the current value (it still grows Mesa's format; GL.py records every
-        glTexCoord)."""
-        n, fmt = self.count(), self.fmt
+    def _refresh(self, streams=3):
+        """Let the next glColor, glNormal (bits 0, 1 of streams) not in the vertex format be
+        recorded even when it repeats the current value (it still grows Mesa's format;
+        GL.py records every glTexCoord)."""
+        n, skip = self.count(), self.fmt | ~streams
         for k, stream in enumerate((self.C, self.N)):
             last = stream[-1]
-            if fmt >> k & 1 or type(last[1]) is _Fresh:
+            if skip >> k & 1 or type(last[1]) is _Fresh:
                 continue
             try:        # GL.py compares the first value first: that one is enough
                 fresh = (n, _Fresh(last[1])) + last[2:]
@@ -244,15 +246,15 @@ class Recorder:
         is first given, vbo grows the format and draws the vertices it holds first
         (vbo_exec_wrap_upgrade_vertex), so runs on either side do not merge
         (vbo_merge_draws needs them in one buffer)."""
-        cuts = []
         lens = self.at_end = self._lengths()
-        wide = {}
-        for k, note in zip(_WIDE, self.wide):
+        w0, w2 = self.wide
+        if lens == self.at_begin and not (w0 or w2):       # nothing given inside the block
+            return ()
+        cuts, wide = [], {}
+        for k, note in ((0, w0), (2, w2)):
             if note:
                 wide[k] = note[0]
                 note.clear()
-        if lens == self.at_begin and not wide:       # nothing given inside the block
-            return cuts
         for k in range(4):
             if lens[k] > self.at_begin[k] and not self.fmt >> k & 1:
                 v = self._first(k, self.at_begin[k])     # the first vertex it applies to
