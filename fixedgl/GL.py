@@ -1825,7 +1825,7 @@ def glEndList():
 
 def glCallList(list):
     _lists.call_list(_s, list)
-    _check(_s.error, glCallList)
+    _errors.listed(_s, glCallList)
 
 
 def glCallLists(lists, *args):
@@ -1838,7 +1838,7 @@ def glCallLists(lists, *args):
         lists = np.asarray(lists, np.uint32).reshape(-1)
         n, type = len(lists), GL_UNSIGNED_INT
     _lists.call_lists(_s, n, type, lists)
-    _check(_s.error, glCallLists)
+    _errors.listed(_s, glCallLists)
 
 
 def glListBase(base):

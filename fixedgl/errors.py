@@ -35,5 +35,18 @@ def check(state, e, fn):
     The raised code is what glGetError would return (the first recorded), and is consumed."""
     import fixedgl
     if e and fixedgl.ERROR_CHECKING and not state.unchecked:
+        if state.rec.mode is not None:      # in a primitive a display list left open (see
+            return                          # listed): Mesa answers PyOpenGL's glGetError with 0
         e, state.error = state.error or e, 0
         raise GLError(e, fn)
+
+
+def listed(state, fn):
+    """After glCallList(s): where the list left a primitive open, PyOpenGL (which counts
+    only its own glBegin and glEnd) still calls glGetError, which Mesa answers there as
+    inside glBegin/glEnd: GL_INVALID_OPERATION, kept for the next check (glEnd, or a list
+    that ends the primitive)."""
+    import fixedgl
+    if state.rec.mode is not None and not state.unchecked and fixedgl.ERROR_CHECKING:
+        state.get_error()
+    check(state, state.error, fn)

@@ -197,11 +197,10 @@ class Compiler:
         return self._recording(None, name)
 
     def _immediately(self, fn):
-        def run(*args, **kwargs):
-            if self.execute:
-                self._cut()
-            return fn(*args, **kwargs)
-        return run
+        """fn runs now, on the real State; with GL_COMPILE_AND_EXECUTE the geometry compiled
+        before it is not run yet (as Mesa's vbo_save, which runs it at the next command
+        compiled or at glEndList: a glGet meanwhile sees the current values before it)."""
+        return fn
 
     def _recording(self, path, name):
         def record(*args):
@@ -224,12 +223,15 @@ class Compiler:
         if self.execute and run is not None:
             run()
 
-    def _cut(self):
+    def _cut(self, last=False):
         """Close the geometry recorded since the last command into a Chunk; what follows
-        starts with no attributes of its own (a command may change the current ones)."""
+        starts with no attributes of its own (a command may change the current ones).
+        last: at glEndList."""
         rec = self.rec
         if rec.V or self.events or len(rec.C) > 1 or len(rec.N) > 1 or len(rec.T) > TEX or len(rec.attrs) > 1:
             chunk = Chunk(rec, self.events)
+            if last and rec.mode is not None:
+                _dangling(chunk)
             self.items.append(chunk)
             if self.execute:
                 chunk.replay(self.real, executing=True)
@@ -425,7 +427,10 @@ def end_list(s):
     c = reg.compiler
     if c is None:
         return real.fail(E_OP)
-    c._cut()
+    dangling = c.rec.mode is not None
+    c._cut(last=True)
+    if dangling and c.execute:      # as Mesa's "glEndList() called inside glBegin/End"; the list is kept
+        real.fail(E_OP)
     reg.compiler = None
     old = reg.table.get(c.name)
     if old is not None:
@@ -433,6 +438,25 @@ def end_list(s):
     reg.table[c.name] = DisplayList(c.items)
     real.unchecked = c.unchecked
     _current.bind(real)
+
+
+def _dangling(chunk):
+    """A list that ends inside its own glBegin replays as Mesa's list compiler leaves it
+    (observed): a GL_LINE_LOOP goes on as a GL_LINE_STRIP (it never closes), and a
+    GL_TRIANGLE_STRIP of an odd number of vertices loses its last one, with the
+    attributes given for it (one left with none is not begun at all)."""
+    at, _, kind, mode = chunk.events[-1]
+    if kind != "begin":
+        return
+    if mode == GL["GL_LINE_LOOP"]:
+        chunk.events[-1] = (at, 3, kind, GL["GL_LINE_STRIP"])
+    elif mode == GL["GL_TRIANGLE_STRIP"] and ((len(chunk.V) >> 4) - at) % 2:
+        chunk.V = chunk.V[:-16]
+        last = len(chunk.V) >> 4
+        for stream in (chunk.C, chunk.N, chunk.T):
+            stream[:] = [e for e in stream if e[0] != last or e is stream[0]]
+        if last == at:          # no vertex left: no primitive either
+            del chunk.events[-1]
 
 
 def call_list(s, name):

@@ -133,3 +133,40 @@ def strips_across_a_matrix_change(gl, shade):
 @pytest.mark.parametrize("shade", ["GL_SMOOTH", "GL_FLAT"])
 def test_quad_strips_across_matrix_changes(reference, shade):
     compare(reference, strips_across_a_matrix_change, shade=shade)
+
+
+def negative_stride_scene(gl):
+    gl.glVertexPointer(2, gl.GL_FLOAT, -4, None)
+    gl.glColorPointer(3, gl.GL_FLOAT, -4, None)
+    gl.glNormalPointer(gl.GL_FLOAT, -8, None)
+    for p in ("GL_VERTEX_ARRAY_SIZE", "GL_VERTEX_ARRAY_STRIDE", "GL_COLOR_ARRAY_SIZE", "GL_COLOR_ARRAY_STRIDE",
+              "GL_NORMAL_ARRAY_STRIDE"):
+        gl.glGetFloatv(getattr(gl, p))
+
+
+def test_negative_stride_changes_nothing(reference):
+    """A deliberate difference the fuzzer found (README, Bad input): both set
+    GL_INVALID_VALUE for a negative stride; Mesa still takes the array's size and
+    stride (its validate_array records the error and goes on), fixedgl changes nothing."""
+    from tests.harness import _bound, run_fixedgl
+    _, ref_log = reference.run(negative_stride_scene, (8, 8))
+    _, log = run_fixedgl(_bound(negative_stride_scene, {}), (8, 8))
+    errors = [e for e in log if e[0].endswith("Pointer")]
+    assert errors == [e for e in ref_log if e[0].endswith("Pointer")] == [
+        ("glVertexPointer", 0x501), ("glColorPointer", 0x501), ("glNormalPointer", 0x501)]
+    values = [float(v) for name, v in log if name == "glGetFloatv"]
+    assert values == [4.0, 0.0, 4.0, 0.0, 0.0]         # GL's defaults
+    assert [float(v) for name, v in ref_log if name == "glGetFloatv"] == [2.0, -4.0, 3.0, -4.0, -8.0]
+
+
+@pytest.mark.parametrize("ops", [
+    [("list", 1, "GL_COMPILE_AND_EXECUTE", [("prim", "GL_POINTS", [(0.0, 0.0, 0.0)] * 8, None), ("query",)])],
+    [("list", 1, "GL_COMPILE_AND_EXECUTE", [("prim", "GL_POINTS", [(0.0, 0.0, 0.0)] * 2, ("glGetError",))])],
+], ids=["query-after-geometry", "glGetError-inside-glBegin"])
+def test_compile_and_execute_runs_geometry_at_the_next_command(reference, ops):
+    """Found by a 10,000-example run: with GL_COMPILE_AND_EXECUTE, Mesa's vbo_save runs the
+    geometry compiled so far at the next command compiled or at glEndList, not at a call
+    that runs at once: a glGet after it still reads the current colour before it, and a
+    glGetError inside the list's glBegin is outside one (fixedgl ran the geometry first)."""
+    from tests.test_fuzz import fuzz_scene
+    compare(reference, fuzz_scene, ops=ops)

@@ -281,13 +281,48 @@ def dangling_scene(gl):
     _queries(gl)
 
 
-@pytest.mark.xfail(strict=True, reason="a list ending inside its own glBegin: fixedgl leaves the primitive "
-                   "open for the caller with all its vertices, as GL 2.1 specifies; Mesa's vbo_save leaves it "
-                   "open too but replays fewer vertices (observed: of a 3-vertex GL_TRIANGLE_STRIP only the "
-                   "first two reach the primitive the caller continues, of a 4-vertex one all four), a rule "
-                   "of its list compiler not mirrored")
 def test_list_ending_inside_begin_end(reference):
+    """Mesa leaves the list's primitive open for the caller; PyOpenGL, which counts
+    only its own glBegin and glEnd, checks glGetError there, which Mesa answers with
+    GL_INVALID_OPERATION at the next check outside (glEnd, or the list that ends it)."""
     compare(reference, dangling_scene)
+
+
+OPEN = [(-0.8, -0.6, 0.0), (0.7, -0.7, 0.0), (-0.6, 0.1, 0.0), (0.8, 0.0, 0.0), (-0.7, 0.8, 0.0),
+        (0.6, 0.7, 0.0), (0.0, 0.95, 0.0), (0.1, -0.95, 0.0)]
+
+
+def open_list_scene(gl, mode, k, list_mode):
+    """A list that ends inside its own glBegin with k vertices; the caller gives two more
+    and glEnd."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glPointSize(3.0)
+    gl.glNewList(2, getattr(gl, list_mode))
+    gl.glBegin(getattr(gl, mode))
+    for i, v in enumerate(OPEN[:k]):
+        gl.glColor3f(0.2 + 0.1 * i, 1.0 - 0.1 * i, 0.5)
+        gl.glVertex3f(*v)
+    gl.glEndList()
+    if list_mode == "GL_COMPILE_AND_EXECUTE":
+        gl.glEnd()
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glCallList(2)
+    for v in OPEN[k:k + 2]:
+        gl.glVertex3f(*v)
+    gl.glEnd()
+    _queries(gl)
+
+
+@pytest.mark.parametrize("list_mode", ["GL_COMPILE", "GL_COMPILE_AND_EXECUTE"])
+@pytest.mark.parametrize("mode,k", [("GL_TRIANGLE_STRIP", 3), ("GL_TRIANGLE_STRIP", 4), ("GL_TRIANGLE_STRIP", 5),
+                                    ("GL_TRIANGLE_STRIP", 1), ("GL_LINE_LOOP", 3), ("GL_LINE_LOOP", 1),
+                                    ("GL_TRIANGLE_FAN", 3), ("GL_POINTS", 3), ("GL_QUAD_STRIP", 3),
+                                    ("GL_POLYGON", 4), ("GL_LINE_STRIP", 2), ("GL_TRIANGLES", 0),
+                                    ("GL_TRIANGLE_STRIP", 0)])
+def test_list_left_open(reference, mode, k, list_mode):
+    """Mesa's list compiler replays an open GL_LINE_LOOP as a GL_LINE_STRIP, and an
+    open GL_TRIANGLE_STRIP of an odd number of vertices without its last."""
+    compare(reference, open_list_scene, mode=mode, k=k, list_mode=list_mode)
 
 
 # ---- errors and queries ------------------------------------------------------------------

@@ -47,9 +47,7 @@ MATRIX_OPS = st.one_of(
     st.tuples(st.just("glGetError")),
 )
 
-# x and y exactly 1.0 put an odd-sized point's centre on the viewport's top or right edge,
-# which fixedgl gets wrong (test_point_on_top_right_edge below): kept out of the draws.
-xy = st.floats(-1.25, 1.25, width=32).filter(lambda v: v != 1.0)
+xy = st.floats(-1.25, 1.25, width=32)
 vertex = st.tuples(xy, xy, st.floats(-0.875, 0.875, width=32))
 prim_mode = st.sampled_from(["GL_POINTS", "GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP", "GL_TRIANGLES",
                              "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS", "GL_QUAD_STRIP",
