@@ -1675,7 +1675,7 @@ def _int_params(pname, values, colour_pnames):
 
 
 def glTexParameterf(target, pname, param):
-    _tex_call(glTexParameterf, "set_parameter", target, pname, [float(param)])
+    _tex_call(glTexParameterf, "set_parameter", target, pname, [float(param)], True)
 
 
 def glTexParameteri(target, pname, param):

@@ -61,6 +61,9 @@ P = {n: GL["GL_TEXTURE_" + n] for n in ("MIN_FILTER", "MAG_FILTER", "WRAP_S", "W
                                          "MIN_LOD", "MAX_LOD", "BASE_LEVEL", "MAX_LEVEL", "PRIORITY",
                                          "RESIDENT")}
 GENERATE_MIPMAP = GL["GL_GENERATE_MIPMAP"]
+# integer parameters, which a float form rounds as Mesa's _mesa_texture_parameterf
+_ROUNDED = {P["MIN_FILTER"], P["MAG_FILTER"], P["WRAP_S"], P["WRAP_T"], P["BASE_LEVEL"], P["MAX_LEVEL"],
+            GENERATE_MIPMAP}
 
 ENV_MODES = {GL["GL_MODULATE"], GL["GL_REPLACE"], GL["GL_DECAL"], GL["GL_BLEND"], GL["GL_ADD"]}
 COMBINE = GL["GL_COMBINE"]
@@ -73,6 +76,20 @@ GEN_MODES = {0: {OBJECT_LINEAR, EYE_LINEAR, SPHERE_MAP, NORMAL_MAP, REFLECTION_M
              1: {OBJECT_LINEAR, EYE_LINEAR, SPHERE_MAP, NORMAL_MAP, REFLECTION_MAP},
              2: {OBJECT_LINEAR, EYE_LINEAR, NORMAL_MAP, REFLECTION_MAP},
              3: {OBJECT_LINEAR, EYE_LINEAR}}
+
+
+def _as_int(v, rounding):
+    """A float parameter as Mesa makes it a GLint: rounded to the nearest, halves away
+    from zero, in float32 and clamped (rounding), or cast (out of range or NaN as x86's
+    conversion gives them)."""
+    f = np.float32(v)
+    if rounding:
+        if f > 0:
+            return 2147483647 if f > 2147483648.0 else int(f + np.float32(0.5))
+        if f < -2147483648.0:
+            return -2147483648
+        f = f - np.float32(0.5)
+    return int(f) if -2147483648.0 <= f < 2147483648.0 else -2147483648
 
 class Unpacked(NamedTuple):
     """Client pixels already read with the unpack state (pixels.unpack's array): what a
@@ -496,13 +513,17 @@ class Textures:
 
     # -- parameters --
 
-    def set_parameter(self, target, pname, values):
-        """glTexParameter*: values as floats (the integer forms converted by the caller)."""
+    def set_parameter(self, target, pname, values, rounding=False):
+        """glTexParameter*: values as floats (the integer forms converted by the caller);
+        an integer parameter is rounded (glTexParameterf, rounding) or truncated (the
+        vector forms), as Mesa's _mesa_texture_parameterf and _fv."""
         s = self.state
         if target not in self.bound:
             return s.fail(E_ENUM)
         tex = self.bound[target]
         v = values[0]
+        if pname in _ROUNDED:
+            v = _as_int(v, rounding)
         if pname in (P["MIN_FILTER"], P["MAG_FILTER"]):
             ok = MIN_FILTERS if pname == P["MIN_FILTER"] else (NEAREST, LINEAR)
             if int(v) != v or int(v) not in ok:

@@ -170,3 +170,24 @@ def test_compile_and_execute_runs_geometry_at_the_next_command(reference, ops):
     glGetError inside the list's glBegin is outside one (fixedgl ran the geometry first)."""
     from tests.test_fuzz import fuzz_scene
     compare(reference, fuzz_scene, ops=ops)
+
+
+def float_tex_parameter_scene(gl, pname, value):
+    gl.glTexParameterf(gl.GL_TEXTURE_2D, getattr(gl, pname), value)
+    gl.glGetTexParameteriv(gl.GL_TEXTURE_2D, getattr(gl, pname))
+    gl.glTexParameterfv(gl.GL_TEXTURE_2D, getattr(gl, pname), [value])
+    gl.glGetTexParameteriv(gl.GL_TEXTURE_2D, getattr(gl, pname))
+
+
+@pytest.mark.parametrize("pname,value", [
+    ("GL_TEXTURE_MAX_LEVEL", 0.5),          # the fuzzer's: Mesa rounds to 1
+    ("GL_TEXTURE_MAX_LEVEL", 2.49), ("GL_TEXTURE_BASE_LEVEL", -0.4), ("GL_TEXTURE_BASE_LEVEL", -0.6),
+    ("GL_TEXTURE_MIN_FILTER", 9728.4), ("GL_TEXTURE_MAG_FILTER", 9728.6), ("GL_TEXTURE_WRAP_T", 10497.5),
+    ("GL_GENERATE_MIPMAP", 0.3), ("GL_GENERATE_MIPMAP", 0.5), ("GL_TEXTURE_MAX_LEVEL", 1.5),
+    ("GL_TEXTURE_MAX_LEVEL", float("nan")),
+])
+def test_float_texture_parameter_rounds(reference, pname, value):
+    """An integer texture parameter given as a float: Mesa's glTexParameterf rounds it
+    to the nearest, halves away from zero, glTexParameterfv truncates it (fixedgl
+    truncated both, and refused a filter or wrap that is not a whole number)."""
+    compare(reference, float_tex_parameter_scene, pname=pname, value=value)
