@@ -242,8 +242,8 @@ class Recorder:
 
     def _format_flush(self):
         """The vertices where Mesa may have flushed inside the block, in order: where an
-        attribute not in its vertex format, or a colour of 4 components where it has 3,
-        is first given, vbo grows the format and draws the vertices it holds first
+        attribute not in its vertex format, or a colour or texcoord wider than the format's
+        (Recorder.wide), is first given, vbo grows the format and draws the vertices it holds first
         (vbo_exec_wrap_upgrade_vertex), so runs on either side do not merge
         (vbo_merge_draws needs them in one buffer)."""
         lens = self.at_end = self._lengths()
