@@ -1536,8 +1536,8 @@ def _to_ints(v, pname, rounded=()):
 
 def glColorMaterial(face, mode):
     e = _s.light.set_color_material(face, mode)
-    if e:
-        _check(e, glColorMaterial)
+    if e or _s.error:
+        _check(e or _s.error, glColorMaterial)
 
 
 def _get_lighting(method, what, pname, ints, rounded, fn):
@@ -1565,7 +1565,7 @@ def glGenTextures(n):
         _check(_s.error, glGenTextures)
         return None
     e, names = _s.textures.gen(n)
-    _check(e, glGenTextures)
+    _check(e or _s.error, glGenTextures)
     if n == 1:
         return np.uint32(names[0])
     return np.array(names, np.uint32)
@@ -1816,11 +1816,11 @@ glClientActiveTexture = glActiveTexture
 # ---- display lists (lists.py) ---------------------------------------------------------
 
 def glNewList(list, mode):
-    _check(_lists.new_list(_s, list, mode), glNewList)
+    _check(_lists.new_list(_s, list, mode) or _s.error, glNewList)
 
 
 def glEndList():
-    _check(_lists.end_list(_s), glEndList)
+    _check(_lists.end_list(_s) or _s.error, glEndList)      # or one a GLU call left
 
 
 def glCallList(list):
@@ -3950,8 +3950,8 @@ def glLightf(light, pname, param):
     except Exception:
         param = _args.scalars(glLightf, 'f', param, first=3)
     e = _s.light.set_light(light, pname, (param, 0, 0, 0))
-    if e:
-        _check(e, glLightf)
+    if e or _s.error:   # one left by a GLU call too
+        _check(e or _s.error, glLightf)
 
 
 def glLightfv(light, pname, params):
@@ -3965,8 +3965,8 @@ def glLightfv(light, pname, params):
     except Exception:
         params = _args.floats(glLightfv, params)
     e = _s.light.set_light(light, pname, params)
-    if e:
-        _check(e, glLightfv)
+    if e or _s.error:   # one left by a GLU call too
+        _check(e or _s.error, glLightfv)
 
 
 def glLighti(light, pname, param):
@@ -3980,8 +3980,8 @@ def glLighti(light, pname, param):
     except Exception:
         param = _args.scalars(glLighti, 'i', param, first=3)
     e = _s.light.set_light(light, pname, _from_ints(pname, (param, 0, 0, 0)))
-    if e:
-        _check(e, glLighti)
+    if e or _s.error:   # one left by a GLU call too
+        _check(e or _s.error, glLighti)
 
 
 def glLightiv(light, pname, params):
@@ -3995,8 +3995,8 @@ def glLightiv(light, pname, params):
     except Exception:
         params = _args.floats(glLightiv, params)
     e = _s.light.set_light(light, pname, _from_ints(pname, params))
-    if e:
-        _check(e, glLightiv)
+    if e or _s.error:   # one left by a GLU call too
+        _check(e or _s.error, glLightiv)
 
 
 def glLightModelf(pname, param):
@@ -4009,8 +4009,8 @@ def glLightModelf(pname, param):
     except Exception:
         param = _args.scalars(glLightModelf, 'f', param, first=2)
     e = _s.light.set_light_model(pname, (param, 0, 0, 0))
-    if e:
-        _check(e, glLightModelf)
+    if e or _s.error:   # one left by a GLU call too
+        _check(e or _s.error, glLightModelf)
 
 
 def glLightModelfv(pname, params):
@@ -4023,8 +4023,8 @@ def glLightModelfv(pname, params):
     except Exception:
         params = _args.floats(glLightModelfv, params)
     e = _s.light.set_light_model(pname, params)
-    if e:
-        _check(e, glLightModelfv)
+    if e or _s.error:   # one left by a GLU call too
+        _check(e or _s.error, glLightModelfv)
 
 
 def glLightModeli(pname, param):
@@ -4037,8 +4037,8 @@ def glLightModeli(pname, param):
     except Exception:
         param = _args.scalars(glLightModeli, 'i', param, first=2)
     e = _s.light.set_light_model(pname, _from_ints(pname, (param, 0, 0, 0)))
-    if e:
-        _check(e, glLightModeli)
+    if e or _s.error:   # one left by a GLU call too
+        _check(e or _s.error, glLightModeli)
 
 
 def glLightModeliv(pname, params):
@@ -4051,8 +4051,8 @@ def glLightModeliv(pname, params):
     except Exception:
         params = _args.floats(glLightModeliv, params)
     e = _s.light.set_light_model(pname, _from_ints(pname, params))
-    if e:
-        _check(e, glLightModeliv)
+    if e or _s.error:   # one left by a GLU call too
+        _check(e or _s.error, glLightModeliv)
 
 
 def glMaterialf(face, pname, param):
@@ -4066,8 +4066,8 @@ def glMaterialf(face, pname, param):
     except Exception:
         param = _args.scalars(glMaterialf, 'f', param, first=3)
     e = _s.light.set_material(face, pname, (param, 0, 0, 0))
-    if e:
-        _check(e, glMaterialf)
+    if e or _s.error:   # one left by a GLU call too
+        _check(e or _s.error, glMaterialf)
 
 
 def glMaterialfv(face, pname, params):
@@ -4081,8 +4081,8 @@ def glMaterialfv(face, pname, params):
     except Exception:
         params = _args.floats(glMaterialfv, params)
     e = _s.light.set_material(face, pname, params)
-    if e:
-        _check(e, glMaterialfv)
+    if e or _s.error:   # one left by a GLU call too
+        _check(e or _s.error, glMaterialfv)
 
 
 def glMateriali(face, pname, param):
@@ -4096,8 +4096,8 @@ def glMateriali(face, pname, param):
     except Exception:
         param = _args.scalars(glMateriali, 'i', param, first=3)
     e = _s.light.set_material(face, pname, _from_ints(pname, (param, 0, 0, 0)))
-    if e:
-        _check(e, glMateriali)
+    if e or _s.error:   # one left by a GLU call too
+        _check(e or _s.error, glMateriali)
 
 
 def glMaterialiv(face, pname, params):
@@ -4111,8 +4111,8 @@ def glMaterialiv(face, pname, params):
     except Exception:
         params = _args.floats(glMaterialiv, params)
     e = _s.light.set_material(face, pname, _from_ints(pname, params))
-    if e:
-        _check(e, glMaterialiv)
+    if e or _s.error:   # one left by a GLU call too
+        _check(e or _s.error, glMaterialiv)
 
 
 def glGetFloatv(pname):

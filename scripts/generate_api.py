@@ -214,7 +214,8 @@ def gl_entry_points():
                          f"    params = _args.floats({name}, params)"]
             check = enums + check
             out += _def(name, h + [arg], check + [f"e = _s.light.{method}({', '.join(h)}, {values})",
-                                          "if e:", f"    _check(e, {name})"])
+                                          "if e or _s.error:   # one left by a GLU call too",
+                                          f"    _check(e or _s.error, {name})"])
     for name, dtype in GETTERS:
         out += _def(name, ["pname"], [f"return _get(pname, {dtype}, {name})"])
     for name, method, what, ints, rounded in LIGHTING_GETTERS:

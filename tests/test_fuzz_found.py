@@ -173,6 +173,7 @@ def test_compile_and_execute_runs_geometry_at_the_next_command(reference, ops):
 
 
 def float_tex_parameter_scene(gl, pname, value):
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
     gl.glTexParameterf(gl.GL_TEXTURE_2D, getattr(gl, pname), value)
     gl.glGetTexParameteriv(gl.GL_TEXTURE_2D, getattr(gl, pname))
     gl.glTexParameterfv(gl.GL_TEXTURE_2D, getattr(gl, pname), [value])
@@ -191,3 +192,25 @@ def test_float_texture_parameter_rounds(reference, pname, value):
     to the nearest, halves away from zero, glTexParameterfv truncates it (fixedgl
     truncated both, and refused a filter or wrap that is not a whole number)."""
     compare(reference, float_tex_parameter_scene, pname=pname, value=value)
+
+
+def glu_error_then_scene(gl, then):
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glNewList(1, gl.GL_COMPILE_AND_EXECUTE)
+    gl.gluOrtho2D(-1.0, -1.0, -1.0, -1.0)       # GL_INVALID_VALUE; PyOpenGL checks no GLU call
+    if then == "glEndList":
+        gl.glEndList()
+        return
+    gl.glEndList()
+    gl.gluOrtho2D(-1.0, -1.0, -1.0, -1.0)
+    getattr(gl, then)(*{"glLightf": (gl.GL_LIGHT0, gl.GL_SPOT_EXPONENT, 2.0),
+                        "glColorMaterial": (gl.GL_FRONT, gl.GL_DIFFUSE), "glGenTextures": (1,),
+                        "glNewList": (2, gl.GL_COMPILE)}[then])
+    gl.glGetError()
+
+
+@pytest.mark.parametrize("then", ["glEndList", "glLightf", "glColorMaterial", "glGenTextures", "glNewList"])
+def test_error_a_glu_call_left_is_raised_next(reference, then):
+    """Found by a 10,000-example run (the first case): an error a GLU call leaves (PyOpenGL
+    checks none) is raised at the next checked call, glEndList too."""
+    compare(reference, glu_error_then_scene, then=then)
