@@ -91,8 +91,8 @@ TEXTURE_OPS = st.one_of(TEXTURE_OPS, st.tuples(
     st.sampled_from(["GL_TEXTURE_WRAP_T", "GL_TEXTURE_MAX_LEVEL", "GL_TEXTURE_PRIORITY", BAD]),
     st.sampled_from([0.0, 0.5, 2.0, -1.0, 10497.0])))      # 10497: GL_REPEAT
 
-# Client arrays: each op sets the pointers it draws with and leaves the client state as it
-# found it off (a pointer left enabled would outlive the array it names)
+# Client arrays: each op draws with only the pointers it sets, and leaves them disabled
+# (a pointer left enabled would outlive the array it names)
 ARRAY_OPS = st.one_of(
     st.tuples(st.just("arrays"), st.sampled_from(["GL_TRIANGLES", "GL_QUADS", "GL_LINE_LOOP", "GL_POINTS",
                                                   "GL_TRIANGLE_STRIP", BAD]),
@@ -252,6 +252,8 @@ def _arrays(gl, mode, span, extra, index_type):
     verts = np.array(ARRAY_VERTS, np.float32)
     colors = np.array([(0.2 * i, 1.0 - 0.15 * i, 0.5, 1.0) for i in range(6)], np.float32)
     normals = np.array([(0.0, 0.6, 0.8)] * 3 + [(0.0, 0.0, 1.0)] * 3, np.float32)
+    for cap in CLIENT_CAPS:     # none enabled without data (GL reads memory there; fixedgl raises)
+        gl.glDisableClientState(getattr(gl, cap))
     gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
     gl.glVertexPointer(3, gl.GL_FLOAT, 0, verts)
     if extra == "color":
