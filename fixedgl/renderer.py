@@ -644,14 +644,14 @@ class Renderer:
         keep = ~culled
         if not keep.any():
             return
-        tris, flags, faces, back = tris[keep], flags[keep], faces[keep], back[keep]
+        tris, flags, faces, back, zero = tris[keep], flags[keep], faces[keep], back[keep], zero[keep]
         self._cap(GL["GL_CULL_FACE"], False)
         progs = []
         for face in (0, 1):
             mode = pm[face]
             progs.append((mode,) + self.program(state, mvp, uniform_color, mode == GL["GL_POINT"], geo.vm,
                                                 fill=mode == GL["GL_FILL"]))
-        cut, polys = self._clip_unfilled(state, geo, tris, flags, faces, back, pm, progs, mvp, uniform_color)
+        cut, polys = self._clip_unfilled(state, geo, tris, flags, faces, back, pm, progs, mvp, uniform_color, zero)
         if cut is not None and polys is None:       # dropped, as Mesa drops them
             tris, flags, faces, back = tris[~cut], flags[~cut], faces[~cut], back[~cut]
             cut = None
@@ -704,7 +704,7 @@ class Renderer:
                 copy.release()
         self._cap(GL["GL_CULL_FACE"], state.caps[GL["GL_CULL_FACE"]])
 
-    def _clip_unfilled(self, state, geo, tris, flags, faces, back, pm, progs, mvp, uniform_color):
+    def _clip_unfilled(self, state, geo, tris, flags, faces, back, pm, progs, mvp, uniform_color, zero):
         """GL_LINE / GL_POINT triangles that cross the view volume, clipped on the CPU as
         Mesa's clip stage does before its unfilled stage (clip.py), their attributes
         interpolated: the inputs where the vertex stage is linear in them, the lit
@@ -721,10 +721,11 @@ class Renderer:
         sel = sel[((mask[:, 0] | mask[:, 1] | mask[:, 2]) != 0) & ((mask[:, 0] & mask[:, 1] & mask[:, 2]) == 0)]
         # The GPU cuts GL_LINE edges where Mesa's clipper does, but for far or non-finite
         # vertices (beyond about 1e7 w it loses them); points where edges come back in
-        # it cannot make: those polygons are clipped here
+        # it cannot make, nor the order of the clipped polygon's edges, which shows where
+        # they overlap (a zero-area triangle): those polygons are clipped here
         with np.errstate(invalid="ignore"):
             far = ~(np.abs(clip[:, :3]) <= _clip.FAR * np.abs(clip[:, 3:4])).all(1)
-        sel = sel[(np.array(pm)[faces[sel]] == GL["GL_POINT"]) | far[tris[sel]].any(1)]
+        sel = sel[(np.array(pm)[faces[sel]] == GL["GL_POINT"]) | far[tris[sel]].any(1) | zero[sel]]
         if not len(sel):
             return None, None
         cut = np.zeros(len(tris), bool)

@@ -214,3 +214,16 @@ def test_error_a_glu_call_left_is_raised_next(reference, then):
     """Found by a 10,000-example run (the first case): an error a GLU call leaves (PyOpenGL
     checks none) is raised at the next checked call, glEndList too."""
     compare(reference, glu_error_then_scene, then=then)
+
+
+@pytest.mark.parametrize("ops", [
+    [("glScalef", 0.0, 2.0, 0.0), ("glPolygonMode", "GL_BACK", "GL_LINE")],      # the fuzzer's
+    [("glScalef", 2.0, 0.0, 1.0), ("glPolygonMode", "GL_FRONT_AND_BACK", "GL_LINE")],
+    [("glScalef", 0.0, 2.0, 0.0), ("glPolygonMode", "GL_BACK", "GL_POINT")],
+], ids=["column", "row", "points"])
+def test_zero_area_triangle_across_the_view_volume(reference, ops):
+    """Found by a 10,000-example run: a zero-area GL_LINE triangle crossing the view
+    volume, whose clipped edges overlap: Mesa's clip stage gives them in its clipped
+    polygon's order (the last drawn shows), which the GPU's own clipping does not."""
+    from tests.test_fuzz import fuzz_scene
+    compare(reference, fuzz_scene, ops=ops)
