@@ -247,38 +247,47 @@ class Recorder:
         (vbo_exec_wrap_upgrade_vertex), so runs on either side do not merge
         (vbo_merge_draws needs them in one buffer)."""
         lens = self.at_end = self._lengths()
-        w0, w2 = self.wide
-        if lens == self.at_begin and not (w0 or w2):       # nothing given inside the block
+        begin, (w0, w2) = self.at_begin, self.wide
+        if lens == begin and not (w0 or w2):       # nothing given inside the block
             return ()
-        cuts, wide = [], {}
-        for k, note in ((0, w0), (2, w2)):
-            if note:
-                wide[k] = note[0]
-                note.clear()
+        cuts, fmt = [], self.fmt
         for k in range(4):
-            if lens[k] > self.at_begin[k] and not self.fmt >> k & 1:
-                v = self._first(k, self.at_begin[k])     # the first vertex it applies to
-                if wide.get(k, v + 1) <= v:     # it came wide
-                    v = wide.pop(k)
-                    self.big |= 1 << k
-                cuts.append(v)
-                self.fmt |= 1 << k
-        for k, v in wide.items():
-            if self.fmt >> k & 1 and not self.big >> k & 1:
-                cuts.append(v)
-                self.big |= 1 << k
+            if lens[k] > begin[k] and not fmt >> k & 1:
+                cuts.append((self._first(k, begin[k]), k))     # the first vertex it applies to
+                fmt |= 1 << k
+        if w0 or w2:
+            cuts = self._widened(cuts, fmt)
+        self.fmt = fmt
         self._refresh()
         self.at_end = self._lengths()
-        return sorted(cuts)
+        return sorted(v for v, _ in cuts) if len(cuts) > 1 else [v for v, _ in cuts]
+
+    def _widened(self, cuts, fmt):
+        """_format_flush's cuts (vertex, stream) with the wider calls GL.py noted: a stream
+        that joined the format wide joins it where the first of them came, if earlier; one
+        in the format, not that wide, grows there."""
+        for k, note in ((0, self.wide[0]), (2, self.wide[1])):
+            if not note:
+                continue
+            w = note[0]
+            note.clear()
+            joined = [i for i, (_, j) in enumerate(cuts) if j == k]
+            if joined and w <= cuts[joined[0]][0]:
+                cuts[joined[0]] = (w, k)
+                self.big |= 1 << k
+            elif fmt >> k & 1 and not self.big >> k & 1:
+                cuts.append((w, k))
+                self.big |= 1 << k
+        return cuts
 
     def end(self):
         mode, start = self.mode, self.start
         self.mode = None
         new_matrices = bool(self.M and self.M[-1][0] == start)
-        per = _INDEPENDENT.get(mode)
         for cut in self._format_flush():
             if cut <= self.fmt_from:        # Mesa held no vertex there
                 continue
+            per = _INDEPENDENT.get(mode)
             if per:                 # the whole elements before it were drawn first
                 cut = start + (cut - start) // per * per
             self.fmt_from = cut
