@@ -227,3 +227,15 @@ def test_zero_area_triangle_across_the_view_volume(reference, ops):
     polygon's order (the last drawn shows), which the GPU's own clipping does not."""
     from tests.test_fuzz import fuzz_scene
     compare(reference, fuzz_scene, ops=ops)
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="a zero-area triangle whose clipped polygon has a vertex at w = 0 (a near plane "
+                          "at 0): Mesa's facing of the clipped pieces is NaN, so they take the front's "
+                          "polygon mode; fixedgl faces the triangle before clipping (zero area: the back's)")
+def test_zero_area_triangle_clipped_to_w_zero(reference):
+    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=2 (one pixel)."""
+    from tests.test_fuzz import fuzz_scene
+    ops = [("gluPerspective", 30.0, 0.5, 0.0, 0.5), ("glPolygonMode", "GL_FRONT", "GL_POINT"),
+           ("glScalef", 0.0, 0.0, 1.0)]
+    compare(reference, fuzz_scene, ops=ops)
