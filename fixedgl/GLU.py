@@ -429,15 +429,29 @@ def gluNurbsCurve(nurb, *args):
 
 
 def gluBeginTrim(nurb):
-    _errors.not_supported("gluBeginTrim", "trimmed GLU NURBS surfaces")
+    nurb.begin_trim()
 
 
 def gluEndTrim(nurb):
-    _errors.not_supported("gluEndTrim", "trimmed GLU NURBS surfaces")
+    nurb.end_trim()
 
 
 def gluPwlCurve(nurb, *args):
-    _errors.not_supported("gluPwlCurve", "trimmed GLU NURBS surfaces")
+    """gluPwlCurve(nurb, data[n][2 or 3], type) as PyOpenGL, or C's (nurb, count, data,
+    stride, type)."""
+    if len(args) == 2:
+        data, type = args
+        k = {GLU_MAP1_TRIM_2: 2, GLU_MAP1_TRIM_3: 3}.get(int(type))
+        if k is None:
+            raise ValueError(f"gluPwlCurve: unrecognised type constant: {type}")
+        flat = np.asarray(data, np.float32).reshape(-1)
+        count, stride = len(flat) // k, k
+    else:
+        count, flat, stride, type = args
+        count, stride = int(count), int(stride)
+    k = _nurbs.coordinates(int(type))
+    pts = _strided(flat, (max(count, 0),), (stride,), k) if count > 0 else np.zeros((0, k), np.float32)
+    nurb.pwl_curve(count, pts, stride, int(type))
 
 # ---- the tessellator: libGLU's libtess, computed in fixedgl/tess.py; the callbacks are
 # called as PyOpenGL's GLU calls them (polygon and vertex data are any Python objects,

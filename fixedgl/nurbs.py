@@ -37,7 +37,10 @@ evaluators (evaluators.py, Mesa's arithmetic) do the rest. Facts from libGLU:
   normals) to the callbacks; a surface's grid is quad strips, its patches evaluated at
   gluEndSurface newest first; glPushAttrib(GL_EVAL_BIT) and glPopAttrib still happen.
 
-Not drawn here (fixedgl.NotSupported): trimming (gluBeginTrim, gluPwlCurve, trim curves).
+Trimming (fixedgl/trim.py): the trim loops are read and checked as libGLU's, GLU errors
+included; a surface trimmed to one counter-clockwise axis-aligned pwl rectangle is drawn
+(the rectangle's parts in each span, its sides the loop's points); other trimming raises
+fixedgl.NotSupported at gluEndSurface.
 """
 from collections import OrderedDict
 
@@ -46,6 +49,7 @@ import numpy as np
 from . import current as _current
 from . import errors as _errors
 from . import evaluators as _ev
+from . import trim as _trim
 from .enums import GL, GLU
 
 F = np.float32
@@ -142,8 +146,10 @@ class Nurbs:
         self.callbacks = {}                 # GLU_NURBS_BEGIN... -> function (tessellator mode)
         self.user_data = None
         self.tessellator = False            # GLU_NURBS_MODE
-        self.in_surface = self.in_curve = 0
+        self.in_surface = self.in_curve = self.in_trim = 0
         self.surface_pieces, self.curve_pieces = [], []
+        self.trims = []                     # loops of curves [kind ("pwl" / "nurbs" / None), pieces]
+        self.trim_curve = None              # the curve of a loop being described
         self.valid = True
 
     # ---- properties
@@ -241,28 +247,57 @@ class Nurbs:
         if self.in_surface:
             self.nurbs_error(27)
             self.end_surface()
-        self.in_surface, self.surface_pieces, self.valid = 1, [], True
+        self.in_surface, self.surface_pieces, self.valid, self.trims = 1, [], True, []
         self._autoload(_current.state())
 
     def end_surface(self):
+        if self.in_trim:
+            self.nurbs_error(12)
+            self.end_trim()
         if not self.in_surface:
             return self.nurbs_error(13)
         self.in_surface = 0
-        pieces, self.surface_pieces = self.surface_pieces, []
+        (pieces, self.surface_pieces), (trims, self.trims) = (self.surface_pieces, []), (self.trims, [])
         if self.valid and pieces:
-            _draw_surface(self, _current.state(), pieces)
+            _draw_surface(self, _current.state(), pieces, trims)
+
+    def begin_trim(self):
+        if not self.in_surface:
+            self.nurbs_error(15)
+            self.begin_surface()
+            self.in_surface = 2
+        if self.in_trim:
+            self.nurbs_error(16)
+            self.end_trim()
+        self.in_trim = 1
+        self.trims.append([])
+
+    def end_trim(self):
+        if not self.in_trim:
+            return self.nurbs_error(17)
+        self.in_trim = 0
+        if not self.trims[-1]:
+            self.nurbs_error(18)
+            self.valid = False
 
     def begin_curve(self):
         if self.in_curve:
             self.nurbs_error(6)
             self.end_curve()
-        self.in_curve, self.curve_pieces, self.valid = 1, [], True
+        self.in_curve = 1
+        if self.in_trim:                # a piece of the loop: nothing drawn, no matrices read
+            self.trim_curve = [None, []]
+            self.trims[-1].append(self.trim_curve)
+            return
+        self.curve_pieces, self.valid = [], True
         self._autoload(_current.state())
 
     def end_curve(self):
         if not self.in_curve:
             return self.nurbs_error(7)
         self.in_curve = 0
+        if self.in_trim:
+            return
         pieces, self.curve_pieces = self.curve_pieces, []
         if self.valid and pieces:
             _draw_curve(self, _current.state(), pieces)
@@ -279,23 +314,61 @@ class Nurbs:
             e = _check_knots(knots, order)
             if e:
                 return self.nurbs_error(e)
-        implicit = not self.in_surface
-        if implicit:
+        if not self.in_surface:         # libGLU's implicit surface (also one gluBeginTrim began)
             self.begin_surface()
+            self.in_surface = 2
         self.surface_pieces.append(_Quilt(type, (sknots, tknots), control, (sorder, torder)))
-        if implicit:
+        if self.in_surface == 2:
             self.end_surface()
 
+    def _trim_piece(self, kind, piece):
+        """A pwl or NURBS piece of the loop being described (libGLU's do_pwlcurve /
+        do_nurbscurve in a trim): in its own curve unless gluBeginCurve began one."""
+        if not self.in_curve:
+            self.begin_curve()
+            self.in_curve = 2
+        curve = self.trim_curve
+        if curve[0] is None:
+            curve[0] = kind
+        elif curve[0] != kind:
+            self.nurbs_error(21 if kind == "pwl" else 24)
+            self.valid = False
+            return
+        curve[1].append(piece)
+        if self.in_curve == 2:
+            self.end_curve()
+
+    def pwl_curve(self, count, pts, stride, type):
+        """gluPwlCurve: pts (count, 2 or 3) float32."""
+        if type not in _MAPS and type not in TRIM_TYPES:
+            self.nurbs_error(35)
+        elif type not in TRIM_TYPES:
+            self.nurbs_error(22)
+        elif count < 0:
+            self.nurbs_error(33)
+        elif stride < 0:
+            self.nurbs_error(34)
+        elif not self.in_trim:
+            return self.nurbs_error(19)
+        else:
+            return self._trim_piece("pwl", _trim.pwl_points(pts, type == TRIM_TYPES[1]))
+        self.valid = False
+
     def curve(self, knots, control, order, type):
-        if type in TRIM_TYPES:
-            _errors.not_supported("gluNurbsCurve", "trimmed GLU NURBS surfaces (trim curves)")
-        if type not in _MAPS or _MAPS[type][0] != 1:
+        trim = type in TRIM_TYPES
+        if not trim and (type not in _MAPS or _MAPS[type][0] != 1):
             self.nurbs_error(35)
             self.valid = False
             return
         e = _check_knots(knots, order)
         if e:
             return self.nurbs_error(e)
+        if self.in_trim:
+            if not trim:
+                _errors.not_supported("gluNurbsCurve", f"a curve of type {type:#x} in a trim loop")
+            return self._trim_piece("nurbs", (knots, control, order, type))
+        if trim:
+            _errors.not_supported("gluNurbsCurve", "a GLU_MAP1_TRIM curve outside gluBeginTrim / gluEndTrim")
         implicit = not self.in_curve
         if implicit:
             self.begin_curve()
@@ -623,13 +696,15 @@ class _Tess(_Out):
 
 # ---- surfaces ------------------------------------------------------------------------
 
-def _draw_surface(nurb, s, quilts):
+def _draw_surface(nurb, s, quilts, trims=()):
     verts = [q for q in quilts if q.vertex]
     if not verts:
         return
     vq = verts[0]
     if nurb.culling and _culled(nurb, vq):
         return
+    if trims:
+        return _draw_trimmed(nurb, s, quilts, vq, _trim.region(trims))
     out = _Tess(s, nurb) if nurb.tessellator else _Out(s)
     wire = nurb.display != FILL
     out.begin_surface(wire)
@@ -648,6 +723,40 @@ def _draw_surface(nurb, s, quilts):
                 continue
             patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
             _sampling_split(nurb, out, _Rect(lo, hi), patch, MAX_SUBDIVISIONS, 0)
+    out.end_surface()
+
+
+def _draw_trimmed(nurb, s, quilts, vq, region):
+    """The surface in a trim rectangle: each span's part of it, its sides the loop's
+    points where they lie on the loop, else the span's cut lines (tessellated)."""
+    r0, r1, sides = region
+    sb, tb = _union(quilts, 0), _union(quilts, 1)
+    parts = []
+    for i in range(len(sb) - 1):
+        for j in range(len(tb) - 1):
+            slo, shi = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
+            lo = tuple(max(a, b) for a, b in zip(slo, r0))
+            hi = tuple(min(a, b) for a, b in zip(shi, r1))
+            if not (lo[0] < hi[0] and lo[1] < hi[1]):
+                continue
+            patch = _Patch(nurb, vq, (vq.span_of(0, slo[0]), vq.span_of(1, slo[1])), slo, shi)
+            patch.getstepsize()
+            if nurb.display != OUTLINE_PATCH and (patch.specs[0].needs or patch.specs[1].needs):
+                _errors.not_supported("gluEndSurface", "a trimmed GLU NURBS patch fine enough to be halved "
+                                      "(libGLU's split of trim arcs is not ported)")
+            own = {}
+            for name, dim, at in (("bottom", 1, r0), ("right", 0, r1), ("top", 1, r1), ("left", 0, r0)):
+                edge = (lo if name in ("bottom", "left") else hi)[dim]
+                own[name] = None if edge != at[dim] else \
+                    _cut(_cut(sides[name], 1 - dim, lo[1 - dim], False), 1 - dim, hi[1 - dim], True)
+            parts.append((slo, _Rect(lo, hi, own), patch))
+    out = _Tess(s, nurb) if nurb.tessellator else _Out(s)
+    out.begin_surface(nurb.display != FILL)
+    for slo, rect, patch in parts:
+        for q in quilts:
+            si, ti = q.span_of(0, slo[0]), q.span_of(1, slo[1])
+            out.map(q, (si, ti), (q.breaks[0][si], q.breaks[1][ti]), (q.breaks[0][si + 1], q.breaks[1][ti + 1]))
+        _sampling_split(nurb, out, rect, patch, MAX_SUBDIVISIONS, 0)
     out.end_surface()
 
 

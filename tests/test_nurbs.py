@@ -496,17 +496,6 @@ def test_tessellator_data_callbacks():
     assert all(a[0] == b[0] and np.array_equal(a[1], b[1]) for a, b in zip(plain, with_data))
 
 
-def test_not_supported():
-    """Trimming raises NotSupported naming it."""
-    nurb = fglu.gluNewNurbsRenderer()
-    for call in (lambda: fglu.gluBeginTrim(nurb), lambda: fglu.gluEndTrim(nurb),
-                 lambda: fglu.gluPwlCurve(nurb, [[0.0, 0.0], [1.0, 1.0]], fglu.GLU_MAP1_TRIM_2),
-                 lambda: fglu.gluNurbsCurve(nurb, [0.0, 0.0, 1.0, 1.0], [[0.0, 0.0], [1.0, 1.0]],
-                                            fglu.GLU_MAP1_TRIM_2)):
-        with pytest.raises(fixedgl.NotSupported, match="trimmed GLU NURBS"):
-            call()
-
-
 def test_glu_strings_as_libglu():
     """gluErrorString for every GL, GLU, NURBS and tessellator code (and codes around
     them), gluGetString and gluCheckExtension, against libGLU's."""

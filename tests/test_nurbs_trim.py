@@ -1,0 +1,224 @@
+"""Trimmed GLU NURBS surfaces against libGLU + Mesa: the trim grammar and its GLU
+errors, the surfaces fixedgl draws (one counter-clockwise pwl rectangle: whole domain,
+inside, across spans, outside the domain, halved patches, every display mode, the
+GLU_NURBS_TESSELLATOR callbacks value for value) and NotSupported for the rest."""
+import pytest
+
+import fixedgl
+from fixedgl import GLU as fglu
+from tests.harness import compare, run_fixedgl
+from tests.test_nurbs import BEZIER, clamped, lit, log_values, new_nurb, redbook_net, view, wavy_net
+
+SQUARE = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]]
+INNER = [[0.2, 0.15], [0.85, 0.15], [0.85, 0.7], [0.2, 0.7], [0.2, 0.15]]
+
+
+def add_loops(gl, nurb, loops):
+    """loops: [[("pwl", points) or ("nurbs", knots, points) or ("curve", [pieces])...]...]."""
+    for loop in loops:
+        gl.gluBeginTrim(nurb)
+        for piece in loop:
+            if piece[0] == "curve":
+                gl.gluBeginCurve(nurb)
+                for sub in piece[1]:
+                    add_piece(gl, nurb, sub)
+                gl.gluEndCurve(nurb)
+            else:
+                add_piece(gl, nurb, piece)
+        gl.gluEndTrim(nurb)
+
+
+def add_piece(gl, nurb, piece):
+    if piece[0] == "pwl":
+        gl.gluPwlCurve(nurb, piece[1], gl.GLU_MAP1_TRIM_2)
+    else:
+        gl.gluNurbsCurve(nurb, piece[1], piece[2], gl.GLU_MAP1_TRIM_2)
+
+
+def trimmed_scene(gl, loops=((("pwl", INNER),),), props=(("GLU_SAMPLING_TOLERANCE", 25.0),), net=None,
+                  sknots=BEZIER, tknots=BEZIER, rot=330.0, scale=0.5):
+    """surface.c's hill (or net) trimmed by loops, lit."""
+    view(gl, rot, scale)
+    lit(gl)
+    nurb = new_nurb(gl, props)
+    errors = []
+    gl.gluNurbsCallback(nurb, gl.GLU_NURBS_ERROR, lambda e: errors.append(float(e)))
+    gl.gluBeginSurface(nurb)
+    gl.gluNurbsSurface(nurb, sknots, tknots, net or redbook_net(), gl.GL_MAP2_VERTEX_3)
+    add_loops(gl, nurb, loops)
+    gl.gluEndSurface(nurb)
+    log_values(gl, errors + [-1.0])
+    gl.glGetIntegerv(gl.GL_POLYGON_MODE)
+    gl.glGetFloatv(gl.GL_MAP2_GRID_DOMAIN)
+    gl.glGetIntegerv(gl.GL_MAP2_GRID_SEGMENTS)
+
+
+def rect(s0, t0, s1, t1):
+    return [[s0, t0], [s1, t0], [s1, t1], [s0, t1], [s0, t0]]
+
+
+@pytest.mark.parametrize("loops", [
+    [[("pwl", SQUARE)]],
+    [[("pwl", INNER)]],
+    [[("pwl", [[0.2, 0.15], [0.5, 0.15], [0.85, 0.15], [0.85, 0.7], [0.2, 0.7], [0.2, 0.4], [0.2, 0.15]])]],
+    [[("pwl", INNER[:2]), ("pwl", INNER[1:3]), ("pwl", INNER[2:])]],
+    [[("pwl", rect(-0.5, 0.3, 0.6, 1.7))]],
+], ids=["domain", "inner", "side-points", "pieces", "past-domain"])
+def test_rectangle(reference, loops):
+    compare(reference, trimmed_scene, loops=loops)
+
+
+@pytest.mark.parametrize("tolerance", [8.0, 12.0, 90.0, 400.0])
+def test_rectangle_sampling(reference, tolerance):
+    """Finer and coarser grids, and the coarse rectangle (fans alone)."""
+    compare(reference, trimmed_scene, props=(("GLU_SAMPLING_TOLERANCE", tolerance),))
+
+
+def test_rectangle_across_spans(reference):
+    """Across three by two spans: the span lines cut it, tessellated as the patch
+    border; one side on a knot line."""
+    compare(reference, trimmed_scene, loops=[[("pwl", rect(0.4, 0.7, 2.6, 2.0))]], net=wavy_net(5, 6, seed=3),
+            sknots=clamped(5, 3), tknots=clamped(6, 4), scale=0.35, rot=300.0)
+
+
+@pytest.mark.parametrize("mode", ["GLU_OUTLINE_POLYGON", "GLU_OUTLINE_PATCH"])
+def test_rectangle_display_modes(reference, mode):
+    compare(reference, trimmed_scene, props=(("GLU_SAMPLING_TOLERANCE", 25.0), ("GLU_DISPLAY_MODE", mode)))
+
+
+def tess_trim_scene(gl, loops=((("pwl", INNER),),), props=(("GLU_SAMPLING_TOLERANCE", 25.0),), net=None,
+                    sknots=BEZIER, tknots=BEZIER):
+    """GLU_NURBS_TESSELLATOR: the callbacks' calls logged as (code, values...): BEGIN 1,
+    VERTEX 2, NORMAL 3, END 5."""
+    view(gl)
+    nurb = new_nurb(gl, props + (("GLU_NURBS_MODE", "GLU_NURBS_TESSELLATOR"),))
+    calls = []
+    for name, code in (("BEGIN", 1.0), ("VERTEX", 2.0), ("NORMAL", 3.0), ("END", 5.0)):
+        def call(*args, code=code):
+            calls.append([code] + ([float(a) for a in args[0]] if args and code != 1.0 else [float(a) for a in args]))
+        gl.gluNurbsCallback(nurb, getattr(gl, f"GLU_NURBS_{name}"), call)
+    errors = []
+    gl.gluNurbsCallback(nurb, gl.GLU_NURBS_ERROR, lambda e: errors.append(float(e)))
+    gl.gluBeginSurface(nurb)
+    gl.gluNurbsSurface(nurb, sknots, tknots, net or redbook_net(), gl.GL_MAP2_VERTEX_3)
+    add_loops(gl, nurb, loops)
+    gl.gluEndSurface(nurb)
+    log_values(gl, errors + [-1.0, float(len(calls))])
+    for c in calls:
+        log_values(gl, c)
+
+
+@pytest.mark.parametrize("variant", [
+    {},
+    {"loops": [[("pwl", SQUARE)]]},
+    {"loops": [[("pwl", rect(-0.5, 0.3, 0.6, 1.7))]]},
+    {"props": (("GLU_SAMPLING_TOLERANCE", 8.0),)},
+    {"props": (("GLU_SAMPLING_TOLERANCE", 400.0),)},
+    {"props": (("GLU_SAMPLING_TOLERANCE", 25.0), ("GLU_DISPLAY_MODE", "GLU_OUTLINE_PATCH"))},
+    {"loops": [[("pwl", rect(0.4, 0.7, 2.6, 2.0))]], "net": wavy_net(5, 6, seed=3), "sknots": clamped(5, 3),
+     "tknots": clamped(6, 4)},
+], ids=["inner", "domain", "past-domain", "fine", "coarse", "outline-patch", "spans"])
+def test_tessellator_callbacks(reference, variant):
+    """The callbacks' vertex and normal streams, value for value, in libGLU's order."""
+    compare(reference, tess_trim_scene, **variant)
+
+
+def test_trim_changes_the_surface(reference):
+    """The trimmed frames are not the untrimmed surface's."""
+    trimmed, _ = compare(reference, trimmed_scene)
+    whole, _ = compare(reference, trimmed_scene, loops=())
+    assert (trimmed[..., :3] > 0).sum() < 0.8 * (whole[..., :3] > 0).sum()
+
+
+def grammar_scene(gl):
+    """Trims out of place, nested, empty, mixed; libGLU's error codes, and the surfaces
+    it still draws (the error-free ones, and those its implicit begin / end make)."""
+    view(gl)
+    lit(gl)
+    nurb = new_nurb(gl, (("GLU_SAMPLING_TOLERANCE", 30.0),))
+    errors = []
+    gl.gluNurbsCallback(nurb, gl.GLU_NURBS_ERROR, lambda e: errors.append(float(e)))
+    net = redbook_net()
+
+    def surface(body, end=True):
+        gl.gluBeginSurface(nurb)
+        gl.gluNurbsSurface(nurb, BEZIER, BEZIER, net, gl.GL_MAP2_VERTEX_3)
+        body()
+        if end:
+            gl.gluEndSurface(nurb)
+        errors.append(-1.0)
+    gl.gluEndTrim(nurb)                                             # 17
+    gl.gluPwlCurve(nurb, INNER, gl.GLU_MAP1_TRIM_2)                 # 19: outside a trim
+    errors.append(-1.0)
+    surface(lambda: gl.gluPwlCurve(nurb, INNER, gl.GLU_MAP1_TRIM_2))    # 19: drawn untrimmed
+    gl.glTranslatef(0.0, 0.0, 0.5)
+
+    def nested():
+        gl.gluBeginTrim(nurb)
+        gl.gluBeginTrim(nurb)                                       # 16, 18 (the first is empty)
+        gl.gluPwlCurve(nurb, INNER, gl.GLU_MAP1_TRIM_2)
+        gl.gluEndTrim(nurb)
+    surface(nested)
+
+    def unended():
+        gl.gluBeginTrim(nurb)
+        gl.gluPwlCurve(nurb, rect(0.1, 0.1, 0.4, 0.9), gl.GLU_MAP1_TRIM_2)
+    surface(unended)                                                # 12: trimmed, drawn
+    for first, second in (("pwl", "nurbs"), ("nurbs", "pwl")):       # 24, 21
+        surface(lambda: add_loops(gl, nurb, [[("curve", [
+            ("pwl", INNER) if k == "pwl" else ("nurbs", [0.0, 0.0, 1.0, 1.0], [[0.2, 0.15], [0.85, 0.15]])
+            for k in (first, second)])]]))
+    gl.glTranslatef(0.0, 0.0, -1.0)
+    surface(lambda: add_loops(gl, nurb, [[("curve", [("pwl", rect(0.5, 0.2, 0.9, 0.6)), ("pwl", INNER)])]]))
+    gl.gluBeginTrim(nurb)                                           # 15: an implicit surface,
+    gl.gluPwlCurve(nurb, rect(0.05, 0.6, 0.5, 0.95), gl.GLU_MAP1_TRIM_2)
+    gl.gluEndTrim(nurb)
+    gl.gluNurbsSurface(nurb, BEZIER, BEZIER, net, gl.GL_MAP2_VERTEX_3)  # which this ends
+    gl.gluEndSurface(nurb)                                          # 13
+    gl.gluEndTrim(nurb)                                             # 17
+    log_values(gl, errors)
+
+
+def test_trim_grammar_errors(reference):
+    compare(reference, grammar_scene)
+
+
+@pytest.mark.parametrize("loops, name", [
+    ([[("pwl", SQUARE)], [("pwl", rect(0.3, 0.3, 0.7, 0.7)[::-1])]], "2 trim loops"),
+    ([[("nurbs", [0.0, 0.0, 1.0, 1.0], [[0.0, 0.0], [1.0, 0.0]]), ("pwl", [[1.0, 0.0], [0.5, 1.0], [0.0, 0.0]])]],
+     "NURBS trim curve"),
+    ([[("pwl", rect(0.2, 0.2, 0.8, 0.8)[::-1])]], "clockwise"),
+    ([[("pwl", [[0.1, 0.1], [0.9, 0.1], [0.5, 0.9], [0.1, 0.1]])]], "this loop"),
+    ([[("pwl", [[0.5, 0.1], [0.9, 0.1], [0.9, 0.9], [0.1, 0.9], [0.1, 0.1], [0.5, 0.1]])]], "this loop"),
+], ids=["hole", "nurbs-curve", "clockwise", "triangle", "mid-side-start"])
+def test_not_supported(loops, name):
+    """Trimming fixedgl does not draw raises NotSupported at gluEndSurface, naming it,
+    before any GL call; the renderer is usable after."""
+    def scene(gl):
+        view(gl)
+        nurb = new_nurb(gl)
+        gl.gluBeginSurface(nurb)
+        gl.gluNurbsSurface(nurb, BEZIER, BEZIER, redbook_net(), gl.GL_MAP2_VERTEX_3)
+        add_loops(gl, nurb, loops)
+        with pytest.raises(fixedgl.NotSupported, match="trimmed GLU NURBS") as e:
+            gl.gluEndSurface(nurb)
+        assert name in str(e.value)
+        assert gl.glGetIntegerv(gl.GL_ATTRIB_STACK_DEPTH) == 0
+        gl.gluNurbsSurface(nurb, BEZIER, BEZIER, redbook_net(), gl.GL_MAP2_VERTEX_3)
+    img, _ = run_fixedgl(scene)
+    assert (img[..., :3] > 0).any()
+
+
+def test_halved_not_supported():
+    def scene(gl):
+        trimmed_scene(gl, props=(("GLU_SAMPLING_TOLERANCE", 2.0),))
+    with pytest.raises(fixedgl.NotSupported, match="halved"):
+        run_fixedgl(scene)
+
+
+def test_outside_trim_curves_not_supported():
+    nurb = fglu.gluNewNurbsRenderer()
+    with pytest.raises(fixedgl.NotSupported, match="GLU_MAP1_TRIM"):
+        fglu.gluNurbsCurve(nurb, [0.0, 0.0, 1.0, 1.0], [[0.0, 0.0], [1.0, 1.0]], fglu.GLU_MAP1_TRIM_2)
+    with pytest.raises(ValueError):
+        fglu.gluPwlCurve(nurb, [[0.0, 0.0], [1.0, 1.0]], fixedgl.GL.GL_MAP1_VERTEX_3)
