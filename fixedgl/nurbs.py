@@ -710,6 +710,7 @@ def _draw_surface(nurb, s, quilts, trims=()):
     out.begin_surface(wire)
     sb, tb = _union(quilts, 0), _union(quilts, 1)
     optimize = nurb.domain_optimized and nurb.display != OUTLINE_PATCH
+    bins = _span_bins(BORDER_BIN, (sb[0], tb[0]), (sb[-1], tb[-1]), sb, tb)
     for i in range(len(sb) - 1):
         for j in range(len(tb) - 1):
             lo, hi = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
@@ -722,15 +723,16 @@ def _draw_surface(nurb, s, quilts, trims=()):
                 out.grid2(nu, lo[0], hi[0], nv, hi[1], lo[1], GL_LINE if wire else GL_FILL)
                 continue
             patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
-            _sampling_split(nurb, out, _Rect(lo, hi), patch, MAX_SUBDIVISIONS, 0)
+            _sampling_split(nurb, out, _Rect(lo, hi, None, bins[i, j]), patch, MAX_SUBDIVISIONS, 0)
     out.end_surface()
 
 
 def _draw_trimmed(nurb, s, quilts, vq, region):
     """The surface in a trim rectangle: each span's part of it, its sides the loop's
     points where they lie on the loop, else the span's cut lines (tessellated)."""
-    r0, r1, sides = region
+    r0, r1, sides, bin = region
     sb, tb = _union(quilts, 0), _union(quilts, 1)
+    bins = _span_bins(bin, r0, r1, sb, tb)
     parts = []
     for i in range(len(sb) - 1):
         for j in range(len(tb) - 1):
@@ -740,16 +742,12 @@ def _draw_trimmed(nurb, s, quilts, vq, region):
             if not (lo[0] < hi[0] and lo[1] < hi[1]):
                 continue
             patch = _Patch(nurb, vq, (vq.span_of(0, slo[0]), vq.span_of(1, slo[1])), slo, shi)
-            patch.getstepsize()
-            if nurb.display != OUTLINE_PATCH and (patch.specs[0].needs or patch.specs[1].needs):
-                _errors.not_supported("gluEndSurface", "a trimmed GLU NURBS patch fine enough to be halved "
-                                      "(libGLU's split of trim arcs is not ported)")
             own = {}
             for name, dim, at in (("bottom", 1, r0), ("right", 0, r1), ("top", 1, r1), ("left", 0, r0)):
                 edge = (lo if name in ("bottom", "left") else hi)[dim]
                 own[name] = None if edge != at[dim] else \
                     _cut(_cut(sides[name], 1 - dim, lo[1 - dim], False), 1 - dim, hi[1 - dim], True)
-            parts.append((slo, _Rect(lo, hi, own), patch))
+            parts.append((slo, _Rect(lo, hi, own, bins[i, j]), patch))
     out = _Tess(s, nurb) if nurb.tessellator else _Out(s)
     out.begin_surface(nurb.display != FILL)
     for slo, rect, patch in parts:
@@ -956,12 +954,62 @@ def _subdivide(pts, dim, v):
 
 # ---- the trimming region of an untrimmed patch: its border --------------------------
 
+BORDER_BIN = ("left", "top", "right", "bottom")     # makeBorderTrim's bin, first arc first
+PREV = {"left": "top", "top": "right", "right": "bottom", "bottom": "left"}
+# the bins libGLU's split (partition, classify, join, adopt) leaves a rectangle's arcs in:
+# (dim, rectangle cut) -> (low bin, high bin); (dim, edge on the line) -> that side's bin
+_CUT_BINS = {0: (("bottom", "right", "top", "left"), ("top", "left", "bottom", "right")),
+             1: (("right", "top", "left", "bottom"), ("left", "bottom", "right", "top"))}
+_EDGE_BINS = {(0, "low"): ("top", "bottom", "left", "right"), (0, "high"): ("bottom", "top", "right", "left"),
+              (1, "low"): ("left", "right", "bottom", "top"), (1, "high"): ("right", "left", "top", "bottom")}
+
+
+def _split_bins(order, lo, hi, dim, value):
+    """Subdivider::split of a rectangle's bin (its sides, first arc first) by the line
+    dim = value: (low bin, high bin), None where empty. On one side the arcs come out
+    reversed; a cut or an edge on the line gives fixed orders."""
+    if value < lo[dim]:
+        return None, tuple(order[::-1])
+    if value > hi[dim]:
+        return tuple(order[::-1]), None
+    if value == lo[dim]:
+        return None, _EDGE_BINS[dim, "low"]
+    if value == hi[dim]:
+        return _EDGE_BINS[dim, "high"], None
+    return _CUT_BINS[dim]
+
+
+def _span_bins(order, lo, hi, sb, tb):
+    """The bin of each span (i, j) a rectangle (lo, hi) reaches, after splitInS /
+    splitInT's binary splits at the breakpoints sb, tb."""
+    out = {}
+
+    def walk(order, lo, hi, pts, start, end, dim, leaf):
+        if order is None:
+            return
+        if start == end:
+            if 0 < start < len(pts):
+                leaf(start - 1, order, lo, hi)
+            return
+        i = start + (end - start) // 2
+        low, high = _split_bins(order, lo, hi, dim, pts[i])
+        cut = lambda p, v: p[:dim] + (v,) + p[dim + 1:]
+        walk(low, lo, cut(hi, min(hi[dim], pts[i])), pts, start, i, dim, leaf)
+        walk(high, cut(lo, max(lo[dim], pts[i])), hi, pts, i + 1, end, dim, leaf)
+
+    def s_leaf(i, order, lo, hi):
+        walk(order, lo, hi, tb, 0, len(tb), 1, lambda j, o, *_: out.__setitem__((i, j), o))
+    walk(tuple(order), lo, hi, sb, 0, len(sb), 0, s_leaf)
+    return out
+
+
 class _Rect:
     """A patch's border as four sides in loop order (bottom, right, top, left): None
-    until tessellated, then the points of libGLU's pwl arc."""
+    until tessellated, then the points of libGLU's pwl arc; bin: the order of its arcs
+    in libGLU's bin (first arc first)."""
 
-    def __init__(self, lo, hi, sides=None):
-        self.lo, self.hi = lo, hi
+    def __init__(self, lo, hi, sides=None, bin=BORDER_BIN):
+        self.lo, self.hi, self.bin = lo, hi, bin
         self.sides = sides or {"bottom": None, "right": None, "top": None, "left": None}
 
     def tessellate(self, s, t):
@@ -973,6 +1021,21 @@ class _Rect:
             if self.sides[name] is None:
                 vals = _pwl(a, b, rate)
                 self.sides[name] = [(x, fixed) if along_u else (fixed, x) for x in vals]
+
+    def crossings(self, dim, value):
+        """The fans libGLU's arc_split draws where the line dim = value cuts a side
+        between two points (its "degenerate" triangle: the side's chord and the cut
+        point, filling the crack between the two halves' borders)."""
+        fans = []
+        for name in self.bin:
+            if name not in (("bottom", "top") if dim == 0 else ("left", "right")):
+                continue
+            pts = self.sides[name]
+            for a, b in zip(pts, pts[1:]):
+                if min(a[dim], b[dim]) < value < max(a[dim], b[dim]):
+                    cut = (value, a[1]) if dim == 0 else (a[0], value)
+                    fans.append((TRIANGLE_FAN, [b, cut, a]))
+        return fans
 
     def split(self, dim, value):
         """Two rectangles at value (s: left then right; t: below then above); the new
@@ -991,7 +1054,17 @@ class _Rect:
                                              "right": _cut(sd["right"], 1, value, True)})
             b = _Rect((s0, value), self.hi, {"bottom": None, "top": sd["top"], "left": _cut(sd["left"], 1, value, False),
                                              "right": _cut(sd["right"], 1, value, False)})
+        a.bin, b.bin = _CUT_BINS[dim]
         return a, b
+
+    def outline(self):
+        """Subdivider::outline: from the bin's first arc, back along the loop, each arc's
+        points last to first."""
+        name, strips = self.bin[0], []
+        for _ in range(4):
+            strips.append((LINE_STRIP, self.sides[name][::-1]))
+            name = PREV[name]
+        return strips
 
 
 def _pwl(a, b, rate):
@@ -1032,13 +1105,20 @@ def _sampling_split(nurb, out, rect, patch, subdivisions, param):
     s, t = patch.specs
     rect.tessellate(s, t)
     if nurb.display == OUTLINE_PATCH:
-        out.prims([(LINE_STRIP, rect.sides[name][::-1]) for name in ("left", "top", "right", "bottom")])
+        out.prims(rect.outline())
         return
-    if (s.needs or t.needs) and subdivisions > 0:
+    if s.needs and subdivisions > 0:
         param = 1 - param               # libGLU's Patchlist ORs the s flag into both
         sp = patch.specs[param]
         mid = F((sp.lo + sp.hi) * F(0.5))
-        (ra, rb), (pa, pb) = rect.split(param, mid), patch.split(param, mid)
+        pa, pb = patch.split(param, mid)
+        if not rect.lo[param] < mid < rect.hi[param]:       # a trimmed rectangle on one side
+            low, high = _split_bins(rect.bin, rect.lo, rect.hi, param, mid)
+            rect.bin = low or high
+            _sampling_split(nurb, out, rect, pa if low else pb, subdivisions - 1, param)
+            return
+        out.prims(rect.crossings(param, mid))
+        ra, rb = rect.split(param, mid)
         _sampling_split(nurb, out, ra, pa, subdivisions - 1, param)
         _sampling_split(nurb, out, rb, pb, subdivisions - 1, param)
         return

@@ -56,15 +56,24 @@ def monotone_arcs(pts):
 
 
 def region(trims):
-    """The trim loops as one counter-clockwise rectangle: (lo, hi, sides) with sides
-    {bottom, right, top, left} lists of points in loop order; else NotSupported."""
+    """The trim loops as one counter-clockwise rectangle: (lo, hi, sides, bin) with sides
+    {bottom, right, top, left} lists of points in loop order and bin the sides in the
+    order of libGLU's bin; else NotSupported."""
     if len(trims) != 1:
         _errors.not_supported("gluEndSurface", FEATURE + f" ({len(trims)} trim loops)")
-    arcs = []
+    arcs, bin = [], []
     for kind, pieces in trims[0]:
         if kind != "pwl":
             _errors.not_supported("gluEndSurface", FEATURE + " (a NURBS trim curve)")
-        arcs += monotone_arcs(pieces[0])
+        curve = monotone_arcs(pieces[0])
+        arcs += curve
+        bin.append([len(arcs) - len(curve) + k for k in range(len(curve))])
+    # the bin: each curve's arc added first, then (from the last curve back) the arcs
+    # monotonize cuts off, each put first
+    order = [c[0] for c in bin[::-1] if c]
+    for c in bin[::-1]:
+        for k in c[1:]:
+            order.insert(0, k)
     shape = FEATURE + " (this loop)"
     if len(arcs) != 4 or any(a[-1] != b[0] for a, b in zip(arcs, arcs[1:] + arcs[:1])):
         _errors.not_supported("gluEndSurface", shape)
@@ -74,7 +83,7 @@ def region(trims):
     s = [p[0] for a in arcs for p in a]
     t = [p[1] for a in arcs for p in a]
     lo, hi = (min(s), min(t)), (max(s), max(t))
-    sides = {}
+    sides, names = {}, []
     for a, dim in zip(arcs, along):
         other = 1 - dim
         inc = bool(a[0][dim] < a[-1][dim])
@@ -86,4 +95,5 @@ def region(trims):
         if inc != (name in ("bottom", "right")):
             _errors.not_supported("gluEndSurface", FEATURE + " (a clockwise loop)")
         sides[name] = list(a)
-    return lo, hi, sides
+        names.append(name)
+    return lo, hi, sides, tuple(names[k] for k in order)

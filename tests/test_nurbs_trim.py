@@ -68,17 +68,20 @@ def test_rectangle(reference, loops):
     compare(reference, trimmed_scene, loops=loops)
 
 
-@pytest.mark.parametrize("tolerance", [8.0, 12.0, 90.0, 400.0])
+@pytest.mark.parametrize("tolerance", [8.0, 90.0, 400.0, 5.0, 2.0, 0.6])
 def test_rectangle_sampling(reference, tolerance):
-    """Finer and coarser grids, and the coarse rectangle (fans alone)."""
+    """Finer and coarser grids, the coarse rectangle (fans alone), and patches libGLU
+    halves (5, 2, 0.6: the loop's sides cut, the cracks filled by arc_split's fans)."""
     compare(reference, trimmed_scene, props=(("GLU_SAMPLING_TOLERANCE", tolerance),))
 
 
-def test_rectangle_across_spans(reference):
+@pytest.mark.parametrize("tolerance", [25.0, 3.0])
+def test_rectangle_across_spans(reference, tolerance):
     """Across three by two spans: the span lines cut it, tessellated as the patch
-    border; one side on a knot line."""
+    border; one side on a knot line; halved spans (3)."""
     compare(reference, trimmed_scene, loops=[[("pwl", rect(0.4, 0.7, 2.6, 2.0))]], net=wavy_net(5, 6, seed=3),
-            sknots=clamped(5, 3), tknots=clamped(6, 4), scale=0.35, rot=300.0)
+            sknots=clamped(5, 3), tknots=clamped(6, 4), scale=0.35, rot=300.0,
+            props=(("GLU_SAMPLING_TOLERANCE", tolerance),))
 
 
 @pytest.mark.parametrize("mode", ["GLU_OUTLINE_POLYGON", "GLU_OUTLINE_PATCH"])
@@ -115,9 +118,20 @@ def tess_trim_scene(gl, loops=((("pwl", INNER),),), props=(("GLU_SAMPLING_TOLERA
     {"props": (("GLU_SAMPLING_TOLERANCE", 8.0),)},
     {"props": (("GLU_SAMPLING_TOLERANCE", 400.0),)},
     {"props": (("GLU_SAMPLING_TOLERANCE", 25.0), ("GLU_DISPLAY_MODE", "GLU_OUTLINE_PATCH"))},
+    {"props": (("GLU_SAMPLING_TOLERANCE", 2.0),)},
+    {"props": (("GLU_SAMPLING_TOLERANCE", 2.0),), "loops": [[("pwl", SQUARE)]]},
+    {"props": (("GLU_SAMPLING_TOLERANCE", 2.0),), "loops": ()},
+    {"props": (("GLU_SAMPLING_TOLERANCE", 2.0), ("GLU_DISPLAY_MODE", "GLU_OUTLINE_PATCH"))},
+    {"props": (("GLU_SAMPLING_TOLERANCE", 2.0), ("GLU_DISPLAY_MODE", "GLU_OUTLINE_PATCH")), "loops": ()},
     {"loops": [[("pwl", rect(0.4, 0.7, 2.6, 2.0))]], "net": wavy_net(5, 6, seed=3), "sknots": clamped(5, 3),
      "tknots": clamped(6, 4)},
-], ids=["inner", "domain", "past-domain", "fine", "coarse", "outline-patch", "spans"])
+    {"loops": [[("pwl", rect(0.4, 0.7, 2.6, 2.0))]], "net": wavy_net(5, 6, seed=3), "sknots": clamped(5, 3),
+     "tknots": clamped(6, 4), "props": (("GLU_SAMPLING_TOLERANCE", 3.0),)},
+    {"loops": (), "net": wavy_net(5, 6, seed=3), "sknots": clamped(5, 3), "tknots": clamped(6, 4),
+     "props": (("GLU_SAMPLING_TOLERANCE", 3.0),)},
+], ids=["inner", "domain", "past-domain", "fine", "coarse", "outline-patch", "halved", "halved-domain",
+        "halved-untrimmed", "halved-outline-patch", "halved-outline-patch-untrimmed", "spans",
+        "spans-halved", "spans-halved-untrimmed"])
 def test_tessellator_callbacks(reference, variant):
     """The callbacks' vertex and normal streams, value for value, in libGLU's order."""
     compare(reference, tess_trim_scene, **variant)
@@ -207,13 +221,6 @@ def test_not_supported(loops, name):
         gl.gluNurbsSurface(nurb, BEZIER, BEZIER, redbook_net(), gl.GL_MAP2_VERTEX_3)
     img, _ = run_fixedgl(scene)
     assert (img[..., :3] > 0).any()
-
-
-def test_halved_not_supported():
-    def scene(gl):
-        trimmed_scene(gl, props=(("GLU_SAMPLING_TOLERANCE", 2.0),))
-    with pytest.raises(fixedgl.NotSupported, match="halved"):
-        run_fixedgl(scene)
 
 
 def test_outside_trim_curves_not_supported():
