@@ -704,7 +704,7 @@ def _draw_surface(nurb, s, quilts, trims=()):
     if nurb.culling and _culled(nurb, vq):
         return
     if trims:
-        return _draw_trimmed(nurb, s, quilts, vq, _trim.region(trims))
+        return _draw_trimmed(nurb, s, quilts, vq, _trim.regions(trims, nurb.tessellator))
     out = _Tess(s, nurb) if nurb.tessellator else _Out(s)
     wire = nurb.display != FILL
     out.begin_surface(wire)
@@ -727,34 +727,38 @@ def _draw_surface(nurb, s, quilts, trims=()):
     out.end_surface()
 
 
-def _draw_trimmed(nurb, s, quilts, vq, region):
-    """The surface in a trim rectangle: each span's part of it, its sides the loop's
+def _draw_trimmed(nurb, s, quilts, vq, regions):
+    """The surface in trim rectangles: each span's part of each, its sides the loop's
     points where they lie on the loop, else the span's cut lines (tessellated)."""
-    r0, r1, sides, bin = region
     sb, tb = _union(quilts, 0), _union(quilts, 1)
-    bins = _span_bins(bin, r0, r1, sb, tb)
-    parts = []
+    bins = [_span_bins(bin, r0, r1, sb, tb) for r0, r1, _, bin in regions]
+    spans = []
     for i in range(len(sb) - 1):
         for j in range(len(tb) - 1):
             slo, shi = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
-            lo = tuple(max(a, b) for a, b in zip(slo, r0))
-            hi = tuple(min(a, b) for a, b in zip(shi, r1))
-            if not (lo[0] < hi[0] and lo[1] < hi[1]):
-                continue
-            patch = _Patch(nurb, vq, (vq.span_of(0, slo[0]), vq.span_of(1, slo[1])), slo, shi)
-            own = {}
-            for name, dim, at in (("bottom", 1, r0), ("right", 0, r1), ("top", 1, r1), ("left", 0, r0)):
-                edge = (lo if name in ("bottom", "left") else hi)[dim]
-                own[name] = None if edge != at[dim] else \
-                    _cut(_cut(sides[name], 1 - dim, lo[1 - dim], False), 1 - dim, hi[1 - dim], True)
-            parts.append((slo, _Rect(lo, hi, own, bins[i, j]), patch))
+            parts = []
+            for (r0, r1, sides, _), rbins in zip(regions, bins):
+                lo = tuple(max(a, b) for a, b in zip(slo, r0))
+                hi = tuple(min(a, b) for a, b in zip(shi, r1))
+                if not (lo[0] < hi[0] and lo[1] < hi[1]):
+                    continue
+                own = {}
+                for name, dim, at in (("bottom", 1, r0), ("right", 0, r1), ("top", 1, r1), ("left", 0, r0)):
+                    edge = (lo if name in ("bottom", "left") else hi)[dim]
+                    own[name] = None if edge != at[dim] else \
+                        _cut(_cut(sides[name], 1 - dim, lo[1 - dim], False), 1 - dim, hi[1 - dim], True)
+                parts.append(_Rect(lo, hi, own, rbins[i, j]))
+            if parts:
+                spans.append((slo, shi, parts))
     out = _Tess(s, nurb) if nurb.tessellator else _Out(s)
     out.begin_surface(nurb.display != FILL)
-    for slo, rect, patch in parts:
+    for slo, shi, parts in spans:
         for q in quilts:
             si, ti = q.span_of(0, slo[0]), q.span_of(1, slo[1])
             out.map(q, (si, ti), (q.breaks[0][si], q.breaks[1][ti]), (q.breaks[0][si + 1], q.breaks[1][ti + 1]))
-        _sampling_split(nurb, out, rect, patch, MAX_SUBDIVISIONS, 0)
+        for rect in parts:
+            patch = _Patch(nurb, vq, (vq.span_of(0, slo[0]), vq.span_of(1, slo[1])), slo, shi)
+            _sampling_split(nurb, out, rect, patch, MAX_SUBDIVISIONS, 0)
     out.end_surface()
 
 

@@ -13,16 +13,17 @@ Facts from libGLU (mesa-glu 9.0's libnurbs, float arithmetic):
   span and halving lines like the patch's own border and triangulated as one
   (triangulateRect / triangulateRectGen), the loop's points its sides.
 
-fixedgl draws a surface whose trims are one such loop, counter-clockwise (the region
-kept). Any other trimming (holes, NURBS trim curves, several loops, other shapes:
-libGLU's monotone-region tessellation, nurbtess) raises fixedgl.NotSupported.
+fixedgl draws a surface whose trims are such loops, counter-clockwise (the region
+kept), apart from each other (each then a region of its own in libGLU; one loop in
+GLU_NURBS_TESSELLATOR mode). Any other trimming (holes, NURBS trim curves, other
+shapes: libGLU's monotone-region tessellation, nurbtess) raises fixedgl.NotSupported.
 """
 import numpy as np
 
 from . import errors as _errors
 
 F = np.float32
-FEATURE = "trimmed GLU NURBS surfaces other than one counter-clockwise axis-aligned pwl rectangle"
+FEATURE = "trimmed GLU NURBS surfaces other than by counter-clockwise axis-aligned pwl rectangles"
 
 
 def pwl_points(pts, rational):
@@ -55,14 +56,26 @@ def monotone_arcs(pts):
     return arcs
 
 
-def region(trims):
-    """The trim loops as one counter-clockwise rectangle: (lo, hi, sides, bin) with sides
+def regions(trims, tessellator):
+    """The trim loops as counter-clockwise rectangles apart from each other (one in
+    GLU_NURBS_TESSELLATOR mode, where the order of several loops' triangles is not
+    libGLU's), each (lo, hi, sides, bin); else NotSupported."""
+    if len(trims) > 1 and tessellator:
+        _errors.not_supported("gluEndSurface", FEATURE + f" in GLU_NURBS_TESSELLATOR mode ({len(trims)} trim loops)")
+    out = [rectangle(loop) for loop in trims]
+    for k, (lo, hi, _, _) in enumerate(out):
+        for lo2, hi2, _, _ in out[:k]:
+            if not any(hi[d] < lo2[d] or hi2[d] < lo[d] for d in (0, 1)):
+                _errors.not_supported("gluEndSurface", FEATURE + "s apart (overlapping or touching trim loops)")
+    return out
+
+
+def rectangle(loop):
+    """A trim loop as a counter-clockwise rectangle: (lo, hi, sides, bin) with sides
     {bottom, right, top, left} lists of points in loop order and bin the sides in the
     order of libGLU's bin; else NotSupported."""
-    if len(trims) != 1:
-        _errors.not_supported("gluEndSurface", FEATURE + f" ({len(trims)} trim loops)")
     arcs, bin = [], []
-    for kind, pieces in trims[0]:
+    for kind, pieces in loop:
         if kind != "pwl":
             _errors.not_supported("gluEndSurface", FEATURE + " (a NURBS trim curve)")
         curve = monotone_arcs(pieces[0])

@@ -68,6 +68,22 @@ def test_rectangle(reference, loops):
     compare(reference, trimmed_scene, loops=loops)
 
 
+TWO = [[("pwl", rect(0.05, 0.1, 0.4, 0.9))], [("pwl", rect(0.5, 0.55, 0.95, 0.8))]]
+THREE = TWO + [[("pwl", rect(0.5, 0.05, 0.9, 0.4))]]
+
+
+@pytest.mark.parametrize("tolerance", [25.0, 2.0])
+@pytest.mark.parametrize("loops", [TWO, THREE], ids=["two", "three"])
+def test_rectangles_apart(reference, loops, tolerance):
+    """Several loops apart: each its own region (halved at 2)."""
+    compare(reference, trimmed_scene, loops=loops, props=(("GLU_SAMPLING_TOLERANCE", tolerance),))
+
+
+@pytest.mark.parametrize("mode", ["GLU_OUTLINE_POLYGON", "GLU_OUTLINE_PATCH"])
+def test_rectangles_apart_display_modes(reference, mode):
+    compare(reference, trimmed_scene, loops=THREE, props=(("GLU_SAMPLING_TOLERANCE", 25.0), ("GLU_DISPLAY_MODE", mode)))
+
+
 @pytest.mark.parametrize("tolerance", [8.0, 90.0, 400.0, 5.0, 2.0, 0.6])
 def test_rectangle_sampling(reference, tolerance):
     """Finer and coarser grids, the coarse rectangle (fans alone), and patches libGLU
@@ -198,13 +214,15 @@ def test_trim_grammar_errors(reference):
 
 
 @pytest.mark.parametrize("loops, name", [
-    ([[("pwl", SQUARE)], [("pwl", rect(0.3, 0.3, 0.7, 0.7)[::-1])]], "2 trim loops"),
+    ([[("pwl", SQUARE)], [("pwl", rect(0.3, 0.3, 0.7, 0.7)[::-1])]], "clockwise"),
+    ([[("pwl", SQUARE)], [("pwl", rect(0.3, 0.3, 0.7, 0.7))]], "overlapping"),
+    ([[("pwl", rect(0.1, 0.1, 0.5, 0.5))], [("pwl", rect(0.5, 0.1, 0.9, 0.5))]], "touching"),
     ([[("nurbs", [0.0, 0.0, 1.0, 1.0], [[0.0, 0.0], [1.0, 0.0]]), ("pwl", [[1.0, 0.0], [0.5, 1.0], [0.0, 0.0]])]],
      "NURBS trim curve"),
     ([[("pwl", rect(0.2, 0.2, 0.8, 0.8)[::-1])]], "clockwise"),
     ([[("pwl", [[0.1, 0.1], [0.9, 0.1], [0.5, 0.9], [0.1, 0.1]])]], "this loop"),
     ([[("pwl", [[0.5, 0.1], [0.9, 0.1], [0.9, 0.9], [0.1, 0.9], [0.1, 0.1], [0.5, 0.1]])]], "this loop"),
-], ids=["hole", "nurbs-curve", "clockwise", "triangle", "mid-side-start"])
+], ids=["hole", "nested", "touching", "nurbs-curve", "clockwise", "triangle", "mid-side-start"])
 def test_not_supported(loops, name):
     """Trimming fixedgl does not draw raises NotSupported at gluEndSurface, naming it,
     before any GL call; the renderer is usable after."""
@@ -229,3 +247,8 @@ def test_outside_trim_curves_not_supported():
         fglu.gluNurbsCurve(nurb, [0.0, 0.0, 1.0, 1.0], [[0.0, 0.0], [1.0, 1.0]], fglu.GLU_MAP1_TRIM_2)
     with pytest.raises(ValueError):
         fglu.gluPwlCurve(nurb, [[0.0, 0.0], [1.0, 1.0]], fixedgl.GL.GL_MAP1_VERTEX_3)
+
+
+def test_tessellator_loops_not_supported():
+    with pytest.raises(fixedgl.NotSupported, match="2 trim loops"):
+        run_fixedgl(lambda gl: tess_trim_scene(gl, loops=TWO))
