@@ -704,13 +704,15 @@ def _draw_surface(nurb, s, quilts, trims=()):
     if nurb.culling and _culled(nurb, vq):
         return
     if trims:
-        return _draw_trimmed(nurb, s, quilts, vq, _trim.regions(trims, nurb.tessellator))
+        return _draw_trimmed(nurb, s, quilts, vq, _trim.regions(trims))
     out = _Tess(s, nurb) if nurb.tessellator else _Out(s)
     wire = nurb.display != FILL
     out.begin_surface(wire)
     sb, tb = _union(quilts, 0), _union(quilts, 1)
     optimize = nurb.domain_optimized and nurb.display != OUTLINE_PATCH
-    bins = _span_bins(BORDER_BIN, (sb[0], tb[0]), (sb[-1], tb[-1]), sb, tb)
+    if not optimize:
+        border = _Rect((sb[0], tb[0]), (sb[-1], tb[-1]))
+        bins = _span_bins(_loops_bin([border], [(0, side) for side in BORDER_BIN]), sb, tb)
     for i in range(len(sb) - 1):
         for j in range(len(tb) - 1):
             lo, hi = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
@@ -723,42 +725,26 @@ def _draw_surface(nurb, s, quilts, trims=()):
                 out.grid2(nu, lo[0], hi[0], nv, hi[1], lo[1], GL_LINE if wire else GL_FILL)
                 continue
             patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
-            _sampling_split(nurb, out, _Rect(lo, hi, None, bins[i, j]), patch, MAX_SUBDIVISIONS, 0)
+            _sampling_split(nurb, out, bins[i, j], patch, MAX_SUBDIVISIONS, 0)
     out.end_surface()
 
 
 def _draw_trimmed(nurb, s, quilts, vq, regions):
-    """The surface in trim rectangles: each span's part of each, its sides the loop's
-    points where they lie on the loop, else the span's cut lines (tessellated)."""
+    """The surface in trim rectangles: the loops' bin split at the span lines (the
+    loops' own points on their sides, the span lines tessellated as the patch border),
+    each span's part sampled as an untrimmed patch's."""
+    rects, order = regions
     sb, tb = _union(quilts, 0), _union(quilts, 1)
-    bins = [_span_bins(bin, r0, r1, sb, tb) for r0, r1, _, bin in regions]
-    spans = []
-    for i in range(len(sb) - 1):
-        for j in range(len(tb) - 1):
-            slo, shi = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
-            parts = []
-            for (r0, r1, sides, _), rbins in zip(regions, bins):
-                lo = tuple(max(a, b) for a, b in zip(slo, r0))
-                hi = tuple(min(a, b) for a, b in zip(shi, r1))
-                if not (lo[0] < hi[0] and lo[1] < hi[1]):
-                    continue
-                own = {}
-                for name, dim, at in (("bottom", 1, r0), ("right", 0, r1), ("top", 1, r1), ("left", 0, r0)):
-                    edge = (lo if name in ("bottom", "left") else hi)[dim]
-                    own[name] = None if edge != at[dim] else \
-                        _cut(_cut(sides[name], 1 - dim, lo[1 - dim], False), 1 - dim, hi[1 - dim], True)
-                parts.append(_Rect(lo, hi, own, rbins[i, j]))
-            if parts:
-                spans.append((slo, shi, parts))
+    bins = _span_bins(_loops_bin([_Rect(lo, hi, dict(sides)) for lo, hi, sides in rects], order), sb, tb)
     out = _Tess(s, nurb) if nurb.tessellator else _Out(s)
     out.begin_surface(nurb.display != FILL)
-    for slo, shi, parts in spans:
+    for (i, j), bin in bins.items():
+        lo, hi = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
         for q in quilts:
-            si, ti = q.span_of(0, slo[0]), q.span_of(1, slo[1])
+            si, ti = q.span_of(0, lo[0]), q.span_of(1, lo[1])
             out.map(q, (si, ti), (q.breaks[0][si], q.breaks[1][ti]), (q.breaks[0][si + 1], q.breaks[1][ti + 1]))
-        for rect in parts:
-            patch = _Patch(nurb, vq, (vq.span_of(0, slo[0]), vq.span_of(1, slo[1])), slo, shi)
-            _sampling_split(nurb, out, rect, patch, MAX_SUBDIVISIONS, 0)
+        patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
+        _sampling_split(nurb, out, bin, patch, MAX_SUBDIVISIONS, 0)
     out.end_surface()
 
 
@@ -960,51 +946,58 @@ def _subdivide(pts, dim, v):
 
 BORDER_BIN = ("left", "top", "right", "bottom")     # makeBorderTrim's bin, first arc first
 PREV = {"left": "top", "top": "right", "right": "bottom", "bottom": "left"}
-# the bins libGLU's split (partition, classify, join, adopt) leaves a rectangle's arcs in:
-# (dim, rectangle cut) -> (low bin, high bin); (dim, edge on the line) -> that side's bin
-_CUT_BINS = {0: (("bottom", "right", "top", "left"), ("top", "left", "bottom", "right")),
-             1: (("right", "top", "left", "bottom"), ("left", "bottom", "right", "top"))}
-_EDGE_BINS = {(0, "low"): ("top", "bottom", "left", "right"), (0, "high"): ("bottom", "top", "right", "left"),
-              (1, "low"): ("left", "right", "bottom", "top"), (1, "high"): ("right", "left", "top", "bottom")}
 
 
-def _split_bins(order, lo, hi, dim, value):
-    """Subdivider::split of a rectangle's bin (its sides, first arc first) by the line
-    dim = value: (low bin, high bin), None where empty. On one side the arcs come out
-    reversed; a cut or an edge on the line gives fixed orders."""
-    if value < lo[dim]:
-        return None, tuple(order[::-1])
-    if value > hi[dim]:
-        return tuple(order[::-1]), None
-    if value == lo[dim]:
-        return None, _EDGE_BINS[dim, "low"]
-    if value == hi[dim]:
-        return _EDGE_BINS[dim, "high"], None
-    return _CUT_BINS[dim]
+def _split_rects(bin, dim, value, degenerate=True):
+    """A bin of rectangles' arcs split by the line dim = value (trim.split_bin), each
+    rectangle it cuts split in two: (low bin, high bin, arc_split's crack fans: drawn
+    in libGLU's "degenerate" mode, samplingSplit's, not splitInS / splitInT's)."""
+    halves, fans = {}, []
+    for a in bin:
+        r = a.owner
+        if r not in halves:
+            halves[r] = r.split(dim, value) if r.lo[dim] < value < r.hi[dim] else (r, r)
+    low, high, cut = _trim.split_bin(bin, dim, value)
+    for a in cut if degenerate else ():
+        fans += a.owner.crossing(a.side, dim, value)
+    for side, k in ((low, 0), (high, 1)):
+        for a in side:
+            a.owner = halves[a.owner][k]
+    return low, high, fans
 
 
-def _span_bins(order, lo, hi, sb, tb):
-    """The bin of each span (i, j) a rectangle (lo, hi) reaches, after splitInS /
-    splitInT's binary splits at the breakpoints sb, tb."""
+def _owners(bin):
+    """The loops of a bin in libGLU's order (of their first arcs), with those arcs' sides."""
+    seen = {}
+    for a in bin:
+        seen.setdefault(a.owner, a.side)
+    return list(seen.items())
+
+
+def _span_bins(bin, sb, tb):
+    """splitInS / splitInT: the bin of each span (i, j) the arcs reach, split at the
+    breakpoints sb, tb by binary halving (the parts outside the range dropped)."""
     out = {}
 
-    def walk(order, lo, hi, pts, start, end, dim, leaf):
-        if order is None:
+    def walk(bin, pts, start, end, dim, leaf):
+        if not bin:
             return
         if start == end:
             if 0 < start < len(pts):
-                leaf(start - 1, order, lo, hi)
+                leaf(start - 1, bin)
             return
         i = start + (end - start) // 2
-        low, high = _split_bins(order, lo, hi, dim, pts[i])
-        cut = lambda p, v: p[:dim] + (v,) + p[dim + 1:]
-        walk(low, lo, cut(hi, min(hi[dim], pts[i])), pts, start, i, dim, leaf)
-        walk(high, cut(lo, max(lo[dim], pts[i])), hi, pts, i + 1, end, dim, leaf)
-
-    def s_leaf(i, order, lo, hi):
-        walk(order, lo, hi, tb, 0, len(tb), 1, lambda j, o, *_: out.__setitem__((i, j), o))
-    walk(tuple(order), lo, hi, sb, 0, len(sb), 0, s_leaf)
+        low, high, _ = _split_rects(bin, dim, pts[i], False)
+        walk(low, pts, start, i, dim, leaf)
+        walk(high, pts, i + 1, end, dim, leaf)
+    walk(bin, sb, 0, len(sb), 0, lambda i, b: walk(b, tb, 0, len(tb), 1, lambda j, c: out.__setitem__((i, j), c)))
     return out
+
+
+def _loops_bin(rects, order):
+    """The bin of rectangles' loops: order [(rectangle index, side)], first arc first."""
+    arcs = [_trim.loop_arcs(r.lo, r.hi, r) for r in rects]
+    return [arcs[k][side] for k, side in order]
 
 
 class _Rect:
@@ -1012,8 +1005,8 @@ class _Rect:
     until tessellated, then the points of libGLU's pwl arc; bin: the order of its arcs
     in libGLU's bin (first arc first)."""
 
-    def __init__(self, lo, hi, sides=None, bin=BORDER_BIN):
-        self.lo, self.hi, self.bin = lo, hi, bin
+    def __init__(self, lo, hi, sides=None):
+        self.lo, self.hi = lo, hi
         self.sides = sides or {"bottom": None, "right": None, "top": None, "left": None}
 
     def tessellate(self, s, t):
@@ -1026,20 +1019,15 @@ class _Rect:
                 vals = _pwl(a, b, rate)
                 self.sides[name] = [(x, fixed) if along_u else (fixed, x) for x in vals]
 
-    def crossings(self, dim, value):
-        """The fans libGLU's arc_split draws where the line dim = value cuts a side
+    def crossing(self, side, dim, value):
+        """The fan libGLU's arc_split draws where the line dim = value cuts a side
         between two points (its "degenerate" triangle: the side's chord and the cut
         point, filling the crack between the two halves' borders)."""
-        fans = []
-        for name in self.bin:
-            if name not in (("bottom", "top") if dim == 0 else ("left", "right")):
-                continue
-            pts = self.sides[name]
-            for a, b in zip(pts, pts[1:]):
-                if min(a[dim], b[dim]) < value < max(a[dim], b[dim]):
-                    cut = (value, a[1]) if dim == 0 else (a[0], value)
-                    fans.append((TRIANGLE_FAN, [b, cut, a]))
-        return fans
+        pts = self.sides[side]
+        for a, b in zip(pts, pts[1:]):
+            if min(a[dim], b[dim]) < value < max(a[dim], b[dim]):
+                return [(TRIANGLE_FAN, [b, (value, a[1]) if dim == 0 else (a[0], value), a])]
+        return []
 
     def split(self, dim, value):
         """Two rectangles at value (s: left then right; t: below then above); the new
@@ -1058,13 +1046,12 @@ class _Rect:
                                              "right": _cut(sd["right"], 1, value, True)})
             b = _Rect((s0, value), self.hi, {"bottom": None, "top": sd["top"], "left": _cut(sd["left"], 1, value, False),
                                              "right": _cut(sd["right"], 1, value, False)})
-        a.bin, b.bin = _CUT_BINS[dim]
         return a, b
 
-    def outline(self):
-        """Subdivider::outline: from the bin's first arc, back along the loop, each arc's
-        points last to first."""
-        name, strips = self.bin[0], []
+    def outline(self, name):
+        """Subdivider::outline: from the arc name (the loop's first in the bin), back
+        along the loop, each arc's points last to first."""
+        strips = []
         for _ in range(4):
             strips.append((LINE_STRIP, self.sides[name][::-1]))
             name = PREV[name]
@@ -1103,31 +1090,33 @@ def _cut(pts, dim, value, low):
     return keep
 
 
-def _sampling_split(nurb, out, rect, patch, subdivisions, param):
-    """Subdivider::samplingSplit for an untrimmed patch."""
+def _sampling_split(nurb, out, bin, patch, subdivisions, param):
+    """Subdivider::samplingSplit of a bin of rectangles' arcs (a patch's border or trim
+    rectangles)."""
+    if not bin:
+        return
     patch.getstepsize()
     s, t = patch.specs
-    rect.tessellate(s, t)
+    loops = _owners(bin)
+    for rect, _ in loops:
+        rect.tessellate(s, t)
     if nurb.display == OUTLINE_PATCH:
-        out.prims(rect.outline())
+        for rect, first in loops:
+            out.prims(rect.outline(first))
         return
     if s.needs and subdivisions > 0:
         param = 1 - param               # libGLU's Patchlist ORs the s flag into both
         sp = patch.specs[param]
         mid = F((sp.lo + sp.hi) * F(0.5))
+        low, high, fans = _split_rects(bin, param, mid)
+        out.prims(fans)
         pa, pb = patch.split(param, mid)
-        if not rect.lo[param] < mid < rect.hi[param]:       # a trimmed rectangle on one side
-            low, high = _split_bins(rect.bin, rect.lo, rect.hi, param, mid)
-            rect.bin = low or high
-            _sampling_split(nurb, out, rect, pa if low else pb, subdivisions - 1, param)
-            return
-        out.prims(rect.crossings(param, mid))
-        ra, rb = rect.split(param, mid)
-        _sampling_split(nurb, out, ra, pa, subdivisions - 1, param)
-        _sampling_split(nurb, out, rb, pb, subdivisions - 1, param)
+        _sampling_split(nurb, out, low, pa, subdivisions - 1, param)
+        _sampling_split(nurb, out, high, pb, subdivisions - 1, param)
         return
-    _slice(out, rect, s.step, t.step, patch.orders[0] == 2, patch.orders[1] == 2,
-           GL_LINE if nurb.display != FILL else GL_FILL)
+    for rect, _ in loops:
+        _slice(out, rect, s.step, t.step, patch.orders[0] == 2, patch.orders[1] == 2,
+               GL_LINE if nurb.display != FILL else GL_FILL)
 
 
 def _slice(out, rect, du, dv, ulinear, vlinear, mode):

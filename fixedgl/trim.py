@@ -56,37 +56,36 @@ def monotone_arcs(pts):
     return arcs
 
 
-def regions(trims, tessellator):
-    """The trim loops as counter-clockwise rectangles apart from each other (one in
-    GLU_NURBS_TESSELLATOR mode, where the order of several loops' triangles is not
-    libGLU's), each (lo, hi, sides, bin); else NotSupported."""
-    if len(trims) > 1 and tessellator:
-        _errors.not_supported("gluEndSurface", FEATURE + f" in GLU_NURBS_TESSELLATOR mode ({len(trims)} trim loops)")
+def regions(trims):
+    """The trim loops as counter-clockwise rectangles apart from each other: ([(lo, hi,
+    sides)], the arcs of libGLU's bin [(rectangle, side)], first first); else
+    NotSupported."""
     out = [rectangle(loop) for loop in trims]
     for k, (lo, hi, _, _) in enumerate(out):
         for lo2, hi2, _, _ in out[:k]:
             if not any(hi[d] < lo2[d] or hi2[d] < lo[d] for d in (0, 1)):
                 _errors.not_supported("gluEndSurface", FEATURE + "s apart (overlapping or touching trim loops)")
-    return out
+    # the bin: each curve's arc added first, then (from the last curve back) the arcs
+    # monotonize cuts off, each put first
+    curves = [[(k, name) for name in c] for k, r in enumerate(out) for c in r[3] if c]
+    order = [c[0] for c in curves[::-1]]
+    for c in curves[::-1]:
+        for arc in c[1:]:
+            order.insert(0, arc)
+    return [r[:3] for r in out], order
 
 
 def rectangle(loop):
-    """A trim loop as a counter-clockwise rectangle: (lo, hi, sides, bin) with sides
-    {bottom, right, top, left} lists of points in loop order and bin the sides in the
-    order of libGLU's bin; else NotSupported."""
-    arcs, bin = [], []
+    """A trim loop as a counter-clockwise rectangle: (lo, hi, sides, curves) with sides
+    {bottom, right, top, left} lists of points in loop order and curves each curve's
+    arcs (their sides); else NotSupported."""
+    arcs, curves = [], []
     for kind, pieces in loop:
         if kind != "pwl":
             _errors.not_supported("gluEndSurface", FEATURE + " (a NURBS trim curve)")
         curve = monotone_arcs(pieces[0])
+        curves.append(range(len(arcs), len(arcs) + len(curve)))
         arcs += curve
-        bin.append([len(arcs) - len(curve) + k for k in range(len(curve))])
-    # the bin: each curve's arc added first, then (from the last curve back) the arcs
-    # monotonize cuts off, each put first
-    order = [c[0] for c in bin[::-1] if c]
-    for c in bin[::-1]:
-        for k in c[1:]:
-            order.insert(0, k)
     shape = FEATURE + " (this loop)"
     if len(arcs) != 4 or any(a[-1] != b[0] for a, b in zip(arcs, arcs[1:] + arcs[:1])):
         _errors.not_supported("gluEndSurface", shape)
@@ -109,4 +108,131 @@ def rectangle(loop):
             _errors.not_supported("gluEndSurface", FEATURE + " (a clockwise loop)")
         sides[name] = list(a)
         names.append(name)
-    return lo, hi, sides, tuple(names[k] for k in order)
+    return lo, hi, sides, [[names[k] for k in c] for c in curves]
+
+
+# ---- libGLU's bins of arcs: the order its split leaves a rectangle's arcs in ----------
+# (it decides the order of the crack fans, of the loops' triangles and of outlines)
+
+SIDES = ("bottom", "right", "top", "left")       # a loop's sides, counter-clockwise
+
+
+class Arc:
+    """An arc of a rectangle's loop: its side, owner (the rectangle), end points, loop
+    links and libGLU's itail flag."""
+    __slots__ = ("side", "owner", "tail", "head", "prev", "next", "itail")
+
+    def __init__(self, side, owner, tail, head):
+        self.side, self.owner, self.tail, self.head = side, owner, tail, head
+        self.prev = self.next = None
+        self.itail = False
+
+
+def loop_arcs(lo, hi, owner):
+    """The four arcs of a rectangle, linked: {side: Arc}."""
+    (s0, t0), (s1, t1) = lo, hi
+    ends = {"bottom": ((s0, t0), (s1, t0)), "right": ((s1, t0), (s1, t1)), "top": ((s1, t1), (s0, t1)),
+            "left": ((s0, t1), (s0, t0))}
+    arcs = {n: Arc(n, owner, *ends[n]) for n in SIDES}
+    for k, n in enumerate(SIDES):
+        _link(arcs[n], arcs[SIDES[(k + 1) % 4]])
+    return arcs
+
+
+def _link(a, b):
+    a.next, b.prev = b, a
+
+
+def _unported(what):
+    _errors.not_supported("gluEndSurface", FEATURE + f" ({what})")
+
+
+# classify_{head,tail}on{left,right}_{s,t}: (itail, the neighbour's far end: next head or
+# prev tail, sign -> "in" / "out" / None: a ccw turn test, not ported), and for the
+# neighbour on the line, when "in": {dim: the test on the neighbour's other coordinate}
+_CLASSIFY = {
+    "headonleft": (True, "prev", {1: "out", -1: None}, {0: lambda n: n.tail[1] > n.head[1],
+                                                        1: lambda n: not n.tail[0] > n.head[0]}),
+    "tailonleft": (False, "next", {1: "in", -1: None}, {0: lambda n: n.tail[1] > n.head[1],
+                                                        1: lambda n: not n.tail[0] > n.head[0]}),
+    "headonright": (True, "prev", {1: None, -1: "out"}, {0: lambda n: not n.tail[1] > n.head[1],
+                                                         1: lambda n: n.tail[0] > n.head[0]}),
+    "tailonright": (False, "next", {1: None, -1: "in"}, {0: lambda n: not n.tail[1] > n.head[1],
+                                                         1: lambda n: n.tail[0] > n.head[0]}),
+}
+
+
+def split_bin(bin, dim, value):
+    """Subdivider::split of a bin (arcs, first first) by the line dim = value, as
+    libGLU's partition, classify, join and adopt order them: (low bin, high bin,
+    the arcs cut, in the order cut). A cut arc's head part is a new Arc of the same
+    side and owner; a join adds two Arcs along the line."""
+    low, high, unknown, cut = [], [], [], []
+    cat = {k: [] for k in _CLASSIFY}
+    for a in bin:                               # partition
+        td, hd = a.tail[dim] - value, a.head[dim] - value
+        if (td > 0) != (hd > 0) and td != 0 and hd != 0:       # across: cut in two
+            cut.append(a)
+            p = list(a.tail)
+            p[dim] = value
+            b = Arc(a.side, a.owner, tuple(p), a.head)
+            a.head = b.tail
+            _link(b, a.next)
+            _link(a, b)
+            cat["tailonright" if td > 0 else "tailonleft"].insert(0, a)
+            cat["headonleft" if td > 0 else "headonright"].insert(0, b)
+        elif td > 0 or (td == 0 and hd > 0):
+            (high if hd > 0 and td > 0 else cat["tailonright" if td > 0 else "headonright"]).insert(0, a)
+        elif td < 0 or hd < 0:
+            (low if hd < 0 and td < 0 else cat["tailonleft" if td < 0 else "headonleft"]).insert(0, a)
+        else:
+            unknown.insert(0, a)
+    inter = []
+    for name in ("headonleft", "tailonleft", "headonright", "tailonright"):
+        itail, way, signs, tie = _CLASSIFY[name]
+        out = low if name.endswith("left") else high
+        for j in cat[name]:
+            j.itail = itail
+            n = getattr(j, way)
+            far = (n.head if way == "next" else n.tail)[dim] - value
+            verdict = signs[1 if far > 0 else -1] if far != 0 else ("in" if tie[dim](n) else "out")
+            if verdict is None:
+                _unported("a turn at a split line")
+            (inter if verdict == "in" else out).insert(0, j)
+    key = lambda a: (a.tail if a.itail else a.head)[1 - dim]
+    inter.sort(key=key, reverse=dim == 1)
+    if len({key(a) for a in inter}) != len(inter):
+        _unported("arcs meeting a split line at one point")
+    for j1, j2 in zip(inter[::2], inter[1::2]):
+        _join(low, high, j1, j2, dim)
+    for a in inter:
+        (low if a.head[dim] <= value and a.tail[dim] <= value else high).insert(0, a)
+    for orphan in unknown:                      # Bin::adopt
+        parent = orphan.next
+        while parent in unknown[unknown.index(orphan):]:
+            parent = parent.next
+        home = low if parent in low else high
+        home.insert(home.index(parent) + 1, orphan)
+    return low, high, cut
+
+
+def _join(low, high, j1, j2, dim):
+    """join_s / join_t: two arcs along the line between the pair's loops."""
+    if not (j1.tail[dim] < j1.head[dim] and j2.tail[dim] > j2.head[dim]):
+        _unported("misoriented arcs at a split line")           # libGLU's check_s / check_t: error 28
+    if j1.owner is not j2.owner:
+        _unported("two loops joined at a split line")
+    j1 = j1 if j1.itail else j1.next
+    j2 = j2 if j2.itail else j2.next
+    a, b = j1.tail, j2.tail
+    if a == b:
+        _unported("a loop touching a split line")
+    up = Arc(("right", "top")[dim], j1.owner, a, b)
+    down = Arc(("left", "bottom")[dim], j1.owner, b, a)
+    p1, p2 = j1.prev, j2.prev
+    _link(up, j2)
+    _link(down, j1)
+    _link(p1, up)
+    _link(p2, down)
+    low.insert(0, up)
+    high.insert(0, down)

@@ -145,9 +145,15 @@ def tess_trim_scene(gl, loops=((("pwl", INNER),),), props=(("GLU_SAMPLING_TOLERA
      "tknots": clamped(6, 4), "props": (("GLU_SAMPLING_TOLERANCE", 3.0),)},
     {"loops": (), "net": wavy_net(5, 6, seed=3), "sknots": clamped(5, 3), "tknots": clamped(6, 4),
      "props": (("GLU_SAMPLING_TOLERANCE", 3.0),)},
+    {"loops": TWO},
+    {"loops": THREE, "props": (("GLU_SAMPLING_TOLERANCE", 2.0),)},
+    {"loops": THREE, "props": (("GLU_SAMPLING_TOLERANCE", 2.0), ("GLU_DISPLAY_MODE", "GLU_OUTLINE_PATCH"))},
+    {"loops": [[("pwl", rect(0.4, 0.7, 0.9, 2.0))], [("pwl", rect(1.2, 0.2, 2.6, 2.5))]], "net": wavy_net(5, 6, seed=3),
+     "sknots": clamped(5, 3), "tknots": clamped(6, 4), "props": (("GLU_SAMPLING_TOLERANCE", 3.0),)},
 ], ids=["inner", "domain", "past-domain", "fine", "coarse", "outline-patch", "halved", "halved-domain",
         "halved-untrimmed", "halved-outline-patch", "halved-outline-patch-untrimmed", "spans",
-        "spans-halved", "spans-halved-untrimmed"])
+        "spans-halved", "spans-halved-untrimmed", "two-loops", "three-loops-halved", "three-loops-outline-patch",
+        "two-loops-spans-halved"])
 def test_tessellator_callbacks(reference, variant):
     """The callbacks' vertex and normal streams, value for value, in libGLU's order."""
     compare(reference, tess_trim_scene, **variant)
@@ -247,8 +253,3 @@ def test_outside_trim_curves_not_supported():
         fglu.gluNurbsCurve(nurb, [0.0, 0.0, 1.0, 1.0], [[0.0, 0.0], [1.0, 1.0]], fglu.GLU_MAP1_TRIM_2)
     with pytest.raises(ValueError):
         fglu.gluPwlCurve(nurb, [[0.0, 0.0], [1.0, 1.0]], fixedgl.GL.GL_MAP1_VERTEX_3)
-
-
-def test_tessellator_loops_not_supported():
-    with pytest.raises(fixedgl.NotSupported, match="2 trim loops"):
-        run_fixedgl(lambda gl: tess_trim_scene(gl, loops=TWO))
