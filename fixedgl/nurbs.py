@@ -42,6 +42,7 @@ included; a surface trimmed to one counter-clockwise axis-aligned pwl rectangle 
 (the rectangle's parts in each span, its sides the loop's points); other trimming raises
 fixedgl.NotSupported at gluEndSurface.
 """
+import functools
 from collections import OrderedDict
 
 import numpy as np
@@ -710,9 +711,7 @@ def _draw_surface(nurb, s, quilts, trims=()):
     out.begin_surface(wire)
     sb, tb = _union(quilts, 0), _union(quilts, 1)
     optimize = nurb.domain_optimized and nurb.display != OUTLINE_PATCH
-    if not optimize:
-        border = _Rect((sb[0], tb[0]), (sb[-1], tb[-1]))
-        bins = _span_bins(_loops_bin([border], [(0, side) for side in BORDER_BIN]), sb, tb)
+    orders = None if optimize else _border_orders(tuple(sb), tuple(tb))
     for i in range(len(sb) - 1):
         for j in range(len(tb) - 1):
             lo, hi = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
@@ -725,7 +724,9 @@ def _draw_surface(nurb, s, quilts, trims=()):
                 out.grid2(nu, lo[0], hi[0], nv, hi[1], lo[1], GL_LINE if wire else GL_FILL)
                 continue
             patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
-            _sampling_split(nurb, out, bins[i, j], patch, MAX_SUBDIVISIONS, 0)
+            rect = _Rect(lo, hi)
+            arcs = _trim.loop_arcs(lo, hi, rect)
+            _sampling_split(nurb, out, [arcs[side] for side in orders[i, j]], patch, MAX_SUBDIVISIONS, 0)
     out.end_surface()
 
 
@@ -992,6 +993,14 @@ def _span_bins(bin, sb, tb):
         walk(high, pts, i + 1, end, dim, leaf)
     walk(bin, sb, 0, len(sb), 0, lambda i, b: walk(b, tb, 0, len(tb), 1, lambda j, c: out.__setitem__((i, j), c)))
     return out
+
+
+@functools.lru_cache(maxsize=64)
+def _border_orders(sb, tb):
+    """An untrimmed surface's border bin in each span: (i, j) -> its sides, first first."""
+    border = _Rect((sb[0], tb[0]), (sb[-1], tb[-1]))
+    bins = _span_bins(_loops_bin([border], [(0, side) for side in BORDER_BIN]), list(sb), list(tb))
+    return {key: tuple(a.side for a in bin) for key, bin in bins.items()}
 
 
 def _loops_bin(rects, order):

@@ -2,6 +2,7 @@
 errors, the surfaces fixedgl draws (one counter-clockwise pwl rectangle: whole domain,
 inside, across spans, outside the domain, halved patches, every display mode, the
 GLU_NURBS_TESSELLATOR callbacks value for value) and NotSupported for the rest."""
+import numpy as np
 import pytest
 
 import fixedgl
@@ -253,3 +254,29 @@ def test_outside_trim_curves_not_supported():
         fglu.gluNurbsCurve(nurb, [0.0, 0.0, 1.0, 1.0], [[0.0, 0.0], [1.0, 1.0]], fglu.GLU_MAP1_TRIM_2)
     with pytest.raises(ValueError):
         fglu.gluPwlCurve(nurb, [[0.0, 0.0], [1.0, 1.0]], fixedgl.GL.GL_MAP1_VERTEX_3)
+
+
+def test_c_form_and_rational_pwl():
+    """C's gluPwlCurve (count, data, stride in floats) and GLU_MAP1_TRIM_3 points
+    (s w, t w, w) trim as the PyOpenGL GLU_MAP1_TRIM_2 form (PyOpenGL's own
+    GLU_MAP1_TRIM_3 form fails: it reads a GLU_MAP_TRIM_3 it lacks)."""
+    def scene(gl, form):
+        view(gl)
+        lit(gl)
+        nurb = new_nurb(gl, (("GLU_SAMPLING_TOLERANCE", 25.0),))
+        gl.gluBeginSurface(nurb)
+        gl.gluNurbsSurface(nurb, BEZIER, BEZIER, redbook_net(), gl.GL_MAP2_VERTEX_3)
+        gl.gluBeginTrim(nurb)
+        if form == "py":
+            gl.gluPwlCurve(nurb, INNER, gl.GLU_MAP1_TRIM_2)
+        elif form == "c":
+            gl.gluPwlCurve(nurb, 5, [v for p in INNER for v in p + [7.0]], 3, gl.GLU_MAP1_TRIM_2)
+        else:
+            gl.gluPwlCurve(nurb, 5, [v for p in INNER for v in (p[0] * 4.0, p[1] * 4.0, 4.0)], 3, gl.GLU_MAP1_TRIM_3)
+        gl.gluEndTrim(nurb)
+        gl.gluEndSurface(nurb)
+    py = run_fixedgl(lambda gl: scene(gl, "py"))[0]
+    whole = run_fixedgl(lambda gl: trimmed_scene(gl, loops=()))[0]
+    assert not np.array_equal(py, whole)
+    for form in ("c", "rational"):
+        assert np.array_equal(run_fixedgl(lambda gl: scene(gl, form))[0], py)
