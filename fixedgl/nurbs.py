@@ -37,10 +37,17 @@ evaluators (evaluators.py, Mesa's arithmetic) do the rest. Facts from libGLU:
   normals) to the callbacks; a surface's grid is quad strips, its patches evaluated at
   gluEndSurface newest first; glPushAttrib(GL_EVAL_BIT) and glPopAttrib still happen.
 
-Trimming (fixedgl/trim.py): the trim loops are read and checked as libGLU's, GLU errors
-included; a surface trimmed to one counter-clockwise axis-aligned pwl rectangle is drawn
-(the rectangle's parts in each span, its sides the loop's points); other trimming raises
-fixedgl.NotSupported at gluEndSurface.
+- The border (or the trim rectangles) is a bin of arcs split at every span line
+  (splitInS / splitInT: binary halving over the breakpoints, the domain's ends
+  included) and at each halving (samplingSplit), as libGLU's split orders them
+  (trim.split_bin); a halving line that cuts a side between two points draws a fan of
+  the side's two points and the cut point (arc_split's crack filler). Each rectangle
+  of a bin is sliced in the order of its first arc in the bin; GLU_OUTLINE_PATCH draws
+  from that arc back along the loop.
+- Trimming (fixedgl/trim.py): the trim loops are read and checked as libGLU's, GLU
+  errors included; counter-clockwise axis-aligned pwl rectangles apart from each other
+  are drawn (their sides the loops' points, the cut lines tessellated as the border);
+  other trimming raises fixedgl.NotSupported at gluEndSurface, before any GL call.
 """
 import functools
 from collections import OrderedDict
