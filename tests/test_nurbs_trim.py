@@ -36,18 +36,23 @@ def add_piece(gl, nurb, piece):
         gl.gluNurbsCurve(nurb, piece[1], piece[2], gl.GLU_MAP1_TRIM_2)
 
 
-def trimmed_scene(gl, loops=((("pwl", INNER),),), props=(("GLU_SAMPLING_TOLERANCE", 25.0),), net=None,
-                  sknots=BEZIER, tknots=BEZIER, rot=330.0, scale=0.5):
-    """surface.c's hill (or net) trimmed by loops, lit."""
-    view(gl, rot, scale)
-    lit(gl)
-    nurb = new_nurb(gl, props)
+def draw_trimmed(gl, nurb, loops, net, sknots, tknots):
+    """One surface (surface.c's hill unless net) trimmed by loops: the error codes."""
     errors = []
     gl.gluNurbsCallback(nurb, gl.GLU_NURBS_ERROR, lambda e: errors.append(float(e)))
     gl.gluBeginSurface(nurb)
     gl.gluNurbsSurface(nurb, sknots, tknots, net or redbook_net(), gl.GL_MAP2_VERTEX_3)
     add_loops(gl, nurb, loops)
     gl.gluEndSurface(nurb)
+    return errors
+
+
+def trimmed_scene(gl, loops=((("pwl", INNER),),), props=(("GLU_SAMPLING_TOLERANCE", 25.0),), net=None,
+                  sknots=BEZIER, tknots=BEZIER, rot=330.0, scale=0.5):
+    """surface.c's hill (or net) trimmed by loops, lit."""
+    view(gl, rot, scale)
+    lit(gl)
+    errors = draw_trimmed(gl, new_nurb(gl, props), loops, net, sknots, tknots)
     log_values(gl, errors + [-1.0])
     gl.glGetIntegerv(gl.GL_POLYGON_MODE)
     gl.glGetFloatv(gl.GL_MAP2_GRID_DOMAIN)
@@ -117,12 +122,7 @@ def tess_trim_scene(gl, loops=((("pwl", INNER),),), props=(("GLU_SAMPLING_TOLERA
         def call(*args, code=code):
             calls.append([code] + ([float(a) for a in args[0]] if args and code != 1.0 else [float(a) for a in args]))
         gl.gluNurbsCallback(nurb, getattr(gl, f"GLU_NURBS_{name}"), call)
-    errors = []
-    gl.gluNurbsCallback(nurb, gl.GLU_NURBS_ERROR, lambda e: errors.append(float(e)))
-    gl.gluBeginSurface(nurb)
-    gl.gluNurbsSurface(nurb, sknots, tknots, net or redbook_net(), gl.GL_MAP2_VERTEX_3)
-    add_loops(gl, nurb, loops)
-    gl.gluEndSurface(nurb)
+    errors = draw_trimmed(gl, nurb, loops, net, sknots, tknots)
     log_values(gl, errors + [-1.0, float(len(calls))])
     for c in calls:
         log_values(gl, c)
