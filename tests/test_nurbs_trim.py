@@ -36,23 +36,24 @@ def add_piece(gl, nurb, piece):
         gl.gluNurbsCurve(nurb, piece[1], piece[2], gl.GLU_MAP1_TRIM_2)
 
 
-def draw_trimmed(gl, nurb, loops, net, sknots, tknots):
+def draw_trimmed(gl, nurb, loops, net, sknots, tknots, rational=False):
     """One surface (surface.c's hill unless net) trimmed by loops: the error codes."""
     errors = []
     gl.gluNurbsCallback(nurb, gl.GLU_NURBS_ERROR, lambda e: errors.append(float(e)))
     gl.gluBeginSurface(nurb)
-    gl.gluNurbsSurface(nurb, sknots, tknots, net or redbook_net(), gl.GL_MAP2_VERTEX_3)
+    gl.gluNurbsSurface(nurb, sknots, tknots, net or redbook_net(),
+                       gl.GL_MAP2_VERTEX_4 if rational else gl.GL_MAP2_VERTEX_3)
     add_loops(gl, nurb, loops)
     gl.gluEndSurface(nurb)
     return errors
 
 
 def trimmed_scene(gl, loops=((("pwl", INNER),),), props=(("GLU_SAMPLING_TOLERANCE", 25.0),), net=None,
-                  sknots=BEZIER, tknots=BEZIER, rot=330.0, scale=0.5):
+                  sknots=BEZIER, tknots=BEZIER, rot=330.0, scale=0.5, rational=False):
     """surface.c's hill (or net) trimmed by loops, lit."""
     view(gl, rot, scale)
     lit(gl)
-    errors = draw_trimmed(gl, new_nurb(gl, props), loops, net, sknots, tknots)
+    errors = draw_trimmed(gl, new_nurb(gl, props), loops, net, sknots, tknots, rational)
     log_values(gl, errors + [-1.0])
     gl.glGetIntegerv(gl.GL_POLYGON_MODE)
     gl.glGetFloatv(gl.GL_MAP2_GRID_DOMAIN)
@@ -280,3 +281,21 @@ def test_c_form_and_rational_pwl():
     assert not np.array_equal(py, whole)
     for form in ("c", "rational"):
         assert np.array_equal(run_fixedgl(lambda gl: scene(gl, form))[0], py)
+
+
+@pytest.mark.parametrize("props", [
+    (("GLU_SAMPLING_METHOD", "GLU_DOMAIN_DISTANCE"), ("GLU_U_STEP", 9.0), ("GLU_V_STEP", 5.0)),
+    (("GLU_SAMPLING_METHOD", "GLU_PARAMETRIC_ERROR"), ("GLU_PARAMETRIC_TOLERANCE", 0.05)),
+    (("GLU_SAMPLING_METHOD", "GLU_OBJECT_PATH_LENGTH"), ("GLU_SAMPLING_TOLERANCE", 0.3)),
+    (("GLU_SAMPLING_TOLERANCE", 2.0), ("GLU_DISPLAY_MODE", "GLU_OUTLINE_POLYGON")),
+], ids=["domain", "parametric", "object-path", "halved-outline-polygon"])
+def test_rectangle_sampling_methods(reference, props):
+    """libGLU keeps its domain-distance shortcut for untrimmed surfaces: trimmed ones
+    are sampled and split as any."""
+    compare(reference, trimmed_scene, loops=THREE, props=props)
+
+
+@pytest.mark.parametrize("tolerance", [25.0, 2.0])
+def test_rational_trimmed(reference, tolerance):
+    compare(reference, trimmed_scene, net=wavy_net(4, 4, seed=5, w=True), rational=True, loops=TWO, rot=310.0,
+            scale=0.4, props=(("GLU_SAMPLING_TOLERANCE", tolerance),))
