@@ -299,3 +299,27 @@ def test_rectangle_sampling_methods(reference, props):
 def test_rational_trimmed(reference, tolerance):
     compare(reference, trimmed_scene, net=wavy_net(4, 4, seed=5, w=True), rational=True, loops=TWO, rot=310.0,
             scale=0.4, props=(("GLU_SAMPLING_TOLERANCE", tolerance),))
+
+
+def test_untrimmed_halved_asymmetric(reference):
+    """An untrimmed asymmetric patch halved: libGLU halves on the s flag alone, and its
+    crack fans come in its bins' order (the symmetric hill hides both)."""
+    compare(reference, tess_trim_scene, loops=(), net=wavy_net(4, 4, seed=11),
+            props=(("GLU_SAMPLING_TOLERANCE", 3.0),))
+
+
+def list_scene(gl):
+    """A trimmed surface compiled into a display list (sampled at compile time)."""
+    view(gl)
+    lit(gl)
+    nurb = new_nurb(gl, (("GLU_SAMPLING_TOLERANCE", 5.0),))
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    draw_trimmed(gl, nurb, TWO, None, BEZIER, BEZIER)
+    gl.glEndList()
+    gl.glRotatef(20.0, 0.0, 0.0, 1.0)
+    gl.glCallList(lst)
+
+
+def test_display_list(reference):
+    compare(reference, list_scene)
