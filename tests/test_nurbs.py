@@ -240,15 +240,20 @@ def test_polygon_mode_restored(reference):
     compare(reference, polygon_mode_scene)
 
 
-def list_scene(gl):
-    view(gl)
-    lit(gl)
-    nurb = new_nurb(gl, (("GLU_SAMPLING_TOLERANCE", 25.0),))
-    lst = gl.glGenLists(1)
-    gl.glNewList(lst, gl.GL_COMPILE)
+def hill(gl, nurb):
     gl.gluBeginSurface(nurb)
     gl.gluNurbsSurface(nurb, BEZIER, BEZIER, redbook_net(), gl.GL_MAP2_VERTEX_3)
     gl.gluEndSurface(nurb)
+
+
+def list_scene(gl, draw=hill, tolerance=25.0):
+    """draw(gl, nurb) compiled into a display list, called rotated."""
+    view(gl)
+    lit(gl)
+    nurb = new_nurb(gl, (("GLU_SAMPLING_TOLERANCE", tolerance),))
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    draw(gl, nurb)
     gl.glEndList()
     gl.glRotatef(20.0, 0.0, 0.0, 1.0)
     gl.glCallList(lst)

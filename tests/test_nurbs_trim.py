@@ -8,7 +8,7 @@ import pytest
 import fixedgl
 from fixedgl import GLU as fglu
 from tests.harness import compare, run_fixedgl
-from tests.test_nurbs import BEZIER, clamped, lit, log_values, new_nurb, redbook_net, view, wavy_net
+from tests.test_nurbs import BEZIER, clamped, list_scene, lit, log_values, new_nurb, redbook_net, view, wavy_net
 
 SQUARE = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]]
 INNER = [[0.2, 0.15], [0.85, 0.15], [0.85, 0.7], [0.2, 0.7], [0.2, 0.15]]
@@ -308,18 +308,10 @@ def test_untrimmed_halved_asymmetric(reference):
             props=(("GLU_SAMPLING_TOLERANCE", 3.0),))
 
 
-def list_scene(gl):
-    """A trimmed surface compiled into a display list (sampled at compile time)."""
-    view(gl)
-    lit(gl)
-    nurb = new_nurb(gl, (("GLU_SAMPLING_TOLERANCE", 5.0),))
-    lst = gl.glGenLists(1)
-    gl.glNewList(lst, gl.GL_COMPILE)
+def two_loops(gl, nurb):
     draw_trimmed(gl, nurb, TWO, None, BEZIER, BEZIER)
-    gl.glEndList()
-    gl.glRotatef(20.0, 0.0, 0.0, 1.0)
-    gl.glCallList(lst)
 
 
 def test_display_list(reference):
-    compare(reference, list_scene)
+    """A trimmed surface compiled into a display list (sampled at compile time)."""
+    compare(reference, list_scene, draw=two_loops, tolerance=5.0)
