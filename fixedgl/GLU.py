@@ -450,7 +450,8 @@ def gluPwlCurve(nurb, *args):
         count, flat, stride, type = args
         count, stride = int(count), int(stride)
     k = _nurbs.coordinates(int(type))
-    pts = _strided(flat, (max(count, 0),), (stride,), k) if count > 0 else np.zeros((0, k), np.float32)
+    ok = count > 0 and stride >= 0 and int(type) in (GLU_MAP1_TRIM_2, GLU_MAP1_TRIM_3)   # else an error, unread
+    pts = _strided(flat, (count,), (stride,), k) if ok else np.zeros((0, k), np.float32)
     nurb.pwl_curve(count, pts, stride, int(type))
 
 # ---- the tessellator: libGLU's libtess, computed in fixedgl/tess.py; the callbacks are

@@ -207,12 +207,13 @@ def split_bin(bin, dim, value):
         _join(low, high, j1, j2, dim)
     for a in inter:
         (low if a.head[dim] <= value and a.tail[dim] <= value else high).insert(0, a)
-    for orphan in unknown:                      # Bin::adopt
+    for k, orphan in enumerate(unknown):        # Bin::adopt: after the next placed arc
         parent = orphan.next
-        while parent in unknown[unknown.index(orphan):]:
+        while parent is not orphan and parent in unknown[k:]:
             parent = parent.next
-        home = low if parent in low else high
-        home.insert(home.index(parent) + 1, orphan)
+        if parent is not orphan:
+            home = low if parent in low else high
+            home.insert(home.index(parent) + 1, orphan)
     return low, high, cut
 
 

@@ -315,3 +315,35 @@ def two_loops(gl, nurb):
 def test_display_list(reference):
     """A trimmed surface compiled into a display list (sampled at compile time)."""
     compare(reference, list_scene, draw=two_loops, tolerance=5.0)
+
+
+def c_pwl_scene(gl):
+    """C's gluPwlCurve with another map type (22), an unknown type (35), a negative
+    count (33) or stride (34): each error, and the surface not drawn (libGLU's raw
+    entry point on the reference: PyOpenGL's wrapper refuses these first)."""
+    import numpy
+    if gl._modules[0].__name__.startswith("OpenGL"):
+        from OpenGL.raw.GLU import gluPwlCurve as pwl
+    else:
+        pwl = gl.gluPwlCurve
+    view(gl)
+    lit(gl)
+    nurb = new_nurb(gl, (("GLU_SAMPLING_TOLERANCE", 30.0),))
+    errors = []
+    gl.gluNurbsCallback(nurb, gl.GLU_NURBS_ERROR, lambda e: errors.append(float(e)))
+    data = numpy.array(INNER, numpy.float32).reshape(-1)
+    for count, stride, type in ((5, 2, gl.GL_MAP1_VERTEX_3), (5, 2, 0x1234), (-1, 2, gl.GLU_MAP1_TRIM_2),
+                                (5, -2, gl.GLU_MAP1_TRIM_2), (5, 2, gl.GLU_MAP1_TRIM_2)):
+        gl.gluBeginSurface(nurb)
+        gl.gluNurbsSurface(nurb, BEZIER, BEZIER, redbook_net(), gl.GL_MAP2_VERTEX_3)
+        gl.gluBeginTrim(nurb)
+        pwl(nurb, count, data, stride, type)
+        gl.gluEndTrim(nurb)
+        gl.gluEndSurface(nurb)
+        gl.glTranslatef(0.0, 0.0, 0.3)
+        errors.append(-1.0)
+    log_values(gl, errors)
+
+
+def test_c_pwl_errors(reference):
+    compare(reference, c_pwl_scene)
