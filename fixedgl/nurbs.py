@@ -950,7 +950,7 @@ def _subdivide(pts, dim, v):
     return np.moveaxis(np.stack(lower), 0, dim), np.moveaxis(src, 0, dim)
 
 
-# ---- the trimming region of an untrimmed patch: its border --------------------------
+# ---- the trimming regions of a patch: its border or trim rectangles, in libGLU's bins --
 
 BORDER_BIN = ("left", "top", "right", "bottom")     # makeBorderTrim's bin, first arc first
 PREV = {"left": "top", "top": "right", "right": "bottom", "bottom": "left"}
@@ -1017,9 +1017,9 @@ def _loops_bin(rects, order):
 
 
 class _Rect:
-    """A patch's border as four sides in loop order (bottom, right, top, left): None
-    until tessellated, then the points of libGLU's pwl arc; bin: the order of its arcs
-    in libGLU's bin (first arc first)."""
+    """A patch's border or a trim rectangle (its part in a span) as four sides in loop
+    order (bottom, right, top, left): None until tessellated (a border, a cut line),
+    then the points of libGLU's pwl arc; a trim loop's own sides are its points."""
 
     def __init__(self, lo, hi, sides=None):
         self.lo, self.hi = lo, hi
@@ -1121,7 +1121,7 @@ def _sampling_split(nurb, out, bin, patch, subdivisions, param):
             out.prims(rect.outline(first))
         return
     if s.needs and subdivisions > 0:
-        param = 1 - param               # libGLU's Patchlist ORs the s flag into both
+        param = 1 - param               # libGLU's Patchlist sets both flags from s: halves on it, s and t in turn
         sp = patch.specs[param]
         mid = F((sp.lo + sp.hi) * F(0.5))
         low, high, fans = _split_rects(bin, param, mid)

@@ -1,5 +1,6 @@
 """GLU NURBS trim loops as libGLU reads them (for fixedgl/nurbs.py): pwl points, the
-monotone arcs libGLU cuts a loop into, and the one trimmed region fixedgl draws.
+monotone arcs libGLU cuts a loop into, the trimmed regions fixedgl draws, and libGLU's
+split of their arcs at a line (the order its bins leave them in).
 
 Facts from libGLU (mesa-glu 9.0's libnurbs, float arithmetic):
 - gluPwlCurve's GLU_MAP1_TRIM_2 points drop a point within 1e-5 (in s and t) of the
@@ -14,9 +15,10 @@ Facts from libGLU (mesa-glu 9.0's libnurbs, float arithmetic):
   (triangulateRect / triangulateRectGen), the loop's points its sides.
 
 fixedgl draws a surface whose trims are such loops, counter-clockwise (the region
-kept), apart from each other (each then a region of its own in libGLU; one loop in
-GLU_NURBS_TESSELLATOR mode). Any other trimming (holes, NURBS trim curves, other
-shapes: libGLU's monotone-region tessellation, nurbtess) raises fixedgl.NotSupported.
+kept), apart from each other (each then a region of its own in libGLU's bins). Any
+other trimming (holes, nested or touching loops, clockwise loops, NURBS trim curves,
+other shapes: libGLU's monotone-region tessellation, nurbtess, not ported) raises
+fixedgl.NotSupported.
 """
 import numpy as np
 
