@@ -674,6 +674,22 @@ def run_fixedgl(names, frames, size, checking=True, specialize=True):
         fixedgl.hint(**saved[1])
 
 
+# ---- the floor: the same geometry through raw moderngl -----------------------------------------
+
+RAW = {"floorarrays": "floorlist"}      # scenes drawn as another scene's floor
+
+
+def run_raw(names, frames, size):
+    """Seconds per frame of the raw-moderngl floor (report.py's, in a worker process) of
+    each scene that has one."""
+    from . import report
+    floors = {n: RAW.get(n, n) for n in names if RAW.get(n, n) in report.FLOOR_SCENES}
+    if not floors:
+        return {}
+    result = report.run_floor([("scene", f, frames) for f in dict.fromkeys(floors.values())], size)
+    return {n: result[("scene", f)][0] for n, f in floors.items()}
+
+
 # ---- command line -------------------------------------------------------------------------------
 
 def _size(text):
@@ -689,6 +705,7 @@ def main(argv=None):
     ap.add_argument("--size", type=_size, default=(512, 512), help="framebuffer size, WxH")
     ap.add_argument("--no-error-checking", action="store_true",
                     help="run both with error checking off (OpenGL.ERROR_CHECKING / fixedgl.ERROR_CHECKING)")
+    ap.add_argument("--no-raw", action="store_true", help="leave out the raw-moderngl floor of each scene")
     ap.add_argument("--calls", action="store_true",
                     help="only the per-call table (microseconds per call, both backends, one run)")
     ap.add_argument("--report", metavar="DIR", default=None,
@@ -739,12 +756,18 @@ def main(argv=None):
             ours[n] = min(ours[n], again[n])
             generic[n] = min(generic[n], more[n])
 
+    raw = {}
+    if not a.no_raw:
+        progress.update("bench: raw moderngl")
+        raw = run_raw(names, a.frames, a.size)
     progress.close()
     print(f"PyOpenGL on {ref['_renderer']}; fixedgl on {ours['_renderer']}; {a.size[0]}x{a.size[1]}, "
           f"median of {a.frames} frames, error checking {'on' if checking else 'off'}")
-    print(f"{'scene':10} {'PyOpenGL ms':>12} {'fixedgl ms':>11} {'speed-up':>9}   {'all 8 lights ms':>15} {'gain':>5}")
+    print(f"{'scene':10} {'PyOpenGL ms':>12} {'fixedgl ms':>11} {'speed-up':>9}   {'raw ms':>7} {'/ raw':>6}"
+          f"   {'all 8 lights ms':>15} {'gain':>5}")
     for n in names:
         line = f"{n:10} {ref[n] * 1e3:12.2f} {ours[n] * 1e3:11.2f} {ref[n] / ours[n]:8.2f}x"
+        line += f"   {raw[n] * 1e3:7.2f} {ours[n] / raw[n]:5.2f}x" if n in raw else f"   {'-':>7} {'-':>6}"
         if n in generic:
             line += f"   {generic[n] * 1e3:15.2f} {generic[n] / ours[n]:4.2f}x"
         print(line)
@@ -752,8 +775,9 @@ def main(argv=None):
         for who, r in (("fixedgl", ours), ("PyOpenGL", ref)):
             v, e = r["_vertex"]
             print(f"glVertex3f ({who}): {v * 1e9:.0f} ns, {v / e:.2f} x an empty Python call ({e * 1e9:.0f} ns)")
-    print("speed-up = PyOpenGL's frame time / fixedgl's; gain = the all-8-lights program's (specialize off) time / "
-          "the specialized one's")
+    print("speed-up = PyOpenGL's frame time / fixedgl's; raw = the same geometry through raw moderngl (buffers "
+          "uploaded once, indexed, instanced, one hand-written shader); / raw = fixedgl's time / raw's; gain = the "
+          "all-8-lights program's (specialize off) time / the specialized one's")
     return 0
 
 

@@ -15,6 +15,7 @@ OPTIONS = {
     "batching": (True, (True, False), "FIXEDGL_BATCHING"),                # merge draws that share state
     "instancing": (True, (True, False), "FIXEDGL_INSTANCING"),            # repeated meshes as one draw
     "accel": (True, (True, False), "FIXEDGL_ACCEL"),                      # the compiled entry points (_accel.c)
+    "frustum": (True, (True, False), "FIXEDGL_FRUSTUM"),                  # retained triangles off screen left out (cull.py)
 }
 
 current = {name: default for name, (default, _, _) in OPTIONS.items()}

@@ -11,6 +11,8 @@ _SIGNATURES = {
     "glClearStencil": "i", "glClear": "e", "glColorMask": "bbbb",
     "glReadPixels": "iiiieep", "glBindFramebuffer": "ei", "glFlush": "", "glPixelStorei": "ei",
     "glBlitFramebuffer": "iiiiiiiiee",
+    # the sub-draws of a retained draw (cull.py): program and vertex array bound as moderngl binds them
+    "glUseProgram": "e", "glBindVertexArray": "e", "glMultiDrawElements": "epepi",
     # per-fragment state (fragment.py)
     "glBlendFuncSeparate": "eeee", "glBlendEquationSeparate": "ee", "glBlendColor": "ffff",
     "glStencilFuncSeparate": "eeie", "glStencilOpSeparate": "eeee", "glStencilMaskSeparate": "ee",

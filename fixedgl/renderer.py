@@ -12,9 +12,11 @@ import numpy as np
 
 from . import batch
 from . import clip as _clip
+from . import cull as _cull
 from . import fastmat as _fm
 from . import fragment
 from . import instancing
+from . import options
 from . import stream
 from . import offset as _offset
 from . import smooth as _smooth
@@ -174,6 +176,7 @@ class Geometry:
             self.mvbo = renderer.ctx.buffer(np.ascontiguousarray(materials[0], np.float32).tobytes())
             self.vm = materials[1]
         self.ibos = {}
+        self.blocks = {}        # cull.Blocks (or None) by draw slot
         self.vaos = {}
         self._indices = {}
         self.edges = None       # per-vertex edge flags (glEdgeFlag), None when all set
@@ -503,7 +506,7 @@ class Renderer:
             if cls not in programs:
                 programs[cls] = self.program(state, mvp, uniform_color, points, geo.vm, fill=cls == 2)
             prog, key = programs[cls]
-            self._draw_indices(geo, prog, key, ("s", i, split), geo.indices(i, v13, split), cls)
+            self._draw_indices(geo, prog, key, ("s", i, split), geo.indices(i, v13, split), cls, mvp=mvp)
 
     def _clipped(self, state, geo, mvp):
         """Per vertex of geo, whether it needs clipping: kept on geo while the MVP stays the
@@ -566,9 +569,10 @@ class Renderer:
 
     _MODES = {0: GL["GL_POINTS"], 1: GL["GL_LINES"], 2: GL["GL_TRIANGLES"]}   # by drawing class
 
-    def _draw_indices(self, geo, prog, key, slot, idx, cls, back=False, instances=0):
+    def _draw_indices(self, geo, prog, key, slot, idx, cls, back=False, instances=0, mvp=None):
         """Draw indices of one class; slot None draws them once without caching;
-        instances: that many of the instance buffer's (instancing.py)."""
+        instances: that many of the instance buffer's (instancing.py); mvp: filled
+        triangles of a cached slot under it are drawn in cull.py's runs."""
         if not len(idx):
             return
         ibo = geo.ibos.get(slot)
@@ -578,6 +582,8 @@ class Renderer:
             ibo = self.ctx.buffer(np.ascontiguousarray(idx, dtype=np.uint32).tobytes())
             if slot is not None:
                 geo.ibos[slot] = ibo
+        elif mvp is not None and cls == 2 and slot not in geo.blocks:     # drawn again: worth its blocks
+            geo.blocks[slot] = _cull.blocks(geo.gpu[0], idx if geo.remap is None else geo.remap[idx])
         vao = geo.vaos.get((key, slot))
         if vao is None:
             names = tuple(name for name, _ in _ATTRS if name in prog)
@@ -600,12 +606,27 @@ class Renderer:
             self.gl.Viewport(*self._viewports[1])
         elif instances:
             vao.render(self._MODES[cls], instances=instances)
+        elif mvp is not None and geo.blocks.get(slot) is not None and options.current["frustum"]:
+            self._draw_runs(prog, vao, geo.blocks[slot].runs(mvp))
         else:
             vao.render(self._MODES[cls])
         self.draws += 1
         if slot is None:
             vao.release()
             ibo.release()
+
+    def _draw_runs(self, prog, vao, runs):
+        """Triangles in cull.Blocks' runs: one glMultiDrawElements (None: all of them)."""
+        if runs is None:
+            vao.render(self._MODES[2])
+            return
+        offsets, counts = runs
+        if len(counts):
+            gl = self.gl
+            gl.UseProgram(prog.glo)
+            gl.BindVertexArray(vao.glo)
+            gl.MultiDrawElements(GL["GL_TRIANGLES"], counts.ctypes.data, GL["GL_UNSIGNED_INT"],
+                                 offsets.ctypes.data, len(counts))
 
     def _draw_polygon_modes(self, state, geo, groups, mvp, uniform_color, pm):
         """GL_LINE / GL_POINT polygon modes on the CPU, as Mesa's draw pipeline does them:

@@ -372,7 +372,7 @@ def _floor_worker(jobs, size, out):
         ctx = moderngl.create_standalone_context(backend="egl", require=330)
         fbo = ctx.framebuffer(ctx.renderbuffer(size, 4), ctx.depth_renderbuffer(size))
         fbo.use()
-        prog = ctx.program(vertex_shader=_VS, fragment_shader=_FS)
+        programs = {}           # by light count: a constant, so the loop is unrolled as fixedgl's lights are
         checker = bytes(v for i in range(8) for j in range(8)
                         for v in ((230, 230, 230) if (i + j) & 1 else (50, 80, 130)))
         tex = ctx.texture((8, 8), 3, checker)
@@ -384,6 +384,11 @@ def _floor_worker(jobs, size, out):
             draws, clear = _floor_scene(name, arg)
             made = []
             for verts, mode, inst, uni in draws:
+                lights = uni(0).get("nlights", 0)
+                if lights not in programs:
+                    programs[lights] = ctx.program(vertex_shader=_VS.replace(
+                        "uniform int nlights;", f"const int nlights = {lights};"), fragment_shader=_FS)
+                prog = programs[lights]
                 # shared vertices once, an index buffer (each vertex lit once per draw)
                 unique, index = np.unique(verts, axis=0, return_inverse=True)
                 vbo = ctx.buffer(np.ascontiguousarray(unique, "f4").tobytes())      # uploaded once
@@ -393,31 +398,45 @@ def _floor_worker(jobs, size, out):
                 vao = ctx.vertex_array(prog, [(vbo, "3f 3f 3f 2f", "in_pos", "in_nrm", "in_col", "in_uv"),
                                               (ibo, "4f 4f 4f 4f 3f/i", "m0", "m1", "m2", "m3", "i_col")],
                                        index_buffer=ebo, index_element_size=4, skip_errors=True)
-                made.append((vao, ibo, moderngl.LINES if mode == "lines" else moderngl.TRIANGLES, inst, uni, n_inst))
+                made.append((vao, ibo, moderngl.LINES if mode == "lines" else moderngl.TRIANGLES, inst, uni, n_inst,
+                             prog))
 
-            def frame(f):
-                ctx.enable(moderngl.DEPTH_TEST)
-                fbo.clear(*clear, 1.0, depth=1.0)
-                for vao, ibo, mode, inst, uni, n_inst in made:
+            def prepare(f):
+                """Each draw's instance bytes and uniform writes for frame f, made before the
+                frame is timed: the floor times the draws, not the numpy that builds them."""
+                out = []
+                for vao, ibo, mode, inst, uni, n_inst, prog in made:
                     mats, cols = inst(f)
                     data = np.concatenate([np.array([m.T.ravel() for m in mats]), np.array(cols)], 1)
-                    ibo.write(np.ascontiguousarray(data, "f4").tobytes())
+                    writes = []
                     for k, val in uni(f).items():
                         if k not in prog:
                             continue
                         if k in ("proj", "view"):
-                            prog[k].write(np.ascontiguousarray(val.T, "f4").tobytes())
+                            writes.append((k, np.ascontiguousarray(val.T, "f4").tobytes()))
                         elif k in ("lpos", "ldiff"):
                             arr = np.zeros((8, 4 if k == "lpos" else 3), "f4")
                             arr[:len(val)] = np.array(val)[:, :arr.shape[1]]
-                            prog[k].write(arr.tobytes())
+                            writes.append((k, arr[:prog[k].array_length].tobytes()))  # as long as the shader uses
                         else:
                             prog[k].value = val
+                    out.append(np.ascontiguousarray(data, "f4").tobytes())
+                    out.append(writes)
+                return out
+
+            def frame(prepared):
+                ctx.enable(moderngl.DEPTH_TEST)
+                fbo.clear(*clear, 1.0, depth=1.0)
+                for (vao, ibo, mode, inst, uni, n_inst, prog), data, writes in zip(made, prepared[0::2], prepared[1::2]):
+                    ibo.write(data)
+                    for k, b in writes:
+                        prog[k].write(b)
                     vao.render(mode, instances=n_inst)
             times = []
             for f in range(-bench.WARMUP, frames):
+                prepared = prepare(max(f, 0))
                 t = time.perf_counter()
-                frame(max(f, 0))
+                frame(prepared)
                 ctx.finish()
                 fbo.read(viewport=(0, 0, 1, 1))
                 if f >= 0:

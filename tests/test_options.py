@@ -15,7 +15,8 @@ def restore():
 
 def test_defaults_are_exact():
     assert {name: default for name, (default, _, _) in options.OPTIONS.items()} == {
-        "lighting": "vertex", "specialize": True, "batching": True, "instancing": True, "accel": True}
+        "lighting": "vertex", "specialize": True, "batching": True, "instancing": True, "accel": True,
+        "frustum": True}
 
 
 def test_hint_sets_and_returns_old_values(restore):
