@@ -45,6 +45,8 @@ class Blocks:
             self.extent = (hi - lo) * 0.5                                            # (n, 3)
             # the largest |x|, |y|, |z| (and w) of any vertex: the rounding margin's scale
             self.size = np.r_[np.maximum(np.abs(lo), np.abs(hi)).max(0), 1.0]
+            lo, hi = lo.min(0, keepdims=True), hi.max(0, keepdims=True)
+            self.whole = (np.concatenate([(lo + hi) * 0.5, [[1.0]]], 1), (hi - lo) * 0.5)   # all of it
         self.kept = None        # (MVP tuple, runs) of the last call
         self.left_out = 0       # blocks left out at the last call (tests read it)
 
@@ -55,14 +57,17 @@ class Blocks:
             return self.kept[1]
         m = mvp.array.astype(np.float64)
         planes = _SIGNS[:, None] * m[_AXES] - m[3]          # (6, 4)
-        with np.errstate(invalid="ignore", over="ignore"):
-            mid = self.centre @ planes.T                        # (n, 6): at the box's centre
-            reach = self.extent @ np.abs(planes[:, :3]).T       # how far it varies over the box
-            # the GPU's float32 sums round by the size of the terms of both rows summed
-            terms = np.abs(m) @ self.size
-            eps = _MARGIN * (terms[_AXES] + terms[3])
-            drop = (mid - reach > eps).any(1) if terms.max() < _LARGE else np.zeros(self.blocks, bool)
-            inside = (mid + reach < -eps).all(1)
+        # the GPU's float32 sums round by the size of the terms of both rows summed
+        terms = np.abs(m) @ self.size
+        eps = _MARGIN * (terms[_AXES] + terms[3])
+        far = not terms.max() < _LARGE
+        drop, inside = _classify(*self.whole, planes, eps, far)     # all of it first: mostly in view
+        if inside[0] or drop[0]:
+            self.left_out = self.blocks if drop[0] else 0
+            out = None if inside[0] else (np.zeros(0, np.int64), np.zeros(0, np.int32))
+            self.kept = (mvp.t, out)
+            return out
+        drop, inside = _classify(self.centre, self.extent, planes, eps, far)
         self.left_out = int(drop.sum())
         if not drop.any() and (inside.all() or not inside.any()):
             out = None
@@ -75,6 +80,16 @@ class Blocks:
             out = (starts.astype(np.int64) * 4, (ends - starts).astype(np.int32))
         self.kept = (mvp.t, out)
         return out
+
+
+def _classify(centre, extent, planes, eps, far):
+    """Per box: (wholly outside one plane, inside all planes), both beyond the margin eps;
+    far: coordinates that may overflow float32, never left out."""
+    with np.errstate(invalid="ignore", over="ignore"):
+        mid = centre @ planes.T                             # (n, 6): at the box's centre
+        reach = extent @ np.abs(planes[:, :3]).T            # how far it varies over the box
+        drop = np.zeros(len(mid), bool) if far else (mid - reach > eps).any(1)
+        return drop, (mid + reach < -eps).all(1)
 
 
 def blocks(pos, idx):
