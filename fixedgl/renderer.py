@@ -170,7 +170,6 @@ class Geometry:
                 self.remap = rank[inverse.reshape(-1)]
                 self.gpu = (pos[first[order]], attrs[first[order]])
         self.vbos = {}      # vertex buffers by the attributes they hold (Geometry.buffer)
-        self.formats = {}   # and their moderngl formats
         # glMaterial between glBegin/glEnd: per-vertex materials (Lighting.take_vertex_materials)
         self.vm, self.mvbo = 0, None
         if materials is not None and len(pos):
@@ -200,20 +199,16 @@ class Geometry:
         return any(g[0] in (batch.QUADS, batch.QUAD_STRIP) for g in self.segments[i][1])
 
     def buffer(self, names):
-        """(vertex buffer, moderngl format) of just the attributes `names` (in _ATTRS'
-        order), packed the first time a program asks: llvmpipe's vertex fetch costs by
-        the byte, and a floor's 32-byte vertices draw in half the time of all attributes'
-        60. Positions whose w are all 1 go as x, y, z (the GL fills in w = 1)."""
+        """A vertex buffer of just the attributes `names` (in _ATTRS' order), packed the
+        first time a program asks: llvmpipe's vertex fetch costs by the byte, and a
+        floor's 32-byte vertices draw in half the time of all attributes' 60."""
         buf = self.vbos.get(names)
         if buf is None:
             pos, attrs = self.gpu
-            if "a_pos" in names and len(pos) and (pos[:, 3] == 1.0).all():
-                pos = pos[:, :3]
             cols = [pos if n == "a_pos" else attrs[:, _COLUMNS[n]] for n in names]
             data = np.ascontiguousarray(np.hstack(cols), np.float32)
-            self.formats[names] = " ".join(f"{c.shape[1]}f" for c in cols)
             buf = self.vbos[names] = self.ctx.buffer(data.tobytes())
-        return buf, self.formats[names]
+        return buf
 
     def release(self):
         for o in list(self.vaos.values()) + list(self.ibos.values()) + list(self.vbos.values()) + [self.mvbo]:
@@ -592,7 +587,8 @@ class Renderer:
         vao = geo.vaos.get((key, slot))
         if vao is None:
             names = tuple(name for name, _ in _ATTRS if name in prog)
-            content = [(*geo.buffer(names), *names)]
+            fmt = " ".join(f"{size // 4}f" for name, size in _ATTRS if name in names)
+            content = [(geo.buffer(names), fmt, *names)]
             if geo.mvbo is not None and any(f"a_m{k}" in prog for k in range(9)):
                 content.append(_material_content(geo.mvbo, prog))
             if instances:
@@ -783,10 +779,11 @@ class Renderer:
             prog["u_color"].value = tuple(state.color)
         state.light.uniforms(prog)
         names = tuple(name for name, _ in _ATTRS if name in prog)
+        fmt = " ".join(f"{size // 4}f" for name, size in _ATTRS if name in names)
         n = len(geo.gpu[0])
         k = 2 if key.lighting.two_side else 1
         out = self.ctx.buffer(reserve=n * 16 * k)
-        vao = self.ctx.vertex_array(prog, [(*geo.buffer(names), *names)])
+        vao = self.ctx.vertex_array(prog, [(geo.buffer(names), fmt, *names)])
         try:
             vao.transform(out, mode=self._MODES[0], vertices=n)
             col = np.frombuffer(out.read(), np.float32).reshape(n, 4 * k)
