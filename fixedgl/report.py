@@ -5,8 +5,10 @@ Per scene, in one run on one machine:
   PyOpenGL      Mesa's own fixed function, error checking off (as its docs advise for
                 speed), each scene in a fresh worker process;
   floor         the same geometry through raw moderngl: buffers uploaded once, one
-                hand-written shader (per-vertex lighting), the fewest draw calls
-                (instancing for repeated shapes): as fast as this stack goes;
+                hand-written shader (per-vertex lighting; its light count and texturing
+                constants), the fewest draw calls (instancing for repeated shapes, each
+                instance's modelview made before the frame is timed): as fast as this
+                stack goes;
   error         fixedgl's frame against PyOpenGL's (Mesa) at the same frame: the worst
                 channel difference in levels of 255, and the share of pixels within 1.
 Options (fixedgl.hint), each a point and a row: per-pixel lighting, specialize off (one
@@ -176,7 +178,6 @@ def run_ours(jobs, size, **hints):
 _VS = """
 #version 330
 uniform mat4 proj;
-uniform mat4 view;
 uniform int nlights;
 uniform vec4 lpos[8];
 uniform vec3 ldiff[8];
@@ -185,7 +186,7 @@ in vec3 in_pos; in vec3 in_nrm; in vec3 in_col; in vec2 in_uv;
 in vec4 m0; in vec4 m1; in vec4 m2; in vec4 m3; in vec3 i_col;
 out vec3 v_col; out vec2 v_uv;
 void main() {
-    mat4 mv = view * mat4(m0, m1, m2, m3);
+    mat4 mv = mat4(m0, m1, m2, m3);     // the view times the instance's model, made on the CPU
     vec4 eye = mv * vec4(in_pos, 1.0);
     vec3 c = in_col * i_col * tint;
     if (nlights > 0) {
@@ -384,11 +385,13 @@ def _floor_worker(jobs, size, out):
             draws, clear = _floor_scene(name, arg)
             made = []
             for verts, mode, inst, uni in draws:
-                lights = uni(0).get("nlights", 0)
-                if lights not in programs:
-                    programs[lights] = ctx.program(vertex_shader=_VS.replace(
-                        "uniform int nlights;", f"const int nlights = {lights};"), fragment_shader=_FS)
-                prog = programs[lights]
+                lights, textured = uni(0).get("nlights", 0), bool(uni(0).get("textured"))
+                if (lights, textured) not in programs:
+                    programs[lights, textured] = ctx.program(
+                        vertex_shader=_VS.replace("uniform int nlights;", f"const int nlights = {lights};"),
+                        fragment_shader=_FS.replace("uniform bool textured;",
+                                                    f"const bool textured = {str(textured).lower()};"))
+                prog = programs[lights, textured]
                 # shared vertices once, an index buffer (each vertex lit once per draw)
                 unique, index = np.unique(verts, axis=0, return_inverse=True)
                 vbo = ctx.buffer(np.ascontiguousarray(unique, "f4").tobytes())      # uploaded once
@@ -407,12 +410,13 @@ def _floor_worker(jobs, size, out):
                 out = []
                 for vao, ibo, mode, inst, uni, n_inst, prog in made:
                     mats, cols = inst(f)
-                    data = np.concatenate([np.array([m.T.ravel() for m in mats]), np.array(cols)], 1)
+                    u = uni(f)
+                    data = np.concatenate([np.array([(u["view"] @ m).T.ravel() for m in mats]), np.array(cols)], 1)
                     writes = []
-                    for k, val in uni(f).items():
+                    for k, val in u.items():
                         if k not in prog:
                             continue
-                        if k in ("proj", "view"):
+                        if k == "proj":
                             writes.append((k, np.ascontiguousarray(val.T, "f4").tobytes()))
                         elif k in ("lpos", "ldiff"):
                             arr = np.zeros((8, 4 if k == "lpos" else 3), "f4")
