@@ -32,7 +32,9 @@ class Context:
         self._sample_zero = None
         self.alpha = alpha          # False: an RGB colour buffer (reads alpha 1, as an RGB visual)
         clip_control = mgl.version_code >= 450 or "GL_ARB_clip_control" in mgl.extensions
-        self.gl = RawGL(mgl.mglo._context.load, ["glClipControl"] if clip_control else [])
+        base_instance = mgl.version_code >= 420 or "GL_ARB_base_instance" in mgl.extensions
+        self.gl = RawGL(mgl.mglo._context.load, ["glClipControl"] * clip_control +
+                        ["glDrawElementsInstancedBaseInstance"] * base_instance)
         self.stencil = stencil
         self.double = double
         self.width = self.height = 0

@@ -18,7 +18,8 @@ _SIGNATURES = {
     "glStencilFuncSeparate": "eeie", "glStencilOpSeparate": "eeee", "glStencilMaskSeparate": "ee",
     "glPolygonOffset": "ff", "glDepthRange": "dd", "glLogicOp": "e",
 }
-_OPTIONAL = {"glClipControl": "ee"}     # GL 4.5 / ARB_clip_control; absent on macOS
+_OPTIONAL = {"glClipControl": "ee",     # GL 4.5 / ARB_clip_control; absent on macOS
+             "glDrawElementsInstancedBaseInstance": "eiepie"}      # GL 4.2 / ARB_base_instance
 
 
 class RawGL:

@@ -119,6 +119,8 @@ def raster_size(v, rounded=True):
     return float(max(1, math.ceil(v - 0.5))) if rounded else v
 
 
+# triangles: llvmpipe is given a glFlush after about this many (Renderer._submitted)
+SCENE_TRIANGLES = 8192
 TILE_REACH = 256        # pixels: how far beyond its viewport a draw can reach (wide lines)
 MESH_CACHE = 512                # shapes kept in GPU buffers
 _ATTRS = (("a_pos", 16), ("a_color", 16), ("a_normal", 12), ("a_tex", 16))
@@ -135,6 +137,24 @@ def _material_content(buf, prog):
         else:
             fmt.append("16x")
     return (buf, " ".join(fmt), *names)
+
+
+def _parts(offsets, counts, limit):
+    """Runs of indices (byte offsets, counts) cut into parts of about `limit` indices (a
+    multiple of 3): [(offsets, counts)] per part, in order."""
+    parts, cur_o, cur_c, size = [], [], [], 0
+    for o, c in zip(offsets.tolist(), counts.tolist()):
+        while c:
+            n = min(c, limit - size)
+            cur_o.append(o)
+            cur_c.append(n)
+            o, c, size = o + 4 * n, c - n, size + n
+            if size >= limit:
+                parts.append((cur_o, cur_c))
+                cur_o, cur_c, size = [], [], 0
+    if cur_c:
+        parts.append((cur_o, cur_c))
+    return [(np.array(o, np.int64), np.array(c, np.int32)) for o, c in parts]
 
 
 class Geometry:
@@ -288,6 +308,7 @@ class Renderer:
         self._mvp = None              # the last MVP (Renderer.mvp)
         self._written = {}            # id(program) -> the MVP its u_mvp holds
         self._instances = None        # the instance buffer of held draws (instancing.py)
+        self.pending = 0              # triangles drawn since the last glFlush (_submitted)
 
     # -- state ---------------------------------------------------------------
 
@@ -605,9 +626,10 @@ class Renderer:
             vao.render(self._MODES[cls])
             self.gl.Viewport(*self._viewports[1])
         elif instances:
-            vao.render(self._MODES[cls], instances=instances)
-        elif mvp is not None and geo.blocks.get(slot) is not None and options.current["frustum"]:
-            self._draw_runs(prog, vao, geo.blocks[slot].runs(mvp))
+            self._draw_instances(vao, prog, cls, ibo.size // 4, instances)
+        elif mvp is not None and cls == 2:
+            blocks = geo.blocks.get(slot) if options.current["frustum"] else None
+            self._draw_runs(prog, vao, None if blocks is None else blocks.runs(mvp), ibo.size // 4)
         else:
             vao.render(self._MODES[cls])
         self.draws += 1
@@ -615,18 +637,49 @@ class Renderer:
             vao.release()
             ibo.release()
 
-    def _draw_runs(self, prog, vao, runs):
-        """Triangles in cull.Blocks' runs: one glMultiDrawElements (None: all of them)."""
-        if runs is None:
-            vao.render(self._MODES[2])
+    def _submitted(self, triangles):
+        """Count triangles given to llvmpipe; past SCENE_TRIANGLES since the last time,
+        glFlush: its rasterizer threads take that scene while this thread sets up the
+        next, and its scenes stay small (a 200k-triangle frame in one costs more)."""
+        self.pending += triangles
+        if self.pending >= SCENE_TRIANGLES:
+            self.gl.Flush()
+            self.pending = 0
+
+    def _draw_instances(self, vao, prog, cls, count, instances):
+        """An instanced draw; a big one in parts of about SCENE_TRIANGLES triangles."""
+        tris = count // 3 if cls == 2 else 0
+        per = max(1, SCENE_TRIANGLES // tris) if tris else instances
+        draw = self.gl.DrawElementsInstancedBaseInstance
+        if per >= instances or draw is None:
+            vao.render(self._MODES[cls], instances=instances)
+            self._submitted(tris * instances)
             return
-        offsets, counts = runs
-        if len(counts):
-            gl = self.gl
+        gl = self.gl
+        gl.UseProgram(prog.glo)
+        gl.BindVertexArray(vao.glo)
+        for first in range(0, instances, per):
+            n = min(per, instances - first)
+            draw(self._MODES[cls], count, GL["GL_UNSIGNED_INT"], None, n, first)
+            self._submitted(tris * n)
+
+    def _draw_runs(self, prog, vao, runs, count):
+        """Triangles in cull.Blocks' runs (None: all `count` indices) as glMultiDrawElements,
+        in parts of about SCENE_TRIANGLES triangles."""
+        limit = 3 * SCENE_TRIANGLES
+        if runs is None:
+            if count <= limit:
+                vao.render(self._MODES[2])
+                self._submitted(count // 3)
+                return
+            runs = (np.zeros(1, np.int64), np.full(1, count, np.int32))
+        gl = self.gl
+        for offsets, counts in _parts(*runs, limit):
             gl.UseProgram(prog.glo)
             gl.BindVertexArray(vao.glo)
             gl.MultiDrawElements(GL["GL_TRIANGLES"], counts.ctypes.data, GL["GL_UNSIGNED_INT"],
                                  offsets.ctypes.data, len(counts))
+            self._submitted(int(counts.sum()) // 3)
 
     def _draw_polygon_modes(self, state, geo, groups, mvp, uniform_color, pm):
         """GL_LINE / GL_POINT polygon modes on the CPU, as Mesa's draw pipeline does them:

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import fixedgl
-from fixedgl import cull, matrices
+from fixedgl import bench, cull, matrices, renderer
 from fixedgl.renderer import MVP
 from tests.harness import compare, run_fixedgl
 
@@ -194,3 +194,46 @@ def test_against_mesa(reference, view, lit, monkeypatch):
     seen = _left_out(monkeypatch)
     compare(reference, mesa_scene, (96, 96), view=view, lit=lit)
     assert any(left > 0 for left, _ in seen)
+
+
+# ---- llvmpipe's scenes: a glFlush after renderer.SCENE_TRIANGLES --------------------------
+
+def teapots_and_spheres(gl):
+    """bench.teapots (64 held: one instanced draw, in parts) and 6 finely tessellated spheres
+    (one draw each), lit."""
+    gl.glClearColor(0.1, 0.1, 0.15, 1.0)        # opaque: GLUT's window has no alpha
+    bench.teapots(gl, 3)
+    q = gl.gluNewQuadric()
+    for k in range(6):
+        gl.glPushMatrix()
+        gl.glTranslatef(-5.0 + 2.0 * k, 2.0, 0.0)
+        gl.gluSphere(q, 0.8, 48, 32)
+        gl.glPopMatrix()
+    gl.gluDeleteQuadric(q)
+
+
+def _flushes(monkeypatch):
+    from fixedgl import current
+    r = current.context().state.renderer
+    calls = []
+    flush = r.gl.Flush
+    monkeypatch.setattr(r.gl, "Flush", lambda: (calls.append(1), flush())[1])
+    return calls
+
+
+def test_scene_parts_same_pixels(monkeypatch):
+    run_fixedgl(lambda gl: None, (96, 96))          # the harness's context, made current
+    calls = _flushes(monkeypatch)
+    images = {}
+    for limit in (1 << 40, 2000):
+        monkeypatch.setattr(renderer, "SCENE_TRIANGLES", limit)
+        calls.clear()
+        images[limit] = run_fixedgl(teapots_and_spheres, (96, 96))[0]
+        if limit == 2000:
+            assert len(calls) > 10          # the instanced teapots in parts, the spheres
+    assert np.array_equal(images[1 << 40], images[2000])
+
+
+def test_scene_parts_against_mesa(glut_reference, monkeypatch):
+    monkeypatch.setattr(renderer, "SCENE_TRIANGLES", 2000)
+    compare(glut_reference, teapots_and_spheres, (96, 96))
