@@ -533,17 +533,33 @@ def _time_calls(gl, n=20_000):
     return out
 
 
-def _time_frames(scene, gl, frames):
-    """Median seconds per frame, after WARMUP frames (compiles, caches meshes)."""
+def _time_frames(scene, gl, frames, cpu=None):
+    """Median seconds per frame, after WARMUP frames (compiles, caches meshes); cpu: a
+    list given the process's CPU seconds per frame (all threads: llvmpipe's too)."""
     times = []
     for f in range(-WARMUP, frames):
+        if f == 0:
+            c = time.process_time()
         t = time.perf_counter()
         scene(gl, max(f, 0))
         gl.glFinish()
         gl.glReadPixels(0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
         if f >= 0:
             times.append(time.perf_counter() - t)
+    if cpu is not None:
+        cpu.append((time.process_time() - c) / frames)
     return statistics.median(times)
+
+
+def _timed(names, gl, frames):
+    """{scene: median seconds per frame}, and "_cpu": {scene: CPU seconds per frame}."""
+    result, cpu = {}, {}
+    for n in names:
+        c = []
+        result[n] = _time_frames(SCENES[n][0], gl, frames, c)
+        cpu[n] = c[0]
+    result["_cpu"] = cpu
+    return result
 
 
 def _namespace(*modules):
@@ -626,7 +642,7 @@ def _pyopengl_worker(kind, names, frames, size, checking, out):
             _glut_window(*size)
         gl = _namespace(GL, GLU, GLUT)
         gl.glViewport(0, 0, *size)
-        result = {n: _time_frames(SCENES[n][0], gl, frames) for n in names if n != "_calls"}
+        result = _timed([n for n in names if n != "_calls"], gl, frames)
         if "_calls" in names:
             result["_calls"] = _time_calls(gl)
         result["_vertex"] = _vertex_cost(gl)
@@ -658,13 +674,14 @@ def run_fixedgl(names, frames, size, checking=True, specialize=True):
     try:
         ctx = current.context() or context.create_headless(*size)
         gl = _namespace(GL, GLU, GLUT)
-        result = {}
+        result = {"_cpu": {}}
         for n in names:
             ctx.reset(*size)
             if n == "_calls":
                 result[n] = _time_calls(gl)
             else:
-                result[n] = _time_frames(SCENES[n][0], gl, frames)
+                one = _timed([n], gl, frames)
+                result[n], result["_cpu"][n] = one[n], one["_cpu"][n]
         ctx.reset(*size)
         result["_vertex"] = _vertex_cost(gl)
         result["_renderer"] = ctx.mgl.info.get("GL_RENDERER", "?")
@@ -742,8 +759,9 @@ def main(argv=None):
     ref = run_pyopengl("egl", egl_names, a.frames, a.size, checking)
     if glut_names:
         progress.update(f"bench: PyOpenGL, {len(glut_names)} scenes in freeglut")
-        ref.update({k: v for k, v in run_pyopengl("glut", glut_names, a.frames, a.size, checking).items()
-                    if not k.startswith("_")})
+        glut = run_pyopengl("glut", glut_names, a.frames, a.size, checking)
+        ref.update({k: v for k, v in glut.items() if not k.startswith("_")})
+        ref["_cpu"].update(glut["_cpu"])
     progress.update(f"bench: fixedgl, {len(names)} scenes")
     ours = run_fixedgl(names, a.frames, a.size, checking)
     lit = [n for n in names if SCENES[n][2]]
@@ -753,7 +771,8 @@ def main(argv=None):
         again = run_fixedgl(lit, a.frames, a.size, checking)
         more = run_fixedgl(lit, a.frames, a.size, checking, specialize=False)
         for n in lit:
-            ours[n] = min(ours[n], again[n])
+            if again[n] < ours[n]:
+                ours[n], ours["_cpu"][n] = again[n], again["_cpu"][n]
             generic[n] = min(generic[n], more[n])
 
     raw = {}
@@ -763,10 +782,12 @@ def main(argv=None):
     progress.close()
     print(f"PyOpenGL on {ref['_renderer']}; fixedgl on {ours['_renderer']}; {a.size[0]}x{a.size[1]}, "
           f"median of {a.frames} frames, error checking {'on' if checking else 'off'}")
-    print(f"{'scene':10} {'PyOpenGL ms':>12} {'fixedgl ms':>11} {'speed-up':>9}   {'raw ms':>7} {'/ raw':>6}"
-          f"   {'all 8 lights ms':>15} {'gain':>5}")
+    print(f"{'scene':10} {'PyOpenGL ms':>12} {'fixedgl ms':>11} {'speed-up':>9}   {'CPU ms':>13} {'':>6}"
+          f"   {'raw ms':>7} {'/ raw':>6}   {'all 8 lights ms':>15} {'gain':>5}")
     for n in names:
         line = f"{n:10} {ref[n] * 1e3:12.2f} {ours[n] * 1e3:11.2f} {ref[n] / ours[n]:8.2f}x"
+        rc, oc = ref["_cpu"][n], ours["_cpu"][n]
+        line += f"   {rc * 1e3:6.2f} {oc * 1e3:6.2f} {rc / oc:5.2f}x"
         line += f"   {raw[n] * 1e3:7.2f} {ours[n] / raw[n]:5.2f}x" if n in raw else f"   {'-':>7} {'-':>6}"
         if n in generic:
             line += f"   {generic[n] * 1e3:15.2f} {generic[n] / ours[n]:4.2f}x"
@@ -775,6 +796,8 @@ def main(argv=None):
         for who, r in (("fixedgl", ours), ("PyOpenGL", ref)):
             v, e = r["_vertex"]
             print(f"glVertex3f ({who}): {v * 1e9:.0f} ns, {v / e:.2f} x an empty Python call ({e * 1e9:.0f} ns)")
+    print("CPU ms = the process's CPU time per frame, PyOpenGL's and fixedgl's, llvmpipe's threads included (less "
+          "swayed by a busy machine than the frame time), and their ratio")
     print("speed-up = PyOpenGL's frame time / fixedgl's; raw = the same geometry through raw moderngl (buffers "
           "uploaded once, indexed, instanced, one hand-written shader); / raw = fixedgl's time / raw's; gain = the "
           "all-8-lights program's (specialize off) time / the specialized one's")
