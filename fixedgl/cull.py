@@ -13,7 +13,7 @@ would remove all of it), and the rest is drawn as the sub-draws of one
 glMultiDrawElements: runs of blocks that cannot need clipping apart from runs that may.
 The triangles drawn keep their order, and a triangle that needs no clipping is set up
 from the same vertices on either path, so the pixels are the same
-(tests/test_cull.py). `fixedgl.hint(frustum=False)` draws every triangle in one draw.
+(tests/test_cull.py). `fixedgl.hint(frustum=False)` leaves no triangle out.
 """
 import numpy as np
 
@@ -52,7 +52,7 @@ class Blocks:
 
     def runs(self, mvp):
         """None to draw all indices in one draw, else (byte offsets, counts) of the runs to
-        draw (int64, int32 arrays; none when every block is outside)."""
+        draw (pointer-sized and int32 arrays; none when every block is outside)."""
         if self.kept is not None and self.kept[0] == mvp.t:
             return self.kept[1]
         m = mvp.array.astype(np.float64)
@@ -64,7 +64,7 @@ class Blocks:
         drop, inside = _classify(*self.whole, planes, eps, far)     # all of it first: mostly in view
         if inside[0] or drop[0]:
             self.left_out = self.blocks if drop[0] else 0
-            out = None if inside[0] else (np.zeros(0, np.int64), np.zeros(0, np.int32))
+            out = None if inside[0] else (np.zeros(0, np.intp), np.zeros(0, np.int32))
             self.kept = (mvp.t, out)
             return out
         drop, inside = _classify(self.centre, self.extent, planes, eps, far)
@@ -77,7 +77,7 @@ class Blocks:
             starts, ends = np.r_[0, edges], np.r_[edges, self.blocks]
             keep = kind[starts] != 0
             starts, ends = starts[keep] * 3 * BLOCK, np.minimum(ends[keep] * 3 * BLOCK, self.count)
-            out = (starts.astype(np.int64) * 4, (ends - starts).astype(np.int32))
+            out = (starts.astype(np.intp) * 4, (ends - starts).astype(np.int32))
         self.kept = (mvp.t, out)
         return out
 

@@ -154,7 +154,7 @@ def _parts(offsets, counts, limit):
                 cur_o, cur_c, size = [], [], 0
     if cur_c:
         parts.append((cur_o, cur_c))
-    return [(np.array(o, np.int64), np.array(c, np.int32)) for o, c in parts]
+    return [(np.array(o, np.intp), np.array(c, np.int32)) for o, c in parts]
 
 
 class Geometry:
@@ -672,7 +672,7 @@ class Renderer:
                 vao.render(self._MODES[2])
                 self._submitted(count // 3)
                 return
-            runs = (np.zeros(1, np.int64), np.full(1, count, np.int32))
+            runs = (np.zeros(1, np.intp), np.full(1, count, np.int32))
         gl = self.gl
         for offsets, counts in _parts(*runs, limit):
             gl.UseProgram(prog.glo)
