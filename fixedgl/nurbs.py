@@ -712,6 +712,7 @@ def _draw_surface(nurb, s, quilts, trims=()):
     if nurb.culling and _culled(nurb, vq):
         return
     if trims:
+        trims = _sample_trims(nurb, quilts, vq, trims)
         return _draw_trimmed(nurb, s, quilts, vq, _trim.regions(trims))
     out = _Tess(s, nurb) if nurb.tessellator else _Out(s)
     wire = nurb.display != FILL
@@ -754,6 +755,48 @@ def _draw_trimmed(nurb, s, quilts, vq, regions):
         patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
         _sampling_split(nurb, out, bin, patch, MAX_SUBDIVISIONS, 0)
     out.end_surface()
+
+
+DEF_PATCH_STEPSIZE = F(0.4)
+
+
+def _trim_rate(nurb, quilts, vq):
+    """Quilt::findRates of the vertex map (the only map fixedgl reads here): the
+    smallest patch step over the spans, each over its edge length up to 1."""
+    rate = [F(DEF_PATCH_STEPSIZE * F(vq.breaks[d][-1] - vq.breaks[d][0])) for d in (0, 1)]
+    sb, tb = _union(quilts, 0), _union(quilts, 1)
+    for i in range(len(sb) - 1):
+        for j in range(len(tb) - 1):
+            lo, hi = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
+            patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
+            patch.getstepsize()
+            for d in (0, 1):
+                edge = F(min(abs(F(hi[d]) - F(lo[d])), F(1)))
+                rate[d] = min(rate[d], F(patch.specs[d].step / edge))
+    return min(rate)
+
+
+def _sample_trims(nurb, quilts, vq, trims):
+    """Subdivider::decompose's tessellation of the NURBS trim curves: each Bezier span
+    of order > 2 sampled at the patches' rate (trim.arc_points), as ("nurbs", [arc
+    points]) pieces; an order-2 curve (tessellateLinear) is not ported."""
+    rate, out = None, []
+    for loop in trims:
+        pieces = []
+        for kind, parts in loop:
+            if kind == "nurbs":
+                rate = _trim_rate(nurb, quilts, vq) if rate is None else rate
+                arcs = []
+                for knots, control, order, type in parts:
+                    if order == 2:
+                        _trim.not_ported("an order-2 NURBS trim curve")
+                    cps = np.asarray(control, F).reshape(-1, 3 if type == TRIM_TYPES[1] else 2)
+                    knots = np.asarray(knots, F).reshape(-1)
+                    arcs += [_trim.arc_points(span, rate) for span in _convert((knots,), cps, (order,))[1]]
+                parts = arcs
+            pieces.append((kind, parts))
+        out.append(pieces)
+    return out
 
 
 def _xform(mat, pts, rational):

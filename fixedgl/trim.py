@@ -145,7 +145,7 @@ def _link(a, b):
     a.next, b.prev = b, a
 
 
-def _unported(what):
+def not_ported(what):
     _errors.not_supported("gluEndSurface", FEATURE + f" ({what})")
 
 
@@ -199,12 +199,12 @@ def split_bin(bin, dim, value):
             far = (n.head if way == "next" else n.tail)[dim] - value
             verdict = signs[1 if far > 0 else -1] if far != 0 else ("in" if tie[dim](n) else "out")
             if verdict is None:
-                _unported("a turn at a split line")
+                not_ported("a turn at a split line")
             (inter if verdict == "in" else out).insert(0, j)
     key = lambda a: (a.tail if a.itail else a.head)[1 - dim]
     inter.sort(key=key, reverse=dim == 1)
     if len({key(a) for a in inter}) != len(inter):
-        _unported("arcs meeting a split line at one point")
+        not_ported("arcs meeting a split line at one point")
     for j1, j2 in zip(inter[::2], inter[1::2]):
         _join(low, high, j1, j2, dim)
     for a in inter:
@@ -222,14 +222,14 @@ def split_bin(bin, dim, value):
 def _join(low, high, j1, j2, dim):
     """join_s / join_t: two arcs along the line between the pair's loops."""
     if not (j1.tail[dim] < j1.head[dim] and j2.tail[dim] > j2.head[dim]):
-        _unported("misoriented arcs at a split line")           # libGLU's check_s / check_t: error 28
+        not_ported("misoriented arcs at a split line")           # libGLU's check_s / check_t: error 28
     if j1.owner is not j2.owner:
-        _unported("two loops joined at a split line")
+        not_ported("two loops joined at a split line")
     j1 = j1 if j1.itail else j1.next
     j2 = j2 if j2.itail else j2.next
     a, b = j1.tail, j2.tail
     if a == b:
-        _unported("a loop touching a split line")
+        not_ported("a loop touching a split line")
     up = Arc(("right", "top")[dim], j1.owner, a, b)
     down = Arc(("left", "bottom")[dim], j1.owner, b, a)
     p1, p2 = j1.prev, j2.prev
@@ -239,3 +239,65 @@ def _join(low, high, j1, j2, dim):
     _link(p2, down)
     low.insert(0, up)
     high.insert(0, down)
+
+
+# ---- NURBS trim curves: libGLU's sampling of a Bezier arc (arctess.cc) -----------------
+
+def _power_row(order, k):
+    """Bernstein-to-power coefficients of p**k for each control point (gl_Bernstein's
+    row order - 1 - k)."""
+    from math import comb
+    n = order - 1
+    return [comb(n, i) * comb(n - i, k - i) * (-1) ** (k - i) if k >= i else 0 for i in range(order)]
+
+
+def arc_velocity(cpts):
+    """Mapdesc::calcVelocityNonrational / calcVelocityRational of a trim arc (float32):
+    the bound on its first derivative's length in (s, t)."""
+    cpts = np.asarray(cpts, F)
+    if cpts.shape[1] == 3:
+        if len({int(np.sign(w)) for w in cpts[:, 2]}) != 1:
+            not_ported("a rational trim arc whose weights change sign")
+        cpts = np.stack([cpts[:, 0] / cpts[:, 2], cpts[:, 1] / cpts[:, 2]], 1).astype(F)
+    d = cpts[1:] - cpts[:-1]
+    mag = max(F(F(a * a) + F(b * b)) for a, b in d)
+    return F(F(len(cpts) - 1) * np.sqrt(F(mag), dtype=F))
+
+
+def arc_points(cpts, geo_stepsize):
+    """ArcTessellator::tessellateNonlinear (libGLU builds it with NOELIMINATION: every
+    step kept) of one Bezier trim arc of order > 2, control points (order, 2) or
+    (order, 3) homogeneous; geo_stepsize the patches' smallest step (Quilt::findRates).
+    [(s, t)] float32, the end points exact."""
+    cpts = np.asarray(cpts, F)
+    order, rational = len(cpts), cpts.shape[1] == 3
+    vel = arc_velocity(cpts)
+    stepsize = F(F(geo_stepsize) * (F(1.0 / float(vel)) if vel > 1.0 else F(1)))
+    size = max(F(cpts[:, 0].max() - cpts[:, 0].min()), F(cpts[:, 1].max() - cpts[:, 1].min()))
+    nsteps = max(int(F(size / stepsize)), 1)
+    dp = F(1.0 / nsteps)
+    coeffs = []
+    for c in range(cpts.shape[1]):
+        row = []
+        for k in range(order - 1, -1, -1):
+            acc = F(0)
+            for m, x in zip(_power_row(order, k), cpts[:, c]):
+                acc = F(acc + F(F(m) * x))
+            row.append(acc)
+        coeffs.append(row)
+
+    def point(k):
+        c = cpts[k]
+        return (F(c[0] / c[2]), F(c[1] / c[2])) if rational else (F(c[0]), F(c[1]))
+    out = [point(0)]
+    for step in range(1, nsteps):
+        p = F(dp * F(step))
+        vals = []
+        for row in coeffs:
+            acc = row[0]
+            for a in row[1:]:
+                acc = F(F(acc * p) + a)
+            vals.append(acc)
+        out.append((F(vals[0] / vals[2]), F(vals[1] / vals[2])) if rational else (vals[0], vals[1]))
+    out.append(point(order - 1))
+    return out

@@ -347,3 +347,49 @@ def c_pwl_scene(gl):
 
 def test_c_pwl_errors(reference):
     compare(reference, c_pwl_scene)
+
+
+# ---- NURBS trim curves: libGLU's samples (trim.c's hole) ------------------------------
+
+TRIM_C_CURVE = [[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]]
+TRIM_C = [[("pwl", SQUARE)], [("nurbs", BEZIER, TRIM_C_CURVE), ("pwl", [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]])]]
+
+
+def _on_curve(st):
+    """The (s, t) points within 1e-6 of trim.c's Bezier trim curve."""
+    c = np.array(TRIM_C_CURVE)
+    bez = lambda p: np.outer((1 - p) ** 3, c[0]) + np.outer(3 * p * (1 - p) ** 2, c[1]) + \
+        np.outer(3 * p * p * (1 - p), c[2]) + np.outer(p ** 3, c[3])
+    ps = np.linspace(0.0, 1.0, 20001)
+    out = []
+    for pt in st[(st[:, 0] > 0.2499) & (st[:, 0] < 0.7501) & (st[:, 1] > 0.4999) & (st[:, 1] < 0.6876)]:
+        k = np.abs(bez(ps) - pt).sum(axis=1).argmin()
+        fine = np.linspace(ps[max(k - 1, 0)], ps[min(k + 1, len(ps) - 1)], 2001)
+        if np.hypot(*(bez(fine) - pt).T).min() < 1e-6:
+            out.append(pt)
+    return np.array(out)
+
+
+@pytest.mark.parametrize("size, tolerance", [((500, 500), 25.0), ((500, 500), 8.0), ((200, 200), 25.0)])
+def test_nurbs_trim_curve_samples(reference, monkeypatch, size, tolerance):
+    """trim.c's NURBS trim curve sampled as libGLU's arc tessellation samples it: the
+    vertices libGLU's GLU_NURBS_TESSELLATOR callbacks give on the curve (the hill's x
+    and y are 6 s - 3 and 6 t - 3) are fixedgl's samples, one for one. fixedgl then
+    raises NotSupported for the region (nurbtess not ported)."""
+    props = (("GLU_SAMPLING_TOLERANCE", tolerance),)
+    _, log = reference.run(tess_trim_scene, size, loops=TRIM_C, props=props)
+    values = [v for name, v in log if name == "glGetFloatv"]
+    assert values[0][0] == -1.0 and values[0][1] == len(values) - 1       # no GLU error; one entry a call
+    calls = np.array(values[1:])
+    xy = calls[calls[:, 0] == 2.0][:, 1:3].astype(np.float64)
+    libglu = _on_curve((np.unique(xy, axis=0) + 3.0) / 6.0)
+    samples = []
+    arc_points = fixedgl.trim.arc_points
+    monkeypatch.setattr(fixedgl.trim, "arc_points", lambda c, g: samples.append(arc_points(c, g)) or samples[-1])
+    with pytest.raises(fixedgl.NotSupported, match="NURBS trim curve"):
+        run_fixedgl(lambda gl: tess_trim_scene(gl, loops=TRIM_C, props=props), size)
+    assert len(samples) == 1
+    ours = np.array(samples[0], np.float64)
+    near = np.abs(ours[:, None, :] - libglu[None, :, :]).max(axis=2) < 1e-5
+    assert len(ours) > 10 and near.any(axis=1).all() and near.any(axis=0).all()
+    assert (near.sum(axis=0) == 1).all()                       # ours are apart: one for one
