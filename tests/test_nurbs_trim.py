@@ -33,7 +33,7 @@ def add_piece(gl, nurb, piece):
     if piece[0] == "pwl":
         gl.gluPwlCurve(nurb, piece[1], gl.GLU_MAP1_TRIM_2)
     else:
-        gl.gluNurbsCurve(nurb, piece[1], piece[2], gl.GLU_MAP1_TRIM_2)
+        gl.gluNurbsCurve(nurb, piece[1], piece[2], gl.GLU_MAP1_TRIM_3 if len(piece[2][0]) == 3 else gl.GLU_MAP1_TRIM_2)
 
 
 def draw_trimmed(gl, nurb, loops, net, sknots, tknots, rational=False):
@@ -355,14 +355,16 @@ TRIM_C_CURVE = [[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]]
 TRIM_C = [[("pwl", SQUARE)], [("nurbs", BEZIER, TRIM_C_CURVE), ("pwl", [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]])]]
 
 
-def _on_curve(st):
-    """The (s, t) points within 1e-6 of trim.c's Bezier trim curve."""
-    c = np.array(TRIM_C_CURVE)
-    bez = lambda p: np.outer((1 - p) ** 3, c[0]) + np.outer(3 * p * (1 - p) ** 2, c[1]) + \
-        np.outer(3 * p * p * (1 - p), c[2]) + np.outer(p ** 3, c[3])
+def _on_curve(st, weights=(1.0, 1.0, 1.0, 1.0)):
+    """The (s, t) points within 1e-6 of trim.c's Bezier trim curve (rational with weights)."""
+    c, w = np.array(TRIM_C_CURVE), np.array(weights)
+
+    def bez(p):
+        b = np.stack([(1 - p) ** 3, 3 * p * (1 - p) ** 2, 3 * p * p * (1 - p), p ** 3], 1) * w
+        return b @ c / b.sum(axis=1)[:, None]
     ps = np.linspace(0.0, 1.0, 20001)
     out = []
-    for pt in st[(st[:, 0] > 0.2499) & (st[:, 0] < 0.7501) & (st[:, 1] > 0.4999) & (st[:, 1] < 0.6876)]:
+    for pt in st[(st[:, 0] > 0.2499) & (st[:, 0] < 0.7501) & (st[:, 1] > 0.4999) & (st[:, 1] < 0.7501)]:
         k = np.abs(bez(ps) - pt).sum(axis=1).argmin()
         fine = np.linspace(ps[max(k - 1, 0)], ps[min(k + 1, len(ps) - 1)], 2001)
         if np.hypot(*(bez(fine) - pt).T).min() < 1e-6:
@@ -370,24 +372,28 @@ def _on_curve(st):
     return np.array(out)
 
 
-@pytest.mark.parametrize("size, tolerance", [((500, 500), 25.0), ((500, 500), 8.0), ((200, 200), 25.0)])
-def test_nurbs_trim_curve_samples(reference, monkeypatch, size, tolerance):
+@pytest.mark.parametrize("size, tolerance, weights", [((500, 500), 25.0, None), ((500, 500), 8.0, None),
+                                                     ((200, 200), 25.0, None), ((500, 500), 25.0, (1.0, 3.0, 0.5, 2.0))])
+def test_nurbs_trim_curve_samples(reference, monkeypatch, size, tolerance, weights):
     """trim.c's NURBS trim curve sampled as libGLU's arc tessellation samples it: the
     vertices libGLU's GLU_NURBS_TESSELLATOR callbacks give on the curve (the hill's x
     and y are 6 s - 3 and 6 t - 3) are fixedgl's samples, one for one. fixedgl then
     raises NotSupported for the region (nurbtess not ported)."""
-    props = (("GLU_SAMPLING_TOLERANCE", tolerance),)
-    _, log = reference.run(tess_trim_scene, size, loops=TRIM_C, props=props)
+    props, loops = (("GLU_SAMPLING_TOLERANCE", tolerance),), TRIM_C
+    if weights:              # GLU_MAP1_TRIM_3: (s w, t w, w)
+        curve = [[p[0] * w, p[1] * w, w] for p, w in zip(TRIM_C_CURVE, weights)]
+        loops = [TRIM_C[0], [("nurbs", BEZIER, curve), TRIM_C[1][1]]]
+    _, log = reference.run(tess_trim_scene, size, loops=loops, props=props)
     values = [v for name, v in log if name == "glGetFloatv"]
     assert values[0][0] == -1.0 and values[0][1] == len(values) - 1       # no GLU error; one entry a call
     calls = np.array(values[1:])
     xy = calls[calls[:, 0] == 2.0][:, 1:3].astype(np.float64)
-    libglu = _on_curve((np.unique(xy, axis=0) + 3.0) / 6.0)
+    libglu = _on_curve((np.unique(xy, axis=0) + 3.0) / 6.0, weights or (1.0,) * 4)
     samples = []
     arc_points = fixedgl.trim.arc_points
     monkeypatch.setattr(fixedgl.trim, "arc_points", lambda c, g: samples.append(arc_points(c, g)) or samples[-1])
     with pytest.raises(fixedgl.NotSupported, match="NURBS trim curve"):
-        run_fixedgl(lambda gl: tess_trim_scene(gl, loops=TRIM_C, props=props), size)
+        run_fixedgl(lambda gl: tess_trim_scene(gl, loops=loops, props=props), size)
     assert len(samples) == 1
     ours = np.array(samples[0], np.float64)
     near = np.abs(ours[:, None, :] - libglu[None, :, :]).max(axis=2) < 1e-5
