@@ -47,7 +47,9 @@ evaluators (evaluators.py, Mesa's arithmetic) do the rest. Facts from libGLU:
 - Trimming (fixedgl/trim.py): the trim loops are read and checked as libGLU's, GLU
   errors included; counter-clockwise axis-aligned pwl rectangles apart from each other
   are drawn (their sides the loops' points, the cut lines tessellated as the border);
-  other trimming raises fixedgl.NotSupported at gluEndSurface, before any GL call.
+  NURBS trim curves are sampled first (Subdivider::decompose: trim.arc_points at
+  findRates' rate); other trimming raises fixedgl.NotSupported at gluEndSurface,
+  before any GL call.
 """
 import functools
 from collections import OrderedDict

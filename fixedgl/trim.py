@@ -14,6 +14,9 @@ Facts from libGLU (mesa-glu 9.0's libnurbs, float arithmetic):
   span and halving lines like the patch's own border and triangulated as one
   (triangulateRect / triangulateRectGen), the loop's points its sides.
 
+- A NURBS trim curve's Bezier spans of order > 2 are sampled by arctess.cc's
+  tessellateNonlinear (arc_points), built with NOELIMINATION: every step kept.
+
 fixedgl draws a surface whose trims are such loops, counter-clockwise (the region
 kept), apart from each other (each then a region of its own in libGLU's bins). Any
 other trimming (holes, nested or touching loops, clockwise loops, NURBS trim curves,
