@@ -45,7 +45,8 @@ evaluators (evaluators.py, Mesa's arithmetic) do the rest. Facts from libGLU:
   of a bin is sliced in the order of its first arc in the bin; GLU_OUTLINE_PATCH draws
   from that arc back along the loop.
 - Trimming (fixedgl/trim.py): the trim loops are read and checked as libGLU's, GLU
-  errors included; counter-clockwise axis-aligned pwl rectangles apart from each other
+  errors included; counter-clockwise axis-aligned rectangles (pwl or order-2 NURBS
+  trim curves) apart from each other
   are drawn (their sides the loops' points, the cut lines tessellated as the border);
   NURBS trim curves are sampled first (Subdivider::decompose: trim.arc_points at
   findRates' rate); other trimming raises fixedgl.NotSupported at gluEndSurface,
@@ -779,9 +780,9 @@ def _trim_rate(nurb, quilts, vq):
 
 
 def _sample_trims(nurb, quilts, vq, trims):
-    """Subdivider::decompose's tessellation of the NURBS trim curves: each Bezier span
-    of order > 2 sampled at the patches' rate (trim.arc_points), as ("nurbs", [arc
-    points]) pieces; an order-2 curve (tessellateLinear) is not ported."""
+    """Subdivider::decompose's tessellation of the NURBS trim curves at the patches'
+    rate: each Bezier span one arc, ("linear", [arc points]) for an order-2 curve
+    (tessellateLinear), ("nurbs", [arc points]) for the others (trim.arc_points)."""
     rate, out = None, []
     for loop in trims:
         pieces = []
@@ -790,15 +791,29 @@ def _sample_trims(nurb, quilts, vq, trims):
                 rate = _trim_rate(nurb, quilts, vq) if rate is None else rate
                 arcs = []
                 for knots, control, order, type in parts:
-                    if order == 2:
-                        _trim.not_ported("an order-2 NURBS trim curve")
                     cps = np.asarray(control, F).reshape(-1, 3 if type == TRIM_TYPES[1] else 2)
-                    knots = np.asarray(knots, F).reshape(-1)
-                    arcs += [_trim.arc_points(span, rate) for span in _convert((knots,), cps, (order,))[1]]
+                    spans = _convert((np.asarray(knots, F).reshape(-1),), cps, (order,))[1]
+                    arcs += [_linear_arc(span, rate) if order == 2 else _trim.arc_points(span, rate) for span in spans]
+                    kind = "linear" if order == 2 else "nurbs"
                 parts = arcs
             pieces.append((kind, parts))
         out.append(pieces)
     return out
+
+
+def _linear_arc(span, rate):
+    """ArcTessellator::tessellateLinear of an order-2 trim arc: [(s, t)] float32."""
+    (s1, t1), (s2, t2) = [(F(c[0] / c[2]), F(c[1] / c[2])) if len(c) == 3 else (F(c[0]), F(c[1])) for c in span]
+    if s1 == s2:
+        return [(s1, t) for t in _pwl(t1, t2, rate)]
+    if t1 == t2:
+        return [(s, t1) for s in _pwl(s1, s2, rate)]
+    n = max(1, 1 + int(abs(s2 - s1) / rate), 1 + int(abs(t2 - t1) / rate))   # pwl
+    ds, dt = F((s2 - s1) / F(n)), F((t2 - t1) / F(n))
+    pts = [(s1, t1)]
+    for _ in range(n - 1):
+        pts.append((F(pts[-1][0] + ds), F(pts[-1][1] + dt)))
+    return pts + [(s2, t2)]
 
 
 def _xform(mat, pts, rational):

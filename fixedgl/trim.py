@@ -14,13 +14,15 @@ Facts from libGLU (mesa-glu 9.0's libnurbs, float arithmetic):
   span and halving lines like the patch's own border and triangulated as one
   (triangulateRect / triangulateRectGen), the loop's points its sides.
 
-- A NURBS trim curve's Bezier spans of order > 2 are sampled by arctess.cc's
-  tessellateNonlinear (arc_points), built with NOELIMINATION: every step kept.
+- A NURBS trim curve is one arc a Bezier span (in libGLU's bin as a pwl curve each),
+  sampled at Quilt::findRates' rate: order 2 by tessellateLinear (the pwl_* sides),
+  above by tessellateNonlinear (arc_points; libGLU builds it with NOELIMINATION:
+  every step kept).
 
-fixedgl draws a surface whose trims are such loops, counter-clockwise (the region
-kept), apart from each other (each then a region of its own in libGLU's bins). Any
-other trimming (holes, nested or touching loops, clockwise loops, NURBS trim curves,
-other shapes: libGLU's monotone-region tessellation, nurbtess, not ported) raises
+fixedgl draws a surface whose trims are such loops (of pwl or order-2 NURBS curves),
+counter-clockwise (the region kept), apart from each other (each then a region of its
+own in libGLU's bins). Any other trimming (holes, nested or touching loops, clockwise
+loops, NURBS trim curves of higher order, other shapes: libGLU's monotone-region tessellation, nurbtess, not ported) raises
 fixedgl.NotSupported.
 """
 import numpy as np
@@ -28,7 +30,8 @@ import numpy as np
 from . import errors as _errors
 
 F = np.float32
-FEATURE = "trimmed GLU NURBS surfaces other than by counter-clockwise axis-aligned pwl rectangles"
+FEATURE = ("trimmed GLU NURBS surfaces other than by counter-clockwise axis-aligned rectangles of pwl or order-2 "
+           "NURBS trim curves")
 
 
 def pwl_points(pts, rational):
@@ -86,11 +89,13 @@ def rectangle(loop):
     arcs (their sides); else NotSupported."""
     arcs, curves = [], []
     for kind, pieces in loop:
-        if kind != "pwl":
-            _errors.not_supported("gluEndSurface", FEATURE + " (a NURBS trim curve)")
-        curve = monotone_arcs(pieces[0])
-        curves.append(range(len(arcs), len(arcs) + len(curve)))
-        arcs += curve
+        if kind == "nurbs":
+            _errors.not_supported("gluEndSurface", FEATURE + " (a NURBS trim curve of order above 2)")
+        # a pwl curve is one arc in libGLU's bin; an order-2 NURBS curve one a span
+        for piece in pieces[:1] if kind == "pwl" else pieces:
+            curve = monotone_arcs(piece)
+            curves.append(range(len(arcs), len(arcs) + len(curve)))
+            arcs += curve
     shape = FEATURE + " (this loop)"
     if len(arcs) != 4 or any(a[-1] != b[0] for a, b in zip(arcs, arcs[1:] + arcs[:1])):
         _errors.not_supported("gluEndSurface", shape)

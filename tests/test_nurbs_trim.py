@@ -226,11 +226,13 @@ def test_trim_grammar_errors(reference):
     ([[("pwl", SQUARE)], [("pwl", rect(0.3, 0.3, 0.7, 0.7))]], "overlapping"),
     ([[("pwl", rect(0.1, 0.1, 0.5, 0.5))], [("pwl", rect(0.5, 0.1, 0.9, 0.5))]], "touching"),
     ([[("nurbs", [0.0, 0.0, 1.0, 1.0], [[0.0, 0.0], [1.0, 0.0]]), ("pwl", [[1.0, 0.0], [0.5, 1.0], [0.0, 0.0]])]],
-     "NURBS trim curve"),
+     "this loop"),
+    ([[("nurbs", BEZIER, [[0.2, 0.2], [0.8, 0.2], [0.8, 0.8], [0.2, 0.8]])]], "NURBS trim curve of order above 2"),
     ([[("pwl", rect(0.2, 0.2, 0.8, 0.8)[::-1])]], "clockwise"),
     ([[("pwl", [[0.1, 0.1], [0.9, 0.1], [0.5, 0.9], [0.1, 0.1]])]], "this loop"),
     ([[("pwl", [[0.5, 0.1], [0.9, 0.1], [0.9, 0.9], [0.1, 0.9], [0.1, 0.1], [0.5, 0.1]])]], "this loop"),
-], ids=["hole", "nested", "touching", "nurbs-curve", "clockwise", "triangle", "mid-side-start"])
+], ids=["hole", "nested", "touching", "linear-nurbs-triangle", "cubic-nurbs", "clockwise", "triangle",
+        "mid-side-start"])
 def test_not_supported(loops, name):
     """Trimming fixedgl does not draw raises NotSupported at gluEndSurface, naming it,
     before any GL call; the renderer is usable after."""
@@ -399,3 +401,24 @@ def test_nurbs_trim_curve_samples(reference, monkeypatch, size, tolerance, weigh
     near = np.abs(ours[:, None, :] - libglu[None, :, :]).max(axis=2) < 1e-5
     assert len(ours) > 10 and near.any(axis=1).all() and near.any(axis=0).all()
     assert (near.sum(axis=0) == 1).all()                       # ours are apart: one for one
+
+
+# ---- order-2 NURBS trim curves: tessellateLinear's sides ------------------------------
+
+LINEAR_KNOTS = [0.0, 0.0, 1.0, 2.0, 3.0, 4.0, 4.0]
+LINEAR = {
+    "nurbs-rectangle": [[("nurbs", LINEAR_KNOTS, INNER)]],
+    "rational": [[("nurbs", LINEAR_KNOTS, [[p[0] * 2.0, p[1] * 2.0, 2.0] for p in INNER])]],
+    "mixed": [[("nurbs", [0.0, 0.0, 1.0, 2.0, 2.0], INNER[:3]), ("pwl", INNER[2:])]],
+    "two-loops": [[("nurbs", LINEAR_KNOTS, rect(0.1, 0.1, 0.4, 0.9))], [("pwl", rect(0.6, 0.2, 0.9, 0.8))]],
+}
+
+
+@pytest.mark.parametrize("loops", LINEAR.values(), ids=LINEAR.keys())
+@pytest.mark.parametrize("tolerance", [25.0, 2.0])
+def test_linear_nurbs_rectangles(reference, loops, tolerance):
+    """Rectangles of order-2 NURBS trim curves (each span an arc, its side sampled at
+    findRates' rate): libGLU's frame and its callbacks' values."""
+    props = (("GLU_SAMPLING_TOLERANCE", tolerance),)
+    compare(reference, trimmed_scene, loops=loops, props=props)
+    compare(reference, tess_trim_scene, loops=loops, props=props)
