@@ -764,8 +764,8 @@ DEF_PATCH_STEPSIZE = F(0.4)
 
 
 def _trim_rate(nurb, quilts, vq):
-    """Quilt::findRates of the vertex map (the only map fixedgl reads here): the
-    smallest patch step over the spans, each over its edge length up to 1."""
+    """Quilt::findRates of a surface of one map: the smallest patch step over the
+    spans, each over its edge length up to 1, and 0.4 of the domain."""
     rate = [F(DEF_PATCH_STEPSIZE * F(vq.breaks[d][-1] - vq.breaks[d][0])) for d in (0, 1)]
     sb, tb = _union(quilts, 0), _union(quilts, 1)
     for i in range(len(sb) - 1):
@@ -788,6 +788,8 @@ def _sample_trims(nurb, quilts, vq, trims):
         pieces = []
         for kind, parts in loop:
             if kind == "nurbs":
+                if len(quilts) > 1:     # findRates reads every map's quilt: only the vertex map's is ported
+                    _trim.not_ported("a NURBS trim curve on a surface with maps besides its vertex map")
                 rate = _trim_rate(nurb, quilts, vq) if rate is None else rate
                 arcs = []
                 for knots, control, order, type in parts:

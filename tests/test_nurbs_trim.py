@@ -422,3 +422,19 @@ def test_linear_nurbs_rectangles(reference, loops, tolerance):
     props = (("GLU_SAMPLING_TOLERANCE", tolerance),)
     compare(reference, trimmed_scene, loops=loops, props=props)
     compare(reference, tess_trim_scene, loops=loops, props=props)
+
+
+def test_nurbs_trim_curve_with_other_maps_not_supported():
+    """findRates over a colour map's quilt too is not ported: NotSupported, no GL call."""
+    def scene(gl):
+        view(gl)
+        nurb = new_nurb(gl)
+        gl.gluBeginSurface(nurb)
+        gl.gluNurbsSurface(nurb, BEZIER, BEZIER, redbook_net(), gl.GL_MAP2_VERTEX_3)
+        cols = [[[1.0, 0.2, 0.2, 1.0], [0.2, 1.0, 0.2, 1.0]], [[0.2, 0.2, 1.0, 1.0], [1.0, 1.0, 0.2, 1.0]]]
+        gl.gluNurbsSurface(nurb, [0.0, 0.0, 1.0, 1.0], [0.0, 0.0, 1.0, 1.0], cols, gl.GL_MAP2_COLOR_4)
+        add_loops(gl, nurb, LINEAR["nurbs-rectangle"])
+        with pytest.raises(fixedgl.NotSupported, match="maps besides its vertex map"):
+            gl.gluEndSurface(nurb)
+        assert gl.glGetIntegerv(gl.GL_ATTRIB_STACK_DEPTH) == 0
+    run_fixedgl(scene)
