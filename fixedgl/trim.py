@@ -22,9 +22,11 @@ Facts from libGLU (mesa-glu 9.0's libnurbs, float arithmetic):
 fixedgl draws a surface whose trims are such loops (of pwl or order-2 NURBS curves),
 counter-clockwise (the region kept), apart from each other (each then a region of its
 own in libGLU's bins). Any other trimming (holes, nested or touching loops, clockwise
-loops, NURBS trim curves of higher order, other shapes: libGLU's monotone-region tessellation, nurbtess, not ported) raises
-fixedgl.NotSupported.
+loops, NURBS trim curves of higher order, other shapes: libGLU's monotone-region
+tessellation, nurbtess, not ported) raises fixedgl.NotSupported.
 """
+from math import comb
+
 import numpy as np
 
 from . import errors as _errors
@@ -254,7 +256,6 @@ def _join(low, high, j1, j2, dim):
 def _power_row(order, k):
     """Bernstein-to-power coefficients of p**k for each control point (gl_Bernstein's
     row order - 1 - k)."""
-    from math import comb
     n = order - 1
     return [comb(n, i) * comb(n - i, k - i) * (-1) ** (k - i) if k >= i else 0 for i in range(order)]
 
