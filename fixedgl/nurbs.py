@@ -45,9 +45,12 @@ evaluators (evaluators.py, Mesa's arithmetic) do the rest. Facts from libGLU:
   of a bin is sliced in the order of its first arc in the bin; GLU_OUTLINE_PATCH draws
   from that arc back along the loop.
 - Trimming (fixedgl/trim.py): the trim loops are read and checked as libGLU's, GLU
-  errors included; counter-clockwise axis-aligned pwl rectangles apart from each other
+  errors included; counter-clockwise axis-aligned rectangles (pwl or order-2 NURBS
+  trim curves) apart from each other
   are drawn (their sides the loops' points, the cut lines tessellated as the border);
-  other trimming raises fixedgl.NotSupported at gluEndSurface, before any GL call.
+  NURBS trim curves are sampled first (Subdivider::decompose: trim.arc_points at
+  findRates' rate); other trimming raises fixedgl.NotSupported at gluEndSurface,
+  before any GL call.
 """
 import functools
 from collections import OrderedDict
@@ -712,6 +715,7 @@ def _draw_surface(nurb, s, quilts, trims=()):
     if nurb.culling and _culled(nurb, vq):
         return
     if trims:
+        trims = _sample_trims(nurb, quilts, vq, trims)
         return _draw_trimmed(nurb, s, quilts, vq, _trim.regions(trims))
     out = _Tess(s, nurb) if nurb.tessellator else _Out(s)
     wire = nurb.display != FILL
@@ -754,6 +758,64 @@ def _draw_trimmed(nurb, s, quilts, vq, regions):
         patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
         _sampling_split(nurb, out, bin, patch, MAX_SUBDIVISIONS, 0)
     out.end_surface()
+
+
+DEF_PATCH_STEPSIZE = F(0.4)
+
+
+def _trim_rate(nurb, quilts, vq):
+    """Quilt::findRates of a surface of one map: the smallest patch step over the
+    spans, each over its edge length up to 1, and 0.4 of the domain."""
+    rate = [F(DEF_PATCH_STEPSIZE * F(vq.breaks[d][-1] - vq.breaks[d][0])) for d in (0, 1)]
+    sb, tb = _union(quilts, 0), _union(quilts, 1)
+    for i in range(len(sb) - 1):
+        for j in range(len(tb) - 1):
+            lo, hi = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
+            patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
+            patch.getstepsize()
+            for d in (0, 1):
+                edge = F(min(abs(F(hi[d]) - F(lo[d])), F(1)))
+                rate[d] = min(rate[d], F(patch.specs[d].step / edge))
+    return min(rate)
+
+
+def _sample_trims(nurb, quilts, vq, trims):
+    """Subdivider::decompose's tessellation of the NURBS trim curves at the patches'
+    rate: each Bezier span one arc, ("linear", [arc points]) for an order-2 curve
+    (tessellateLinear), ("nurbs", [arc points]) for the others (trim.arc_points)."""
+    rate, out = None, []
+    for loop in trims:
+        pieces = []
+        for kind, parts in loop:
+            if kind == "nurbs":
+                if len(quilts) > 1:     # findRates reads every map's quilt: only the vertex map's is ported
+                    _trim.not_ported("a NURBS trim curve on a surface with maps besides its vertex map")
+                rate = _trim_rate(nurb, quilts, vq) if rate is None else rate
+                arcs = []
+                for knots, control, order, type in parts:
+                    cps = np.asarray(control, F).reshape(-1, 3 if type == TRIM_TYPES[1] else 2)
+                    spans = _convert((np.asarray(knots, F).reshape(-1),), cps, (order,))[1]
+                    arcs += [_linear_arc(span, rate) if order == 2 else _trim.arc_points(span, rate) for span in spans]
+                    kind = "linear" if order == 2 else "nurbs"
+                parts = arcs
+            pieces.append((kind, parts))
+        out.append(pieces)
+    return out
+
+
+def _linear_arc(span, rate):
+    """ArcTessellator::tessellateLinear of an order-2 trim arc: [(s, t)] float32."""
+    (s1, t1), (s2, t2) = [(F(c[0] / c[2]), F(c[1] / c[2])) if len(c) == 3 else (F(c[0]), F(c[1])) for c in span]
+    if s1 == s2:
+        return [(s1, t) for t in _pwl(t1, t2, rate)]
+    if t1 == t2:
+        return [(s, t1) for s in _pwl(s1, s2, rate)]
+    n = max(1, 1 + int(abs(s2 - s1) / rate), 1 + int(abs(t2 - t1) / rate))   # pwl
+    ds, dt = F((s2 - s1) / F(n)), F((t2 - t1) / F(n))
+    pts = [(s1, t1)]
+    for _ in range(n - 1):
+        pts.append((F(pts[-1][0] + ds), F(pts[-1][1] + dt)))
+    return pts + [(s2, t2)]
 
 
 def _xform(mat, pts, rational):

@@ -33,7 +33,7 @@ def add_piece(gl, nurb, piece):
     if piece[0] == "pwl":
         gl.gluPwlCurve(nurb, piece[1], gl.GLU_MAP1_TRIM_2)
     else:
-        gl.gluNurbsCurve(nurb, piece[1], piece[2], gl.GLU_MAP1_TRIM_2)
+        gl.gluNurbsCurve(nurb, piece[1], piece[2], gl.GLU_MAP1_TRIM_3 if len(piece[2][0]) == 3 else gl.GLU_MAP1_TRIM_2)
 
 
 def draw_trimmed(gl, nurb, loops, net, sknots, tknots, rational=False):
@@ -226,11 +226,13 @@ def test_trim_grammar_errors(reference):
     ([[("pwl", SQUARE)], [("pwl", rect(0.3, 0.3, 0.7, 0.7))]], "overlapping"),
     ([[("pwl", rect(0.1, 0.1, 0.5, 0.5))], [("pwl", rect(0.5, 0.1, 0.9, 0.5))]], "touching"),
     ([[("nurbs", [0.0, 0.0, 1.0, 1.0], [[0.0, 0.0], [1.0, 0.0]]), ("pwl", [[1.0, 0.0], [0.5, 1.0], [0.0, 0.0]])]],
-     "NURBS trim curve"),
+     "this loop"),
+    ([[("nurbs", BEZIER, [[0.2, 0.2], [0.8, 0.2], [0.8, 0.8], [0.2, 0.8]])]], "NURBS trim curve of order above 2"),
     ([[("pwl", rect(0.2, 0.2, 0.8, 0.8)[::-1])]], "clockwise"),
     ([[("pwl", [[0.1, 0.1], [0.9, 0.1], [0.5, 0.9], [0.1, 0.1]])]], "this loop"),
     ([[("pwl", [[0.5, 0.1], [0.9, 0.1], [0.9, 0.9], [0.1, 0.9], [0.1, 0.1], [0.5, 0.1]])]], "this loop"),
-], ids=["hole", "nested", "touching", "nurbs-curve", "clockwise", "triangle", "mid-side-start"])
+], ids=["hole", "nested", "touching", "linear-nurbs-triangle", "cubic-nurbs", "clockwise", "triangle",
+        "mid-side-start"])
 def test_not_supported(loops, name):
     """Trimming fixedgl does not draw raises NotSupported at gluEndSurface, naming it,
     before any GL call; the renderer is usable after."""
@@ -347,3 +349,92 @@ def c_pwl_scene(gl):
 
 def test_c_pwl_errors(reference):
     compare(reference, c_pwl_scene)
+
+
+# ---- NURBS trim curves: libGLU's samples (trim.c's hole) ------------------------------
+
+TRIM_C_CURVE = [[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]]
+TRIM_C = [[("pwl", SQUARE)], [("nurbs", BEZIER, TRIM_C_CURVE), ("pwl", [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]])]]
+
+
+def _on_curve(st, weights=(1.0, 1.0, 1.0, 1.0)):
+    """The (s, t) points within 1e-6 of trim.c's Bezier trim curve (rational with weights)."""
+    c, w = np.array(TRIM_C_CURVE), np.array(weights)
+
+    def bez(p):
+        b = np.stack([(1 - p) ** 3, 3 * p * (1 - p) ** 2, 3 * p * p * (1 - p), p ** 3], 1) * w
+        return b @ c / b.sum(axis=1)[:, None]
+    ps = np.linspace(0.0, 1.0, 20001)
+    out = []
+    for pt in st[(st[:, 0] > 0.2499) & (st[:, 0] < 0.7501) & (st[:, 1] > 0.4999) & (st[:, 1] < 0.7501)]:
+        k = np.abs(bez(ps) - pt).sum(axis=1).argmin()
+        fine = np.linspace(ps[max(k - 1, 0)], ps[min(k + 1, len(ps) - 1)], 2001)
+        if np.hypot(*(bez(fine) - pt).T).min() < 1e-6:
+            out.append(pt)
+    return np.array(out)
+
+
+@pytest.mark.parametrize("size, tolerance, weights", [((500, 500), 25.0, None), ((500, 500), 8.0, None),
+                                                     ((200, 200), 25.0, None), ((500, 500), 25.0, (1.0, 3.0, 0.5, 2.0))])
+def test_nurbs_trim_curve_samples(reference, monkeypatch, size, tolerance, weights):
+    """trim.c's NURBS trim curve sampled as libGLU's arc tessellation samples it: the
+    vertices libGLU's GLU_NURBS_TESSELLATOR callbacks give on the curve (the hill's x
+    and y are 6 s - 3 and 6 t - 3) are fixedgl's samples, one for one. fixedgl then
+    raises NotSupported for the region (nurbtess not ported)."""
+    props, loops = (("GLU_SAMPLING_TOLERANCE", tolerance),), TRIM_C
+    if weights:              # GLU_MAP1_TRIM_3: (s w, t w, w)
+        curve = [[p[0] * w, p[1] * w, w] for p, w in zip(TRIM_C_CURVE, weights)]
+        loops = [TRIM_C[0], [("nurbs", BEZIER, curve), TRIM_C[1][1]]]
+    _, log = reference.run(tess_trim_scene, size, loops=loops, props=props)
+    values = [v for name, v in log if name == "glGetFloatv"]
+    assert values[0][0] == -1.0 and values[0][1] == len(values) - 1       # no GLU error; one entry a call
+    calls = np.array(values[1:])
+    xy = calls[calls[:, 0] == 2.0][:, 1:3].astype(np.float64)
+    libglu = _on_curve((np.unique(xy, axis=0) + 3.0) / 6.0, weights or (1.0,) * 4)
+    samples = []
+    arc_points = fixedgl.trim.arc_points
+    monkeypatch.setattr(fixedgl.trim, "arc_points", lambda c, g: samples.append(arc_points(c, g)) or samples[-1])
+    with pytest.raises(fixedgl.NotSupported, match="NURBS trim curve"):
+        run_fixedgl(lambda gl: tess_trim_scene(gl, loops=loops, props=props), size)
+    assert len(samples) == 1
+    ours = np.array(samples[0], np.float64)
+    near = np.abs(ours[:, None, :] - libglu[None, :, :]).max(axis=2) < 1e-5
+    assert len(ours) > 10 and near.any(axis=1).all() and near.any(axis=0).all()
+    assert (near.sum(axis=0) == 1).all()                       # ours are apart: one for one
+
+
+# ---- order-2 NURBS trim curves: tessellateLinear's sides ------------------------------
+
+LINEAR_KNOTS = [0.0, 0.0, 1.0, 2.0, 3.0, 4.0, 4.0]
+LINEAR = {
+    "nurbs-rectangle": [[("nurbs", LINEAR_KNOTS, INNER)]],
+    "rational": [[("nurbs", LINEAR_KNOTS, [[p[0] * 2.0, p[1] * 2.0, 2.0] for p in INNER])]],
+    "mixed": [[("nurbs", [0.0, 0.0, 1.0, 2.0, 2.0], INNER[:3]), ("pwl", INNER[2:])]],
+    "two-loops": [[("nurbs", LINEAR_KNOTS, rect(0.1, 0.1, 0.4, 0.9))], [("pwl", rect(0.6, 0.2, 0.9, 0.8))]],
+}
+
+
+@pytest.mark.parametrize("loops", LINEAR.values(), ids=LINEAR.keys())
+@pytest.mark.parametrize("tolerance", [25.0, 2.0])
+def test_linear_nurbs_rectangles(reference, loops, tolerance):
+    """Rectangles of order-2 NURBS trim curves (each span an arc, its side sampled at
+    findRates' rate): libGLU's frame and its callbacks' values."""
+    props = (("GLU_SAMPLING_TOLERANCE", tolerance),)
+    compare(reference, trimmed_scene, loops=loops, props=props)
+    compare(reference, tess_trim_scene, loops=loops, props=props)
+
+
+def test_nurbs_trim_curve_with_other_maps_not_supported():
+    """findRates over a colour map's quilt too is not ported: NotSupported, no GL call."""
+    def scene(gl):
+        view(gl)
+        nurb = new_nurb(gl)
+        gl.gluBeginSurface(nurb)
+        gl.gluNurbsSurface(nurb, BEZIER, BEZIER, redbook_net(), gl.GL_MAP2_VERTEX_3)
+        cols = [[[1.0, 0.2, 0.2, 1.0], [0.2, 1.0, 0.2, 1.0]], [[0.2, 0.2, 1.0, 1.0], [1.0, 1.0, 0.2, 1.0]]]
+        gl.gluNurbsSurface(nurb, [0.0, 0.0, 1.0, 1.0], [0.0, 0.0, 1.0, 1.0], cols, gl.GL_MAP2_COLOR_4)
+        add_loops(gl, nurb, LINEAR["nurbs-rectangle"])
+        with pytest.raises(fixedgl.NotSupported, match="maps besides its vertex map"):
+            gl.gluEndSurface(nurb)
+        assert gl.glGetIntegerv(gl.GL_ATTRIB_STACK_DEPTH) == 0
+    run_fixedgl(scene)
