@@ -838,6 +838,54 @@ static PyObject *m_glu(PyObject *mod, PyObject *args)
     return tuple_of(m, NULL);
 }
 
+/* instancing.box_inside_py(fastmat.mul(p, m), box), operation for operation in double:
+   whether the box (x, y, z, w lows, then highs) is inside the clip volume under p m. */
+#define BOX_MARGIN 1e-5
+#define BOX_TINY 1e-30
+#define BOX_HUGE 1e37
+static PyObject *m_box_inside(PyObject *mod, PyObject *args)
+{
+    PyObject *po, *mo, *bo;
+    float x[16], y[16], r[16];
+    double t[16], lo[4], hi[4], reach[4];
+    if (!PyArg_ParseTuple(args, "OOO:box_inside", &po, &mo, &bo) || !matrix_arg(po, x) || !matrix_arg(mo, y))
+        return NULL;
+    if (!PyTuple_CheckExact(bo) || PyTuple_GET_SIZE(bo) != 8) {
+        PyErr_SetString(PyExc_TypeError, "a box is a tuple of 8 floats");
+        return NULL;
+    }
+    mul(x, y, r);
+    for (int i = 0; i < 16; i++) {
+        t[i] = r[i];
+        if (!(fabs(t[i]) < BOX_HUGE))
+            Py_RETURN_FALSE;
+    }
+    for (int i = 0; i < 8; i++) {
+        double v = PyFloat_AsDouble(PyTuple_GET_ITEM(bo, i));
+        if (v == -1.0 && PyErr_Occurred())
+            return NULL;
+        if (!(fabs(v) < BOX_HUGE))
+            Py_RETURN_FALSE;
+        (i < 4 ? lo : hi)[i & 3] = v;
+    }
+    for (int j = 0; j < 4; j++) {
+        double a = fabs(lo[j]), b = fabs(hi[j]);
+        reach[j] = b > a ? b : a;
+    }
+    for (int row = 0; row < 12; row += 4)
+        for (int k = 0; k < 2; k++) {
+            double sign = k ? -1.0 : 1.0, least = 0.0, size = 0.0;
+            for (int j = 0; j < 4; j++) {
+                double w = t[12 + j], c = t[row + j], f = w - sign * c, a = f * lo[j], b = f * hi[j];
+                least += a < b ? a : b;
+                size += (fabs(w) + fabs(c)) * reach[j];
+            }
+            if (!(size < BOX_HUGE && least > BOX_MARGIN * size + BOX_TINY))
+                Py_RETURN_FALSE;
+        }
+    Py_RETURN_TRUE;
+}
+
 static PyMethodDef METHODS[] = {
     {"entry", m_entry, METH_VARARGS, "entry(name, fallback): the compiled entry point, calling fallback "
                                      "(its Python form) where it cannot take the fast path"},
@@ -849,6 +897,8 @@ static PyMethodDef METHODS[] = {
     {"mul", m_mul, METH_VARARGS, "mul(a, b, general=False): fastmat.mul (general: mul4)"},
     {"transform", m_transform, METH_VARARGS, "transform(kind, m, x, y, z[, angle]): 'translate', 'scale', "
                                              "'rotate' as fastmat's"},
+    {"box_inside", m_box_inside, METH_VARARGS, "box_inside(p, m, box): instancing.box_inside_py(fastmat.mul(p, m), "
+                                               "box)"},
     {"glu", m_glu, METH_VARARGS, "glu('look_at', 9 values) or glu('perspective', 4): fastmat's matrices"},
     {NULL, NULL, 0, NULL}
 };

@@ -17,13 +17,17 @@ the same double operations rounded to float32 at the same steps).
 tests/test_instancing.py compares images with instancing on and off, and with Mesa.
 
 Held: lit or unlit filled triangles and plain lines (no points, smooth or stippled
-lines, polygon modes, quads, texturing, fog or clip planes) in GL_RENDER mode, with
-options "instancing" and "batching" on; other draws go through Renderer.draw as before.
+lines, polygon modes, texturing, fog or clip planes) in GL_RENDER mode, with options
+"instancing" and "batching" on; other draws go through Renderer.draw as before. Quads
+are held when flat, or smooth under an MVP that keeps the whole mesh inside the clip
+volume (`inside`): only where a vertex needs clipping does Mesa split a smooth quad
+otherwise (renderer.clipped_quads), so such a draw is the unclipped one held or not.
 """
 import struct
 
 import numpy as np
 
+from . import fastmat
 from . import fragment
 from . import options
 from . import stream
@@ -44,25 +48,90 @@ _INSTANCE = (("a_mvp0", 4), ("a_mvp1", 4), ("a_mvp2", 4), ("a_mvp3", 4), ("i_col
              ("i_nm0", 4), ("i_nm1", 3), ("i_nm2", 3),           # i_nm0.w: the rescale factor
              ("i_mv0", 4), ("i_mv1", 4), ("i_mv2", 4), ("i_mv3", 4))
 LIMIT = 1 << 16         # draws held at most (the instance buffer: 184 bytes each)
+# inside: how far within the clip volume, relative to the sizes of the sums, the box
+# must be (float32 sums of 4 products err by under 3e-7 of that), and within what range
+_MARGIN, _TINY, _HUGE = 1e-5, 1e-30, 1e37
+
+try:
+    from . import _accel
+except ImportError:
+    _accel = None
+if not options.current["accel"]:
+    _accel = None
+
+
+def bounds(geo):
+    """The box of geo's positions: (x, y, z, w lows, then highs) as floats, kept on geo."""
+    b = geo.bounds
+    if b is None:
+        pos = np.asarray(geo.pos, np.float64)
+        b = geo.bounds = tuple(pos.min(0).tolist() + pos.max(0).tolist())
+    return b
+
+
+def box_inside_py(t, box):
+    """Whether every point of box (bounds) is inside the clip volume under t (a
+    row-major 4 x 4 tuple: clip row r is t[4r:4r+4]) by _MARGIN of its sums' sizes:
+    each of w - x, w + x, ... is linear in the point, its least over the box a corner's.
+    False for any non-finite or huge value (nothing is taken for inside). _accel.c's
+    box_inside is this, operation for operation in double."""
+    for v in t + box:
+        if not abs(v) < _HUGE:      # NaN fails too
+            return False
+    lo, hi = box[0:4], box[4:8]
+    reach = [max(abs(a), abs(b)) for a, b in zip(lo, hi)]
+    for r in (0, 4, 8):
+        for sign in (1.0, -1.0):
+            least = size = 0.0
+            for j in range(4):
+                w, c = t[12 + j], t[r + j]
+                f = w - sign * c
+                a, b = f * lo[j], f * hi[j]
+                least += a if a < b else b
+                size += (abs(w) + abs(c)) * reach[j]
+            if not (size < _HUGE and least > _MARGIN * size + _TINY):
+                return False
+    return True
+
+
+def inside(state, geo):
+    """Whether geo drawn under the state's P x MV (as the program gets it) needs no
+    clipping at any vertex, by box_inside's margin."""
+    stacks = state.stacks
+    p, m = stacks[_PROJECTION].items[-1], stacks[_MODELVIEW].items[-1]
+    if _accel is not None and options.current["accel"]:
+        return _accel.box_inside(p, m, bounds(geo))
+    return box_inside_py(fastmat.mul(p, m), bounds(geo))
+
+
+def _smooth_quads(state, geo):
+    """Whether geo has quads that Mesa splits by clipping under the state (smooth)."""
+    return state.shade_model != _FLAT and any(cls == 2 and geo._has_quads(i)
+                                               for i, (cls, _) in enumerate(geo.segments))
 
 
 class Held:
     """A mesh's draws waiting to be drawn as one: per draw, the projection and
-    modelview tuples and the current colour as recorded."""
+    modelview tuples and the current colour as recorded. clip: the mesh has smooth
+    quads, so each draw must be inside the clip volume to join."""
 
-    __slots__ = ("key", "geo", "ps", "ms", "cs")
+    __slots__ = ("key", "geo", "ps", "ms", "cs", "clip")
     LIMIT = LIMIT
 
-    def __init__(self, key, geo):
-        self.key, self.geo = key, geo
+    def __init__(self, key, geo, clip=False):
+        self.key, self.geo, self.clip = key, geo, clip
         self.ps, self.ms, self.cs = [], [], []
 
     def add(self, state):
-        """One more draw, under the state's current matrices and colour."""
+        """One more draw, under the state's current matrices and colour; False (and
+        nothing added) where the group cannot take it."""
+        if self.clip and not inside(state, self.geo):
+            return False
         stacks = state.stacks
         self.ps.append(stacks[_PROJECTION].items[-1])
         self.ms.append(stacks[_MODELVIEW].items[-1])
         self.cs.append(state.rec.C[-1])
+        return True
 
 
 def holdable(state, geo):
@@ -79,18 +148,18 @@ def holdable(state, geo):
         return False
     if geo.vm or not len(geo.pos):
         return False
-    for i, (cls, _) in enumerate(geo.segments):
-        if cls == 0 or (cls == 2 and geo._has_quads(i) and state.shade_model != _FLAT):
+    for cls, _ in geo.segments:
+        if cls == 0:
             return False
-    return True
+    return not _smooth_quads(state, geo) or inside(state, geo)
 
 
 def hold(state, key, geo):
-    """Start a held group with this draw of geo (the mesh cached by key)."""
+    """Start a held group with this draw of geo (the mesh cached by key; holdable)."""
     if state.held is not None:
         state.flush()
     fragment.check_drawable(state, {cls for cls, _ in geo.segments}, tuple(state.polygon_mode))
-    h = state.held = Held(key, geo)
+    h = state.held = Held(key, geo, _smooth_quads(state, geo))
     h.add(state)
 
 
@@ -185,5 +254,5 @@ def draw(renderer, state):
         if cls not in programs:
             programs[cls] = renderer.program(state, mvp, True, False, fill=cls == 2, instanced=True)
         prog, key = programs[cls]
-        split = flat if geo._has_quads(i) else False        # holdable: quads only when flat
+        split = flat if geo._has_quads(i) else False        # smooth ones unclipped (inside)
         renderer._draw_indices(geo, prog, key, ("s", i, split), geo.indices(i, flat, split), cls, instances=k)

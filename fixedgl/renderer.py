@@ -182,6 +182,7 @@ class Geometry:
         self.split13 = False
         self.clipped = None     # (MVP tuple, per-vertex outside_clip_volume) (Renderer._clipped)
         self.columns = None     # clip_columns(pos), made at the first clip test
+        self.bounds = None      # the box of pos (instancing.bounds)
         self.from_list = False      # a display list's geometry (lists.py)
 
     def indices(self, i, flat, split):

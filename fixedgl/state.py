@@ -559,8 +559,8 @@ class State:
             self.flush()
         else:
             held = self.held
-            if held is not None and held.key == key and len(held.ms) < held.LIMIT:   # only matrices and colour changed since
-                return held.add(self)
+            if held is not None and held.key == key and len(held.ms) < held.LIMIT and held.add(self):
+                return None     # only matrices and colour changed since: held (instancing.py)
         if self.selection.mode != sl.RENDER:
             from .batch import pack_primitives
             self.selection.consume(self, *pack_primitives(build(), self.normal, self.tex), color=self.color)

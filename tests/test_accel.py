@@ -67,6 +67,24 @@ def test_glu(look, persp):
     assert (ours is None) == (ref is None) and (ref is None or bits(ours) == bits(ref))
 
 
+@settings(max_examples=400, deadline=None)
+@given(matrices(), matrices(), st.lists(nice, min_size=8, max_size=8),
+       st.sampled_from([None, (-1.0, -1.0, -1.0, 1.0, 1.0, 1.0, 1.0, 1.0), (-0.5, 0.0, -2.0, 1.0, 0.5, 1.0, 0.0, 1.0)]),
+       st.floats(1e-3, 10.0))
+def test_box_inside(p, m, box, nicebox, scale):
+    """instancing's clip-volume test for a held draw: the C form's answer is the Python
+    form's, for any matrices and boxes (NaN, infinity, huge and tiny values)."""
+    from fixedgl import instancing
+    if nicebox is not None:      # a perspective and a plain box: answers both ways
+        p = tup(np.array(fm.glu_perspective(45.0, 1.0, 0.5, 50.0), np.float32).reshape(4, 4))
+        m = fm.translated(fm.scaled(tup(m), scale, scale, scale), 0.0, 0.0, -4.0 * scale)
+        box = nicebox
+    else:
+        p, m = tup(p), tup(m)
+    box = tuple(float(v) for v in box)
+    assert accel.box_inside(p, m, box) is instancing.box_inside_py(fm.mul(p, m), box)
+
+
 # ---- whole call sequences, accelerated and not -------------------------------------------
 
 VALUES = [0.0, -0.0, 1.0, -1.0, 0.5, 2, -3, 30.0, 90.0, 1e-3, 1e30, 1e39, float("inf"), float("nan"),

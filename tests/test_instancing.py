@@ -150,6 +150,32 @@ def interleaved(gl, read=True):
     gl.glClear(gl.GL_COLOR_BUFFER_BIT)
 
 
+def quadrics(gl, frame=2):
+    """Smooth-shaded GLU quadrics (quad strips) in a row across the view: the middle
+    ones inside the clip volume (held), those at the sides and the one through the near
+    plane clipped (drawn by themselves, their quads split where Mesa clips)."""
+    _view(gl, (0.0, 2.0, 9.0))
+    _lit(gl)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_LOCAL_VIEWER, 1)
+    q = gl.gluNewQuadric()
+    for k in range(9):
+        gl.glPushMatrix()
+        gl.glTranslatef(-7.0 + 1.75 * k, 0.4 * (k % 3) - 0.5, 0.0)
+        gl.glRotatef(30.0 * frame + 25.0 * k, 1.0, 0.4, 0.0)
+        gl.glColor3f(0.2 + 0.08 * k, 0.8 - 0.05 * k, 0.5)
+        gl.gluCylinder(q, 0.6, 0.3, 1.2, 12, 3)
+        gl.glPopMatrix()
+    for k in range(5):
+        gl.glPushMatrix()
+        gl.glTranslatef(-3.0 + 1.5 * k, -2.2, 0.0 if k != 2 else 7.6)     # k = 2 crosses the near plane
+        gl.glColor3f(0.9, 0.3 + 0.1 * k, 0.2)
+        gl.gluSphere(q, 0.7, 10, 7)
+        gl.glTranslatef(0.0, 2.6, 0.0)
+        gl.gluDisk(q, 0.2, 0.6, 10, 2)
+        gl.glPopMatrix()
+    gl.gluDeleteQuadric(q)
+
+
 SCENES = {       # name: (scene, its arguments)
     "humanoids": (humanoids, {}),
     "rescale": (lit_variants, {}),
@@ -158,6 +184,7 @@ SCENES = {       # name: (scene, its arguments)
     "projective": (projective, {}),
     "unlit_and_wire": (unlit_and_wire, {}),
     "interleaved": (interleaved, {}),
+    "quadrics": (quadrics, {}),
 }
 
 
@@ -300,3 +327,102 @@ def test_held_draws_limited(monkeypatch):
     monkeypatch.setattr(instancing.Held, "LIMIT", 3)
     assert _draws(scene) == 4
     _same(_run(scene), _run(scene, instancing=False))
+
+
+def _bumpy_quads():
+    """A cached mesh of smooth GL_QUADS (4 x 4 cells, normals tilted every way): which
+    diagonal splits each quad shows in its lit colours."""
+    rnd = np.random.default_rng(5)
+    g = np.linspace(-1.0, 1.0, 5)
+    pos, nrm = [], []
+    for i in range(4):
+        for j in range(4):
+            for di, dj in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                pos.append((g[i + di], g[j + dj], 0.0))
+                n = rnd.uniform(-1, 1, 3) + (0.0, 0.0, 1.5)
+                nrm.append(n / np.linalg.norm(n))
+    return [(fixedgl.GL.GL_QUADS, np.array(pos, np.float32), np.array(nrm, np.float32), None)]
+
+
+def bumpy(gl):
+    """The bumpy quads six times in a row, the outer ones through the sides of the view;
+    smooth shading, a local light: held where inside, drawn by themselves where clipped."""
+    _view(gl, (0.0, 0.0, 6.0))
+    _lit(gl)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.0, 0.5, 2.0, 1.0))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, (0.6, 0.6, 0.6, 1.0))
+    s = current.state()
+    for k in range(6):
+        gl.glPushMatrix()
+        gl.glTranslatef(-2.75 + 1.1 * k, 0.1 * k - 0.3, 0.0)
+        gl.glRotatef(6.0 * k, 0.0, 1.0, 0.0)
+        gl.glScalef(0.5, 0.5, 0.5)
+        gl.glColor3f(0.3 + 0.1 * k, 0.6, 0.4)
+        s.draw_mesh(("test bumpy quads",), _bumpy_quads)
+        gl.glPopMatrix()
+
+
+def _held_sizes(scene):
+    sizes, real = [], instancing.draw
+
+    def draw(renderer, state):
+        sizes.append(len(state.held.ms))
+        real(renderer, state)
+    instancing.draw = draw
+    try:
+        img = _run(scene)[0]
+    finally:
+        instancing.draw = real
+    return img, sizes
+
+
+def test_smooth_quads_held_where_inside(monkeypatch):
+    """Smooth quads join a held group where the whole mesh is inside the clip volume; a
+    clipped draw ends the group and draws by itself, split as Mesa splits clipped quads:
+    bit-identical to drawing each by itself. Taken as inside, the clipped ones draw
+    other pixels (so the comparison can fail)."""
+    img, sizes = _held_sizes(bumpy)
+    assert sizes == [4]
+    assert np.array_equal(img, _run(bumpy, instancing=False)[0])
+    monkeypatch.setattr(instancing, "inside", lambda state, geo: True)
+    wrong, sizes = _held_sizes(bumpy)
+    assert sizes == [6] and not np.array_equal(img, wrong)
+
+
+def test_quadrics_held():
+    """GLU's quad strips held where inside (a few groups), the clipped ones not."""
+    _, sizes = _held_sizes(quadrics)
+    assert sum(sizes) < 9 + 10 and max(sizes) >= 3
+
+
+def _outside_any(t, pos):
+    from fixedgl.renderer import outside_clip_volume
+    return outside_clip_volume(np.asarray(pos, np.float32), np.array(t, np.float32).reshape(4, 4)).any()
+
+
+def test_box_inside_is_conservative():
+    """box_inside True only where no vertex needs clipping; near the volume's faces
+    (within its margin) it says False. C and Python forms agree."""
+    rnd = np.random.default_rng(3)
+    pos = np.c_[rnd.uniform(-1, 1, (200, 3)), np.ones(200)].astype(np.float32)
+    box = tuple(pos.astype(np.float64).min(0).tolist() + pos.astype(np.float64).max(0).tolist())
+    p = fastmat.glu_perspective(45.0, 1.0, 1.0, 50.0)
+    held = unclipped = 0
+    for k in range(400):
+        z = -float(rnd.uniform(2.5, 9.0)) if k % 7 else -1.0 - float(rnd.uniform(0, 0.02))
+        x, y = rnd.uniform(-2, 2, 2).tolist()
+        m = fastmat.rotated(fastmat.translated(fastmat.IDENTITY, x, y, z), float(rnd.uniform(0, 360)),
+                            *rnd.uniform(-1, 1, 3).tolist())
+        t = fastmat.mul(p, m)
+        ok = instancing.box_inside_py(t, box)
+        if instancing._accel is not None:
+            assert instancing._accel.box_inside(p, m, box) is ok
+        unclipped += not _outside_any(t, pos)
+        if ok:
+            held += 1
+            assert not _outside_any(t, pos)
+    assert 50 < held < 380 and held > 0.6 * unclipped, (held, unclipped)
+    assert not instancing.box_inside_py((math.nan,) + fastmat.IDENTITY[1:], box)
+    assert not instancing.box_inside_py((math.inf,) + fastmat.IDENTITY[1:], box)
+    assert not instancing.box_inside_py(fastmat.IDENTITY, (-1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0))    # on x = w
+    assert instancing.box_inside_py(fastmat.IDENTITY, (-0.9, 0.0, 0.0, 1.0, 0.9, 0.0, 0.0, 1.0))
