@@ -886,6 +886,89 @@ static PyObject *m_box_inside(PyObject *mod, PyObject *args)
     Py_RETURN_TRUE;
 }
 
+/* A colour entry's value as native struct.pack('f') stores it (a float or small int;
+   beyond float32's range infinite), or 0 where the Python form must take it. */
+static int color_value(PyObject *o, float *out)
+{
+    double v;
+    if (PyFloat_Check(o))
+        v = PyFloat_AS_DOUBLE(o);
+    else if (!number(o, &v))
+        return 0;
+    *out = (float)v;
+    return 1;
+}
+
+/* The rows of instancing.normal_matrices for one affine modelview, and its rescale factor. */
+static void normal_rows(const float *mf, float *rows, float *scale)
+{
+    double a = mf[0], b = mf[1], c = mf[2], d = mf[4], e = mf[5], f = mf[6], g = mf[8], h = mf[9], i = mf[10];
+    double A = e * i - f * h, B = f * g - d * i, C = d * h - e * g;
+    double det = a * A + b * B + c * C, r = 1.0 / det;
+    double inv[9] = {A * r, (c * h - b * i) * r, (b * f - c * e) * r, B * r, (a * i - c * g) * r,
+                     (c * d - a * f) * r, C * r, (b * g - a * h) * r, (a * e - b * d) * r};
+    int bad = !(fabs(det) >= 1e-25) || !isfinite(det);
+    for (int k = 0; k < 9; k++)
+        bad |= !isfinite(inv[k]);
+    if (bad)
+        for (int k = 0; k < 9; k++)
+            inv[k] = k % 4 == 0 ? 1.0 : 0.0;
+    static const int order[9] = {0, 3, 6, 1, 4, 7, 2, 5, 8};
+    for (int k = 0; k < 9; k++) {
+        float v = (float)inv[order[k]];
+        rows[k] = v > FLT_MAX ? FLT_MAX : v < -FLT_MAX ? -FLT_MAX : v;
+    }
+    double sq[3];
+    for (int k = 0; k < 3; k++) {
+        double v = (float)inv[6 + k];
+        sq[k] = (float)(v * v);
+    }
+    float sum = (float)((double)(float)(sq[0] + sq[1]) + sq[2]);
+    double root = (float)sqrt((double)sum);
+    float sc = (float)(1.0 / root);
+    *scale = (double)sum >= 1e-12 && isfinite(sc) ? sc : 1.0f;
+}
+
+/* instancing.instance_data_py's data as bytes (46 float32 per draw), or None where the
+   Python form must make it (a projective modelview, a value of another type). */
+static PyObject *m_instance_data(PyObject *mod, PyObject *args)
+{
+    PyObject *ps, *ms, *cs;
+    if (!PyArg_ParseTuple(args, "O!O!O!:instance_data", &PyList_Type, &ps, &PyList_Type, &ms, &PyList_Type, &cs))
+        return NULL;
+    Py_ssize_t k = PyList_GET_SIZE(ms);
+    if (PyList_GET_SIZE(ps) != k || PyList_GET_SIZE(cs) != k)
+        Py_RETURN_NONE;
+    PyObject *out = PyBytes_FromStringAndSize(NULL, k * 46 * (Py_ssize_t)sizeof(float));
+    if (!out)
+        return NULL;
+    float *o = (float *)PyBytes_AS_STRING(out);
+    for (Py_ssize_t n = 0; n < k; n++, o += 46) {
+        float p[16], m[16], t[16];
+        PyObject *c = PyList_GET_ITEM(cs, n);
+        if (!matrix_of(PyList_GET_ITEM(ps, n), p) || !matrix_of(PyList_GET_ITEM(ms, n), m) || !affine(m) ||
+                !PyTuple_Check(c) || PyTuple_GET_SIZE(c) != 5)
+            goto python;
+        for (int j = 0; j < 4; j++)
+            if (!color_value(PyTuple_GET_ITEM(c, j + 1), &o[16 + j]))
+                goto python;
+        mul(p, m, t);
+        for (int row = 0; row < 4; row++)
+            for (int col = 0; col < 4; col++) {
+                o[4 * col + row] = t[4 * row + col];
+                o[30 + 4 * col + row] = m[4 * row + col];
+            }
+        float rows[9];
+        normal_rows(m, rows, &o[23]);
+        memcpy(&o[20], rows, 3 * sizeof(float));
+        memcpy(&o[24], rows + 3, 6 * sizeof(float));
+    }
+    return out;
+python:
+    Py_DECREF(out);
+    Py_RETURN_NONE;
+}
+
 static PyMethodDef METHODS[] = {
     {"entry", m_entry, METH_VARARGS, "entry(name, fallback): the compiled entry point, calling fallback "
                                      "(its Python form) where it cannot take the fast path"},
@@ -899,6 +982,8 @@ static PyMethodDef METHODS[] = {
                                              "'rotate' as fastmat's"},
     {"box_inside", m_box_inside, METH_VARARGS, "box_inside(p, m, box): instancing.box_inside_py(fastmat.mul(p, m), "
                                                "box)"},
+    {"instance_data", m_instance_data, METH_VARARGS, "instance_data(ps, ms, cs): instancing.instance_data_py's "
+                                                     "bytes, or None where the Python form must make them"},
     {"glu", m_glu, METH_VARARGS, "glu('look_at', 9 values) or glu('perspective', 4): fastmat's matrices"},
     {NULL, NULL, 0, NULL}
 };

@@ -203,7 +203,7 @@ def normal_matrices(ms):
         s = ((sq[:, 0] + sq[:, 1]).astype(np.float32).astype(np.float64) + sq[:, 2]).astype(np.float32)
         root = np.sqrt(s.astype(np.float64)).astype(np.float32).astype(np.float64)
         scale = (1.0 / root).astype(np.float32)
-        scale = np.where((s >= 1e-12) & np.isfinite(scale), scale, np.float32(1.0))
+        scale = np.where((s.astype(np.float64) >= 1e-12) & np.isfinite(scale), scale, np.float32(1.0))
     affine = (ms[:, 12] == 0) & (ms[:, 13] == 0) & (ms[:, 14] == 0) & (ms[:, 15] == 1)
     for k in np.flatnonzero(~affine).tolist():
         nm, sc = _normal_matrix(np.array(ms[k], np.float32).reshape(4, 4))
@@ -213,7 +213,17 @@ def normal_matrices(ms):
 
 
 def instance_data(h):
-    """The instance buffer's data for a held group, (k, 46) float32: _INSTANCE per draw."""
+    """The instance buffer's data for a held group, (k, 46) float32: _INSTANCE per draw
+    (_accel.c's instance_data where it can, the same bits)."""
+    if _accel is not None and options.current["accel"]:
+        data = _accel.instance_data(h.ps, h.ms, h.cs)
+        if data is not None:
+            return np.frombuffer(data, np.float32).reshape(-1, 46)
+    return instance_data_py(h)
+
+
+def instance_data_py(h):
+    """instance_data in numpy."""
     k = len(h.ms)
     p = stream.float32_rows(h.ps, 16).reshape(k, 4, 4)
     m16 = stream.float32_rows(h.ms, 16)

@@ -85,6 +85,29 @@ def test_box_inside(p, m, box, nicebox, scale):
     assert accel.box_inside(p, m, box) is instancing.box_inside_py(fm.mul(p, m), box)
 
 
+colors = st.tuples(st.just(0), nice, nice, nice, nice) | st.sampled_from([(3, 1, 0, 0.5, 1.0), (0, 1e39, 0.0, 0.0, 1.0)])
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.tuples(matrices(), matrices(), colors), min_size=1, max_size=6))
+def test_instance_data(draws):
+    """A held group's instance data (P x MV, colour, normal matrix and rescale factor,
+    modelview per draw) from C, as instancing's numpy form gives it (colours beyond
+    float32's range infinite, as native struct packs them); None (the numpy form then)
+    for a projective modelview."""
+    from fixedgl import instancing
+    h = instancing.Held(None, None)
+    for p, m, c in draws:
+        h.ps.append(tup(p))
+        h.ms.append(tup(m))
+        h.cs.append(c)
+    data = accel.instance_data(h.ps, h.ms, h.cs)
+    affine = all(m[12:16] == (0.0, 0.0, 0.0, 1.0) for m in h.ms)
+    assert (data is not None) == affine
+    if data is not None:
+        assert canon(data) == canon(instancing.instance_data_py(h).tobytes())
+
+
 # ---- whole call sequences, accelerated and not -------------------------------------------
 
 VALUES = [0.0, -0.0, 1.0, -1.0, 0.5, 2, -3, 30.0, 90.0, 1e-3, 1e30, 1e39, float("inf"), float("nan"),
