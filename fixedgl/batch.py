@@ -153,10 +153,11 @@ class Recorder:
             T[j] = k
 
     def begin(self, mode):
-        if self.count() > self.n:         # vertices given outside glBegin/glEnd
-            self._truncate(self.n)
+        n = self.n
+        if len(self.V) >> 4 > n:         # vertices given outside glBegin/glEnd
+            self._truncate(n)
         self.mode = mode
-        self.start = self.n
+        self.start = n
         lens = self.at_begin = self._lengths()
         if lens != self.at_end:     # attributes given since the last glEnd
             self._between(lens)
@@ -248,15 +249,15 @@ class Recorder:
             self.n = start
             return
         self.dropping = None
-        if self.count() == start and mode not in _INDEPENDENT and prev is not None and prev[0] == draw \
+        given = (len(self.V) >> 4) - start
+        if not given and mode not in _INDEPENDENT and prev is not None and prev[0] == draw \
                 and prev[1] != mode:
             # An empty strip, loop, fan or polygon after a block of another mode in one
             # draw: Mesa draws none of the blocks of its mode that follow it there (its
             # multi-draw of that mode starts with the empty one, and draws nothing)
             self.dropping = (draw, mode)
-        count = add_run(self.runs, mode, start, self.count() - start,
-                        not new_matrices)     # a block under new matrices stays apart
-        if count < self.count() - start:
+        count = add_run(self.runs, mode, start, given, not new_matrices)     # a block under new matrices stays apart
+        if count < given:
             self._truncate(start + count)
         self.n = start + count
 

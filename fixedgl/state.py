@@ -87,6 +87,7 @@ READ_BUFFERS = DRAW_BUFFERS      # Mesa's compatibility profile takes GL_NONE an
 FACES = {GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"]}
 POLY_MODES = {GL["GL_POINT"], GL["GL_LINE"], GL["GL_FILL"]}
 BATCH_LIMIT = 1 << 18      # vertices (4 MB recorded, some 40 MB packed); a larger batch is drawn at the next glEnd
+_BEGIN_MODES = frozenset(CLASS) - {PATCHES}   # glBegin's modes that draw (begin_error)
 CLEAR_BITS = GL["GL_COLOR_BUFFER_BIT"] | GL["GL_DEPTH_BUFFER_BIT"] | GL["GL_STENCIL_BUFFER_BIT"] | GL["GL_ACCUM_BUFFER_BIT"]
 
 
@@ -249,16 +250,17 @@ class State:
         return 0 if mode in CLASS else E_ENUM
 
     def begin(self, mode: int) -> Optional[int]:
-        e = self.begin_error(mode)
-        if e:
-            return self.fail(e)
-        self.rec.begin(mode)
+        rec = self.rec
+        if rec.mode is None and mode in _BEGIN_MODES:
+            return rec.begin(mode)
+        return self.fail(self.begin_error(mode))
 
     def end(self) -> Optional[int]:
-        if self.rec.mode is None:
+        rec = self.rec
+        if rec.mode is None:
             return self.fail(E_OP)
-        self.rec.end()
-        if self.rec.n >= BATCH_LIMIT:
+        rec.end()
+        if rec.n >= BATCH_LIMIT:
             self.flush()
             if self.renderer is not None:   # llvmpipe holds a drawn part's data until flushed
                 self.renderer.gl.Flush()
@@ -310,7 +312,8 @@ class State:
         """Replace the current stack's top by the matrix tuple t (fastmat). With no batch
         recorded, the compiled entry points (_accel.c) replace it themselves: what this
         must do besides, they must do too."""
-        if self.rec and self.rec.mode is None and stream.mergeable(self):
+        rec = self.rec
+        if rec.runs and rec.mode is None and stream.mergeable(self):
             return stream.set_top(self, t)      # the batch goes on (stream.py)
         if not self.changing(matrix=True):
             return E_OP
@@ -370,13 +373,15 @@ class State:
     def pop_matrix(self) -> Optional[int]:
         if self.inside_begin_end():
             return E_OP
-        if len(self.stack.items) <= 1:
+        stack = self.stack
+        items = stack.items
+        if len(items) <= 1:
             return self.fail(E_UNDER)
-        if self.stack.items[-1] is not self.stack.items[-2]:
-            if self.rec and stream.mergeable(self):
+        if items[-1] is not items[-2]:
+            if self.rec.runs and stream.mergeable(self):
                 return stream.pop(self)     # the batch goes on (stream.py)
             self.changing(matrix=True)
-        self.stack.pop()
+        stack.pop()
 
     @property
     def modelview(self) -> np.ndarray:

@@ -65,31 +65,32 @@ def _mark(state):
     rec = state.rec
     n = rec.n
     M = rec.M
-    entry = (n, state.stacks[_PROJECTION].items[-1], state.stacks[_MODELVIEW].items[-1])
+    stacks = state.stacks
+    entry = (n, stacks[_PROJECTION].items[-1], stacks[_MODELVIEW].items[-1])
     if M[-1][0] == n:
         M[-1] = entry
     else:
         M.append(entry)
 
 
-def _first(state):
-    rec = state.rec
-    if not rec.M:
-        rec.M.append((0, state.stacks[_PROJECTION].items[-1], state.stacks[_MODELVIEW].items[-1]))
-
-
 def set_top(state, t):
     """State._set_top without a flush, where mergeable(state) allows it and a batch is open."""
-    _first(state)
+    if not state.rec.M:
+        _first(state)
     state.stack.items[-1] = t
     _mark(state)
 
 
 def pop(state):
     """State.pop_matrix's change without a flush."""
-    _first(state)
+    if not state.rec.M:
+        _first(state)
     state.stack.pop()
     _mark(state)
+
+
+def _first(state):
+    state.rec.M.append((0, state.stacks[_PROJECTION].items[-1], state.stacks[_MODELVIEW].items[-1]))
 
 
 # ---- drawing -------------------------------------------------------------------------------
