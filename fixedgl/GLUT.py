@@ -581,6 +581,15 @@ def _param(p):
 _shape_keys = {}     # (function, parameters) -> mesh key: course code repeats a few
 
 
+def _hold(key):
+    """Whether the compiled accelerator held this draw (State.draw_mesh's first case in
+    C: _accel.c's hold); False without it, or where the Python form must draw."""
+    from . import GL as _gl
+    global _hold
+    _hold = _gl._accel.hold if _gl._accel is not None else (lambda key: False)
+    return _hold(key)
+
+
 def _draw_shape(fn, build, params):
     try:
         key = _shape_keys[fn, params]
@@ -591,6 +600,8 @@ def _draw_shape(fn, build, params):
                 _shape_keys[fn, params] = key
             except TypeError:
                 pass
+    if _hold(key):
+        return
     s = _current.state()
     e = s.draw_mesh(key, lambda: build(*params))
     if e:
@@ -604,6 +615,8 @@ def _draw_teapot(fn, build, size):
     # freeglut computes teapot normals once, at the size of the first teapot drawn.
     first = _first_teapot.setdefault(fn.__name__, float(size))
     key = (fn.__name__, float(size), first)
+    if _hold(key):
+        return
     s = _current.state()
     _errors.check(s, s.draw_mesh(key, lambda: build(size, normals_size=first)), fn)
 

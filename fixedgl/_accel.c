@@ -273,6 +273,7 @@ static PyObject *g_identity;    /* fastmat.IDENTITY */
 static unsigned long long g_hits;   /* calls that took a fast path (tests read it: hits()) */
 static PyObject *s_rec, *s_mode, *s_runs, *s_error, *s_stack, *s_items, *s_depth, *s_set_top;
 static PyObject *s_stacks, *s_light, *s_position, *s_mat, *s_change;
+static PyObject *s_problem, *s_C, *s_raster, *s_held, *s_cache, *s_key, *s_clip, *s_ps, *s_ms, *s_cs, *s_LIMIT;
 
 /* What a fast path works on: the current stack's items and top. */
 typedef struct {
@@ -499,6 +500,7 @@ static PyObject *e_perspective(ENTRY_ARGS)
 #define GL_BACK 0x0405
 #define GL_FRONT_AND_BACK 0x0408
 #define GL_MODELVIEW 0x1700
+#define GL_PROJECTION_MODE 0x1701
 
 /* state.light's float32 array `name` of the given shape, C-contiguous, or 0. */
 static int light_array(PyObject *light, PyObject *name, Py_buffer *b, int ndim, const Py_ssize_t *shape)
@@ -533,6 +535,19 @@ static int small_int(PyObject *o, long *v)
 
 /* glLightfv(light, GL_POSITION, 4 numbers): the eye-space position computed here as
    Lighting.set_light computes it (TRANSFORM_POINT in float32); Lighting._change stores it. */
+/* The top of stacks[mode] (borrowed), or NULL. */
+static PyObject *stack_top_of(PyObject *stacks, long mode)
+{
+    PyObject *key = PyLong_FromLong(mode);
+    PyObject *stack = key && PyDict_CheckExact(stacks) ? PyDict_GetItemWithError(stacks, key) : NULL;
+    Py_XDECREF(key);
+    PyObject *items = stack ? PyObject_GetAttr(stack, s_items) : NULL;
+    PyObject *top = items && PyList_CheckExact(items) && PyList_GET_SIZE(items) >= 1 ?
+        PyList_GET_ITEM(items, PyList_GET_SIZE(items) - 1) : NULL;
+    Py_XDECREF(items);      /* the stack's list keeps top */
+    return top;
+}
+
 static PyObject *e_light_fv(ENTRY_ARGS)
 {
     long light, pname;
@@ -547,13 +562,8 @@ static PyObject *e_light_fv(ENTRY_ARGS)
         return FALLBACK();
     PyObject *stacks = PyDict_GetItemWithError(g_sdict, s_stacks);
     PyObject *light_obj = PyDict_GetItemWithError(g_sdict, s_light);
-    PyObject *key = PyLong_FromLong(GL_MODELVIEW);
-    PyObject *stack = stacks && key && PyDict_CheckExact(stacks) ? PyDict_GetItemWithError(stacks, key) : NULL;
-    Py_XDECREF(key);
-    PyObject *items = stack ? PyObject_GetAttr(stack, s_items) : NULL;
-    int ok = items && PyList_CheckExact(items) && PyList_GET_SIZE(items) >= 1 &&
-        matrix_of(PyList_GET_ITEM(items, PyList_GET_SIZE(items) - 1), m) && light_obj;
-    Py_XDECREF(items);
+    PyObject *top = stacks ? stack_top_of(stacks, GL_MODELVIEW) : NULL;
+    int ok = top && matrix_of(top, m) && light_obj;
     PyErr_Clear();
     if (!ok || !light_array(light_obj, s_position, &b, 2, shape))
         return FALLBACK();
@@ -969,6 +979,59 @@ python:
     Py_RETURN_NONE;
 }
 
+static int append_to(PyObject *o, PyObject *name, PyObject *v)
+{
+    PyObject *list = PyObject_GetAttr(o, name);
+    int e = list && PyList_CheckExact(list) ? PyList_Append(list, v) : -1;
+    Py_XDECREF(list);
+    return e;
+}
+
+/* State.draw_mesh's first case in one call: the mesh `key` joins the held group where
+   nothing but the matrices and colour changed since (instancing.Held.add, a group
+   without the clip test). True where it joined; False: the Python form draws it. */
+static PyObject *m_hold(PyObject *mod, PyObject *key)
+{
+    if (!g_state)
+        Py_RETURN_FALSE;
+    PyObject *mode = PyDict_GetItemWithError(g_rdict, s_mode);
+    PyObject *runs = PyDict_GetItemWithError(g_rdict, s_runs);
+    PyObject *problem = PyDict_GetItemWithError(g_rdict, s_problem);
+    PyObject *colors = PyDict_GetItemWithError(g_rdict, s_C);
+    PyObject *raster = PyDict_GetItemWithError(g_sdict, s_raster);
+    PyObject *held = PyDict_GetItemWithError(g_sdict, s_held);
+    PyObject *stacks = PyDict_GetItemWithError(g_sdict, s_stacks);
+    if (mode != Py_None || !runs || !PyList_CheckExact(runs) || PyList_GET_SIZE(runs) || problem != Py_None ||
+            !colors || !PyList_CheckExact(colors) || !PyList_GET_SIZE(colors) || !raster || !held ||
+            held == Py_None || !stacks)
+        goto python;
+    PyObject *cache = PyObject_GetAttr(raster, s_cache);
+    Py_XDECREF(cache);
+    if (cache != Py_None)
+        goto python;
+    PyObject *hkey = PyObject_GetAttr(held, s_key), *clip = PyObject_GetAttr(held, s_clip);
+    PyObject *ms = PyObject_GetAttr(held, s_ms), *limit = PyObject_GetAttr(held, s_LIMIT);
+    int same = hkey ? PyObject_RichCompareBool(hkey, key, Py_EQ) : -1;
+    long lim = limit && PyLong_CheckExact(limit) ? PyLong_AsLong(limit) : -1;
+    int ok = same == 1 && clip == Py_False && ms && PyList_CheckExact(ms) && PyList_GET_SIZE(ms) < lim;
+    Py_XDECREF(hkey);
+    Py_XDECREF(clip);
+    Py_XDECREF(ms);
+    Py_XDECREF(limit);
+    if (!ok)
+        goto python;
+    PyObject *p = stack_top_of(stacks, GL_PROJECTION_MODE), *m = stack_top_of(stacks, GL_MODELVIEW);
+    if (!p || !m)
+        goto python;
+    if (append_to(held, s_ps, p) < 0 || append_to(held, s_ms, m) < 0 ||
+            append_to(held, s_cs, PyList_GET_ITEM(colors, PyList_GET_SIZE(colors) - 1)) < 0)
+        return NULL;    /* lists checked above: not reached */
+    Py_RETURN_TRUE;
+python:
+    PyErr_Clear();
+    Py_RETURN_FALSE;
+}
+
 static PyMethodDef METHODS[] = {
     {"entry", m_entry, METH_VARARGS, "entry(name, fallback): the compiled entry point, calling fallback "
                                      "(its Python form) where it cannot take the fast path"},
@@ -984,6 +1047,8 @@ static PyMethodDef METHODS[] = {
                                                "box)"},
     {"instance_data", m_instance_data, METH_VARARGS, "instance_data(ps, ms, cs): instancing.instance_data_py's "
                                                      "bytes, or None where the Python form must make them"},
+    {"hold", m_hold, METH_O, "hold(key): State.draw_mesh's held case (instancing.Held.add) in C; False where "
+                             "the Python form must draw"},
     {"glu", m_glu, METH_VARARGS, "glu('look_at', 9 values) or glu('perspective', 4): fastmat's matrices"},
     {NULL, NULL, 0, NULL}
 };
@@ -994,10 +1059,12 @@ static struct PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, "_accel", "fixedgl's 
 PyMODINIT_FUNC PyInit__accel(void)
 {
     const char *names[] = {"rec", "mode", "runs", "error", "stack", "items", "depth", "_set_top", "stacks",
-                           "light", "position", "mat", "_change"};
+                           "light", "position", "mat", "_change", "problem", "C", "raster", "held", "cache",
+                           "key", "clip", "ps", "ms", "cs", "LIMIT"};
     PyObject **slots[] = {&s_rec, &s_mode, &s_runs, &s_error, &s_stack, &s_items, &s_depth, &s_set_top,
-                          &s_stacks, &s_light, &s_position, &s_mat, &s_change};
-    for (int i = 0; i < 13; i++)
+                          &s_stacks, &s_light, &s_position, &s_mat, &s_change, &s_problem, &s_C, &s_raster,
+                          &s_held, &s_cache, &s_key, &s_clip, &s_ps, &s_ms, &s_cs, &s_LIMIT};
+    for (int i = 0; i < (int)(sizeof names / sizeof names[0]); i++)
         if (!(*slots[i] = PyUnicode_InternFromString(names[i])))
             return NULL;
     if (!(zero_f = PyFloat_FromDouble(0.0)) || !(one_f = PyFloat_FromDouble(1.0)))

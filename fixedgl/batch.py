@@ -657,16 +657,18 @@ def element_indices(mode, starts, counts, flat=False):
 def assemble(runs):
     """Group runs into draws in order: a list of (class, [(mode, starts, counts)])."""
     segments = []
+    last_cls = last_mode = None
     for mode, start, count in runs:
-        cls = CLASS[mode]
-        if not segments or segments[-1][0] != cls:
-            segments.append((cls, []))
-        groups = segments[-1][1]
-        if groups and groups[-1][0] == mode:
-            groups[-1][1].append(start)
-            groups[-1][2].append(count)
-        else:
-            groups.append((mode, [start], [count]))
+        if mode != last_mode:       # a new group (of the same class: the same segment)
+            cls = CLASS[mode]
+            if cls != last_cls:
+                segments.append((cls, []))
+                last_cls = cls
+            starts, counts = [], []
+            segments[-1][1].append((mode, starts, counts))
+            last_mode = mode
+        starts.append(start)
+        counts.append(count)
     return segments
 
 

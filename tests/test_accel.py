@@ -127,7 +127,14 @@ def _matrix(r):
 
 def _step(r):
     """One call (name, function, args)."""
-    k = r.randrange(20)
+    k = r.randrange(23)
+    if k == 20:         # held mesh draws (_accel.c's hold), the colour they take
+        return r.choice([("glutSolidCube", GLUT.glutSolidCube, [r.choice([1.0, 0.5, 1, _value(r)])]),
+                         ("glutSolidTeapot", GLUT.glutSolidTeapot, [0.5])])
+    if k == 21:
+        return "glColor3f", GL.glColor3f, [r.choice([0.5, 1, _value(r)]), r.random(), r.random()]
+    if k == 22:
+        return "glColor4f", GL.glColor4f, [r.random(), 0.5, r.random(), 1.0]
     if k == 18:
         light = r.choice([GL.GL_LIGHT0, GL.GL_LIGHT1, GL.GL_LIGHT0 + 8])
         pname = GL.GL_POSITION if r.random() < 0.9 else GL.GL_DIFFUSE
@@ -282,6 +289,34 @@ def test_fast_paths_are_taken():
     finally:
         fixedgl.hint(accel=True)
         ctx.release()
+
+
+@needs_accel
+def test_held_draws_join_in_c():
+    """A GLUT solid repeated under new matrices and colours joins the held group in C
+    (GLUT._hold is _accel.hold); what it holds is what the Python form holds."""
+    groups = []
+    for on in (True, False):
+        old = fixedgl.hint(accel=on)
+        ctx = context.create_headless(16, 16)
+        try:
+            for k in range(5):
+                GL.glTranslatef(0.1, 0.0, 0.0)
+                GL.glColor3f(0.1 * k, 0.5, 0.5)
+                taken = accel.hold(("glutSolidCube", 1.0)) if k and on else None
+                if not taken:
+                    GLUT.glutSolidCube(1.0)
+                assert taken is None or taken is True
+            h = GL._s.held
+            groups.append((h.ps, h.ms, h.cs))
+            assert len(h.ms) == 5
+            GL.glEnable(GL.GL_LIGHTING)      # a change: drawn
+            assert GL._s.held is None and not accel.hold(("glutSolidCube", 1.0))
+        finally:
+            ctx.release()
+            fixedgl.hint(**old)
+    assert groups[0] == groups[1]
+    assert GLUT._hold is accel.hold
 
 
 @needs_accel
