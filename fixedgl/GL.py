@@ -1134,7 +1134,9 @@ def glBegin(mode):
 
 def glEnd():
     _s.unchecked = False
-    _check(_s.end() or _s.error, glEnd)
+    e = _s.end() or _s.error
+    if e:
+        _errors.check(_s, e, glEnd)
 
 
 def glDisable(cap):

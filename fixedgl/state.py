@@ -113,7 +113,7 @@ class State:
     def __init__(self, width=0, height=0):
         self.renderer = None            # set by the context; draws batches
         self.held = None                # mesh draws waiting to be drawn as one (instancing.Held)
-        self.merge_kept = None          # (what stream.mergeable's answer depends on, the answer)
+        self.merge_kept = None          # what stream.mergeable's answer depends on, then the answer
         self.error = 0
         self.unchecked = False          # between glBegin and glEnd as PyOpenGL counts them: no GLError
         self.rec = Recorder((1.0, 1.0, 1.0, 1.0) + (0.0, 0.0, 1.0) + (0.0, 0.0, 0.0, 1.0))

@@ -48,15 +48,16 @@ def mergeable(state):
     and the switches stay the same."""
     if state.matrix_mode == _TEXTURE:
         return False
-    sig = (state.version, ENABLED, options.current["batching"], state.renderer is None)
     kept = state.merge_kept
-    if kept is not None and kept[0] == sig:
-        return kept[1]
+    if kept is not None and kept[0] == state.version and kept[1] == ENABLED and \
+            kept[2] == options.current["batching"] and kept[3] == (state.renderer is None):
+        return kept[4]
+    sig = (state.version, ENABLED, options.current["batching"], state.renderer is None)
     ok = ENABLED and options.current["batching"] and sig[3] is False and \
         not any(state.caps[c] for c in _BLOCKING)
     pm = state.polygon_mode
     ok = bool(ok and pm[0] == _FILL and pm[1] == _FILL and state.selection.mode == sl.RENDER)
-    state.merge_kept = (sig, ok)
+    state.merge_kept = sig + (ok,)
     return ok
 
 
