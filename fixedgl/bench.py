@@ -691,6 +691,8 @@ def main(argv=None):
                     help="run both with error checking off (OpenGL.ERROR_CHECKING / fixedgl.ERROR_CHECKING)")
     ap.add_argument("--calls", action="store_true",
                     help="only the per-call table (microseconds per call, both backends, one run)")
+    ap.add_argument("--rounds", type=int, default=1,
+                    help="with --calls: runs of each backend, in turn; the fastest of each call is kept")
     ap.add_argument("--report", metavar="DIR", default=None,
                     help="write the speed-against-error report (report.md, report.csv, charts) into DIR")
     ap.add_argument("--quick", action="store_true", help="with --report: a short run (fewer frames, smaller sizes)")
@@ -761,9 +763,15 @@ def _main_calls(a):
     checking = not a.no_error_checking
     kind = "glut" if os.environ.get("DISPLAY") else "egl"
     names = ["_calls"]
-    ref = run_pyopengl(kind, names, a.frames, a.size, checking)["_calls"]
-    ours = run_fixedgl(names, a.frames, a.size, checking)["_calls"]
-    print(f"per call, best of 3 x 20,000; error checking {'on' if checking else 'off'}; PyOpenGL through {kind}")
+    ref, ours = {}, {}
+    for _ in range(max(1, a.rounds)):       # in turn, so both see the same load
+        for kept, r in ((ref, run_pyopengl(kind, names, a.frames, a.size, checking)["_calls"]),
+                        (ours, run_fixedgl(names, a.frames, a.size, checking)["_calls"])):
+            for name, t in r.items():
+                kept[name] = min(t, kept.get(name, t))
+    rounds = f", the fastest of {a.rounds} rounds" if a.rounds > 1 else ""
+    print(f"per call, best of 3 x 20,000{rounds}; error checking {'on' if checking else 'off'}; "
+          f"PyOpenGL through {kind}")
     print(f"{'call':34} {'PyOpenGL us':>12} {'fixedgl us':>11} {'ratio':>7}")
     for name in ours:
         if name in ref:
