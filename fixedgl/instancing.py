@@ -100,7 +100,10 @@ def inside(state, geo):
     stacks = state.stacks
     p, m = stacks[_PROJECTION].items[-1], stacks[_MODELVIEW].items[-1]
     if _accel is not None and options.current["accel"]:
-        return _accel.box_inside(p, m, bounds(geo))
+        try:
+            return _accel.box_inside(p, m, bounds(geo))
+        except TypeError:       # a matrix not a tuple of 16 floats: the Python form
+            pass
     return box_inside_py(fastmat.mul(p, m), bounds(geo))
 
 
