@@ -273,6 +273,7 @@ static PyObject *g_identity;    /* fastmat.IDENTITY */
 static unsigned long long g_hits;   /* calls that took a fast path (tests read it: hits()) */
 static PyObject *s_rec, *s_mode, *s_runs, *s_error, *s_stack, *s_items, *s_depth, *s_set_top;
 static PyObject *s_stacks, *s_light, *s_position, *s_mat, *s_change;
+static PyObject *s_problem, *s_C, *s_raster, *s_held, *s_cache, *s_key, *s_clip, *s_ps, *s_ms, *s_cs, *s_LIMIT;
 
 /* What a fast path works on: the current stack's items and top. */
 typedef struct {
@@ -499,6 +500,7 @@ static PyObject *e_perspective(ENTRY_ARGS)
 #define GL_BACK 0x0405
 #define GL_FRONT_AND_BACK 0x0408
 #define GL_MODELVIEW 0x1700
+#define GL_PROJECTION_MODE 0x1701
 
 /* state.light's float32 array `name` of the given shape, C-contiguous, or 0. */
 static int light_array(PyObject *light, PyObject *name, Py_buffer *b, int ndim, const Py_ssize_t *shape)
@@ -533,6 +535,19 @@ static int small_int(PyObject *o, long *v)
 
 /* glLightfv(light, GL_POSITION, 4 numbers): the eye-space position computed here as
    Lighting.set_light computes it (TRANSFORM_POINT in float32); Lighting._change stores it. */
+/* The top of stacks[mode] (borrowed), or NULL. */
+static PyObject *stack_top_of(PyObject *stacks, long mode)
+{
+    PyObject *key = PyLong_FromLong(mode);
+    PyObject *stack = key && PyDict_CheckExact(stacks) ? PyDict_GetItemWithError(stacks, key) : NULL;
+    Py_XDECREF(key);
+    PyObject *items = stack ? PyObject_GetAttr(stack, s_items) : NULL;
+    PyObject *top = items && PyList_CheckExact(items) && PyList_GET_SIZE(items) >= 1 ?
+        PyList_GET_ITEM(items, PyList_GET_SIZE(items) - 1) : NULL;
+    Py_XDECREF(items);      /* the stack's list keeps top */
+    return top;
+}
+
 static PyObject *e_light_fv(ENTRY_ARGS)
 {
     long light, pname;
@@ -547,13 +562,8 @@ static PyObject *e_light_fv(ENTRY_ARGS)
         return FALLBACK();
     PyObject *stacks = PyDict_GetItemWithError(g_sdict, s_stacks);
     PyObject *light_obj = PyDict_GetItemWithError(g_sdict, s_light);
-    PyObject *key = PyLong_FromLong(GL_MODELVIEW);
-    PyObject *stack = stacks && key && PyDict_CheckExact(stacks) ? PyDict_GetItemWithError(stacks, key) : NULL;
-    Py_XDECREF(key);
-    PyObject *items = stack ? PyObject_GetAttr(stack, s_items) : NULL;
-    int ok = items && PyList_CheckExact(items) && PyList_GET_SIZE(items) >= 1 &&
-        matrix_of(PyList_GET_ITEM(items, PyList_GET_SIZE(items) - 1), m) && light_obj;
-    Py_XDECREF(items);
+    PyObject *top = stacks ? stack_top_of(stacks, GL_MODELVIEW) : NULL;
+    int ok = top && matrix_of(top, m) && light_obj;
     PyErr_Clear();
     if (!ok || !light_array(light_obj, s_position, &b, 2, shape))
         return FALLBACK();
@@ -838,6 +848,190 @@ static PyObject *m_glu(PyObject *mod, PyObject *args)
     return tuple_of(m, NULL);
 }
 
+/* instancing.box_inside_py(fastmat.mul(p, m), box), operation for operation in double:
+   whether the box (x, y, z, w lows, then highs) is inside the clip volume under p m. */
+#define BOX_MARGIN 1e-5
+#define BOX_TINY 1e-30
+#define BOX_HUGE 1e37
+static PyObject *m_box_inside(PyObject *mod, PyObject *args)
+{
+    PyObject *po, *mo, *bo;
+    float x[16], y[16], r[16];
+    double t[16], lo[4], hi[4], reach[4];
+    if (!PyArg_ParseTuple(args, "OOO:box_inside", &po, &mo, &bo) || !matrix_arg(po, x) || !matrix_arg(mo, y))
+        return NULL;
+    if (!PyTuple_CheckExact(bo) || PyTuple_GET_SIZE(bo) != 8) {
+        PyErr_SetString(PyExc_TypeError, "a box is a tuple of 8 floats");
+        return NULL;
+    }
+    mul(x, y, r);
+    for (int i = 0; i < 16; i++) {
+        t[i] = r[i];
+        if (!(fabs(t[i]) < BOX_HUGE))
+            Py_RETURN_FALSE;
+    }
+    for (int i = 0; i < 8; i++) {
+        double v = PyFloat_AsDouble(PyTuple_GET_ITEM(bo, i));
+        if (v == -1.0 && PyErr_Occurred())
+            return NULL;
+        if (!(fabs(v) < BOX_HUGE))
+            Py_RETURN_FALSE;
+        (i < 4 ? lo : hi)[i & 3] = v;
+    }
+    for (int j = 0; j < 4; j++) {
+        double a = fabs(lo[j]), b = fabs(hi[j]);
+        reach[j] = b > a ? b : a;
+    }
+    for (int row = 0; row < 12; row += 4)
+        for (int k = 0; k < 2; k++) {
+            double sign = k ? -1.0 : 1.0, least = 0.0, size = 0.0;
+            for (int j = 0; j < 4; j++) {
+                double w = t[12 + j], c = t[row + j], f = w - sign * c, a = f * lo[j], b = f * hi[j];
+                least += a < b ? a : b;
+                size += (fabs(w) + fabs(c)) * reach[j];
+            }
+            if (!(size < BOX_HUGE && least > BOX_MARGIN * size + BOX_TINY))
+                Py_RETURN_FALSE;
+        }
+    Py_RETURN_TRUE;
+}
+
+/* A colour entry's value as native struct.pack('f') stores it (a float or small int;
+   beyond float32's range infinite), or 0 where the Python form must take it. */
+static int color_value(PyObject *o, float *out)
+{
+    double v;
+    if (PyFloat_Check(o))
+        v = PyFloat_AS_DOUBLE(o);
+    else if (!number(o, &v))
+        return 0;
+    *out = (float)v;
+    return 1;
+}
+
+/* The rows of instancing.normal_matrices for one affine modelview, and its rescale factor. */
+static void normal_rows(const float *mf, float *rows, float *scale)
+{
+    double a = mf[0], b = mf[1], c = mf[2], d = mf[4], e = mf[5], f = mf[6], g = mf[8], h = mf[9], i = mf[10];
+    double A = e * i - f * h, B = f * g - d * i, C = d * h - e * g;
+    double det = a * A + b * B + c * C, r = 1.0 / det;
+    double inv[9] = {A * r, (c * h - b * i) * r, (b * f - c * e) * r, B * r, (a * i - c * g) * r,
+                     (c * d - a * f) * r, C * r, (b * g - a * h) * r, (a * e - b * d) * r};
+    int bad = !(fabs(det) >= 1e-25) || !isfinite(det);
+    for (int k = 0; k < 9; k++)
+        bad |= !isfinite(inv[k]);
+    if (bad)
+        for (int k = 0; k < 9; k++)
+            inv[k] = k % 4 == 0 ? 1.0 : 0.0;
+    static const int order[9] = {0, 3, 6, 1, 4, 7, 2, 5, 8};
+    for (int k = 0; k < 9; k++) {
+        float v = (float)inv[order[k]];
+        rows[k] = v > FLT_MAX ? FLT_MAX : v < -FLT_MAX ? -FLT_MAX : v;
+    }
+    double sq[3];
+    for (int k = 0; k < 3; k++) {
+        double v = (float)inv[6 + k];
+        sq[k] = (float)(v * v);
+    }
+    float sum = (float)((double)(float)(sq[0] + sq[1]) + sq[2]);
+    double root = (float)sqrt((double)sum);
+    float sc = (float)(1.0 / root);
+    *scale = (double)sum >= 1e-12 && isfinite(sc) ? sc : 1.0f;
+}
+
+/* instancing.instance_data_py's data as bytes (46 float32 per draw), or None where the
+   Python form must make it (a projective modelview, a value of another type). */
+static PyObject *m_instance_data(PyObject *mod, PyObject *args)
+{
+    PyObject *ps, *ms, *cs;
+    if (!PyArg_ParseTuple(args, "O!O!O!:instance_data", &PyList_Type, &ps, &PyList_Type, &ms, &PyList_Type, &cs))
+        return NULL;
+    Py_ssize_t k = PyList_GET_SIZE(ms);
+    if (PyList_GET_SIZE(ps) != k || PyList_GET_SIZE(cs) != k)
+        Py_RETURN_NONE;
+    PyObject *out = PyBytes_FromStringAndSize(NULL, k * 46 * (Py_ssize_t)sizeof(float));
+    if (!out)
+        return NULL;
+    float *o = (float *)PyBytes_AS_STRING(out);
+    for (Py_ssize_t n = 0; n < k; n++, o += 46) {
+        float p[16], m[16], t[16];
+        PyObject *c = PyList_GET_ITEM(cs, n);
+        if (!matrix_of(PyList_GET_ITEM(ps, n), p) || !matrix_of(PyList_GET_ITEM(ms, n), m) || !affine(m) ||
+                !PyTuple_Check(c) || PyTuple_GET_SIZE(c) != 5)
+            goto python;
+        for (int j = 0; j < 4; j++)
+            if (!color_value(PyTuple_GET_ITEM(c, j + 1), &o[16 + j]))
+                goto python;
+        mul(p, m, t);
+        for (int row = 0; row < 4; row++)
+            for (int col = 0; col < 4; col++) {
+                o[4 * col + row] = t[4 * row + col];
+                o[30 + 4 * col + row] = m[4 * row + col];
+            }
+        float rows[9];
+        normal_rows(m, rows, &o[23]);
+        memcpy(&o[20], rows, 3 * sizeof(float));
+        memcpy(&o[24], rows + 3, 6 * sizeof(float));
+    }
+    return out;
+python:
+    Py_DECREF(out);
+    Py_RETURN_NONE;
+}
+
+static int append_to(PyObject *o, PyObject *name, PyObject *v)
+{
+    PyObject *list = PyObject_GetAttr(o, name);
+    int e = list && PyList_CheckExact(list) ? PyList_Append(list, v) : -1;
+    Py_XDECREF(list);
+    return e;
+}
+
+/* State.draw_mesh's first case in one call: the mesh `key` joins the held group where
+   nothing but the matrices and colour changed since (instancing.Held.add, a group
+   without the clip test). True where it joined; False: the Python form draws it. */
+static PyObject *m_hold(PyObject *mod, PyObject *key)
+{
+    if (!g_state)
+        Py_RETURN_FALSE;
+    PyObject *mode = PyDict_GetItemWithError(g_rdict, s_mode);
+    PyObject *runs = PyDict_GetItemWithError(g_rdict, s_runs);
+    PyObject *problem = PyDict_GetItemWithError(g_rdict, s_problem);
+    PyObject *colors = PyDict_GetItemWithError(g_rdict, s_C);
+    PyObject *raster = PyDict_GetItemWithError(g_sdict, s_raster);
+    PyObject *held = PyDict_GetItemWithError(g_sdict, s_held);
+    PyObject *stacks = PyDict_GetItemWithError(g_sdict, s_stacks);
+    if (mode != Py_None || !runs || !PyList_CheckExact(runs) || PyList_GET_SIZE(runs) || problem != Py_None ||
+            !colors || !PyList_CheckExact(colors) || !PyList_GET_SIZE(colors) || !raster || !held ||
+            held == Py_None || !stacks)
+        goto python;
+    PyObject *cache = PyObject_GetAttr(raster, s_cache);
+    Py_XDECREF(cache);
+    if (cache != Py_None)
+        goto python;
+    PyObject *hkey = PyObject_GetAttr(held, s_key), *clip = PyObject_GetAttr(held, s_clip);
+    PyObject *ms = PyObject_GetAttr(held, s_ms), *limit = PyObject_GetAttr(held, s_LIMIT);
+    int same = hkey ? PyObject_RichCompareBool(hkey, key, Py_EQ) : -1;
+    long lim = limit && PyLong_CheckExact(limit) ? PyLong_AsLong(limit) : -1;
+    int ok = same == 1 && clip == Py_False && ms && PyList_CheckExact(ms) && PyList_GET_SIZE(ms) < lim;
+    Py_XDECREF(hkey);
+    Py_XDECREF(clip);
+    Py_XDECREF(ms);
+    Py_XDECREF(limit);
+    if (!ok)
+        goto python;
+    PyObject *p = stack_top_of(stacks, GL_PROJECTION_MODE), *m = stack_top_of(stacks, GL_MODELVIEW);
+    if (!p || !m)
+        goto python;
+    if (append_to(held, s_ps, p) < 0 || append_to(held, s_ms, m) < 0 ||
+            append_to(held, s_cs, PyList_GET_ITEM(colors, PyList_GET_SIZE(colors) - 1)) < 0)
+        return NULL;    /* lists checked above: not reached */
+    Py_RETURN_TRUE;
+python:
+    PyErr_Clear();
+    Py_RETURN_FALSE;
+}
+
 static PyMethodDef METHODS[] = {
     {"entry", m_entry, METH_VARARGS, "entry(name, fallback): the compiled entry point, calling fallback "
                                      "(its Python form) where it cannot take the fast path"},
@@ -849,6 +1043,12 @@ static PyMethodDef METHODS[] = {
     {"mul", m_mul, METH_VARARGS, "mul(a, b, general=False): fastmat.mul (general: mul4)"},
     {"transform", m_transform, METH_VARARGS, "transform(kind, m, x, y, z[, angle]): 'translate', 'scale', "
                                              "'rotate' as fastmat's"},
+    {"box_inside", m_box_inside, METH_VARARGS, "box_inside(p, m, box): instancing.box_inside_py(fastmat.mul(p, m), "
+                                               "box)"},
+    {"instance_data", m_instance_data, METH_VARARGS, "instance_data(ps, ms, cs): instancing.instance_data_py's "
+                                                     "bytes, or None where the Python form must make them"},
+    {"hold", m_hold, METH_O, "hold(key): State.draw_mesh's held case (instancing.Held.add) in C; False where "
+                             "the Python form must draw"},
     {"glu", m_glu, METH_VARARGS, "glu('look_at', 9 values) or glu('perspective', 4): fastmat's matrices"},
     {NULL, NULL, 0, NULL}
 };
@@ -859,10 +1059,12 @@ static struct PyModuleDef MODULE = {PyModuleDef_HEAD_INIT, "_accel", "fixedgl's 
 PyMODINIT_FUNC PyInit__accel(void)
 {
     const char *names[] = {"rec", "mode", "runs", "error", "stack", "items", "depth", "_set_top", "stacks",
-                           "light", "position", "mat", "_change"};
+                           "light", "position", "mat", "_change", "problem", "C", "raster", "held", "cache",
+                           "key", "clip", "ps", "ms", "cs", "LIMIT"};
     PyObject **slots[] = {&s_rec, &s_mode, &s_runs, &s_error, &s_stack, &s_items, &s_depth, &s_set_top,
-                          &s_stacks, &s_light, &s_position, &s_mat, &s_change};
-    for (int i = 0; i < 13; i++)
+                          &s_stacks, &s_light, &s_position, &s_mat, &s_change, &s_problem, &s_C, &s_raster,
+                          &s_held, &s_cache, &s_key, &s_clip, &s_ps, &s_ms, &s_cs, &s_LIMIT};
+    for (int i = 0; i < (int)(sizeof names / sizeof names[0]); i++)
         if (!(*slots[i] = PyUnicode_InternFromString(names[i])))
             return NULL;
     if (!(zero_f = PyFloat_FromDouble(0.0)) || !(one_f = PyFloat_FromDouble(1.0)))

@@ -48,15 +48,16 @@ def mergeable(state):
     and the switches stay the same."""
     if state.matrix_mode == _TEXTURE:
         return False
-    sig = (state.version, ENABLED, options.current["batching"], state.renderer is None)
     kept = state.merge_kept
-    if kept is not None and kept[0] == sig:
-        return kept[1]
+    if kept is not None and kept[0] == state.version and kept[1] == ENABLED and \
+            kept[2] == options.current["batching"] and kept[3] == (state.renderer is None):
+        return kept[4]
+    sig = (state.version, ENABLED, options.current["batching"], state.renderer is None)
     ok = ENABLED and options.current["batching"] and sig[3] is False and \
         not any(state.caps[c] for c in _BLOCKING)
     pm = state.polygon_mode
     ok = bool(ok and pm[0] == _FILL and pm[1] == _FILL and state.selection.mode == sl.RENDER)
-    state.merge_kept = (sig, ok)
+    state.merge_kept = sig + (ok,)
     return ok
 
 
@@ -65,31 +66,32 @@ def _mark(state):
     rec = state.rec
     n = rec.n
     M = rec.M
-    entry = (n, state.stacks[_PROJECTION].items[-1], state.stacks[_MODELVIEW].items[-1])
+    stacks = state.stacks
+    entry = (n, stacks[_PROJECTION].items[-1], stacks[_MODELVIEW].items[-1])
     if M[-1][0] == n:
         M[-1] = entry
     else:
         M.append(entry)
 
 
-def _first(state):
-    rec = state.rec
-    if not rec.M:
-        rec.M.append((0, state.stacks[_PROJECTION].items[-1], state.stacks[_MODELVIEW].items[-1]))
-
-
 def set_top(state, t):
     """State._set_top without a flush, where mergeable(state) allows it and a batch is open."""
-    _first(state)
+    if not state.rec.M:
+        _first(state)
     state.stack.items[-1] = t
     _mark(state)
 
 
 def pop(state):
     """State.pop_matrix's change without a flush."""
-    _first(state)
+    if not state.rec.M:
+        _first(state)
     state.stack.pop()
     _mark(state)
+
+
+def _first(state):
+    state.rec.M.append((0, state.stacks[_PROJECTION].items[-1], state.stacks[_MODELVIEW].items[-1]))
 
 
 # ---- drawing -------------------------------------------------------------------------------
