@@ -158,10 +158,11 @@ class Recorder:
             T[j] = k
 
     def begin(self, mode):
-        if self.count() > self.n:         # vertices given outside glBegin/glEnd
-            self._truncate(self.n)
+        n = self.n
+        if len(self.V) >> 4 > n:         # vertices given outside glBegin/glEnd
+            self._truncate(n)
         self.mode = mode
-        self.start = n = self.n
+        self.start = n
         stale = 0       # C, N (bits 0, 1) whose value given again inside the block must be recorded
         if self.M and self.M[-1][0] == n and self.fmt_from != n:
             # new matrices (stream.py): Mesa drew what it held at the change, and its
@@ -300,15 +301,15 @@ class Recorder:
             self.n = start
             return
         self.dropping = None
-        if self.count() == start and mode not in _INDEPENDENT and prev is not None and prev[0] == draw \
+        given = (len(self.V) >> 4) - start
+        if not given and mode not in _INDEPENDENT and prev is not None and prev[0] == draw \
                 and prev[1] != mode:
             # An empty strip, loop, fan or polygon after a block of another mode in one
             # draw: Mesa draws none of the blocks of its mode that follow it there (its
             # multi-draw of that mode starts with the empty one, and draws nothing)
             self.dropping = (draw, mode)
-        count = add_run(self.runs, mode, start, self.count() - start,
-                        not new_matrices)     # a block under new matrices stays apart
-        if count < self.count() - start:
+        count = add_run(self.runs, mode, start, given, not new_matrices)     # a block under new matrices stays apart
+        if count < given:
             self._truncate(start + count)
         self.n = start + count
 
@@ -711,16 +712,18 @@ def element_indices(mode, starts, counts, flat=False):
 def assemble(runs):
     """Group runs into draws in order: a list of (class, [(mode, starts, counts)])."""
     segments = []
+    last_cls = last_mode = None
     for mode, start, count in runs:
-        cls = CLASS[mode]
-        if not segments or segments[-1][0] != cls:
-            segments.append((cls, []))
-        groups = segments[-1][1]
-        if groups and groups[-1][0] == mode:
-            groups[-1][1].append(start)
-            groups[-1][2].append(count)
-        else:
-            groups.append((mode, [start], [count]))
+        if mode != last_mode:       # a new group (of the same class: the same segment)
+            cls = CLASS[mode]
+            if cls != last_cls:
+                segments.append((cls, []))
+                last_cls = cls
+            starts, counts = [], []
+            segments[-1][1].append((mode, starts, counts))
+            last_mode = mode
+        starts.append(start)
+        counts.append(count)
     return segments
 
 

@@ -37,8 +37,22 @@ evaluators (evaluators.py, Mesa's arithmetic) do the rest. Facts from libGLU:
   normals) to the callbacks; a surface's grid is quad strips, its patches evaluated at
   gluEndSurface newest first; glPushAttrib(GL_EVAL_BIT) and glPopAttrib still happen.
 
-Not drawn here (fixedgl.NotSupported): trimming (gluBeginTrim, gluPwlCurve, trim curves).
+- The border (or the trim rectangles) is a bin of arcs split at every span line
+  (splitInS / splitInT: binary halving over the breakpoints, the domain's ends
+  included) and at each halving (samplingSplit), as libGLU's split orders them
+  (trim.split_bin); a halving line that cuts a side between two points draws a fan of
+  the side's two points and the cut point (arc_split's crack filler). Each rectangle
+  of a bin is sliced in the order of its first arc in the bin; GLU_OUTLINE_PATCH draws
+  from that arc back along the loop.
+- Trimming (fixedgl/trim.py): the trim loops are read and checked as libGLU's, GLU
+  errors included; counter-clockwise axis-aligned rectangles (pwl or order-2 NURBS
+  trim curves) apart from each other
+  are drawn (their sides the loops' points, the cut lines tessellated as the border);
+  NURBS trim curves are sampled first (Subdivider::decompose: trim.arc_points at
+  findRates' rate); other trimming raises fixedgl.NotSupported at gluEndSurface,
+  before any GL call.
 """
+import functools
 from collections import OrderedDict
 
 import numpy as np
@@ -46,6 +60,7 @@ import numpy as np
 from . import current as _current
 from . import errors as _errors
 from . import evaluators as _ev
+from . import trim as _trim
 from .enums import GL, GLU
 
 F = np.float32
@@ -142,8 +157,10 @@ class Nurbs:
         self.callbacks = {}                 # GLU_NURBS_BEGIN... -> function (tessellator mode)
         self.user_data = None
         self.tessellator = False            # GLU_NURBS_MODE
-        self.in_surface = self.in_curve = 0
+        self.in_surface = self.in_curve = self.in_trim = 0
         self.surface_pieces, self.curve_pieces = [], []
+        self.trims = []                     # loops of curves [kind ("pwl" / "nurbs" / None), pieces]
+        self.trim_curve = None              # the curve of a loop being described
         self.valid = True
 
     # ---- properties
@@ -241,28 +258,57 @@ class Nurbs:
         if self.in_surface:
             self.nurbs_error(27)
             self.end_surface()
-        self.in_surface, self.surface_pieces, self.valid = 1, [], True
+        self.in_surface, self.surface_pieces, self.valid, self.trims = 1, [], True, []
         self._autoload(_current.state())
 
     def end_surface(self):
+        if self.in_trim:
+            self.nurbs_error(12)
+            self.end_trim()
         if not self.in_surface:
             return self.nurbs_error(13)
         self.in_surface = 0
-        pieces, self.surface_pieces = self.surface_pieces, []
+        (pieces, self.surface_pieces), (trims, self.trims) = (self.surface_pieces, []), (self.trims, [])
         if self.valid and pieces:
-            _draw_surface(self, _current.state(), pieces)
+            _draw_surface(self, _current.state(), pieces, trims)
+
+    def begin_trim(self):
+        if not self.in_surface:
+            self.nurbs_error(15)
+            self.begin_surface()
+            self.in_surface = 2
+        if self.in_trim:
+            self.nurbs_error(16)
+            self.end_trim()
+        self.in_trim = 1
+        self.trims.append([])
+
+    def end_trim(self):
+        if not self.in_trim:
+            return self.nurbs_error(17)
+        self.in_trim = 0
+        if not self.trims[-1]:
+            self.nurbs_error(18)
+            self.valid = False
 
     def begin_curve(self):
         if self.in_curve:
             self.nurbs_error(6)
             self.end_curve()
-        self.in_curve, self.curve_pieces, self.valid = 1, [], True
+        self.in_curve = 1
+        if self.in_trim:                # a piece of the loop: nothing drawn, no matrices read
+            self.trim_curve = [None, []]
+            self.trims[-1].append(self.trim_curve)
+            return
+        self.curve_pieces, self.valid = [], True
         self._autoload(_current.state())
 
     def end_curve(self):
         if not self.in_curve:
             return self.nurbs_error(7)
         self.in_curve = 0
+        if self.in_trim:
+            return
         pieces, self.curve_pieces = self.curve_pieces, []
         if self.valid and pieces:
             _draw_curve(self, _current.state(), pieces)
@@ -279,23 +325,61 @@ class Nurbs:
             e = _check_knots(knots, order)
             if e:
                 return self.nurbs_error(e)
-        implicit = not self.in_surface
-        if implicit:
+        if not self.in_surface:         # libGLU's implicit surface (also one gluBeginTrim began)
             self.begin_surface()
+            self.in_surface = 2
         self.surface_pieces.append(_Quilt(type, (sknots, tknots), control, (sorder, torder)))
-        if implicit:
+        if self.in_surface == 2:
             self.end_surface()
 
+    def _trim_piece(self, kind, piece):
+        """A pwl or NURBS piece of the loop being described (libGLU's do_pwlcurve /
+        do_nurbscurve in a trim): in its own curve unless gluBeginCurve began one."""
+        if not self.in_curve:
+            self.begin_curve()
+            self.in_curve = 2
+        curve = self.trim_curve
+        if curve[0] is None:
+            curve[0] = kind
+        elif curve[0] != kind:
+            self.nurbs_error(21 if kind == "pwl" else 24)
+            self.valid = False
+            return
+        curve[1].append(piece)
+        if self.in_curve == 2:
+            self.end_curve()
+
+    def pwl_curve(self, count, pts, stride, type):
+        """gluPwlCurve: pts (count, 2 or 3) float32."""
+        if type not in _MAPS and type not in TRIM_TYPES:
+            self.nurbs_error(35)
+        elif type not in TRIM_TYPES:
+            self.nurbs_error(22)
+        elif count < 0:
+            self.nurbs_error(33)
+        elif stride < 0:
+            self.nurbs_error(34)
+        elif not self.in_trim:
+            return self.nurbs_error(19)
+        else:
+            return self._trim_piece("pwl", _trim.pwl_points(pts, type == TRIM_TYPES[1]))
+        self.valid = False
+
     def curve(self, knots, control, order, type):
-        if type in TRIM_TYPES:
-            _errors.not_supported("gluNurbsCurve", "trimmed GLU NURBS surfaces (trim curves)")
-        if type not in _MAPS or _MAPS[type][0] != 1:
+        trim = type in TRIM_TYPES
+        if not trim and (type not in _MAPS or _MAPS[type][0] != 1):
             self.nurbs_error(35)
             self.valid = False
             return
         e = _check_knots(knots, order)
         if e:
             return self.nurbs_error(e)
+        if self.in_trim:
+            if not trim:
+                _errors.not_supported("gluNurbsCurve", f"a curve of type {type:#x} in a trim loop")
+            return self._trim_piece("nurbs", (knots, control, order, type))
+        if trim:
+            _errors.not_supported("gluNurbsCurve", "a GLU_MAP1_TRIM curve outside gluBeginTrim / gluEndTrim")
         implicit = not self.in_curve
         if implicit:
             self.begin_curve()
@@ -623,18 +707,22 @@ class _Tess(_Out):
 
 # ---- surfaces ------------------------------------------------------------------------
 
-def _draw_surface(nurb, s, quilts):
+def _draw_surface(nurb, s, quilts, trims=()):
     verts = [q for q in quilts if q.vertex]
     if not verts:
         return
     vq = verts[0]
     if nurb.culling and _culled(nurb, vq):
         return
+    if trims:
+        trims = _sample_trims(nurb, quilts, vq, trims)
+        return _draw_trimmed(nurb, s, quilts, vq, _trim.regions(trims))
     out = _Tess(s, nurb) if nurb.tessellator else _Out(s)
     wire = nurb.display != FILL
     out.begin_surface(wire)
     sb, tb = _union(quilts, 0), _union(quilts, 1)
     optimize = nurb.domain_optimized and nurb.display != OUTLINE_PATCH
+    orders = None if optimize else _border_orders(tuple(sb), tuple(tb))
     for i in range(len(sb) - 1):
         for j in range(len(tb) - 1):
             lo, hi = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
@@ -647,8 +735,87 @@ def _draw_surface(nurb, s, quilts):
                 out.grid2(nu, lo[0], hi[0], nv, hi[1], lo[1], GL_LINE if wire else GL_FILL)
                 continue
             patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
-            _sampling_split(nurb, out, _Rect(lo, hi), patch, MAX_SUBDIVISIONS, 0)
+            rect = _Rect(lo, hi)
+            arcs = _trim.loop_arcs(lo, hi, rect)
+            _sampling_split(nurb, out, [arcs[side] for side in orders[i, j]], patch, MAX_SUBDIVISIONS, 0)
     out.end_surface()
+
+
+def _draw_trimmed(nurb, s, quilts, vq, regions):
+    """The surface in trim rectangles: the loops' bin split at the span lines (the
+    loops' own points on their sides, the span lines tessellated as the patch border),
+    each span's part sampled as an untrimmed patch's."""
+    rects, order = regions
+    sb, tb = _union(quilts, 0), _union(quilts, 1)
+    bins = _span_bins(_loops_bin([_Rect(lo, hi, dict(sides)) for lo, hi, sides in rects], order), sb, tb)
+    out = _Tess(s, nurb) if nurb.tessellator else _Out(s)
+    out.begin_surface(nurb.display != FILL)
+    for (i, j), bin in bins.items():
+        lo, hi = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
+        for q in quilts:
+            si, ti = q.span_of(0, lo[0]), q.span_of(1, lo[1])
+            out.map(q, (si, ti), (q.breaks[0][si], q.breaks[1][ti]), (q.breaks[0][si + 1], q.breaks[1][ti + 1]))
+        patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
+        _sampling_split(nurb, out, bin, patch, MAX_SUBDIVISIONS, 0)
+    out.end_surface()
+
+
+DEF_PATCH_STEPSIZE = F(0.4)
+
+
+def _trim_rate(nurb, quilts, vq):
+    """Quilt::findRates of a surface of one map: the smallest patch step over the
+    spans, each over its edge length up to 1, and 0.4 of the domain."""
+    rate = [F(DEF_PATCH_STEPSIZE * F(vq.breaks[d][-1] - vq.breaks[d][0])) for d in (0, 1)]
+    sb, tb = _union(quilts, 0), _union(quilts, 1)
+    for i in range(len(sb) - 1):
+        for j in range(len(tb) - 1):
+            lo, hi = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
+            patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
+            patch.getstepsize()
+            for d in (0, 1):
+                edge = F(min(abs(F(hi[d]) - F(lo[d])), F(1)))
+                rate[d] = min(rate[d], F(patch.specs[d].step / edge))
+    return min(rate)
+
+
+def _sample_trims(nurb, quilts, vq, trims):
+    """Subdivider::decompose's tessellation of the NURBS trim curves at the patches'
+    rate: each Bezier span one arc, ("linear", [arc points]) for an order-2 curve
+    (tessellateLinear), ("nurbs", [arc points]) for the others (trim.arc_points)."""
+    rate, out = None, []
+    for loop in trims:
+        pieces = []
+        for kind, parts in loop:
+            if kind == "nurbs":
+                if len(quilts) > 1:     # findRates reads every map's quilt: only the vertex map's is ported
+                    _trim.not_ported("a NURBS trim curve on a surface with maps besides its vertex map")
+                rate = _trim_rate(nurb, quilts, vq) if rate is None else rate
+                arcs = []
+                for knots, control, order, type in parts:
+                    cps = np.asarray(control, F).reshape(-1, 3 if type == TRIM_TYPES[1] else 2)
+                    spans = _convert((np.asarray(knots, F).reshape(-1),), cps, (order,))[1]
+                    arcs += [_linear_arc(span, rate) if order == 2 else _trim.arc_points(span, rate) for span in spans]
+                    kind = "linear" if order == 2 else "nurbs"
+                parts = arcs
+            pieces.append((kind, parts))
+        out.append(pieces)
+    return out
+
+
+def _linear_arc(span, rate):
+    """ArcTessellator::tessellateLinear of an order-2 trim arc: [(s, t)] float32."""
+    (s1, t1), (s2, t2) = [(F(c[0] / c[2]), F(c[1] / c[2])) if len(c) == 3 else (F(c[0]), F(c[1])) for c in span]
+    if s1 == s2:
+        return [(s1, t) for t in _pwl(t1, t2, rate)]
+    if t1 == t2:
+        return [(s, t1) for s in _pwl(s1, s2, rate)]
+    n = max(1, 1 + int(abs(s2 - s1) / rate), 1 + int(abs(t2 - t1) / rate))   # pwl
+    ds, dt = F((s2 - s1) / F(n)), F((t2 - t1) / F(n))
+    pts = [(s1, t1)]
+    for _ in range(n - 1):
+        pts.append((F(pts[-1][0] + ds), F(pts[-1][1] + dt)))
+    return pts + [(s2, t2)]
 
 
 def _xform(mat, pts, rational):
@@ -845,11 +1012,76 @@ def _subdivide(pts, dim, v):
     return np.moveaxis(np.stack(lower), 0, dim), np.moveaxis(src, 0, dim)
 
 
-# ---- the trimming region of an untrimmed patch: its border --------------------------
+# ---- the trimming regions of a patch: its border or trim rectangles, in libGLU's bins --
+
+BORDER_BIN = ("left", "top", "right", "bottom")     # makeBorderTrim's bin, first arc first
+PREV = {"left": "top", "top": "right", "right": "bottom", "bottom": "left"}
+
+
+def _split_rects(bin, dim, value, degenerate=True):
+    """A bin of rectangles' arcs split by the line dim = value (trim.split_bin), each
+    rectangle it cuts split in two: (low bin, high bin, arc_split's crack fans: drawn
+    in libGLU's "degenerate" mode, samplingSplit's, not splitInS / splitInT's)."""
+    halves, fans = {}, []
+    for a in bin:
+        r = a.owner
+        if r not in halves:
+            halves[r] = r.split(dim, value) if r.lo[dim] < value < r.hi[dim] else (r, r)
+    low, high, cut = _trim.split_bin(bin, dim, value)
+    for a in cut if degenerate else ():
+        fans += a.owner.crossing(a.side, dim, value)
+    for side, k in ((low, 0), (high, 1)):
+        for a in side:
+            a.owner = halves[a.owner][k]
+    return low, high, fans
+
+
+def _owners(bin):
+    """The loops of a bin in libGLU's order (of their first arcs), with those arcs' sides."""
+    seen = {}
+    for a in bin:
+        seen.setdefault(a.owner, a.side)
+    return list(seen.items())
+
+
+def _span_bins(bin, sb, tb):
+    """splitInS / splitInT: the bin of each span (i, j) the arcs reach, split at the
+    breakpoints sb, tb by binary halving (the parts outside the range dropped)."""
+    out = {}
+
+    def walk(bin, pts, start, end, dim, leaf):
+        if not bin:
+            return
+        if start == end:
+            if 0 < start < len(pts):
+                leaf(start - 1, bin)
+            return
+        i = start + (end - start) // 2
+        low, high, _ = _split_rects(bin, dim, pts[i], False)
+        walk(low, pts, start, i, dim, leaf)
+        walk(high, pts, i + 1, end, dim, leaf)
+    walk(bin, sb, 0, len(sb), 0, lambda i, b: walk(b, tb, 0, len(tb), 1, lambda j, c: out.__setitem__((i, j), c)))
+    return out
+
+
+@functools.lru_cache(maxsize=64)
+def _border_orders(sb, tb):
+    """An untrimmed surface's border bin in each span: (i, j) -> its sides, first first."""
+    border = _Rect((sb[0], tb[0]), (sb[-1], tb[-1]))
+    bins = _span_bins(_loops_bin([border], [(0, side) for side in BORDER_BIN]), list(sb), list(tb))
+    return {key: tuple(a.side for a in bin) for key, bin in bins.items()}
+
+
+def _loops_bin(rects, order):
+    """The bin of rectangles' loops: order [(rectangle index, side)], first arc first."""
+    arcs = [_trim.loop_arcs(r.lo, r.hi, r) for r in rects]
+    return [arcs[k][side] for k, side in order]
+
 
 class _Rect:
-    """A patch's border as four sides in loop order (bottom, right, top, left): None
-    until tessellated, then the points of libGLU's pwl arc."""
+    """A patch's border or a trim rectangle (its part in a span) as four sides in loop
+    order (bottom, right, top, left): None until tessellated (a border, a cut line),
+    then the points of libGLU's pwl arc; a trim loop's own sides are its points."""
 
     def __init__(self, lo, hi, sides=None):
         self.lo, self.hi = lo, hi
@@ -864,6 +1096,16 @@ class _Rect:
             if self.sides[name] is None:
                 vals = _pwl(a, b, rate)
                 self.sides[name] = [(x, fixed) if along_u else (fixed, x) for x in vals]
+
+    def crossing(self, side, dim, value):
+        """The fan libGLU's arc_split draws where the line dim = value cuts a side
+        between two points (its "degenerate" triangle: the side's chord and the cut
+        point, filling the crack between the two halves' borders)."""
+        pts = self.sides[side]
+        for a, b in zip(pts, pts[1:]):
+            if min(a[dim], b[dim]) < value < max(a[dim], b[dim]):
+                return [(TRIANGLE_FAN, [b, (value, a[1]) if dim == 0 else (a[0], value), a])]
+        return []
 
     def split(self, dim, value):
         """Two rectangles at value (s: left then right; t: below then above); the new
@@ -883,6 +1125,15 @@ class _Rect:
             b = _Rect((s0, value), self.hi, {"bottom": None, "top": sd["top"], "left": _cut(sd["left"], 1, value, False),
                                              "right": _cut(sd["right"], 1, value, False)})
         return a, b
+
+    def outline(self, name):
+        """Subdivider::outline: from the arc name (the loop's first in the bin), back
+        along the loop, each arc's points last to first."""
+        strips = []
+        for _ in range(4):
+            strips.append((LINE_STRIP, self.sides[name][::-1]))
+            name = PREV[name]
+        return strips
 
 
 def _pwl(a, b, rate):
@@ -917,24 +1168,33 @@ def _cut(pts, dim, value, low):
     return keep
 
 
-def _sampling_split(nurb, out, rect, patch, subdivisions, param):
-    """Subdivider::samplingSplit for an untrimmed patch."""
+def _sampling_split(nurb, out, bin, patch, subdivisions, param):
+    """Subdivider::samplingSplit of a bin of rectangles' arcs (a patch's border or trim
+    rectangles)."""
+    if not bin:
+        return
     patch.getstepsize()
     s, t = patch.specs
-    rect.tessellate(s, t)
+    loops = _owners(bin)
+    for rect, _ in loops:
+        rect.tessellate(s, t)
     if nurb.display == OUTLINE_PATCH:
-        out.prims([(LINE_STRIP, rect.sides[name][::-1]) for name in ("left", "top", "right", "bottom")])
+        for rect, first in loops:
+            out.prims(rect.outline(first))
         return
-    if (s.needs or t.needs) and subdivisions > 0:
-        param = 1 - param               # libGLU's Patchlist ORs the s flag into both
+    if s.needs and subdivisions > 0:
+        param = 1 - param               # libGLU's Patchlist sets both flags from s: halves on it, s and t in turn
         sp = patch.specs[param]
         mid = F((sp.lo + sp.hi) * F(0.5))
-        (ra, rb), (pa, pb) = rect.split(param, mid), patch.split(param, mid)
-        _sampling_split(nurb, out, ra, pa, subdivisions - 1, param)
-        _sampling_split(nurb, out, rb, pb, subdivisions - 1, param)
+        low, high, fans = _split_rects(bin, param, mid)
+        out.prims(fans)
+        pa, pb = patch.split(param, mid)
+        _sampling_split(nurb, out, low, pa, subdivisions - 1, param)
+        _sampling_split(nurb, out, high, pb, subdivisions - 1, param)
         return
-    _slice(out, rect, s.step, t.step, patch.orders[0] == 2, patch.orders[1] == 2,
-           GL_LINE if nurb.display != FILL else GL_FILL)
+    for rect, _ in loops:
+        _slice(out, rect, s.step, t.step, patch.orders[0] == 2, patch.orders[1] == 2,
+               GL_LINE if nurb.display != FILL else GL_FILL)
 
 
 def _slice(out, rect, du, dv, ulinear, vlinear, mode):

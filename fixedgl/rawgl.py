@@ -11,12 +11,15 @@ _SIGNATURES = {
     "glClearStencil": "i", "glClear": "e", "glColorMask": "bbbb",
     "glReadPixels": "iiiieep", "glBindFramebuffer": "ei", "glFlush": "", "glPixelStorei": "ei",
     "glBlitFramebuffer": "iiiiiiiiee",
+    # the sub-draws of a retained draw (cull.py): program and vertex array bound as moderngl binds them
+    "glUseProgram": "e", "glBindVertexArray": "e", "glMultiDrawElements": "epepi",
     # per-fragment state (fragment.py)
     "glBlendFuncSeparate": "eeee", "glBlendEquationSeparate": "ee", "glBlendColor": "ffff",
     "glStencilFuncSeparate": "eeie", "glStencilOpSeparate": "eeee", "glStencilMaskSeparate": "ee",
     "glPolygonOffset": "ff", "glDepthRange": "dd", "glLogicOp": "e",
 }
-_OPTIONAL = {"glClipControl": "ee"}     # GL 4.5 / ARB_clip_control; absent on macOS
+_OPTIONAL = {"glClipControl": "ee",     # GL 4.5 / ARB_clip_control; absent on macOS
+             "glDrawElementsInstancedBaseInstance": "eiepie"}      # GL 4.2 / ARB_base_instance
 
 
 class RawGL:

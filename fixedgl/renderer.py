@@ -12,9 +12,11 @@ import numpy as np
 
 from . import batch
 from . import clip as _clip
+from . import cull as _cull
 from . import fastmat as _fm
 from . import fragment
 from . import instancing
+from . import options
 from . import stream
 from . import offset as _offset
 from . import smooth as _smooth
@@ -134,6 +136,8 @@ def raster_size(v, rounded=True):
     return float(max(1, math.ceil(v - 0.5))) if rounded else v
 
 
+# triangles: llvmpipe is given a glFlush after about this many (Renderer._submitted)
+SCENE_TRIANGLES = 8192
 TILE_REACH = 256        # pixels: how far beyond its viewport a draw can reach (wide lines)
 MESH_CACHE = 512                # shapes kept in GPU buffers
 _ATTRS = (("a_pos", 16), ("a_color", 16), ("a_normal", 12), ("a_tex", 16))
@@ -150,6 +154,24 @@ def _material_content(buf, prog):
         else:
             fmt.append("16x")
     return (buf, " ".join(fmt), *names)
+
+
+def _parts(offsets, counts, limit):
+    """Runs of indices (byte offsets, counts) cut into parts of about `limit` indices (a
+    multiple of 3): [(offsets, counts)] per part, in order."""
+    parts, cur_o, cur_c, size = [], [], [], 0
+    for o, c in zip(offsets.tolist(), counts.tolist()):
+        while c:
+            n = min(c, limit - size)
+            cur_o.append(o)
+            cur_c.append(n)
+            o, c, size = o + 4 * n, c - n, size + n
+            if size >= limit:
+                parts.append((cur_o, cur_c))
+                cur_o, cur_c, size = [], [], 0
+    if cur_c:
+        parts.append((cur_o, cur_c))
+    return [(np.array(o, np.intp), np.array(c, np.int32)) for o, c in parts]
 
 
 class Geometry:
@@ -191,6 +213,7 @@ class Geometry:
             self.mvbo = renderer.ctx.buffer(np.ascontiguousarray(materials[0], np.float32).tobytes())
             self.vm = materials[1]
         self.ibos = {}
+        self.blocks = {}        # cull.Blocks (or None) by draw slot
         self.vaos = {}
         self._indices = {}
         self.edges = None       # per-vertex edge flags (glEdgeFlag), None when all set
@@ -199,6 +222,7 @@ class Geometry:
         self.split13 = False
         self.clipped = None     # (MVP tuple, per-vertex outside_clip_volume) (Renderer._clipped)
         self.columns = None     # clip_columns(pos), made at the first clip test
+        self.bounds = None      # the box of pos (instancing.bounds)
         self.from_list = False      # a display list's geometry (lists.py)
 
     def indices(self, i, flat, split):
@@ -302,6 +326,7 @@ class Renderer:
         self._mvp = None              # the last MVP (Renderer.mvp)
         self._written = {}            # id(program) -> the MVP its u_mvp holds
         self._instances = None        # the instance buffer of held draws (instancing.py)
+        self.pending = 0              # triangles drawn since the last glFlush (_submitted)
 
     # -- state ---------------------------------------------------------------
 
@@ -513,7 +538,7 @@ class Renderer:
             if cls not in programs:
                 programs[cls] = self.program(state, mvp, uniform_color, points, geo.vm, fill=cls == 2)
             prog, key = programs[cls]
-            self._draw_indices(geo, prog, key, ("s", i, split), geo.indices(i, v13, split), cls)
+            self._draw_indices(geo, prog, key, ("s", i, split), geo.indices(i, v13, split), cls, mvp=mvp)
 
     def _clipped(self, state, geo, mvp):
         """Per vertex of geo, whether it needs clipping: kept on geo while the MVP stays the
@@ -576,9 +601,10 @@ class Renderer:
 
     _MODES = {0: GL["GL_POINTS"], 1: GL["GL_LINES"], 2: GL["GL_TRIANGLES"]}   # by drawing class
 
-    def _draw_indices(self, geo, prog, key, slot, idx, cls, back=False, instances=0):
+    def _draw_indices(self, geo, prog, key, slot, idx, cls, back=False, instances=0, mvp=None):
         """Draw indices of one class; slot None draws them once without caching;
-        instances: that many of the instance buffer's (instancing.py)."""
+        instances: that many of the instance buffer's (instancing.py); mvp: filled
+        triangles of a cached slot under it are drawn in cull.py's runs."""
         if not len(idx):
             return
         ibo = geo.ibos.get(slot)
@@ -588,6 +614,8 @@ class Renderer:
             ibo = self.ctx.buffer(np.ascontiguousarray(idx, dtype=np.uint32).tobytes())
             if slot is not None:
                 geo.ibos[slot] = ibo
+        elif mvp is not None and cls == 2 and slot not in geo.blocks:     # drawn again: worth its blocks
+            geo.blocks[slot] = _cull.blocks(geo.gpu[0], idx if geo.remap is None else geo.remap[idx])
         vao = geo.vaos.get((key, slot))
         if vao is None:
             names = tuple(name for name, _ in _ATTRS if name in prog)
@@ -609,13 +637,60 @@ class Renderer:
             vao.render(self._MODES[cls])
             self.gl.Viewport(*self._viewports[1])
         elif instances:
-            vao.render(self._MODES[cls], instances=instances)
+            self._draw_instances(vao, prog, cls, ibo.size // 4, instances)
+        elif mvp is not None and cls == 2:
+            blocks = geo.blocks.get(slot) if options.current["frustum"] else None
+            self._draw_runs(prog, vao, None if blocks is None else blocks.runs(mvp), ibo.size // 4)
         else:
             vao.render(self._MODES[cls])
         self.draws += 1
         if slot is None:
             vao.release()
             ibo.release()
+
+    def _submitted(self, triangles):
+        """Count triangles given to llvmpipe; past SCENE_TRIANGLES since the last time,
+        glFlush: its rasterizer threads take that scene while this thread sets up the
+        next, and its scenes stay small (a 200k-triangle frame in one costs more)."""
+        self.pending += triangles
+        if self.pending >= SCENE_TRIANGLES:
+            self.gl.Flush()
+            self.pending = 0
+
+    def _draw_instances(self, vao, prog, cls, count, instances):
+        """An instanced draw; a big one in parts of about SCENE_TRIANGLES triangles."""
+        tris = count // 3 if cls == 2 else 0
+        per = max(1, SCENE_TRIANGLES // tris) if tris else instances
+        draw = self.gl.DrawElementsInstancedBaseInstance
+        if per >= instances or draw is None:
+            vao.render(self._MODES[cls], instances=instances)
+            self._submitted(tris * instances)
+            return
+        gl = self.gl
+        gl.UseProgram(prog.glo)
+        gl.BindVertexArray(vao.glo)
+        for first in range(0, instances, per):
+            n = min(per, instances - first)
+            draw(self._MODES[cls], count, GL["GL_UNSIGNED_INT"], None, n, first)
+            self._submitted(tris * n)
+
+    def _draw_runs(self, prog, vao, runs, count):
+        """Triangles in cull.Blocks' runs (None: all `count` indices) as glMultiDrawElements,
+        in parts of about SCENE_TRIANGLES triangles."""
+        limit = 3 * SCENE_TRIANGLES
+        if runs is None:
+            if count <= limit:
+                vao.render(self._MODES[2])
+                self._submitted(count // 3)
+                return
+            runs = (np.zeros(1, np.intp), np.full(1, count, np.int32))
+        gl = self.gl
+        for offsets, counts in _parts(*runs, limit):
+            gl.UseProgram(prog.glo)
+            gl.BindVertexArray(vao.glo)
+            gl.MultiDrawElements(GL["GL_TRIANGLES"], counts.ctypes.data, GL["GL_UNSIGNED_INT"],
+                                 offsets.ctypes.data, len(counts))
+            self._submitted(int(counts.sum()) // 3)
 
     def _draw_polygon_modes(self, state, geo, groups, mvp, uniform_color, pm):
         """GL_LINE / GL_POINT polygon modes on the CPU, as Mesa's draw pipeline does them:

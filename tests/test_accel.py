@@ -67,6 +67,47 @@ def test_glu(look, persp):
     assert (ours is None) == (ref is None) and (ref is None or bits(ours) == bits(ref))
 
 
+@settings(max_examples=400, deadline=None)
+@given(matrices(), matrices(), st.lists(nice, min_size=8, max_size=8),
+       st.sampled_from([None, (-1.0, -1.0, -1.0, 1.0, 1.0, 1.0, 1.0, 1.0), (-0.5, 0.0, -2.0, 1.0, 0.5, 1.0, 0.0, 1.0)]),
+       st.floats(1e-3, 10.0))
+def test_box_inside(p, m, box, nicebox, scale):
+    """instancing's clip-volume test for a held draw: the C form's answer is the Python
+    form's, for any matrices and boxes (NaN, infinity, huge and tiny values)."""
+    from fixedgl import instancing
+    if nicebox is not None:      # a perspective and a plain box: answers both ways
+        p = tup(np.array(fm.glu_perspective(45.0, 1.0, 0.5, 50.0), np.float32).reshape(4, 4))
+        m = fm.translated(fm.scaled(tup(m), scale, scale, scale), 0.0, 0.0, -4.0 * scale)
+        box = nicebox
+    else:
+        p, m = tup(p), tup(m)
+    box = tuple(float(v) for v in box)
+    assert accel.box_inside(p, m, box) is instancing.box_inside_py(fm.mul(p, m), box)
+
+
+colors = st.tuples(st.just(0), nice, nice, nice, nice) | st.sampled_from([(3, 1, 0, 0.5, 1.0), (0, 1e39, 0.0, 0.0, 1.0)])
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.tuples(matrices(), matrices(), colors), min_size=1, max_size=6))
+def test_instance_data(draws):
+    """A held group's instance data (P x MV, colour, normal matrix and rescale factor,
+    modelview per draw) from C, as instancing's numpy form gives it (colours beyond
+    float32's range infinite, as native struct packs them); None (the numpy form then)
+    for a projective modelview."""
+    from fixedgl import instancing
+    h = instancing.Held(None, None)
+    for p, m, c in draws:
+        h.ps.append(tup(p))
+        h.ms.append(tup(m))
+        h.cs.append(c)
+    data = accel.instance_data(h.ps, h.ms, h.cs)
+    affine = all(m[12:16] == (0.0, 0.0, 0.0, 1.0) for m in h.ms)
+    assert (data is not None) == affine
+    if data is not None:
+        assert canon(data) == canon(instancing.instance_data_py(h).tobytes())
+
+
 # ---- whole call sequences, accelerated and not -------------------------------------------
 
 VALUES = [0.0, -0.0, 1.0, -1.0, 0.5, 2, -3, 30.0, 90.0, 1e-3, 1e30, 1e39, float("inf"), float("nan"),
@@ -86,7 +127,14 @@ def _matrix(r):
 
 def _step(r):
     """One call (name, function, args)."""
-    k = r.randrange(20)
+    k = r.randrange(23)
+    if k == 20:         # held mesh draws (_accel.c's hold), the colour they take
+        return r.choice([("glutSolidCube", GLUT.glutSolidCube, [r.choice([1.0, 0.5, 1, _value(r)])]),
+                         ("glutSolidTeapot", GLUT.glutSolidTeapot, [0.5])])
+    if k == 21:
+        return "glColor3f", GL.glColor3f, [r.choice([0.5, 1, _value(r)]), r.random(), r.random()]
+    if k == 22:
+        return "glColor4f", GL.glColor4f, [r.random(), 0.5, r.random(), 1.0]
     if k == 18:
         light = r.choice([GL.GL_LIGHT0, GL.GL_LIGHT1, GL.GL_LIGHT0 + 8])
         pname = GL.GL_POSITION if r.random() < 0.9 else GL.GL_DIFFUSE
@@ -241,6 +289,34 @@ def test_fast_paths_are_taken():
     finally:
         fixedgl.hint(accel=True)
         ctx.release()
+
+
+@needs_accel
+def test_held_draws_join_in_c():
+    """A GLUT solid repeated under new matrices and colours joins the held group in C
+    (GLUT._hold is _accel.hold); what it holds is what the Python form holds."""
+    groups = []
+    for on in (True, False):
+        old = fixedgl.hint(accel=on)
+        ctx = context.create_headless(16, 16)
+        try:
+            for k in range(5):
+                GL.glTranslatef(0.1, 0.0, 0.0)
+                GL.glColor3f(0.1 * k, 0.5, 0.5)
+                taken = accel.hold(("glutSolidCube", 1.0)) if k and on else None
+                if not taken:
+                    GLUT.glutSolidCube(1.0)
+                assert taken is None or taken is True
+            h = GL._s.held
+            groups.append((h.ps, h.ms, h.cs))
+            assert len(h.ms) == 5
+            GL.glEnable(GL.GL_LIGHTING)      # a change: drawn
+            assert GL._s.held is None and not accel.hold(("glutSolidCube", 1.0))
+        finally:
+            ctx.release()
+            fixedgl.hint(**old)
+    assert groups[0] == groups[1]
+    assert GLUT._hold is accel.hold
 
 
 @needs_accel

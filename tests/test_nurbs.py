@@ -240,15 +240,20 @@ def test_polygon_mode_restored(reference):
     compare(reference, polygon_mode_scene)
 
 
-def list_scene(gl):
-    view(gl)
-    lit(gl)
-    nurb = new_nurb(gl, (("GLU_SAMPLING_TOLERANCE", 25.0),))
-    lst = gl.glGenLists(1)
-    gl.glNewList(lst, gl.GL_COMPILE)
+def hill(gl, nurb):
     gl.gluBeginSurface(nurb)
     gl.gluNurbsSurface(nurb, BEZIER, BEZIER, redbook_net(), gl.GL_MAP2_VERTEX_3)
     gl.gluEndSurface(nurb)
+
+
+def list_scene(gl, draw=hill, tolerance=25.0):
+    """draw(gl, nurb) compiled into a display list, called rotated."""
+    view(gl)
+    lit(gl)
+    nurb = new_nurb(gl, (("GLU_SAMPLING_TOLERANCE", tolerance),))
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    draw(gl, nurb)
     gl.glEndList()
     gl.glRotatef(20.0, 0.0, 0.0, 1.0)
     gl.glCallList(lst)
@@ -494,17 +499,6 @@ def test_tessellator_data_callbacks():
     with_data = run_fixedgl(lambda gl: tessellator_scene(gl, data=True))[1]
     assert len(plain) > 20 and len(plain) == len(with_data)
     assert all(a[0] == b[0] and np.array_equal(a[1], b[1]) for a, b in zip(plain, with_data))
-
-
-def test_not_supported():
-    """Trimming raises NotSupported naming it."""
-    nurb = fglu.gluNewNurbsRenderer()
-    for call in (lambda: fglu.gluBeginTrim(nurb), lambda: fglu.gluEndTrim(nurb),
-                 lambda: fglu.gluPwlCurve(nurb, [[0.0, 0.0], [1.0, 1.0]], fglu.GLU_MAP1_TRIM_2),
-                 lambda: fglu.gluNurbsCurve(nurb, [0.0, 0.0, 1.0, 1.0], [[0.0, 0.0], [1.0, 1.0]],
-                                            fglu.GLU_MAP1_TRIM_2)):
-        with pytest.raises(fixedgl.NotSupported, match="trimmed GLU NURBS"):
-            call()
 
 
 def test_glu_strings_as_libglu():
