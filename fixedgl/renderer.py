@@ -788,7 +788,7 @@ class Renderer:
         drops (a NaN or infinite plane distance) are taken, with polygons None.
         Returns (which triangles, [clipped polygon or None per triangle]), or Nones."""
         sel = np.flatnonzero(np.array(pm)[faces] != GL["GL_FILL"])
-        if not len(sel) or fragment.enabled_planes(state) or geo.vm or \
+        if not len(sel) or fragment.enabled_planes(state) or geo.vm and state.caps[GL["GL_LIGHTING"]] or \
                 any(_offset.wanted(state, m) or _smooth.kind(state, int(m == GL["GL_LINE"])) for m in pm):
             return None, None
         clip = clip_coordinates(geo.pos, mvp.array).astype(np.float32)

@@ -239,3 +239,15 @@ def test_zero_area_triangle_clipped_to_w_zero(reference):
     ops = [("gluPerspective", 30.0, 0.5, 0.0, 0.5), ("glPolygonMode", "GL_FRONT", "GL_POINT"),
            ("glScalef", 0.0, 0.0, 1.0)]
     compare(reference, fuzz_scene, ops=ops)
+
+
+def test_unlit_point_polygon_in_a_batch_with_a_material(reference):
+    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=3: a glMaterialfv inside a
+    later block (lighting off) sent the batch's GL_POINT triangle across the view volume
+    to the GPU's clipping, which loses the point where an edge comes back in."""
+    from tests.test_fuzz import fuzz_scene
+    ops = [("glPolygonMode", "GL_FRONT", "GL_POINT"),
+           ("prim", "GL_TRIANGLES", [(0.0, 0.0, 0.0), (0.0, -1.25, 0.0), (0.999, 0.0, 0.0)], None),
+           ("prim2", "GL_TRIANGLES", [((-0.8, -0.8, -0.5), (0, 0, 1), (0.0, 0.0))] * 2,
+            ("glMaterialfv", "GL_FRONT", "GL_DIFFUSE", (1.0, 0.0, 0.0, 1.0)))]
+    compare(reference, fuzz_scene, ops=ops)
