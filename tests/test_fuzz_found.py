@@ -251,3 +251,16 @@ def test_unlit_point_polygon_in_a_batch_with_a_material(reference):
            ("prim2", "GL_TRIANGLES", [((-0.8, -0.8, -0.5), (0, 0, 1), (0.0, 0.0))] * 2,
             ("glMaterialfv", "GL_FRONT", "GL_DIFFUSE", (1.0, 0.0, 0.0, 1.0)))]
     compare(reference, fuzz_scene, ops=ops)
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="glClipPlane under a nearly singular affine modelview: fixedgl inverts it in "
+                          "float64 (matrices.inverse), Mesa in float32 with m_matrix.c's inverse for the "
+                          "matrix's type; the plane read back differs by 7e-4 relative")
+def test_clip_plane_under_a_nearly_singular_modelview(reference):
+    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=3, after the fix above."""
+    from tests.test_fuzz import fuzz_scene
+    ops = [("glMultMatrixf", [0.0, -1.25, 0.34347158670425415, 0.0, 1.5, 1.25, 0.0, 0.0, 0.4375, -1.0, 0.375, 0.0,
+                              0.0, 0.0, 0.0, 1.0]),
+           ("glClipPlane", "GL_CLIP_PLANE0", (1.0, 0.0, 0.0, 0.2))]
+    compare(reference, fuzz_scene, ops=ops)
