@@ -264,3 +264,15 @@ def test_clip_plane_under_a_nearly_singular_modelview(reference):
                               0.0, 0.0, 0.0, 1.0]),
            ("glClipPlane", "GL_CLIP_PLANE0", (1.0, 0.0, 0.0, 0.2))]
     compare(reference, fuzz_scene, ops=ops)
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="5-pixel-wide GL_LINE edges of a back-facing triangle under a mirroring modelview "
+                          "whose z column is 0: 5 pixels up to 3 levels off; not investigated yet (also on "
+                          "main before this branch's changes)")
+def test_wide_back_facing_line_polygon_under_a_mirror(reference):
+    """Found by the last 10,000-example run with the derandomized seed, after 2 minutes."""
+    from tests.test_fuzz import fuzz_scene
+    ops = [("glMultMatrixf", [-1.0, 0.0, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]),
+           ("glLineWidth", 5.0), ("glPolygonMode", "GL_BACK", "GL_LINE")]
+    compare(reference, fuzz_scene, ops=ops)
