@@ -210,19 +210,15 @@ class Recorder:
         """Let the next glColor, glNormal (bits 0, 1 of streams) not in the vertex format be
         recorded even when it repeats the current value (it still grows Mesa's format;
         GL.py records every glTexCoord)."""
-        n, skip = self.count(), self.fmt | ~streams
+        skip = self.fmt | ~streams
         for k, stream in enumerate((self.C, self.N)):
             last = stream[-1]
             if skip >> k & 1 or type(last[1]) is _Fresh:
                 continue
             try:        # GL.py compares the first value first: that one is enough
-                fresh = (n, _Fresh(last[1])) + last[2:]
+                stream[-1] = (last[0], _Fresh(last[1])) + last[2:]     # in place: the same values
             except (TypeError, ValueError, OverflowError):     # a value no number: left as it is
                 continue
-            if last[0] == n:
-                stream[-1] = fresh
-            else:
-                stream.append(fresh)
 
     def _lengths(self):
         """The entries of C, N, T, E given in the batch (those compact() packed too)."""
