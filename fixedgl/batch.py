@@ -174,8 +174,7 @@ class Recorder:
         if lens != self.at_end or wide[0] or wide[1]:     # attributes given since the last glEnd
             stale |= self._between(lens)
         if stale & ~self.fmt:
-            self._refresh(stale)
-            self.at_begin = self._lengths()
+            self._refresh(stale)        # in place: the lengths stay
 
     def _between(self, lens):
         """glBegin after attribute calls: one not in the vertex format, given while Mesa
@@ -256,7 +255,6 @@ class Recorder:
             cuts = self._widened(cuts, fmt)
         self.fmt = fmt
         self._refresh()
-        self.at_end = self._lengths()
         return sorted(v for v, _ in cuts) if len(cuts) > 1 else [v for v, _ in cuts]
 
     def _widened(self, cuts, fmt):
