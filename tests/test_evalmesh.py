@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from tests.harness import compare, run_fixedgl
-from tests.test_evaluators import BEZCURVE, BEZMESH, lights, net, ortho
+from tests.test_evaluators import BEZCURVE, BEZMESH, checker_texture, lights, net, ortho
 
 
 def _map_coeff(gl, target, n):
@@ -188,11 +188,7 @@ def cached_scene(gl, auto=True):
     gl.glEnable(gl.GL_DEPTH_TEST)
     ortho(gl, 6.0)
     lights(gl)
-    texels = bytes(255 if (i // 2 + j // 2) % 2 else 60 for i in range(8) for j in range(8) for _ in range(3))
-    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
-    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 8, 8, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, texels)
-    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
-    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    checker_texture(gl)
     gl.glEnable(gl.GL_TEXTURE_2D)
     gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, BEZMESH)
     gl.glEnable(gl.GL_MAP2_VERTEX_3)

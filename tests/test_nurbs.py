@@ -8,6 +8,7 @@ import pytest
 import fixedgl
 from fixedgl import GLU as fglu
 from tests.harness import compare, run_fixedgl
+from tests.test_evaluators import checker_texture
 
 
 def redbook_net():
@@ -171,11 +172,7 @@ def texture_scene(gl, first_untextured=False):
     if first_untextured:       # a texture coordinate already set in this batch
         gl.glTexCoord2f(0.3, 0.6)
         gl.gluNurbsSurface(nurb, BEZIER, BEZIER, redbook_net(), gl.GL_MAP2_VERTEX_3)
-    texels = bytes(255 if (i // 2 + j // 2) % 2 else 60 for i in range(8) for j in range(8) for _ in range(3))
-    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
-    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 8, 8, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, texels)
-    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
-    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    checker_texture(gl)
     gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
     gl.glEnable(gl.GL_TEXTURE_2D)
     gl.glRotatef(25.0, 0.0, 0.0, 1.0)
