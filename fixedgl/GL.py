@@ -1300,6 +1300,12 @@ _PYOPENGL_READ_MODES = ((GL_PACK_SWAP_BYTES, 0), (GL_PACK_LSB_FIRST, 0), (GL_PAC
                         (GL_PACK_IMAGE_HEIGHT, 0), (GL_PACK_ALIGNMENT, 1))
 
 
+def _read_plain(m):
+    """Whether pack modes write an RGBA8 image's rows as they are (no skips, row length
+    or inversion; PyOpenGL's alignment 1)."""
+    return m.alignment == 1 and not (m.row_length or m.skip_rows or m.skip_pixels or m.invert)
+
+
 # Depth and stencil reads: the GL converts them, to each type as Mesa packs it.
 _COMPONENTS = {GL_DEPTH_COMPONENT: "depth", GL_STENCIL_INDEX: "stencil"}
 _COMPONENT_TYPES = {GL_UNSIGNED_BYTE: np.uint8, GL_BYTE: np.int8, GL_UNSIGNED_SHORT: np.uint16,
@@ -1362,9 +1368,15 @@ def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes
     else:
         ctx = _context.ensure("glReadPixels")
         _s.flush()
-        px = np.zeros((height, width, 4), np.uint8)
         x0, y0 = max(x, 0), max(y, 0)
         x1, y1 = min(x + width, ctx.width), min(y + height, ctx.height)
+        if array is None and format == GL_RGBA and type == GL_UNSIGNED_BYTE and outputType is bytes and \
+                (x0, y0, x1, y1) == (x, y, x + width, y + height) and width and height and \
+                _read_plain(_s.textures.store.pack):     # the rows as read: what pack gives
+            out = ctx.read(x, y, width, height).tobytes()
+            _check(_s.error, glReadPixels)
+            return out
+        px = np.zeros((height, width, 4), np.uint8)
         if x1 > x0 and y1 > y0:
             px[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.read(x0, y0, x1 - x0, y1 - y0)
         store = _s.textures.store

@@ -62,7 +62,8 @@ def clip_columns(pos):
     return x, y, z, (None if (w == 1.0).all() else w)
 
 
-REUSE_MIN = 256         # vertices: smaller batches are packed again, not compared
+REUSE_MIN = 256         # vertices: smaller batches are kept apart (Renderer.small)
+SMALL_KEPT = 16         # small batches kept, most recently drawn last
 # A kept batch costs about 128 bytes a vertex (its arrays, GPU buffers and snapshot):
 # batches above this are not kept (64 MB) but drawn in parts (Recorder.parts), and a
 # kept one no frame used is released (frame_done).
@@ -221,6 +222,7 @@ class Geometry:
         # Mesa splits the quads of a glDrawElements along v1-v3 whatever the shading (arrays.py)
         self.split13 = False
         self.clipped = None     # (MVP tuple, per-vertex outside_clip_volume) (Renderer._clipped)
+        self.splits = {}        # (segment, v13) -> (the clip test, quad split, split key) (Renderer.draw)
         self.columns = None     # clip_columns(pos), made at the first clip test
         self.bounds = None      # the box of pos (instancing.bounds)
         self.from_list = False      # a display list's geometry (lists.py)
@@ -284,6 +286,11 @@ _PROJECTION, _MODELVIEW = GL["GL_PROJECTION"], GL["GL_MODELVIEW"]
 _IDENTITY = tuple(float(i % 5 == 0) for i in range(16))
 _LAST_VERTEX = GL["GL_LAST_VERTEX_CONVENTION"]
 _POLYGON_STIPPLE = GL["GL_POLYGON_STIPPLE"]
+# the enables Renderer.apply sets (fragment.apply's among them)
+_RASTER_CAPS = tuple(GL[n] for n in ("GL_SCISSOR_TEST", "GL_DEPTH_TEST", "GL_CULL_FACE", "GL_MULTISAMPLE", "GL_BLEND",
+                                     "GL_STENCIL_TEST", "GL_POLYGON_OFFSET_FILL", "GL_POLYGON_OFFSET_LINE",
+                                     "GL_POLYGON_OFFSET_POINT", "GL_COLOR_LOGIC_OP", "GL_DITHER")) + \
+    tuple(fragment.CLIP_PLANE0 + i for i in range(fragment.NPLANES))
 
 
 class MVP:
@@ -312,7 +319,8 @@ class Renderer:
         self.ctx = ctx
         self.gl = gl
         self.programs = Programs(ctx)
-        self.applied = None
+        self.applied = None       # the state version apply set last (None: set it all again)
+        self._raster = None       # the values it set (_raster_values)
         self.height = 0           # the framebuffer's, set by the context
         # Where the GL has clip control, the framebuffer is stored top row first
         # (glClipControl(GL_UPPER_LEFT)), as Mesa stores a window: the rasterizer
@@ -323,6 +331,10 @@ class Renderer:
         self.meshes = OrderedDict()   # cached Geometry of shapes, by the caller's key, LRU
         self.last_batch = None        # (Recorder.snapshot(), Geometry) of the last big batch
         self.last_batch_used = False  # whether a batch drew from it since the last frame_done
+        # small batches (under REUSE_MIN vertices) drawn lately: id(Geometry) -> [snapshot,
+        # Geometry, drawn since the last frame_done], so a frame's few small batches
+        # (a grid, one quad) are compared, not packed, buffered and clip-tested again
+        self.small = OrderedDict()
         self._mvp = None              # the last MVP (Renderer.mvp)
         self._written = {}            # id(program) -> the MVP its u_mvp holds
         self._instances = None        # the instance buffer of held draws (instancing.py)
@@ -331,8 +343,13 @@ class Renderer:
     # -- state ---------------------------------------------------------------
 
     def apply(self, state):
-        """Set the GL raster state for drawing, when it changed since last time."""
+        """Set the GL raster state for drawing, when it changed since last time (the
+        state's version moves at every raster call: its values are compared then)."""
         if self.applied == state.version:
+            return
+        values = self._raster_values(state)
+        if self.applied is not None and values == self._raster:
+            self.applied = state.version
             return
         gl, c = self.gl, state.caps
         if self.top_first:
@@ -352,7 +369,16 @@ class Renderer:
         gl.LineWidth(raster_size(state.line_width, False))
         gl.PointSize(raster_size(state.point_size))
         state.frag.apply(gl, c)
-        self.applied = state.version
+        self.applied, self._raster = state.version, values
+
+    def _raster_values(self, state):
+        """What apply sets on the GL, as one tuple of immutable values."""
+        f, caps = state.frag, state.caps
+        return (self.height, state.viewport, state.scissor, tuple(map(caps.__getitem__, _RASTER_CAPS)),
+                state.depth_func, state.depth_mask, state.color_mask, state.cull_face, state.front_face,
+                state.line_width, state.point_size, f.blend, f.blend_eq, f.blend_color,
+                tuple(map(tuple, f.stencil_func)), tuple(map(tuple, f.stencil_op)), tuple(f.stencil_writemask),
+                f.offset, f.depth_range, f.logic_op)
 
     def in_tiles(self, run, viewport=None, everywhere=False):
         """run(tile) in each tile of a framebuffer larger than the GL's renderbuffers (as Mesa's
@@ -397,7 +423,8 @@ class Renderer:
 
     def draw_batch(self, state):
         """Draw the recorded batch. A frame that records what the last batch held (the
-        same floor every frame) draws the GPU buffers kept from then."""
+        same floor every frame), or one of the small batches drawn lately, draws the GPU
+        buffers kept from then."""
         rec = state.rec
         if rec.M:           # blocks under matrices of their own, drawn as one (stream.py)
             return stream.draw(self, state)
@@ -405,24 +432,42 @@ class Renderer:
         if materials is None and rec.n > REUSE_MAX:     # never kept: drawn in bounded parts
             return self._draw_parts(state)
         last = self.last_batch
-        if materials is None and last is not None and rec.same_as(last[0]):
+        small = materials is None and rec.n < REUSE_MIN and SMALL_KEPT > 0
+        geo = self._small_batch(rec) if small else None
+        if geo is not None:
+            rec.discard()
+        elif materials is None and last is not None and rec.same_as(last[0]):
             rec.discard()
             geo = last[1]
             self.last_batch_used = True
         else:
-            snap = rec.snapshot() if materials is None and REUSE_MIN <= rec.n <= REUSE_MAX else None
+            snap = rec.snapshot() if small or materials is None and REUSE_MIN <= rec.n <= REUSE_MAX else None
             pos, attrs, runs = rec.take()
             geo = Geometry(self, pos, attrs, runs, materials)
             geo.edges, geo.breaks = rec.edges, rec.taken_breaks
-            if snap is not None:
+            if small:
+                if len(self.small) >= SMALL_KEPT:
+                    self.small.popitem(last=False)[1][1].release()
+                self.small[id(geo)] = [snap, geo, True]
+            elif snap is not None:
                 if last is not None:
                     last[1].release()
                 self.last_batch, self.last_batch_used = (snap, geo), True
         try:
             self.draw(state, geo)
         finally:
-            if self.last_batch is None or geo is not self.last_batch[1]:
+            if id(geo) not in self.small and (self.last_batch is None or geo is not self.last_batch[1]):
                 geo.release()
+
+    def _small_batch(self, rec):
+        """The kept Geometry of a small batch the recorder holds again, or None."""
+        n = 16 * rec.n
+        for k, entry in reversed(self.small.items()):
+            if len(entry[0][-1]) == n and rec.same_as(entry[0]):
+                entry[2] = True
+                self.small.move_to_end(k)
+                return entry[1]
+        return None
 
     def _draw_parts(self, state):
         """A batch too large to keep, drawn in batch.PART-vertex parts (Recorder.parts);
@@ -447,11 +492,16 @@ class Renderer:
             rec.discard()
 
     def frame_done(self):
-        """A frame was shown: the kept batch goes when no batch of that frame used it."""
+        """A frame was shown: a kept batch goes when no batch of that frame used it."""
         if self.last_batch is not None and not self.last_batch_used:
             self.last_batch[1].release()
             self.last_batch = None
         self.last_batch_used = False
+        for k, entry in list(self.small.items()):
+            if not entry[2]:
+                del self.small[k]
+                entry[1].release()
+            entry[2] = False
 
     def draw_mesh(self, state, key, build):
         """Draw a cached mesh, or hold the draw (instancing.py); build() gives its
@@ -516,15 +566,25 @@ class Renderer:
         programs = {}           # by drawing class: the state is the same for every segment
         for i, (cls, groups) in enumerate(geo.segments):
             if cls == 2 and not fill:
-                self._draw_polygon_modes(state, geo, groups, mvp, uniform_color, pm)
+                try:
+                    self._draw_polygon_modes(state, geo, groups, mvp, uniform_color, pm)
+                except BaseException:
+                    self.applied = None     # what it turned off is set again at the next draw
+                    raise
                 programs.clear()        # it set the uniforms of programs of its own
                 continue
             v13 = flat or geo.split13
             if geo._has_quads(i):
                 if clipped is None and (not v13 or any(g[0] == batch.QUAD_STRIP for g in groups)):
                     clipped = self._clipped(state, geo, mvp)
-                v13 = quad_split(v13, groups, clipped, geo.breaks)
-                split = split_key(v13)
+                kept = geo.splits.get((i, v13))
+                if kept is not None and kept[0] is clipped:     # the same clip test as last time
+                    v13, split = kept[1:]
+                else:
+                    inputs = v13
+                    v13 = quad_split(v13, groups, clipped, geo.breaks)
+                    split = split_key(v13)
+                    geo.splits[(i, inputs)] = (clipped, v13, split)
             else:
                 split = False
             points = cls == 0
