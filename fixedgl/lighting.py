@@ -84,6 +84,7 @@ class Lighting:
         self.cm_terms = _cm_terms(self.cm_face, self.cm_mode)
         self.serial = 0         # bumped by each change of what the uniforms hold
         self._cache = None      # (serial, enabled lights, packed uniform bytes)
+        self._packed = {}       # _pack's rows by their inputs: the material's, each light's
         self._mv = None         # (modelview, normal matrix rows, rescale) for the last modelview
         self._vm = []           # glMaterial between glBegin/glEnd: [(attribute id, material)]
         self._vm_mask = 0       # which terms (bit 5 * face + term) were set there
@@ -323,16 +324,17 @@ class Lighting:
         return positional, bool(self.cutoff[i] != 180.0), positional and bool((self.atten[i] != f32([1, 0, 0])).any())
 
     def _pack(self, enabled):
-        """The uniform arrays u_lm and u_lt as bytes, derived as Mesa derives them."""
+        """The uniform arrays u_lm and u_lt as bytes, derived as Mesa derives them; what
+        does not depend on a light's position is kept by its inputs (a light moving
+        each frame is the common change)."""
         mat = self.mat
-        lm = np.zeros((LM_SIZE, 4), f32)
-        # scene colour: model ambient * material ambient + emission, alpha of the diffuse
-        lm[LM_SCENE:LM_SCENE + 2, :3] = self.model_ambient[:3] * mat[:, AMB, :3] + mat[:, EMI, :3]
-        lm[LM_SCENE:LM_SCENE + 2, 3] = mat[:, DIF, 3]
-        lm[LM_AMBIENT] = self.model_ambient
-        lm[LM_MAT:LM_MAT + 4] = mat[0, :4]
-        lm[LM_MAT + 4:LM_MAT + 8] = mat[1, :4]
-        lm[LM_SHININESS, :2] = mat[:, SHI, 0]
+        mat_bytes = mat.tobytes()
+        kept = self._packed
+        lm_key = (mat_bytes, self.model_ambient.tobytes())
+        lm = kept.get(lm_key)
+        if lm is None:
+            kept.clear()        # materials changed: the light rows' products too
+            lm = kept[lm_key] = self._pack_material()
         lt = np.zeros((NLIGHTS, PER_LIGHT, 4), f32)
         for i in range(NLIGHTS):
             if not enabled[i]:
@@ -348,15 +350,43 @@ class Lighting:
                 lt[i, 3, :3] = normalized3(h)
             positional, spot, attenuated = self.kind(i)
             lt[i, 3, 3] = positional + 2 * spot + 4 * attenuated     # for the one program of all lights
-            d = normalized3(normalized3(self.spot_dir[i]))
-            lt[i, 1] = (d[0], d[1], d[2], cos_cutoff(self.cutoff[i]))
-            lt[i, 2] = (*self.atten[i], self.exponent[i])
-            # light x material products (alpha: the material's), then the light colours
-            prod = self.color[i][None, :, :] * mat[:, :3, :]
-            prod[..., 3] = mat[:, :3, 3]
-            lt[i, 4:10] = prod.reshape(6, 4)
-            lt[i, 10:13] = self.color[i]
+            key = (i, self.spot_dir[i].tobytes(), self.cutoff[i], self.atten[i].tobytes(), self.exponent[i],
+                   self.color[i].tobytes())
+            rows = kept.get(key)
+            if rows is None:
+                if len(kept) > 4 * NLIGHTS:
+                    kept.clear()
+                    kept[lm_key] = lm
+                rows = kept[key] = self._pack_light(i)
+            lt[i, 1:3], lt[i, 4:] = rows[0:2], rows[2:]
         return _finite(lm).tobytes(), _finite(lt).tobytes()
+
+    def _pack_material(self):
+        """u_lm: the light model and material rows."""
+        mat = self.mat
+        lm = np.zeros((LM_SIZE, 4), f32)
+        # scene colour: model ambient * material ambient + emission, alpha of the diffuse
+        lm[LM_SCENE:LM_SCENE + 2, :3] = self.model_ambient[:3] * mat[:, AMB, :3] + mat[:, EMI, :3]
+        lm[LM_SCENE:LM_SCENE + 2, 3] = mat[:, DIF, 3]
+        lm[LM_AMBIENT] = self.model_ambient
+        lm[LM_MAT:LM_MAT + 4] = mat[0, :4]
+        lm[LM_MAT + 4:LM_MAT + 8] = mat[1, :4]
+        lm[LM_SHININESS, :2] = mat[:, SHI, 0]
+        return lm
+
+    def _pack_light(self, i):
+        """Light i's rows of u_lt that do not depend on its position: 1, 2, then 4 on."""
+        mat = self.mat
+        rows = np.zeros((PER_LIGHT - 2, 4), f32)
+        d = normalized3(normalized3(self.spot_dir[i]))
+        rows[0] = (d[0], d[1], d[2], cos_cutoff(self.cutoff[i]))
+        rows[1] = (*self.atten[i], self.exponent[i])
+        # light x material products (alpha: the material's), then the light colours
+        prod = self.color[i][None, :, :] * mat[:, :3, :]
+        prod[..., 3] = mat[:, :3, 3]
+        rows[2:8] = prod.reshape(6, 4)
+        rows[8:11] = self.color[i]
+        return rows
 
     # ---- glMaterial between glBegin and glEnd ---------------------------------------
 

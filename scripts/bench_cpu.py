@@ -1,6 +1,6 @@
 """Frame times and process CPU time per frame, PyOpenGL against fixedgl, in turn.
 
-    DISPLAY=:99 .venv/bin/python scripts/bench_cpu.py humanoids,smallbatches ROUNDS [FRAMES]
+    DISPLAY=:99 .venv/bin/python scripts/bench_cpu.py humanoids,smallbatches ROUNDS [FRAMES [SIZE]]
 
 For a shared machine, where one run of `python -m fixedgl.bench` swings with the load:
 each round runs every scene on PyOpenGL (a worker process, error checking off) and then
@@ -57,7 +57,7 @@ def pyopengl(name, frames, size):
 def main(argv):
     names, rounds = argv[0].split(","), int(argv[1])
     frames = int(argv[2]) if len(argv) > 2 else 20
-    size = (512, 512)
+    size = (int(argv[3]),) * 2 if len(argv) > 3 else (512, 512)       # SIZE: the side, square
     import fixedgl
     from fixedgl import GL, GLU, GLUT, context
     fixedgl.ERROR_CHECKING = False
