@@ -11,6 +11,7 @@ makes the key and the code). As light.c, an entry point validates, returns
 early when nothing changed, flushes, stores and bumps `serial`.
 """
 import math
+import struct
 import weakref
 
 import numpy as np
@@ -33,6 +34,7 @@ _MAT_TERMS = {GL["GL_AMBIENT"]: (AMB,), GL["GL_DIFFUSE"]: (DIF,), GL["GL_SPECULA
               GL["GL_AMBIENT_AND_DIFFUSE"]: (AMB, DIF)}
 _FACES = {GL["GL_FRONT"]: (0,), GL["GL_BACK"]: (1,), GL["GL_FRONT_AND_BACK"]: (0, 1)}
 _LIGHT_COLORS = {GL["GL_AMBIENT"]: 0, GL["GL_DIFFUSE"]: 1, GL["GL_SPECULAR"]: 2}
+_MODEL_AMBIENT = GL["GL_LIGHT_MODEL_AMBIENT"]
 _ATTEN = {GL["GL_CONSTANT_ATTENUATION"]: 0, GL["GL_LINEAR_ATTENUATION"]: 1,
           GL["GL_QUADRATIC_ATTENUATION"]: 2}
 GL_POSITION, GL_SPOT_DIRECTION = GL["GL_POSITION"], GL["GL_SPOT_DIRECTION"]
@@ -99,6 +101,8 @@ class Lighting:
         i = light - LIGHT0
         if not 0 <= i < NLIGHTS:
             return s.fail(E_ENUM)
+        if pname in _LIGHT_COLORS and _unchanged(self.color[i, _LIGHT_COLORS[pname]], values):
+            return None
         v = _padded_f32(values, 4)
         if pname in _LIGHT_COLORS:
             k = _LIGHT_COLORS[pname]
@@ -132,8 +136,10 @@ class Lighting:
         s = self.state
         if s.inside_begin_end():
             return E_OP
+        if pname == _MODEL_AMBIENT and _unchanged(self.model_ambient, values):
+            return None
         v = _padded_f32(values, 4)
-        if pname == GL["GL_LIGHT_MODEL_AMBIENT"]:
+        if pname == _MODEL_AMBIENT:
             return self._change(self.model_ambient, v)
         if pname == GL["GL_LIGHT_MODEL_LOCAL_VIEWER"]:
             return self._set_attr("local_viewer", bool(v[0] != 0))
@@ -433,6 +439,26 @@ class Lighting:
             return E_OP
         setattr(self, name, value)
         self.serial += 1
+
+
+_PACK4 = struct.Struct("4f")
+_PAD4 = (0.0, 0.0, 0.0, 1.0)
+
+
+def _unchanged(target, values):
+    """Whether values (a tuple or list of plain floats) hold what target (4 float32)
+    holds, as _padded_f32 would read them: a repeated call, found without numpy
+    (False where that cannot tell)."""
+    if type(values) is not tuple and type(values) is not list:
+        return False
+    v = tuple(values[:4])
+    for x in v:
+        if type(x) is not float:
+            return False
+    try:
+        return list(_PACK4.unpack(_PACK4.pack(*v, *_PAD4[len(v):]))) == target.tolist()
+    except OverflowError:       # beyond float32: the numpy path rounds it to infinity
+        return False
 
 
 def _padded_f32(values, n):

@@ -1,14 +1,16 @@
 """What a draw derives only when it changed: small batches drawn again from their kept
 buffers (Renderer.small), the raster state set only when its values changed
-(Renderer.apply), the quad split kept while the clip test is the same, and the plain
-glReadPixels. Each against the path that derives it all at every draw, bit for bit,
-and against Mesa."""
+(Renderer.apply), the quad split kept while the clip test is the same, light colours
+given again found without numpy (lighting._unchanged), and the plain glReadPixels.
+Each against the path that derives it all every time, bit for bit, and against Mesa."""
 import numpy as np
 import pytest
 
-from fixedgl import context, renderer
-from fixedgl.GL import (GL_COLOR_BUFFER_BIT, GL_LINES, GL_RGBA, GL_UNSIGNED_BYTE, glBegin, glClear,
-                        glEnd, glPixelStorei, glReadPixels, glVertex3f, GL_PACK_ROW_LENGTH)
+from fixedgl import context, lighting, renderer
+from fixedgl.GL import (GL_AMBIENT, GL_COLOR_BUFFER_BIT, GL_DIFFUSE, GL_LIGHT1, GL_LIGHT_MODEL_AMBIENT, GL_LINES,
+                        GL_PACK_ROW_LENGTH, GL_RGBA, GL_SPECULAR, GL_UNSIGNED_BYTE, glBegin, glClear, glEnd,
+                        glGetError, glGetFloatv, glGetLightfv, glLightfv, glLightModelfv, glPixelStorei,
+                        glReadPixels, glVertex3f)
 from tests import harness
 from tests.harness import compare, run_fixedgl
 
@@ -175,3 +177,48 @@ def test_plain_read_is_the_packed_read(ctx):
     part = glReadPixels(3, 5, 7, 2, GL_RGBA, GL_UNSIGNED_BYTE)
     rows = np.frombuffer(plain, np.uint8).reshape(16, 16, 4)[5:7, 3:10]
     assert part == rows.tobytes()
+
+
+def _light_calls(seed):
+    """glLightfv colours and glLightModelfv(GL_LIGHT_MODEL_AMBIENT) calls, repeating
+    values often: tuples and lists of 1 to 5 floats (NaN, infinities, -0.0, values beyond
+    float32), ints and numpy values among them."""
+    rng = np.random.default_rng(seed)
+    pool = [0.0, -0.0, 1.0, 0.5, 0.1, float("nan"), float("inf"), 1e39, -3.5, 2, np.float32(0.25)]
+    calls, last = [], None
+    for _ in range(300):
+        if last is not None and rng.random() < 0.5:
+            calls.append(last)
+            continue
+        vals = [pool[k] for k in rng.integers(0, len(pool), rng.integers(1, 6))]
+        pname = [GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, None][rng.integers(0, 4)]
+        last = (pname, tuple(vals) if rng.random() < 0.5 else vals)
+        calls.append(last)
+    return calls
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_repeated_light_values_as_the_numpy_path(ctx, monkeypatch, seed):
+    """_unchanged only ever skips a call that changes nothing: the queried values, errors
+    and serial changes are those of the path that converts every call with numpy."""
+    def run():
+        light = ctx.state.light
+        out = []
+        for pname, vals in _light_calls(seed):
+            before = light.serial
+            if pname is None:
+                glLightModelfv(GL_LIGHT_MODEL_AMBIENT, vals)
+                got = glGetFloatv(GL_LIGHT_MODEL_AMBIENT)
+            else:
+                glLightfv(GL_LIGHT1, pname, vals)
+                got = glGetLightfv(GL_LIGHT1, pname)
+            out.append((np.asarray(got, np.float32).tobytes(), glGetError(), light.serial != before))
+        return out
+    skipped = []
+    unchanged = lighting._unchanged
+    monkeypatch.setattr(lighting, "_unchanged", lambda t, v: skipped.append(unchanged(t, v)) or skipped[-1])
+    fast = run()
+    ctx.reset(16, 16)
+    monkeypatch.setattr(lighting, "_unchanged", lambda target, values: False)
+    assert run() == fast
+    assert sum(skipped) > 50          # it did skip repeated calls
