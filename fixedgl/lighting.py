@@ -113,6 +113,8 @@ class Lighting:
                 p = m[:, 0] * v[0] + m[:, 1] * v[1] + m[:, 2] * v[2] + m[:, 3] * v[3]
             return self._change(self.position[i], p)
         if pname == GL_SPOT_DIRECTION:
+            if _unchanged(self.spot_dir[i], values, s.stacks[MODELVIEW].items[-1]):
+                return None
             m = s.modelview      # TRANSFORM_DIRECTION: the upper 3x3
             with np.errstate(all="ignore"):
                 d = m[:3, 0] * v[0] + m[:3, 1] * v[1] + m[:3, 2] * v[2]
@@ -445,20 +447,33 @@ _PACK4 = struct.Struct("4f")
 _PAD4 = (0.0, 0.0, 0.0, 1.0)
 
 
-def _unchanged(target, values):
-    """Whether values (a tuple or list of plain floats) hold what target (4 float32)
-    holds, as _padded_f32 would read them: a repeated call, found without numpy
-    (False where that cannot tell)."""
+def _plain4(values):
+    """values (a tuple or list of plain floats) as _padded_f32(values, 4) reads them, as
+    Python floats; None for anything else."""
     if type(values) is not tuple and type(values) is not list:
-        return False
+        return None
     v = tuple(values[:4])
     for x in v:
         if type(x) is not float:
-            return False
+            return None
     try:
-        return list(_PACK4.unpack(_PACK4.pack(*v, *_PAD4[len(v):]))) == target.tolist()
+        return _PACK4.unpack(_PACK4.pack(*v, *_PAD4[len(v):]))
     except OverflowError:       # beyond float32: the numpy path rounds it to infinity
+        return None
+
+
+def _unchanged(target, values, m=None):
+    """Whether values hold what target (float32) holds, as set_light would store them:
+    a repeated call, found without numpy (False where that cannot tell). m: a modelview
+    tuple whose upper 3 x 3 transforms them first (a spot direction), in float32 at
+    each step as set_light's numpy."""
+    v = _plain4(values)
+    if v is None:
         return False
+    if m is not None:
+        f, (x, y, z) = _fm.f32, v[:3]
+        v = [f(f(f(m[r] * x) + f(m[r + 1] * y)) + f(m[r + 2] * z)) for r in (0, 4, 8)]
+    return list(v) == target.tolist()
 
 
 def _padded_f32(values, n):

@@ -10,7 +10,7 @@ from fixedgl import context, lighting, renderer
 from fixedgl.GL import (GL_AMBIENT, GL_COLOR_BUFFER_BIT, GL_DIFFUSE, GL_LIGHT1, GL_LIGHT_MODEL_AMBIENT, GL_LINES,
                         GL_PACK_ROW_LENGTH, GL_RGBA, GL_SPECULAR, GL_UNSIGNED_BYTE, glBegin, glClear, glEnd,
                         glGetError, glGetFloatv, glGetLightfv, glLightfv, glLightModelfv, glPixelStorei,
-                        glReadPixels, glVertex3f)
+                        glReadPixels, glRotatef, glScalef, glVertex3f, GL_SPOT_DIRECTION)
 from tests import harness
 from tests.harness import compare, run_fixedgl
 
@@ -180,9 +180,10 @@ def test_plain_read_is_the_packed_read(ctx):
 
 
 def _light_calls(seed):
-    """glLightfv colours and glLightModelfv(GL_LIGHT_MODEL_AMBIENT) calls, repeating
-    values often: tuples and lists of 1 to 5 floats (NaN, infinities, -0.0, values beyond
-    float32), ints and numpy values among them."""
+    """glLightfv colours and spot directions and glLightModelfv(GL_LIGHT_MODEL_AMBIENT)
+    calls, repeating values often: tuples and lists of 1 to 5 floats (NaN, infinities,
+    -0.0, values beyond float32), ints and numpy values among them; rotations and scales
+    (tiny and huge) of the modelview between them."""
     rng = np.random.default_rng(seed)
     pool = [0.0, -0.0, 1.0, 0.5, 0.1, float("nan"), float("inf"), 1e39, -3.5, 2, np.float32(0.25)]
     calls, last = [], None
@@ -190,8 +191,12 @@ def _light_calls(seed):
         if last is not None and rng.random() < 0.5:
             calls.append(last)
             continue
+        if rng.random() < 0.1:      # the modelview the spot direction is transformed by
+            calls.append(("matrix", tuple(float(x) for x in rng.normal(0, 3, 4)) + (float(rng.choice(
+                [1.0, 1e-20, 1e20, 3.0])),)))
+            continue
         vals = [pool[k] for k in rng.integers(0, len(pool), rng.integers(1, 6))]
-        pname = [GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, None][rng.integers(0, 4)]
+        pname = [GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_SPOT_DIRECTION, None][rng.integers(0, 5)]
         last = (pname, tuple(vals) if rng.random() < 0.5 else vals)
         calls.append(last)
     return calls
@@ -199,13 +204,18 @@ def _light_calls(seed):
 
 @pytest.mark.parametrize("seed", [1, 2, 3])
 def test_repeated_light_values_as_the_numpy_path(ctx, monkeypatch, seed):
-    """_unchanged only ever skips a call that changes nothing: the queried values, errors
-    and serial changes are those of the path that converts every call with numpy."""
+    """_unchanged only ever skips a call that changes nothing: the queried values (light
+    1's, or the model's), errors and serial changes are those of the path that converts
+    every call with numpy."""
     def run():
         light = ctx.state.light
         out = []
         for pname, vals in _light_calls(seed):
             before = light.serial
+            if pname == "matrix":
+                glRotatef(*vals[:4])
+                glScalef(vals[4], 1.0, 0.5)
+                continue
             if pname is None:
                 glLightModelfv(GL_LIGHT_MODEL_AMBIENT, vals)
                 got = glGetFloatv(GL_LIGHT_MODEL_AMBIENT)
@@ -216,9 +226,9 @@ def test_repeated_light_values_as_the_numpy_path(ctx, monkeypatch, seed):
         return out
     skipped = []
     unchanged = lighting._unchanged
-    monkeypatch.setattr(lighting, "_unchanged", lambda t, v: skipped.append(unchanged(t, v)) or skipped[-1])
+    monkeypatch.setattr(lighting, "_unchanged", lambda *a: skipped.append(unchanged(*a)) or skipped[-1])
     fast = run()
     ctx.reset(16, 16)
-    monkeypatch.setattr(lighting, "_unchanged", lambda target, values: False)
+    monkeypatch.setattr(lighting, "_unchanged", lambda *a: False)
     assert run() == fast
     assert sum(skipped) > 50          # it did skip repeated calls
