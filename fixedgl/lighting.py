@@ -329,7 +329,7 @@ class Lighting:
     def kind(self, i):
         """(positional, spot, attenuated) of light i: what its code in the program needs."""
         positional = bool(self.position[i, 3] != 0)
-        return positional, bool(self.cutoff[i] != 180.0), positional and bool((self.atten[i] != f32([1, 0, 0])).any())
+        return positional, bool(self.cutoff[i] != 180.0), positional and self.atten[i].tolist() != [1.0, 0.0, 0.0]
 
     def _pack(self, enabled):
         """The uniform arrays u_lm and u_lt as bytes, derived as Mesa derives them; what
@@ -342,7 +342,7 @@ class Lighting:
         lm = kept.get(lm_key)
         if lm is None:
             kept.clear()        # materials changed: the light rows' products too
-            lm = kept[lm_key] = self._pack_material()
+            lm = kept[lm_key] = _finite(self._pack_material()).tobytes()
         lt = np.zeros((NLIGHTS, PER_LIGHT, 4), f32)
         for i in range(NLIGHTS):
             if not enabled[i]:
@@ -367,7 +367,7 @@ class Lighting:
                     kept[lm_key] = lm
                 rows = kept[key] = self._pack_light(i)
             lt[i, 1:3], lt[i, 4:] = rows[0:2], rows[2:]
-        return _finite(lm).tobytes(), _finite(lt).tobytes()
+        return lm, _finite(lt).tobytes()
 
     def _pack_material(self):
         """u_lm: the light model and material rows."""

@@ -7,6 +7,7 @@ pixels (quad splits at clipping, polygon modes, culling), it is followed here.
 """
 from collections import OrderedDict
 import math
+import struct
 
 import numpy as np
 
@@ -284,6 +285,7 @@ def _window_xy(pos, mvp, viewport):
 
 _PROJECTION, _MODELVIEW = GL["GL_PROJECTION"], GL["GL_MODELVIEW"]
 _IDENTITY = tuple(float(i % 5 == 0) for i in range(16))
+_BITS32 = struct.Struct("32d").pack      # a projection and a modelview tuple, bit for bit
 _LAST_VERTEX = GL["GL_LAST_VERTEX_CONVENTION"]
 _POLYGON_STIPPLE = GL["GL_POLYGON_STIPPLE"]
 # the enables Renderer.apply sets (fragment.apply's among them)
@@ -297,10 +299,10 @@ class MVP:
     """projection x modelview in float32 as Mesa's matmul4 (fastmat.mul), from the two
     matrix tuples; its uniform bytes, and a (4, 4) array when asked."""
 
-    __slots__ = ("p", "m", "t", "data", "_array")
+    __slots__ = ("p", "m", "t", "data", "_array", "bits")
 
     def __init__(self, p, m):
-        self.p, self.m = p, m
+        self.p, self.m, self.bits = p, m, None
         self.t = _fm.mul(p, m)
         self.data = _fm.column_major_bytes(self.t)
         self._array = None
@@ -542,11 +544,19 @@ class Renderer:
         return buf
 
     def mvp(self, state):
-        """The projection times the modelview (an MVP), kept while both stay the same."""
+        """The projection times the modelview (an MVP), kept while both stay the same:
+        the same tuples, or tuples of the same bits (a frame that loads the same camera)."""
         p, m = state.stacks[_PROJECTION].items[-1], state.stacks[_MODELVIEW].items[-1]
         c = self._mvp
-        if c is None or c.p is not p or c.m is not m:
+        if c is not None and c.p is p and c.m is m:
+            return c
+        try:
+            bits = _BITS32(*p, *m)
+        except (struct.error, TypeError):
+            bits = None
+        if c is None or bits is None or bits != c.bits:
             c = self._mvp = MVP(p, m)
+        c.p, c.m, c.bits = p, m, bits
         return c
 
     def draw(self, state, geo, uniform_color=False):
