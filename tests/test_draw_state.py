@@ -1,8 +1,9 @@
 """What a draw derives only when it changed: small batches drawn again from their kept
 buffers (Renderer.small), the raster state set only when its values changed
-(Renderer.apply), the quad split kept while the clip test is the same, light colours
-given again found without numpy (lighting._unchanged), and the plain glReadPixels.
-Each against the path that derives it all every time, bit for bit, and against Mesa."""
+(Renderer.apply), the quad split kept while the clip test is the same, the MVP kept for
+matrices of the same bits, the lighting rows kept by their inputs, light values given
+again found without numpy (lighting._unchanged), and the plain glReadPixels. Each
+against the path that derives it all every time, bit for bit, and against Mesa."""
 import numpy as np
 import pytest
 
@@ -28,18 +29,19 @@ def _grid(gl):
     gl.glEnd()
 
 
-def _quad(gl, y=0.0):
-    """A smooth lit quad larger than the view: its split depends on the clip test."""
+def _quad(gl, y=0.0, r=20.0):
+    """A smooth lit quad of corners of their own colours, 2r a side: its split (v0-v2, or
+    v1-v3 where a vertex needs clipping) shows."""
     gl.glNormal3f(0.0, 1.0, 0.0)
     gl.glBegin(gl.GL_QUADS)
     gl.glColor3f(0.9, 0.2, 0.1)
-    gl.glVertex3f(-20.0, y, -20.0)
+    gl.glVertex3f(-r, y, -r)
     gl.glColor3f(0.1, 0.9, 0.2)
-    gl.glVertex3f(-20.0, y, 20.0)
+    gl.glVertex3f(-r, y, r)
     gl.glColor3f(0.2, 0.1, 0.9)
-    gl.glVertex3f(20.0, y, 20.0)
+    gl.glVertex3f(r, y, r)
     gl.glColor3f(0.9, 0.9, 0.1)
-    gl.glVertex3f(20.0, y, -20.0)
+    gl.glVertex3f(r, y, -r)
     gl.glEnd()
 
 
@@ -69,17 +71,21 @@ def repeated_small_batches(gl, frames=6, read=True):
         gl.glDisable(gl.GL_LIGHTING)
         _grid(gl)
         gl.glEnable(gl.GL_LIGHTING)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (2.0 + (k % 3), 6.0, 3.0, 1.0))    # moved, and back
+        gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 60.0 if k == 3 else 180.0)
         gl.glShadeModel(gl.GL_SMOOTH if k != 4 else gl.GL_FLAT)
         _quad(gl, -0.5)
-        gl.glDepthFunc(gl.GL_ALWAYS if k == 2 else gl.GL_LESS)
+        gl.glDepthFunc(gl.GL_GREATER if k == 2 else gl.GL_LESS)
+        gl.glColorMask(True, k != 5, True, True)
         gl.glEnable(gl.GL_BLEND)
         gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
         gl.glDisable(gl.GL_BLEND)           # changed and back: the same raster values
         gl.glPushMatrix()
         gl.glTranslatef(0.5 * k, 1.0, 0.0)
-        _quad(gl, 0.0)
+        _quad(gl, 0.0, 3.0)                 # inside the view from some eyes, not others
         gl.glPopMatrix()
         gl.glDepthFunc(gl.GL_LESS)
+        gl.glColorMask(True, True, True, True)
         gl.glFinish()
         if read:
             gl.glReadPixels(0, 0, SIZE[0], SIZE[1], gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
@@ -91,10 +97,12 @@ def _frames(log):
 
 def _everything_again(monkeypatch):
     """The path that derives it all at each draw: no small batch kept, every raster
-    value set, the quad split made again."""
+    value set, the quad split, the MVP and the lighting rows made again."""
     monkeypatch.setattr(renderer, "SMALL_KEPT", 0)
     monkeypatch.setattr(renderer.Renderer, "_raster_values", lambda self, state: object())
     monkeypatch.setattr(renderer.Geometry, "splits", property(lambda self: {}, lambda self, v: None), raising=False)
+    monkeypatch.setattr(renderer, "_BITS32", lambda *a: object())         # an MVP per draw
+    monkeypatch.setattr(lighting.Lighting, "_packed", property(lambda self: {}, lambda self, v: None), raising=False)
 
 
 def _forget_kept():
