@@ -1040,7 +1040,7 @@ def _bind(state: _State) -> None:
     if _accel is not None:
         on = _options.current["accel"]
         _accel.bind(state if on and _plain(state) else None, rec.V if on else None, _fm.IDENTITY,
-                    rec.T if on else None)
+                    rec.T if on else None, rec.C if on else None)
 
 
 # ---- the compiled accelerator (fixedgl/_accel.c) --------------------------------------
@@ -1055,10 +1055,14 @@ except ImportError:
     _accel = None
 if not _options.current["accel"]:
     _accel = None
+if _accel is not None:      # what its glBegin, glEnd and glColor3f read
+    from . import stream as _stream, state as _state_module
+    _accel.recorder(_batch._Fresh, vars(_stream), _options.current, globals(), vars(_state_module))
 
 # what the fast paths do in C, which a State subclass must leave as State's
 _FAST_PATH = ("_set_top", "translate", "scale", "rotate", "load_identity", "load_matrix", "mult_matrix",
-              "push_matrix", "pop_matrix", "changing", "fail", "flush", "__getattribute__", "__setattr__")
+              "push_matrix", "pop_matrix", "changing", "fail", "flush", "begin", "end", "__getattribute__",
+              "__setattr__")
 _plain_types = {}
 
 

@@ -259,6 +259,8 @@ static PyObject *tuple_of(const float *m, PyObject *old)
         }
         PyTuple_SET_ITEM(t, i, v);
     }
+    if (PyObject_GC_IsTracked(t))       /* 16 floats: in no cycle (see untracked) */
+        PyObject_GC_UnTrack(t);
     return t;
 }
 
@@ -329,6 +331,8 @@ static int current(Cur *c)
     return stack_top(c, 1);
 }
 
+static int batch_change(Cur *c, PyObject *t);
+
 /* Replace the top by t (stolen): directly, or through State._set_top while a batch is
    recorded (it keeps the batch or draws it first). */
 static PyObject *set_top(Cur *c, PyObject *t)
@@ -344,7 +348,14 @@ static PyObject *set_top(Cur *c, PyObject *t)
         Py_DECREF(items);
         Py_RETURN_NONE;
     }
+    int done = batch_change(c, t);     /* the batch goes on, in C (the small-batch section) */
     Py_DECREF(items);
+    if (done) {
+        Py_DECREF(t);
+        if (done < 0)
+            return NULL;
+        Py_RETURN_NONE;
+    }
     PyObject *r = PyObject_CallMethodOneArg(g_state, s_set_top, t);
     Py_DECREF(t);
     if (!r)
@@ -446,9 +457,18 @@ static PyObject *e_pop_matrix(ENTRY_ARGS)
     Cur c;
     if (kwnames || nargs != 0 || !stack_top(&c, 0))
         return FALLBACK();
-    if (c.n <= 1 || (c.batch && PyList_GET_ITEM(c.items, c.n - 2) != c.top)) {
-        Py_DECREF(c.items);     /* underflow, or the batch may go on: the Python form */
+    if (c.n <= 1) {
+        Py_DECREF(c.items);     /* underflow: the Python form */
         return FALLBACK();
+    }
+    if (c.batch && PyList_GET_ITEM(c.items, c.n - 2) != c.top) {
+        int done = batch_change(&c, NULL);     /* the batch goes on, or the Python form */
+        Py_DECREF(c.items);
+        if (done < 0)
+            return NULL;
+        if (!done)
+            return FALLBACK();
+        Py_RETURN_NONE;
     }
     int e = PyList_SetSlice(c.items, c.n - 1, c.n, NULL);
     Py_DECREF(c.items);
@@ -683,6 +703,492 @@ static PyObject *e_vertex2(ENTRY_ARGS) { return vertex(self, args, nargs, kwname
 static PyObject *e_vertex3(ENTRY_ARGS) { return vertex(self, args, nargs, kwnames, 3); }
 static PyObject *e_vertex4(ENTRY_ARGS) { return vertex(self, args, nargs, kwnames, 4); }
 
+/* ==== small batches: glBegin, glEnd, glColor3f, a matrix change inside a batch ========== */
+/* What batch.Recorder.begin / end, GL.py's glColor3f and stream.set_top / pop do, for
+   the common case only: every value read is checked first (exact ints, lists, tuples)
+   and anything else (a vertex outside glBegin, a block Mesa drops, an incomplete
+   element, a format grown inside a block, a batch at BATCH_LIMIT, a colour list about
+   to be compacted) calls the Python form before anything is changed. */
+
+static PyObject *g_colors;      /* the recorder's colour list (rec.C), bound with its vertices */
+static PyObject *g_fresh;       /* batch._Fresh */
+static PyObject *g_stream;      /* stream.py's module dict (ENABLED) */
+static PyObject *g_options;     /* options.current (batching) */
+static PyObject *g_gl, *g_statemod;     /* GL.py's module dict (_STREAM_MAX), state.py's (BATCH_LIMIT) */
+static PyObject *s_n, *s_start, *s_M, *s_fmt, *s_fmt_from, *s_big, *s_at_end, *s_at_begin, *s_wide, *s_compacted;
+static PyObject *s_N, *s_T, *s_E, *s_V, *s_breaks, *s_prev, *s_dropping, *s_unchecked, *s_matrix_mode;
+static PyObject *s_merge_kept, *s_version, *s_renderer, *s_ENABLED, *s_batching, *s_STREAM_MAX, *s_BATCH_LIMIT;
+
+#define GL_TEXTURE_MODE 0x1702
+#define TEX_WIDTH 5     /* batch.TEX */
+
+/* d[key] as a C long where it is an exact int. */
+static int dict_long(PyObject *d, PyObject *key, long *out)
+{
+    PyObject *v = PyDict_GetItemWithError(d, key);
+    if (!v || !PyLong_CheckExact(v))
+        return 0;
+    int overflow;
+    *out = PyLong_AsLongAndOverflow(v, &overflow);
+    return !overflow && !(*out == -1 && PyErr_Occurred());
+}
+
+static PyObject *dict_list(PyObject *d, PyObject *key)
+{
+    PyObject *v = PyDict_GetItemWithError(d, key);
+    return v && PyList_CheckExact(v) ? v : NULL;
+}
+
+static int set_long(PyObject *d, PyObject *key, long v)
+{
+    PyObject *o = PyLong_FromLong(v);
+    int e = o ? PyDict_SetItem(d, key, o) : -1;
+    Py_XDECREF(o);
+    return e;
+}
+
+static int item_long(PyObject *o, long *out)
+{
+    if (!PyLong_CheckExact(o))
+        return 0;
+    int overflow;
+    *out = PyLong_AsLongAndOverflow(o, &overflow);
+    return !overflow && !(*out == -1 && PyErr_Occurred());
+}
+
+/* batch._INDEPENDENT (vertices an element; 0 for the connected modes) and _MINIMUM; 0 for
+   what glBegin takes no fast path for. */
+static int mode_sizes(long mode, long *per, long *minimum)
+{
+    static const long PER[14] = {1, 2, 0, 0, 3, 0, 0, 4, 0, 0, 4, 0, 6, 0};
+    static const long MIN[14] = {1, 2, 2, 2, 3, 3, 3, 4, 4, 3, 4, 4, 6, 6};
+    if (mode < 0 || mode > 13)
+        return 0;
+    *per = PER[mode];
+    *minimum = MIN[mode];
+    return 1;
+}
+
+/* The recorder's entry counts of C, N, T, E (Recorder._lengths), or 0. */
+static int stream_lengths(long *lens)
+{
+    PyObject *C = dict_list(g_rdict, s_C), *N = dict_list(g_rdict, s_N), *T = dict_list(g_rdict, s_T);
+    PyObject *E = dict_list(g_rdict, s_E), *done = dict_list(g_rdict, s_compacted);
+    long c0, c1;
+    if (!C || !N || !T || !E || !done || PyList_GET_SIZE(done) != 2 || !item_long(PyList_GET_ITEM(done, 0), &c0) ||
+            !item_long(PyList_GET_ITEM(done, 1), &c1))
+        return 0;
+    lens[0] = c0 + (long)PyList_GET_SIZE(C);
+    lens[1] = c1 + (long)PyList_GET_SIZE(N);
+    lens[2] = (long)(PyList_GET_SIZE(T) / TEX_WIDTH);
+    lens[3] = (long)PyList_GET_SIZE(E);
+    return 1;
+}
+
+/* A tuple of 4 exact ints into v. */
+static int four_longs(PyObject *t, long *v)
+{
+    if (!t || !PyTuple_CheckExact(t) || PyTuple_GET_SIZE(t) != 4)
+        return 0;
+    for (int i = 0; i < 4; i++)
+        if (!item_long(PyTuple_GET_ITEM(t, i), &v[i]))
+            return 0;
+    return 1;
+}
+
+/* o (a new reference, or NULL), no longer tracked by the garbage collector: what this
+   section makes holds only numbers and tuples of numbers, so it is in no cycle, and the
+   collector then need not walk the hundreds of thousands of entries a batch holds. */
+static PyObject *untracked(PyObject *o)
+{
+    if (o && PyObject_GC_IsTracked(o))
+        PyObject_GC_UnTrack(o);
+    return o;
+}
+
+/* The tuple of the 4 counts v, with the items of old (4 ints) where they are the same. */
+static PyObject *four_tuple(const long *v, const long *was, PyObject *old)
+{
+    PyObject *t = PyTuple_New(4);
+    for (int i = 0; t && i < 4; i++) {
+        PyObject *o = v[i] == was[i] ? Py_NewRef(PyTuple_GET_ITEM(old, i)) : PyLong_FromLong(v[i]);
+        if (!o)
+            Py_CLEAR(t);
+        else
+            PyTuple_SET_ITEM(t, i, o);
+    }
+    return untracked(t);
+}
+
+/* The last entry of a C or N list: a tuple of (first vertex, value, ...), or NULL. */
+static PyObject *last_entry(PyObject *list)
+{
+    Py_ssize_t k = list ? PyList_GET_SIZE(list) : 0;
+    PyObject *e = k ? PyList_GET_ITEM(list, k - 1) : NULL;
+    return e && PyTuple_CheckExact(e) && PyTuple_GET_SIZE(e) >= 2 ? e : NULL;
+}
+
+/* Recorder._refresh(streams) with the format fmt. */
+static int refresh(long streams, long fmt)
+{
+    long skip = fmt | ~streams;
+    PyObject *lists[2] = {dict_list(g_rdict, s_C), dict_list(g_rdict, s_N)};
+    for (int k = 0; k < 2; k++) {
+        PyObject *last = last_entry(lists[k]);
+        if (skip >> k & 1 || !last || Py_TYPE(PyTuple_GET_ITEM(last, 1)) == (PyTypeObject *)g_fresh)
+            continue;
+        PyObject *v = untracked(PyObject_CallOneArg(g_fresh, PyTuple_GET_ITEM(last, 1)));
+        if (!v) {
+            if (PyErr_ExceptionMatches(PyExc_TypeError) || PyErr_ExceptionMatches(PyExc_ValueError) ||
+                    PyErr_ExceptionMatches(PyExc_OverflowError)) {
+                PyErr_Clear();
+                continue;
+            }
+            return -1;
+        }
+        Py_ssize_t size = PyTuple_GET_SIZE(last);
+        PyObject *t = PyTuple_New(size);
+        if (!t) {
+            Py_DECREF(v);
+            return -1;
+        }
+        for (Py_ssize_t i = 0; i < size; i++) {
+            PyObject *o = i == 1 ? v : PyTuple_GET_ITEM(last, i);
+            if (i != 1)
+                Py_INCREF(o);
+            PyTuple_SET_ITEM(t, i, o);
+        }
+        if (PyList_SetItem(lists[k], PyList_GET_SIZE(lists[k]) - 1, untracked(t)) < 0)
+            return -1;
+    }
+    return 0;
+}
+
+static PyObject *e_begin(ENTRY_ARGS)
+{
+    long mode, per, minimum, n, fmt, fmt_from, big, lens[4], ends[4];
+    /* (a GL error pending does not matter: glBegin's Python form does not look) */
+    if (kwnames || nargs != 1 || !g_fresh || !item_long(args[0], &mode) || !mode_sizes(mode, &per, &minimum) ||
+            !g_state || PyDict_GetItemWithError(g_rdict, s_mode) != Py_None)
+        goto python;
+    PyObject *V = PyDict_GetItemWithError(g_rdict, s_V), *M = dict_list(g_rdict, s_M);
+    PyObject *wide = PyDict_GetItemWithError(g_rdict, s_wide), *breaks = dict_list(g_rdict, s_breaks);
+    PyObject *at_end = PyDict_GetItemWithError(g_rdict, s_at_end), *n_obj = PyDict_GetItemWithError(g_rdict, s_n);
+    if (!V || V != g_vertices || !M || !breaks || !wide || !PyTuple_CheckExact(wide) || PyTuple_GET_SIZE(wide) != 2 ||
+            !PyList_CheckExact(PyTuple_GET_ITEM(wide, 0)) || !PyList_CheckExact(PyTuple_GET_ITEM(wide, 1)) ||
+            !n_obj || !item_long(n_obj, &n) || !dict_long(g_rdict, s_fmt, &fmt) ||
+            !dict_long(g_rdict, s_fmt_from, &fmt_from) || !dict_long(g_rdict, s_big, &big) ||
+            !four_longs(at_end, ends) || !stream_lengths(lens) || (PyByteArray_GET_SIZE(V) >> 4) > n)
+        goto python;
+    const long fmt0 = fmt, fmt_from0 = fmt_from, big0 = big;
+    long stale = 0;
+    Py_ssize_t m = PyList_GET_SIZE(M);
+    if (m) {
+        PyObject *e = PyList_GET_ITEM(M, m - 1);
+        long first;
+        if (!PyTuple_CheckExact(e) || PyTuple_GET_SIZE(e) < 1 || !item_long(PyTuple_GET_ITEM(e, 0), &first))
+            goto python;
+        if (first == n && fmt_from != n) {     /* new matrices: Mesa's format starts over */
+            fmt = big = 0;
+            fmt_from = n;
+            stale = 3;
+        }
+    }
+    PyObject *w0 = PyTuple_GET_ITEM(wide, 0), *w2 = PyTuple_GET_ITEM(wide, 1);
+    int has0 = PyList_GET_SIZE(w0) > 0, has2 = PyList_GET_SIZE(w2) > 0;
+    int between = has0 || has2;
+    for (int k = 0; k < 4; k++)
+        between |= lens[k] != ends[k];
+    if (between) {              /* Recorder._between */
+        long given = 0;
+        for (int k = 0; k < 4; k++)
+            if (lens[k] > ends[k])
+                given |= 1L << k;
+        if (n > fmt_from) {
+            long grown = given & ~fmt, w = 0;
+            if (has0 || has2)
+                w = ((has0 ? 1 : 0) | (has2 ? 4 : 0)) & (fmt | grown);
+            if (grown || (w & fmt & ~big)) {
+                PyObject *at = PyLong_FromLong(n);
+                int e = at ? PyList_Append(breaks, at) : -1;
+                Py_XDECREF(at);
+                if (e < 0)
+                    return NULL;
+                if (grown && n - fmt_from > 8)
+                    fmt = big = w = grown = 0;
+                fmt |= grown;
+                fmt_from = n;
+            }
+            big |= w;
+        }
+        if ((has0 && PyList_SetSlice(w0, 0, PY_SSIZE_T_MAX, NULL) < 0) ||
+                (has2 && PyList_SetSlice(w2, 0, PY_SSIZE_T_MAX, NULL) < 0))
+            return NULL;
+        stale |= given;
+    }
+    PyObject *at_begin = between ? four_tuple(lens, ends, at_end) : Py_NewRef(at_end);
+    if (!at_begin || PyDict_SetItem(g_rdict, s_at_begin, at_begin) < 0) {
+        Py_XDECREF(at_begin);
+        return NULL;
+    }
+    Py_DECREF(at_begin);
+    if (PyDict_SetItem(g_sdict, s_unchecked, Py_True) < 0 || PyDict_SetItem(g_rdict, s_mode, args[0]) < 0 ||
+            PyDict_SetItem(g_rdict, s_start, n_obj) < 0 || (fmt != fmt0 && set_long(g_rdict, s_fmt, fmt) < 0) ||
+            (fmt_from != fmt_from0 && (fmt_from == n ? PyDict_SetItem(g_rdict, s_fmt_from, n_obj)
+                                                     : set_long(g_rdict, s_fmt_from, fmt_from)) < 0) ||
+            (big != big0 && set_long(g_rdict, s_big, big) < 0))
+        return NULL;
+    if ((stale & ~fmt) && refresh(stale, fmt) < 0)
+        return NULL;
+    g_hits++;
+    Py_RETURN_NONE;
+python:
+    PyErr_Clear();
+    return FALLBACK();
+}
+
+static PyObject *e_end(ENTRY_ARGS)
+{
+    long mode, per, minimum, start, fmt_from, err, lens[4], begun[4];
+    PyObject *mode_obj = g_state ? PyDict_GetItemWithError(g_rdict, s_mode) : NULL;
+    PyObject *start_obj = g_state ? PyDict_GetItemWithError(g_rdict, s_start) : NULL;
+    PyObject *from_obj = g_state ? PyDict_GetItemWithError(g_rdict, s_fmt_from) : NULL;
+    if (kwnames || nargs != 0 || !mode_obj || !item_long(mode_obj, &mode) || !mode_sizes(mode, &per, &minimum) ||
+            !dict_long(g_sdict, s_error, &err) || err || !start_obj || !item_long(start_obj, &start) ||
+            !from_obj || !item_long(from_obj, &fmt_from))
+        goto python;
+    PyObject *V = PyDict_GetItemWithError(g_rdict, s_V), *M = dict_list(g_rdict, s_M);
+    PyObject *runs = dict_list(g_rdict, s_runs), *wide = PyDict_GetItemWithError(g_rdict, s_wide);
+    PyObject *at_begin = PyDict_GetItemWithError(g_rdict, s_at_begin);
+    if (!V || V != g_vertices || !M || !runs || !wide || !PyTuple_CheckExact(wide) || PyTuple_GET_SIZE(wide) != 2 ||
+            !PyList_CheckExact(PyTuple_GET_ITEM(wide, 0)) || PyList_GET_SIZE(PyTuple_GET_ITEM(wide, 0)) ||
+            !PyList_CheckExact(PyTuple_GET_ITEM(wide, 1)) || PyList_GET_SIZE(PyTuple_GET_ITEM(wide, 1)) ||
+            PyDict_GetItemWithError(g_rdict, s_dropping) != Py_None || !four_longs(at_begin, begun) ||
+            !stream_lengths(lens))
+        goto python;
+    for (int k = 0; k < 4; k++)
+        if (lens[k] != begun[k])        /* given inside the block: _format_flush's cuts */
+            goto python;
+    long given = (long)(PyByteArray_GET_SIZE(V) >> 4) - start, limit;
+    if (given <= 0 || given < minimum || (per && given % per) || !dict_long(g_statemod, s_BATCH_LIMIT, &limit) ||
+            start + given >= limit)
+        goto python;
+    int joined = 0;
+    Py_ssize_t m = PyList_GET_SIZE(M), r = PyList_GET_SIZE(runs);
+    if (per && r) {
+        int new_matrices = 0;
+        if (m) {
+            PyObject *e = PyList_GET_ITEM(M, m - 1);
+            long first;
+            if (!PyTuple_CheckExact(e) || PyTuple_GET_SIZE(e) < 1 || !item_long(PyTuple_GET_ITEM(e, 0), &first))
+                goto python;
+            new_matrices = first == start;
+        }
+        PyObject *last = PyList_GET_ITEM(runs, r - 1);
+        long lm, ls, lc;
+        if (!PyList_CheckExact(last) || PyList_GET_SIZE(last) != 3 || !item_long(PyList_GET_ITEM(last, 0), &lm) ||
+                !item_long(PyList_GET_ITEM(last, 1), &ls) || !item_long(PyList_GET_ITEM(last, 2), &lc))
+            goto python;
+        if (!new_matrices && lm == mode && ls + lc == start) {
+            PyObject *c = PyLong_FromLong(lc + given);
+            if (!c || PyList_SetItem(last, 2, c) < 0)
+                return NULL;
+            joined = 1;
+        }
+    }
+    if (!joined) {
+        PyObject *count = PyLong_FromLong(given), *run = count ? PyList_New(3) : NULL;
+        if (run) {
+            PyList_SET_ITEM(run, 0, Py_NewRef(mode_obj));
+            PyList_SET_ITEM(run, 1, Py_NewRef(start_obj));
+            PyList_SET_ITEM(run, 2, count);
+        } else
+            Py_XDECREF(count);
+        int e = run ? PyList_Append(runs, untracked(run)) : -1;
+        Py_XDECREF(run);
+        if (e < 0)
+            return NULL;
+    }
+    PyObject *prev = untracked(PyTuple_Pack(2, from_obj, mode_obj));
+    if (!prev || PyDict_SetItem(g_rdict, s_prev, prev) < 0) {
+        Py_XDECREF(prev);
+        return NULL;
+    }
+    Py_DECREF(prev);
+    if (PyDict_SetItem(g_rdict, s_at_end, at_begin) < 0 || PyDict_SetItem(g_rdict, s_mode, Py_None) < 0 ||
+            set_long(g_rdict, s_n, start + given) < 0 || PyDict_SetItem(g_sdict, s_unchecked, Py_False) < 0)
+        return NULL;
+    g_hits++;
+    Py_RETURN_NONE;
+python:
+    PyErr_Clear();
+    return FALLBACK();
+}
+
+/* GL.py's glColor3f: (first vertex, r, g, b, 1.0) onto the colour list unless the last
+   entry holds those values (a batch._Fresh value is unequal to all). */
+static PyObject *e_color3(ENTRY_ARGS)
+{
+    PyObject *C = g_colors, *V = g_vertices;
+    long most;
+    if (!C || !V || !g_fresh || kwnames || nargs != 3 || !dict_long(g_gl, s_STREAM_MAX, &most)) {
+        PyErr_Clear();
+        return FALLBACK();
+    }
+    PyObject *last = last_entry(C);
+    if (!last || PyTuple_GET_SIZE(last) != 5)
+        return FALLBACK();
+    int same = 1;
+    for (int i = 0; i < 4; i++) {
+        PyObject *a = i < 3 ? args[i] : one_f, *c = PyTuple_GET_ITEM(last, i + 1);
+        if (!PyFloat_CheckExact(a))
+            return FALLBACK();
+        if (Py_TYPE(c) == (PyTypeObject *)g_fresh)
+            same = 0;
+        else if (!PyFloat_CheckExact(c))
+            return FALLBACK();
+        else if (same && PyFloat_AS_DOUBLE(c) != PyFloat_AS_DOUBLE(a))
+            same = 0;
+    }
+    if (same)
+        Py_RETURN_NONE;
+    if (PyList_GET_SIZE(C) + 1 > most)      /* the Python form compacts */
+        return FALLBACK();
+    PyObject *first = PyLong_FromSsize_t(PyByteArray_GET_SIZE(V) >> 4);
+    PyObject *e = first ? untracked(PyTuple_Pack(5, first, args[0], args[1], args[2], one_f)) : NULL;
+    Py_XDECREF(first);
+    int r = e ? PyList_Append(C, e) : -1;
+    Py_XDECREF(e);
+    if (r < 0)
+        return NULL;
+    Py_RETURN_NONE;
+}
+
+/* stream.mergeable's kept answer: 1 where the batch goes on across a matrix change, 0 where
+   the Python form decides (it computes the answer, or draws the batch first). */
+static int batch_goes_on(void)
+{
+    long mm;
+    if (!g_stream || !g_options || !dict_long(g_sdict, s_matrix_mode, &mm) || mm == GL_TEXTURE_MODE)
+        return 0;
+    PyObject *kept = PyDict_GetItemWithError(g_sdict, s_merge_kept);
+    PyObject *version = PyDict_GetItemWithError(g_sdict, s_version);
+    PyObject *renderer = PyDict_GetItemWithError(g_sdict, s_renderer);
+    PyObject *enabled = PyDict_GetItemWithError(g_stream, s_ENABLED);
+    PyObject *batching = PyDict_GetItemWithError(g_options, s_batching);
+    if (!kept || !PyTuple_CheckExact(kept) || PyTuple_GET_SIZE(kept) != 5 || !version || !renderer || !enabled ||
+            !batching || PyTuple_GET_ITEM(kept, 4) != Py_True)
+        return 0;
+    PyObject *none = renderer == Py_None ? Py_True : Py_False;
+    PyObject *now[4] = {version, enabled, batching, none};
+    for (int i = 0; i < 4; i++)
+        if (PyObject_RichCompareBool(PyTuple_GET_ITEM(kept, i), now[i], Py_EQ) != 1) {
+            PyErr_Clear();
+            return 0;
+        }
+    return 1;
+}
+
+/* (n, projection, modelview) from the stacks' tops now, or NULL. */
+static PyObject *mark_entry(PyObject *n)
+{
+    PyObject *stacks = PyDict_GetItemWithError(g_sdict, s_stacks);
+    PyObject *p = stacks ? stack_top_of(stacks, GL_PROJECTION_MODE) : NULL;
+    PyObject *mv = stacks ? stack_top_of(stacks, GL_MODELVIEW) : NULL;
+    return p && mv ? untracked(PyTuple_Pack(3, n, p, mv)) : NULL;
+}
+
+/* stream.set_top (t borrowed; NULL: stream.pop) where batch_goes_on: the first entry of M
+   where it has none, the change, then stream._mark. Returns 1 done, 0 for the Python form
+   (nothing changed), -1 on an error. */
+static int batch_change(Cur *c, PyObject *t)
+{
+    long n;
+    PyObject *M = dict_list(g_rdict, s_M), *first = NULL, *n_obj = PyDict_GetItemWithError(g_rdict, s_n);
+    if (!M || !n_obj || !item_long(n_obj, &n) || !batch_goes_on())
+        goto python;
+    Py_ssize_t m = PyList_GET_SIZE(M);
+    long at = -1;
+    if (m) {
+        PyObject *e = PyList_GET_ITEM(M, m - 1);
+        if (!PyTuple_CheckExact(e) || PyTuple_GET_SIZE(e) != 3 || !item_long(PyTuple_GET_ITEM(e, 0), &at))
+            goto python;
+    } else {
+        PyObject *zero = PyLong_FromLong(0);
+        first = zero ? mark_entry(zero) : NULL;
+        Py_XDECREF(zero);
+        if (!first)
+            goto python;
+    }
+    if (first) {
+        int e = PyList_Append(M, first);
+        Py_DECREF(first);
+        if (e < 0)
+            return -1;
+        at = 0;
+        m = 1;
+    }
+    if (t) {
+        Py_INCREF(t);
+        if (PyList_SetItem(c->items, c->n - 1, t) < 0)
+            return -1;
+    } else if (PyList_SetSlice(c->items, c->n - 1, c->n, NULL) < 0)
+        return -1;
+    PyObject *entry = mark_entry(n_obj);
+    if (!entry)
+        return -1;
+    if (at == n)
+        return PyList_SetItem(M, m - 1, entry) < 0 ? -1 : 1;
+    int e = PyList_Append(M, entry);
+    Py_DECREF(entry);
+    return e < 0 ? -1 : 1;
+python:
+    PyErr_Clear();
+    return 0;
+}
+
+/* Module function: what the entry points above need from the Python side. */
+static PyObject *m_recorder(PyObject *mod, PyObject *args)
+{
+    PyObject *fresh, *stream, *options, *gl, *statemod;
+    if (!PyArg_ParseTuple(args, "OO!O!O!O!:recorder", &fresh, &PyDict_Type, &stream, &PyDict_Type, &options,
+                          &PyDict_Type, &gl, &PyDict_Type, &statemod))
+        return NULL;
+    if (!PyType_Check(fresh)) {
+        PyErr_SetString(PyExc_TypeError, "recorder: batch._Fresh, a type");
+        return NULL;
+    }
+    Py_INCREF(fresh);
+    Py_INCREF(stream);
+    Py_INCREF(options);
+    Py_INCREF(gl);
+    Py_INCREF(statemod);
+    Py_XSETREF(g_fresh, fresh);
+    Py_XSETREF(g_stream, stream);
+    Py_XSETREF(g_options, options);
+    Py_XSETREF(g_gl, gl);
+    Py_XSETREF(g_statemod, statemod);
+    Py_RETURN_NONE;
+}
+
+static int recorder_names(void)
+{
+    const char *names[] = {"n", "start", "M", "fmt", "fmt_from", "big", "at_end", "at_begin", "wide", "compacted",
+                           "N", "T", "E", "V", "breaks", "prev", "dropping", "unchecked", "matrix_mode",
+                           "merge_kept", "version", "renderer", "ENABLED", "batching", "_STREAM_MAX",
+                           "BATCH_LIMIT"};
+    PyObject **slots[] = {&s_n, &s_start, &s_M, &s_fmt, &s_fmt_from, &s_big, &s_at_end, &s_at_begin, &s_wide,
+                          &s_compacted, &s_N, &s_T, &s_E, &s_V, &s_breaks, &s_prev, &s_dropping, &s_unchecked,
+                          &s_matrix_mode, &s_merge_kept, &s_version, &s_renderer, &s_ENABLED, &s_batching,
+                          &s_STREAM_MAX, &s_BATCH_LIMIT};
+    for (int i = 0; i < (int)(sizeof names / sizeof names[0]); i++)
+        if (!(*slots[i] = PyUnicode_InternFromString(names[i])))
+            return -1;
+    return 0;
+}
+
+/* ==== end of the small-batch section ==================================================== */
+
 #define E(name, fn, sig) {name, (PyCFunction)(void (*)(void))fn, METH_FASTCALL | METH_KEYWORDS, \
                           name sig "\n--\n\n" name " (compiled; falls back to the Python form)"}
 #define VERTEX(n, sig) E("glVertex" #n "d", e_vertex##n, sig), E("glVertex" #n "f", e_vertex##n, sig), \
@@ -700,6 +1206,7 @@ static PyMethodDef ENTRIES[] = {
     E("glLightfv", e_light_fv, "(light, pname, params)"), E("glMaterialf", e_material_f, "(face, pname, param)"),
     VERTEX(2, "(x, y)"), VERTEX(3, "(x, y, z)"), VERTEX(4, "(x, y, z, w)"),
     E("glTexCoord2f", e_texcoord2, "(s, t)"), E("glTexCoord2d", e_texcoord2, "(s, t)"),
+    E("glBegin", e_begin, "(mode)"), E("glEnd", e_end, "()"), E("glColor3f", e_color3, "(red, green, blue)"),
     {NULL, NULL, 0, NULL}
 };
 
@@ -762,8 +1269,8 @@ static PyObject *instance_dict(PyObject *o)
 
 static PyObject *m_bind(PyObject *mod, PyObject *args)
 {
-    PyObject *state, *vertices, *identity, *texcoords = Py_None, *sdict = NULL, *rdict = NULL;
-    if (!PyArg_ParseTuple(args, "OOO|O:bind", &state, &vertices, &identity, &texcoords))
+    PyObject *state, *vertices, *identity, *texcoords = Py_None, *colors = Py_None, *sdict = NULL, *rdict = NULL;
+    if (!PyArg_ParseTuple(args, "OOO|OO:bind", &state, &vertices, &identity, &texcoords, &colors))
         return NULL;
     if (state != Py_None) {
         PyObject *rec;
@@ -790,6 +1297,9 @@ static PyObject *m_bind(PyObject *mod, PyObject *args)
     PyObject *T = V && PyList_CheckExact(texcoords) ? texcoords : NULL;
     Py_XINCREF(T);
     Py_XSETREF(g_texcoords, T);
+    PyObject *C = V && PyList_CheckExact(colors) ? colors : NULL;
+    Py_XINCREF(C);
+    Py_XSETREF(g_colors, C);
     Py_INCREF(identity);
     Py_XSETREF(g_identity, identity);
     Py_RETURN_NONE;
@@ -1038,8 +1548,9 @@ static PyMethodDef METHODS[] = {
     {"names", m_names, METH_NOARGS, "names(): the entry points compiled here"},
     {"hits", m_hits, METH_NOARGS, "hits(): how many calls took a fast path (glVertex not counted)"},
     {"bound", m_bound, METH_NOARGS, "bound(): the State the fast paths change, or None"},
-    {"bind", m_bind, METH_VARARGS, "bind(state or None, vertex bytearray or None, identity[, texcoord list]): what "
-                                   "the entry points work on (None: every call takes the Python form)"},
+    {"bind", m_bind, METH_VARARGS, "bind(state or None, vertex bytearray or None, identity[, texcoord list, "
+                                   "colour list]): what the entry points work on (None: every call takes the "
+                                   "Python form)"},
     {"mul", m_mul, METH_VARARGS, "mul(a, b, general=False): fastmat.mul (general: mul4)"},
     {"transform", m_transform, METH_VARARGS, "transform(kind, m, x, y, z[, angle]): 'translate', 'scale', "
                                              "'rotate' as fastmat's"},
@@ -1049,6 +1560,8 @@ static PyMethodDef METHODS[] = {
                                                      "bytes, or None where the Python form must make them"},
     {"hold", m_hold, METH_O, "hold(key): State.draw_mesh's held case (instancing.Held.add) in C; False where "
                              "the Python form must draw"},
+    {"recorder", m_recorder, METH_VARARGS, "recorder(batch._Fresh, and the dicts of stream, options.current, GL and "
+                                           "state): what glBegin, glEnd and glColor3f read"},
     {"glu", m_glu, METH_VARARGS, "glu('look_at', 9 values) or glu('perspective', 4): fastmat's matrices"},
     {NULL, NULL, 0, NULL}
 };
@@ -1067,6 +1580,8 @@ PyMODINIT_FUNC PyInit__accel(void)
     for (int i = 0; i < (int)(sizeof names / sizeof names[0]); i++)
         if (!(*slots[i] = PyUnicode_InternFromString(names[i])))
             return NULL;
+    if (recorder_names() < 0)
+        return NULL;
     if (!(zero_f = PyFloat_FromDouble(0.0)) || !(one_f = PyFloat_FromDouble(1.0)))
         return NULL;
     return PyModule_Create(&MODULE);
