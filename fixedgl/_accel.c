@@ -1066,11 +1066,13 @@ static PyObject *e_color3(ENTRY_ARGS)
 
 /* stream.mergeable's kept answer: 1 where the batch goes on across a matrix change, 0 where
    the Python form decides (it computes the answer, or draws the batch first). */
-static int batch_goes_on(void)
+static int batch_goes_on(long *mode)
 {
     long mm;
-    if (!g_stream || !g_options || !dict_long(g_sdict, s_matrix_mode, &mm) || mm == GL_TEXTURE_MODE)
+    if (!g_stream || !g_options || !dict_long(g_sdict, s_matrix_mode, &mm) ||
+            (mm != GL_MODELVIEW && mm != GL_PROJECTION_MODE))
         return 0;
+    *mode = mm;
     PyObject *kept = PyDict_GetItemWithError(g_sdict, s_merge_kept);
     PyObject *version = PyDict_GetItemWithError(g_sdict, s_version);
     PyObject *renderer = PyDict_GetItemWithError(g_sdict, s_renderer);
@@ -1089,13 +1091,22 @@ static int batch_goes_on(void)
     return 1;
 }
 
-/* (n, projection, modelview) from the stacks' tops now, or NULL. */
-static PyObject *mark_entry(PyObject *n)
+static PyObject *k_modelview, *k_projection;    /* the stacks' keys */
+
+/* (n, projection, modelview): top, that of the current stack (of matrix mode mm), and
+   the other stack's top now; or NULL. */
+static PyObject *mark_entry(PyObject *n, long mm, PyObject *top)
 {
     PyObject *stacks = PyDict_GetItemWithError(g_sdict, s_stacks);
-    PyObject *p = stacks ? stack_top_of(stacks, GL_PROJECTION_MODE) : NULL;
-    PyObject *mv = stacks ? stack_top_of(stacks, GL_MODELVIEW) : NULL;
-    return p && mv ? untracked(PyTuple_Pack(3, n, p, mv)) : NULL;
+    PyObject *stack = stacks && PyDict_CheckExact(stacks) ?
+        PyDict_GetItemWithError(stacks, mm == GL_MODELVIEW ? k_projection : k_modelview) : NULL;
+    PyObject *items = stack ? PyObject_GetAttr(stack, s_items) : NULL;
+    PyObject *other = items && PyList_CheckExact(items) && PyList_GET_SIZE(items) >= 1 ?
+        PyList_GET_ITEM(items, PyList_GET_SIZE(items) - 1) : NULL;
+    PyObject *e = other ? untracked(mm == GL_MODELVIEW ? PyTuple_Pack(3, n, other, top)
+                                                        : PyTuple_Pack(3, n, top, other)) : NULL;
+    Py_XDECREF(items);
+    return e;
 }
 
 /* stream.set_top (t borrowed; NULL: stream.pop) where batch_goes_on: the first entry of M
@@ -1103,9 +1114,9 @@ static PyObject *mark_entry(PyObject *n)
    (nothing changed), -1 on an error. */
 static int batch_change(Cur *c, PyObject *t)
 {
-    long n;
+    long n, mm;
     PyObject *M = dict_list(g_rdict, s_M), *first = NULL, *n_obj = PyDict_GetItemWithError(g_rdict, s_n);
-    if (!M || !n_obj || !item_long(n_obj, &n) || !batch_goes_on())
+    if (!M || !n_obj || !item_long(n_obj, &n) || !batch_goes_on(&mm))
         goto python;
     Py_ssize_t m = PyList_GET_SIZE(M);
     long at = -1;
@@ -1115,7 +1126,7 @@ static int batch_change(Cur *c, PyObject *t)
             goto python;
     } else {
         PyObject *zero = PyLong_FromLong(0);
-        first = zero ? mark_entry(zero) : NULL;
+        first = zero ? mark_entry(zero, mm, c->top) : NULL;
         Py_XDECREF(zero);
         if (!first)
             goto python;
@@ -1134,7 +1145,7 @@ static int batch_change(Cur *c, PyObject *t)
             return -1;
     } else if (PyList_SetSlice(c->items, c->n - 1, c->n, NULL) < 0)
         return -1;
-    PyObject *entry = mark_entry(n_obj);
+    PyObject *entry = mark_entry(n_obj, mm, PyList_GET_ITEM(c->items, PyList_GET_SIZE(c->items) - 1));
     if (!entry)
         return -1;
     if (at == n)
@@ -1184,7 +1195,8 @@ static int recorder_names(void)
     for (int i = 0; i < (int)(sizeof names / sizeof names[0]); i++)
         if (!(*slots[i] = PyUnicode_InternFromString(names[i])))
             return -1;
-    return 0;
+    return (k_modelview = PyLong_FromLong(GL_MODELVIEW)) && (k_projection = PyLong_FromLong(GL_PROJECTION_MODE))
+        ? 0 : -1;
 }
 
 /* ==== end of the small-batch section ==================================================== */
