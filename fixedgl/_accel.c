@@ -864,6 +864,13 @@ static int refresh(long streams, long fmt)
     return 0;
 }
 
+/* The Python form, any lookup's error cleared. */
+static PyObject *python_form(ENTRY_ARGS)
+{
+    PyErr_Clear();
+    return FALLBACK();
+}
+
 static PyObject *e_begin(ENTRY_ARGS)
 {
     long mode, per, minimum, n, fmt, fmt_from, big, lens[4], ends[4];
@@ -943,8 +950,7 @@ static PyObject *e_begin(ENTRY_ARGS)
     g_hits++;
     Py_RETURN_NONE;
 python:
-    PyErr_Clear();
-    return FALLBACK();
+    return python_form(self, args, nargs, kwnames);
 }
 
 static PyObject *e_end(ENTRY_ARGS)
@@ -1021,8 +1027,7 @@ static PyObject *e_end(ENTRY_ARGS)
     g_hits++;
     Py_RETURN_NONE;
 python:
-    PyErr_Clear();
-    return FALLBACK();
+    return python_form(self, args, nargs, kwnames);
 }
 
 /* GL.py's glColor3f: (first vertex, r, g, b, 1.0) onto the colour list unless the last

@@ -189,6 +189,26 @@ def _matrices():
         [GL.glGetMaterialfv(f, GL.GL_SHININESS).tobytes() for f in (GL.GL_FRONT, GL.GL_BACK)]
 
 
+def outcome(fn, *args):
+    """A call's outcome: None, or its exception's type and GL error."""
+    try:
+        fn(*args)
+    except Exception as e:      # noqa: BLE001 (compared between two runs)
+        return type(e).__name__, getattr(e, "err", None)
+
+
+def finish(size):
+    """Close what a call sequence left open (a block, a list, an error), draw, and read
+    the size x size image."""
+    fixedgl.ERROR_CHECKING = False
+    if GL._s.rec.mode is not None:
+        GL.glEnd()
+    GL.glEndList()
+    GL.glGetError()
+    GL.glFinish()
+    return GL.glReadPixels(0, 0, size, size, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+
+
 def _run(seed, n, on):
     """What a random sequence of n calls gives: each call's outcome (None, an exception's
     type, the GL error), the matrices after it, and the image."""
@@ -202,22 +222,12 @@ def _run(seed, n, on):
         out = []
         for _ in range(n):
             name, fn, args = _step(r)
-            try:
-                fn(*args)
-                what = None
-            except Exception as e:      # noqa: BLE001 (compared between the two runs)
-                what = (type(e).__name__, getattr(e, "err", None))
+            what = outcome(fn, *args)
             inside = GL._s.rec.mode is not None
             out.append((name, what, GL.glGetError()))
             if not inside:
                 out.append(_matrices())
-        fixedgl.ERROR_CHECKING = False
-        if GL._s.rec.mode is not None:
-            GL.glEnd()
-        GL.glEndList()
-        GL.glGetError()
-        GL.glFinish()
-        return out, GL.glReadPixels(0, 0, 48, 48, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+        return out, finish(48)
     finally:
         ctx.release()
         fixedgl.ERROR_CHECKING = checking

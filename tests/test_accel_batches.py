@@ -11,6 +11,7 @@ import pytest
 
 import fixedgl
 from fixedgl import GL, GLU, GLUT, bench, context
+from tests.test_accel import finish, outcome
 
 accel = pytest.importorskip("fixedgl._accel", reason="built without the accelerator (no C compiler)")
 pytestmark = pytest.mark.skipif(GL._accel is None, reason="FIXEDGL_ACCEL=0: the Python forms only")
@@ -99,25 +100,14 @@ def _run(seed, n, on, calm=False):
             name, args = _step(r, calm)
             if calm and name.startswith(("glVertex", "vertices")) and GL._s.rec.mode is None:
                 name, args = "glBegin", [r.choice(_MODES[:11])]     # (mostly) no vertex outside a block
-            try:
-                if name == "hint":
-                    fixedgl.hint(batching=args[0])
-                elif name == "vertices":
-                    for v in args:
-                        GL.glVertex3f(*v)
-                else:
-                    getattr(GL, name)(*args)
-                what = None
-            except Exception as e:      # noqa: BLE001 (compared between the two runs)
-                what = (type(e).__name__, getattr(e, "err", None))
+            if name == "hint":
+                what = outcome(lambda on: fixedgl.hint(batching=on), *args)
+            elif name == "vertices":
+                what = outcome(lambda *vs: [GL.glVertex3f(*v) for v in vs], *args)
+            else:
+                what = outcome(getattr(GL, name), *args)
             out.append((name, what, _snapshot(), calm and GL.glGetError()))
-        fixedgl.ERROR_CHECKING = False
-        if GL._s.rec.mode is not None:
-            GL.glEnd()
-        GL.glEndList()
-        GL.glGetError()
-        GL.glFinish()
-        return out, GL.glReadPixels(0, 0, 40, 40, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+        return out, finish(40)
     finally:
         ctx.release()
         fixedgl.ERROR_CHECKING = checking
