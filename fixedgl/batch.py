@@ -725,8 +725,69 @@ def indices(groups, flat=False):
     """The element indices of one segment's groups, concatenated in order
     (flat: for all groups, or a list with each group's, see element_indices)."""
     flats = flat if isinstance(flat, list) else [flat] * len(groups)
+    if len(groups) >= MANY_GROUPS:
+        idx = _interleaved(groups, flats)
+        if idx is not None:
+            return idx
     parts = [element_indices(mode, st, ct, f) for (mode, st, ct), f in zip(groups, flats)]
     return parts[0] if len(parts) == 1 else np.concatenate(parts)
+
+
+MANY_GROUPS = 8     # groups of a segment from which indices() builds each mode's at once
+_QUAD_MODES = (QUADS, QUAD_STRIP)
+
+
+def _elements(mode, c):
+    """How many elements element_indices gives for runs of `counts` c (an int64 array)."""
+    if mode in (POINTS, LINE_LOOP):
+        return c
+    per = {LINES: 2, TRIANGLES: 3, LINES_ADJ: 4, TRIANGLES_ADJ: 6}.get(mode)
+    if per:
+        return c // per
+    if mode == QUADS:
+        return 2 * (c // 4)
+    if mode == QUAD_STRIP:
+        return 2 * (c // 2 - 1)
+    if mode == TRIANGLE_STRIP_ADJ:
+        return (c - 4) // 2
+    return c - {LINE_STRIP: 1, LINE_STRIP_ADJ: 3}.get(mode, 2)     # strips, fans, polygons
+
+
+def _interleaved(groups, flats):
+    """indices() for many groups (alternating strips and fans: a group each): the runs of
+    each mode (and quad split) indexed in one element_indices call, then put back in the
+    groups' order. None where a group's split is per quad (an array)."""
+    keys, order = {}, []        # key: [mode, flat, starts, counts]; order: (key, runs) per group
+    for (mode, st, ct), f in zip(groups, flats):
+        if mode in _QUAD_MODES:
+            if np.ndim(f):
+                return None
+            key = (mode, bool(f))
+        else:
+            key = (mode, False)
+        entry = keys.get(key)
+        if entry is None:
+            entry = keys[key] = [mode, key[1], [], []]
+        entry[2].extend(st)
+        entry[3].extend(ct)
+        order.append((key, len(ct)))
+    base, built, firsts = 0, [], {}     # firsts[key]: each run's first element in the joined result
+    for key, (mode, f, st, ct) in keys.items():
+        idx = element_indices(mode, st, ct, f)
+        n = _elements(mode, np.asarray(ct, np.int64))
+        firsts[key] = [base + np.cumsum(n) - n, n, 0]
+        base += len(idx)
+        built.append(idx)
+    begin, size = [], []
+    for key, runs in order:     # each group's runs, in order, from its key's result
+        first, n, used = firsts[key]
+        begin.append(first[used:used + runs])
+        size.append(n[used:used + runs])
+        firsts[key][2] = used + runs
+    begin, size = np.concatenate(begin), np.concatenate(size)
+    total = int(size.sum())
+    at = np.repeat(begin - (np.cumsum(size) - size), size) + np.arange(total)
+    return np.concatenate(built)[at]
 
 
 def unfilled(groups):

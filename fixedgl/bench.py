@@ -299,18 +299,24 @@ def smallbatches100k(gl, frame):
     _small_batches(gl, frame, 100_000)
 
 
-def stripfan(gl, frame, n=2000):
+def stripfan(gl, frame, n=2000, cols=45, step=0.45, size=0.4):
     """Alternating GL_TRIANGLE_STRIP and GL_TRIANGLE_FAN batches, no matrix change."""
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
     _camera(gl, (0.0, 0.0, 30.0))
     for k in range(n):
-        x, y = -10.0 + 0.45 * (k % 45), -10.0 + 0.45 * (k // 45)
+        x, y = -10.0 + step * (k % cols), -10.0 + step * (k // cols)
         gl.glBegin(gl.GL_TRIANGLE_STRIP if k & 1 else gl.GL_TRIANGLE_FAN)
         gl.glVertex3f(x, y, 0.0)
-        gl.glVertex3f(x + 0.4, y, 0.0)
-        gl.glVertex3f(x + 0.4, y + 0.4, 0.0)
-        gl.glVertex3f(x, y + 0.4, 0.0)
+        gl.glVertex3f(x + size, y, 0.0)
+        gl.glVertex3f(x + size, y + size, 0.0)
+        gl.glVertex3f(x, y + size, 0.0)
         gl.glEnd()
+
+
+def stripfan100k(gl, frame):
+    """100,000 alternating strips and fans, a 317-wide grid over the same square."""
+    step = 20.0 / 317
+    stripfan(gl, frame, 100_000, 317, step, 0.8 * step)
 
 
 def _tess_contours(teeth=64, holes=6):
@@ -475,6 +481,7 @@ SCENES = {
     "smallbatches": (smallbatches, False, False),
     "smallbatches100k": (smallbatches100k, False, False),
     "stripfan": (stripfan, False, False),
+    "stripfan100k": (stripfan100k, False, False),
     "tess": (tess, False, False),
     "animated": (animated, True, True),
     "spotquad": (spotquad, False, True),
