@@ -14,6 +14,7 @@ last-vertex convention gives flat shading as GL 1.x specifies it (GL_POLYGON
 takes its first vertex).
 """
 from bisect import bisect_left, bisect_right
+import gc
 from itertools import chain
 import struct
 
@@ -705,6 +706,18 @@ def element_indices(mode, starts, counts, flat=False):
 
 def assemble(runs):
     """Group runs into draws in order: a list of (class, [(mode, starts, counts)])."""
+    if len(runs) < 1 << 12:
+        return _assemble(runs)
+    collecting = gc.isenabled()     # the lists made hold numbers only: no cycle to find
+    gc.disable()
+    try:
+        return _assemble(runs)
+    finally:
+        if collecting:
+            gc.enable()
+
+
+def _assemble(runs):
     segments = []
     last_cls = last_mode = None
     for mode, start, count in runs:
@@ -757,36 +770,32 @@ def _interleaved(groups, flats):
     """indices() for many groups (alternating strips and fans: a group each): the runs of
     each mode (and quad split) indexed in one element_indices call, then put back in the
     groups' order. None where a group's split is per quad (an array)."""
-    keys, order = {}, []        # key: [mode, flat, starts, counts]; order: (key, runs) per group
-    for (mode, st, ct), f in zip(groups, flats):
-        if mode in _QUAD_MODES:
-            if np.ndim(f):
-                return None
-            key = (mode, bool(f))
-        else:
-            key = (mode, False)
-        entry = keys.get(key)
-        if entry is None:
-            entry = keys[key] = [mode, key[1], [], []]
-        entry[2].extend(st)
-        entry[3].extend(ct)
-        order.append((key, len(ct)))
-    base, built, firsts = 0, [], {}     # firsts[key]: each run's first element in the joined result
-    for key, (mode, f, st, ct) in keys.items():
-        idx = element_indices(mode, st, ct, f)
-        n = _elements(mode, np.asarray(ct, np.int64))
-        firsts[key] = [base + np.cumsum(n) - n, n, 0]
-        base += len(idx)
-        built.append(idx)
-    begin, size = [], []
-    for key, runs in order:     # each group's runs, in order, from its key's result
-        first, n, used = firsts[key]
-        begin.append(first[used:used + runs])
-        size.append(n[used:used + runs])
-        firsts[key][2] = used + runs
-    begin, size = np.concatenate(begin), np.concatenate(size)
-    total = int(size.sum())
-    at = np.repeat(begin - (np.cumsum(size) - size), size) + np.arange(total)
+    k = len(groups)
+    gmode = np.fromiter((g[0] for g in groups), np.int64, k)
+    gflat = np.zeros(k, bool)
+    for i in np.flatnonzero(np.isin(gmode, _QUAD_MODES)):
+        if np.ndim(flats[i]):
+            return None
+        gflat[i] = bool(flats[i])
+    lens = np.fromiter((len(g[2]) for g in groups), np.int64, k)
+    starts = np.fromiter(chain.from_iterable(g[1] for g in groups), np.int64)
+    counts = np.fromiter(chain.from_iterable(g[2] for g in groups), np.int64)
+    rmode, rflat = np.repeat(gmode, lens), np.repeat(gflat, lens)     # per run, in order
+    n, first = np.empty_like(counts), np.empty_like(counts)     # each run's elements; its first in `built`
+    built, base = [], 0
+    for mode in np.unique(gmode).tolist():
+        for f in (False, True) if mode in _QUAD_MODES else (False,):
+            sel = (rmode == mode) & (rflat == f)
+            if not sel.any():
+                continue
+            c = counts[sel]
+            idx = element_indices(mode, starts[sel], c, f)
+            e = _elements(mode, c)
+            n[sel] = e
+            first[sel] = base + np.cumsum(e) - e
+            base += len(idx)
+            built.append(idx)
+    at = np.repeat(first - (np.cumsum(n) - n), n) + np.arange(int(n.sum()))
     return np.concatenate(built)[at]
 
 
