@@ -325,7 +325,7 @@ class Recorder:
     def snapshot(self):
         """recorded(), copied (the tuples inside are shared: they never change)."""
         runs, *rest, V = self.recorded()
-        return ([r[:] for r in runs], *(r[:] for r in rest), bytes(V))
+        return (list(map(list.copy, runs)), *(r[:] for r in rest), bytes(V))
 
     def same_as(self, snap):
         """Whether the closed runs hold exactly what `snap` (a snapshot) held."""
