@@ -14,6 +14,7 @@ last-vertex convention gives flat shading as GL 1.x specifies it (GL_POLYGON
 takes its first vertex).
 """
 from bisect import bisect_left, bisect_right
+import gc
 from itertools import chain
 import struct
 
@@ -324,7 +325,7 @@ class Recorder:
     def snapshot(self):
         """recorded(), copied (the tuples inside are shared: they never change)."""
         runs, *rest, V = self.recorded()
-        return ([r[:] for r in runs], *(r[:] for r in rest), bytes(V))
+        return (list(map(list.copy, runs)), *(r[:] for r in rest), bytes(V))
 
     def same_as(self, snap):
         """Whether the closed runs hold exactly what `snap` (a snapshot) held."""
@@ -705,6 +706,18 @@ def element_indices(mode, starts, counts, flat=False):
 
 def assemble(runs):
     """Group runs into draws in order: a list of (class, [(mode, starts, counts)])."""
+    if len(runs) < 1 << 12:
+        return _assemble(runs)
+    collecting = gc.isenabled()     # the lists made hold numbers only: no cycle to find
+    gc.disable()
+    try:
+        return _assemble(runs)
+    finally:
+        if collecting:
+            gc.enable()
+
+
+def _assemble(runs):
     segments = []
     last_cls = last_mode = None
     for mode, start, count in runs:
@@ -725,8 +738,65 @@ def indices(groups, flat=False):
     """The element indices of one segment's groups, concatenated in order
     (flat: for all groups, or a list with each group's, see element_indices)."""
     flats = flat if isinstance(flat, list) else [flat] * len(groups)
+    if len(groups) >= MANY_GROUPS:
+        idx = _interleaved(groups, flats)
+        if idx is not None:
+            return idx
     parts = [element_indices(mode, st, ct, f) for (mode, st, ct), f in zip(groups, flats)]
     return parts[0] if len(parts) == 1 else np.concatenate(parts)
+
+
+MANY_GROUPS = 8     # groups of a segment from which indices() builds each mode's at once
+_QUAD_MODES = (QUADS, QUAD_STRIP)
+
+
+def _elements(mode, c):
+    """How many elements element_indices gives for runs of `counts` c (an int64 array)."""
+    if mode in (POINTS, LINE_LOOP):
+        return c
+    per = {LINES: 2, TRIANGLES: 3, LINES_ADJ: 4, TRIANGLES_ADJ: 6}.get(mode)
+    if per:
+        return c // per
+    if mode == QUADS:
+        return 2 * (c // 4)
+    if mode == QUAD_STRIP:
+        return 2 * (c // 2 - 1)
+    if mode == TRIANGLE_STRIP_ADJ:
+        return (c - 4) // 2
+    return c - {LINE_STRIP: 1, LINE_STRIP_ADJ: 3}.get(mode, 2)     # strips, fans, polygons
+
+
+def _interleaved(groups, flats):
+    """indices() for many groups (alternating strips and fans: a group each): the runs of
+    each mode (and quad split) indexed in one element_indices call, then put back in the
+    groups' order. None where a group's split is per quad (an array)."""
+    k = len(groups)
+    gmode = np.fromiter((g[0] for g in groups), np.int64, k)
+    gflat = np.zeros(k, bool)
+    for i in np.flatnonzero(np.isin(gmode, _QUAD_MODES)):
+        if np.ndim(flats[i]):
+            return None
+        gflat[i] = bool(flats[i])
+    lens = np.fromiter((len(g[2]) for g in groups), np.int64, k)
+    starts = np.fromiter(chain.from_iterable(g[1] for g in groups), np.int64)
+    counts = np.fromiter(chain.from_iterable(g[2] for g in groups), np.int64)
+    rmode, rflat = np.repeat(gmode, lens), np.repeat(gflat, lens)     # per run, in order
+    n, first = np.empty_like(counts), np.empty_like(counts)     # each run's elements; its first in `built`
+    built, base = [], 0
+    for mode in np.unique(gmode).tolist():
+        for f in (False, True) if mode in _QUAD_MODES else (False,):
+            sel = (rmode == mode) & (rflat == f)
+            if not sel.any():
+                continue
+            c = counts[sel]
+            idx = element_indices(mode, starts[sel], c, f)
+            e = _elements(mode, c)
+            n[sel] = e
+            first[sel] = base + np.cumsum(e) - e
+            base += len(idx)
+            built.append(idx)
+    at = np.repeat(first - (np.cumsum(n) - n), n) + np.arange(int(n.sum()))
+    return np.concatenate(built)[at]
 
 
 def unfilled(groups):
