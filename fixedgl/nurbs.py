@@ -49,8 +49,11 @@ evaluators (evaluators.py, Mesa's arithmetic) do the rest. Facts from libGLU:
   trim curves) apart from each other
   are drawn (their sides the loops' points, the cut lines tessellated as the border);
   NURBS trim curves are sampled first (Subdivider::decompose: trim.arc_points at
-  findRates' rate); other trimming raises fixedgl.NotSupported at gluEndSurface,
-  before any GL call.
+  findRates' rate). Other trim regions (one span) go through fixedgl/nurbtess.py:
+  libGLU's bins of pwl arcs split where the region is not t-monotone, each piece
+  sampled by its monotone tessellator (a rectangle by _slice); the draws are kept
+  until all are known, so the cases not ported raise fixedgl.NotSupported at
+  gluEndSurface before any GL call.
 """
 import functools
 from collections import OrderedDict
@@ -60,6 +63,7 @@ import numpy as np
 from . import current as _current
 from . import errors as _errors
 from . import evaluators as _ev
+from . import nurbtess as _nt
 from . import trim as _trim
 from .enums import GL, GLU
 
@@ -599,6 +603,12 @@ class _Out:
         self.fail(self.s.evaluators.set_grid2(nu, u0, u1, nv, v0, v1))
         self.fail(_ev.eval_mesh2(self.view, mode, 0, nu, 0, nv))
 
+    def mesh(self, nu, u0, u1, nv, v0, v1, rows):
+        """glMapGrid2f and a glEvalMesh2(GL_FILL, ...) a row (i1, i2, j1, j2)."""
+        self.fail(self.s.evaluators.set_grid2(nu, u0, u1, nv, v0, v1))
+        for i1, i2, j1, j2 in rows:
+            self.fail(_ev.eval_mesh2(self.view, GL_FILL, i1, i2, j1, j2))
+
     def grid1(self, n, u0, u1):
         self.fail(self.s.evaluators.set_grid1(n, u0, u1))
         self.fail(_ev.eval_mesh1(self.view, GL_LINE, 0, n))
@@ -669,6 +679,25 @@ class _Tess(_Out):
                                             for p in ((at(j, nu, u0, u1, du), b), (at(j, nu, u0, u1, du), a))]))
         self.prims(strips)
 
+    def mesh(self, nu, u0, u1, nv, v0, v1, rows):
+        """mapmesh2f's quad strips of rows (i1, i2, j1, j2) of the grid."""
+        u0, u1, v0, v1 = F(u0), F(u1), F(v0), F(v1)
+        du, dv = (u1 - u0) / F(nu), (v1 - v0) / F(nv)
+        at = lambda i, n, a0, a1, d: a1 if i == n else F(a0 + F(i) * d)
+        strips = []
+        for i1, i2, j1, j2 in rows:
+            if nu >= nv:
+                for i in range(i1, i2):
+                    a, b = at(i, nu, u0, u1, du), at(i + 1, nu, u0, u1, du)
+                    strips.append((QUAD_STRIP, [p for j in range(j2, j1 - 1, -1)
+                                                for p in ((a, at(j, nv, v0, v1, dv)), (b, at(j, nv, v0, v1, dv)))]))
+            else:
+                for i in range(j1, j2):
+                    a, b = at(i, nv, v0, v1, dv), at(i + 1, nv, v0, v1, dv)
+                    strips.append((QUAD_STRIP, [p for j in range(i2, i1 - 1, -1)
+                                                for p in ((at(j, nu, u0, u1, du), b), (at(j, nu, u0, u1, du), a))]))
+        self.prims(strips)
+
     def grid1(self, n, u0, u1):
         u0, u1 = F(u0), F(u1)
         du = (u1 - u0) / F(n)
@@ -716,7 +745,13 @@ def _draw_surface(nurb, s, quilts, trims=()):
         return
     if trims:
         trims = _sample_trims(nurb, quilts, vq, trims)
-        return _draw_trimmed(nurb, s, quilts, vq, _trim.regions(trims))
+        try:
+            regions = _trim.regions(trims)
+        except _errors.NotSupported:
+            regions = None              # not rectangles apart: libGLU's monotone regions
+        if regions is None:
+            return _draw_regions(nurb, s, quilts, vq, trims)
+        return _draw_trimmed(nurb, s, quilts, vq, regions)
     out = _Tess(s, nurb) if nurb.tessellator else _Out(s)
     wire = nurb.display != FILL
     out.begin_surface(wire)
@@ -757,6 +792,112 @@ def _draw_trimmed(nurb, s, quilts, vq, regions):
             out.map(q, (si, ti), (q.breaks[0][si], q.breaks[1][ti]), (q.breaks[0][si + 1], q.breaks[1][ti + 1]))
         patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
         _sampling_split(nurb, out, bin, patch, MAX_SUBDIVISIONS, 0)
+    out.end_surface()
+
+
+class _Ops:
+    """The draws of a trimmed surface, kept until all are known (NotSupported before
+    any GL call): prims, meshes, grids and arc_split's crack triangles, in order."""
+
+    def __init__(self):
+        self.ops = []
+        self.view = self
+
+    def __getattr__(self, name):            # prims, mesh, grid2, group, ungroup
+        return lambda *args: self.ops.append((name, args))
+
+    def append(self, fan):
+        self.prims([(TRIANGLE_FAN, fan)])
+
+    def replay(self, out):
+        for name, args in self.ops:
+            getattr(out.view if name in ("group", "ungroup") else out, name)(*args)
+
+
+def _region_bin(trims):
+    """The bin of the loops' monotone pwl arcs in libGLU's order (after decompose's
+    monotonize): each curve's first arc at the end (the last curve's first), the
+    arcs monotonize cuts off before them."""
+    curves, loops = [], []
+    for loop in trims:
+        arcs = []
+        for kind, pieces in loop:
+            for piece in pieces[:1] if kind == "pwl" else pieces:
+                curve = [_nt.Arc(a) for a in _trim.monotone_arcs(piece)]
+                if curve:
+                    curves.append(curve)
+                    arcs += curve
+        if not arcs or any(a.head != b.tail for a, b in zip(arcs, arcs[1:] + arcs[:1])):
+            _trim.not_ported("a trim loop that is not closed")
+        _nt.link_loop(arcs)
+        loops.append(arcs)
+    order = [a for c in curves for a in c[1:][::-1]] + [c[0] for c in curves[::-1]]
+    return order
+
+
+def _region_split(bin, patch, subdivisions, param, ops):
+    """Subdivider::samplingSplit of a bin of pwl arcs: halved as the patch asks, then
+    split where the region is not t-monotone, each piece sliced."""
+    if not bin:
+        return
+    patch.getstepsize()
+    sp, tp = patch.specs
+    _nt.tessellate(bin, _pwl, (sp.side0, tp.side1, sp.side1, tp.side0))
+    if sp.needs and subdivisions > 0:
+        param = 1 - param               # as _sampling_split
+        spec = patch.specs[param]
+        mid = F((spec.lo + spec.hi) * F(0.5))
+        low, high = _nt.split(bin, param, mid, None, None, ops)
+        pa, pb = patch.split(param, mid)
+        _region_split(low, pa, subdivisions - 1, param, ops)
+        _region_split(high, pb, subdivisions - 1, param, ops)
+        return
+    ulinear, vlinear = patch.orders[0] == 2, patch.orders[1] == 2
+
+    def render(b):
+        for loop in _nt.loops(b):
+            done = _nt.slice_loop(loop, sp.step, tp.step, ulinear, vlinear)
+            if done == "rect":
+                lo, hi, sides = _nt.rect_sides(loop)
+                _slice(ops, _Rect(lo, hi, sides), sp.step, tp.step, ulinear, vlinear, GL_FILL)
+                continue
+            if done is None:
+                continue
+            fans, g, blocks = done
+            ops.prims([(TRIANGLE_FAN, f) for f in fans])
+            rows = [(row[k + 1][0], row[k + 1][1], g.nv - 1 - (high - k), g.nv - (high - k))
+                    for high, low, row in blocks for k in range(high - low)]
+            ops.mesh(g.nu - 1, g.u0, g.u1, g.nv - 1, g.v1, g.v0, rows)
+    _nt.monosplit(bin, _pwl, (tp.step, sp.step), ops, render)
+
+
+def _no_join(a, b, rate):
+    _trim.not_ported("trim loops crossing a span line")
+
+
+def _draw_regions(nurb, s, quilts, vq, trims):
+    """Trim regions that are not rectangles (libGLU's subdivider and nurbtess, in
+    fixedgl/nurbtess.py): one span, GLU_FILL, no patch halving."""
+    sb, tb = _union(quilts, 0), _union(quilts, 1)
+    if len(sb) != 2 or len(tb) != 2:
+        _trim.not_ported("a trim region on a surface of several spans")
+    if nurb.display != FILL:
+        _trim.not_ported("a trim region in an outline display mode")
+    bin = _region_bin(trims)
+    for dim, pts in ((0, sb), (1, tb)):            # splitInS / splitInT: the span's bin
+        low, high = _nt.split(bin, dim, pts[1], _no_join, None, None)
+        bin = _nt.split(low, dim, pts[0], _no_join, None, None)[1]
+    ops = _Ops()
+    if bin:
+        lo, hi = (sb[0], tb[0]), (sb[1], tb[1])
+        patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
+        _region_split(bin, patch, MAX_SUBDIVISIONS, 0, ops)
+    out = _Tess(s, nurb) if nurb.tessellator else _Out(s)
+    out.begin_surface(False)
+    if bin:
+        for q in quilts:
+            out.map(q, (0, 0), (q.breaks[0][0], q.breaks[1][0]), (q.breaks[0][1], q.breaks[1][1]))
+        ops.replay(out)
     out.end_surface()
 
 

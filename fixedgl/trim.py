@@ -19,11 +19,10 @@ Facts from libGLU (mesa-glu 9.0's libnurbs, float arithmetic):
   above by tessellateNonlinear (arc_points; libGLU builds it with NOELIMINATION:
   every step kept).
 
-fixedgl draws a surface whose trims are such loops (of pwl or order-2 NURBS curves),
+regions() finds a surface whose trims are such loops (of pwl or order-2 NURBS curves),
 counter-clockwise (the region kept), apart from each other (each then a region of its
-own in libGLU's bins). Any other trimming (holes, nested or touching loops, clockwise
-loops, NURBS trim curves of higher order, other shapes: libGLU's monotone-region
-tessellation, nurbtess, not ported) raises fixedgl.NotSupported.
+own in libGLU's bins); it raises fixedgl.NotSupported for any other trimming, which
+nurbs.py then draws through fixedgl/nurbtess.py (libGLU's monotone regions).
 """
 from math import comb
 
@@ -32,8 +31,7 @@ import numpy as np
 from . import errors as _errors
 
 F = np.float32
-FEATURE = ("trimmed GLU NURBS surfaces other than by counter-clockwise axis-aligned rectangles of pwl or order-2 "
-           "NURBS trim curves")
+FEATURE = "a trimmed GLU NURBS surface"
 
 
 def pwl_points(pts, rational):
@@ -74,7 +72,7 @@ def regions(trims):
     for k, (lo, hi, _, _) in enumerate(out):
         for lo2, hi2, _, _ in out[:k]:
             if not any(hi[d] < lo2[d] or hi2[d] < lo[d] for d in (0, 1)):
-                _errors.not_supported("gluEndSurface", FEATURE + "s apart (overlapping or touching trim loops)")
+                _errors.not_supported("gluEndSurface", FEATURE + " (trim rectangles overlapping or touching)")
     # the bin: each curve's arc added first, then (from the last curve back) the arcs
     # monotonize cuts off, each put first
     curves = [[(k, name) for name in c] for k, r in enumerate(out) for c in r[3] if c]
@@ -219,14 +217,19 @@ def split_bin(bin, dim, value):
         _join(low, high, j1, j2, dim)
     for a in inter:
         (low if a.head[dim] <= value and a.tail[dim] <= value else high).insert(0, a)
-    for k, orphan in enumerate(unknown):        # Bin::adopt: after the next placed arc
+    adopt(unknown, low, high)
+    return low, high, cut
+
+
+def adopt(unknown, low, high):
+    """Bin::adopt: each arc on the split line after the next arc of its loop placed."""
+    for k, orphan in enumerate(unknown):
         parent = orphan.next
         while parent is not orphan and parent in unknown[k:]:
             parent = parent.next
         if parent is not orphan:
             home = low if parent in low else high
             home.insert(home.index(parent) + 1, orphan)
-    return low, high, cut
 
 
 def _join(low, high, j1, j2, dim):

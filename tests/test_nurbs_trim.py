@@ -222,17 +222,12 @@ def test_trim_grammar_errors(reference):
 
 
 @pytest.mark.parametrize("loops, name", [
-    ([[("pwl", SQUARE)], [("pwl", rect(0.3, 0.3, 0.7, 0.7)[::-1])]], "clockwise"),
-    ([[("pwl", SQUARE)], [("pwl", rect(0.3, 0.3, 0.7, 0.7))]], "overlapping"),
-    ([[("pwl", rect(0.1, 0.1, 0.5, 0.5))], [("pwl", rect(0.5, 0.1, 0.9, 0.5))]], "touching"),
     ([[("nurbs", [0.0, 0.0, 1.0, 1.0], [[0.0, 0.0], [1.0, 0.0]]), ("pwl", [[1.0, 0.0], [0.5, 1.0], [0.0, 0.0]])]],
-     "this loop"),
-    ([[("nurbs", BEZIER, [[0.2, 0.2], [0.8, 0.2], [0.8, 0.8], [0.2, 0.8]])]], "NURBS trim curve of order above 2"),
-    ([[("pwl", rect(0.2, 0.2, 0.8, 0.8)[::-1])]], "clockwise"),
-    ([[("pwl", [[0.1, 0.1], [0.9, 0.1], [0.5, 0.9], [0.1, 0.1]])]], "this loop"),
-    ([[("pwl", [[0.5, 0.1], [0.9, 0.1], [0.9, 0.9], [0.1, 0.9], [0.1, 0.1], [0.5, 0.1]])]], "this loop"),
-], ids=["hole", "nested", "touching", "linear-nurbs-triangle", "cubic-nurbs", "clockwise", "triangle",
-        "mid-side-start"])
+     "a turn at a t split line"),
+    ([[("nurbs", BEZIER, [[0.2, 0.2], [0.8, 0.2], [0.8, 0.8], [0.2, 0.8]])]], "not closed"),
+    ([[("pwl", rect(0.2, 0.2, 0.8, 0.8)[::-1])]], "GLU error 28"),
+    ([[("pwl", SQUARE)], [("pwl", [[0.3, 0.3], [0.5, 0.7], [0.7, 0.3], [0.3, 0.3]])]], "side by side"),
+], ids=["linear-nurbs-triangle", "open-cubic", "clockwise", "triangle-hole"])
 def test_not_supported(loops, name):
     """Trimming fixedgl does not draw raises NotSupported at gluEndSurface, naming it,
     before any GL call; the renderer is usable after."""
@@ -356,6 +351,32 @@ def test_c_pwl_errors(reference):
 TRIM_C_CURVE = [[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]]
 TRIM_C = [[("pwl", SQUARE)], [("nurbs", BEZIER, TRIM_C_CURVE), ("pwl", [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]])]]
 
+# trim regions that are not rectangles apart: libGLU's subdivider splits them where they
+# are not t-monotone and samples each piece with its monotone-polygon tessellator
+# (fixedgl/nurbtess.py); pieces that are rectangles go to the rectangle slicer
+REGIONS = {
+    "trim.c": TRIM_C,
+    "square-hole": [[("pwl", SQUARE)], [("pwl", rect(0.3, 0.3, 0.7, 0.7)[::-1])]],
+    "diamond-hole": [[("pwl", SQUARE)], [("pwl", [[0.5, 0.2], [0.3, 0.5], [0.5, 0.8], [0.7, 0.5], [0.5, 0.2]])]],
+    "nested": [[("pwl", SQUARE)], [("pwl", rect(0.3, 0.3, 0.7, 0.7))]],
+    "touching": [[("pwl", rect(0.1, 0.1, 0.5, 0.5))], [("pwl", rect(0.5, 0.1, 0.9, 0.5))]],
+    "triangle": [[("pwl", [[0.1, 0.1], [0.9, 0.1], [0.5, 0.9], [0.1, 0.1]])]],
+    "pentagon": [[("pwl", [[0.2, 0.1], [0.8, 0.15], [0.9, 0.6], [0.5, 0.9], [0.1, 0.55], [0.2, 0.1]])]],
+    "mid-side-start": [[("pwl", [[0.5, 0.1], [0.9, 0.1], [0.9, 0.9], [0.1, 0.9], [0.1, 0.1], [0.5, 0.1]])]],
+}
+REGION_CASES = [(k, 25.0) for k in REGIONS] + [(k, 8.0) for k in REGIONS if k not in ("nested", "triangle")]
+
+
+@pytest.mark.parametrize("name, tolerance", REGION_CASES)
+def test_region_frame(reference, name, tolerance):
+    compare(reference, trimmed_scene, loops=REGIONS[name], props=(("GLU_SAMPLING_TOLERANCE", tolerance),))
+
+
+@pytest.mark.parametrize("name, tolerance", REGION_CASES)
+def test_region_callbacks(reference, name, tolerance):
+    """The GLU_NURBS_TESSELLATOR stream value for value (tolerance 8: halved patches)."""
+    compare(reference, tess_trim_scene, loops=REGIONS[name], props=(("GLU_SAMPLING_TOLERANCE", tolerance),))
+
 
 def _on_curve(st, weights=(1.0, 1.0, 1.0, 1.0)):
     """The (s, t) points within 1e-6 of trim.c's Bezier trim curve (rational with weights)."""
@@ -379,8 +400,7 @@ def _on_curve(st, weights=(1.0, 1.0, 1.0, 1.0)):
 def test_nurbs_trim_curve_samples(reference, monkeypatch, size, tolerance, weights):
     """trim.c's NURBS trim curve sampled as libGLU's arc tessellation samples it: the
     vertices libGLU's GLU_NURBS_TESSELLATOR callbacks give on the curve (the hill's x
-    and y are 6 s - 3 and 6 t - 3) are fixedgl's samples, one for one. fixedgl then
-    raises NotSupported for the region (nurbtess not ported)."""
+    and y are 6 s - 3 and 6 t - 3) are fixedgl's samples, one for one."""
     props, loops = (("GLU_SAMPLING_TOLERANCE", tolerance),), TRIM_C
     if weights:              # GLU_MAP1_TRIM_3: (s w, t w, w)
         curve = [[p[0] * w, p[1] * w, w] for p, w in zip(TRIM_C_CURVE, weights)]
@@ -394,8 +414,7 @@ def test_nurbs_trim_curve_samples(reference, monkeypatch, size, tolerance, weigh
     samples = []
     arc_points = fixedgl.trim.arc_points
     monkeypatch.setattr(fixedgl.trim, "arc_points", lambda c, g: samples.append(arc_points(c, g)) or samples[-1])
-    with pytest.raises(fixedgl.NotSupported, match="NURBS trim curve"):
-        run_fixedgl(lambda gl: tess_trim_scene(gl, loops=loops, props=props), size)
+    run_fixedgl(lambda gl: tess_trim_scene(gl, loops=loops, props=props), size)
     assert len(samples) == 1
     ours = np.array(samples[0], np.float64)
     near = np.abs(ours[:, None, :] - libglu[None, :, :]).max(axis=2) < 1e-5

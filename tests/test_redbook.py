@@ -10,11 +10,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from fixedgl import NotSupported
 from tests.harness import _bound, assert_images_match, assert_logs_match, run_fixedgl
 
 REDBOOK = Path(__file__).resolve().parent.parent / "demos" / "redbook"
-PROGRAMS = ["bezcurve", "bezsurf", "bezmesh", "surface", "teapot_evaluators"]
+PROGRAMS = ["bezcurve", "bezsurf", "bezmesh", "surface", "teapot_evaluators", "trim"]
 SIZE = (200, 200)
 
 
@@ -89,14 +88,3 @@ def test_import_swap_runs_whole_program(glut_reference, tmp_path, program):
     assert (ours > 0).any()
     assert_images_match(ours, ref[..., :3])
 
-
-@pytest.mark.xfail(strict=True, raises=NotSupported, reason="trim.c's hole (a NURBS trim curve and a pwl inside "
-                   "the border loop) needs libGLU's monotone trim-region tessellation (nurbtess), not ported: "
-                   "gluEndSurface raises NotSupported")
-def test_trim(glut_reference):
-    """The Red Book's trim.c: it runs on PyOpenGL + libGLU; fixedgl raises NotSupported
-    at gluEndSurface naming the trimming it does not draw (strict: this fails once it
-    is drawn, to be compared then)."""
-    ref, _ = glut_reference.run(program_scene, SIZE, program="trim", w=SIZE[0], h=SIZE[1])
-    assert (ref[..., :3] > 0).any()
-    compare_rgb(glut_reference, program_scene, size=SIZE, program="trim", w=SIZE[0], h=SIZE[1])

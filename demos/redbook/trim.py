@@ -1,7 +1,7 @@
 """The Red Book's trim.c (chapter 12): surface.c's NURBS hill with a hole cut by two trim
 loops: the patch's border as a piecewise linear curve, and inside it a closed loop of a
 NURBS curve and a piecewise linear one. A PyOpenGL program: replace `OpenGL` by
-`fixedgl` in the imports to run it on fixedgl (which raises NotSupported for trimming)."""
+`fixedgl` in the imports to run it on fixedgl."""
 import sys
 
 from OpenGL.GL import *
