@@ -6,6 +6,7 @@ and the region's chains as triangle fans, in libGLU's order and float arithmetic
 
 Only the paths the Red Book's trim.c and pwl holes take are ported; any other case
 raises fixedgl.NotSupported (trim.not_ported) before a GL call."""
+import functools
 import math
 
 import numpy as np
@@ -700,9 +701,13 @@ def _comp_top(top, lc, ls, rc, rs, lg, rg, g1, lw, li, rw, ri, st):
     if lw == 1 and rw == 1:
         g.fan_with_point(lg.vline(g1), lg.ul[g1], rg.ul[g1], top, st)
         return
-    if lw != 0:
-        not_ported("a trim region piece whose top corner is on its right chain")
     gv, gl, gr = lg.vline(g1), lg.ul[g1], rg.ul[g1]
+    if lw != 0:
+        if ri is None:
+            not_ported("a trim region piece with both top corners off its right chain")
+        ttop, trs = (top, rs) if lw == 1 else (rc[li], li + 1)
+        _top_right_with_grid_line(ttop, rc, trs, ri, g, gv, gl, gr, st)
+        return
     pts = [(g.us[i], g.vs[gv]) for i in range(gr, gl - 1, -1)]
     ars = rs if lw != 2 else li + 1
     are = rs - 1 if rw != 2 else ri
@@ -719,6 +724,26 @@ def _comp_top(top, lc, ls, rc, rs, lg, rg, g1, lw, li, rw, ri, st):
     if not (gv <= 0 or dec_e < dec_c or inc_e < inc_c or g.vs[gv + 1] >= atop[1]):
         not_ported("a trim region piece's top above two grid lines")
     mono_gen_opt(*args, st)
+
+
+def _top_right_with_grid_line(top, rc, rs, re, g, gv, lu, ru, st):
+    """sampleTopRightWithGridLine(Post)."""
+    if re < rs:
+        g.fan_with_point(gv, lu, ru, top, st)
+        return
+    large = re
+    while large >= rs and not rc[large][0] <= g.us[ru]:
+        large -= 1
+    if large < re:
+        mono_gen_opt(rc[large] if large >= rs else top, (g.us[ru], g.vs[gv]), [], 1, 0, rc, large + 1, re, st)
+    if large < rs:
+        g.fan_with_point(gv, lu, ru, top, st)
+        return
+    small = large
+    while small > rs and not rc[small - 1][0] >= rc[small][0]:
+        small -= 1
+    xy_mono(rc[small:large + 1], [(g.us[k], g.vs[gv]) for k in range(lu, ru + 1)], st)     # stripOfFanRight
+    mono2(top, (g.us[lu], g.vs[gv]), rc, rs, small, False, st)
 
 
 def _comp_bot(bot, lc, le, rc, re, lg, rg, g2, lw, li, rw, ri, st):
@@ -893,29 +918,79 @@ def _bbox(sa, sb, sc):
     return 1 if sc > sa else (-1 if sb > sc else 0)
 
 
-def ccw_turn(j1, j2, right):
-    """Subdivider::ccwTurn_sr (right) / ccwTurn_sl: does j1 then j2 turn
-    counter-clockwise at their common point (the cases libGLU decides by bounding
-    boxes; the others not ported)."""
-    p1, p2 = j1.pts, j2.pts
-    v1, v1n, v2, v2n = p1[-1], p1[-2], p2[0], p2[1]
-    if v1[0] == v1n[0] and v2[0] == v2n[0]:
-        return False
-    if (v2n[0] < v2[0] or v1n[0] < v1[0]) if right else (v2n[0] > v2[0] or v1n[0] > v1[0]):
+def _ccw(a, b, c):
+    """Subdivider::ccw: 1 counter-clockwise, 0 clockwise, -1 too close to tell."""
+    d = F(F(F(a[0] * F(b[1] - c[1])) + F(b[0] * F(c[1] - a[1]))) + F(c[0] * F(a[1] - b[1])))
+    return -1 if abs(d) < 0.0001 else (0 if d < 0.0 else 1)
+
+
+# ccwTurn_{sr,sl,tr,tl}: (the coordinate along the line, arcs increasing along it, the
+# answer when j1's point is lower in the other coordinate)
+_TURNS = {"sr": (0, True, 0), "sl": (0, False, 1), "tr": (1, True, 1), "tl": (1, False, 0)}
+
+
+def ccw_turn(j1, j2, kind):
+    """Subdivider::ccwTurn_sr / _sl / _tr / _tl: does j1 then j2 (meeting on a split
+    line) turn counter-clockwise."""
+    p, inc, lt = _TURNS[kind]
+    q = 1 - p
+    a, b = j1.pts, j2.pts
+    i1, i2 = len(a) - 1, 0
+    n1, n2 = i1 - 1, 1
+    if a[i1][p] == a[n1][p] and b[i2][p] == b[n2][p]:
+        return 0
+    if (b[n2][p] < b[i2][p] or a[n1][p] < a[i1][p]) if inc else (b[n2][p] > b[i2][p] or a[n1][p] > a[i1][p]):
         not_ported("misoriented trim arcs (GLU error 28)")
-    if v1[1] != v2[1]:
-        return (v1[1] > v2[1]) == right
-    if v1n[0] == v2n[0]:
-        not_ported("trim arcs leaving a point side by side")
-    if (v1n[0] < v2n[0]) == right:
-        box = _bbox(v2[1], v2n[1], v1n[1]) if right else _bbox(v2n[1], v2[1], v1n[1])
-        res = {-1: not right, 1: right}
-    else:
-        box = _bbox(v1[1], v1n[1], v2n[1]) if right else _bbox(v1n[1], v1[1], v2n[1])
-        res = {-1: right, 1: not right}
-    if box == 0:
-        not_ported("trim arcs meeting at a point at a narrow angle")
-    return res[box]
+    if a[i1][q] != b[i2][q]:
+        return lt if a[i1][q] < b[i2][q] else 1 - lt
+    while True:
+        v1, v1n, v2, v2n = a[i1], a[n1], b[i2], b[n2]
+        if (v1n[p] < v2n[p]) == inc and v1n[p] != v2n[p]:
+            box = _bbox(v2[q], v2n[q], v1n[q]) if inc else _bbox(v2n[q], v2[q], v1n[q])
+            if box:
+                return lt if box < 0 else 1 - lt
+            sgn = _ccw(v1n, v2, v2n)
+            if sgn != -1:
+                return sgn
+            i1, n1 = n1, n1 - 1
+            if i1 == 0:
+                return 0
+        elif v1n[p] != v2n[p]:
+            box = _bbox(v1[q], v1n[q], v2n[q]) if inc else _bbox(v1n[q], v1[q], v2n[q])
+            if box:
+                return 1 - lt if box < 0 else lt
+            sgn = _ccw(v1n, v1, v2n)
+            if sgn != -1:
+                return sgn
+            i2, n2 = n2, n2 + 1
+            if i2 == len(b) - 1:
+                return 0
+        elif v1n[q] != v2n[q]:
+            return lt if v1n[q] < v2n[q] else 1 - lt
+        else:
+            i2, n2 = n2, n2 + 1
+            if i2 == len(b) - 1:
+                return 0
+
+
+def _sort_cmp(dim):
+    """ArcSdirSorter (dim 0: increasing t) / ArcTdirSorter (dim 1: decreasing s) of
+    the arcs meeting a split line, ties decided by ccw turns."""
+    o = 1 - dim
+    side = ("sl", "sr") if dim == 0 else ("tl", "tr")
+
+    def cmp(j1, j2):
+        k1, k2 = (j1.tail if j1.itail else j1.head)[o], (j2.tail if j2.itail else j2.head)[o]
+        if k1 != k2:
+            return (-1 if k1 < k2 else 1) * (1 if dim == 0 else -1)
+        if j1.itail:
+            if j2.tail[dim] < j1.tail[dim]:
+                return 1 if ccw_turn(j2, j1, side[0]) else -1
+            return -1 if ccw_turn(j2, j1, side[1]) else 1
+        if j2.head[dim] < j1.head[dim]:
+            return -1 if ccw_turn(j1, j2, side[0]) else 1
+        return 1 if ccw_turn(j1, j2, side[1]) else -1
+    return functools.cmp_to_key(cmp)
 
 
 # classify_{head,tail}on{left,right}_{s,t}: (itail, the neighbour, its far end's sign
@@ -938,10 +1013,9 @@ def _classify(name, arcs, inter, out, dim, value):
         if diff != 0:
             verdict = signs[0 if diff > 0 else 1]
             if verdict == "ccw":
-                if dim == 1:
-                    not_ported("a turn at a t split line")
                 j1, j2 = (n, j) if way == "prev" else (j, n)
-                verdict = "out" if ccw_turn(j1, j2, name.endswith("right")) else "in"
+                kind = "st"[dim] + ("r" if name.endswith("right") else "l")
+                verdict = "out" if ccw_turn(j1, j2, kind) else "in"
         else:
             falls = n.tail[1 - dim] > n.head[1 - dim]
             verdict = ties[dim] if falls else {"in": "out", "out": "in"}[ties[dim]]
@@ -980,10 +1054,7 @@ def split(bin, dim, value, pwl, rates, fans):
         _classify(name, cat[name], inter, low if name.endswith("left") else high, dim, value)
     if len(inter) % 2:
         not_ported("trim curves crossing a split line an odd number of times")
-    key = lambda a: (a.tail if a.itail else a.head)[1 - dim]
-    inter.sort(key=key, reverse=dim == 1)
-    if len({key(a) for a in inter}) != len(inter):
-        not_ported("trim arcs meeting a split line at one point")
+    inter.sort(key=_sort_cmp(dim))
     for j1, j2 in zip(inter[::2], inter[1::2]):
         if not (j1.tail[dim] < j1.head[dim] and j2.tail[dim] > j2.head[dim]):
             not_ported("misoriented trim arcs (GLU error 28)")
@@ -1045,12 +1116,12 @@ def _irregular(bin, dim):
         elif b[0] <= a[0] and b[0] <= c[0]:
             if a[1] != b[1] and b[1] != c[1]:
                 continue
-            if not ccw_turn(j.prev, j, True):
+            if not ccw_turn(j.prev, j, "sr"):
                 pts.append(b[1])
         elif b[0] >= a[0] and b[0] >= c[0]:
             if a[1] != b[1] and b[1] != c[1]:
                 continue
-            if not ccw_turn(j.prev, j, False):
+            if not ccw_turn(j.prev, j, "sl"):
                 pts.append(b[1])
     return sorted(set(pts))
 

@@ -222,12 +222,13 @@ def test_trim_grammar_errors(reference):
 
 
 @pytest.mark.parametrize("loops, name", [
-    ([[("nurbs", [0.0, 0.0, 1.0, 1.0], [[0.0, 0.0], [1.0, 0.0]]), ("pwl", [[1.0, 0.0], [0.5, 1.0], [0.0, 0.0]])]],
-     "a turn at a t split line"),
     ([[("nurbs", BEZIER, [[0.2, 0.2], [0.8, 0.2], [0.8, 0.8], [0.2, 0.8]])]], "not closed"),
     ([[("pwl", rect(0.2, 0.2, 0.8, 0.8)[::-1])]], "GLU error 28"),
-    ([[("pwl", SQUARE)], [("pwl", [[0.3, 0.3], [0.5, 0.7], [0.7, 0.3], [0.3, 0.3]])]], "side by side"),
-], ids=["linear-nurbs-triangle", "open-cubic", "clockwise", "triangle-hole"])
+    ([[("pwl", SQUARE)], [("pwl", [[0.57, 0.204], [0.365, 0.422], [0.254, 0.63], [0.542, 0.592], [0.671, 0.498],
+                                     [0.57, 0.204]])]], "above two grid lines"),
+    ([[("pwl", SQUARE)], [("pwl", [[0.267, 0.219], [0.235, 0.458], [0.403, 0.283], [0.267, 0.219]])],
+      [("pwl", [[0.738, 0.461], [0.542, 0.657], [0.716, 0.764], [0.837, 0.656], [0.738, 0.461]])]], "narrow"),
+], ids=["open-cubic", "clockwise", "top-corner", "narrow"])
 def test_not_supported(loops, name):
     """Trimming fixedgl does not draw raises NotSupported at gluEndSurface, naming it,
     before any GL call; the renderer is usable after."""
@@ -363,8 +364,13 @@ REGIONS = {
     "triangle": [[("pwl", [[0.1, 0.1], [0.9, 0.1], [0.5, 0.9], [0.1, 0.1]])]],
     "pentagon": [[("pwl", [[0.2, 0.1], [0.8, 0.15], [0.9, 0.6], [0.5, 0.9], [0.1, 0.55], [0.2, 0.1]])]],
     "mid-side-start": [[("pwl", [[0.5, 0.1], [0.9, 0.1], [0.9, 0.9], [0.1, 0.9], [0.1, 0.1], [0.5, 0.1]])]],
+    "triangle-hole": [[("pwl", SQUARE)], [("pwl", [[0.3, 0.3], [0.5, 0.7], [0.7, 0.3], [0.3, 0.3]])]],
+    "two-holes": [[("pwl", SQUARE)], [("pwl", [[0.2, 0.2], [0.3, 0.45], [0.4, 0.2], [0.2, 0.2]])],
+                  [("pwl", [[0.6, 0.5], [0.7, 0.8], [0.8, 0.5], [0.6, 0.5]])]],
+    "linear-nurbs-triangle": [[("nurbs", [0.0, 0.0, 1.0, 1.0], [[0.0, 0.0], [1.0, 0.0]]),
+                               ("pwl", [[1.0, 0.0], [0.5, 1.0], [0.0, 0.0]])]],
 }
-REGION_CASES = [(k, 25.0) for k in REGIONS] + [(k, 8.0) for k in REGIONS if k not in ("nested", "triangle")]
+REGION_CASES = [(k, 25.0) for k in REGIONS] + [(k, 8.0) for k in REGIONS if k != "nested"]
 
 
 @pytest.mark.parametrize("name, tolerance", REGION_CASES)
