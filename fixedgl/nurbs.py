@@ -865,6 +865,8 @@ def _region_split(bin, patch, subdivisions, param, ops):
                 continue
             fans, g, blocks = done
             ops.prims([(TRIANGLE_FAN, f) for f in fans])
+            if g is None:
+                continue
             rows = [(row[k + 1][0], row[k + 1][1], g.nv - 1 - (high - k), g.nv - (high - k))
                     for high, low, row in blocks for k in range(high - low)]
             ops.mesh(g.nu - 1, g.u0, g.u1, g.nv - 1, g.v1, g.v0, rows)

@@ -348,10 +348,26 @@ def _cusp_x(poly, k):
 
 
 def mono_opt(poly, st):
-    """monoTriangulationOpt of a u-monotone polygon."""
-    if any(_cusp_x(poly, k) for k in range(len(poly))):
-        not_ported("a trim region piece with an interior cusp in u")
-    mono_fun(poly, comp_x, st)
+    """monoTriangulationOpt: a polygon monotone in u, or with one interior u cusp
+    split there by a diagonal (polygonConvert, findDiagonal_singleCuspX,
+    connectDiagonal_2slines), or with more triangulated as monotone in t."""
+    cusps = [k for k in range(len(poly)) if _cusp_x(poly, k)]
+    if not cusps:
+        mono_fun(poly, comp_x, st)
+        return
+    if len(cusps) > 1:
+        mono_fun(poly, comp_y, st)
+        return
+    c = cusps[0]
+    edges = [[e[i], e[i + 1]] for e in poly[c:] + poly[:c] for i in range(len(e) - 1)]
+    head = edges[0][0]
+    minimal = comp_x(head, edges[0][1]) == -1
+    other = next((k for k in range(1, len(edges)) if comp_x(head, edges[k][0]) == (1 if minimal else -1)), None)
+    if other is None:
+        mono_fun(poly, comp_x, st)
+        return
+    mono_fun([[edges[other][0], head]] + edges[:other], comp_x, st)
+    mono_fun([[head, edges[other][0]]] + edges[other:], comp_x, st)
 
 
 def mono_gen_opt(top, bot, inc, ic, iend, dec, dc, dend, st):
@@ -466,7 +482,7 @@ def _mono_poly_rec(top, bot, lc, ls, rc, rs, lg, rg, gstart, st, blocks):
             index1 += 1
         if index1 >= lg.n:
             if index1 - i >= 2:
-                not_ported("a narrow trim region piece (monoTriangulationRec)")
+                not_ported("a narrow trim region piece across grid lines (monoTriangulationRec)")
             mono_gen_opt(top, bot, lc, ls, len(lc) - 1, rc, rs, len(rc) - 1, st)
             return
         index2 = index1 + 1
@@ -720,10 +736,49 @@ def _comp_top(top, lc, ls, rc, rs, lg, rg, g1, lw, li, rw, ri, st):
         args = (atop, lc[ale], lc, als, ale - 1, arc, 0, len(arc) - 1)
     else:
         args = (atop, abot, lc, als, ale, arc, 0, len(arc) - 2)
-    inc_c, inc_e, dec_c, dec_e = args[3], args[4], args[6], args[7]
-    if not (gv <= 0 or dec_e < dec_c or inc_e < inc_c or g.vs[gv + 1] >= atop[1]):
-        not_ported("a trim region piece's top above two grid lines")
-    mono_gen_opt(*args, st)
+    _top_simple_opt(g, gv, *args, st)
+
+
+def _top_simple_opt(g, gv, top, bot, inc, ic, ie, dec, dc, de, st):
+    """sampleCompTopSimpleOpt: the top's chains joined at each grid line above their
+    bottom, each part triangulated."""
+    while True:
+        if gv <= 0 or de < dc or ie < ic or gv + 1 >= g.nv or g.vs[gv + 1] >= top[1]:
+            mono_gen_opt(top, bot, inc, ic, ie, dec, dc, de, st)
+            return
+        v = g.vs[gv + 1]
+        gv += 1
+        if not (inc[ie][1] <= v and dec[de][1] < v):
+            continue
+        i = ie
+        while i >= ic and not inc[i][1] > v:
+            i -= 1
+        i += 1
+        j = de
+        while j >= dc and not dec[j][1] >= v:
+            j -= 1
+        j += 1
+        dist = lambda a, b: abs(F(a[0] - b[0]))
+        if inc[i][1] <= dec[j][1]:
+            k = j
+            while k <= de and not dec[k][1] < inc[i][1]:
+                k += 1
+            best, tmin = j, dist(inc[i], dec[j])
+            for m in range(j + 1, k):
+                if dist(inc[i], dec[m]) <= tmin:
+                    best, tmin = m, dist(inc[i], dec[m])
+            mono_gen_opt(dec[best], bot, inc, i, ie, dec, best + 1, de, st)
+            bot, ie, de = inc[i], i - 1, best
+        else:
+            k = i
+            while k <= ie and not inc[k][1] <= dec[j][1]:
+                k += 1
+            best, tmin = i, dist(inc[i], dec[j])
+            for m in range(i + 1, k):
+                if dist(inc[m], dec[j]) <= tmin:
+                    best, tmin = m, dist(inc[m], dec[j])
+            mono_gen_opt(inc[best], bot, inc, best + 1, ie, dec, j, de, st)
+            bot, ie, de = dec[j], best, j - 1
 
 
 def _top_right_with_grid_line(top, rc, rs, re, g, gv, lu, ru, st):
@@ -1207,7 +1262,9 @@ def slice_loop(loop, du, dv, ulinear, vlinear):
     if len(loop) == 4 and _is_rect(loop):
         return "rect"
     if (nu <= 2 or nv <= 2) and ulinear or (not ulinear and not vlinear and nu == 2 and nv > 2):
-        not_ported("a narrow trim region piece")
+        st = Stream()                   # monoTriangulationFunBackend: no grid
+        mono_fun([list(a.pts) for a in loop], comp_y, st)
+        return st.prims, None, []
     poly = []
     for a in loop:                      # arcToMultDLines
         p = a.pts

@@ -224,11 +224,7 @@ def test_trim_grammar_errors(reference):
 @pytest.mark.parametrize("loops, name", [
     ([[("nurbs", BEZIER, [[0.2, 0.2], [0.8, 0.2], [0.8, 0.8], [0.2, 0.8]])]], "not closed"),
     ([[("pwl", rect(0.2, 0.2, 0.8, 0.8)[::-1])]], "GLU error 28"),
-    ([[("pwl", SQUARE)], [("pwl", [[0.57, 0.204], [0.365, 0.422], [0.254, 0.63], [0.542, 0.592], [0.671, 0.498],
-                                     [0.57, 0.204]])]], "above two grid lines"),
-    ([[("pwl", SQUARE)], [("pwl", [[0.267, 0.219], [0.235, 0.458], [0.403, 0.283], [0.267, 0.219]])],
-      [("pwl", [[0.738, 0.461], [0.542, 0.657], [0.716, 0.764], [0.837, 0.656], [0.738, 0.461]])]], "narrow"),
-], ids=["open-cubic", "clockwise", "top-corner", "narrow"])
+], ids=["open-cubic", "clockwise"])
 def test_not_supported(loops, name):
     """Trimming fixedgl does not draw raises NotSupported at gluEndSurface, naming it,
     before any GL call; the renderer is usable after."""
@@ -371,6 +367,46 @@ REGIONS = {
                                ("pwl", [[1.0, 0.0], [0.5, 1.0], [0.0, 0.0]])]],
 }
 REGION_CASES = [(k, 25.0) for k in REGIONS] + [(k, 8.0) for k in REGIONS if k != "nested"]
+
+
+def star(rng, cx, cy, r0, r1, n, clockwise):
+    """A closed pwl star of n points around (cx, cy), radii in [r0, r1]."""
+    pts = []
+    for k in range(n):
+        a = 2 * np.pi * k / n + rng.uniform(-0.2, 0.2)
+        r = rng.uniform(r0, r1)
+        pts.append([round(cx + r * np.cos(a), 3), round(cy + r * np.sin(a), 3)])
+    pts = pts[::-1] if clockwise else pts
+    return pts + [pts[0]]
+
+
+def random_region(seed):
+    """A star-shaped loop, a star hole in the square or two: (loops, tolerance)."""
+    rng = np.random.default_rng(seed)
+    kind = seed % 3
+    if kind == 0:
+        loops = [[("pwl", star(rng, 0.5, 0.5, 0.15, 0.4, rng.integers(3, 10), False))]]
+    elif kind == 1:
+        loops = [[("pwl", SQUARE)], [("pwl", star(rng, 0.5, 0.5, 0.1, 0.35, rng.integers(3, 10), True))]]
+    else:
+        loops = [[("pwl", SQUARE)], [("pwl", star(rng, 0.3, 0.3, 0.05, 0.2, rng.integers(3, 8), True))],
+                 [("pwl", star(rng, 0.7, 0.65, 0.05, 0.2, rng.integers(3, 8), True))]]
+    return loops, float(rng.choice([50.0, 25.0, 8.0]))
+
+
+@pytest.mark.parametrize("seed", range(24))
+def test_random_region_callbacks(reference, seed):
+    """Random star loops and holes (each libGLU tessellator branch they reach: necks,
+    corners on either chain, pieces with a u cusp, narrow pieces): the stream value for
+    value."""
+    loops, tolerance = random_region(seed)
+    compare(reference, tess_trim_scene, loops=loops, props=(("GLU_SAMPLING_TOLERANCE", tolerance),))
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_random_region_frame(reference, seed):
+    loops, tolerance = random_region(seed)
+    compare(reference, trimmed_scene, loops=loops, props=(("GLU_SAMPLING_TOLERANCE", tolerance),))
 
 
 @pytest.mark.parametrize("name, tolerance", REGION_CASES)
