@@ -49,7 +49,7 @@ evaluators (evaluators.py, Mesa's arithmetic) do the rest. Facts from libGLU:
   trim curves) apart from each other
   are drawn (their sides the loops' points, the cut lines tessellated as the border);
   NURBS trim curves are sampled first (Subdivider::decompose: trim.arc_points at
-  findRates' rate). Other trim regions (one span) go through fixedgl/nurbtess.py:
+  findRates' rate). Other trim regions go through fixedgl/nurbtess.py:
   libGLU's bins of pwl arcs split where the region is not t-monotone, each piece
   sampled by its monotone tessellator (a rectangle by _slice); the draws are kept
   until all are known, so the cases not ported raise fixedgl.NotSupported at
@@ -603,11 +603,11 @@ class _Out:
         self.fail(self.s.evaluators.set_grid2(nu, u0, u1, nv, v0, v1))
         self.fail(_ev.eval_mesh2(self.view, mode, 0, nu, 0, nv))
 
-    def mesh(self, nu, u0, u1, nv, v0, v1, rows):
-        """glMapGrid2f and a glEvalMesh2(GL_FILL, ...) a row (i1, i2, j1, j2)."""
+    def mesh(self, nu, u0, u1, nv, v0, v1, rows, mode):
+        """glMapGrid2f and a glEvalMesh2(mode, ...) a row (i1, i2, j1, j2)."""
         self.fail(self.s.evaluators.set_grid2(nu, u0, u1, nv, v0, v1))
         for i1, i2, j1, j2 in rows:
-            self.fail(_ev.eval_mesh2(self.view, GL_FILL, i1, i2, j1, j2))
+            self.fail(_ev.eval_mesh2(self.view, mode, i1, i2, j1, j2))
 
     def grid1(self, n, u0, u1):
         self.fail(self.s.evaluators.set_grid1(n, u0, u1))
@@ -679,8 +679,8 @@ class _Tess(_Out):
                                             for p in ((at(j, nu, u0, u1, du), b), (at(j, nu, u0, u1, du), a))]))
         self.prims(strips)
 
-    def mesh(self, nu, u0, u1, nv, v0, v1, rows):
-        """mapmesh2f's quad strips of rows (i1, i2, j1, j2) of the grid."""
+    def mesh(self, nu, u0, u1, nv, v0, v1, rows, mode):
+        """mapmesh2f's quad strips of rows (i1, i2, j1, j2) of the grid (any mode)."""
         u0, u1, v0, v1 = F(u0), F(u1), F(v0), F(v1)
         du, dv = (u1 - u0) / F(nu), (v1 - v0) / F(nv)
         at = lambda i, n, a0, a1, d: a1 if i == n else F(a0 + F(i) * d)
@@ -835,31 +835,36 @@ def _region_bin(trims):
     return order
 
 
-def _region_split(bin, patch, subdivisions, param, ops):
+def _region_split(nurb, bin, patch, subdivisions, param, ops):
     """Subdivider::samplingSplit of a bin of pwl arcs: halved as the patch asks, then
-    split where the region is not t-monotone, each piece sliced."""
+    split where the region is not t-monotone, each piece sliced (GLU_OUTLINE_PATCH:
+    the loops' outlines)."""
     if not bin:
         return
     patch.getstepsize()
     sp, tp = patch.specs
     _nt.tessellate(bin, _pwl, (sp.side0, tp.side1, sp.side1, tp.side0))
+    if nurb.display == OUTLINE_PATCH:           # Subdivider::outline: back along each loop
+        ops.prims([(LINE_STRIP, a.pts[::-1]) for loop in _nt.loops(bin) for a in [loop[0]] + loop[:0:-1]])
+        return
     if sp.needs and subdivisions > 0:
         param = 1 - param               # as _sampling_split
         spec = patch.specs[param]
         mid = F((spec.lo + spec.hi) * F(0.5))
         low, high = _nt.split(bin, param, mid, None, None, ops)
         pa, pb = patch.split(param, mid)
-        _region_split(low, pa, subdivisions - 1, param, ops)
-        _region_split(high, pb, subdivisions - 1, param, ops)
+        _region_split(nurb, low, pa, subdivisions - 1, param, ops)
+        _region_split(nurb, high, pb, subdivisions - 1, param, ops)
         return
     ulinear, vlinear = patch.orders[0] == 2, patch.orders[1] == 2
+    mode = GL_FILL if nurb.display == FILL else GL_LINE
 
     def render(b):
         for loop in _nt.loops(b):
             done = _nt.slice_loop(loop, sp.step, tp.step, ulinear, vlinear)
             if done == "rect":
                 lo, hi, sides = _nt.rect_sides(loop)
-                _slice(ops, _Rect(lo, hi, sides), sp.step, tp.step, ulinear, vlinear, GL_FILL)
+                _slice(ops, _Rect(lo, hi, sides), sp.step, tp.step, ulinear, vlinear, mode)
                 continue
             if done is None:
                 continue
@@ -869,37 +874,30 @@ def _region_split(bin, patch, subdivisions, param, ops):
                 continue
             rows = [(row[k + 1][0], row[k + 1][1], g.nv - 1 - (high - k), g.nv - (high - k))
                     for high, low, row in blocks for k in range(high - low)]
-            ops.mesh(g.nu - 1, g.u0, g.u1, g.nv - 1, g.v1, g.v0, rows)
+            ops.mesh(g.nu - 1, g.u0, g.u1, g.nv - 1, g.v1, g.v0, rows, mode)
     _nt.monosplit(bin, _pwl, (tp.step, sp.step), ops, render)
 
 
-def _no_join(a, b, rate):
-    _trim.not_ported("trim loops crossing a span line")
-
-
 def _draw_regions(nurb, s, quilts, vq, trims):
-    """Trim regions that are not rectangles (libGLU's subdivider and nurbtess, in
-    fixedgl/nurbtess.py): one span, GLU_FILL, no patch halving."""
+    """Trim regions that are not rectangles apart (libGLU's subdivider and nurbtess,
+    in fixedgl/nurbtess.py): the loops' bin split at the span lines (joins left as
+    bezier arcs), each span's part sampled."""
     sb, tb = _union(quilts, 0), _union(quilts, 1)
-    if len(sb) != 2 or len(tb) != 2:
-        _trim.not_ported("a trim region on a surface of several spans")
-    if nurb.display != FILL:
-        _trim.not_ported("a trim region in an outline display mode")
-    bin = _region_bin(trims)
-    for dim, pts in ((0, sb), (1, tb)):            # splitInS / splitInT: the span's bin
-        low, high = _nt.split(bin, dim, pts[1], _no_join, None, None)
-        bin = _nt.split(low, dim, pts[0], _no_join, None, None)[1]
     ops = _Ops()
-    if bin:
-        lo, hi = (sb[0], tb[0]), (sb[1], tb[1])
-        patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
-        _region_split(bin, patch, MAX_SUBDIVISIONS, 0, ops)
-    out = _Tess(s, nurb) if nurb.tessellator else _Out(s)
-    out.begin_surface(False)
-    if bin:
+
+    def span(i, j, bin):
+        lo, hi = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
         for q in quilts:
-            out.map(q, (0, 0), (q.breaks[0][0], q.breaks[1][0]), (q.breaks[0][1], q.breaks[1][1]))
-        ops.replay(out)
+            si, ti = q.span_of(0, lo[0]), q.span_of(1, lo[1])
+            ops.map(q, (si, ti), (q.breaks[0][si], q.breaks[1][ti]), (q.breaks[0][si + 1], q.breaks[1][ti + 1]))
+        patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
+        _region_split(nurb, bin, patch, MAX_SUBDIVISIONS, 0, ops)
+    cut = lambda dim: lambda b, value: _nt.split(b, dim, value, None, None, None)
+    _nt.walk(_region_bin(trims), sb, cut(0),
+             lambda i, b: _nt.walk(b, tb, cut(1), lambda j, c: span(i - 1, j - 1, c), True), True)
+    out = _Tess(s, nurb) if nurb.tessellator else _Out(s)
+    out.begin_surface(nurb.display != FILL)
+    ops.replay(out)
     out.end_surface()
 
 
@@ -1191,19 +1189,9 @@ def _span_bins(bin, sb, tb):
     """splitInS / splitInT: the bin of each span (i, j) the arcs reach, split at the
     breakpoints sb, tb by binary halving (the parts outside the range dropped)."""
     out = {}
-
-    def walk(bin, pts, start, end, dim, leaf):
-        if not bin:
-            return
-        if start == end:
-            if 0 < start < len(pts):
-                leaf(start - 1, bin)
-            return
-        i = start + (end - start) // 2
-        low, high, _ = _split_rects(bin, dim, pts[i], False)
-        walk(low, pts, start, i, dim, leaf)
-        walk(high, pts, i + 1, end, dim, leaf)
-    walk(bin, sb, 0, len(sb), 0, lambda i, b: walk(b, tb, 0, len(tb), 1, lambda j, c: out.__setitem__((i, j), c)))
+    cut = lambda dim: lambda b, value: _split_rects(b, dim, value, False)[:2]
+    _nt.walk(bin, sb, cut(0), lambda i, b: _nt.walk(b, tb, cut(1), lambda j, c: out.__setitem__((i - 1, j - 1), c),
+                                                     True), True)
     return out
 
 

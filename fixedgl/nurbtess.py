@@ -385,6 +385,104 @@ def mono_gen_opt(top, bot, inc, ic, iend, dec, dc, dend, st):
 
 # ---- sampleMonoPoly.cc ----------------------------------------------------------------
 
+def _two_lines(poly, g, ulinear, vlinear, st):
+    """sampleMonoPoly on a grid of two lines in u or v: a convex piece, or one monotone
+    in u (split at its one cusp), triangulated without the grid; False: the grid's
+    way."""
+    n = len(poly)
+    if ulinear and g.nu == 2:
+        mono_fun(poly, comp_y, st)
+        return True
+    if n >= 4 and all(area(e[0], e[-1], poly[(k + 1) % n][-1]) >= 0 for k, e in enumerate(poly)):   # DBG_isConvex
+        _convex(poly, ulinear, vlinear, st)
+        return True
+    if vlinear or _u_direction(poly):
+        cusps = [k for k in range(n) if _cusp_x(poly, k)]
+        if len(cusps) <= 1:
+            mono_opt(poly, st)
+            return True
+    return False
+
+
+def _u_direction(poly):
+    """DBG_is_U_direction: more points on the edges longer in u than in v."""
+    u = v = 0
+    for e in poly:
+        if abs(F(e[0][0] - e[-1][0])) <= abs(F(e[0][1] - e[-1][1])):
+            v += len(e)
+        else:
+            u += len(e)
+    return u > v
+
+
+def _convex(poly, ulinear, vlinear, st):
+    """triangulateConvexPoly: between its lower and upper chains (Horiz) or its left
+    and right ones (Vertical)."""
+    n = len(poly)
+    top = bot = 0
+    for k in range(1, n):
+        if comp_y(poly[top][0], poly[k][0]) < 0:
+            top = k
+        if comp_y(poly[bot][0], poly[k][0]) > 0:
+            bot = k
+    k = top
+    while k != bot and not poly[k][-1][0] >= poly[k][0][0]:
+        k = (k + 1) % n
+    left = k
+    k = bot
+    while k != top and not poly[k][-1][0] <= poly[k][0][0]:
+        k = (k + 1) % n
+    right = k
+    if vlinear or (not ulinear and _u_direction(poly)):
+        lower = [p for k in _cycle(n, left, right, 1) for p in poly[k]]
+        upper = [p for k in _cycle(n, (left - 1) % n, (right - 1) % n, -1) for p in poly[k][::-1]]
+        xy_mono(upper, lower, st)
+    else:
+        lv = [p for k in _cycle(n, top, bot, 1) for p in poly[k][1:]]
+        rv = [p for k in _cycle(n, (top - 1) % n, (bot - 1) % n, -1) for p in poly[k][:0:-1]]
+        _xy_mono_tb(lv, rv, st)
+
+
+def _cycle(n, a, b, step):
+    """The edge indices from a up to b (excluded) stepping around n edges."""
+    k = a
+    while k != b:
+        yield k
+        k = (k + step) % n
+
+
+def _xy_mono_tb(left, right, st):
+    """triangulateXYMonoTB: the fans between a left and a right chain, top down."""
+    if left[0][1] >= right[0][1]:
+        i, j, top = 1, 0, left[0]
+    else:
+        i, j, top = 0, 1, right[0]
+    nl, nr = len(left), len(right)
+    while True:
+        if i >= nl:
+            if j < nr - 1:
+                st.prims.append([top] + [right[j]] * (nr - j))     # libGLU repeats right[j]
+            return
+        if j >= nr:
+            if i < nl - 1:
+                st.prims.append([top] + left[i:])
+            return
+        if left[i][1] >= right[j][1]:
+            k = i
+            while k < nl and not left[k][1] < right[j][1]:
+                k += 1
+            k -= 1
+            st.prims.append([right[j], top] + left[i:k + 1])
+            i, top = k + 1, left[k]
+        else:
+            k = j
+            while k < nr and not right[k][1] <= left[i][1]:
+                k += 1
+            k -= 1
+            st.prims.append([left[i]] + right[j:k + 1][::-1] + [top])
+            j, top = k + 1, right[k]
+
+
 def _left_indices(poly, top, first, last, g):
     """findLeftGridIndices: per grid line first..last (down), the first u line right of
     the left chain, and the inner index."""
@@ -453,12 +551,12 @@ def _right_indices(poly, top, first, last, g):
     return ind, inner
 
 
-def sample_mono_poly(poly, g, st, blocks):
+def sample_mono_poly(poly, g, ulinear, vlinear, st, blocks):
     """sampleMonoPoly of a t-monotone polygon on grid g: fans into st, rectangle blocks
     (the inner quads: (upper v line, lower v line, [(left, right) u line index per
     line])) into blocks."""
-    if g.nu == 2 or g.nv == 2:
-        not_ported("a trim region piece of two grid lines")
+    if (g.nu == 2 or g.nv == 2) and _two_lines(poly, g, ulinear, vlinear, st):
+        return
     top, bot, left, right = chains(poly, comp_y)
     tv, bv = poly[top][0], poly[bot][0]
     span = F(g.v1 - g.v0)
@@ -938,7 +1036,7 @@ def _arc_split(a, dim, value, dir, fans):
         elif v[mid][dim] < value:
             lo = mid
         else:
-            b = Arc(v[mid:])
+            b = Arc(v[mid:], a.bezier)
             a.pts = v[:mid + 1]
             _insert_after(a, b)
             return
@@ -954,7 +1052,7 @@ def _arc_split(a, dim, value, dir, fans):
     new = tuple(new)
     if fans is not None:
         fans.append([v[i], new, v[j]])
-    b = Arc([new] + v[i:])
+    b = Arc([new] + v[i:], a.bezier)
     a.pts = v[:j + 1] + [new]
     _insert_after(a, b)
 
@@ -1181,25 +1279,29 @@ def _irregular(bin, dim):
     return sorted(set(pts))
 
 
+def walk(bin, pts, cut, leaf, inner=False, start=0, end=None):
+    """libGLU's splitIn{S,T} / monosplitIn{S,T}: the bin split at pts[start:end] by
+    binary halving (cut(bin, value) -> (low, high)), leaf(k, part) for each nonempty
+    part k (the part between pts[k - 1] and pts[k]; inner: the parts outside the first
+    and last dropped)."""
+    end = len(pts) if end is None else end
+    if not bin:
+        return
+    if start == end:
+        if not inner or 0 < start < len(pts):
+            leaf(start, bin)
+        return
+    i = start + (end - start) // 2
+    low, high = cut(bin, pts[i])
+    walk(low, pts, cut, leaf, inner, start, i)
+    walk(high, pts, cut, leaf, inner, i + 1, end)
+
+
 def monosplit(bin, pwl, rates, fans, render):
     """monosplitInS / monosplitInT: the bin split at its irregular s values, each part
     at its irregular t values, each part rendered (render(bin)) in libGLU's order."""
-    def walk(bin, pts, start, end, dim, leaf):
-        if not bin:
-            return
-        if start == end:
-            leaf(bin)
-            return
-        i = start + (end - start) // 2
-        low, high = split(bin, dim, pts[i], pwl, rates, fans)
-        walk(low, pts, start, i, dim, leaf)
-        walk(high, pts, i + 1, end, dim, leaf)
-
-    def in_t(b):
-        pts = _irregular(b, 1)
-        walk(b, pts, 0, len(pts), 1, render)
-    pts = _irregular(bin, 0)
-    walk(bin, pts, 0, len(pts), 0, in_t)
+    cut = lambda dim: lambda b, value: split(b, dim, value, pwl, rates, fans)
+    walk(bin, _irregular(bin, 0), cut(0), lambda _, b: walk(b, _irregular(b, 1), cut(1), lambda _, c: render(c)))
 
 
 def loops(bin):
@@ -1274,5 +1376,5 @@ def slice_loop(loop, du, dv, ulinear, vlinear):
             poly += [[p[i], p[i + 1]] for i in range(len(p) - 1)]
     g = Grid(nu, nv, u0, u1, v0, v1)
     st, blocks = Stream(), []
-    sample_mono_poly(poly, g, st, blocks)
+    sample_mono_poly(poly, g, ulinear, vlinear, st, blocks)
     return st.prims, g, blocks

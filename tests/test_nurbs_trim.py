@@ -369,6 +369,42 @@ REGIONS = {
 REGION_CASES = [(k, 25.0) for k in REGIONS] + [(k, 8.0) for k in REGIONS if k != "nested"]
 
 
+SPANS = {"net": wavy_net(5, 6, seed=3), "sknots": clamped(5, 3), "tknots": clamped(6, 4)}   # 3 x 3 spans
+
+
+def scaled(loops, k):
+    """The loops with their points (and NURBS knots) scaled by k."""
+    return [[(p[0], [[x * k, y * k] for x, y in p[1]]) if p[0] == "pwl" else
+             (p[0], [v * k for v in p[1]], [[x * k, y * k] for x, y in p[2]]) for p in loop] for loop in loops]
+
+
+@pytest.mark.parametrize("name", ["trim.c", "square-hole", "triangle-hole", "two-holes", "pentagon"])
+@pytest.mark.parametrize("tolerance", [25.0, 3.0])
+def test_region_across_spans(reference, name, tolerance):
+    """Regions on a surface of three by three spans (the loops split at the span lines,
+    the joins tessellated at each span's border rates): the stream value for value."""
+    compare(reference, tess_trim_scene, loops=scaled(REGIONS[name], 3.0),
+            props=(("GLU_SAMPLING_TOLERANCE", tolerance),), **SPANS)
+
+
+def test_region_across_spans_frame(reference):
+    compare(reference, trimmed_scene, loops=scaled(REGIONS["trim.c"], 3.0), **SPANS)
+
+
+@pytest.mark.parametrize("name", ["trim.c", "square-hole", "triangle-hole"])
+@pytest.mark.parametrize("mode", ["GLU_OUTLINE_POLYGON", "GLU_OUTLINE_PATCH"])
+@pytest.mark.parametrize("tolerance", [25.0, 8.0])
+def test_region_display_modes(reference, name, mode, tolerance):
+    compare(reference, trimmed_scene, loops=REGIONS[name],
+            props=(("GLU_SAMPLING_TOLERANCE", tolerance), ("GLU_DISPLAY_MODE", mode)))
+
+
+@pytest.mark.parametrize("mode", ["GLU_OUTLINE_POLYGON", "GLU_OUTLINE_PATCH"])
+def test_region_display_modes_callbacks(reference, mode):
+    compare(reference, tess_trim_scene, loops=REGIONS["trim.c"],
+            props=(("GLU_SAMPLING_TOLERANCE", 25.0), ("GLU_DISPLAY_MODE", mode)))
+
+
 def star(rng, cx, cy, r0, r1, n, clockwise):
     """A closed pwl star of n points around (cx, cy), radii in [r0, r1]."""
     pts = []
@@ -401,6 +437,13 @@ def test_random_region_callbacks(reference, seed):
     value."""
     loops, tolerance = random_region(seed)
     compare(reference, tess_trim_scene, loops=loops, props=(("GLU_SAMPLING_TOLERANCE", tolerance),))
+
+
+@pytest.mark.parametrize("seed", range(100, 106))
+def test_random_region_across_spans(reference, seed):
+    loops, tolerance = random_region(seed)
+    compare(reference, tess_trim_scene, loops=scaled(loops, 3.0), props=(("GLU_SAMPLING_TOLERANCE", tolerance),),
+            **SPANS)
 
 
 @pytest.mark.parametrize("seed", range(6))
