@@ -302,17 +302,23 @@ def mono2(top, bot, chain, lo, hi, increasing, st):
         return
 
 
+def top_bot(poly, comp):
+    """The edges whose heads are the polygon's top and bottom (the first of equals)."""
+    top = bot = 0
+    for k in range(1, len(poly)):
+        if comp(poly[top][0], poly[k][0]) < 0:
+            top = k
+        if comp(poly[bot][0], poly[k][0]) > 0:
+            bot = k
+    return top, bot
+
+
 def chains(poly, comp):
     """A monotone polygon (edges, each a point list, first the root): its top and bottom
     vertices and increasing and decreasing chains, as monoTriangulationFun and
     sampleMonoPoly read them."""
     n = len(poly)
-    top = bot = 0
-    for k in range(1, n):
-        if comp(poly[top][0], poly[k][0]) < 0:
-            top = k
-        if comp(poly[bot][0], poly[k][0]) > 0:
-            bot = k
+    top, bot = top_bot(poly, comp)
     inc = list(poly[top][1:-1])
     k = (top + 1) % n
     while k != bot:
@@ -419,12 +425,7 @@ def _convex(poly, ulinear, vlinear, st):
     """triangulateConvexPoly: between its lower and upper chains (Horiz) or its left
     and right ones (Vertical)."""
     n = len(poly)
-    top = bot = 0
-    for k in range(1, n):
-        if comp_y(poly[top][0], poly[k][0]) < 0:
-            top = k
-        if comp_y(poly[bot][0], poly[k][0]) > 0:
-            bot = k
+    top, bot = top_bot(poly, comp_y)
     k = top
     while k != bot and not poly[k][-1][0] >= poly[k][0][0]:
         k = (k + 1) % n
@@ -451,12 +452,14 @@ def _cycle(n, a, b, step):
         k = (k + step) % n
 
 
+def _first(a, b, a_first):
+    """Where two chains' fans start: the next indices in a and b and the first vertex."""
+    return (1, 0, a[0]) if a_first else (0, 1, b[0])
+
+
 def _xy_mono_tb(left, right, st):
     """triangulateXYMonoTB: the fans between a left and a right chain, top down."""
-    if left[0][1] >= right[0][1]:
-        i, j, top = 1, 0, left[0]
-    else:
-        i, j, top = 0, 1, right[0]
+    i, j, top = _first(left, right, left[0][1] >= right[0][1])
     nl, nr = len(left), len(right)
     while True:
         if i >= nl:
@@ -964,10 +967,7 @@ def _bot_with_grid_line(bot, ch, end, corner, g, gv, lu, ru, st, left):
 
 def xy_mono(upper, lower, st):
     """triangulateXYMono: the fans between two rows of points increasing in u."""
-    if upper[0][0] <= lower[0][0]:
-        i, j, left = 1, 0, upper[0]
-    else:
-        i, j, left = 0, 1, lower[0]
+    i, j, left = _first(upper, lower, upper[0][0] <= lower[0][0])
     nu, nl = len(upper), len(lower)
     while True:
         if i >= nu:
