@@ -582,9 +582,10 @@ def _mono_poly_rec(top, bot, lc, ls, rc, rs, lg, rg, gstart, st, blocks):
         while index1 < lg.n and not lg.ul[index1] <= rg.ul[index1]:
             index1 += 1
         if index1 >= lg.n:
-            if index1 - i >= 2:
-                not_ported("a narrow trim region piece across grid lines (monoTriangulationRec)")
-            mono_gen_opt(top, bot, lc, ls, len(lc) - 1, rc, rs, len(rc) - 1, st)
+            if index1 - i >= 2:         # narrow and long: monoTriangulationRec, top down
+                mono_rec(top, bot, lc, ls, len(lc) - 1, rc, rs, len(rc) - 1, comp_y, st)
+            else:
+                mono_gen_opt(top, bot, lc, ls, len(lc) - 1, rc, rs, len(rc) - 1, st)
             return
         index2 = index1 + 1
         if index2 < lg.n:
@@ -1223,8 +1224,11 @@ def _join(low, high, j1, j2, dim, pwl, rates):
     j1 = j1 if j1.itail else j1.next
     j2 = j2 if j2.itail else j2.next
     a, b = j1.tail, j2.tail
-    if a[1 - dim] == b[1 - dim]:
-        not_ported("trim arcs touching at a split line")        # simple_link
+    if a[1 - dim] == b[1 - dim]:                # simple_link: the loops joined at the point
+        t = j2.prev
+        j2.prev, j1.prev = j1.prev, t
+        j2.prev.next, j1.prev.next = j2, j1
+        return
     if pwl is None:
         up, down = Arc([a, b], True), Arc([b, a], True)
     else:
@@ -1262,8 +1266,13 @@ def _irregular(bin, dim):
             continue
         if dim == 0:
             if (b[1] <= a[1] and b[1] <= c[1]) or (b[1] >= a[1] and b[1] >= c[1]):
-                if a[0] == c[0] and a[1] == c[1]:
-                    not_ported("a trim loop of two arcs")
+                if a[0] == c[0] and a[1] == c[1]:         # a loop of two arcs
+                    if len(j.pts) > 2:
+                        c = j.pts[-2]
+                    elif len(j.prev.pts) > 2:
+                        a = j.prev.pts[-2]
+                    else:
+                        not_ported("a trim loop of two segments")
                 if area(a, b, c) < 0:
                     pts.append(b[0])
         elif b[0] <= a[0] and b[0] <= c[0]:
