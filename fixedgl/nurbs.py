@@ -526,7 +526,7 @@ class _View:
 
     def __init__(self, s):
         self._s, self.caps = s, _Caps(s.caps)
-        self.meshes = None
+        self.meshes, self.depth = None, 0
 
     def __getattr__(self, name):
         return getattr(self._s, name)
@@ -536,10 +536,15 @@ class _View:
             return self._s.draw_mesh(key, build)
         self.meshes.append((key, build))
 
-    def group(self):
-        self.meshes = []
+    def group(self):                # nested groups gather into the outermost
+        self.depth += 1
+        if self.depth == 1:
+            self.meshes = []
 
     def ungroup(self):
+        self.depth -= 1
+        if self.depth:
+            return
         meshes, self.meshes = self.meshes, None
         if len(meshes) == 1:
             self._s.draw_mesh(*meshes[0])
@@ -891,7 +896,9 @@ def _draw_regions(nurb, s, quilts, vq, trims):
             si, ti = q.span_of(0, lo[0]), q.span_of(1, lo[1])
             ops.map(q, (si, ti), (q.breaks[0][si], q.breaks[1][ti]), (q.breaks[0][si + 1], q.breaks[1][ti + 1]))
         patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
+        ops.group()                     # the span's fans and grids: one cached mesh
         _region_split(nurb, bin, patch, MAX_SUBDIVISIONS, 0, ops)
+        ops.ungroup()
     cut = lambda dim: lambda b, value: _nt.split(b, dim, value, None, None, None)
     _nt.walk(_region_bin(trims), sb, cut(0),
              lambda i, b: _nt.walk(b, tb, cut(1), lambda j, c: span(i - 1, j - 1, c), True), True)
