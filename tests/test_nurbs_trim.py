@@ -8,6 +8,7 @@ import pytest
 import fixedgl
 from fixedgl import GLU as fglu
 from tests.harness import compare, run_fixedgl
+from tests.test_evaluators import checker_texture
 from tests.test_nurbs import BEZIER, clamped, list_scene, lit, log_values, new_nurb, redbook_net, view, wavy_net
 
 SQUARE = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]]
@@ -409,6 +410,42 @@ def test_region_display_modes(reference, name, mode, tolerance):
 def test_region_display_modes_callbacks(reference, mode):
     compare(reference, tess_trim_scene, loops=REGIONS["trim.c"],
             props=(("GLU_SAMPLING_TOLERANCE", 25.0), ("GLU_DISPLAY_MODE", mode)))
+
+
+def region_trim_c(gl, nurb):
+    draw_trimmed(gl, nurb, TRIM_C, None, BEZIER, BEZIER)
+
+
+@pytest.mark.parametrize("tolerance", [25.0, 5.0])
+def test_region_display_list(reference, tolerance):
+    """trim.c's region compiled into a display list (its draws kept, then called)."""
+    compare(reference, list_scene, draw=region_trim_c, tolerance=tolerance)
+
+
+@pytest.mark.parametrize("tolerance", [25.0, 5.0])
+def test_region_rational(reference, tolerance):
+    compare(reference, trimmed_scene, net=wavy_net(4, 4, seed=5, w=True), rational=True, loops=TRIM_C, rot=310.0,
+            scale=0.4, props=(("GLU_SAMPLING_TOLERANCE", tolerance),))
+
+
+def textured_region_scene(gl):
+    """A pwl hole in a surface with a GL_MAP2_TEXTURE_COORD_2 map: a checker texture."""
+    view(gl)
+    lit(gl)
+    nurb = new_nurb(gl, (("GLU_SAMPLING_TOLERANCE", 20.0),))
+    checker_texture(gl)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.gluBeginSurface(nurb)
+    gl.gluNurbsSurface(nurb, BEZIER, BEZIER, redbook_net(), gl.GL_MAP2_VERTEX_3)
+    gl.gluNurbsSurface(nurb, [0.0, 0.0, 1.0, 1.0], [0.0, 0.0, 1.0, 1.0],
+                       [[[0.0, 0.0], [0.0, 1.0]], [[1.0, 0.0], [1.0, 1.0]]], gl.GL_MAP2_TEXTURE_COORD_2)
+    add_loops(gl, nurb, REGIONS["diamond-hole"])
+    gl.gluEndSurface(nurb)
+
+
+def test_region_textured(reference):
+    compare(reference, textured_region_scene)
 
 
 def star(rng, cx, cy, r0, r1, n, clockwise):
