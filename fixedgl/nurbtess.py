@@ -1,11 +1,20 @@
-"""libGLU's monotone trim-region tessellation (libnurbs/nurbtess), for fixedgl/nurbs.py:
-a trim region that is not a rectangle, monotone in t (libGLU's subdivider has split it
-at the loops' irregular vertices), sampled on a grid of the patch's step sizes: the
-grid's inner quads as rectangle blocks (quad strips) and the border between the grid
-and the region's chains as triangle fans, in libGLU's order and float arithmetic.
+"""libGLU's tessellation of trim regions that are not rectangles, for fixedgl/nurbs.py,
+in libGLU's order and float arithmetic:
 
-Only the paths the Red Book's trim.c and pwl holes take are ported; any other case
-raises fixedgl.NotSupported (trim.not_ported) before a GL call."""
+- its subdivider's bins of pwl arcs (splitarcs.cc, intersect.cc, ccw.cc,
+  subdivider.cc): a bin split at a line (partition, classify, the crossings sorted and
+  joined by arcs along the line: pwl, or bezier until the patch tessellates them; the
+  crack triangles of degenerate mode), the splits at the loops' irregular vertices
+  that leave each piece monotone in t (findIrregularS / T, monosplitInS / T), the
+  loops each piece renders;
+- its slicer's monotone-polygon sampler (slicer.cc's slice_new, nurbtess: gridWrap,
+  sampleMonoPoly, sampleComp*, monoTriangulation): a piece sampled on a grid of the
+  patch's step sizes, the grid's inner quads as rectangle blocks (quad strips) and the
+  border between the grid and the piece's chains as triangle fans.
+
+The branches of libGLU's code that none of the tested regions reaches (tests/
+test_nurbs_trim.py: holes, polygons, NURBS loops, random star regions, across spans)
+raise fixedgl.NotSupported (trim.not_ported) before any GL call."""
 import functools
 import math
 
