@@ -49,8 +49,11 @@ evaluators (evaluators.py, Mesa's arithmetic) do the rest. Facts from libGLU:
   trim curves) apart from each other
   are drawn (their sides the loops' points, the cut lines tessellated as the border);
   NURBS trim curves are sampled first (Subdivider::decompose: trim.arc_points at
-  findRates' rate); other trimming raises fixedgl.NotSupported at gluEndSurface,
-  before any GL call.
+  findRates' rate). Other trim regions go through fixedgl/nurbtess.py:
+  libGLU's bins of pwl arcs split where the region is not t-monotone, each piece
+  sampled by its monotone tessellator (a rectangle by _slice); the draws are kept
+  until all are known, so the cases not ported raise fixedgl.NotSupported at
+  gluEndSurface before any GL call.
 """
 import functools
 from collections import OrderedDict
@@ -60,6 +63,7 @@ import numpy as np
 from . import current as _current
 from . import errors as _errors
 from . import evaluators as _ev
+from . import nurbtess as _nt
 from . import trim as _trim
 from .enums import GL, GLU
 
@@ -522,7 +526,7 @@ class _View:
 
     def __init__(self, s):
         self._s, self.caps = s, _Caps(s.caps)
-        self.meshes = None
+        self.meshes, self.depth = None, 0
 
     def __getattr__(self, name):
         return getattr(self._s, name)
@@ -532,10 +536,15 @@ class _View:
             return self._s.draw_mesh(key, build)
         self.meshes.append((key, build))
 
-    def group(self):
-        self.meshes = []
+    def group(self):                # nested groups gather into the outermost
+        self.depth += 1
+        if self.depth == 1:
+            self.meshes = []
 
     def ungroup(self):
+        self.depth -= 1
+        if self.depth:
+            return
         meshes, self.meshes = self.meshes, None
         if len(meshes) == 1:
             self._s.draw_mesh(*meshes[0])
@@ -598,6 +607,12 @@ class _Out:
     def grid2(self, nu, u0, u1, nv, v0, v1, mode):
         self.fail(self.s.evaluators.set_grid2(nu, u0, u1, nv, v0, v1))
         self.fail(_ev.eval_mesh2(self.view, mode, 0, nu, 0, nv))
+
+    def mesh(self, nu, u0, u1, nv, v0, v1, rows, mode):
+        """glMapGrid2f and a glEvalMesh2(mode, ...) a row (i1, i2, j1, j2)."""
+        self.fail(self.s.evaluators.set_grid2(nu, u0, u1, nv, v0, v1))
+        for i1, i2, j1, j2 in rows:
+            self.fail(_ev.eval_mesh2(self.view, mode, i1, i2, j1, j2))
 
     def grid1(self, n, u0, u1):
         self.fail(self.s.evaluators.set_grid1(n, u0, u1))
@@ -669,6 +684,25 @@ class _Tess(_Out):
                                             for p in ((at(j, nu, u0, u1, du), b), (at(j, nu, u0, u1, du), a))]))
         self.prims(strips)
 
+    def mesh(self, nu, u0, u1, nv, v0, v1, rows, mode):
+        """mapmesh2f's quad strips of rows (i1, i2, j1, j2) of the grid (any mode)."""
+        u0, u1, v0, v1 = F(u0), F(u1), F(v0), F(v1)
+        du, dv = (u1 - u0) / F(nu), (v1 - v0) / F(nv)
+        at = lambda i, n, a0, a1, d: a1 if i == n else F(a0 + F(i) * d)
+        strips = []
+        for i1, i2, j1, j2 in rows:
+            if nu >= nv:
+                for i in range(i1, i2):
+                    a, b = at(i, nu, u0, u1, du), at(i + 1, nu, u0, u1, du)
+                    strips.append((QUAD_STRIP, [p for j in range(j2, j1 - 1, -1)
+                                                for p in ((a, at(j, nv, v0, v1, dv)), (b, at(j, nv, v0, v1, dv)))]))
+            else:
+                for i in range(j1, j2):
+                    a, b = at(i, nv, v0, v1, dv), at(i + 1, nv, v0, v1, dv)
+                    strips.append((QUAD_STRIP, [p for j in range(i2, i1 - 1, -1)
+                                                for p in ((at(j, nu, u0, u1, du), b), (at(j, nu, u0, u1, du), a))]))
+        self.prims(strips)
+
     def grid1(self, n, u0, u1):
         u0, u1 = F(u0), F(u1)
         du = (u1 - u0) / F(n)
@@ -716,7 +750,13 @@ def _draw_surface(nurb, s, quilts, trims=()):
         return
     if trims:
         trims = _sample_trims(nurb, quilts, vq, trims)
-        return _draw_trimmed(nurb, s, quilts, vq, _trim.regions(trims))
+        try:
+            regions = _trim.regions(trims)
+        except _errors.NotSupported:
+            regions = None              # not rectangles apart: libGLU's monotone regions
+        if regions is None:
+            return _draw_regions(nurb, s, quilts, vq, trims)
+        return _draw_trimmed(nurb, s, quilts, vq, regions)
     out = _Tess(s, nurb) if nurb.tessellator else _Out(s)
     wire = nurb.display != FILL
     out.begin_surface(wire)
@@ -757,6 +797,114 @@ def _draw_trimmed(nurb, s, quilts, vq, regions):
             out.map(q, (si, ti), (q.breaks[0][si], q.breaks[1][ti]), (q.breaks[0][si + 1], q.breaks[1][ti + 1]))
         patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
         _sampling_split(nurb, out, bin, patch, MAX_SUBDIVISIONS, 0)
+    out.end_surface()
+
+
+class _Ops:
+    """The draws of a trimmed surface, kept until all are known (NotSupported before
+    any GL call): prims, meshes, grids and arc_split's crack triangles, in order."""
+
+    def __init__(self):
+        self.ops = []
+        self.view = self
+
+    def __getattr__(self, name):            # prims, mesh, grid2, group, ungroup
+        return lambda *args: self.ops.append((name, args))
+
+    def append(self, fan):
+        self.prims([(TRIANGLE_FAN, fan)])
+
+    def replay(self, out):
+        for name, args in self.ops:
+            getattr(out.view if name in ("group", "ungroup") else out, name)(*args)
+
+
+def _region_bin(trims):
+    """The bin of the loops' monotone pwl arcs in libGLU's order (after decompose's
+    monotonize): each curve's first arc at the end (the last curve's first), the
+    arcs monotonize cuts off before them."""
+    curves, loops = [], []
+    for loop in trims:
+        arcs = []
+        for kind, pieces in loop:
+            for piece in pieces[:1] if kind == "pwl" else pieces:
+                curve = [_nt.Arc(a) for a in _trim.monotone_arcs(piece)]
+                if curve:
+                    curves.append(curve)
+                    arcs += curve
+        if not arcs or any(a.head != b.tail for a, b in zip(arcs, arcs[1:] + arcs[:1])):
+            _trim.not_ported("a trim loop that is not closed")
+        _nt.link_loop(arcs)
+        loops.append(arcs)
+    order = [a for c in curves for a in c[1:][::-1]] + [c[0] for c in curves[::-1]]
+    return order
+
+
+def _region_split(nurb, bin, patch, subdivisions, param, ops):
+    """Subdivider::samplingSplit of a bin of pwl arcs: halved as the patch asks, then
+    split where the region is not t-monotone, each piece sliced (GLU_OUTLINE_PATCH:
+    the loops' outlines)."""
+    if not bin:
+        return
+    patch.getstepsize()
+    sp, tp = patch.specs
+    _nt.tessellate(bin, _pwl, (sp.side0, tp.side1, sp.side1, tp.side0))
+    if nurb.display == OUTLINE_PATCH:           # Subdivider::outline: back along each loop
+        ops.prims([(LINE_STRIP, a.pts[::-1]) for loop in _nt.loops(bin) for a in [loop[0]] + loop[:0:-1]])
+        return
+    if sp.needs and subdivisions > 0:
+        param = 1 - param               # as _sampling_split
+        spec = patch.specs[param]
+        mid = F((spec.lo + spec.hi) * F(0.5))
+        low, high = _nt.split(bin, param, mid, None, None, ops)
+        pa, pb = patch.split(param, mid)
+        _region_split(nurb, low, pa, subdivisions - 1, param, ops)
+        _region_split(nurb, high, pb, subdivisions - 1, param, ops)
+        return
+    ulinear, vlinear = patch.orders[0] == 2, patch.orders[1] == 2
+    mode = GL_FILL if nurb.display == FILL else GL_LINE
+
+    def render(b):
+        for loop in _nt.loops(b):
+            done = _nt.slice_loop(loop, sp.step, tp.step, ulinear, vlinear)
+            if done == "rect":
+                lo, hi, sides = _nt.rect_sides(loop)
+                _slice(ops, _Rect(lo, hi, sides), sp.step, tp.step, ulinear, vlinear, mode)
+                continue
+            if done is None:
+                continue
+            fans, g, blocks = done
+            ops.prims([(TRIANGLE_FAN, f) for f in fans])
+            if g is None:
+                continue
+            rows = [(row[k + 1][0], row[k + 1][1], g.nv - 1 - (high - k), g.nv - (high - k))
+                    for high, low, row in blocks for k in range(high - low)]
+            ops.mesh(g.nu - 1, g.u0, g.u1, g.nv - 1, g.v1, g.v0, rows, mode)
+    _nt.monosplit(bin, _pwl, (tp.step, sp.step), ops, render)
+
+
+def _draw_regions(nurb, s, quilts, vq, trims):
+    """Trim regions that are not rectangles apart (libGLU's subdivider and nurbtess,
+    in fixedgl/nurbtess.py): the loops' bin split at the span lines (joins left as
+    bezier arcs), each span's part sampled."""
+    sb, tb = _union(quilts, 0), _union(quilts, 1)
+    ops = _Ops()
+
+    def span(i, j, bin):
+        lo, hi = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
+        for q in quilts:
+            si, ti = q.span_of(0, lo[0]), q.span_of(1, lo[1])
+            ops.map(q, (si, ti), (q.breaks[0][si], q.breaks[1][ti]), (q.breaks[0][si + 1], q.breaks[1][ti + 1]))
+        patch = _Patch(nurb, vq, (vq.span_of(0, lo[0]), vq.span_of(1, lo[1])), lo, hi)
+        ops.group()                     # the span's fans and grids: one cached mesh
+        _region_split(nurb, bin, patch, MAX_SUBDIVISIONS, 0, ops)
+        ops.ungroup()
+    cut = lambda dim: lambda b, value: _nt.split(b, dim, value, None, None, None)
+    _nt.walk(_region_bin(trims), sb, cut(0),
+             lambda i, b: _nt.walk(b, tb, cut(1), lambda j, c: span(i - 1, j - 1, c), True), True)
+    out = _Tess(s, nurb) if nurb.tessellator else _Out(s)
+    out.begin_surface(nurb.display != FILL)
+    ops.replay(out)
     out.end_surface()
 
 
@@ -1048,19 +1196,9 @@ def _span_bins(bin, sb, tb):
     """splitInS / splitInT: the bin of each span (i, j) the arcs reach, split at the
     breakpoints sb, tb by binary halving (the parts outside the range dropped)."""
     out = {}
-
-    def walk(bin, pts, start, end, dim, leaf):
-        if not bin:
-            return
-        if start == end:
-            if 0 < start < len(pts):
-                leaf(start - 1, bin)
-            return
-        i = start + (end - start) // 2
-        low, high, _ = _split_rects(bin, dim, pts[i], False)
-        walk(low, pts, start, i, dim, leaf)
-        walk(high, pts, i + 1, end, dim, leaf)
-    walk(bin, sb, 0, len(sb), 0, lambda i, b: walk(b, tb, 0, len(tb), 1, lambda j, c: out.__setitem__((i, j), c)))
+    cut = lambda dim: lambda b, value: _split_rects(b, dim, value, False)[:2]
+    _nt.walk(bin, sb, cut(0), lambda i, b: _nt.walk(b, tb, cut(1), lambda j, c: out.__setitem__((i - 1, j - 1), c),
+                                                     True), True)
     return out
 
 

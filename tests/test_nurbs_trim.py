@@ -8,6 +8,7 @@ import pytest
 import fixedgl
 from fixedgl import GLU as fglu
 from tests.harness import compare, run_fixedgl
+from tests.test_evaluators import checker_texture
 from tests.test_nurbs import BEZIER, clamped, list_scene, lit, log_values, new_nurb, redbook_net, view, wavy_net
 
 SQUARE = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]]
@@ -222,17 +223,9 @@ def test_trim_grammar_errors(reference):
 
 
 @pytest.mark.parametrize("loops, name", [
-    ([[("pwl", SQUARE)], [("pwl", rect(0.3, 0.3, 0.7, 0.7)[::-1])]], "clockwise"),
-    ([[("pwl", SQUARE)], [("pwl", rect(0.3, 0.3, 0.7, 0.7))]], "overlapping"),
-    ([[("pwl", rect(0.1, 0.1, 0.5, 0.5))], [("pwl", rect(0.5, 0.1, 0.9, 0.5))]], "touching"),
-    ([[("nurbs", [0.0, 0.0, 1.0, 1.0], [[0.0, 0.0], [1.0, 0.0]]), ("pwl", [[1.0, 0.0], [0.5, 1.0], [0.0, 0.0]])]],
-     "this loop"),
-    ([[("nurbs", BEZIER, [[0.2, 0.2], [0.8, 0.2], [0.8, 0.8], [0.2, 0.8]])]], "NURBS trim curve of order above 2"),
-    ([[("pwl", rect(0.2, 0.2, 0.8, 0.8)[::-1])]], "clockwise"),
-    ([[("pwl", [[0.1, 0.1], [0.9, 0.1], [0.5, 0.9], [0.1, 0.1]])]], "this loop"),
-    ([[("pwl", [[0.5, 0.1], [0.9, 0.1], [0.9, 0.9], [0.1, 0.9], [0.1, 0.1], [0.5, 0.1]])]], "this loop"),
-], ids=["hole", "nested", "touching", "linear-nurbs-triangle", "cubic-nurbs", "clockwise", "triangle",
-        "mid-side-start"])
+    ([[("nurbs", BEZIER, [[0.2, 0.2], [0.8, 0.2], [0.8, 0.8], [0.2, 0.8]])]], "not closed"),
+    ([[("pwl", rect(0.2, 0.2, 0.8, 0.8)[::-1])]], "GLU error 28"),
+], ids=["open-cubic", "clockwise"])
 def test_not_supported(loops, name):
     """Trimming fixedgl does not draw raises NotSupported at gluEndSurface, naming it,
     before any GL call; the renderer is usable after."""
@@ -356,6 +349,162 @@ def test_c_pwl_errors(reference):
 TRIM_C_CURVE = [[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]]
 TRIM_C = [[("pwl", SQUARE)], [("nurbs", BEZIER, TRIM_C_CURVE), ("pwl", [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]])]]
 
+# trim regions that are not rectangles apart: libGLU's subdivider splits them where they
+# are not t-monotone and samples each piece with its monotone-polygon tessellator
+# (fixedgl/nurbtess.py); pieces that are rectangles go to the rectangle slicer
+REGIONS = {
+    "trim.c": TRIM_C,
+    "square-hole": [[("pwl", SQUARE)], [("pwl", rect(0.3, 0.3, 0.7, 0.7)[::-1])]],
+    "diamond-hole": [[("pwl", SQUARE)], [("pwl", [[0.5, 0.2], [0.3, 0.5], [0.5, 0.8], [0.7, 0.5], [0.5, 0.2]])]],
+    "nested": [[("pwl", SQUARE)], [("pwl", rect(0.3, 0.3, 0.7, 0.7))]],
+    "touching": [[("pwl", rect(0.1, 0.1, 0.5, 0.5))], [("pwl", rect(0.5, 0.1, 0.9, 0.5))]],
+    "triangle": [[("pwl", [[0.1, 0.1], [0.9, 0.1], [0.5, 0.9], [0.1, 0.1]])]],
+    "pentagon": [[("pwl", [[0.2, 0.1], [0.8, 0.15], [0.9, 0.6], [0.5, 0.9], [0.1, 0.55], [0.2, 0.1]])]],
+    "mid-side-start": [[("pwl", [[0.5, 0.1], [0.9, 0.1], [0.9, 0.9], [0.1, 0.9], [0.1, 0.1], [0.5, 0.1]])]],
+    "triangle-hole": [[("pwl", SQUARE)], [("pwl", [[0.3, 0.3], [0.5, 0.7], [0.7, 0.3], [0.3, 0.3]])]],
+    "two-holes": [[("pwl", SQUARE)], [("pwl", [[0.2, 0.2], [0.3, 0.45], [0.4, 0.2], [0.2, 0.2]])],
+                  [("pwl", [[0.6, 0.5], [0.7, 0.8], [0.8, 0.5], [0.6, 0.5]])]],
+    "linear-nurbs-triangle": [[("nurbs", [0.0, 0.0, 1.0, 1.0], [[0.0, 0.0], [1.0, 0.0]]),
+                               ("pwl", [[1.0, 0.0], [0.5, 1.0], [0.0, 0.0]])]],
+    "lens": [[("nurbs", BEZIER, [[0.2, 0.5], [0.4, 0.1], [0.6, 0.1], [0.8, 0.5]]),
+              ("nurbs", BEZIER, [[0.8, 0.5], [0.6, 0.9], [0.4, 0.9], [0.2, 0.5]])]],
+    "two-arc-hole": [[("pwl", SQUARE)], [("nurbs", BEZIER, [[0.3, 0.5], [0.3, 0.8], [0.7, 0.8], [0.7, 0.5]]),
+                                         ("pwl", [[0.7, 0.5], [0.3, 0.5]])]],
+    "hole-past-domain": [[("pwl", rect(-0.2, -0.2, 1.2, 1.2))],
+                         [("pwl", [[0.5, 0.2], [0.3, 0.5], [0.5, 0.8], [0.7, 0.5], [0.5, 0.2]])]],
+}
+REGION_CASES = [(k, 25.0) for k in REGIONS] + [(k, 8.0) for k in REGIONS if k != "nested"]
+
+
+SPANS = {"net": wavy_net(5, 6, seed=3), "sknots": clamped(5, 3), "tknots": clamped(6, 4)}   # 3 x 3 spans
+
+
+def scaled(loops, k):
+    """The loops with their points (and NURBS knots) scaled by k."""
+    return [[(p[0], [[x * k, y * k] for x, y in p[1]]) if p[0] == "pwl" else
+             (p[0], [v * k for v in p[1]], [[x * k, y * k] for x, y in p[2]]) for p in loop] for loop in loops]
+
+
+@pytest.mark.parametrize("name", ["trim.c", "square-hole", "triangle-hole", "two-holes", "pentagon"])
+@pytest.mark.parametrize("tolerance", [25.0, 3.0])
+def test_region_across_spans(reference, name, tolerance):
+    """Regions on a surface of three by three spans (the loops split at the span lines,
+    the joins tessellated at each span's border rates): the stream value for value."""
+    compare(reference, tess_trim_scene, loops=scaled(REGIONS[name], 3.0),
+            props=(("GLU_SAMPLING_TOLERANCE", tolerance),), **SPANS)
+
+
+def test_region_across_spans_frame(reference):
+    compare(reference, trimmed_scene, loops=scaled(REGIONS["trim.c"], 3.0), **SPANS)
+
+
+@pytest.mark.parametrize("name", ["trim.c", "square-hole", "triangle-hole"])
+@pytest.mark.parametrize("mode", ["GLU_OUTLINE_POLYGON", "GLU_OUTLINE_PATCH"])
+@pytest.mark.parametrize("tolerance", [25.0, 8.0])
+def test_region_display_modes(reference, name, mode, tolerance):
+    compare(reference, trimmed_scene, loops=REGIONS[name],
+            props=(("GLU_SAMPLING_TOLERANCE", tolerance), ("GLU_DISPLAY_MODE", mode)))
+
+
+@pytest.mark.parametrize("mode", ["GLU_OUTLINE_POLYGON", "GLU_OUTLINE_PATCH"])
+def test_region_display_modes_callbacks(reference, mode):
+    compare(reference, tess_trim_scene, loops=REGIONS["trim.c"],
+            props=(("GLU_SAMPLING_TOLERANCE", 25.0), ("GLU_DISPLAY_MODE", mode)))
+
+
+def region_trim_c(gl, nurb):
+    draw_trimmed(gl, nurb, TRIM_C, None, BEZIER, BEZIER)
+
+
+@pytest.mark.parametrize("tolerance", [25.0, 5.0])
+def test_region_display_list(reference, tolerance):
+    """trim.c's region compiled into a display list (its draws kept, then called)."""
+    compare(reference, list_scene, draw=region_trim_c, tolerance=tolerance)
+
+
+@pytest.mark.parametrize("tolerance", [25.0, 5.0])
+def test_region_rational(reference, tolerance):
+    compare(reference, trimmed_scene, net=wavy_net(4, 4, seed=5, w=True), rational=True, loops=TRIM_C, rot=310.0,
+            scale=0.4, props=(("GLU_SAMPLING_TOLERANCE", tolerance),))
+
+
+def textured_region_scene(gl):
+    """A pwl hole in a surface with a GL_MAP2_TEXTURE_COORD_2 map: a checker texture."""
+    view(gl)
+    lit(gl)
+    nurb = new_nurb(gl, (("GLU_SAMPLING_TOLERANCE", 20.0),))
+    checker_texture(gl)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.gluBeginSurface(nurb)
+    gl.gluNurbsSurface(nurb, BEZIER, BEZIER, redbook_net(), gl.GL_MAP2_VERTEX_3)
+    gl.gluNurbsSurface(nurb, [0.0, 0.0, 1.0, 1.0], [0.0, 0.0, 1.0, 1.0],
+                       [[[0.0, 0.0], [0.0, 1.0]], [[1.0, 0.0], [1.0, 1.0]]], gl.GL_MAP2_TEXTURE_COORD_2)
+    add_loops(gl, nurb, REGIONS["diamond-hole"])
+    gl.gluEndSurface(nurb)
+
+
+def test_region_textured(reference):
+    compare(reference, textured_region_scene)
+
+
+def star(rng, cx, cy, r0, r1, n, clockwise):
+    """A closed pwl star of n points around (cx, cy), radii in [r0, r1]."""
+    pts = []
+    for k in range(n):
+        a = 2 * np.pi * k / n + rng.uniform(-0.2, 0.2)
+        r = rng.uniform(r0, r1)
+        pts.append([round(cx + r * np.cos(a), 3), round(cy + r * np.sin(a), 3)])
+    pts = pts[::-1] if clockwise else pts
+    return pts + [pts[0]]
+
+
+def random_region(seed):
+    """A star-shaped loop, a star hole in the square or two: (loops, tolerance)."""
+    rng = np.random.default_rng(seed)
+    kind = seed % 3
+    if kind == 0:
+        loops = [[("pwl", star(rng, 0.5, 0.5, 0.15, 0.4, rng.integers(3, 10), False))]]
+    elif kind == 1:
+        loops = [[("pwl", SQUARE)], [("pwl", star(rng, 0.5, 0.5, 0.1, 0.35, rng.integers(3, 10), True))]]
+    else:
+        loops = [[("pwl", SQUARE)], [("pwl", star(rng, 0.3, 0.3, 0.05, 0.2, rng.integers(3, 8), True))],
+                 [("pwl", star(rng, 0.7, 0.65, 0.05, 0.2, rng.integers(3, 8), True))]]
+    return loops, float(rng.choice([50.0, 25.0, 8.0]))
+
+
+@pytest.mark.parametrize("seed", range(24))
+def test_random_region_callbacks(reference, seed):
+    """Random star loops and holes (each libGLU tessellator branch they reach: necks,
+    corners on either chain, pieces with a u cusp, narrow pieces): the stream value for
+    value."""
+    loops, tolerance = random_region(seed)
+    compare(reference, tess_trim_scene, loops=loops, props=(("GLU_SAMPLING_TOLERANCE", tolerance),))
+
+
+@pytest.mark.parametrize("seed", range(100, 106))
+def test_random_region_across_spans(reference, seed):
+    loops, tolerance = random_region(seed)
+    compare(reference, tess_trim_scene, loops=scaled(loops, 3.0), props=(("GLU_SAMPLING_TOLERANCE", tolerance),),
+            **SPANS)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_random_region_frame(reference, seed):
+    loops, tolerance = random_region(seed)
+    compare(reference, trimmed_scene, loops=loops, props=(("GLU_SAMPLING_TOLERANCE", tolerance),))
+
+
+@pytest.mark.parametrize("name, tolerance", REGION_CASES)
+def test_region_frame(reference, name, tolerance):
+    compare(reference, trimmed_scene, loops=REGIONS[name], props=(("GLU_SAMPLING_TOLERANCE", tolerance),))
+
+
+@pytest.mark.parametrize("name, tolerance", REGION_CASES)
+def test_region_callbacks(reference, name, tolerance):
+    """The GLU_NURBS_TESSELLATOR stream value for value (tolerance 8: halved patches)."""
+    compare(reference, tess_trim_scene, loops=REGIONS[name], props=(("GLU_SAMPLING_TOLERANCE", tolerance),))
+
 
 def _on_curve(st, weights=(1.0, 1.0, 1.0, 1.0)):
     """The (s, t) points within 1e-6 of trim.c's Bezier trim curve (rational with weights)."""
@@ -379,8 +528,7 @@ def _on_curve(st, weights=(1.0, 1.0, 1.0, 1.0)):
 def test_nurbs_trim_curve_samples(reference, monkeypatch, size, tolerance, weights):
     """trim.c's NURBS trim curve sampled as libGLU's arc tessellation samples it: the
     vertices libGLU's GLU_NURBS_TESSELLATOR callbacks give on the curve (the hill's x
-    and y are 6 s - 3 and 6 t - 3) are fixedgl's samples, one for one. fixedgl then
-    raises NotSupported for the region (nurbtess not ported)."""
+    and y are 6 s - 3 and 6 t - 3) are fixedgl's samples, one for one."""
     props, loops = (("GLU_SAMPLING_TOLERANCE", tolerance),), TRIM_C
     if weights:              # GLU_MAP1_TRIM_3: (s w, t w, w)
         curve = [[p[0] * w, p[1] * w, w] for p, w in zip(TRIM_C_CURVE, weights)]
@@ -394,8 +542,7 @@ def test_nurbs_trim_curve_samples(reference, monkeypatch, size, tolerance, weigh
     samples = []
     arc_points = fixedgl.trim.arc_points
     monkeypatch.setattr(fixedgl.trim, "arc_points", lambda c, g: samples.append(arc_points(c, g)) or samples[-1])
-    with pytest.raises(fixedgl.NotSupported, match="NURBS trim curve"):
-        run_fixedgl(lambda gl: tess_trim_scene(gl, loops=loops, props=props), size)
+    run_fixedgl(lambda gl: tess_trim_scene(gl, loops=loops, props=props), size)
     assert len(samples) == 1
     ours = np.array(samples[0], np.float64)
     near = np.abs(ours[:, None, :] - libglu[None, :, :]).max(axis=2) < 1e-5
