@@ -80,6 +80,7 @@ class Recorder:
         self.packed = ([], [])  # C's and N's entries packed by compact(): (k, 5) and (k, 4) arrays
         self.compacted = [0, 0]  # how many entries of C and N compact() packed
         self.compacts = True    # a display list's compiler keeps its entries as they are
+        self.exec_copies = True  # vbo_exec's rule for the vertices a format change copies (_narrow_join)
         # Mesa's vbo vertex format (see _format_flush): bit k for the C, N, T, E streams
         # given inside a block since its last flush; their entry counts at the last glEnd, glBegin
         self.fmt, self.fmt_from, self.at_end, self.at_begin = 0, 0, (1, 1, 1, 1), (1, 1, 1, 1)
@@ -237,7 +238,7 @@ class Recorder:
             if i >= 0:
                 return int(a[i, 0])
 
-    def _format_flush(self):
+    def _format_flush(self, mode):
         """The vertices where Mesa may have flushed inside the block, in order: where an
         attribute not in its vertex format, or a colour or texcoord wider than the format's
         (Recorder.wide), is first given, vbo grows the format and draws the vertices it holds first
@@ -252,11 +253,48 @@ class Recorder:
             if lens[k] > begin[k] and not fmt >> k & 1:
                 cuts.append((self._first(k, begin[k]), k))     # the first vertex it applies to
                 fmt |= 1 << k
+        if self.exec_copies:
+            for j, k in cuts:
+                note = (w0, None, w2)[k]
+                if k != 1 and (not note or note[0] > j):     # joined narrow (glColor3, glTexCoord2)
+                    self._narrow_join(k, begin[k], j, mode)
         if w0 or w2:
             cuts = self._widened(cuts, fmt)
         self.fmt = fmt
         self._refresh()
         return sorted(v for v, _ in cuts) if len(cuts) > 1 else [v for v, _ in cuts]
+
+    def _narrow_join(self, k, i, j, mode):
+        """Colour (k 0) or texcoord (k 2) joins the format with 3 or 2 components at vertex j
+        (entry i the first in the block): vbo_exec_wrap_upgrade_vertex copies the open
+        primitive's vertices to the new buffer with only that many components of the
+        current value, so they read alpha 1 or r 0, q 1 (the current value's are lost).
+        Only for the independent modes: a strip's, loop's or fan's copies are new vertices
+        that only the elements after the wrap use, which a run cannot express (not done)."""
+        if k == 0:
+            i -= self.compacted[0]
+            if i < 1:               # the value before the block is packed: left as it is
+                return
+            stream = self.C
+            cur = stream[i - 1][1:]
+            short = cur[:3] + (1.0,)
+        else:
+            stream = self.T
+            cur = tuple(stream[TEX * (i - 1) + 1:TEX * i])
+            short = cur[:2] + (0.0, 1.0)
+        try:
+            if short == cur:
+                return
+        except (TypeError, ValueError):
+            return
+        per = _INDEPENDENT.get(mode)
+        first = j - (j - self.start) % per if per else j     # the open element's first vertex
+        if first == j:
+            return
+        if k == 0:
+            stream.insert(i, (first, *short))
+        else:
+            stream[TEX * i:TEX * i] = (first, *short)
 
     def _widened(self, cuts, fmt):
         """_format_flush's cuts (vertex, stream) with the wider calls GL.py noted: a stream
@@ -280,7 +318,7 @@ class Recorder:
         mode, start = self.mode, self.start
         self.mode = None
         new_matrices = bool(self.M and self.M[-1][0] == start)
-        for cut in self._format_flush():
+        for cut in self._format_flush(mode):
             if cut <= self.fmt_from:        # Mesa held no vertex there
                 continue
             per = _INDEPENDENT.get(mode)

@@ -117,6 +117,7 @@ class Compiler:
         self.execute = mode == COMPILE_AND_EXECUTE
         self.rec = Recorder(_UNSET)
         self.rec.compacts = False       # Chunk copies its entries as tuples
+        self.rec.exec_copies = False    # vbo_save's rules, not vbo_exec's
         self.unchecked = real.unchecked
         self.items = []
         self.events = []            # (vertex, 3, "begin" or "end", mode) of the current chunk

@@ -21,6 +21,7 @@ import numpy as np
 
 from . import batch
 from . import matrices as mx
+from . import programs
 from .enums import GL
 from .errors import Error
 
@@ -196,7 +197,9 @@ class Selection:
         else:
             col = np.zeros((len(p), 4), np.float32)
         tex = attrs[:, 7:11].astype(np.float32)
-        if fb and has_tex:
+        # Mesa's fixed function applies the texture matrix only to a unit that samples a
+        # texture (ctx->Texture._TexMatEnabled); otherwise the texcoord passes as given
+        if fb and has_tex and programs.texture_key(state) is not None:
             tm = state.stacks[GL["GL_TEXTURE"]].top.astype(np.float32)
             if not np.array_equal(tm, np.eye(4, dtype=np.float32)):
                 with np.errstate(all="ignore"):

@@ -318,25 +318,22 @@ def feedback_scene(gl, kind, n=2000, persp=True, flat=False, texmat=False):
     gl.log.append(("buffer", np.array(buf, np.float64)[:400]))
 
 
-TEX_Q = ("Mesa reports q = 1 for some vertices whose current texture coordinate has q = 2 "
-         "(glTexCoord4f): not yet understood")
-
-
 @pytest.mark.parametrize("kind", FB_TYPES)
 def test_feedback(reference, kind):
-    if "TEXTURE" in kind:
-        pytest.xfail(TEX_Q)
     compare(reference, feedback_scene, kind=kind)
 
 
-@pytest.mark.xfail(reason="with GL_FLAT, Mesa's feedback colours of some vertices are 0; fixedgl "
-                          "reports the vertex colours (the provoking one for clipped vertices)",
+@pytest.mark.xfail(reason="with GL_FLAT, the colour Mesa's feedback reports for a vertex that "
+                          "polygon clipping made (but the polygon's first) is uninitialised memory: "
+                          "draw_pipe_clip's interp() does not write flat attributes into its temp "
+                          "vertex, which holds 0 in a fresh context, an earlier smooth clip's colour "
+                          "after one, or garbage (seen: -3072.28) in a context made after another "
+                          "was destroyed; no rule to match",
                    strict=True)
 def test_feedback_ortho_flat(reference):
     compare(reference, feedback_scene, kind="GL_3D_COLOR", persp=False, flat=True)
 
 
-@pytest.mark.xfail(reason=TEX_Q, strict=True)
 def test_feedback_texture_matrix(reference):
     compare(reference, feedback_scene, kind="GL_4D_COLOR_TEXTURE", texmat=True)
 
@@ -395,3 +392,121 @@ def glut_pick_scene(gl, x, y):
 @pytest.mark.parametrize("x,y", [(27, 64), (64, 64), (101, 64), (64, 40)])
 def test_pick_glut_shapes(glut_reference, x, y):
     compare(glut_reference, glut_pick_scene, x=x, y=y)
+
+
+# ---- vbo's copied vertices ------------------------------------------------------------------
+
+def copied_scene(gl, mode, color_at, tex_at, n=9):
+    """A narrow glColor3f / glTexCoord2f inside a block, after a current value with alpha 0.5
+    and q 2 given outside: the open primitive's vertices Mesa's vbo copies when the attribute
+    joins its vertex format keep only 3 / 2 components (alpha 1, q 1); the others the current."""
+    perspective_view(gl, (0.2, 0.3, 4.0), 50.0, 10.0, (0.0, 0.0, 0.0))
+    buf = gl.glFeedbackBuffer(4000, gl.GL_4D_COLOR_TEXTURE)
+    gl.glRenderMode(gl.GL_FEEDBACK)
+    gl.glColor4f(0.2, 0.4, 0.6, 0.5)
+    gl.glTexCoord4f(0.1, 0.2, 0.3, 2.0)
+    gl.glBegin(getattr(gl, mode))
+    for i in range(n):
+        if i == color_at:
+            gl.glColor3f(0.9, 0.8, 0.7)
+        if i == tex_at:
+            gl.glTexCoord2f(0.6, 0.5)
+        a = 2.0 * np.pi * i / n
+        gl.glVertex3f(np.cos(a) * (0.4 + 0.5 * (i % 2)), np.sin(a) * 0.8, -0.1 * i)
+    gl.glEnd()
+    items = gl.glRenderMode(gl.GL_RENDER)
+    _feedback(gl, items)
+    gl.log.append(("buffer", np.array(buf, np.float64)[:400]))
+
+
+@pytest.mark.parametrize("mode", ["GL_POINTS", "GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP", "GL_TRIANGLES",
+                                  "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS", "GL_QUAD_STRIP",
+                                  "GL_POLYGON"])
+@pytest.mark.parametrize("color_at,tex_at", [(None, 3), (2, None), (1, 5), (4, 7), (0, 6)])
+def test_feedback_copied_vertices(request, reference, mode, color_at, tex_at):
+    if mode not in ("GL_POINTS", "GL_LINES", "GL_TRIANGLES", "GL_QUADS"):
+        request.applymarker(pytest.mark.xfail(
+            reason="a strip's, loop's or fan's vertices that vbo copies are new vertices that only "
+                   "the elements after the wrap use (batch.Recorder._narrow_join does not do them)",
+            strict=True))
+    compare(reference, copied_scene, mode=mode, color_at=color_at, tex_at=tex_at)
+
+
+def texture_matrix_scene(gl, enable):
+    """The texture matrix applies to feedback texcoords only while unit 0 samples a texture."""
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(range(16)))
+    if enable:
+        gl.glEnable(gl.GL_TEXTURE_2D)
+    feedback_scene(gl, "GL_4D_COLOR_TEXTURE", texmat=True)
+
+
+@pytest.mark.parametrize("enable", [False, True])
+def test_feedback_texture_matrix_enabled(reference, enable):
+    compare(reference, texture_matrix_scene, enable=enable)
+
+
+def flat_unclipped_scene(gl):
+    """GL_FLAT feedback of primitives inside the view: every vertex keeps its own colour
+    (Mesa's draw module copies the provoking colour only onto vertices clipping made)."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glShadeModel(gl.GL_FLAT)
+    buf = gl.glFeedbackBuffer(1000, gl.GL_3D_COLOR)
+    gl.glRenderMode(gl.GL_FEEDBACK)
+    for mode, verts in (("GL_TRIANGLES", ((-0.8, -0.8), (0.2, -0.7), (-0.3, 0.4))),
+                        ("GL_QUADS", ((0.1, 0.1), (0.7, 0.2), (0.8, 0.8), (0.2, 0.7))),
+                        ("GL_LINE_STRIP", ((-2.0, 0.5), (-0.5, 0.6), (0.5, 2.0))),
+                        ("GL_POLYGON", ((-0.9, 0.1), (-0.5, 0.0), (-0.4, 0.5), (-0.7, 0.8), (-0.95, 0.5)))):
+        gl.glBegin(getattr(gl, mode))
+        for i, (x, y) in enumerate(verts):
+            gl.glColor3f(0.1 * i, 1.0 - 0.2 * i, 0.5)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    items = gl.glRenderMode(gl.GL_RENDER)
+    _feedback(gl, items)
+    gl.log.append(("buffer", np.array(buf, np.float64)[:300]))
+
+
+def test_feedback_flat_colours(reference):
+    compare(reference, flat_unclipped_scene)
+
+
+def copied_render_scene(gl, mode, tex=True, blend=True):
+    """copied_scene's rule drawn: blended colours and a projected texture (q) of quads and
+    triangles whose narrow glColor3f / glTexCoord2f come inside an element."""
+    gl.glClearColor(0.1, 0.2, 0.3, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                    bytes([255, 255, 255, 255, 90, 90, 90, 255, 200, 160, 120, 255, 40, 200, 80, 255]))
+    if tex:
+        gl.glEnable(gl.GL_TEXTURE_2D)
+    if blend:
+        gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    per = 4 if mode == "GL_QUADS" else 3
+    # two rows: a third would meet another vbo rule (not done): after a glColor3f in a format
+    # of 4, a glColor4f leaves vbo's active size 3, so the next glColor3f keeps its alpha
+    for row in range(2):
+        gl.glColor4f(0.9, 0.6, 0.3, 0.4)
+        gl.glTexCoord4f(0.3, 0.9, 0.0, 2.0)
+        gl.glBegin(getattr(gl, mode))
+        for e in range(3):
+            x0, y0 = -0.9 + 0.6 * e, -0.9 + 0.6 * row
+            corners = ((x0, y0), (x0 + 0.5, y0), (x0 + 0.5, y0 + 0.5), (x0, y0 + 0.5))[:per]
+            for i, (x, y) in enumerate(corners):
+                if e == 1 and i == row % per + (row == 0):
+                    gl.glColor3f(0.2, 0.9, 0.4)
+                if e == 2 and i == 2:
+                    gl.glTexCoord2f(0.8, 0.2)
+                gl.glVertex2f(x, y)
+        gl.glEnd()
+
+
+@pytest.mark.parametrize("mode", ["GL_TRIANGLES", "GL_QUADS"])
+@pytest.mark.parametrize("tex,blend", [(True, False), (False, True), (True, True)])
+def test_copied_vertices_drawn(reference, mode, tex, blend):
+    compare(reference, copied_render_scene, mode=mode, tex=tex, blend=blend)
