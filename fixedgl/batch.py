@@ -255,8 +255,8 @@ class Recorder:
                 fmt |= 1 << k
         if self.exec_copies:
             for j, k in cuts:
-                note = (w0, None, w2)[k]
-                if k != 1 and (not note or note[0] > j):     # joined narrow (glColor3, glTexCoord2)
+                note = {0: w0, 2: w2}.get(k)
+                if note is not None and (not note or note[0] > j):     # joined narrow (glColor3, glTexCoord2)
                     self._narrow_join(k, begin[k], j, mode)
         if w0 or w2:
             cuts = self._widened(cuts, fmt)
