@@ -169,12 +169,8 @@ class Fragment:
         eqn = f32([float(v) for v in list(eqn)[:4]])
         if not self.state.changing(raster=True):
             return GL["GL_INVALID_OPERATION"]
-        inv = mx.inverse(self.state.modelview)
-        # Mesa's _mesa_transform_vector: the row vector u times inv, summed as it sums
-        p = eqn
         self.serial += 1
-        self.planes[i] = [p[0] * inv[0, j] + p[1] * inv[1, j] + p[2] * inv[2, j] + p[3] * inv[3, j]
-                          for j in range(4)]
+        self.planes[i] = mx.transform_vector(eqn, mx.mesa_inverse(self.state.modelview))
 
     def get_clip_plane(self, plane):
         i = plane - CLIP_PLANE0
@@ -308,12 +304,10 @@ class Fragment:
         inverse of the projection (the draw module tests them against clip coordinates)."""
         proj = self.state.projection
         if self._clip is None or self._clip[0] is not proj or self._clip[1] != self.serial:
-            inv = mx.inverse(proj)
+            inv = mx.mesa_inverse(proj)
             out = np.zeros((NPLANES, 4), f32)
             for i in range(NPLANES):
-                p = self.planes[i]
-                out[i] = [p[0] * inv[0, j] + p[1] * inv[1, j] + p[2] * inv[2, j] + p[3] * inv[3, j]
-                          for j in range(4)]
+                out[i] = mx.transform_vector(self.planes[i], inv)
             self._clip = (proj, self.serial, out)
         return self._clip[2]
 

@@ -346,3 +346,171 @@ def glu_unproject(win, model, proj, viewport):
         if v[3] == 0.0:
             return None
         return tuple(float(c) for c in v[:3] / v[3])
+
+
+# ---- Mesa's inverse (m_matrix.c): by the matrix's type, in float32 ------------------
+
+# Mesa's matrix types, and its flags as analyse_from_scratch sets them
+_GENERAL, _IDENT, _3D_NO_ROT, _PERSPECTIVE, _2D, _2D_NO_ROT, _3D = range(7)
+_ROTATION, _TRANSLATION, _UNIFORM, _SCALE, _GENERAL_3D = 0x2, 0x4, 0x8, 0x10, 0x20
+_TINY = f32(1e-6) * f32(1e-6)      # SQ(1e-6F)
+
+
+def _zeros_where(m, rows_cols):
+    return all(m[r, c] == 0 for r, c in rows_cols)
+
+
+# entries that must be 0 (row, col) and 1 for each of Mesa's masks
+_NO_ROT_2D = ((1, 0), (2, 0), (3, 0), (0, 1), (2, 1), (3, 1), (0, 2), (1, 2), (3, 2), (2, 3))
+_ONLY_2D = ((2, 0), (3, 0), (2, 1), (3, 1), (0, 2), (1, 2), (3, 2), (2, 3))
+_NO_ROT_3D = ((1, 0), (2, 0), (3, 0), (0, 1), (2, 1), (3, 1), (0, 2), (1, 2), (3, 2))
+_PERSP = ((1, 0), (2, 0), (3, 0), (0, 1), (2, 1), (3, 1), (0, 3), (1, 3), (3, 3))
+
+
+def _sq(v):
+    return v * v
+
+
+def _scaled_axes(c1, c2, c3):
+    """Mesa's uniform-or-general scale test over three squared lengths (or scales)."""
+    if _sq(c1 - c2) < _TINY and _sq(c1 - c3) < _TINY:
+        return _UNIFORM if _sq(c1 - f32(1)) > _TINY else 0
+    return _SCALE
+
+
+def analyse(m):
+    """(type, flags) of the float32 matrix m as Mesa's analyse_from_scratch finds them."""
+    one = f32(1)
+    flags = 0 if m[0, 3] == 0 and m[1, 3] == 0 and m[2, 3] == 0 else _TRANSLATION
+    bottom = m[3, 0] == 0 and m[3, 1] == 0 and m[3, 2] == 0 and m[3, 3] == one
+    if bottom and m[2, 2] == one and _zeros_where(m, _ONLY_2D):
+        if _zeros_where(m, _NO_ROT_2D):
+            if (m[0, 0] == one and m[1, 1] == one and m[0, 1] == 0 and m[1, 0] == 0
+                    and not flags):
+                return _IDENT, flags
+            return _2D_NO_ROT, flags | (0 if m[0, 0] == one and m[1, 1] == one else _SCALE)
+        mm = m[0, 0] * m[0, 0] + m[1, 0] * m[1, 0]
+        m4m4 = m[0, 1] * m[0, 1] + m[1, 1] * m[1, 1]
+        mm4 = m[0, 0] * m[0, 1] + m[1, 0] * m[1, 1]
+        if _sq(mm - one) > _TINY or _sq(m4m4 - one) > _TINY:
+            flags |= _SCALE
+        return _2D, flags | (_GENERAL_3D if _sq(mm4) > _TINY else _ROTATION)
+    if bottom and _zeros_where(m, _NO_ROT_3D):
+        return _3D_NO_ROT, flags | _scaled_axes(m[0, 0], m[1, 1], m[2, 2])
+    if bottom:
+        c = [m[0, j] * m[0, j] + m[1, j] * m[1, j] + m[2, j] * m[2, j] for j in range(3)]
+        flags |= _scaled_axes(*c)
+        d1 = m[0, 0] * m[0, 1] + m[1, 0] * m[1, 1] + m[2, 0] * m[2, 1]
+        if _sq(d1) < _TINY:
+            a, b = m[:3, 0], m[:3, 1]
+            cp = (a[1] * b[2] - a[2] * b[1] - m[0, 2], a[2] * b[0] - a[0] * b[2] - m[1, 2],
+                  a[0] * b[1] - a[1] * b[0] - m[2, 2])
+            flags |= _ROTATION if cp[0] * cp[0] + cp[1] * cp[1] + cp[2] * cp[2] < _TINY else _GENERAL_3D
+        else:
+            flags |= _GENERAL_3D
+        return _3D, flags
+    if _zeros_where(m, _PERSP) and m[3, 2] == -one:
+        return _PERSPECTIVE, flags
+    return _GENERAL, flags
+
+
+def _diagonal_inverse(m, n, flags):
+    """invert_matrix_3d_no_rot (n = 3) and invert_matrix_2d_no_rot (n = 2)."""
+    if any(m[i, i] == 0 for i in range(n)):
+        return None
+    out = np.identity(4, dtype=f32)
+    for i in range(n):
+        out[i, i] = f32(1) / m[i, i]
+        if flags & _TRANSLATION:
+            out[i, 3] = -(m[i, 3] * out[i, i])
+    return out
+
+
+def _translation_part(m, out):
+    for r in range(3):
+        out[r, 3] = -(m[0, 3] * out[r, 0] + m[1, 3] * out[r, 1] + m[2, 3] * out[r, 2])
+
+
+def _general_3d_inverse(m):
+    """invert_matrix_3d_general: the adjugate over the determinant, its six terms summed
+    as positive and negative parts."""
+    pos = neg = f32(0)
+    for t in (m[0, 0] * m[1, 1] * m[2, 2], m[1, 0] * m[2, 1] * m[0, 2], m[2, 0] * m[0, 1] * m[1, 2],
+              -m[2, 0] * m[1, 1] * m[0, 2], -m[1, 0] * m[0, 1] * m[2, 2], -m[0, 0] * m[2, 1] * m[1, 2]):
+        if t >= 0:
+            pos += t
+        else:
+            neg += t
+    det = pos + neg
+    if abs(det) < f32(1e-25):
+        return None
+    det = f32(1) / det
+    out = np.identity(4, dtype=f32)
+    for r in range(3):
+        for c in range(3):
+            # the cofactor of (c, r): the 2 x 2 minor without row c and column r
+            (r0, r1), (c0, c1) = [k for k in range(3) if k != c], [k for k in range(3) if k != r]
+            minor = m[r0, c0] * m[r1, c1] - m[r1, c0] * m[r0, c1]
+            out[r, c] = (minor if (r + c) % 2 == 0 else -minor) * det
+    _translation_part(m, out)
+    return out
+
+
+def _affine_inverse(m, flags):
+    """invert_matrix_3d: transposes (and scales) an angle-preserving matrix."""
+    if flags & (_SCALE | _GENERAL_3D):
+        return _general_3d_inverse(m)
+    out = np.identity(4, dtype=f32)
+    if flags & _UNIFORM:
+        scale = m[0, 0] * m[0, 0] + m[0, 1] * m[0, 1] + m[0, 2] * m[0, 2]
+        if scale == 0:
+            return None
+        out[:3, :3] = (f32(1) / scale) * m[:3, :3].T
+    elif flags & _ROTATION:
+        out[:3, :3] = m[:3, :3].T
+    else:
+        out[:3, 3] = -m[:3, 3]
+        return out
+    if flags & _TRANSLATION:
+        _translation_part(m, out)
+    return out
+
+
+def mesa_inverse(m):
+    """Mesa's m->inv of the float32 matrix m (what it transforms clip planes, texgen eye
+    planes and glRasterPos normals by), bit for bit, for the type analyse_from_scratch
+    gives it; the identity where that inverse fails. NaN and infinity go through as in
+    Mesa. (Mesa's type also keeps flags of the glScale, glRotate... calls since the last
+    glLoadMatrix or glMultMatrix: then it may take another of these formulas, which
+    differ in the last bits.)"""
+    m = np.asarray(m, dtype=f32)
+    key = m.tobytes()
+    if _LAST_INVERSE[0] == key:
+        return _LAST_INVERSE[1].copy()
+    with np.errstate(all="ignore"):
+        kind, flags = analyse(m)
+        if kind == _IDENT:
+            out = np.identity(4, dtype=f32)
+        elif kind == _3D_NO_ROT:
+            out = _diagonal_inverse(m, 3, flags)
+        elif kind == _2D_NO_ROT:
+            out = _diagonal_inverse(m, 2, flags)
+        elif kind in (_2D, _3D):
+            out = _affine_inverse(m, flags)
+        else:
+            out = _gauss_inverse(m)
+    out = np.identity(4, dtype=f32) if out is None else out
+    _LAST_INVERSE[:] = key, out.copy()
+    return out
+
+
+_LAST_INVERSE = [None, None]
+
+
+def transform_vector(v, m):
+    """Mesa's _mesa_transform_vector: the row vector v times m, float32, summed left to
+    right (clip and texgen eye planes times the inverse modelview)."""
+    v = np.asarray(v, dtype=f32)
+    with np.errstate(all="ignore"):
+        return np.array([v[0] * m[0, j] + v[1] * m[1, j] + v[2] * m[2, j] + v[3] * m[3, j] for j in range(4)],
+                        dtype=f32)

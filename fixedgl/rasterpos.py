@@ -137,7 +137,7 @@ def _length_preserving(m):
 # ---- glRasterPos ----------------------------------------------------------------------
 
 def raster_pos(state, x, y, z, w):
-    from .matrices import inverse
+    from .matrices import mesa_inverse
     if state.inside_begin_end():
         return E_OP
     state.flush()
@@ -176,7 +176,7 @@ def raster_pos(state, x, y, z, w):
         need_eye = lit and _need_eye(state, mv)
         inv = None
         if lit or any(state.caps[c] for c in _GEN):
-            inv = np.asarray(inverse(mv), f32)
+            inv = mesa_inverse(mv)
         norm = objn
         if need_eye:     # TRANSFORM_NORMAL by the inverse: the normal matrix, not normalized
             norm = [objn[0] * inv[0, j] + objn[1] * inv[1, j] + objn[2] * inv[2, j] for j in range(3)]

@@ -696,9 +696,7 @@ class Textures:
             if not s.changing():
                 return E_OP
             # Mesa: the plane times the inverse modelview current now
-            inv = mx.inverse(s.modelview)
-            p = np.array(values[:4], np.float32)
-            u.eye_plane[i] = (p @ np.asarray(inv, np.float32)).astype(np.float32)
+            u.eye_plane[i] = mx.transform_vector(values[:4], mx.mesa_inverse(s.modelview))
         else:
             return s.fail(E_ENUM)
         self.serial += 1

@@ -1,4 +1,5 @@
 """Minimal failing cases the fuzzer (tests/test_fuzz.py) found, as plain regression tests."""
+import numpy as np
 import pytest
 
 from tests.harness import compare
@@ -253,17 +254,86 @@ def test_unlit_point_polygon_in_a_batch_with_a_material(reference):
     compare(reference, fuzz_scene, ops=ops)
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="glClipPlane under a nearly singular affine modelview: fixedgl inverts it in "
-                          "float64 (matrices.inverse), Mesa in float32 with m_matrix.c's inverse for the "
-                          "matrix's type; the plane read back differs by 7e-4 relative")
 def test_clip_plane_under_a_nearly_singular_modelview(reference):
-    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=3, after the fix above."""
+    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=3, after the fix above: fixedgl
+    inverted the modelview in float64, Mesa in float32 by m_matrix.c's formula for the
+    matrix's type (matrices.mesa_inverse); the plane read back differed by 7e-4 relative."""
     from tests.test_fuzz import fuzz_scene
     ops = [("glMultMatrixf", [0.0, -1.25, 0.34347158670425415, 0.0, 1.5, 1.25, 0.0, 0.0, 0.4375, -1.0, 0.375, 0.0,
                               0.0, 0.0, 0.0, 1.0]),
            ("glClipPlane", "GL_CLIP_PLANE0", (1.0, 0.0, 0.0, 0.2))]
     compare(reference, fuzz_scene, ops=ops)
+
+
+def kinds_of_matrices(seed, n):
+    """n float32 matrices M[row, col] of each of Mesa's matrix types in turn, nearly
+    singular ones among them."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for k in range(n):
+        m = np.identity(4)
+        kind = k % 8
+        if kind in (0, 1):                  # 3D; then nearly singular: a column close to a mix of two
+            m[:3] = rng.uniform(-2, 2, (3, 4))
+            if kind == 1:
+                m[:3, 2] = m[:3, 0] * rng.uniform(-1, 1) + m[:3, 1] * rng.uniform(-1, 1) + rng.uniform(-1e-3, 1e-3, 3)
+        elif kind == 2:                     # 3D and 2D without rotation, zeros (singular) among them
+            m[[0, 1, 2], [0, 1, 2]] = rng.choice([0.5, 2.0, -1.0, 1.0, 1.0, 3e-4, 0.0], 3)
+            m[:3, 3] = rng.choice([0.0, 0.5, -1.5], 3)
+        elif kind == 3:                     # 2D
+            m[:2, :2], m[:2, 3] = rng.uniform(-2, 2, (2, 2)), rng.uniform(-1, 1, 2)
+        elif kind == 4:                     # rotations, uniformly scaled
+            m[:3, :3] = np.linalg.qr(rng.normal(size=(3, 3)))[0] * rng.choice([1.0, 2.0, 0.5])
+            m[:3, 3] = rng.uniform(-1, 1, 3)
+        elif kind == 5:                     # general
+            m = rng.uniform(-2, 2, (4, 4))
+        elif kind == 6:                     # the fuzzer's values: often singular or nearly
+            m[:3, :3] = rng.choice([0.0, -1.25, 1.5, 1.25, 0.4375, -1.0, 0.375, 0.34347158670425415], (3, 3))
+        else:                               # perspective
+            m = np.zeros((4, 4))
+            m[0, 0], m[1, 1], m[0, 2], m[1, 2] = rng.uniform(0.5, 2, 4)
+            m[2, 2], m[2, 3], m[3, 2] = rng.uniform(-2, -1), rng.uniform(-2, -0.5), -1
+        out.append(m.astype(np.float32))
+    return out
+
+
+def clip_planes_scene(gl, seed, n):
+    for m in kinds_of_matrices(seed, n):
+        gl.glLoadIdentity()     # Mesa keeps the last inverse's bottom row where the next leaves it
+        gl.glLoadMatrixf(m.T.reshape(-1).tolist())
+        for p in [(1.0, 0.0, 0.0, 0.2), (0.0, -1.0, 0.5, 0.0), (0.3, 0.7, -0.2, 0.9)]:
+            gl.glClipPlane(gl.GL_CLIP_PLANE0, p)
+            gl.glGetClipPlane(gl.GL_CLIP_PLANE0)
+            gl.glTexGenfv(gl.GL_S, gl.GL_EYE_PLANE, p)
+            gl.glGetTexGenfv(gl.GL_S, gl.GL_EYE_PLANE)
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_clip_and_eye_planes_bit_for_bit(reference, seed):
+    """glClipPlane and glTexGen's eye plane times Mesa's inverse of the modelview, bit for
+    bit over 400 matrices of each of its types (general, 3D, 2D, without rotation,
+    perspective; nearly singular and singular ones among them)."""
+    from tests.harness import _bound, run_fixedgl
+    _, ref_log = reference.run(clip_planes_scene, (8, 8), seed=seed, n=400)
+    _, log = run_fixedgl(_bound(clip_planes_scene, {"seed": seed, "n": 400}), (8, 8))
+    assert [n for n, _ in log] == [n for n, _ in ref_log]
+    ours = np.array([v for n, v in log if n.startswith("glGet")], np.float32)
+    mesa = np.array([v for n, v in ref_log if n.startswith("glGet")], np.float32)
+    assert ours.shape == (2400, 4) and np.isfinite(mesa).all()
+    assert ours.tobytes() == mesa.tobytes()
+
+
+def test_clip_plane_pixels_under_nearly_singular_modelviews(reference):
+    """The fuzzer's final triangle cut by a plane given under each kind of modelview
+    (two of each type, nearly singular ones among them)."""
+    from tests.test_fuzz import fuzz_scene
+    drawn = 0
+    for m in kinds_of_matrices(3, 16):
+        ops = [("glMultMatrixf", m.T.reshape(-1).tolist()), ("glClipPlane", "GL_CLIP_PLANE0", (0.3, 0.7, -0.2, 0.1)),
+               ("glEnable", "GL_CLIP_PLANE0")]
+        ours, _ = compare(reference, fuzz_scene, ops=ops)
+        drawn += bool((ours != ours[0, 0]).any())
+    assert drawn >= 10
 
 
 @pytest.mark.xfail(strict=True, raises=AssertionError,
