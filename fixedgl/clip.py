@@ -83,3 +83,76 @@ def clip_polygons(clip, attrs, tris, flags, flat):
             poly[0][:, 4:8] = data[t[2], 4:8]
         out.append(poly)
     return out
+
+
+def window_xy(clip, viewport):
+    """Window x, y (y down) of clip coordinates (n, 4) in float32, as Mesa's draw module
+    computes them: for its vertices and for the clipper's new ones."""
+    with np.errstate(all="ignore"):
+        inv = f32(1) / clip[:, 3]
+        vx, vy, vw, vh = (f32(v) for v in viewport)
+        half_w, half_h = vw / f32(2), vh / f32(2)
+        return clip[:, 0] * inv * half_w + (vx + half_w), clip[:, 1] * inv * -half_h + (vy + half_h)
+
+
+def on_plane(clip, tris):
+    """Per triangle: a vertex exactly on a frustum plane another vertex is beyond. Mesa's
+    clipper then repeats that vertex, and the zero-area fan triangle holding both takes
+    the clockwise face's polygon mode (pieces below)."""
+    m = outcodes(clip)[tris]
+    crossed = m[:, 0] | m[:, 1] | m[:, 2]
+    v = clip[tris]
+    x, y, z, w = v[..., 0], v[..., 1], v[..., 2], v[..., 3]
+    hit = np.zeros(len(tris), bool)
+    for bit, d in enumerate((w - x, x + w, w - y, y + w, z + w, w - z)):
+        hit |= ((d == 0).any(1)) & (crossed >> bit & 1).astype(bool)
+    return hit
+
+
+def piece_faces(rows, viewport, front_ccw, culled_faces):
+    """Per edge or point k of a clipped polygon (its rows' clip coordinates): the face
+    (0 front, 1 back) whose polygon mode draws it, or -1 where culled. Each belongs to
+    one triangle of emit_poly's fan (k - 1 to k, the first edge and the last as well),
+    faced by that triangle's window determinant as draw_pipe_cull.c and
+    draw_pipe_unfilled.c face it: zero area is back-facing for culling and clockwise
+    for the polygon mode, NaN (a vertex at w = 0) is clockwise for culling and
+    counter-clockwise for the polygon mode."""
+    n = len(rows)
+    x, y = window_xy(rows[:, :4], viewport)
+    faces = np.zeros(n, np.int64)
+    with np.errstate(all="ignore"):
+        for i in range(2, n):
+            a, b = i - 1, i
+            det = (x[a] - x[0]) * (y[b] - y[0]) - (y[a] - y[0]) * (x[b] - x[0])
+            face = 0 if (not det >= 0) == front_ccw else 1
+            cull_face = 1 if det == 0 else (0 if (det < 0) == front_ccw else 1)
+            items = [a] + ([0] if i == 2 else []) + ([n - 1] if i == n - 1 else [])
+            faces[items] = -1 if cull_face in culled_faces else face
+    return faces
+
+
+def by_piece(tris, flags, faces, back, cut, polys, drawn_mode, viewport, front_ccw, culled_faces):
+    """The triangles again, each one the clipper cut (cut[k]) once per face its fan's
+    triangles take (piece_faces), with the edges or points of that face's polygon mode
+    (drawn_mode[face]: not GL_FILL), or not at all where none is drawn or the clipper
+    dropped it (polys[k] None). Returns (tris, flags, faces, back, cut, polys)."""
+    src, out_faces, out_polys = [], [], []
+    for k, poly in enumerate(polys):
+        if poly is None:
+            if cut[k]:
+                continue
+            src.append(k)
+            out_faces.append(faces[k])
+            out_polys.append(None)
+            continue
+        rows, drawn = poly
+        pf = piece_faces(rows, viewport, front_ccw, culled_faces)
+        for face in (faces[k], 1 - faces[k]):
+            keep = drawn & (pf == face)
+            if drawn_mode[face] and keep.any():
+                src.append(k)
+                out_faces.append(face)
+                out_polys.append((rows, keep))
+    src = np.array(src, np.int64)
+    cut = np.array([p is not None for p in out_polys], bool)
+    return tris[src], flags[src], np.array(out_faces, np.int64), back[src], cut, out_polys

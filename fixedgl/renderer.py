@@ -272,12 +272,7 @@ def _window_xy(pos, mvp, viewport):
     p = np.asarray(pos, np.float32)
     with np.errstate(all="ignore"):
         clip = m[:, 0] * p[:, 0:1] + m[:, 1] * p[:, 1:2] + m[:, 2] * p[:, 2:3] + m[:, 3] * p[:, 3:4]
-        inv = np.float32(1) / clip[:, 3]
-        vx, vy, vw, vh = (np.float32(v) for v in viewport)
-        half_w, half_h = vw / np.float32(2), vh / np.float32(2)
-        x = clip[:, 0] * inv * half_w + (vx + half_w)
-        y = clip[:, 1] * inv * -half_h + (vy + half_h)
-    return x, y
+    return _clip.window_xy(clip, viewport)
 
 
 _PROJECTION, _MODELVIEW = GL["GL_PROJECTION"], GL["GL_MODELVIEW"]
@@ -730,6 +725,11 @@ class Renderer:
         if cut is not None and polys is None:       # dropped, as Mesa drops them
             tris, flags, faces, back = tris[~cut], flags[~cut], faces[~cut], back[~cut]
             cut = None
+        elif cut is not None:       # the clipped polygons' pieces faced one by one, as Mesa
+            culled_faces = {GL["GL_FRONT"]: {0}, GL["GL_BACK"]: {1}, GL["GL_FRONT_AND_BACK"]: {0, 1}}.get(cull, set())
+            tris, flags, faces, back, cut, polys = _clip.by_piece(
+                tris, flags, faces, back, cut, polys, [m != GL["GL_FILL"] for m in pm], state.viewport,
+                state.front_face == GL["GL_CCW"], culled_faces)
         if not len(tris):
             return
         # Mesa draws triangle by triangle: keep that order, one draw per run of triangles
@@ -787,7 +787,7 @@ class Renderer:
         separate specular or per-pixel lighting the GPU clips: only the triangles Mesa
         drops (a NaN or infinite plane distance) are taken, with polygons None.
         Returns (which triangles, [clipped polygon or None per triangle]), or Nones."""
-        sel = np.flatnonzero(np.array(pm)[faces] != GL["GL_FILL"])
+        sel = np.flatnonzero((np.array(pm)[faces] != GL["GL_FILL"]) | zero)    # zero area: pieces may face
         if not len(sel) or fragment.enabled_planes(state) or geo.vm and state.caps[GL["GL_LIGHTING"]] or \
                 any(_offset.wanted(state, m) or _smooth.kind(state, int(m == GL["GL_LINE"])) for m in pm):
             return None, None
@@ -797,10 +797,13 @@ class Renderer:
         # The GPU cuts GL_LINE edges where Mesa's clipper does, but for far or non-finite
         # vertices (beyond about 1e7 w it loses them); points where edges come back in
         # it cannot make, nor the order of the clipped polygon's edges, which shows where
-        # they overlap (a zero-area triangle): those polygons are clipped here
+        # they overlap (a zero-area triangle, wide lines' corners), nor the zero-area
+        # pieces of its fan where a vertex is on a plane: those polygons are clipped here
         with np.errstate(invalid="ignore"):
             far = ~(np.abs(clip[:, :3]) <= _clip.FAR * np.abs(clip[:, 3:4])).all(1)
-        sel = sel[(np.array(pm)[faces[sel]] == GL["GL_POINT"]) | far[tris[sel]].any(1) | zero[sel]]
+        wide = (np.array(pm)[faces[sel]] == GL["GL_LINE"]) & (state.line_width > 1)    # corners overlap
+        sel = sel[(np.array(pm)[faces[sel]] == GL["GL_POINT"]) | far[tris[sel]].any(1) | zero[sel] | wide
+                  | _clip.on_plane(clip, tris[sel])]
         if not len(sel):
             return None, None
         cut = np.zeros(len(tris), bool)

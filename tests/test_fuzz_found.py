@@ -230,15 +230,27 @@ def test_zero_area_triangle_across_the_view_volume(reference, ops):
     compare(reference, fuzz_scene, ops=ops)
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="a zero-area triangle whose clipped polygon has a vertex at w = 0 (a near plane "
-                          "at 0): Mesa's facing of the clipped pieces is NaN, so they take the front's "
-                          "polygon mode; fixedgl faces the triangle before clipping (zero area: the back's)")
 def test_zero_area_triangle_clipped_to_w_zero(reference):
-    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=2 (one pixel)."""
+    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=2 (one pixel): the clipped
+    polygon of a zero-area triangle has a vertex at w = 0 (a near plane at 0), so its
+    pieces' determinants are NaN and they take the front's polygon mode (Mesa faces each
+    piece of its clipper's fan, clip.piece_faces); fixedgl faced the triangle before
+    clipping (zero area: the back's)."""
     from tests.test_fuzz import fuzz_scene
     ops = [("gluPerspective", 30.0, 0.5, 0.0, 0.5), ("glPolygonMode", "GL_FRONT", "GL_POINT"),
            ("glScalef", 0.0, 0.0, 1.0)]
+    compare(reference, fuzz_scene, ops=ops)
+
+
+@pytest.mark.parametrize("x,mode", [(1.0, "GL_LINE"), (-1.0, "GL_LINE"), (1.0, "GL_POINT"), (0.999, "GL_LINE")])
+def test_line_polygon_with_a_vertex_on_a_frustum_plane(reference, x, mode):
+    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=4 (96 pixels): the triangle's
+    last vertex exactly on the right plane (x = w), another beyond it. Mesa's clipper
+    repeats that vertex, and the zero-area piece of its fan holding the edge back to the
+    first vertex is clockwise, so it takes the back's mode (GL_FILL): that edge is not
+    drawn. fixedgl's GPU drew it."""
+    from tests.test_fuzz import fuzz_scene
+    ops = [("glTranslatef", x, 0.0, 0.0), ("glPolygonMode", "GL_FRONT", mode)]
     compare(reference, fuzz_scene, ops=ops)
 
 
@@ -336,13 +348,16 @@ def test_clip_plane_pixels_under_nearly_singular_modelviews(reference):
     assert drawn >= 10
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="5-pixel-wide GL_LINE edges of a back-facing triangle under a mirroring modelview "
-                          "whose z column is 0: 5 pixels up to 3 levels off; not investigated yet (also on "
-                          "main before this branch's changes)")
-def test_wide_back_facing_line_polygon_under_a_mirror(reference):
-    """Found by the last 10,000-example run with the derandomized seed, after 2 minutes."""
+@pytest.mark.parametrize("extra", [[], [("glShadeModel", "GL_FLAT")], [("glLineWidth", 3.0)]],
+                         ids=["smooth", "flat", "width-3"])
+def test_wide_back_facing_line_polygon_under_a_mirror(reference, extra):
+    """Found by the last 10,000-example run with the derandomized seed, after 2 minutes:
+    the mirrored triangle crosses the left plane, and its 5-pixel-wide edges overlap at
+    the corners, where the last drawn shows: Mesa draws them in its clipped polygon's
+    order (v0 to the cut, the cut to v2, v2 to v0), fixedgl's GPU clipped them in the
+    unfilled stage's order for the whole triangle (v2v0, v0v1, v1v2): 9 pixels up to 3
+    levels off. Wide GL_LINE polygons across the view volume are clipped by clip.py."""
     from tests.test_fuzz import fuzz_scene
     ops = [("glMultMatrixf", [-1.0, 0.0, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]),
-           ("glLineWidth", 5.0), ("glPolygonMode", "GL_BACK", "GL_LINE")]
+           ("glLineWidth", 5.0), ("glPolygonMode", "GL_BACK", "GL_LINE")] + extra
     compare(reference, fuzz_scene, ops=ops)
