@@ -116,10 +116,11 @@ def piece_faces(rows, viewport, front_ccw, culled_faces):
     faced by that triangle's window determinant as draw_pipe_cull.c and
     draw_pipe_unfilled.c face it: zero area is back-facing for culling and clockwise
     for the polygon mode, NaN (a vertex at w = 0) is clockwise for culling and
-    counter-clockwise for the polygon mode."""
+    counter-clockwise for the polygon mode. Also per item: whether its triangle has an
+    area (a finite determinant not 0), so that filling it draws anything."""
     n = len(rows)
     x, y = window_xy(rows[:, :4], viewport)
-    faces = np.zeros(n, np.int64)
+    faces, solid = np.zeros(n, np.int64), np.zeros(n, bool)
     with np.errstate(all="ignore"):
         for i in range(2, n):
             a, b = i - 1, i
@@ -128,14 +129,16 @@ def piece_faces(rows, viewport, front_ccw, culled_faces):
             cull_face = 1 if det == 0 else (0 if (det < 0) == front_ccw else 1)
             items = [a] + ([0] if i == 2 else []) + ([n - 1] if i == n - 1 else [])
             faces[items] = -1 if cull_face in culled_faces else face
-    return faces
+            solid[items] = np.isfinite(det) and det != 0
+    return faces, solid
 
 
 def by_piece(tris, flags, faces, back, cut, polys, drawn_mode, viewport, front_ccw, culled_faces):
     """The triangles again, each one the clipper cut (cut[k]) once per face its fan's
-    triangles take (piece_faces), with the edges or points of that face's polygon mode
-    (drawn_mode[face]: not GL_FILL), or not at all where none is drawn or the clipper
-    dropped it (polys[k] None). Returns (tris, flags, faces, back, cut, polys)."""
+    triangles take (piece_faces): with the edges or points of that face where its
+    polygon mode draws them (drawn_mode[face]), else (GL_FILL) not cut, to be filled
+    whole; not at all where no piece takes a face or the clipper dropped the triangle
+    (polys[k] None). Returns (tris, flags, faces, back, cut, polys)."""
     src, out_faces, out_polys = [], [], []
     for k, poly in enumerate(polys):
         if poly is None:
@@ -146,13 +149,13 @@ def by_piece(tris, flags, faces, back, cut, polys, drawn_mode, viewport, front_c
             out_polys.append(None)
             continue
         rows, drawn = poly
-        pf = piece_faces(rows, viewport, front_ccw, culled_faces)
+        pf, solid = piece_faces(rows, viewport, front_ccw, culled_faces)
         for face in (faces[k], 1 - faces[k]):
-            keep = drawn & (pf == face)
-            if drawn_mode[face] and keep.any():
+            keep = drawn & (pf == face) if drawn_mode[face] else solid & (pf == face)
+            if keep.any():
                 src.append(k)
                 out_faces.append(face)
-                out_polys.append((rows, keep))
+                out_polys.append((rows, keep) if drawn_mode[face] else None)
     src = np.array(src, np.int64)
-    cut = np.array([p is not None for p in out_polys], bool)
+    cut = np.array([p is not None for p in out_polys], bool)      # filled rows go to the GPU
     return tris[src], flags[src], np.array(out_faces, np.int64), back[src], cut, out_polys

@@ -177,6 +177,8 @@ class Compiler:
         self.events.append((self.rec.count(), 3, "begin", mode))
 
     def end(self):
+        if self.rec.mode is None:   # no primitive open: Mesa's save_End, a command (run now when executing)
+            return self._recording(None, "end")()
         self.rec.mode = None
         self.events.append((self.rec.count(), 3, "end", None))
 

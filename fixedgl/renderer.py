@@ -787,7 +787,8 @@ class Renderer:
         separate specular or per-pixel lighting the GPU clips: only the triangles Mesa
         drops (a NaN or infinite plane distance) are taken, with polygons None.
         Returns (which triangles, [clipped polygon or None per triangle]), or Nones."""
-        sel = np.flatnonzero((np.array(pm)[faces] != GL["GL_FILL"]) | zero)    # zero area: pieces may face
+        mode = np.array(pm)[faces]
+        sel = np.arange(len(tris))
         if not len(sel) or fragment.enabled_planes(state) or geo.vm and state.caps[GL["GL_LIGHTING"]] or \
                 any(_offset.wanted(state, m) or _smooth.kind(state, int(m == GL["GL_LINE"])) for m in pm):
             return None, None
@@ -801,9 +802,10 @@ class Renderer:
         # pieces of its fan where a vertex is on a plane: those polygons are clipped here
         with np.errstate(invalid="ignore"):
             far = ~(np.abs(clip[:, :3]) <= _clip.FAR * np.abs(clip[:, 3:4])).all(1)
-        wide = (np.array(pm)[faces[sel]] == GL["GL_LINE"]) & (state.line_width > 1)    # corners overlap
-        sel = sel[(np.array(pm)[faces[sel]] == GL["GL_POINT"]) | far[tris[sel]].any(1) | zero[sel] | wide
-                  | _clip.on_plane(clip, tris[sel])]
+        # (those, filled ones too, whose fan may hold a piece of the other face)
+        wide = (mode[sel] == GL["GL_LINE"]) & (state.line_width > 1)    # corners overlap
+        sel = sel[(mode[sel] != GL["GL_FILL"]) & ((mode[sel] == GL["GL_POINT"]) | far[tris[sel]].any(1) | wide)
+                  | zero[sel] | _clip.on_plane(clip, tris[sel])]
         if not len(sel):
             return None, None
         cut = np.zeros(len(tris), bool)

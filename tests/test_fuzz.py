@@ -144,10 +144,20 @@ def _prim():
                                       ("glLightfv", "GL_LIGHT0", "GL_DIFFUSE", (1.0, 1.0, 1.0, 1.0))]))
 
 
+def _no_stale_vertex(op):
+    """No empty GL_LINE_LOOP in a GL_COMPILE_AND_EXECUTE list: Mesa's vbo_save closes it
+    with a copy of a vertex slot this list never wrote, whose colour becomes current (a
+    deliberate difference: README, Bad input; tests/test_fuzz_found.py)."""
+    name, n, mode, body = op
+    if mode != "GL_COMPILE_AND_EXECUTE":
+        return op
+    return name, n, mode, [o for o in body if not (o[0] == "prim" and o[1] == "GL_LINE_LOOP" and not o[2])]
+
+
 SIMPLE = st.one_of(MATRIX_OPS, STATE_OPS, LIGHT_OPS, FRAGMENT_OPS, _prim())
 LIST_OPS = st.one_of(
     st.tuples(st.just("list"), st.sampled_from([1, 2, 0]), st.sampled_from(["GL_COMPILE", "GL_COMPILE_AND_EXECUTE", BAD]),
-              st.lists(SIMPLE, min_size=0, max_size=5)),
+              st.lists(SIMPLE, min_size=0, max_size=5)).map(_no_stale_vertex),
     st.tuples(st.just("glCallList"), st.sampled_from([1, 2, 9])),
     st.tuples(st.just("glDeleteLists"), st.sampled_from([1, 2]), st.sampled_from([1, 0, -1])),
     st.tuples(st.just("glEndList")),

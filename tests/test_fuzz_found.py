@@ -242,15 +242,18 @@ def test_zero_area_triangle_clipped_to_w_zero(reference):
     compare(reference, fuzz_scene, ops=ops)
 
 
-@pytest.mark.parametrize("x,mode", [(1.0, "GL_LINE"), (-1.0, "GL_LINE"), (1.0, "GL_POINT"), (0.999, "GL_LINE")])
-def test_line_polygon_with_a_vertex_on_a_frustum_plane(reference, x, mode):
-    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=4 (96 pixels): the triangle's
-    last vertex exactly on the right plane (x = w), another beyond it. Mesa's clipper
-    repeats that vertex, and the zero-area piece of its fan holding the edge back to the
-    first vertex is clockwise, so it takes the back's mode (GL_FILL): that edge is not
-    drawn. fixedgl's GPU drew it."""
+@pytest.mark.parametrize("x,face,mode", [(1.0, "GL_FRONT", "GL_LINE"), (-1.0, "GL_FRONT", "GL_LINE"),
+                                         (1.0, "GL_FRONT", "GL_POINT"), (0.999, "GL_FRONT", "GL_LINE"),
+                                         (1.0, "GL_BACK", "GL_LINE"), (1.0, "GL_BACK", "GL_POINT")])
+def test_line_polygon_with_a_vertex_on_a_frustum_plane(reference, x, face, mode):
+    """Found by 10,000-example runs with FIXEDGL_FUZZ_SEED=4 (96 pixels, then 45): the
+    triangle's last vertex exactly on the right plane (x = w), another beyond it. Mesa's
+    clipper repeats that vertex, and the zero-area piece of its fan holding the edge
+    back to the first vertex is clockwise, so it takes the back's mode: under a GL_LINE
+    front that edge is not drawn (the back fills), under a GL_LINE back it is drawn over
+    the filled front. fixedgl's GPU drew the triangle whole in the front's mode."""
     from tests.test_fuzz import fuzz_scene
-    ops = [("glTranslatef", x, 0.0, 0.0), ("glPolygonMode", "GL_FRONT", mode)]
+    ops = [("glTranslatef", x, 0.0, 0.0), ("glPolygonMode", face, mode)]
     compare(reference, fuzz_scene, ops=ops)
 
 
@@ -274,6 +277,19 @@ def test_clip_plane_under_a_nearly_singular_modelview(reference):
     ops = [("glMultMatrixf", [0.0, -1.25, 0.34347158670425415, 0.0, 1.5, 1.25, 0.0, 0.0, 0.4375, -1.0, 0.375, 0.0,
                               0.0, 0.0, 0.0, 1.0]),
            ("glClipPlane", "GL_CLIP_PLANE0", (1.0, 0.0, 0.0, 0.2))]
+    compare(reference, fuzz_scene, ops=ops)
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="the plane read back is Mesa's, but under this modelview its eye-space coefficients "
+                          "are about 2.5e4 and the final triangle's distances to it cancel to about 0.5: the "
+                          "last bits of the shader's gl_ClipDistance (dot(u_clip, gl_Position)) decide 2 "
+                          "pixels on the plane's edge; a left-to-right sum or a precise one leaves 1")
+def test_clip_plane_enabled_under_a_nearly_singular_modelview(reference):
+    from tests.test_fuzz import fuzz_scene
+    ops = [("glMultMatrixf", [0.0, -1.25, 0.34347158670425415, 0.0, 1.5, 1.25, 0.0, 0.0, 0.4375, -1.0, 0.375, 0.0,
+                              0.0, 0.0, 0.0, 1.0]),
+           ("glClipPlane", "GL_CLIP_PLANE0", (1.0, 0.0, 0.0, 0.2)), ("glEnable", "GL_CLIP_PLANE0")]
     compare(reference, fuzz_scene, ops=ops)
 
 
@@ -361,3 +377,60 @@ def test_wide_back_facing_line_polygon_under_a_mirror(reference, extra):
     ops = [("glMultMatrixf", [-1.0, 0.0, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]),
            ("glLineWidth", 5.0), ("glPolygonMode", "GL_BACK", "GL_LINE")] + extra
     compare(reference, fuzz_scene, ops=ops)
+
+
+def lone_end_scene(gl, mode, begin, call_inside):
+    gl.glClearColor(0.1, 0.1, 0.1, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glNewList(1, getattr(gl, mode))
+    if begin is not None:
+        gl.glBegin(begin)       # 15: not a mode, nothing begun
+    gl.glEnd()
+    gl.glDepthFunc(4660)
+    gl.glEndList()
+    gl.glGetError()
+    if call_inside:             # the list's glEnd ends the caller's triangle
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glColor3f(0.9, 0.6, 0.2)
+        for v in [(-0.8, -0.7), (0.7, -0.6), (0.0, 0.8)]:
+            gl.glVertex2f(*v)
+    gl.glCallList(1)
+    gl.glGetError()
+    gl.glBegin(gl.GL_POINTS)
+    gl.glVertex2f(0.5, 0.5)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("mode,begin,call_inside", [
+    ("GL_COMPILE_AND_EXECUTE", 15, False),      # the fuzzer's
+    ("GL_COMPILE_AND_EXECUTE", None, False), ("GL_COMPILE", 15, False), ("GL_COMPILE", None, True),
+    ("GL_COMPILE_AND_EXECUTE", None, True)])
+def test_glend_outside_a_primitive_in_a_list(reference, mode, begin, call_inside):
+    """Found by a 10,000-example run (derandomized): a glEnd compiled with no primitive
+    open (after a glBegin of a bad mode) is a command of its own in Mesa's list, run at
+    once under GL_COMPILE_AND_EXECUTE; fixedgl kept it with the geometry, run at the next
+    command, so glEndList and the next compiled call failed as if inside glBegin."""
+    compare(reference, lone_end_scene, mode=mode, begin=begin, call_inside=call_inside)
+
+
+def stale_vertex_scene(gl):
+    from tests.test_fuzz import _run
+    _run(gl, ("list", 2, "GL_COMPILE", [("prim", "GL_POINTS", [(0.1, 0.0, 0.0)] * 5, None)]))
+    _run(gl, ("list", 1, "GL_COMPILE_AND_EXECUTE", [("prim", "GL_POINTS", [(0.0, 0.0, 0.0)], None),
+                                                     ("prim", "GL_LINE_LOOP", [], None)]))
+    gl.glGetFloatv(gl.GL_CURRENT_COLOR)
+
+
+def test_empty_line_loop_in_a_compile_and_execute_list(reference):
+    """A deliberate difference the derandomized 10,000-example run found (README, Bad
+    input): an empty GL_LINE_LOOP at the end of a GL_COMPILE_AND_EXECUTE list. Mesa's
+    vbo_save turns the loop into a strip closed by a copy of its first vertex slot,
+    which this list never wrote: here a vertex of the list compiled before (green), whose
+    colour its loopback makes current. fixedgl keeps GL's current colour (red, the last
+    glColor). The fuzzer leaves such loops out (test_fuzz._no_stale_vertex)."""
+    from tests.harness import run_fixedgl
+    _, ref_log = reference.run(stale_vertex_scene, (8, 8))
+    _, log = run_fixedgl(stale_vertex_scene, (8, 8))
+    assert [n for n, _ in log] == [n for n, _ in ref_log] == ["glGetFloatv"]
+    assert list(log[0][1]) == [1.0, 0.0, 0.0, 1.0]
+    assert list(ref_log[0][1]) == [0.0, 1.0, 0.0, 1.0]
