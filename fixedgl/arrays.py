@@ -21,6 +21,7 @@ import ctypes
 
 import numpy as np
 
+from . import attrib
 from .batch import ATTR_WIDTH, CLASS, PATCHES, add_run
 from .enums import GL
 from .errors import Error, not_supported
@@ -112,6 +113,29 @@ class Client:
         self.buffers = {}           # name -> Buffer (a generated name not yet bound: None)
         self.bound = dict.fromkeys(TARGETS, None)
         self.last = None            # (signature, snapshot, Geometry) of the last big draw
+
+
+def _save_vertex_arrays(state):
+    """glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT): every array's pointer state and the
+    array and element buffer bindings (Mesa copies its vertex array object)."""
+    c = client(state)
+    arrays = {k: [getattr(a, f) for f in Array.__slots__] for k, a in c.arrays.items()}
+    return arrays, c.bound[ARRAY_BUFFER], c.bound[ELEMENT_ARRAY_BUFFER]
+
+
+def _restore_vertex_arrays(state, snap):
+    c = client(state)
+    arrays, array_buffer, element_buffer = snap
+    alive = set(map(id, c.buffers.values()))      # a buffer deleted since: unbound, as glDeleteBuffers does
+    for k, values in arrays.items():
+        for f, v in zip(Array.__slots__, values):
+            setattr(c.arrays[k], f, None if f == "buffer" and id(v) not in alive else v)
+    c.bound[ARRAY_BUFFER], c.bound[ELEMENT_ARRAY_BUFFER] = (
+        b if id(b) in alive else None for b in (array_buffer, element_buffer))
+    c.last = None
+
+
+attrib.register_client(GL["GL_CLIENT_VERTEX_ARRAY_BIT"], _save_vertex_arrays, _restore_vertex_arrays)
 
 
 def client(state) -> Client:

@@ -335,5 +335,4 @@ register(B["GL_LIST_BIT"], _save_list_base, _restore_list_base)
 # ---- client state -------------------------------------------------------------------------
 
 register_client(B["GL_CLIENT_PIXEL_STORE_BIT"], *_fields("textures.store", ["unpack", "pack"]))
-# GL_CLIENT_VERTEX_ARRAY_BIT: fixedgl holds no vertex-array state yet (its entry registers
-# with the vertex arrays)
+# GL_CLIENT_VERTEX_ARRAY_BIT: its entry registers with the vertex arrays (arrays.py)

@@ -434,3 +434,38 @@ def test_empty_line_loop_in_a_compile_and_execute_list(reference):
     assert [n for n, _ in log] == [n for n, _ in ref_log] == ["glGetFloatv"]
     assert list(log[0][1]) == [1.0, 0.0, 0.0, 1.0]
     assert list(ref_log[0][1]) == [0.0, 1.0, 0.0, 1.0]
+
+
+def client_vertex_array_scene(gl, mask):
+    import numpy as np
+    gl.glClearColor(0.1, 0.1, 0.1, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    verts = np.array([(-0.8, -0.7), (0.7, -0.6), (0.0, 0.8)], np.float32)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, verts)
+    buf = gl.glGenBuffers(1)
+    gl.glPushClientAttrib(getattr(gl, mask))
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, buf)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 0)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 12, np.zeros(9, np.float32))
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, buf)
+    gl.glPopClientAttrib()
+    for p in ("GL_VERTEX_ARRAY_SIZE", "GL_VERTEX_ARRAY_STRIDE", "GL_ARRAY_BUFFER_BINDING"):
+        gl.glGetFloatv(getattr(gl, p))
+    for cap in ("GL_VERTEX_ARRAY", "GL_COLOR_ARRAY"):
+        gl.glIsEnabled(getattr(gl, cap))
+    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 0)
+    gl.glColor3f(0.9, 0.6, 0.2)
+    gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)      # the pointer given before the push, where restored
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
+
+@pytest.mark.parametrize("mask", ["GL_CLIENT_ALL_ATTRIB_BITS", "GL_CLIENT_VERTEX_ARRAY_BIT",
+                                  "GL_CLIENT_PIXEL_STORE_BIT"])
+def test_pop_client_attrib_restores_the_vertex_arrays(reference, mask):
+    """Found by a 10,000-example run (derandomized): glPopClientAttrib restored no vertex
+    array state (size, stride, pointer, enables, the array buffer binding)."""
+    compare(reference, client_vertex_array_scene, mask=mask)
