@@ -469,3 +469,31 @@ def test_pop_client_attrib_restores_the_vertex_arrays(reference, mask):
     """Found by a 10,000-example run (derandomized): glPopClientAttrib restored no vertex
     array state (size, stride, pointer, enables, the array buffer binding)."""
     compare(reference, client_vertex_array_scene, mask=mask)
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="a glMaterialfv between the two vertices of an incomplete GL_TRIANGLES block in a "
+                          "GL_COMPILE_AND_EXECUTE list: Mesa's glEndList sets GL_INVALID_OPERATION (as if "
+                          "inside glBegin), fixedgl none; not investigated yet (also before this branch)")
+def test_material_inside_an_incomplete_triangle_in_a_list(reference):
+    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=2, after 2 minutes."""
+    from tests.test_fuzz import fuzz_scene
+    ops = [("list", 1, "GL_COMPILE_AND_EXECUTE",
+            [("prim2", "GL_TRIANGLES", [((-0.8, -0.8, -0.5), (0, 0, 1), (0.0, 0.0))] * 2,
+              ("glMaterialfv", "GL_FRONT", "GL_DIFFUSE", (1.0, 0.0, 0.0, 1.0)))])]
+    compare(reference, fuzz_scene, ops=ops)
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="1-pixel GL_LINE edges of a triangle across the bottom plane, two of them at a narrow "
+                          "angle overlapping near their shared vertex: Mesa draws its clipped polygon's edges "
+                          "in the order v0v1, v1v2, v2v0, fixedgl's GPU-clipped path v2v0, v0v1, v1v2 (2 pixels "
+                          "up to 3 levels; clip.py's CPU path, as for wide lines, matches; not switched for "
+                          "its cost, also before this branch)")
+def test_overlapping_line_edges_across_the_view_volume(reference):
+    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=3, after 4 minutes."""
+    from tests.test_fuzz import fuzz_scene
+    ops = [("glFrontFace", "GL_CW"),
+           ("glMultMatrixf", [0.0, -0.5, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0]),
+           ("glPolygonMode", "GL_FRONT", "GL_LINE")]
+    compare(reference, fuzz_scene, ops=ops)
