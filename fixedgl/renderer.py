@@ -737,6 +737,11 @@ class Renderer:
         # zero-area triangles take the front colours) and whether clip.py cut them.
         sided = any("u_back" in p for _, p, _ in progs)
         run_key = np.array(pm)[faces] * 4 + (back if sided else 0) + (0 if cut is None else 2 * cut)
+        # the GPU clips the edges of triangles across the view volume: draw them in Mesa's
+        # clipped polygon's order (v0v1, v1v2, v2v0), which shows where they overlap
+        m = _clip.outcodes(clip_coordinates(geo.pos, mvp.array).astype(np.float32))[tris]
+        crossing = (m[:, 0] | m[:, 1] | m[:, 2]) != 0
+        run_key = run_key * 2 + crossing
         cuts = np.flatnonzero(np.diff(run_key)) + 1
         flat = state.shade_model == GL["GL_FLAT"]
         for lo, hi in zip(np.r_[0, cuts], np.r_[cuts, len(tris)]):
@@ -748,9 +753,9 @@ class Renderer:
             if mode == GL["GL_FILL"]:
                 self._draw_indices(geo, prog, key, None, t, 2)
                 continue
-            if mode == GL["GL_LINE"]:       # edges in draw_pipe_unfilled's order: v2v0, v0v1, v1v2
-                order = [2, 0, 1]
-                idx = np.stack([t[:, [2, 0]], t[:, [0, 1]], t[:, [1, 2]]], 1)[f[:, order]]
+            if mode == GL["GL_LINE"]:       # draw_pipe_unfilled's order: v2v0, v0v1, v1v2 (or as above)
+                order = [0, 1, 2] if crossing[lo] else [2, 0, 1]
+                idx = np.stack([t[:, [i, (i + 1) % 3]] for i in order], 1)[f[:, order]]
             else:
                 order = [0, 1, 2]
                 idx = t[f]

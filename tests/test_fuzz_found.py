@@ -484,14 +484,11 @@ def test_material_inside_an_incomplete_triangle_in_a_list(reference):
     compare(reference, fuzz_scene, ops=ops)
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="1-pixel GL_LINE edges of a triangle across the bottom plane, two of them at a narrow "
-                          "angle overlapping near their shared vertex: Mesa draws its clipped polygon's edges "
-                          "in the order v0v1, v1v2, v2v0, fixedgl's GPU-clipped path v2v0, v0v1, v1v2 (2 pixels "
-                          "up to 3 levels; clip.py's CPU path, as for wide lines, matches; not switched for "
-                          "its cost, also before this branch)")
 def test_overlapping_line_edges_across_the_view_volume(reference):
-    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=3, after 4 minutes."""
+    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=3, after 4 minutes: 1-pixel
+    GL_LINE edges of a triangle across the bottom plane, two at a narrow angle overlapping
+    near their shared vertex. Mesa draws its clipped polygon's edges in the order v0v1,
+    v1v2, v2v0; fixedgl's GPU-clipped path drew v2v0, v0v1, v1v2 (2 pixels up to 3 levels)."""
     from tests.test_fuzz import fuzz_scene
     ops = [("glFrontFace", "GL_CW"),
            ("glMultMatrixf", [0.0, -0.5, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0]),
