@@ -1,4 +1,5 @@
 """Minimal failing cases the fuzzer (tests/test_fuzz.py) found, as plain regression tests."""
+import numpy as np
 import pytest
 
 from tests.harness import compare
@@ -229,15 +230,30 @@ def test_zero_area_triangle_across_the_view_volume(reference, ops):
     compare(reference, fuzz_scene, ops=ops)
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="a zero-area triangle whose clipped polygon has a vertex at w = 0 (a near plane "
-                          "at 0): Mesa's facing of the clipped pieces is NaN, so they take the front's "
-                          "polygon mode; fixedgl faces the triangle before clipping (zero area: the back's)")
 def test_zero_area_triangle_clipped_to_w_zero(reference):
-    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=2 (one pixel)."""
+    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=2 (one pixel): the clipped
+    polygon of a zero-area triangle has a vertex at w = 0 (a near plane at 0), so its
+    pieces' determinants are NaN and they take the front's polygon mode (Mesa faces each
+    piece of its clipper's fan, clip.piece_faces); fixedgl faced the triangle before
+    clipping (zero area: the back's)."""
     from tests.test_fuzz import fuzz_scene
     ops = [("gluPerspective", 30.0, 0.5, 0.0, 0.5), ("glPolygonMode", "GL_FRONT", "GL_POINT"),
            ("glScalef", 0.0, 0.0, 1.0)]
+    compare(reference, fuzz_scene, ops=ops)
+
+
+@pytest.mark.parametrize("x,face,mode", [(1.0, "GL_FRONT", "GL_LINE"), (-1.0, "GL_FRONT", "GL_LINE"),
+                                         (1.0, "GL_FRONT", "GL_POINT"), (0.999, "GL_FRONT", "GL_LINE"),
+                                         (1.0, "GL_BACK", "GL_LINE"), (1.0, "GL_BACK", "GL_POINT")])
+def test_line_polygon_with_a_vertex_on_a_frustum_plane(reference, x, face, mode):
+    """Found by 10,000-example runs with FIXEDGL_FUZZ_SEED=4 (96 pixels, then 45): the
+    triangle's last vertex exactly on the right plane (x = w), another beyond it. Mesa's
+    clipper repeats that vertex, and the zero-area piece of its fan holding the edge
+    back to the first vertex is clockwise, so it takes the back's mode: under a GL_LINE
+    front that edge is not drawn (the back fills), under a GL_LINE back it is drawn over
+    the filled front. fixedgl's GPU drew the triangle whole in the front's mode."""
+    from tests.test_fuzz import fuzz_scene
+    ops = [("glTranslatef", x, 0.0, 0.0), ("glPolygonMode", face, mode)]
     compare(reference, fuzz_scene, ops=ops)
 
 
@@ -253,12 +269,10 @@ def test_unlit_point_polygon_in_a_batch_with_a_material(reference):
     compare(reference, fuzz_scene, ops=ops)
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="glClipPlane under a nearly singular affine modelview: fixedgl inverts it in "
-                          "float64 (matrices.inverse), Mesa in float32 with m_matrix.c's inverse for the "
-                          "matrix's type; the plane read back differs by 7e-4 relative")
 def test_clip_plane_under_a_nearly_singular_modelview(reference):
-    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=3, after the fix above."""
+    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=3, after the fix above: fixedgl
+    inverted the modelview in float64, Mesa in float32 by m_matrix.c's formula for the
+    matrix's type (matrices.mesa_inverse); the plane read back differed by 7e-4 relative."""
     from tests.test_fuzz import fuzz_scene
     ops = [("glMultMatrixf", [0.0, -1.25, 0.34347158670425415, 0.0, 1.5, 1.25, 0.0, 0.0, 0.4375, -1.0, 0.375, 0.0,
                               0.0, 0.0, 0.0, 1.0]),
@@ -267,12 +281,216 @@ def test_clip_plane_under_a_nearly_singular_modelview(reference):
 
 
 @pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="5-pixel-wide GL_LINE edges of a back-facing triangle under a mirroring modelview "
-                          "whose z column is 0: 5 pixels up to 3 levels off; not investigated yet (also on "
-                          "main before this branch's changes)")
-def test_wide_back_facing_line_polygon_under_a_mirror(reference):
-    """Found by the last 10,000-example run with the derandomized seed, after 2 minutes."""
+                   reason="the plane read back is Mesa's, but under this modelview its eye-space coefficients "
+                          "are about 2.5e4 and the final triangle's distances to it cancel to about 0.5: the "
+                          "last bits of the shader's gl_ClipDistance (dot(u_clip, gl_Position)) decide 2 "
+                          "pixels on the plane's edge; a left-to-right sum or a precise one leaves 1")
+def test_clip_plane_enabled_under_a_nearly_singular_modelview(reference):
+    from tests.test_fuzz import fuzz_scene
+    ops = [("glMultMatrixf", [0.0, -1.25, 0.34347158670425415, 0.0, 1.5, 1.25, 0.0, 0.0, 0.4375, -1.0, 0.375, 0.0,
+                              0.0, 0.0, 0.0, 1.0]),
+           ("glClipPlane", "GL_CLIP_PLANE0", (1.0, 0.0, 0.0, 0.2)), ("glEnable", "GL_CLIP_PLANE0")]
+    compare(reference, fuzz_scene, ops=ops)
+
+
+def kinds_of_matrices(seed, n):
+    """n float32 matrices M[row, col] of each of Mesa's matrix types in turn, nearly
+    singular ones among them."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for k in range(n):
+        m = np.identity(4)
+        kind = k % 8
+        if kind in (0, 1):                  # 3D; then nearly singular: a column close to a mix of two
+            m[:3] = rng.uniform(-2, 2, (3, 4))
+            if kind == 1:
+                m[:3, 2] = m[:3, 0] * rng.uniform(-1, 1) + m[:3, 1] * rng.uniform(-1, 1) + rng.uniform(-1e-3, 1e-3, 3)
+        elif kind == 2:                     # 3D and 2D without rotation, zeros (singular) among them
+            m[[0, 1, 2], [0, 1, 2]] = rng.choice([0.5, 2.0, -1.0, 1.0, 1.0, 3e-4, 0.0], 3)
+            m[:3, 3] = rng.choice([0.0, 0.5, -1.5], 3)
+        elif kind == 3:                     # 2D
+            m[:2, :2], m[:2, 3] = rng.uniform(-2, 2, (2, 2)), rng.uniform(-1, 1, 2)
+        elif kind == 4:                     # rotations, uniformly scaled
+            m[:3, :3] = np.linalg.qr(rng.normal(size=(3, 3)))[0] * rng.choice([1.0, 2.0, 0.5])
+            m[:3, 3] = rng.uniform(-1, 1, 3)
+        elif kind == 5:                     # general
+            m = rng.uniform(-2, 2, (4, 4))
+        elif kind == 6:                     # the fuzzer's values: often singular or nearly
+            m[:3, :3] = rng.choice([0.0, -1.25, 1.5, 1.25, 0.4375, -1.0, 0.375, 0.34347158670425415], (3, 3))
+        else:                               # perspective
+            m = np.zeros((4, 4))
+            m[0, 0], m[1, 1], m[0, 2], m[1, 2] = rng.uniform(0.5, 2, 4)
+            m[2, 2], m[2, 3], m[3, 2] = rng.uniform(-2, -1), rng.uniform(-2, -0.5), -1
+        out.append(m.astype(np.float32))
+    return out
+
+
+def clip_planes_scene(gl, seed, n):
+    for m in kinds_of_matrices(seed, n):
+        gl.glLoadIdentity()     # Mesa keeps the last inverse's bottom row where the next leaves it
+        gl.glLoadMatrixf(m.T.reshape(-1).tolist())
+        for p in [(1.0, 0.0, 0.0, 0.2), (0.0, -1.0, 0.5, 0.0), (0.3, 0.7, -0.2, 0.9)]:
+            gl.glClipPlane(gl.GL_CLIP_PLANE0, p)
+            gl.glGetClipPlane(gl.GL_CLIP_PLANE0)
+            gl.glTexGenfv(gl.GL_S, gl.GL_EYE_PLANE, p)
+            gl.glGetTexGenfv(gl.GL_S, gl.GL_EYE_PLANE)
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_clip_and_eye_planes_bit_for_bit(reference, seed):
+    """glClipPlane and glTexGen's eye plane times Mesa's inverse of the modelview, bit for
+    bit over 400 matrices of each of its types (general, 3D, 2D, without rotation,
+    perspective; nearly singular and singular ones among them)."""
+    from tests.harness import _bound, run_fixedgl
+    _, ref_log = reference.run(clip_planes_scene, (8, 8), seed=seed, n=400)
+    _, log = run_fixedgl(_bound(clip_planes_scene, {"seed": seed, "n": 400}), (8, 8))
+    assert [n for n, _ in log] == [n for n, _ in ref_log]
+    ours = np.array([v for n, v in log if n.startswith("glGet")], np.float32)
+    mesa = np.array([v for n, v in ref_log if n.startswith("glGet")], np.float32)
+    assert ours.shape == (2400, 4) and np.isfinite(mesa).all()
+    assert ours.tobytes() == mesa.tobytes()
+
+
+def test_clip_plane_pixels_under_nearly_singular_modelviews(reference):
+    """The fuzzer's final triangle cut by a plane given under each kind of modelview
+    (two of each type, nearly singular ones among them)."""
+    from tests.test_fuzz import fuzz_scene
+    drawn = 0
+    for m in kinds_of_matrices(3, 16):
+        ops = [("glMultMatrixf", m.T.reshape(-1).tolist()), ("glClipPlane", "GL_CLIP_PLANE0", (0.3, 0.7, -0.2, 0.1)),
+               ("glEnable", "GL_CLIP_PLANE0")]
+        ours, _ = compare(reference, fuzz_scene, ops=ops)
+        drawn += bool((ours != ours[0, 0]).any())
+    assert drawn >= 10
+
+
+@pytest.mark.parametrize("extra", [[], [("glShadeModel", "GL_FLAT")], [("glLineWidth", 3.0)]],
+                         ids=["smooth", "flat", "width-3"])
+def test_wide_back_facing_line_polygon_under_a_mirror(reference, extra):
+    """Found by the last 10,000-example run with the derandomized seed, after 2 minutes:
+    the mirrored triangle crosses the left plane, and its 5-pixel-wide edges overlap at
+    the corners, where the last drawn shows: Mesa draws them in its clipped polygon's
+    order (v0 to the cut, the cut to v2, v2 to v0), fixedgl's GPU clipped them in the
+    unfilled stage's order for the whole triangle (v2v0, v0v1, v1v2): 9 pixels up to 3
+    levels off. Wide GL_LINE polygons across the view volume are clipped by clip.py."""
     from tests.test_fuzz import fuzz_scene
     ops = [("glMultMatrixf", [-1.0, 0.0, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]),
-           ("glLineWidth", 5.0), ("glPolygonMode", "GL_BACK", "GL_LINE")]
+           ("glLineWidth", 5.0), ("glPolygonMode", "GL_BACK", "GL_LINE")] + extra
+    compare(reference, fuzz_scene, ops=ops)
+
+
+def lone_end_scene(gl, mode, begin, call_inside):
+    gl.glClearColor(0.1, 0.1, 0.1, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glNewList(1, getattr(gl, mode))
+    if begin is not None:
+        gl.glBegin(begin)       # 15: not a mode, nothing begun
+    gl.glEnd()
+    gl.glDepthFunc(4660)
+    gl.glEndList()
+    gl.glGetError()
+    if call_inside:             # the list's glEnd ends the caller's triangle
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glColor3f(0.9, 0.6, 0.2)
+        for v in [(-0.8, -0.7), (0.7, -0.6), (0.0, 0.8)]:
+            gl.glVertex2f(*v)
+    gl.glCallList(1)
+    gl.glGetError()
+    gl.glBegin(gl.GL_POINTS)
+    gl.glVertex2f(0.5, 0.5)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("mode,begin,call_inside", [
+    ("GL_COMPILE_AND_EXECUTE", 15, False),      # the fuzzer's
+    ("GL_COMPILE_AND_EXECUTE", None, False), ("GL_COMPILE", 15, False), ("GL_COMPILE", None, True),
+    ("GL_COMPILE_AND_EXECUTE", None, True)])
+def test_glend_outside_a_primitive_in_a_list(reference, mode, begin, call_inside):
+    """Found by a 10,000-example run (derandomized): a glEnd compiled with no primitive
+    open (after a glBegin of a bad mode) is a command of its own in Mesa's list, run at
+    once under GL_COMPILE_AND_EXECUTE; fixedgl kept it with the geometry, run at the next
+    command, so glEndList and the next compiled call failed as if inside glBegin."""
+    compare(reference, lone_end_scene, mode=mode, begin=begin, call_inside=call_inside)
+
+
+def stale_vertex_scene(gl):
+    from tests.test_fuzz import _run
+    _run(gl, ("list", 2, "GL_COMPILE", [("prim", "GL_POINTS", [(0.1, 0.0, 0.0)] * 5, None)]))
+    _run(gl, ("list", 1, "GL_COMPILE_AND_EXECUTE", [("prim", "GL_POINTS", [(0.0, 0.0, 0.0)], None),
+                                                     ("prim", "GL_LINE_LOOP", [], None)]))
+    gl.glGetFloatv(gl.GL_CURRENT_COLOR)
+
+
+def test_empty_line_loop_in_a_compile_and_execute_list(reference):
+    """A deliberate difference the derandomized 10,000-example run found (README, Bad
+    input): an empty GL_LINE_LOOP at the end of a GL_COMPILE_AND_EXECUTE list. Mesa's
+    vbo_save turns the loop into a strip closed by a copy of its first vertex slot,
+    which this list never wrote: here a vertex of the list compiled before (green), whose
+    colour its loopback makes current. fixedgl keeps GL's current colour (red, the last
+    glColor). The fuzzer leaves such loops out (test_fuzz._no_stale_vertex)."""
+    from tests.harness import run_fixedgl
+    _, ref_log = reference.run(stale_vertex_scene, (8, 8))
+    _, log = run_fixedgl(stale_vertex_scene, (8, 8))
+    assert [n for n, _ in log] == [n for n, _ in ref_log] == ["glGetFloatv"]
+    assert list(log[0][1]) == [1.0, 0.0, 0.0, 1.0]
+    assert list(ref_log[0][1]) == [0.0, 1.0, 0.0, 1.0]
+
+
+def client_vertex_array_scene(gl, mask):
+    import numpy as np
+    gl.glClearColor(0.1, 0.1, 0.1, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    verts = np.array([(-0.8, -0.7), (0.7, -0.6), (0.0, 0.8)], np.float32)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, verts)
+    buf = gl.glGenBuffers(1)
+    gl.glPushClientAttrib(getattr(gl, mask))
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, buf)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 0)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 12, np.zeros(9, np.float32))
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, buf)
+    gl.glPopClientAttrib()
+    for p in ("GL_VERTEX_ARRAY_SIZE", "GL_VERTEX_ARRAY_STRIDE", "GL_ARRAY_BUFFER_BINDING"):
+        gl.glGetFloatv(getattr(gl, p))
+    for cap in ("GL_VERTEX_ARRAY", "GL_COLOR_ARRAY"):
+        gl.glIsEnabled(getattr(gl, cap))
+    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 0)
+    gl.glColor3f(0.9, 0.6, 0.2)
+    gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)      # the pointer given before the push, where restored
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
+
+@pytest.mark.parametrize("mask", ["GL_CLIENT_ALL_ATTRIB_BITS", "GL_CLIENT_VERTEX_ARRAY_BIT",
+                                  "GL_CLIENT_PIXEL_STORE_BIT"])
+def test_pop_client_attrib_restores_the_vertex_arrays(reference, mask):
+    """Found by a 10,000-example run (derandomized): glPopClientAttrib restored no vertex
+    array state (size, stride, pointer, enables, the array buffer binding)."""
+    compare(reference, client_vertex_array_scene, mask=mask)
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="a glMaterialfv between the two vertices of an incomplete GL_TRIANGLES block in a "
+                          "GL_COMPILE_AND_EXECUTE list: Mesa's glEndList sets GL_INVALID_OPERATION (as if "
+                          "inside glBegin), fixedgl none; not investigated yet (also before this branch)")
+def test_material_inside_an_incomplete_triangle_in_a_list(reference):
+    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=2, after 2 minutes."""
+    from tests.test_fuzz import fuzz_scene
+    ops = [("list", 1, "GL_COMPILE_AND_EXECUTE",
+            [("prim2", "GL_TRIANGLES", [((-0.8, -0.8, -0.5), (0, 0, 1), (0.0, 0.0))] * 2,
+              ("glMaterialfv", "GL_FRONT", "GL_DIFFUSE", (1.0, 0.0, 0.0, 1.0)))])]
+    compare(reference, fuzz_scene, ops=ops)
+
+
+def test_overlapping_line_edges_across_the_view_volume(reference):
+    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=3, after 4 minutes: 1-pixel
+    GL_LINE edges of a triangle across the bottom plane, two at a narrow angle overlapping
+    near their shared vertex. Mesa draws its clipped polygon's edges in the order v0v1,
+    v1v2, v2v0; fixedgl's GPU-clipped path drew v2v0, v0v1, v1v2 (2 pixels up to 3 levels)."""
+    from tests.test_fuzz import fuzz_scene
+    ops = [("glFrontFace", "GL_CW"),
+           ("glMultMatrixf", [0.0, -0.5, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0]),
+           ("glPolygonMode", "GL_FRONT", "GL_LINE")]
     compare(reference, fuzz_scene, ops=ops)
