@@ -122,6 +122,8 @@ class Compiler:
         self.items = []
         self.events = []            # (vertex, 3, "begin" or "end", mode) of the current chunk
         self._parts = {}
+        self.has_vertex = False     # the open primitive has a vertex before this chunk
+        self.wrapped = False        # see _wrap
 
     # -- errors: a compile error is recorded (and raised now too with COMPILE_AND_EXECUTE),
     # as Mesa's _mesa_compile_error
@@ -175,6 +177,7 @@ class Compiler:
         if e:
             return self.fail(e)
         self.rec.mode = mode
+        self.has_vertex = False
         self.events.append((self.rec.count(), 3, "begin", mode))
 
     def end(self):
@@ -182,6 +185,8 @@ class Compiler:
             return self._recording(None, "end")()
         self.rec.mode = None
         self.events.append((self.rec.count(), 3, "end", None))
+        if self.execute and self.events[0][2] == "end":     # begun in a chunk already run: end it
+            self._cut()                                     # there too, as Mesa's exec is outside
 
     # -- everything else
     def __getattr__(self, name):
@@ -205,8 +210,28 @@ class Compiler:
         compiled or at glEndList: a glGet meanwhile sees the current values before it)."""
         return fn
 
+    def _wrap(self, name):
+        """GL_COMPILE_AND_EXECUTE, observed on Mesa: a glMaterial or glFogCoord after a vertex
+        of an open primitive is a new vertex attribute; its vbo_save runs the primitive so far
+        and, at the next command compiled or glEndList, the rest, whose glEnd then sets
+        GL_INVALID_OPERATION."""
+        if not self.execute:
+            return
+        rec = self.rec
+        if rec.mode is None:
+            if self.wrapped:
+                self.wrapped = False
+                self.real.fail(E_OP)
+        elif name in _NEW_ATTRIBUTES and not self.wrapped:
+            self.wrapped = self._primitive_has_vertex()
+
+    def _primitive_has_vertex(self):
+        start = self.events[-1][0] if self.events and self.events[-1][2] == "begin" else 0
+        return self.has_vertex or self.rec.count() > start
+
     def _recording(self, path, name):
         def record(*args):
+            self._wrap(name)
             target = self.real if path is None else getattr(self.real, path)
             keep = getattr(target, "list_args", None)   # a part's compile-time reading of its
             if keep is not None:                        # arguments (textures: pixel data)
@@ -221,6 +246,7 @@ class Compiler:
 
     def command(self, kind, args, run=None):
         """Record a list command of lists.py's own (glCallList, glCallLists, glListBase)."""
+        self._wrap(kind)
         self._cut()
         self.items.append((kind, None, args))
         if self.execute and run is not None:
@@ -232,6 +258,8 @@ class Compiler:
         last: at glEndList."""
         rec = self.rec
         if rec.V or self.events or len(rec.C) > 1 or len(rec.N) > 1 or len(rec.T) > TEX or len(rec.attrs) > 1:
+            if rec.mode is not None:
+                self.has_vertex = self._primitive_has_vertex()
             chunk = Chunk(rec, self.events)
             if last and rec.mode is not None:
                 _dangling(chunk)
@@ -249,6 +277,7 @@ class Compiler:
 
 
 _PARTS = {"light", "textures", "frag"}
+_NEW_ATTRIBUTES = {"set_material", "set_fog_coord"}     # vertex attributes Mesa's vbo_save adds
 
 
 class Chunk:
@@ -432,8 +461,8 @@ def end_list(s):
         return real.fail(E_OP)
     dangling = c.rec.mode is not None
     c._cut(last=True)
-    if dangling and c.execute:      # as Mesa's "glEndList() called inside glBegin/End"; the list is kept
-        real.fail(E_OP)
+    if (dangling and c.execute) or c.wrapped:   # Mesa's "glEndList() called inside glBegin/End"
+        real.fail(E_OP)                         # or Compiler._wrap's; the list is kept
     reg.compiler = None
     old = reg.table.get(c.name)
     if old is not None:

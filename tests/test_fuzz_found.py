@@ -471,17 +471,107 @@ def test_pop_client_attrib_restores_the_vertex_arrays(reference, mask):
     compare(reference, client_vertex_array_scene, mask=mask)
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="a glMaterialfv between the two vertices of an incomplete GL_TRIANGLES block in a "
-                          "GL_COMPILE_AND_EXECUTE list: Mesa's glEndList sets GL_INVALID_OPERATION (as if "
-                          "inside glBegin), fixedgl none; not investigated yet (also before this branch)")
 def test_material_inside_an_incomplete_triangle_in_a_list(reference):
-    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=2, after 2 minutes."""
+    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=2, after 2 minutes: a glMaterialfv
+    after a vertex inside a GL_COMPILE_AND_EXECUTE list's glBegin; Mesa's glEndList then sets
+    GL_INVALID_OPERATION (fixedgl set none)."""
     from tests.test_fuzz import fuzz_scene
     ops = [("list", 1, "GL_COMPILE_AND_EXECUTE",
             [("prim2", "GL_TRIANGLES", [((-0.8, -0.8, -0.5), (0, 0, 1), (0.0, 0.0))] * 2,
               ("glMaterialfv", "GL_FRONT", "GL_DIFFUSE", (1.0, 0.0, 0.0, 1.0)))])]
     compare(reference, fuzz_scene, ops=ops)
+
+
+_MATERIAL_VERTS = [(-0.8, -0.8, -0.5), (0.7, -0.6, 0.0), (0.0, 0.8, 0.3), (-0.5, 0.5, 0.0), (0.5, 0.5, 0.0),
+                   (0.6, 0.1, 0.0)]
+
+
+def _attribute(gl, call):
+    if call == "fog":
+        gl.glFogCoordf(0.5)
+    else:
+        face, pname = ("GL_FRONT", "GL_DIFFUSE") if call == "diffuse" else ("GL_FRONT_AND_BACK", "GL_AMBIENT")
+        gl.glMaterialfv(getattr(gl, face), getattr(gl, pname), (1.0, 0.0, 0.0, 1.0))
+
+
+def attribute_in_list_scene(gl, mode="GL_COMPILE_AND_EXECUTE", prim="GL_TRIANGLES", n=2, at=1, call="diffuse",
+                            between=None, lit=False, call_after=False, late=False):
+    """A list's glBegin of n vertices with a glMaterialfv (or glFogCoordf) before vertex `at`
+    (at == n: after the last; late: after its colour, normal and texcoord), then `between` after its glEnd, glEndList, queries, a draw."""
+    gl.glClearColor(0.1, 0.1, 0.1, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    if lit:
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+    gl.glNewList(1, getattr(gl, mode))
+    gl.glBegin(getattr(gl, prim))
+    for i in range(n + 1):
+        if i == at and not (late and i < n):
+            _attribute(gl, call)
+        if i == n:
+            break
+        gl.glColor4f(0.2 + 0.1 * i, 0.9 - 0.1 * i, 0.5, 0.75)
+        gl.glNormal3f(0, 0, 1)
+        gl.glTexCoord2f(0, 0)
+        if i == at and late:
+            _attribute(gl, call)
+        gl.glVertex3f(*_MATERIAL_VERTS[i])
+    gl.glEnd()
+    if between == "get_error":
+        gl.glGetError()
+    elif between == "enable":
+        gl.glEnable(gl.GL_DEPTH_TEST)
+    elif between == "primitive":
+        gl.glBegin(gl.GL_POINTS)
+        gl.glVertex2f(0, 0)
+        gl.glEnd()
+    elif between == "finish":
+        gl.glFinish()
+    elif between == "color":
+        gl.glColor3f(1, 1, 1)
+    elif between == "get":
+        gl.glGetFloatv(gl.GL_CURRENT_COLOR)
+    gl.glEndList()
+    gl.glGetError()
+    gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE)
+    gl.glGetMaterialfv(gl.GL_BACK, gl.GL_AMBIENT)
+    gl.glGetFloatv(gl.GL_CURRENT_COLOR)
+    gl.glIsEnabled(gl.GL_DEPTH_TEST)
+    if call_after:
+        gl.glCallList(1)
+        gl.glGetError()
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glNormal3f(0, 0.6, 0.8)
+    for v in ((-0.5, -0.5, 0), (0.5, -0.5, 0), (0, 0.5, 0)):
+        gl.glVertex3f(*v)
+    gl.glEnd()
+    gl.glGetError()
+
+
+@pytest.mark.parametrize("kwargs", [
+    {}, {"at": 0}, {"n": 3}, {"n": 3, "at": 2}, {"n": 3, "at": 0}, {"n": 4, "at": 3}, {"n": 1, "at": 0},
+    {"prim": "GL_POINTS"}, {"call": "ambient"}, {"call": "fog"}, {"mode": "GL_COMPILE"},
+    {"mode": "GL_COMPILE", "call_after": True}, {"call_after": True}, {"between": "get_error"},
+    {"between": "get_error", "at": 0}, {"between": "get_error", "late": True}, {"late": True}, {"late": True, "n": 3},
+    {"call": "fog", "late": True}, {"between": "enable"}, {"between": "primitive"}, {"between": "finish"},
+    {"lit": True}, {"lit": True, "n": 3, "call_after": True},
+    pytest.param({"at": 2}, marks=pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
+        "a glMaterial after the last vertex (before glEnd) of a GL_COMPILE_AND_EXECUTE list: Mesa leaves "
+        "the current material as it was (vbo_save keeps it as a vertex attribute no vertex carries); "
+        "fixedgl sets it"))),
+    pytest.param({"between": "color"}, marks=pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
+        "Mesa's error comes at a glColor after the glEnd; fixedgl's glColor is recorded with no "
+        "hook (its hot path), so the error comes at glEndList"))),
+    pytest.param({"between": "get"}, marks=pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
+        "a glGet of the current colour after the glEnd: Mesa has not run the list's rest yet (the "
+        "colour before the list); fixedgl ran it at the glEnd (the list's last colour)"))),
+], ids=repr)
+def test_attribute_inside_a_list_primitive(reference, kwargs):
+    """Mesa's rule, probed: in GL_COMPILE_AND_EXECUTE, a new vertex attribute (glMaterial,
+    glFogCoord) after a vertex of an open glBegin makes the next command compiled after its
+    glEnd, or glEndList, set GL_INVALID_OPERATION (a glGetError, glGet, glFinish or another
+    primitive in between do not)."""
+    compare(reference, attribute_in_list_scene, **kwargs)
 
 
 def test_overlapping_line_edges_across_the_view_volume(reference):
