@@ -247,6 +247,7 @@ class Lighting:
         s = self.state
         if s.inside_begin_end():
             return None
+        s.flush()           # as Mesa's FLUSH_VERTICES here: the blocks before and after draw apart
         f = {GL["GL_FRONT"]: 0, GL["GL_BACK"]: 1}.get(face)
         if f is None:
             s.fail(E_ENUM)

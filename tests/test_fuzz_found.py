@@ -584,3 +584,49 @@ def test_overlapping_line_edges_across_the_view_volume(reference):
            ("glMultMatrixf", [0.0, -0.5, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0]),
            ("glPolygonMode", "GL_FRONT", "GL_LINE")]
     compare(reference, fuzz_scene, ops=ops)
+
+
+def two_quad_blocks(gl, between):
+    """A smooth GL_QUADS block whose first two vertices coincide, a call between, then a
+    GL_QUADS block that needs clipping: one draw (Mesa splits a draw's quads v1-v3 where a
+    vertex needs clipping) or two, which shows in the first quad's colour at the shared
+    corner."""
+    gl.glClearColor(0.1, 0.1, 0.1, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glBegin(gl.GL_QUADS)
+    for i, v in enumerate([(-0.8, -0.8, -0.5), (-0.8, -0.8, -0.5), (-0.8, -0.35, -0.5), (-0.35, -0.8, -0.5)]):
+        gl.glColor4f(0.2 + 0.1 * i, 0.9 - 0.1 * i, 0.5, 0.75)
+        gl.glVertex3f(*v)
+    gl.glEnd()
+    if between == "material":
+        gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE)
+    elif between == "material_bad_face":
+        gl.glGetMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE)
+        gl.glGetError()
+    elif between == "light":
+        gl.glGetLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE)
+    elif between == "current_color":
+        gl.glGetFloatv(gl.GL_CURRENT_COLOR)
+    gl.glBegin(gl.GL_QUADS)
+    for v in [(0.0, 0.0, 0.0)] * 3 + [(0.0, 1.25, 0.0)]:
+        gl.glColor3f(0.5, 0.5, 0.5)
+        gl.glVertex3f(*v)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("between", [None, "material", "material_bad_face", "light", "current_color"])
+def test_get_material_ends_the_draw(reference, between):
+    """Found by a 10,000-example run with FIXEDGL_FUZZ_SEED=2 (the fuzzer's queries after
+    each call): Mesa's glGetMaterialfv flushes the vertices before it (FLUSH_VERTICES), so
+    the blocks around it are two draws; glGetLightfv and glGetFloatv(GL_CURRENT_COLOR) do not."""
+    compare(reference, two_quad_blocks, between=between)
+
+
+def test_get_material_between_quad_blocks_fuzz_case(reference):
+    from tests.test_fuzz import fuzz_scene
+    a = (-0.8, -0.8, -0.5)
+    ops = [("prim2", "GL_QUADS", [(a, (0, 0, 1), (0.0, 0.0)), (a, (0, 0, 1), (0.0, 0.0)),
+                                  ((-0.8, -0.35, -0.5), (0, 0, 1), (0.0, 0.0)),
+                                  ((-0.35, -0.8, -0.5), (0, 0, 1), (0.0, 0.0))], None),
+           ("prim", "GL_QUADS", [(0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 1.25, 0.0)], None)]
+    compare(reference, fuzz_scene, ops=ops)
