@@ -275,7 +275,7 @@ static PyObject *g_identity;    /* fastmat.IDENTITY */
 static unsigned long long g_hits;   /* calls that took a fast path (tests read it: hits()) */
 static PyObject *s_rec, *s_mode, *s_runs, *s_error, *s_stack, *s_items, *s_depth, *s_set_top;
 static PyObject *s_stacks, *s_light, *s_position, *s_mat, *s_change;
-static PyObject *s_problem, *s_C, *s_raster, *s_held, *s_cache, *s_key, *s_clip, *s_ps, *s_ms, *s_cs, *s_LIMIT;
+static PyObject *s_problem, *s_C, *s_raster, *s_held, *s_cache, *s_key, *s_clip, *s_ps, *s_ms, *s_cs, *s_limit;
 
 /* What a fast path works on: the current stack's items and top. */
 typedef struct {
@@ -285,6 +285,33 @@ typedef struct {
     int batch;                  /* the recorder holds closed runs (State._set_top may keep the batch) */
     float m[16];
 } Cur;
+
+/* stack.items (a new reference) or NULL with no error set. A MatrixStack's list is made
+   once and never replaced, so the last few are kept by stack (strong references). */
+static PyObject *k_modelview, *k_projection;    /* the stacks' keys */
+static PyObject *cached_stack[4], *cached_items[4];
+static int cached_next;
+
+static PyObject *stack_items(PyObject *stack)
+{
+    for (int i = 0; i < 4; i++)
+        if (cached_stack[i] == stack) {
+            Py_INCREF(cached_items[i]);
+            return cached_items[i];
+        }
+    PyObject *items = PyObject_GetAttr(stack, s_items);
+    if (!items || !PyList_CheckExact(items)) {
+        Py_XDECREF(items);
+        PyErr_Clear();
+        return NULL;
+    }
+    int i = cached_next++ & 3;
+    Py_INCREF(stack);
+    Py_XSETREF(cached_stack[i], stack);
+    Py_INCREF(items);
+    Py_XSETREF(cached_items[i], items);
+    return items;
+}
 
 /* 1 where a plain State is bound, outside glBegin/glEnd, with no error pending. */
 static int plain(void)
@@ -308,12 +335,10 @@ static int stack_top(Cur *c, int parse)
     PyObject *stack = PyDict_GetItemWithError(g_sdict, s_stack);
     if (!runs || !PyList_CheckExact(runs) || !stack)
         return 0;
-    PyObject *items = PyObject_GetAttr(stack, s_items);
-    if (!items) {
-        PyErr_Clear();
+    PyObject *items = stack_items(stack);
+    if (!items)
         return 0;
-    }
-    if (!PyList_CheckExact(items) || PyList_GET_SIZE(items) < 1 ||
+    if (PyList_GET_SIZE(items) < 1 ||
             (parse && !matrix_of(PyList_GET_ITEM(items, PyList_GET_SIZE(items) - 1), c->m))) {
         Py_DECREF(items);
         return 0;
@@ -558,11 +583,10 @@ static int small_int(PyObject *o, long *v)
 /* The top of stacks[mode] (borrowed), or NULL. */
 static PyObject *stack_top_of(PyObject *stacks, long mode)
 {
-    PyObject *key = PyLong_FromLong(mode);
+    PyObject *key = mode == GL_MODELVIEW ? k_modelview : mode == GL_PROJECTION_MODE ? k_projection : NULL;
     PyObject *stack = key && PyDict_CheckExact(stacks) ? PyDict_GetItemWithError(stacks, key) : NULL;
-    Py_XDECREF(key);
-    PyObject *items = stack ? PyObject_GetAttr(stack, s_items) : NULL;
-    PyObject *top = items && PyList_CheckExact(items) && PyList_GET_SIZE(items) >= 1 ?
+    PyObject *items = stack ? stack_items(stack) : NULL;
+    PyObject *top = items && PyList_GET_SIZE(items) >= 1 ?
         PyList_GET_ITEM(items, PyList_GET_SIZE(items) - 1) : NULL;
     Py_XDECREF(items);      /* the stack's list keeps top */
     return top;
@@ -1096,8 +1120,6 @@ static int batch_goes_on(long *mode)
     return 1;
 }
 
-static PyObject *k_modelview, *k_projection;    /* the stacks' keys */
-
 /* (n, projection, modelview): top, that of the current stack (of matrix mode mm), and
    the other stack's top now; or NULL. */
 static PyObject *mark_entry(PyObject *n, long mm, PyObject *top)
@@ -1105,8 +1127,8 @@ static PyObject *mark_entry(PyObject *n, long mm, PyObject *top)
     PyObject *stacks = PyDict_GetItemWithError(g_sdict, s_stacks);
     PyObject *stack = stacks && PyDict_CheckExact(stacks) ?
         PyDict_GetItemWithError(stacks, mm == GL_MODELVIEW ? k_projection : k_modelview) : NULL;
-    PyObject *items = stack ? PyObject_GetAttr(stack, s_items) : NULL;
-    PyObject *other = items && PyList_CheckExact(items) && PyList_GET_SIZE(items) >= 1 ?
+    PyObject *items = stack ? stack_items(stack) : NULL;
+    PyObject *other = items && PyList_GET_SIZE(items) >= 1 ?
         PyList_GET_ITEM(items, PyList_GET_SIZE(items) - 1) : NULL;
     PyObject *e = other ? untracked(mm == GL_MODELVIEW ? PyTuple_Pack(3, n, other, top)
                                                         : PyTuple_Pack(3, n, top, other)) : NULL;
@@ -1206,6 +1228,145 @@ static int recorder_names(void)
 
 /* ==== end of the small-batch section ==================================================== */
 
+/* ---- held mesh draws (instancing.py) ------------------------------------------------ */
+
+/* The fields of the last Held asked about, kept with a strong reference to it: a Held's
+   key, clip, lists and limit are set once, in its __init__ (instancing.py). */
+static struct { PyObject *obj, *key, *ps, *ms, *cs; int clip; long limit; } hc;
+
+static int held_fields(PyObject *held)
+{
+    if (hc.obj == held)
+        return 1;
+    PyObject *key = PyObject_GetAttr(held, s_key), *clip = PyObject_GetAttr(held, s_clip);
+    PyObject *ps = PyObject_GetAttr(held, s_ps), *ms = PyObject_GetAttr(held, s_ms);
+    PyObject *cs = PyObject_GetAttr(held, s_cs), *limit = PyObject_GetAttr(held, s_limit);
+    int ok = key && ps && ms && cs && PyList_CheckExact(ps) && PyList_CheckExact(ms) && PyList_CheckExact(cs) &&
+        (clip == Py_True || clip == Py_False) && limit && PyLong_CheckExact(limit);
+    long lim = ok ? PyLong_AsLong(limit) : -1;
+    if (ok && lim >= 0) {
+        Py_INCREF(held);
+        Py_XSETREF(hc.obj, held);
+        Py_XSETREF(hc.key, key);
+        Py_XSETREF(hc.ps, ps);
+        Py_XSETREF(hc.ms, ms);
+        Py_XSETREF(hc.cs, cs);
+        key = ps = ms = cs = NULL;
+        hc.clip = clip == Py_True;
+        hc.limit = lim;
+    }
+    Py_XDECREF(key);
+    Py_XDECREF(ps);
+    Py_XDECREF(ms);
+    Py_XDECREF(cs);
+    Py_XDECREF(clip);
+    Py_XDECREF(limit);
+    PyErr_Clear();
+    return ok && lim >= 0;
+}
+
+/* Where a mesh draw may join the held group (hc then describes it): nothing recorded, no
+   glBitmap cached, a group held. Sets *stacks and *colors (borrowed). */
+static int may_hold(PyObject **stacks, PyObject **colors)
+{
+    if (!g_state)
+        return 0;
+    PyObject *mode = PyDict_GetItemWithError(g_rdict, s_mode);
+    PyObject *runs = PyDict_GetItemWithError(g_rdict, s_runs);
+    PyObject *problem = PyDict_GetItemWithError(g_rdict, s_problem);
+    PyObject *C = PyDict_GetItemWithError(g_rdict, s_C);
+    PyObject *raster = PyDict_GetItemWithError(g_sdict, s_raster);
+    PyObject *held = PyDict_GetItemWithError(g_sdict, s_held);
+    PyObject *st = PyDict_GetItemWithError(g_sdict, s_stacks);
+    if (mode != Py_None || !runs || !PyList_CheckExact(runs) || PyList_GET_SIZE(runs) || problem != Py_None ||
+            !C || !PyList_CheckExact(C) || !PyList_GET_SIZE(C) || !raster || !held || held == Py_None || !st) {
+        PyErr_Clear();
+        return 0;
+    }
+    PyObject *cache = PyObject_GetAttr(raster, s_cache);
+    Py_XDECREF(cache);
+    if (cache != Py_None || !held_fields(held)) {
+        PyErr_Clear();
+        return 0;
+    }
+    *stacks = st;
+    *colors = C;
+    return 1;
+}
+
+/* instancing.Held.add for a group without the clip test, below its limit (past it the
+   Python form draws the part): 1 joined, 0 for the Python form, -1 on an error. */
+static int hold_add(PyObject *stacks, PyObject *colors)
+{
+    if (hc.clip || PyList_GET_SIZE(hc.ms) >= hc.limit)
+        return 0;
+    PyObject *p = stack_top_of(stacks, GL_PROJECTION_MODE), *m = stack_top_of(stacks, GL_MODELVIEW);
+    if (!p || !m) {
+        PyErr_Clear();
+        return 0;
+    }
+    if (PyList_Append(hc.ps, p) < 0 || PyList_Append(hc.ms, m) < 0 ||
+            PyList_Append(hc.cs, PyList_GET_ITEM(colors, PyList_GET_SIZE(colors) - 1)) < 0)
+        return -1;
+    return 1;
+}
+
+/* State.draw_mesh's first case in one call: the mesh `key` joins the held group where
+   nothing but the matrices and colour changed since. True where it joined; False: the
+   Python form draws it. */
+static PyObject *m_hold(PyObject *mod, PyObject *key)
+{
+    PyObject *stacks, *colors;
+    if (!may_hold(&stacks, &colors))
+        Py_RETURN_FALSE;
+    int same = hc.key == key ? 1 : PyObject_RichCompareBool(hc.key, key, Py_EQ);
+    int r = same == 1 ? hold_add(stacks, colors) : 0;
+    if (r < 0)
+        return NULL;
+    PyErr_Clear();
+    return PyBool_FromLong(r);
+}
+
+/* GLUT's solids of numeric parameters (GLUT.py's _draw_shape): the held group takes the
+   draw where its key is (name, the parameters as floats). */
+static const char *SHAPE_NAMES[] = {"glutSolidCube", "glutWireCube", "glutSolidSphere", "glutWireSphere",
+                                    "glutSolidCone", "glutWireCone", "glutSolidTorus", "glutWireTorus",
+                                    "glutSolidCylinder", "glutWireCylinder"};
+static const int SHAPE_ARGS[] = {1, 1, 3, 3, 4, 4, 4, 4, 4, 4};
+static PyObject *shape_names[10];
+
+static PyObject *shape(ENTRY_ARGS, int i)
+{
+    int n = SHAPE_ARGS[i];
+    double v[4];
+    PyObject *stacks, *colors;
+    if (kwnames || nargs != n || !numbers(args, n, v) || !may_hold(&stacks, &colors))
+        return FALLBACK();
+    PyObject *key = hc.key, *name;
+    if (!PyTuple_CheckExact(key) || PyTuple_GET_SIZE(key) != n + 1)
+        return FALLBACK();
+    name = PyTuple_GET_ITEM(key, 0);
+    if (name != shape_names[i] && !(PyUnicode_CheckExact(name) && PyUnicode_Compare(name, shape_names[i]) == 0))
+        return FALLBACK();
+    for (int j = 0; j < n; j++) {
+        PyObject *k = PyTuple_GET_ITEM(key, j + 1);
+        if (!PyFloat_CheckExact(k) || PyFloat_AS_DOUBLE(k) != v[j])
+            return FALLBACK();
+    }
+    int r = hold_add(stacks, colors);
+    if (r < 0)
+        return NULL;
+    if (!r)
+        return FALLBACK();
+    g_hits++;
+    Py_RETURN_NONE;
+}
+
+#define SHAPE(i, fname) static PyObject *e_##fname(ENTRY_ARGS) { return shape(self, args, nargs, kwnames, i); }
+SHAPE(0, glutSolidCube) SHAPE(1, glutWireCube) SHAPE(2, glutSolidSphere) SHAPE(3, glutWireSphere)
+SHAPE(4, glutSolidCone) SHAPE(5, glutWireCone) SHAPE(6, glutSolidTorus) SHAPE(7, glutWireTorus)
+SHAPE(8, glutSolidCylinder) SHAPE(9, glutWireCylinder)
+
 #define E(name, fn, sig) {name, (PyCFunction)(void (*)(void))fn, METH_FASTCALL | METH_KEYWORDS, \
                           name sig "\n--\n\n" name " (compiled; falls back to the Python form)"}
 #define VERTEX(n, sig) E("glVertex" #n "d", e_vertex##n, sig), E("glVertex" #n "f", e_vertex##n, sig), \
@@ -1224,6 +1385,15 @@ static PyMethodDef ENTRIES[] = {
     VERTEX(2, "(x, y)"), VERTEX(3, "(x, y, z)"), VERTEX(4, "(x, y, z, w)"),
     E("glTexCoord2f", e_texcoord2, "(s, t)"), E("glTexCoord2d", e_texcoord2, "(s, t)"),
     E("glBegin", e_begin, "(mode)"), E("glEnd", e_end, "()"), E("glColor3f", e_color3, "(red, green, blue)"),
+    E("glutSolidCube", e_glutSolidCube, "(size)"), E("glutWireCube", e_glutWireCube, "(size)"),
+    E("glutSolidSphere", e_glutSolidSphere, "(radius, slices, stacks)"),
+    E("glutWireSphere", e_glutWireSphere, "(radius, slices, stacks)"),
+    E("glutSolidCone", e_glutSolidCone, "(base, height, slices, stacks)"),
+    E("glutWireCone", e_glutWireCone, "(base, height, slices, stacks)"),
+    E("glutSolidTorus", e_glutSolidTorus, "(innerRadius, outerRadius, sides, rings)"),
+    E("glutWireTorus", e_glutWireTorus, "(innerRadius, outerRadius, sides, rings)"),
+    E("glutSolidCylinder", e_glutSolidCylinder, "(radius, height, slices, stacks)"),
+    E("glutWireCylinder", e_glutWireCylinder, "(radius, height, slices, stacks)"),
     {NULL, NULL, 0, NULL}
 };
 
@@ -1514,50 +1684,6 @@ static int append_to(PyObject *o, PyObject *name, PyObject *v)
     return e;
 }
 
-/* State.draw_mesh's first case in one call: the mesh `key` joins the held group where
-   nothing but the matrices and colour changed since (instancing.Held.add, a group
-   without the clip test). True where it joined; False: the Python form draws it. */
-static PyObject *m_hold(PyObject *mod, PyObject *key)
-{
-    if (!g_state)
-        Py_RETURN_FALSE;
-    PyObject *mode = PyDict_GetItemWithError(g_rdict, s_mode);
-    PyObject *runs = PyDict_GetItemWithError(g_rdict, s_runs);
-    PyObject *problem = PyDict_GetItemWithError(g_rdict, s_problem);
-    PyObject *colors = PyDict_GetItemWithError(g_rdict, s_C);
-    PyObject *raster = PyDict_GetItemWithError(g_sdict, s_raster);
-    PyObject *held = PyDict_GetItemWithError(g_sdict, s_held);
-    PyObject *stacks = PyDict_GetItemWithError(g_sdict, s_stacks);
-    if (mode != Py_None || !runs || !PyList_CheckExact(runs) || PyList_GET_SIZE(runs) || problem != Py_None ||
-            !colors || !PyList_CheckExact(colors) || !PyList_GET_SIZE(colors) || !raster || !held ||
-            held == Py_None || !stacks)
-        goto python;
-    PyObject *cache = PyObject_GetAttr(raster, s_cache);
-    Py_XDECREF(cache);
-    if (cache != Py_None)
-        goto python;
-    PyObject *hkey = PyObject_GetAttr(held, s_key), *clip = PyObject_GetAttr(held, s_clip);
-    PyObject *ms = PyObject_GetAttr(held, s_ms), *limit = PyObject_GetAttr(held, s_LIMIT);
-    int same = hkey ? PyObject_RichCompareBool(hkey, key, Py_EQ) : -1;
-    long lim = limit && PyLong_CheckExact(limit) ? PyLong_AsLong(limit) : -1;
-    int ok = same == 1 && clip == Py_False && ms && PyList_CheckExact(ms) && PyList_GET_SIZE(ms) < lim;
-    Py_XDECREF(hkey);
-    Py_XDECREF(clip);
-    Py_XDECREF(ms);
-    Py_XDECREF(limit);
-    if (!ok)
-        goto python;
-    PyObject *p = stack_top_of(stacks, GL_PROJECTION_MODE), *m = stack_top_of(stacks, GL_MODELVIEW);
-    if (!p || !m)
-        goto python;
-    if (append_to(held, s_ps, p) < 0 || append_to(held, s_ms, m) < 0 ||
-            append_to(held, s_cs, PyList_GET_ITEM(colors, PyList_GET_SIZE(colors) - 1)) < 0)
-        return NULL;    /* lists checked above: not reached */
-    Py_RETURN_TRUE;
-python:
-    PyErr_Clear();
-    Py_RETURN_FALSE;
-}
 
 static PyMethodDef METHODS[] = {
     {"entry", m_entry, METH_VARARGS, "entry(name, fallback): the compiled entry point, calling fallback "
@@ -1590,10 +1716,10 @@ PyMODINIT_FUNC PyInit__accel(void)
 {
     const char *names[] = {"rec", "mode", "runs", "error", "stack", "items", "depth", "_set_top", "stacks",
                            "light", "position", "mat", "_change", "problem", "C", "raster", "held", "cache",
-                           "key", "clip", "ps", "ms", "cs", "LIMIT"};
+                           "key", "clip", "ps", "ms", "cs", "limit"};
     PyObject **slots[] = {&s_rec, &s_mode, &s_runs, &s_error, &s_stack, &s_items, &s_depth, &s_set_top,
                           &s_stacks, &s_light, &s_position, &s_mat, &s_change, &s_problem, &s_C, &s_raster,
-                          &s_held, &s_cache, &s_key, &s_clip, &s_ps, &s_ms, &s_cs, &s_LIMIT};
+                          &s_held, &s_cache, &s_key, &s_clip, &s_ps, &s_ms, &s_cs, &s_limit};
     for (int i = 0; i < (int)(sizeof names / sizeof names[0]); i++)
         if (!(*slots[i] = PyUnicode_InternFromString(names[i])))
             return NULL;
@@ -1601,5 +1727,8 @@ PyMODINIT_FUNC PyInit__accel(void)
         return NULL;
     if (!(zero_f = PyFloat_FromDouble(0.0)) || !(one_f = PyFloat_FromDouble(1.0)))
         return NULL;
+    for (int i = 0; i < (int)(sizeof SHAPE_NAMES / sizeof SHAPE_NAMES[0]); i++)
+        if (!(shape_names[i] = PyUnicode_InternFromString(SHAPE_NAMES[i])))
+            return NULL;
     return PyModule_Create(&MODULE);
 }

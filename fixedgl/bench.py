@@ -733,7 +733,7 @@ def main(argv=None):
     ap.add_argument("--calls", action="store_true",
                     help="only the per-call table (microseconds per call, both backends, one run)")
     ap.add_argument("--rounds", type=int, default=1,
-                    help="with --calls: runs of each backend, in turn; the fastest of each call is kept")
+                    help="runs of each backend, in turn; the fastest of each scene (or call, with --calls) is kept")
     ap.add_argument("--report", metavar="DIR", default=None,
                     help="write the speed-against-error report (report.md, report.csv, charts) into DIR")
     ap.add_argument("--quick", action="store_true", help="with --report: a short run (fewer frames, smaller sizes)")
@@ -764,25 +764,25 @@ def main(argv=None):
 
     from .freeglut.frames import Progress
     progress = Progress(after=0.0)
-    progress.update(f"bench: PyOpenGL, {len(egl_names)} scenes on EGL")
-    ref = run_pyopengl("egl", egl_names, a.frames, a.size, checking)
-    if glut_names:
-        progress.update(f"bench: PyOpenGL, {len(glut_names)} scenes in freeglut")
-        glut = run_pyopengl("glut", glut_names, a.frames, a.size, checking)
-        ref.update({k: v for k, v in glut.items() if not k.startswith("_")})
-        ref["_cpu"].update(glut["_cpu"])
-    progress.update(f"bench: fixedgl, {len(names)} scenes")
-    ours = run_fixedgl(names, a.frames, a.size, checking)
+    ref, ours = None, None
+    for r in range(max(1, a.rounds)):      # in turn, so both see the same load; the fastest of each kept
+        of = f" (round {r + 1} of {a.rounds})" if a.rounds > 1 else ""
+        progress.update(f"bench: PyOpenGL, {len(egl_names)} scenes on EGL{of}")
+        one = run_pyopengl("egl", egl_names, a.frames, a.size, checking)
+        if glut_names:
+            progress.update(f"bench: PyOpenGL, {len(glut_names)} scenes in freeglut{of}")
+            glut = run_pyopengl("glut", glut_names, a.frames, a.size, checking)
+            one.update({k: v for k, v in glut.items() if not k.startswith("_")})
+            one["_cpu"].update(glut["_cpu"])
+        ref = _fastest(ref, one, names)
+        progress.update(f"bench: fixedgl, {len(names)} scenes{of}")
+        ours = _fastest(ours, run_fixedgl(names, a.frames, a.size, checking), names)
     lit = [n for n in names if SCENES[n][2]]
-    generic = {}
-    if lit:     # specialized and generic (all 8 lights) programs in turn, twice: the best of each
+    generic = special = {}
+    if lit:     # the gain column: generic (all 8 lights) and specialized programs in turn, the best of each
         generic = run_fixedgl(lit, a.frames, a.size, checking, specialize=False)
-        again = run_fixedgl(lit, a.frames, a.size, checking)
-        more = run_fixedgl(lit, a.frames, a.size, checking, specialize=False)
-        for n in lit:
-            if again[n] < ours[n]:
-                ours[n], ours["_cpu"][n] = again[n], again["_cpu"][n]
-            generic[n] = min(generic[n], more[n])
+        special = _fastest(dict(ours, _cpu=dict(ours["_cpu"])), run_fixedgl(lit, a.frames, a.size, checking), lit)
+        generic = _fastest(generic, run_fixedgl(lit, a.frames, a.size, checking, specialize=False), lit)
 
     raw = {}
     if not a.no_raw:
@@ -790,7 +790,8 @@ def main(argv=None):
         raw = run_raw(names, a.frames, a.size)
     progress.close()
     print(f"PyOpenGL on {ref['_renderer']}; fixedgl on {ours['_renderer']}; {a.size[0]}x{a.size[1]}, "
-          f"median of {a.frames} frames, error checking {'on' if checking else 'off'}")
+          f"median of {a.frames} frames{f', the fastest of {a.rounds} rounds' if a.rounds > 1 else ''}, "
+          f"error checking {'on' if checking else 'off'}")
     print(f"{'scene':10} {'PyOpenGL ms':>12} {'fixedgl ms':>11} {'speed-up':>9}   {'CPU ms':>13} {'':>6}"
           f"   {'raw ms':>7} {'/ raw':>6}   {'all 8 lights ms':>15} {'gain':>5}")
     for n in names:
@@ -799,7 +800,7 @@ def main(argv=None):
         line += f"   {rc * 1e3:6.2f} {oc * 1e3:6.2f} {rc / oc:5.2f}x"
         line += f"   {raw[n] * 1e3:7.2f} {ours[n] / raw[n]:5.2f}x" if n in raw else f"   {'-':>7} {'-':>6}"
         if n in generic:
-            line += f"   {generic[n] * 1e3:15.2f} {generic[n] / ours[n]:4.2f}x"
+            line += f"   {generic[n] * 1e3:15.2f} {generic[n] / special[n]:4.2f}x"
         print(line)
     if "vertex" in wanted:
         for who, r in (("fixedgl", ours), ("PyOpenGL", ref)):
@@ -811,6 +812,16 @@ def main(argv=None):
           "uploaded once, indexed, instanced, one hand-written shader); / raw = fixedgl's time / raw's; gain = the "
           "all-8-lights program's (specialize off) time / the specialized one's")
     return 0
+
+
+def _fastest(kept, result, names):
+    """kept with each scene's time (and its CPU time) replaced by result's where faster."""
+    if kept is None:
+        return result
+    for n in names:
+        if result[n] < kept[n]:
+            kept[n], kept["_cpu"][n] = result[n], result["_cpu"][n]
+    return kept
 
 
 def _main_calls(a):

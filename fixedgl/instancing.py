@@ -48,6 +48,9 @@ _INSTANCE = (("a_mvp0", 4), ("a_mvp1", 4), ("a_mvp2", 4), ("a_mvp3", 4), ("i_col
              ("i_nm0", 4), ("i_nm1", 3), ("i_nm2", 3),           # i_nm0.w: the rescale factor
              ("i_mv0", 4), ("i_mv1", 4), ("i_mv2", 4), ("i_mv3", 4))
 LIMIT = 1 << 16         # draws held at most (the instance buffer: 184 bytes each)
+# A group is drawn in parts of about PART_VERTICES vertices (PART_MIN draws at least),
+# each glFlushed: llvmpipe's threads rasterize one while the calls record the next.
+PART_VERTICES, PART_MIN = 2048, 32
 # inside: how far within the clip volume, relative to the sizes of the sums, the box
 # must be (float32 sums of 4 products err by under 3e-7 of that), and within what range
 _MARGIN, _TINY, _HUGE = 1e-5, 1e-30, 1e37
@@ -118,12 +121,15 @@ class Held:
     modelview tuples and the current colour as recorded. clip: the mesh has smooth
     quads, so each draw must be inside the clip volume to join."""
 
-    __slots__ = ("key", "geo", "ps", "ms", "cs", "clip")
+    __slots__ = ("key", "geo", "ps", "ms", "cs", "clip", "limit", "programs")
     LIMIT = LIMIT
 
     def __init__(self, key, geo, clip=False):
         self.key, self.geo, self.clip = key, geo, clip
         self.ps, self.ms, self.cs = [], [], []
+        # draws held before they are drawn as a part (State.draw_mesh; _accel.c's hold)
+        self.limit = min(self.LIMIT, max(PART_MIN, PART_VERTICES // max(1, len(geo.pos))))
+        self.programs = None    # by drawing class, as the first part set them (draw)
 
     def add(self, state):
         """One more draw, under the state's current matrices and colour; False (and
@@ -252,20 +258,35 @@ def instance_content(buf, prog):
     return (buf, " ".join(fmt) + "/i", *names)
 
 
-def draw(renderer, state):
-    """Draw the held group (State.flush calls it first)."""
-    h, state.held = state.held, None
+def draw(renderer, state, part=False):
+    """Draw the held group (State.flush calls it first); part: the draws held so far,
+    the group going on (State.draw_mesh), then glFlush. Nothing but matrices and colour
+    changes while a group is held, so later parts reuse the first part's programs."""
+    h = state.held
+    if not part:
+        state.held = None
     geo, k = h.geo, len(h.ms)
+    if not k:
+        return
     if renderer.meshes.get(h.key) is geo:       # in use: last in the cache's LRU order
         renderer.meshes.move_to_end(h.key)
-    renderer.apply(state)
-    renderer.instance_buffer(instance_data(h))
+    data = instance_data(h)
+    if part:
+        h.ps.clear()
+        h.ms.clear()
+        h.cs.clear()
+    programs = h.programs
+    if programs is None:
+        renderer.apply(state)
+        programs = h.programs = {}
+        for cls, _ in geo.segments:
+            if cls not in programs:
+                programs[cls] = renderer.program(state, None, True, False, fill=cls == 2, instanced=True)
+    renderer.instance_buffer(data)
     flat = state.shade_model == _FLAT
-    mvp = renderer.mvp(state)
-    programs = {}
     for i, (cls, groups) in enumerate(geo.segments):
-        if cls not in programs:
-            programs[cls] = renderer.program(state, mvp, True, False, fill=cls == 2, instanced=True)
         prog, key = programs[cls]
         split = flat if geo._has_quads(i) else False        # smooth ones unclipped (inside)
         renderer._draw_indices(geo, prog, key, ("s", i, split), geo.indices(i, flat, split), cls, instances=k)
+    if part:
+        renderer.flush_scene()

@@ -300,7 +300,9 @@ class Lighting:
             c = self._cache = (self.serial, enabled, lm, lt)
         mv = s.stacks[MODELVIEW].items[-1]     # a matrix tuple (fastmat)
         d = self._mv
-        if d is None or d[0] is not mv:
+        if h[2] is None and h[3] is None and h[4] is None:
+            d = _NO_MV          # instanced: the matrices come per instance
+        elif d is None or d[0] is not mv:
             upper = mv[0:3] + mv[4:7] + mv[8:11]
             if d is not None and d[4] == upper and mv[12:] == _AFFINE_ROW == d[0][12:]:
                 nm = d[1:3]     # the normal matrix comes from the upper 3 x 3 alone (affine)
@@ -516,6 +518,7 @@ _HANDLE_CACHE = weakref.WeakKeyDictionary()
 
 
 _AFFINE_ROW = (0.0, 0.0, 0.0, 1.0)
+_NO_MV = (None,)        # Lighting.uniforms' modelview entry for programs without its uniforms
 _SHININESS = GL["GL_SHININESS"]
 _NO_REST = {(0, 0, 0), (), (0,), (0, 0)}      # what glMaterialf pads its one value with
 _LIGHT_CAPS = tuple(LIGHT0 + i for i in range(NLIGHTS))

@@ -527,6 +527,10 @@ class Renderer:
         """Draw the held draws as one (State.flush)."""
         instancing.draw(self, state)
 
+    def draw_part(self, state):
+        """Draw the held draws so far, the group going on (State.draw_mesh)."""
+        instancing.draw(self, state, part=True)
+
     def instance_buffer(self, data):
         """The instance buffer, holding data (bytes or an array; the same buffer each
         time, new storage)."""
@@ -622,9 +626,10 @@ class Renderer:
 
     def program(self, state, mvp, uniform_color, points, vertex_material=0, smooth=0, stipple=False,
                 fill=False, zwin=False, unlit=False, instanced=False):
-        """The program for the state, with its uniforms set (smooth: the smooth.py
-        term, for lines or points drawn as quads; unlit: without its lighting, for
-        colours lit already; instanced: instancing.py's)."""
+        """The program for the state, with its uniforms set (mvp: Renderer.mvp, None
+        where the program may not use it; smooth: the smooth.py term, for lines or
+        points drawn as quads; unlit: without its lighting, for colours lit already;
+        instanced: instancing.py's)."""
         key = make_key(state, uniform_color, points, vertex_material)
         if unlit:
             key = key._replace(lighting=None)
@@ -643,7 +648,9 @@ class Renderer:
             frag = key.fragment or fragment.FragmentKey()
             key = key._replace(fragment=frag._replace(polygon_stipple=True))
         prog = self.programs.get(key)
-        if self._written.get(id(prog)) is not mvp and "u_mvp" in prog:   # the same MVP as its last draw
+        if (mvp is None or self._written.get(id(prog)) is not mvp) and "u_mvp" in prog:   # as its last draw
+            if mvp is None:
+                mvp = self.mvp(state)
             prog["u_mvp"].write(mvp.data)
             self._written[id(prog)] = mvp
         if uniform_color and "u_color" in prog:     # unused (optimized out) when lighting ignores it
@@ -719,8 +726,12 @@ class Renderer:
         next, and its scenes stay small (a 200k-triangle frame in one costs more)."""
         self.pending += triangles
         if self.pending >= SCENE_TRIANGLES:
-            self.gl.Flush()
-            self.pending = 0
+            self.flush_scene()
+
+    def flush_scene(self):
+        """glFlush: llvmpipe rasterizes what it was given while this thread goes on."""
+        self.gl.Flush()
+        self.pending = 0
 
     def _draw_instances(self, vao, prog, cls, count, instances):
         """An instanced draw; a big one in parts of about SCENE_TRIANGLES triangles."""

@@ -566,8 +566,11 @@ class State:
             self.flush()
         else:
             held = self.held
-            if held is not None and held.key == key and len(held.ms) < held.LIMIT and held.add(self):
-                return None     # only matrices and colour changed since: held (instancing.py)
+            if held is not None and held.key == key:    # only matrices and colour changed since
+                if len(held.ms) >= held.limit:
+                    self.renderer.draw_part(self)       # drawn as it goes on (instancing.py)
+                if held.add(self):
+                    return None
         if self.selection.mode != sl.RENDER:
             from .batch import pack_primitives
             self.selection.consume(self, *pack_primitives(build(), self.normal, self.tex), color=self.color)

@@ -3,6 +3,7 @@ forms (NaN as NaN, whatever its sign): its arithmetic against fastmat's for any 
 call sequences (errors, stacks, batches, display lists, wrong types) against the same
 sequences with every call sent to the Python forms (fixedgl.hint(accel=False)), down to
 glGetFloatv's matrices and the image."""
+import types
 import random
 import struct
 
@@ -96,7 +97,7 @@ def test_instance_data(draws):
     float32's range infinite, as native struct packs them); None (the numpy form then)
     for a projective modelview."""
     from fixedgl import instancing
-    h = instancing.Held(None, None)
+    h = instancing.Held(None, types.SimpleNamespace(pos=()))
     for p, m, c in draws:
         h.ps.append(tup(p))
         h.ms.append(tup(m))
@@ -130,7 +131,9 @@ def _step(r):
     k = r.randrange(23)
     if k == 20:         # held mesh draws (_accel.c's hold), the colour they take
         return r.choice([("glutSolidCube", GLUT.glutSolidCube, [r.choice([1.0, 0.5, 1, _value(r)])]),
-                         ("glutSolidTeapot", GLUT.glutSolidTeapot, [0.5])])
+                         ("glutSolidTeapot", GLUT.glutSolidTeapot, [0.5]),
+                         ("glutSolidSphere", GLUT.glutSolidSphere, [r.choice([0.5, 1]), 8, r.choice([6, 6.0, np.float32(6)])]),
+                         ("glutWireTorus", GLUT.glutWireTorus, [0.2, 0.6, 6, r.choice([8, 9])])])
     if k == 21:
         return "glColor3f", GL.glColor3f, [r.choice([0.5, 1, _value(r)]), r.random(), r.random()]
     if k == 22:
@@ -330,9 +333,37 @@ def test_held_draws_join_in_c():
 
 
 @needs_accel
+def test_solids_join_in_c():
+    """glutSolidCube, glutSolidSphere and glutWireTorus repeated under new matrices and
+    colours join the held group in their compiled entry points; what the group holds
+    is what the Python forms hold, and other parameters start a group of their own."""
+    groups = []
+    for on in (True, False):
+        old = fixedgl.hint(accel=on)
+        ctx = context.create_headless(16, 16)
+        try:
+            for solid, args in ((GLUT.glutSolidCube, (1,)), (GLUT.glutSolidSphere, (0.5, 8, 6)),
+                                (GLUT.glutWireTorus, (0.2, 0.6, 6, 8))):
+                for k in range(4):
+                    GL.glTranslatef(0.1, 0.0, 0.0)
+                    GL.glColor3f(0.1 * k, 0.5, 0.5)
+                    hits = accel.hits()
+                    solid(*args)
+                    assert accel.hits() - hits == (1 if on and k else 0), (solid, k)
+                h = GL._s.held
+                groups.append((h.key, h.ps, h.ms, h.cs))
+                solid(*args[:-1], args[-1] + 1)         # another mesh: a new group
+                assert GL._s.held is not h and len(GL._s.held.ms) == 1
+        finally:
+            ctx.release()
+            fixedgl.hint(**old)
+    assert groups[:3] == groups[3:]
+
+
+@needs_accel
 def test_entry_points_are_compiled():
     for name in accel.names():
-        fn = getattr(GLU if name.startswith("glu") else GL, name)
+        fn = getattr(GLUT if name.startswith("glut") else GLU if name.startswith("glu") else GL, name)
         assert type(fn).__name__ == "builtin_function_or_method", name
     assert GL.glRotate is GL.glRotated       # the aliases too
 

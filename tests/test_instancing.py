@@ -2,6 +2,7 @@
 pixels and queries as drawing each by itself, and as Mesa."""
 import math
 import random
+import types
 
 import numpy as np
 import pytest
@@ -176,8 +177,28 @@ def quadrics(gl, frame=2):
     gl.gluDeleteQuadric(q)
 
 
+def crowd(gl, frame=4, n=150, spheres=False):
+    """n lit cubes (or glutSolidSpheres), each moved, rotated, scaled and coloured: more
+    than a group holds before it is drawn in parts (Held.limit)."""
+    _view(gl, (0.0, 7.0, 14.0))
+    _lit(gl)
+    for k in range(n):
+        gl.glPushMatrix()
+        gl.glTranslatef(-6.0 + 0.9 * (k % 14), -2.0 + 0.45 * (k // 14), -3.0 + 0.3 * (k % 5))
+        gl.glRotatef(7.0 * frame + 11.0 * k, 0.3, 1.0, 0.2)
+        gl.glColor3f(0.2 + 0.005 * k, 0.9 - 0.004 * k, 0.5)
+        gl.glScalef(0.4 + 0.002 * k, 0.5, 0.35)
+        if spheres:
+            gl.glutSolidSphere(0.8, 10, 7)
+        else:
+            gl.glutSolidCube(1.0)
+        gl.glPopMatrix()
+
+
 SCENES = {       # name: (scene, its arguments)
     "humanoids": (humanoids, {}),
+    "crowd": (crowd, {}),
+    "crowd_spheres": (crowd, dict(spheres=True, n=80)),
     "rescale": (lit_variants, {}),
     "normalize_two_side": (lit_variants, dict(normalize="GL_NORMALIZE", two_side=True)),
     "flat_infinite_viewer": (lit_variants, dict(normalize=None, local=False, flat=True)),
@@ -327,6 +348,34 @@ def test_held_draws_limited(monkeypatch):
     monkeypatch.setattr(instancing.Held, "LIMIT", 3)
     assert _draws(scene) == 4
     _same(_run(scene), _run(scene, instancing=False))
+
+
+def test_held_group_drawn_in_parts(monkeypatch):
+    """A group past its limit draws what it holds as a part, glFlush after (llvmpipe
+    rasterizes it while the next draws are recorded), and goes on; the parts reuse the
+    first part's programs. The same pixels as drawing every cube by itself."""
+    from fixedgl import renderer as _renderer
+    flushes, real = [], _renderer.Renderer.flush_scene
+    monkeypatch.setattr(_renderer.Renderer, "flush_scene", lambda self: (flushes.append(1), real(self)))
+    monkeypatch.setattr(_renderer, "SCENE_TRIANGLES", 1 << 30)     # only the parts flush
+    run_fixedgl(lambda gl: None, SIZE)
+    s = current.context().state
+    limits = []
+    held = instancing.Held.__init__
+    monkeypatch.setattr(instancing.Held, "__init__", lambda h, *a: (held(h, *a), limits.append(h.limit))[0])
+    draws = _draws(crowd)
+    assert len(limits) == 1 and 32 <= limits[0] < 150
+    assert draws == math.ceil(150 / limits[0]) and len(flushes) == draws - 1
+    assert s.held is None
+    _same(_run(crowd), _run(crowd, instancing=False))
+
+
+def test_part_sizes():
+    """A part holds about PART_VERTICES vertices, PART_MIN draws at least."""
+    for n, want in ((36, instancing.PART_VERTICES // 36), (10 ** 5, instancing.PART_MIN),
+                    (1, instancing.PART_VERTICES)):
+        geo = types.SimpleNamespace(pos=np.zeros((n, 4), np.float32))
+        assert instancing.Held(None, geo).limit == max(instancing.PART_MIN, want)
 
 
 def _bumpy_quads():
