@@ -2,6 +2,8 @@
 
 The constants and the quadric entry points are generated (scripts/generate_api.py).
 """
+import struct
+
 import numpy as np
 
 from . import GL as _gl
@@ -581,13 +583,21 @@ def _last_attributes(prims):
     return None, None
 
 
+def _bits(v):
+    """A normal's exact values (-0.0 apart from 0.0; None for what is no 3 floats)."""
+    try:
+        return struct.pack("3d", *v)
+    except (struct.error, TypeError):
+        return None
+
+
 def _draw_quadric(fn, build, quad, params, flat_inherits):
     s = _current.state()
     name = fn.__name__
     # Without normals or texcoords the mesh takes the current ones; so does a
     # GLU_FLAT sphere's first vertex (flat_inherits), given no normal of its own.
     inherit = flat_inherits and quad.normals == GLU_FLAT
-    key = (name, quad.draw_style, quad.normals, quad.orientation, quad.texture, tuple(float(p) for p in params),
+    key = (name, quad.draw_style, quad.normals, quad.orientation, quad.texture, tuple(map(float, params)),
            s.normal if quad.normals == GLU_NONE or inherit else None, s.tex)
     extra = {"normal": s.normal} if inherit else {}
     built = []
@@ -607,7 +617,7 @@ def _draw_quadric(fn, build, quad, params, flat_inherits):
             if len(_left_current) >= _renderer.MESH_CACHE:
                 _left_current.pop(next(iter(_left_current)))
             last = _left_current[key] = _last_attributes(make())
-        if last[0] is not None:
+        if last[0] is not None and _bits(s.rec.N[-1][1:]) != _bits(last[0]):     # not already current
             s.set_normal(*last[0])
         if last[1] is not None:
             s.set_texcoord(*last[1])

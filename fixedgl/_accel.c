@@ -1231,8 +1231,8 @@ static int recorder_names(void)
 /* ---- held mesh draws (instancing.py) ------------------------------------------------ */
 
 /* The fields of the last Held asked about, kept with a strong reference to it: a Held's
-   key, clip, lists and limit are set once, in its __init__ (instancing.py). */
-static struct { PyObject *obj, *key, *ps, *ms, *cs; int clip; long limit; } hc;
+   key, clip and lists are set once, in its __init__ (instancing.py); its limit changes. */
+static struct { PyObject *obj, *key, *ps, *ms, *cs; int clip; } hc;
 
 static int held_fields(PyObject *held)
 {
@@ -1240,11 +1240,10 @@ static int held_fields(PyObject *held)
         return 1;
     PyObject *key = PyObject_GetAttr(held, s_key), *clip = PyObject_GetAttr(held, s_clip);
     PyObject *ps = PyObject_GetAttr(held, s_ps), *ms = PyObject_GetAttr(held, s_ms);
-    PyObject *cs = PyObject_GetAttr(held, s_cs), *limit = PyObject_GetAttr(held, s_limit);
+    PyObject *cs = PyObject_GetAttr(held, s_cs);
     int ok = key && ps && ms && cs && PyList_CheckExact(ps) && PyList_CheckExact(ms) && PyList_CheckExact(cs) &&
-        (clip == Py_True || clip == Py_False) && limit && PyLong_CheckExact(limit);
-    long lim = ok ? PyLong_AsLong(limit) : -1;
-    if (ok && lim >= 0) {
+        (clip == Py_True || clip == Py_False);
+    if (ok) {
         Py_INCREF(held);
         Py_XSETREF(hc.obj, held);
         Py_XSETREF(hc.key, key);
@@ -1253,16 +1252,14 @@ static int held_fields(PyObject *held)
         Py_XSETREF(hc.cs, cs);
         key = ps = ms = cs = NULL;
         hc.clip = clip == Py_True;
-        hc.limit = lim;
     }
     Py_XDECREF(key);
     Py_XDECREF(ps);
     Py_XDECREF(ms);
     Py_XDECREF(cs);
     Py_XDECREF(clip);
-    Py_XDECREF(limit);
     PyErr_Clear();
-    return ok && lim >= 0;
+    return ok;
 }
 
 /* Where a mesh draw may join the held group (hc then describes it): nothing recorded, no
@@ -1298,8 +1295,13 @@ static int may_hold(PyObject **stacks, PyObject **colors)
    Python form draws the part): 1 joined, 0 for the Python form, -1 on an error. */
 static int hold_add(PyObject *stacks, PyObject *colors)
 {
-    if (hc.clip || PyList_GET_SIZE(hc.ms) >= hc.limit)
+    PyObject *limit = PyObject_GetAttr(hc.obj, s_limit);
+    long lim = limit && PyLong_CheckExact(limit) ? PyLong_AsLong(limit) : -1;
+    Py_XDECREF(limit);
+    if (hc.clip || PyList_GET_SIZE(hc.ms) >= lim) {
+        PyErr_Clear();
         return 0;
+    }
     PyObject *p = stack_top_of(stacks, GL_PROJECTION_MODE), *m = stack_top_of(stacks, GL_MODELVIEW);
     if (!p || !m) {
         PyErr_Clear();

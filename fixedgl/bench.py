@@ -526,7 +526,11 @@ def _calls(gl):
 
 
 def _time_calls(gl, n=20_000):
-    """Seconds per call of each of _calls (best of 3 x n), in a lit scene with depth test."""
+    """Seconds per call of each of _calls (best of 3 x n, each with the glFinish that draws
+    what they left), in a lit scene with depth test, drawn into 4 x 4 pixels: the calls'
+    cost, what they set the GL doing included, without the rasterization of 20,000
+    shapes piled on one another."""
+    gl.glViewport(0, 0, 4, 4)
     gl.glEnable(gl.GL_DEPTH_TEST)
     gl.glEnable(gl.GL_LIGHTING)
     gl.glEnable(gl.GL_LIGHT0)
@@ -534,8 +538,14 @@ def _time_calls(gl, n=20_000):
     out = {}
     for name, fn in _calls(gl):
         gl.glPushMatrix()
-        out[name] = min(timeit.repeat(fn, number=n, repeat=3)) / n
-        gl.glFinish()
+        best = float("inf")
+        for _ in range(3):
+            t = time.perf_counter()
+            for _ in range(n):
+                fn()
+            gl.glFinish()
+            best = min(best, time.perf_counter() - t)
+        out[name] = best / n
         gl.glPopMatrix()
     return out
 

@@ -121,15 +121,15 @@ class Held:
     modelview tuples and the current colour as recorded. clip: the mesh has smooth
     quads, so each draw must be inside the clip volume to join."""
 
-    __slots__ = ("key", "geo", "ps", "ms", "cs", "clip", "limit", "programs")
+    __slots__ = ("key", "geo", "ps", "ms", "cs", "clip", "part", "limit", "draws")
     LIMIT = LIMIT
 
     def __init__(self, key, geo, clip=False):
         self.key, self.geo, self.clip = key, geo, clip
         self.ps, self.ms, self.cs = [], [], []
-        # draws held before they are drawn as a part (State.draw_mesh; _accel.c's hold)
-        self.limit = min(self.LIMIT, max(PART_MIN, PART_VERTICES // max(1, len(geo.pos))))
-        self.programs = None    # by drawing class, as the first part set them (draw)
+        self.part = min(self.LIMIT, max(PART_MIN, PART_VERTICES // max(1, len(geo.pos))))
+        self.limit = self.part      # draws held before a part is drawn (Renderer.draw_part; _accel.c's hold)
+        self.draws = None       # (program, key, slot, indices, class) per segment, from the first part (draw)
 
     def add(self, state):
         """One more draw, under the state's current matrices and colour; False (and
@@ -261,7 +261,7 @@ def instance_content(buf, prog):
 def draw(renderer, state, part=False):
     """Draw the held group (State.flush calls it first); part: the draws held so far,
     the group going on (State.draw_mesh), then glFlush. Nothing but matrices and colour
-    changes while a group is held, so later parts reuse the first part's programs."""
+    changes while a group is held, so later parts reuse what the first part set up."""
     h = state.held
     if not part:
         state.held = None
@@ -271,22 +271,22 @@ def draw(renderer, state, part=False):
     if renderer.meshes.get(h.key) is geo:       # in use: last in the cache's LRU order
         renderer.meshes.move_to_end(h.key)
     data = instance_data(h)
-    if part:
-        h.ps.clear()
-        h.ms.clear()
-        h.cs.clear()
-    programs = h.programs
-    if programs is None:
+    h.ps.clear()        # drawn (and not kept: _accel.c keeps the last Held it saw)
+    h.ms.clear()
+    h.cs.clear()
+    draws = h.draws
+    if draws is None:       # the first part: the state's programs and each segment's indices
         renderer.apply(state)
-        programs = h.programs = {}
-        for cls, _ in geo.segments:
+        programs, draws = {}, []
+        flat = state.shade_model == _FLAT
+        for i, (cls, groups) in enumerate(geo.segments):
             if cls not in programs:
                 programs[cls] = renderer.program(state, None, True, False, fill=cls == 2, instanced=True)
+            split = flat if geo._has_quads(i) else False        # smooth ones unclipped (inside)
+            draws.append(programs[cls] + (("s", i, split), geo.indices(i, flat, split), cls))
+        h.draws = draws
     renderer.instance_buffer(data)
-    flat = state.shade_model == _FLAT
-    for i, (cls, groups) in enumerate(geo.segments):
-        prog, key = programs[cls]
-        split = flat if geo._has_quads(i) else False        # smooth ones unclipped (inside)
-        renderer._draw_indices(geo, prog, key, ("s", i, split), geo.indices(i, flat, split), cls, instances=k)
+    for prog, key, slot, idx, cls in draws:
+        renderer._draw_indices(geo, prog, key, slot, idx, cls, instances=k)
     if part:
         renderer.flush_scene()

@@ -2,7 +2,7 @@
 import ctypes
 
 _T = {"e": ctypes.c_uint, "i": ctypes.c_int, "f": ctypes.c_float, "d": ctypes.c_double,
-      "b": ctypes.c_ubyte, "p": ctypes.c_void_p}
+      "b": ctypes.c_ubyte, "p": ctypes.c_void_p, "Q": ctypes.c_uint64}
 
 _SIGNATURES = {
     "glEnable": "e", "glDisable": "e", "glViewport": "iiii", "glScissor": "iiii",
@@ -17,6 +17,8 @@ _SIGNATURES = {
     "glBlendFuncSeparate": "eeee", "glBlendEquationSeparate": "ee", "glBlendColor": "ffff",
     "glStencilFuncSeparate": "eeie", "glStencilOpSeparate": "eeee", "glStencilMaskSeparate": "ee",
     "glPolygonOffset": "ff", "glDepthRange": "dd", "glLogicOp": "e",
+    # whether llvmpipe has rasterized a flushed part (instancing.py); after ":" the result's type
+    "glFenceSync": "ee:p", "glClientWaitSync": "peQ:e", "glDeleteSync": "p",
 }
 _OPTIONAL = {"glClipControl": "ee",     # GL 4.5 / ARB_clip_control; absent on macOS
              "glDrawElementsInstancedBaseInstance": "eiepie"}      # GL 4.2 / ARB_base_instance
@@ -32,4 +34,5 @@ class RawGL:
                     raise RuntimeError(f"GL entry point {name} is missing")
                 setattr(self, name[2:], None)
                 continue
-            setattr(self, name[2:], ctypes.CFUNCTYPE(None, *(_T[c] for c in sig))(addr))
+            args, _, result = sig.partition(":")
+            setattr(self, name[2:], ctypes.CFUNCTYPE(_T[result] if result else None, *(_T[c] for c in args))(addr))

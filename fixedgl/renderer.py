@@ -5,7 +5,7 @@ Geometry holds one flush's vertices in GPU buffers; meshes (GLUT shapes, GLU
 quadrics) stay cached by their parameters. Where Mesa's draw module decides
 pixels (quad splits at clipping, polygon modes, culling), it is followed here.
 """
-from collections import OrderedDict
+from collections import OrderedDict, deque
 import math
 import struct
 
@@ -140,6 +140,9 @@ def raster_size(v, rounded=True):
 
 # triangles: llvmpipe is given a glFlush after about this many (Renderer._submitted)
 SCENE_TRIANGLES = 8192
+IN_FLIGHT = 2          # flushed parts llvmpipe may have to rasterize before another (scene_done)
+_SYNC_GPU_COMMANDS_COMPLETE = 0x9117
+_SIGNALED = (0x911A, 0x911C)       # GL_ALREADY_SIGNALED, GL_CONDITION_SATISFIED
 TILE_REACH = 256        # pixels: how far beyond its viewport a draw can reach (wide lines)
 MESH_CACHE = 512                # shapes kept in GPU buffers
 _ATTRS = (("a_pos", 16), ("a_color", 16), ("a_normal", 12), ("a_tex", 16))
@@ -174,6 +177,11 @@ def _parts(offsets, counts, limit):
     if cur_c:
         parts.append((cur_o, cur_c))
     return [(np.array(o, np.intp), np.array(c, np.int32)) for o, c in parts]
+
+
+def _has(prog, name):
+    """Whether the program uses the uniform or attribute (`name in prog` walks them all)."""
+    return prog.get(name, None) is not None
 
 
 class Geometry:
@@ -336,6 +344,7 @@ class Renderer:
         self._written = {}            # id(program) -> the MVP its u_mvp holds
         self._instances = None        # the instance buffer of held draws (instancing.py)
         self.pending = 0              # triangles drawn since the last glFlush (_submitted)
+        self._fences = deque()     # of the scenes flush_scene flushed (scene_done)
 
     # -- state ---------------------------------------------------------------
 
@@ -528,8 +537,14 @@ class Renderer:
         instancing.draw(self, state)
 
     def draw_part(self, state):
-        """Draw the held draws so far, the group going on (State.draw_mesh)."""
+        """Draw the held draws so far as a part, the group going on (State.draw_mesh);
+        while llvmpipe has IN_FLIGHT of them to rasterize, hold a part more first."""
+        h = state.held
+        if len(h.ms) < h.LIMIT and not self.scene_done():
+            h.limit = len(h.ms) + h.part
+            return
         instancing.draw(self, state, part=True)
+        h.limit = h.part
 
     def instance_buffer(self, data):
         """The instance buffer, holding data (bytes or an array; the same buffer each
@@ -648,12 +663,12 @@ class Renderer:
             frag = key.fragment or fragment.FragmentKey()
             key = key._replace(fragment=frag._replace(polygon_stipple=True))
         prog = self.programs.get(key)
-        if (mvp is None or self._written.get(id(prog)) is not mvp) and "u_mvp" in prog:   # as its last draw
+        if (mvp is None or self._written.get(id(prog)) is not mvp) and _has(prog, "u_mvp"):   # as its last draw
             if mvp is None:
                 mvp = self.mvp(state)
             prog["u_mvp"].write(mvp.data)
             self._written[id(prog)] = mvp
-        if uniform_color and "u_color" in prog:     # unused (optimized out) when lighting ignores it
+        if uniform_color and _has(prog, "u_color"):     # unused (optimized out) when lighting ignores it
             prog["u_color"].value = tuple(state.color)
         if zwin and "u_depth_range" in prog:
             prog["u_depth_range"].value = state.frag.depth_range
@@ -700,8 +715,9 @@ class Renderer:
             vao = self.ctx.vertex_array(prog, content, index_buffer=ibo, index_element_size=4)
             if slot is not None:
                 geo.vaos[(key, slot)] = vao
-        if "u_back" in prog:
-            prog["u_back"].value = back
+        u_back = prog.get("u_back", None)
+        if u_back is not None:
+            u_back.value = back
         if self.tiles is not None:
             self.in_tiles(lambda _: vao.render(self._MODES[cls]), self._viewports[0] if key.points else None)
         elif key.points:    # the viewport grown by POINT_MARGIN (see ff.vert), then back
@@ -729,9 +745,21 @@ class Renderer:
             self.flush_scene()
 
     def flush_scene(self):
-        """glFlush: llvmpipe rasterizes what it was given while this thread goes on."""
-        self.gl.Flush()
+        """glFlush: llvmpipe rasterizes what it was given while this thread goes on; a
+        fence after it tells when that is done (scene_done)."""
+        fences = self._fences
+        fences.append(self.gl.FenceSync(_SYNC_GPU_COMMANDS_COMPLETE, 0))     # flushes, as glFlush
+        if len(fences) > IN_FLIGHT:
+            self.gl.DeleteSync(fences.popleft())    # the later ones tell as much
         self.pending = 0
+
+    def scene_done(self):
+        """Whether llvmpipe has at most IN_FLIGHT - 1 of the scenes flush_scene flushed
+        still to rasterize (another may follow without waiting for it)."""
+        fences, gl = self._fences, self.gl
+        while fences and gl.ClientWaitSync(fences[0], 0, 0) in _SIGNALED:
+            gl.DeleteSync(fences.popleft())
+        return len(fences) < IN_FLIGHT
 
     def _draw_instances(self, vao, prog, cls, count, instances):
         """An instanced draw; a big one in parts of about SCENE_TRIANGLES triangles."""

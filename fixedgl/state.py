@@ -94,7 +94,7 @@ CLEAR_BITS = GL["GL_COLOR_BUFFER_BIT"] | GL["GL_DEPTH_BUFFER_BIT"] | GL["GL_STEN
 def _as_floats(values):
     """Floats of what a fast glColor / glNormal stored (anything else counts as 0)."""
     try:
-        return tuple(float(v) for v in values)
+        return tuple(map(float, values))
     except (TypeError, ValueError):
         return tuple(as_number(v) for v in values)
 

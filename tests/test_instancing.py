@@ -179,7 +179,7 @@ def quadrics(gl, frame=2):
 
 def crowd(gl, frame=4, n=150, spheres=False):
     """n lit cubes (or glutSolidSpheres), each moved, rotated, scaled and coloured: more
-    than a group holds before it is drawn in parts (Held.limit)."""
+    than a group holds before it is drawn in parts (Held.part)."""
     _view(gl, (0.0, 7.0, 14.0))
     _lit(gl)
     for k in range(n):
@@ -351,23 +351,39 @@ def test_held_draws_limited(monkeypatch):
 
 
 def test_held_group_drawn_in_parts(monkeypatch):
-    """A group past its limit draws what it holds as a part, glFlush after (llvmpipe
-    rasterizes it while the next draws are recorded), and goes on; the parts reuse the
-    first part's programs. The same pixels as drawing every cube by itself."""
+    """A group past Held.part draws what it holds as a part and glFlushes (llvmpipe
+    rasterizes it while the next draws are recorded), then goes on; while the last
+    part flushed is still being rasterized (Renderer.scene_done) it holds a part more
+    first. The same pixels as drawing every cube by itself."""
     from fixedgl import renderer as _renderer
     flushes, real = [], _renderer.Renderer.flush_scene
     monkeypatch.setattr(_renderer.Renderer, "flush_scene", lambda self: (flushes.append(1), real(self)))
     monkeypatch.setattr(_renderer, "SCENE_TRIANGLES", 1 << 30)     # only the parts flush
     run_fixedgl(lambda gl: None, SIZE)
     s = current.context().state
-    limits = []
+    parts = []
     held = instancing.Held.__init__
-    monkeypatch.setattr(instancing.Held, "__init__", lambda h, *a: (held(h, *a), limits.append(h.limit))[0])
-    draws = _draws(crowd)
-    assert len(limits) == 1 and 32 <= limits[0] < 150
-    assert draws == math.ceil(150 / limits[0]) and len(flushes) == draws - 1
-    assert s.held is None
-    _same(_run(crowd), _run(crowd, instancing=False))
+    monkeypatch.setattr(instancing.Held, "__init__", lambda h, *a: (held(h, *a), parts.append(h.part))[0])
+    for done in (True, False):
+        monkeypatch.setattr(_renderer.Renderer, "scene_done", lambda self: done)
+        del flushes[:], parts[:]
+        draws = _draws(crowd)
+        assert len(parts) == 1 and 32 <= parts[0] < 150
+        assert draws == (math.ceil(150 / parts[0]) if done else 1) and len(flushes) == draws - 1
+        assert s.held is None
+        _same(_run(crowd), _run(crowd, instancing=False))
+
+
+def test_scene_done_after_finish():
+    """The fences flush_scene sets are signalled once llvmpipe has drawn the scenes."""
+    run_fixedgl(crowd, SIZE)
+    r = current.context().state.renderer
+    from fixedgl.renderer import IN_FLIGHT
+    for _ in range(IN_FLIGHT + 3):
+        r.flush_scene()
+    assert len(r._fences) == IN_FLIGHT      # only the last ones kept
+    fixedgl.GL.glFinish()
+    assert r.scene_done() and not r._fences
 
 
 def test_part_sizes():
@@ -375,7 +391,8 @@ def test_part_sizes():
     for n, want in ((36, instancing.PART_VERTICES // 36), (10 ** 5, instancing.PART_MIN),
                     (1, instancing.PART_VERTICES)):
         geo = types.SimpleNamespace(pos=np.zeros((n, 4), np.float32))
-        assert instancing.Held(None, geo).limit == max(instancing.PART_MIN, want)
+        h = instancing.Held(None, geo)
+        assert h.part == h.limit == max(instancing.PART_MIN, want)
 
 
 def _bumpy_quads():
