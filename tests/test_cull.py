@@ -216,8 +216,8 @@ def _flushes(monkeypatch):
     from fixedgl import current
     r = current.context().state.renderer
     calls = []
-    flush = r.gl.Flush
-    monkeypatch.setattr(r.gl, "Flush", lambda: (calls.append(1), flush())[1])
+    fence = r.gl.FenceSync          # Renderer.flush_scene's flush (a fence flushes, as glFlush)
+    monkeypatch.setattr(r.gl, "FenceSync", lambda *a: (calls.append(1), fence(*a))[1])
     return calls
 
 
