@@ -49,8 +49,11 @@ _INSTANCE = (("a_mvp0", 4), ("a_mvp1", 4), ("a_mvp2", 4), ("a_mvp3", 4), ("i_col
              ("i_mv0", 4), ("i_mv1", 4), ("i_mv2", 4), ("i_mv3", 4))
 LIMIT = 1 << 16         # draws held at most (the instance buffer: 184 bytes each)
 # A group is drawn in parts of about PART_VERTICES vertices (PART_MIN draws at least),
-# each glFlushed: llvmpipe's threads rasterize one while the calls record the next.
-PART_VERTICES, PART_MIN = 2048, 32
+# each flushed: llvmpipe's threads rasterize one while the calls record the next. Only
+# in viewports of at most PART_PIXELS: on two cores, where shading a part costs more
+# than the calls between parts, the three threads' contention loses what overlap gains
+# (the humanoids: 17% faster at 256 x 256, the same at 384, 5% slower at 512 in parts).
+PART_VERTICES, PART_MIN, PART_PIXELS = 2048, 32, 384 * 384
 # inside: how far within the clip volume, relative to the sizes of the sums, the box
 # must be (float32 sums of 4 products err by under 3e-7 of that), and within what range
 _MARGIN, _TINY, _HUGE = 1e-5, 1e-30, 1e37
@@ -124,10 +127,10 @@ class Held:
     __slots__ = ("key", "geo", "ps", "ms", "cs", "clip", "part", "limit", "draws")
     LIMIT = LIMIT
 
-    def __init__(self, key, geo, clip=False):
+    def __init__(self, key, geo, clip=False, parts=True):
         self.key, self.geo, self.clip = key, geo, clip
         self.ps, self.ms, self.cs = [], [], []
-        self.part = min(self.LIMIT, max(PART_MIN, PART_VERTICES // max(1, len(geo.pos))))
+        self.part = min(self.LIMIT, max(PART_MIN, PART_VERTICES // max(1, len(geo.pos))) if parts else self.LIMIT)
         self.limit = self.part      # draws held before a part is drawn (Renderer.draw_part; _accel.c's hold)
         self.draws = None       # (program, key, slot, indices, class) per segment, from the first part (draw)
 
@@ -168,7 +171,8 @@ def hold(state, key, geo):
     if state.held is not None:
         state.flush()
     fragment.check_drawable(state, {cls for cls, _ in geo.segments}, tuple(state.polygon_mode))
-    h = state.held = Held(key, geo, _smooth_quads(state, geo))
+    vw, vh = state.viewport[2:]
+    h = state.held = Held(key, geo, _smooth_quads(state, geo), vw * vh <= PART_PIXELS)
     h.add(state)
 
 

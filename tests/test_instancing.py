@@ -393,6 +393,17 @@ def test_part_sizes():
         geo = types.SimpleNamespace(pos=np.zeros((n, 4), np.float32))
         h = instancing.Held(None, geo)
         assert h.part == h.limit == max(instancing.PART_MIN, want)
+        assert instancing.Held(None, geo, parts=False).part == instancing.LIMIT
+
+
+def test_whole_in_a_large_viewport():
+    """Past PART_PIXELS of viewport a group is drawn whole, at its end."""
+    def scene(gl):
+        gl.glViewport(0, 0, 400, 400)
+        crowd(gl)
+    run_fixedgl(lambda gl: None, SIZE)
+    assert 400 * 400 > instancing.PART_PIXELS
+    assert _draws(scene) == 1 and _draws(crowd) > 1
 
 
 def _bumpy_quads():
