@@ -264,8 +264,9 @@ def instance_content(buf, prog):
 
 def draw(renderer, state, part=False):
     """Draw the held group (State.flush calls it first); part: the draws held so far,
-    the group going on (State.draw_mesh), then glFlush. Nothing but matrices and colour
-    changes while a group is held, so later parts reuse what the first part set up."""
+    the group going on (Renderer.draw_part), then flushed (Renderer.flush_scene).
+    Nothing but matrices and colour changes while a group is held, so later parts
+    reuse what the first part set up."""
     h = state.held
     if not part:
         state.held = None

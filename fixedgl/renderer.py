@@ -745,8 +745,8 @@ class Renderer:
             self.flush_scene()
 
     def flush_scene(self):
-        """glFlush: llvmpipe rasterizes what it was given while this thread goes on; a
-        fence after it tells when that is done (scene_done)."""
+        """Flush (a fence, which flushes as glFlush does): llvmpipe rasterizes what it
+        was given while this thread goes on, and the fence tells when (scene_done)."""
         fences = self._fences
         fences.append(self.gl.FenceSync(_SYNC_GPU_COMMANDS_COMPLETE, 0))     # flushes, as glFlush
         if len(fences) > IN_FLIGHT:
