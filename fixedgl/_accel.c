@@ -1228,6 +1228,48 @@ static int recorder_names(void)
 
 /* ==== end of the small-batch section ==================================================== */
 
+/* instancing.box_inside_py(fastmat.mul(p, m), box) for box a tuple of 8: 1, 0, or -1
+   with an error set (an item no number). */
+#define BOX_MARGIN 1e-5
+#define BOX_TINY 1e-30
+#define BOX_HUGE 1e37
+
+static int box_inside(const float *x, const float *y, PyObject *bo)
+{
+    float r[16];
+    double t[16], lo[4], hi[4], reach[4];
+    mul(x, y, r);
+    for (int i = 0; i < 16; i++) {
+        t[i] = r[i];
+        if (!(fabs(t[i]) < BOX_HUGE))
+            return 0;
+    }
+    for (int i = 0; i < 8; i++) {
+        double v = PyFloat_AsDouble(PyTuple_GET_ITEM(bo, i));
+        if (v == -1.0 && PyErr_Occurred())
+            return -1;
+        if (!(fabs(v) < BOX_HUGE))
+            return 0;
+        (i < 4 ? lo : hi)[i & 3] = v;
+    }
+    for (int j = 0; j < 4; j++) {
+        double a = fabs(lo[j]), b = fabs(hi[j]);
+        reach[j] = b > a ? b : a;
+    }
+    for (int row = 0; row < 12; row += 4)
+        for (int k = 0; k < 2; k++) {
+            double sign = k ? -1.0 : 1.0, least = 0.0, size = 0.0;
+            for (int j = 0; j < 4; j++) {
+                double w = t[12 + j], c = t[row + j], f = w - sign * c, a = f * lo[j], b = f * hi[j];
+                least += a < b ? a : b;
+                size += (fabs(w) + fabs(c)) * reach[j];
+            }
+            if (!(size < BOX_HUGE && least > BOX_MARGIN * size + BOX_TINY))
+                return 0;
+        }
+    return 1;
+}
+
 /* ---- held mesh draws (instancing.py) ------------------------------------------------ */
 
 /* The fields of the last Held asked about, kept with a strong reference to it: a Held's
@@ -1291,14 +1333,15 @@ static int may_hold(PyObject **stacks, PyObject **colors)
     return 1;
 }
 
-/* instancing.Held.add for a group without the clip test, below its limit (past it the
-   Python form draws the part): 1 joined, 0 for the Python form, -1 on an error. */
-static int hold_add(PyObject *stacks, PyObject *colors)
+/* instancing.Held.add below the group's limit (past it the Python form draws the part),
+   for a group without the clip test or (inside) a draw that passed it: 1 joined, 0 for
+   the Python form, -1 on an error. */
+static int hold_add(PyObject *stacks, PyObject *colors, int inside)
 {
     PyObject *limit = PyObject_GetAttr(hc.obj, s_limit);
     long lim = limit && PyLong_CheckExact(limit) ? PyLong_AsLong(limit) : -1;
     Py_XDECREF(limit);
-    if (hc.clip || PyList_GET_SIZE(hc.ms) >= lim) {
+    if ((hc.clip && !inside) || PyList_GET_SIZE(hc.ms) >= lim) {
         PyErr_Clear();
         return 0;
     }
@@ -1322,7 +1365,7 @@ static PyObject *m_hold(PyObject *mod, PyObject *key)
     if (!may_hold(&stacks, &colors))
         Py_RETURN_FALSE;
     int same = hc.key == key ? 1 : PyObject_RichCompareBool(hc.key, key, Py_EQ);
-    int r = same == 1 ? hold_add(stacks, colors) : 0;
+    int r = same == 1 ? hold_add(stacks, colors, 0) : 0;
     if (r < 0)
         return NULL;
     PyErr_Clear();
@@ -1355,7 +1398,7 @@ static PyObject *shape(ENTRY_ARGS, int i)
         if (!PyFloat_CheckExact(k) || PyFloat_AS_DOUBLE(k) != v[j])
             return FALLBACK();
     }
-    int r = hold_add(stacks, colors);
+    int r = hold_add(stacks, colors, 0);
     if (r < 0)
         return NULL;
     if (!r)
@@ -1368,6 +1411,148 @@ static PyObject *shape(ENTRY_ARGS, int i)
 SHAPE(0, glutSolidCube) SHAPE(1, glutWireCube) SHAPE(2, glutSolidSphere) SHAPE(3, glutWireSphere)
 SHAPE(4, glutSolidCone) SHAPE(5, glutWireCone) SHAPE(6, glutSolidTorus) SHAPE(7, glutWireTorus)
 SHAPE(8, glutSolidCylinder) SHAPE(9, glutWireCylinder)
+
+/* GLU's quadrics (GLU.py's _draw_quadric): the held group takes the draw where its key is
+   the one _draw_quadric makes, the mesh is inside the clip volume where the group tests
+   that, and the normal and texcoord libGLU leaves current need no setting (the key's
+   GLU._left_current entry: no texcoord, and the bits of its normal those of the current
+   one). Anything else calls the Python form. */
+static const char *QUADRIC_NAMES[] = {"gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk"};
+static const int QUADRIC_ARGS[] = {3, 5, 4, 6};
+static PyObject *quadric_names[4];
+static PyObject *g_left_current;        /* GLU._left_current (quadrics()) */
+static PyObject *g_glu_none, *g_glu_flat;
+static PyObject *s_draw_style, *s_normals, *s_orientation, *s_texture, *s_geo, *s_bounds, *s_N_list, *s_T_list;
+
+/* 1 where the n floats of items (borrowed) are exactly those of v (all plain floats). */
+static int floats_are(PyObject *const *items, Py_ssize_t n, const double *v)
+{
+    for (Py_ssize_t j = 0; j < n; j++) {
+        double d;
+        if (!PyFloat_CheckExact(items[j]))
+            return 0;
+        d = PyFloat_AS_DOUBLE(items[j]);
+        if (memcmp(&d, &v[j], sizeof d) != 0)
+            return 0;
+    }
+    return 1;
+}
+
+/* The key item equal (==) to the quadric's attribute. */
+static int attr_is(PyObject *quad, PyObject *name, PyObject *item)
+{
+    PyObject *a = PyObject_GetAttr(quad, name);
+    int r = a ? PyObject_RichCompareBool(a, item, Py_EQ) : -1;
+    Py_XDECREF(a);
+    return r == 1;
+}
+
+static PyObject *quadric(ENTRY_ARGS, int i)
+{
+    int n = QUADRIC_ARGS[i];
+    double v[6];
+    PyObject *stacks, *colors;
+    if (kwnames || nargs != n + 1 || !g_left_current || !numbers(args + 1, n, v) || !may_hold(&stacks, &colors))
+        return FALLBACK();
+    PyObject *key = hc.key, *quad = args[0];
+    if (!PyTuple_CheckExact(key) || PyTuple_GET_SIZE(key) != 8)
+        return FALLBACK();
+    PyObject *const *k = PySequence_Fast_ITEMS(key);
+    if (k[0] != quadric_names[i] && !(PyUnicode_CheckExact(k[0]) && PyUnicode_Compare(k[0], quadric_names[i]) == 0))
+        return FALLBACK();
+    PyErr_Clear();
+    if (!attr_is(quad, s_draw_style, k[1]) || !attr_is(quad, s_normals, k[2]) ||
+            !attr_is(quad, s_orientation, k[3]) || !attr_is(quad, s_texture, k[4]) ||
+            !PyTuple_CheckExact(k[5]) || PyTuple_GET_SIZE(k[5]) != n)
+        goto python;
+    if (!floats_are(PySequence_Fast_ITEMS(k[5]), n, v))      /* float(param) as the key holds it */
+        goto python;
+    /* the current normal (rec.N's last entry) and texcoords (rec.T's last four) */
+    PyObject *N = PyDict_GetItemWithError(g_rdict, s_N_list), *T = PyDict_GetItemWithError(g_rdict, s_T_list);
+    if (!N || !PyList_CheckExact(N) || !PyList_GET_SIZE(N) || !T || !PyList_CheckExact(T) || PyList_GET_SIZE(T) < 4)
+        goto python;
+    PyObject *ne = PyList_GET_ITEM(N, PyList_GET_SIZE(N) - 1);
+    if (!PyTuple_CheckExact(ne) || PyTuple_GET_SIZE(ne) != 4)
+        goto python;
+    double normal[3], tex[4];
+    for (int j = 0; j < 3; j++) {
+        PyObject *c = PyTuple_GET_ITEM(ne, j + 1);
+        if (!PyFloat_CheckExact(c))
+            goto python;
+        normal[j] = PyFloat_AS_DOUBLE(c);
+    }
+    for (int j = 0; j < 4; j++) {
+        PyObject *c = PyList_GET_ITEM(T, PyList_GET_SIZE(T) - 4 + j);
+        if (!PyFloat_CheckExact(c))
+            goto python;
+        tex[j] = PyFloat_AS_DOUBLE(c);
+    }
+    /* the key's normal: the current one without normals (or a GLU_FLAT sphere's), else None */
+    int none = PyObject_RichCompareBool(k[2], g_glu_none, Py_EQ) == 1;
+    int inherit = i == 0 && PyObject_RichCompareBool(k[2], g_glu_flat, Py_EQ) == 1;
+    PyErr_Clear();
+    if (none || inherit) {
+        if (!PyTuple_CheckExact(k[6]) || PyTuple_GET_SIZE(k[6]) != 3 ||
+                !floats_are(PySequence_Fast_ITEMS(k[6]), 3, normal))
+            goto python;
+    } else if (k[6] != Py_None) {
+        goto python;
+    }
+    if (!PyTuple_CheckExact(k[7]) || PyTuple_GET_SIZE(k[7]) != 4 || !floats_are(PySequence_Fast_ITEMS(k[7]), 4, tex))
+        goto python;
+    /* what libGLU leaves current: nothing to set */
+    PyObject *last = PyDict_GetItemWithError(g_left_current, key);
+    if (!last || !PyTuple_CheckExact(last) || PyTuple_GET_SIZE(last) != 3 || PyTuple_GET_ITEM(last, 1) != Py_None)
+        goto python;
+    if (PyTuple_GET_ITEM(last, 0) != Py_None) {
+        PyObject *bits = PyTuple_GET_ITEM(last, 2);
+        if (!PyBytes_CheckExact(bits) || PyBytes_GET_SIZE(bits) != sizeof normal ||
+                memcmp(PyBytes_AS_STRING(bits), normal, sizeof normal) != 0)
+            goto python;
+    }
+    /* the clip test (instancing.inside) */
+    int inside = 0;
+    if (hc.clip) {
+        PyObject *geo = PyObject_GetAttr(hc.obj, s_geo);
+        PyObject *box = geo ? PyObject_GetAttr(geo, s_bounds) : NULL;
+        Py_XDECREF(geo);
+        PyObject *p = stack_top_of(stacks, GL_PROJECTION_MODE), *m = stack_top_of(stacks, GL_MODELVIEW);
+        float pf[16], mf[16];
+        int ok = box && PyTuple_CheckExact(box) && PyTuple_GET_SIZE(box) == 8 && p && m && matrix_of(p, pf) &&
+            matrix_of(m, mf);
+        inside = ok ? box_inside(pf, mf, box) : 0;
+        Py_XDECREF(box);
+        if (inside != 1)
+            goto python;
+    }
+    int r = hold_add(stacks, colors, inside);
+    if (r < 0)
+        return NULL;
+    if (!r)
+        goto python;
+    g_hits++;
+    Py_RETURN_NONE;
+python:
+    PyErr_Clear();
+    return FALLBACK();
+}
+
+#define QUADRIC(i, fname) static PyObject *e_##fname(ENTRY_ARGS) { return quadric(self, args, nargs, kwnames, i); }
+QUADRIC(0, gluSphere) QUADRIC(1, gluCylinder) QUADRIC(2, gluDisk) QUADRIC(3, gluPartialDisk)
+
+static PyObject *m_quadrics(PyObject *mod, PyObject *args)
+{
+    PyObject *left, *none, *flat;
+    if (!PyArg_ParseTuple(args, "O!OO:quadrics", &PyDict_Type, &left, &none, &flat))
+        return NULL;
+    Py_INCREF(left);
+    Py_XSETREF(g_left_current, left);
+    Py_INCREF(none);
+    Py_XSETREF(g_glu_none, none);
+    Py_INCREF(flat);
+    Py_XSETREF(g_glu_flat, flat);
+    Py_RETURN_NONE;
+}
 
 #define E(name, fn, sig) {name, (PyCFunction)(void (*)(void))fn, METH_FASTCALL | METH_KEYWORDS, \
                           name sig "\n--\n\n" name " (compiled; falls back to the Python form)"}
@@ -1394,6 +1579,10 @@ static PyMethodDef ENTRIES[] = {
     E("glutWireCone", e_glutWireCone, "(base, height, slices, stacks)"),
     E("glutSolidTorus", e_glutSolidTorus, "(innerRadius, outerRadius, sides, rings)"),
     E("glutWireTorus", e_glutWireTorus, "(innerRadius, outerRadius, sides, rings)"),
+    E("gluSphere", e_gluSphere, "(quad, radius, slices, stacks)"),
+    E("gluCylinder", e_gluCylinder, "(quad, base, top, height, slices, stacks)"),
+    E("gluDisk", e_gluDisk, "(quad, inner, outer, slices, loops)"),
+    E("gluPartialDisk", e_gluPartialDisk, "(quad, inner, outer, slices, loops, start, sweep)"),
     E("glutSolidCylinder", e_glutSolidCylinder, "(radius, height, slices, stacks)"),
     E("glutWireCylinder", e_glutWireCylinder, "(radius, height, slices, stacks)"),
     {NULL, NULL, 0, NULL}
@@ -1549,50 +1738,18 @@ static PyObject *m_glu(PyObject *mod, PyObject *args)
 
 /* instancing.box_inside_py(fastmat.mul(p, m), box), operation for operation in double:
    whether the box (x, y, z, w lows, then highs) is inside the clip volume under p m. */
-#define BOX_MARGIN 1e-5
-#define BOX_TINY 1e-30
-#define BOX_HUGE 1e37
 static PyObject *m_box_inside(PyObject *mod, PyObject *args)
 {
     PyObject *po, *mo, *bo;
-    float x[16], y[16], r[16];
-    double t[16], lo[4], hi[4], reach[4];
+    float x[16], y[16];
     if (!PyArg_ParseTuple(args, "OOO:box_inside", &po, &mo, &bo) || !matrix_arg(po, x) || !matrix_arg(mo, y))
         return NULL;
     if (!PyTuple_CheckExact(bo) || PyTuple_GET_SIZE(bo) != 8) {
         PyErr_SetString(PyExc_TypeError, "a box is a tuple of 8 floats");
         return NULL;
     }
-    mul(x, y, r);
-    for (int i = 0; i < 16; i++) {
-        t[i] = r[i];
-        if (!(fabs(t[i]) < BOX_HUGE))
-            Py_RETURN_FALSE;
-    }
-    for (int i = 0; i < 8; i++) {
-        double v = PyFloat_AsDouble(PyTuple_GET_ITEM(bo, i));
-        if (v == -1.0 && PyErr_Occurred())
-            return NULL;
-        if (!(fabs(v) < BOX_HUGE))
-            Py_RETURN_FALSE;
-        (i < 4 ? lo : hi)[i & 3] = v;
-    }
-    for (int j = 0; j < 4; j++) {
-        double a = fabs(lo[j]), b = fabs(hi[j]);
-        reach[j] = b > a ? b : a;
-    }
-    for (int row = 0; row < 12; row += 4)
-        for (int k = 0; k < 2; k++) {
-            double sign = k ? -1.0 : 1.0, least = 0.0, size = 0.0;
-            for (int j = 0; j < 4; j++) {
-                double w = t[12 + j], c = t[row + j], f = w - sign * c, a = f * lo[j], b = f * hi[j];
-                least += a < b ? a : b;
-                size += (fabs(w) + fabs(c)) * reach[j];
-            }
-            if (!(size < BOX_HUGE && least > BOX_MARGIN * size + BOX_TINY))
-                Py_RETURN_FALSE;
-        }
-    Py_RETURN_TRUE;
+    int r = box_inside(x, y, bo);
+    return r < 0 ? NULL : PyBool_FromLong(r);
 }
 
 /* A colour entry's value as native struct.pack('f') stores it (a float or small int;
@@ -1703,6 +1860,8 @@ static PyMethodDef METHODS[] = {
                                                "box)"},
     {"instance_data", m_instance_data, METH_VARARGS, "instance_data(ps, ms, cs): instancing.instance_data_py's "
                                                      "bytes, or None where the Python form must make them"},
+    {"quadrics", m_quadrics, METH_VARARGS, "quadrics(GLU._left_current, GLU_NONE, GLU_FLAT): what the GLU "
+                                           "quadric entry points read"},
     {"hold", m_hold, METH_O, "hold(key): State.draw_mesh's held case (instancing.Held.add) in C; False where "
                              "the Python form must draw"},
     {"recorder", m_recorder, METH_VARARGS, "recorder(batch._Fresh, and the dicts of stream, options.current, GL and "
@@ -1731,6 +1890,15 @@ PyMODINIT_FUNC PyInit__accel(void)
         return NULL;
     for (int i = 0; i < (int)(sizeof SHAPE_NAMES / sizeof SHAPE_NAMES[0]); i++)
         if (!(shape_names[i] = PyUnicode_InternFromString(SHAPE_NAMES[i])))
+            return NULL;
+    for (int i = 0; i < 4; i++)
+        if (!(quadric_names[i] = PyUnicode_InternFromString(QUADRIC_NAMES[i])))
+            return NULL;
+    const char *qnames[] = {"draw_style", "normals", "orientation", "texture", "geo", "bounds", "N", "T"};
+    PyObject **qslots[] = {&s_draw_style, &s_normals, &s_orientation, &s_texture, &s_geo, &s_bounds, &s_N_list,
+                           &s_T_list};
+    for (int i = 0; i < 8; i++)
+        if (!(*qslots[i] = PyUnicode_InternFromString(qnames[i])))
             return NULL;
     return PyModule_Create(&MODULE);
 }

@@ -126,6 +126,9 @@ def _matrix(r):
     return vals if r.random() < 0.5 else tuple(vals)
 
 
+_QUAD = GLU.gluNewQuadric()      # the sequences' quadric (its normals change in them)
+
+
 def _step(r):
     """One call (name, function, args)."""
     k = r.randrange(23)
@@ -133,7 +136,12 @@ def _step(r):
         return r.choice([("glutSolidCube", GLUT.glutSolidCube, [r.choice([1.0, 0.5, 1, _value(r)])]),
                          ("glutSolidTeapot", GLUT.glutSolidTeapot, [0.5]),
                          ("glutSolidSphere", GLUT.glutSolidSphere, [r.choice([0.5, 1]), 8, r.choice([6, 6.0, np.float32(6)])]),
-                         ("glutWireTorus", GLUT.glutWireTorus, [0.2, 0.6, 6, r.choice([8, 9])])])
+                         ("glutWireTorus", GLUT.glutWireTorus, [0.2, 0.6, 6, r.choice([8, 9])]),
+                         ("gluCylinder", GLU.gluCylinder, [_QUAD, 0.3, r.choice([0.3, 0.1]), 0.5, 8, 2]),
+                         ("gluSphere", GLU.gluSphere, [_QUAD, r.choice([0.4, 1]), 8, 6]),
+                         ("gluDisk", GLU.gluDisk, [_QUAD, 0.1, 0.5, 8, r.choice([1, 2.0])]),
+                         ("gluQuadricNormals", GLU.gluQuadricNormals,
+                          [_QUAD, r.choice([GLU.GLU_NONE, GLU.GLU_FLAT, GLU.GLU_SMOOTH])])])
     if k == 21:
         return "glColor3f", GL.glColor3f, [r.choice([0.5, 1, _value(r)]), r.random(), r.random()]
     if k == 22:
@@ -218,6 +226,7 @@ def _run(seed, n, on):
     old = fixedgl.hint(accel=on)
     checking, fixedgl.ERROR_CHECKING = fixedgl.ERROR_CHECKING, seed % 2 == 0
     ctx = context.create_headless(48, 48)
+    GLU.gluQuadricNormals(_QUAD, GLU.GLU_SMOOTH)
     try:
         GL.glEnable(GL.GL_DEPTH_TEST)
         GL.glEnable(GL.GL_LIGHT0)
@@ -334,16 +343,20 @@ def test_held_draws_join_in_c():
 
 @needs_accel
 def test_solids_join_in_c():
-    """glutSolidCube, glutSolidSphere and glutWireTorus repeated under new matrices and
-    colours join the held group in their compiled entry points; what the group holds
-    is what the Python forms hold, and other parameters start a group of their own."""
+    """glutSolidCube, glutSolidSphere, glutWireTorus, gluCylinder and gluSphere repeated
+    under new matrices and colours join the held group in their compiled entry points
+    (the quadrics: inside the clip volume); what the group holds is what the Python
+    forms hold, and other parameters start a group of their own."""
     groups = []
     for on in (True, False):
         old = fixedgl.hint(accel=on)
         ctx = context.create_headless(16, 16)
         try:
+            q = GLU.gluNewQuadric()
             for solid, args in ((GLUT.glutSolidCube, (1,)), (GLUT.glutSolidSphere, (0.5, 8, 6)),
-                                (GLUT.glutWireTorus, (0.2, 0.6, 6, 8))):
+                                (GLUT.glutWireTorus, (0.2, 0.6, 6, 8)), (GLU.gluCylinder, (q, 0.2, 0.2, 0.5, 8, 2)),
+                                (GLU.gluSphere, (q, 0.3, 8, 6))):
+                GL.glLoadIdentity()         # the quadrics inside the clip volume
                 for k in range(4):
                     GL.glTranslatef(0.1, 0.0, 0.0)
                     GL.glColor3f(0.1 * k, 0.5, 0.5)
@@ -357,7 +370,7 @@ def test_solids_join_in_c():
         finally:
             ctx.release()
             fixedgl.hint(**old)
-    assert groups[:3] == groups[3:]
+    assert groups[:5] == groups[5:]
 
 
 @needs_accel
