@@ -576,19 +576,19 @@ _left_current = {}   # mesh key -> (normal, texcoord) libGLU's last glNormal/glT
 
 def _last_attributes(prims):
     """The normal and texcoord of the last vertex libGLU gives (None: it gives none),
-    and the normal's _bits."""
+    then their _bits."""
     for _, pos, nrm, tex in reversed(prims):
         if len(pos):
             normal = None if nrm is None else tuple(float(c) for c in nrm[-1])
-            return (normal, None if tex is None else (float(tex[-1][0]), float(tex[-1][1]), 0.0, 1.0),
-                    None if normal is None else _bits(normal))
-    return None, None, None
+            texcoord = None if tex is None else (float(tex[-1][0]), float(tex[-1][1]), 0.0, 1.0)
+            return normal, texcoord, _bits(normal), _bits(texcoord)
+    return None, None, None, None
 
 
 def _bits(v):
-    """A normal's exact values (-0.0 apart from 0.0; None for what is no 3 floats)."""
+    """Exact values (-0.0 apart from 0.0; None for None or what is no floats)."""
     try:
-        return struct.pack("3d", *v)
+        return None if v is None else struct.pack(f"{len(v)}d", *v)
     except (struct.error, TypeError):
         return None
 
@@ -600,7 +600,7 @@ def _draw_quadric(fn, build, quad, params, flat_inherits):
     # GLU_FLAT sphere's first vertex (flat_inherits), given no normal of its own.
     inherit = flat_inherits and normals == GLU_FLAT
     key = (fn.__name__, quad.draw_style, normals, quad.orientation, quad.texture, tuple(map(float, params)),
-           s.normal if normals == GLU_NONE or inherit else None, s.tex)
+           s.normal if normals == GLU_NONE or inherit else None, None if quad.texture else s.tex)
     made = _Build(build, quad, params, {"normal": s.normal} if inherit else {})
     e = s.draw_mesh(key, made)
     if not e:
@@ -612,7 +612,7 @@ def _draw_quadric(fn, build, quad, params, flat_inherits):
             last = _left_current[key] = _last_attributes(made())
         if last[0] is not None and _bits(s.rec.N[-1][1:]) != last[2]:     # not already current
             s.set_normal(*last[0])
-        if last[1] is not None:
+        if last[1] is not None and _bits(s.rec.T[-4:]) != last[3]:
             s.set_texcoord(*last[1])
     _errors.check(s, e, fn)
 

@@ -1414,9 +1414,8 @@ SHAPE(8, glutSolidCylinder) SHAPE(9, glutWireCylinder)
 
 /* GLU's quadrics (GLU.py's _draw_quadric): the held group takes the draw where its key is
    the one _draw_quadric makes, the mesh is inside the clip volume where the group tests
-   that, and the normal and texcoord libGLU leaves current need no setting (the key's
-   GLU._left_current entry: no texcoord, and the bits of its normal those of the current
-   one). Anything else calls the Python form. */
+   that, and the normal and texcoord libGLU leaves current (the key's GLU._left_current
+   entry) are current already. Anything else calls the Python form. */
 static const char *QUADRIC_NAMES[] = {"gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk"};
 static const int QUADRIC_ARGS[] = {3, 5, 4, 6};
 static PyObject *quadric_names[4];
@@ -1436,6 +1435,15 @@ static int floats_are(PyObject *const *items, Py_ssize_t n, const double *v)
             return 0;
     }
     return 1;
+}
+
+/* 1 where libGLU leaves no value (None), or one whose bits (bytes of doubles) are cur's. */
+static int current_already(PyObject *value, PyObject *bits, const double *cur, size_t size)
+{
+    if (value == Py_None)
+        return 1;
+    return PyBytes_CheckExact(bits) && (size_t)PyBytes_GET_SIZE(bits) == size &&
+        memcmp(PyBytes_AS_STRING(bits), cur, size) == 0;
 }
 
 /* The key item equal (==) to the quadric's attribute. */
@@ -1498,18 +1506,20 @@ static PyObject *quadric(ENTRY_ARGS, int i)
     } else if (k[6] != Py_None) {
         goto python;
     }
-    if (!PyTuple_CheckExact(k[7]) || PyTuple_GET_SIZE(k[7]) != 4 || !floats_are(PySequence_Fast_ITEMS(k[7]), 4, tex))
-        goto python;
-    /* what libGLU leaves current: nothing to set */
-    PyObject *last = PyDict_GetItemWithError(g_left_current, key);
-    if (!last || !PyTuple_CheckExact(last) || PyTuple_GET_SIZE(last) != 3 || PyTuple_GET_ITEM(last, 1) != Py_None)
-        goto python;
-    if (PyTuple_GET_ITEM(last, 0) != Py_None) {
-        PyObject *bits = PyTuple_GET_ITEM(last, 2);
-        if (!PyBytes_CheckExact(bits) || PyBytes_GET_SIZE(bits) != sizeof normal ||
-                memcmp(PyBytes_AS_STRING(bits), normal, sizeof normal) != 0)
+    /* the key's texcoords: the current ones for a quadric without texture, else None */
+    if (k[4] == Py_False) {
+        if (!PyTuple_CheckExact(k[7]) || PyTuple_GET_SIZE(k[7]) != 4 ||
+                !floats_are(PySequence_Fast_ITEMS(k[7]), 4, tex))
             goto python;
+    } else if (k[4] != Py_True || k[7] != Py_None) {
+        goto python;
     }
+    /* what libGLU leaves current (last), current already: nothing to set */
+    PyObject *last = PyDict_GetItemWithError(g_left_current, key);
+    if (!last || !PyTuple_CheckExact(last) || PyTuple_GET_SIZE(last) != 4 ||
+            !current_already(PyTuple_GET_ITEM(last, 0), PyTuple_GET_ITEM(last, 2), normal, sizeof normal) ||
+            !current_already(PyTuple_GET_ITEM(last, 1), PyTuple_GET_ITEM(last, 3), tex, sizeof tex))
+        goto python;
     /* the clip test (instancing.inside) */
     int inside = 0;
     if (hc.clip) {

@@ -141,7 +141,10 @@ def _step(r):
                          ("gluSphere", GLU.gluSphere, [_QUAD, r.choice([0.4, 1]), 8, 6]),
                          ("gluDisk", GLU.gluDisk, [_QUAD, 0.1, 0.5, 8, r.choice([1, 2.0])]),
                          ("gluQuadricNormals", GLU.gluQuadricNormals,
-                          [_QUAD, r.choice([GLU.GLU_NONE, GLU.GLU_FLAT, GLU.GLU_SMOOTH])])])
+                          [_QUAD, r.choice([GLU.GLU_NONE, GLU.GLU_FLAT, GLU.GLU_SMOOTH])]),
+                         ("gluQuadricTexture", GLU.gluQuadricTexture, [_QUAD, r.random() < 0.3]),
+                         ("glNormal3f", GL.glNormal3f, [0.0, r.choice([1.0, 0.6]), 0.0]),
+                         ("glTexCoord2f", GL.glTexCoord2f, [r.choice([0.0, 0.5]), 0.25])])
     if k == 21:
         return "glColor3f", GL.glColor3f, [r.choice([0.5, 1, _value(r)]), r.random(), r.random()]
     if k == 22:
@@ -193,11 +196,19 @@ def _step(r):
 
 
 def _matrices():
+    """What each step of a sequence leaves: the matrices, stack depths, light positions
+    and current normal and texcoords (queries that draw nothing held: see _materials)."""
     return [canon(GL.glGetFloatv(q).tobytes()) for q in (GL.GL_MODELVIEW_MATRIX, GL.GL_PROJECTION_MATRIX,
-                                                    GL.GL_TEXTURE_MATRIX)] + \
+                                                    GL.GL_TEXTURE_MATRIX, GL.GL_CURRENT_NORMAL,
+                                                    GL.GL_CURRENT_TEXTURE_COORDS)] + \
         [int(GL.glGetIntegerv(q)) for q in (GL.GL_MODELVIEW_STACK_DEPTH, GL.GL_PROJECTION_STACK_DEPTH)] + \
-        [canon(GL.glGetLightfv(GL.GL_LIGHT0 + i, GL.GL_POSITION).tobytes()) for i in range(2)] + \
-        [GL.glGetMaterialfv(f, GL.GL_SHININESS).tobytes() for f in (GL.GL_FRONT, GL.GL_BACK)]
+        [canon(GL.glGetLightfv(GL.GL_LIGHT0 + i, GL.GL_POSITION).tobytes()) for i in range(2)]
+
+
+def _materials():
+    """The shininess set: read at a sequence's end (glGetMaterialfv draws what is held,
+    as Mesa's FLUSH_VERTICES, so read at each step it would keep every group to one draw)."""
+    return [GL.glGetMaterialfv(f, GL.GL_SHININESS).tobytes() for f in (GL.GL_FRONT, GL.GL_BACK)]
 
 
 def outcome(fn, *args):
@@ -227,6 +238,7 @@ def _run(seed, n, on):
     checking, fixedgl.ERROR_CHECKING = fixedgl.ERROR_CHECKING, seed % 2 == 0
     ctx = context.create_headless(48, 48)
     GLU.gluQuadricNormals(_QUAD, GLU.GLU_SMOOTH)
+    GLU.gluQuadricTexture(_QUAD, False)
     try:
         GL.glEnable(GL.GL_DEPTH_TEST)
         GL.glEnable(GL.GL_LIGHT0)
@@ -239,6 +251,7 @@ def _run(seed, n, on):
             out.append((name, what, GL.glGetError()))
             if not inside:
                 out.append(_matrices())
+        out.append(_materials() if GL._s.rec.mode is None else "inside glBegin")
         return out, finish(48)
     finally:
         ctx.release()
@@ -371,6 +384,43 @@ def test_solids_join_in_c():
             ctx.release()
             fixedgl.hint(**old)
     assert groups[:5] == groups[5:]
+
+
+@needs_accel
+def test_held_quadric_leaves_libglu_normal():
+    """A quadric drawn after a glNormal3f and glTexCoord2f leaves libGLU's last normal
+    and texcoord current, the compiled entry point as the Python form; repeated, with
+    texture or without, it joins the held group (the texcoord it leaves current already)."""
+    seen = []
+    for on in (True, False):
+        old = fixedgl.hint(accel=on)
+        ctx = context.create_headless(16, 16)
+        try:
+            q = GLU.gluNewQuadric()
+            out = []
+            for texture in (False, True):
+                GLU.gluQuadricTexture(q, texture)
+                for k in range(6):
+                    if k == 2:
+                        GL.glNormal3f(0.3, 0.4, 0.5)
+                    if k == 4:
+                        GL.glTexCoord2f(0.7, 0.2)
+                    hits = accel.hits()
+                    GLU.gluCylinder(q, 0.2, 0.2, 0.5, 8, 2)
+                    out.append((accel.hits() - hits, GL.glGetFloatv(GL.GL_CURRENT_NORMAL).tobytes(),
+                                GL.glGetFloatv(GL.GL_CURRENT_TEXTURE_COORDS).tobytes(), len(GL._s.held.ms)))
+            seen.append(out)
+        finally:
+            ctx.release()
+            fixedgl.hint(**old)
+    fast, python = seen
+    assert [o[1:] for o in fast] == [o[1:] for o in python]
+    assert [o[0] for o in fast] == [0, 1, 0, 1, 0, 1] * 2
+    assert fast[2][1] != np.float32([0.3, 0.4, 0.5]).tobytes()
+    assert fast[10][2] != np.float32([0.7, 0.2, 0.0, 1.0]).tobytes()
+    # without texture the glTexCoord2f made another key (the mesh takes the current
+    # texcoord); with it the group goes on, the Python form setting libGLU's again
+    assert [o[3] for o in fast] == [1, 2, 3, 4, 1, 2] + [1, 2, 3, 4, 5, 6]
 
 
 @needs_accel
