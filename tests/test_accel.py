@@ -326,31 +326,41 @@ def test_fast_paths_are_taken():
         ctx.release()
 
 
-@needs_accel
-def test_held_draws_join_in_c():
-    """A GLUT solid repeated under new matrices and colours joins the held group in C
-    (GLUT._hold is _accel.hold); what it holds is what the Python form holds."""
-    groups = []
+def _both_ways(body):
+    """body(on) with the accelerator on and then off, each in a new 16 x 16 context:
+    the two results."""
+    out = []
     for on in (True, False):
         old = fixedgl.hint(accel=on)
         ctx = context.create_headless(16, 16)
         try:
-            for k in range(5):
-                GL.glTranslatef(0.1, 0.0, 0.0)
-                GL.glColor3f(0.1 * k, 0.5, 0.5)
-                taken = accel.hold(("glutSolidCube", 1.0)) if k and on else None
-                if not taken:
-                    GLUT.glutSolidCube(1.0)
-                assert taken is None or taken is True
-            h = GL._s.held
-            groups.append((h.ps, h.ms, h.cs))
-            assert len(h.ms) == 5
-            GL.glEnable(GL.GL_LIGHTING)      # a change: drawn
-            assert GL._s.held is None and not accel.hold(("glutSolidCube", 1.0))
+            out.append(body(on))
         finally:
             ctx.release()
             fixedgl.hint(**old)
-    assert groups[0] == groups[1]
+    return out
+
+
+@needs_accel
+def test_held_draws_join_in_c():
+    """A GLUT solid repeated under new matrices and colours joins the held group in C
+    (GLUT._hold is _accel.hold); what it holds is what the Python form holds."""
+    def body(on):
+        for k in range(5):
+            GL.glTranslatef(0.1, 0.0, 0.0)
+            GL.glColor3f(0.1 * k, 0.5, 0.5)
+            taken = accel.hold(("glutSolidCube", 1.0)) if k and on else None
+            if not taken:
+                GLUT.glutSolidCube(1.0)
+            assert taken is None or taken is True
+        h = GL._s.held
+        assert len(h.ms) == 5
+        group = list(h.ps), list(h.ms), list(h.cs)      # drawing empties them
+        GL.glEnable(GL.GL_LIGHTING)      # a change: drawn
+        assert GL._s.held is None and not accel.hold(("glutSolidCube", 1.0))
+        return group
+    fast, python = _both_ways(body)
+    assert fast == python
     assert GLUT._hold is accel.hold
 
 
@@ -360,30 +370,26 @@ def test_solids_join_in_c():
     under new matrices and colours join the held group in their compiled entry points
     (the quadrics: inside the clip volume); what the group holds is what the Python
     forms hold, and other parameters start a group of their own."""
-    groups = []
-    for on in (True, False):
-        old = fixedgl.hint(accel=on)
-        ctx = context.create_headless(16, 16)
-        try:
-            q = GLU.gluNewQuadric()
-            for solid, args in ((GLUT.glutSolidCube, (1,)), (GLUT.glutSolidSphere, (0.5, 8, 6)),
-                                (GLUT.glutWireTorus, (0.2, 0.6, 6, 8)), (GLU.gluCylinder, (q, 0.2, 0.2, 0.5, 8, 2)),
-                                (GLU.gluSphere, (q, 0.3, 8, 6))):
-                GL.glLoadIdentity()         # the quadrics inside the clip volume
-                for k in range(4):
-                    GL.glTranslatef(0.1, 0.0, 0.0)
-                    GL.glColor3f(0.1 * k, 0.5, 0.5)
-                    hits = accel.hits()
-                    solid(*args)
-                    assert accel.hits() - hits == (1 if on and k else 0), (solid, k)
-                h = GL._s.held
-                groups.append((h.key, h.ps, h.ms, h.cs))
-                solid(*args[:-1], args[-1] + 1)         # another mesh: a new group
-                assert GL._s.held is not h and len(GL._s.held.ms) == 1
-        finally:
-            ctx.release()
-            fixedgl.hint(**old)
-    assert groups[:5] == groups[5:]
+    def body(on):
+        groups = []
+        q = GLU.gluNewQuadric()
+        for solid, args in ((GLUT.glutSolidCube, (1,)), (GLUT.glutSolidSphere, (0.5, 8, 6)),
+                            (GLUT.glutWireTorus, (0.2, 0.6, 6, 8)), (GLU.gluCylinder, (q, 0.2, 0.2, 0.5, 8, 2)),
+                            (GLU.gluSphere, (q, 0.3, 8, 6))):
+            GL.glLoadIdentity()         # the quadrics inside the clip volume
+            for k in range(4):
+                GL.glTranslatef(0.1, 0.0, 0.0)
+                GL.glColor3f(0.1 * k, 0.5, 0.5)
+                hits = accel.hits()
+                solid(*args)
+                assert accel.hits() - hits == (1 if on and k else 0), (solid, k)
+            h = GL._s.held
+            groups.append((h.key, list(h.ps), list(h.ms), list(h.cs)))
+            solid(*args[:-1], args[-1] + 1)         # another mesh: a new group
+            assert GL._s.held is not h and len(GL._s.held.ms) == 1
+        return groups
+    fast, python = _both_ways(body)
+    assert fast == python
 
 
 @needs_accel
@@ -391,29 +397,22 @@ def test_held_quadric_leaves_libglu_normal():
     """A quadric drawn after a glNormal3f and glTexCoord2f leaves libGLU's last normal
     and texcoord current, the compiled entry point as the Python form; repeated, with
     texture or without, it joins the held group (the texcoord it leaves current already)."""
-    seen = []
-    for on in (True, False):
-        old = fixedgl.hint(accel=on)
-        ctx = context.create_headless(16, 16)
-        try:
-            q = GLU.gluNewQuadric()
-            out = []
-            for texture in (False, True):
-                GLU.gluQuadricTexture(q, texture)
-                for k in range(6):
-                    if k == 2:
-                        GL.glNormal3f(0.3, 0.4, 0.5)
-                    if k == 4:
-                        GL.glTexCoord2f(0.7, 0.2)
-                    hits = accel.hits()
-                    GLU.gluCylinder(q, 0.2, 0.2, 0.5, 8, 2)
-                    out.append((accel.hits() - hits, GL.glGetFloatv(GL.GL_CURRENT_NORMAL).tobytes(),
-                                GL.glGetFloatv(GL.GL_CURRENT_TEXTURE_COORDS).tobytes(), len(GL._s.held.ms)))
-            seen.append(out)
-        finally:
-            ctx.release()
-            fixedgl.hint(**old)
-    fast, python = seen
+    def body(on):
+        q = GLU.gluNewQuadric()
+        out = []
+        for texture in (False, True):
+            GLU.gluQuadricTexture(q, texture)
+            for k in range(6):
+                if k == 2:
+                    GL.glNormal3f(0.3, 0.4, 0.5)
+                if k == 4:
+                    GL.glTexCoord2f(0.7, 0.2)
+                hits = accel.hits()
+                GLU.gluCylinder(q, 0.2, 0.2, 0.5, 8, 2)
+                out.append((accel.hits() - hits, GL.glGetFloatv(GL.GL_CURRENT_NORMAL).tobytes(),
+                            GL.glGetFloatv(GL.GL_CURRENT_TEXTURE_COORDS).tobytes(), len(GL._s.held.ms)))
+        return out
+    fast, python = _both_ways(body)
     assert [o[1:] for o in fast] == [o[1:] for o in python]
     assert [o[0] for o in fast] == [0, 1, 0, 1, 0, 1] * 2
     assert fast[2][1] != np.float32([0.3, 0.4, 0.5]).tobytes()

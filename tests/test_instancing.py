@@ -442,9 +442,9 @@ def bumpy(gl):
 def _held_sizes(scene):
     sizes, real = [], instancing.draw
 
-    def draw(renderer, state):
+    def draw(renderer, state, part=False):
         sizes.append(len(state.held.ms))
-        real(renderer, state)
+        real(renderer, state, part)
     instancing.draw = draw
     try:
         img = _run(scene)[0]
