@@ -541,7 +541,7 @@ class Renderer:
         while llvmpipe has IN_FLIGHT of them to rasterize, hold a part more first."""
         h = state.held
         if len(h.ms) < h.LIMIT and not self.scene_done():
-            h.limit = len(h.ms) + h.part
+            h.limit = min(len(h.ms) + h.part, h.LIMIT)     # LIMIT stays the most held
             return
         instancing.draw(self, state, part=True)
         h.limit = h.part
